@@ -1,0 +1,14 @@
+# One static library per module; dependencies point one way (see STYLE.md):
+#   app -> acclaim, anim -> math -> core;  acclaim -> anim (Raw* only), math, core.
+function(mocap_module name)
+    cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+    add_library(mocap_${name} STATIC ${ARG_SOURCES})
+    target_include_directories(mocap_${name} PUBLIC ${PROJECT_SOURCE_DIR}/src)
+    target_link_libraries(mocap_${name} PUBLIC ${ARG_DEPS} PRIVATE mocap_warnings)
+endfunction()
+
+add_subdirectory(core)
+add_subdirectory(math)
+add_subdirectory(anim)
+add_subdirectory(acclaim)
+add_subdirectory(app)

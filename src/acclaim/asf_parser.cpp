@@ -1,0 +1,443 @@
+// Copyright (c) 2026 mocap-render authors. MIT licence.
+#include "acclaim/asf_parser.h"
+
+#include <cmath>
+#include <optional>
+#include <unordered_map>
+
+#include <fmt/format.h>
+
+#include "acclaim/tokenizer.h"
+#include "core/file_io.h"
+
+namespace mocap::acclaim {
+namespace {
+
+using anim::Channel;
+using anim::RawBone;
+using anim::RawSkeleton;
+using core::Error;
+using core::Expected;
+
+bool IsSectionStart(const Token& t) { return t.is_word() && t.text.front() == ':'; }
+
+class AsfParser {
+public:
+    AsfParser(std::string_view text, const std::string& filename) : tok_(text, filename) {}
+
+    Expected<RawSkeleton> Parse();
+
+private:
+    Error ErrorAt(const Token& t, std::string message) const {
+        return Error(core::ErrorKind::kInput, tok_.Loc(t), std::move(message));
+    }
+    Error Unexpected(const Token& t, std::string_view expected) const {
+        return ErrorAt(t, fmt::format("unexpected {} (expected {})", Describe(t), expected));
+    }
+
+    // Skips blank lines; returns the first token of the next non-empty line (not consumed).
+    Token PeekLineStart() {
+        while (tok_.Peek().kind == Token::Kind::kNewline) tok_.Next();
+        return tok_.Peek();
+    }
+    // Consumes the end of the current line; anything else there is an error.
+    Expected<void> ExpectLineEnd(std::string_view after) {
+        const Token t = tok_.Next();
+        if (t.ends_line()) return {};
+        return ErrorAt(t, fmt::format("unexpected {} after {} (expected end of line)",
+                                      Describe(t), after));
+    }
+    Expected<Token> ExpectWord(std::string_view expected) {
+        const Token t = tok_.Next();
+        if (!t.is_word()) return Unexpected(t, expected);
+        return t;
+    }
+    Expected<double> ExpectNumber(std::string_view what, bool allow_infinite = false) {
+        const Token t = tok_.Next();
+        double value = 0;
+        if (!t.is_word() || !ParseNumber(t.text, &value)) {
+            return ErrorAt(t, fmt::format("expected a number for {}, found {}", what, Describe(t)));
+        }
+        if (std::isnan(value) || (!allow_infinite && !std::isfinite(value))) {
+            return ErrorAt(t, fmt::format("{} is {} (expected a finite number)", what,
+                                          Quoted(t.text)));
+        }
+        return value;
+    }
+    Expected<math::Vec3> ExpectVec3(std::string_view what) {
+        math::Vec3 v;
+        for (int i = 0; i < 3; ++i) {
+            auto value = ExpectNumber(what);
+            if (!value) return value.error();
+            v[i] = *value;
+        }
+        return v;
+    }
+    Expected<math::RotationOrder> ExpectRotationOrder() {
+        const Token t = tok_.Next();
+        if (t.is_word()) {
+            if (auto order = math::ParseRotationOrder(t.text)) return *order;
+        }
+        return ErrorAt(t, fmt::format("expected a rotation order such as XYZ, found {}",
+                                      Describe(t)));
+    }
+
+    Expected<void> ParseUnits();
+    Expected<void> ParseRoot(const Token& section);
+    Expected<void> ParseBoneData();
+    Expected<void> ParseBone(const Token& begin);
+    Expected<void> ParseLimits(RawBone* bone, const Token& keyword);
+    Expected<void> ParseHierarchy(const Token& section);
+    void SkipSection();
+
+    Tokenizer tok_;
+    RawSkeleton raw_;
+    std::unordered_map<std::string, int> bone_index_;
+    bool seen_root_ = false;
+    bool seen_bonedata_ = false;
+};
+
+Expected<RawSkeleton> AsfParser::Parse() {
+    raw_.root_loc = core::FileLoc{tok_.filename(), 0, 0};
+    raw_.root_order = {Channel::kTx, Channel::kTy, Channel::kTz,
+                       Channel::kRx, Channel::kRy, Channel::kRz};
+    for (;;) {
+        const Token t = PeekLineStart();
+        if (t.kind == Token::Kind::kEnd) break;
+        if (!IsSectionStart(t)) {
+            return Unexpected(t, "a section keyword such as :version, :units, :root, :bonedata "
+                                 "or :hierarchy");
+        }
+        tok_.Next();
+        const std::string_view key = t.text.substr(1);
+        Expected<void> ok;
+        if (KeywordIs(key, "version") || KeywordIs(key, "name")) {
+            std::string value;
+            for (Token w = tok_.Next(); !w.ends_line(); w = tok_.Next()) {
+                if (!value.empty()) value += ' ';
+                value += w.text;
+            }
+            (KeywordIs(key, "version") ? raw_.version : raw_.name) = value;
+        } else if (KeywordIs(key, "units")) {
+            ok = ParseUnits();
+        } else if (KeywordIs(key, "root")) {
+            ok = ParseRoot(t);
+        } else if (KeywordIs(key, "bonedata")) {
+            ok = ParseBoneData();
+        } else if (KeywordIs(key, "hierarchy")) {
+            ok = ParseHierarchy(t);
+        } else {
+            SkipSection();  // :documentation, :skin and sections we do not use
+        }
+        if (!ok) return ok.error();
+    }
+    if (!seen_bonedata_) {
+        return Error(core::ErrorKind::kInput, core::FileLoc{tok_.filename(), 0, 0},
+                     "no :bonedata section (expected an ASF skeleton file)");
+    }
+    if (auto valid = raw_.Validate(); !valid) return valid.error();
+    return std::move(raw_);
+}
+
+void AsfParser::SkipSection() {
+    tok_.SkipLine();
+    for (;;) {
+        const Token t = PeekLineStart();
+        if (t.kind == Token::Kind::kEnd || IsSectionStart(t)) return;
+        tok_.SkipLine();
+    }
+}
+
+Expected<void> AsfParser::ParseUnits() {
+    if (auto end = ExpectLineEnd(":units"); !end) return end;
+    for (;;) {
+        const Token key = PeekLineStart();
+        if (key.kind == Token::Kind::kEnd || IsSectionStart(key)) return {};
+        tok_.Next();
+        if (!key.is_word()) return Unexpected(key, "a unit such as 'length 0.45'");
+        if (KeywordIs(key.text, "mass") || KeywordIs(key.text, "length")) {
+            const bool is_length = KeywordIs(key.text, "length");
+            auto value = ExpectNumber(is_length ? "the length unit" : "the mass unit");
+            if (!value) return value.error();
+            if (*value <= 0) {
+                return ErrorAt(key, fmt::format("{} unit {} must be > 0", key.text, *value));
+            }
+            (is_length ? raw_.length_unit : raw_.mass_unit) = *value;
+        } else if (KeywordIs(key.text, "angle")) {
+            auto unit = ExpectWord("'deg' or 'rad'");
+            if (!unit) return unit.error();
+            const std::string_view u = unit->text;
+            if (KeywordIs(u, "deg") || KeywordIs(u, "degree") || KeywordIs(u, "degrees")) {
+                raw_.angles_in_degrees = true;
+            } else if (KeywordIs(u, "rad") || KeywordIs(u, "radian") || KeywordIs(u, "radians")) {
+                raw_.angles_in_degrees = false;
+            } else {
+                return ErrorAt(*unit, fmt::format("unknown angle unit {} (expected deg or rad)",
+                                                  Quoted(u)));
+            }
+        } else {
+            tok_.SkipLine();  // other units (e.g. time) do not affect geometry
+            continue;
+        }
+        if (auto end = ExpectLineEnd(key.text); !end) return end;
+    }
+}
+
+Expected<void> AsfParser::ParseRoot(const Token& section) {
+    if (seen_root_) return ErrorAt(section, "second :root section (expected only one)");
+    seen_root_ = true;
+    raw_.root_loc = tok_.Loc(section);
+    if (auto end = ExpectLineEnd(":root"); !end) return end;
+    for (;;) {
+        const Token key = PeekLineStart();
+        if (key.kind == Token::Kind::kEnd || IsSectionStart(key)) return {};
+        tok_.Next();
+        if (KeywordIs(key.text, "order")) {
+            raw_.root_order.clear();
+            for (Token w = tok_.Next(); !w.ends_line(); w = tok_.Next()) {
+                const auto channel = w.is_word() ? anim::ParseChannel(w.text) : std::nullopt;
+                if (!channel || *channel == Channel::kL) {
+                    return ErrorAt(w, fmt::format("unknown root channel {} (expected TX TY TZ RX "
+                                                  "RY RZ)",
+                                                  Describe(w)));
+                }
+                for (Channel c : raw_.root_order) {
+                    if (c == *channel) {
+                        return ErrorAt(w, fmt::format("root channel {} listed twice", w.text));
+                    }
+                }
+                raw_.root_order.push_back(*channel);
+            }
+            continue;
+        }
+        if (KeywordIs(key.text, "axis")) {
+            auto order = ExpectRotationOrder();
+            if (!order) return order.error();
+            raw_.root_axis_order = *order;
+        } else if (KeywordIs(key.text, "position") || KeywordIs(key.text, "orientation")) {
+            const bool is_position = KeywordIs(key.text, "position");
+            auto v = ExpectVec3(is_position ? "the root position" : "the root orientation");
+            if (!v) return v.error();
+            (is_position ? raw_.root_position : raw_.root_orientation) = *v;
+        } else {
+            return Unexpected(key, "order, axis, position or orientation in :root");
+        }
+        if (auto end = ExpectLineEnd(key.text); !end) return end;
+    }
+}
+
+Expected<void> AsfParser::ParseBoneData() {
+    seen_bonedata_ = true;
+    if (auto end = ExpectLineEnd(":bonedata"); !end) return end;
+    for (;;) {
+        const Token t = PeekLineStart();
+        if (t.kind == Token::Kind::kEnd || IsSectionStart(t)) return {};
+        tok_.Next();
+        if (!KeywordIs(t.text, "begin")) return Unexpected(t, "'begin' to start a bone");
+        if (auto end = ExpectLineEnd("begin"); !end) return end;
+        if (auto bone = ParseBone(t); !bone) return bone;
+    }
+}
+
+Expected<void> AsfParser::ParseBone(const Token& begin) {
+    if (raw_.bones.size() >= static_cast<std::size_t>(anim::kMaxBones)) {
+        return ErrorAt(begin, fmt::format("too many bones (the limit is {})", anim::kMaxBones));
+    }
+    RawBone bone;
+    bone.decl_loc = tok_.Loc(begin);
+    bool has_name = false;
+    bool has_limits = false;
+    for (;;) {
+        const Token key = PeekLineStart();
+        if (key.kind == Token::Kind::kEnd || IsSectionStart(key)) {
+            return ErrorAt(key, fmt::format("{} inside the bone block begun at line {} (expected "
+                                            "'end')",
+                                            key.kind == Token::Kind::kEnd ? "file ends"
+                                                                          : "section starts",
+                                            begin.line));
+        }
+        tok_.Next();
+        if (!key.is_word()) return Unexpected(key, "a bone keyword");
+        if (KeywordIs(key.text, "end")) {
+            if (auto end = ExpectLineEnd("end"); !end) return end;
+            break;
+        }
+        if (KeywordIs(key.text, "id")) {
+            const Token v = tok_.Next();
+            long long id = 0;
+            if (!v.is_word() || !ParseInteger(v.text, &id) || id < 0 || id > 1'000'000'000) {
+                return ErrorAt(v, fmt::format("expected a bone id (an integer >= 0), found {}",
+                                              Describe(v)));
+            }
+            bone.id = static_cast<int>(id);
+        } else if (KeywordIs(key.text, "name")) {
+            auto name = ExpectWord("a bone name");
+            if (!name) return name.error();
+            if (has_name) return ErrorAt(key, "second 'name' in one bone");
+            has_name = true;
+            bone.name = std::string(name->text);
+            if (bone.name == "root") {
+                return ErrorAt(*name, "a bone cannot be named 'root' (the root is implicit)");
+            }
+            if (bone_index_.count(bone.name)) {
+                return ErrorAt(*name, fmt::format("duplicate bone {} (expected unique names)",
+                                                  Quoted(bone.name)));
+            }
+        } else if (KeywordIs(key.text, "direction")) {
+            auto v = ExpectVec3("the bone direction");
+            if (!v) return v.error();
+            bone.direction = *v;
+        } else if (KeywordIs(key.text, "length")) {
+            const Token at = tok_.Peek();
+            auto v = ExpectNumber("the bone length");
+            if (!v) return v.error();
+            if (*v < 0) {
+                return ErrorAt(at, fmt::format("bone length {} is negative (expected >= 0)", *v));
+            }
+            bone.length = *v;
+        } else if (KeywordIs(key.text, "axis")) {
+            auto v = ExpectVec3("the bone axis");
+            if (!v) return v.error();
+            bone.axis = *v;
+            auto order = ExpectRotationOrder();
+            if (!order) return order.error();
+            bone.axis_order = *order;
+        } else if (KeywordIs(key.text, "dof")) {
+            if (!bone.dofs.empty()) return ErrorAt(key, "second 'dof' line in one bone");
+            for (Token w = tok_.Next(); !w.ends_line(); w = tok_.Next()) {
+                const auto channel = w.is_word() ? anim::ParseChannel(w.text) : std::nullopt;
+                if (!channel) {
+                    return ErrorAt(w, fmt::format("unknown dof {} (expected rx ry rz tx ty tz l)",
+                                                  Describe(w)));
+                }
+                for (Channel c : bone.dofs) {
+                    if (c == *channel) {
+                        return ErrorAt(w, fmt::format("dof {} listed twice", w.text));
+                    }
+                }
+                bone.dofs.push_back(*channel);
+            }
+            continue;  // the line end was consumed
+        } else if (KeywordIs(key.text, "limits")) {
+            if (has_limits) return ErrorAt(key, "second 'limits' in one bone");
+            has_limits = true;
+            if (auto limits = ParseLimits(&bone, key); !limits) return limits;
+            continue;  // ParseLimits consumes through the last pair's line end
+        } else if (KeywordIs(key.text, "bodymass") || KeywordIs(key.text, "cofmass")) {
+            auto v = ExpectNumber(key.text);
+            if (!v) return v.error();
+        } else {
+            return Unexpected(key, "id, name, direction, length, axis, dof, limits, bodymass, "
+                                   "cofmass or end");
+        }
+        if (auto end = ExpectLineEnd(key.text); !end) return end;
+    }
+    if (!has_name) {
+        return Error(core::ErrorKind::kInput, bone.decl_loc,
+                     "bone block has no 'name' (expected 'name NAME')");
+    }
+    bone_index_.emplace(bone.name, static_cast<int>(raw_.bones.size()));
+    raw_.bones.push_back(std::move(bone));
+    return {};
+}
+
+// `limits (lo hi) (lo hi) ...`, one pair per dof, the pairs on one or several lines.
+Expected<void> AsfParser::ParseLimits(RawBone* bone, const Token& keyword) {
+    const std::size_t wanted = bone->dofs.size();
+    if (wanted == 0) {
+        return ErrorAt(keyword, "'limits' before 'dof' or in a bone without dofs (expected "
+                                "'dof' first)");
+    }
+    while (bone->limits.size() < wanted) {
+        Token open = tok_.Next();
+        while (open.kind == Token::Kind::kNewline) open = tok_.Next();
+        if (open.kind != Token::Kind::kLParen) {
+            return ErrorAt(open, fmt::format("expected '(' to start limit {} of {}, found {}",
+                                             bone->limits.size() + 1, wanted, Describe(open)));
+        }
+        anim::DofLimit limit;
+        auto lo = ExpectNumber("the lower limit", /*allow_infinite=*/true);
+        if (!lo) return lo.error();
+        auto hi = ExpectNumber("the upper limit", /*allow_infinite=*/true);
+        if (!hi) return hi.error();
+        limit.lo = *lo;
+        limit.hi = *hi;
+        const Token close = tok_.Next();
+        if (close.kind != Token::Kind::kRParen) {
+            return ErrorAt(close, fmt::format("expected ')' to close the limit, found {}",
+                                              Describe(close)));
+        }
+        bone->limits.push_back(limit);
+    }
+    return ExpectLineEnd("the last limit");
+}
+
+Expected<void> AsfParser::ParseHierarchy(const Token& section) {
+    if (auto end = ExpectLineEnd(":hierarchy"); !end) return end;
+    const Token begin = PeekLineStart();
+    if (!begin.is_word() || !KeywordIs(begin.text, "begin")) {
+        return Unexpected(begin, "'begin' after :hierarchy");
+    }
+    tok_.Next();
+    if (auto end = ExpectLineEnd("begin"); !end) return end;
+    for (;;) {
+        const Token parent = PeekLineStart();
+        if (parent.kind == Token::Kind::kEnd || IsSectionStart(parent)) {
+            return ErrorAt(parent, fmt::format("{} inside :hierarchy begun at line {} (expected "
+                                               "'end')",
+                                               parent.kind == Token::Kind::kEnd ? "file ends"
+                                                                                : "section starts",
+                                               section.line));
+        }
+        tok_.Next();
+        if (!parent.is_word()) return Unexpected(parent, "a parent bone name");
+        if (KeywordIs(parent.text, "end")) return ExpectLineEnd("end");
+        int parent_index = RawBone::kRootParent;
+        if (parent.text != "root") {
+            const auto it = bone_index_.find(std::string(parent.text));
+            if (it == bone_index_.end()) {
+                return ErrorAt(parent, fmt::format("unknown bone {} in :hierarchy (expected "
+                                                   "'root' or a bone from :bonedata)",
+                                                   Quoted(parent.text)));
+            }
+            parent_index = it->second;
+        }
+        for (Token child = tok_.Next(); !child.ends_line(); child = tok_.Next()) {
+            if (!child.is_word()) return Unexpected(child, "a child bone name");
+            if (child.text == "root") {
+                return ErrorAt(child, "'root' cannot be a child (expected a bone name)");
+            }
+            const auto it = bone_index_.find(std::string(child.text));
+            if (it == bone_index_.end()) {
+                return ErrorAt(child, fmt::format("unknown bone {} in :hierarchy (expected a bone "
+                                                  "from :bonedata)",
+                                                  Quoted(child.text)));
+            }
+            RawBone& bone = raw_.bones[it->second];
+            if (bone.parent != RawBone::kUnresolvedParent) {
+                return ErrorAt(child, fmt::format("bone {} already has a parent (line {}); "
+                                                  "expected each bone once as a child",
+                                                  Quoted(child.text), bone.parent_loc.line));
+            }
+            if (it->second == parent_index) {
+                return ErrorAt(child, fmt::format("bone {} is its own parent", Quoted(child.text)));
+            }
+            bone.parent = parent_index;
+            bone.parent_loc = tok_.Loc(child);
+        }
+    }
+}
+
+}  // namespace
+
+Expected<anim::RawSkeleton> ParseAsf(std::string_view text, const std::string& filename) {
+    return AsfParser(text, filename).Parse();
+}
+
+Expected<anim::RawSkeleton> ReadAsfFile(const std::string& path) {
+    auto text = core::ReadTextFile(path);
+    if (!text) return text.error();
+    return ParseAsf(*text, path);
+}
+
+}  // namespace mocap::acclaim

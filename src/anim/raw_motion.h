@@ -1,0 +1,43 @@
+// Copyright (c) 2026 mocap-render authors. MIT licence.
+//
+// RawMotion: the channel values of a motion, frame by frame, as the file gives them (file length
+// units, file angle units). Format-agnostic.
+//
+// Layout: each frame is a row of `channels_per_frame` doubles: the root's channels in the
+// skeleton's root order, then each bone's dofs, bones in RawSkeleton order (see ChannelLayout).
+// A bone absent from a frame keeps zeros (identity rotation, no translation).
+#pragma once
+
+#include <span>
+#include <vector>
+
+#include "anim/raw_skeleton.h"
+
+namespace mocap::anim {
+
+// Offsets of each bone's values in a frame row: `offsets[0]` is the root's (always 0), and
+// `offsets[i + 1]` is RawSkeleton bone i's. `channels_per_frame` is the row length.
+struct ChannelLayout {
+    std::vector<int> offsets;
+    int channels_per_frame = 0;
+
+    static ChannelLayout Of(const RawSkeleton& skeleton);
+};
+
+struct RawMotion {
+    bool angles_in_degrees = true;
+    int first_frame_number = 1;  // the number the file gives its first frame
+    int num_frames = 0;
+    ChannelLayout layout;
+    std::vector<double> values;  // num_frames * layout.channels_per_frame
+    // Non-fatal findings worth telling the user (e.g. a last frame that lists fewer bones than
+    // the one before it, as in files cut short at a line end), located in the file.
+    std::vector<core::Error> warnings;
+
+    std::span<const double> frame(int f) const {
+        return {values.data() + static_cast<std::size_t>(f) * layout.channels_per_frame,
+                static_cast<std::size_t>(layout.channels_per_frame)};
+    }
+};
+
+}  // namespace mocap::anim

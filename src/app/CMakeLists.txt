@@ -1,0 +1,8 @@
+mocap_module(app
+    SOURCES actor_loader.cpp exit_code.cpp frame_range.cpp info_command.cpp joints_command.cpp
+    DEPS mocap_acclaim mocap_anim mocap_core fmt::fmt)
+
+add_executable(mocap-render main.cpp)
+target_link_libraries(mocap-render PRIVATE mocap_app CLI11::CLI11 mocap_warnings)
+set_target_properties(mocap-render PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+install(TARGETS mocap-render RUNTIME DESTINATION bin)

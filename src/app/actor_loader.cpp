@@ -1,0 +1,39 @@
+// Copyright (c) 2026 mocap-render authors. MIT licence.
+#include "app/actor_loader.h"
+
+#include <fmt/format.h>
+
+#include "acclaim/amc_parser.h"
+#include "acclaim/asf_parser.h"
+
+namespace mocap::app {
+
+core::Expected<LoadedActor> LoadActor(const std::string& asf_path, const std::string& amc_path,
+                                      const LoadOptions& options) {
+    auto raw = acclaim::ReadAsfFile(asf_path);
+    if (!raw) return raw.error();
+    const double scale = options.scale.value_or(raw->DefaultScale());
+    auto skeleton = anim::BuildSkeleton(*raw, scale);
+    if (!skeleton) return skeleton.error();
+    std::optional<anim::Clip> clip;
+    if (!amc_path.empty()) {
+        auto motion = acclaim::ReadAmcFile(amc_path, *raw);
+        if (!motion) return motion.error();
+        if (!options.quiet) {
+            for (const core::Error& w : motion->warnings) {
+                fmt::print(stderr, "warning: {}\n", w.ToString());
+            }
+        }
+        auto built = anim::BuildClip(*skeleton, *motion, options.source_fps);
+        if (!built) return built.error();
+        clip.emplace(std::move(*built));
+    }
+    return LoadedActor{asf_path,
+                       amc_path,
+                       std::move(*raw),
+                       std::move(*skeleton),
+                       std::move(clip),
+                       options.scale.has_value()};
+}
+
+}  // namespace mocap::app

@@ -1,0 +1,35 @@
+// Copyright (c) 2026 mocap-render authors. MIT licence.
+//
+// Loading one actor (an ASF skeleton and optionally an AMC motion) from disk into runtime data:
+// parse -> validate -> build, with the world scale resolved (metres per file length unit: the
+// user's --scale, or 0.0254 / L from the file's `:units length L`).
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "anim/clip.h"
+#include "anim/raw_skeleton.h"
+#include "anim/skeleton.h"
+
+namespace mocap::app {
+
+struct LoadOptions {
+    std::optional<double> scale;                    // metres per file unit; nullopt: from :units
+    double source_fps = anim::kDefaultSourceFps;    // frames per second of the AMC
+    bool quiet = false;  // when false, parser warnings go to stderr as "warning: FILE:LINE:COL: ..."
+};
+
+struct LoadedActor {
+    std::string asf_path;
+    std::string amc_path;  // empty when no motion was loaded
+    anim::RawSkeleton raw;
+    anim::Skeleton skeleton;
+    std::optional<anim::Clip> clip;  // set when amc_path is not empty
+    bool scale_from_user = false;    // true when --scale overrode the file's units
+};
+
+core::Expected<LoadedActor> LoadActor(const std::string& asf_path, const std::string& amc_path,
+                                      const LoadOptions& options);
+
+}  // namespace mocap::app

@@ -1,0 +1,42 @@
+// Copyright (c) 2026 mocap-render authors. MIT licence.
+//
+// The subcommands, each a function from its parsed options to success or an Error. main.cpp only
+// parses the command line and maps an Error to one printed line and an exit code.
+#pragma once
+
+#include <cstdio>
+#include <optional>
+#include <string>
+
+#include "app/actor_loader.h"
+#include "app/frame_range.h"
+
+namespace mocap::app {
+
+struct InfoOptions {
+    std::string asf_path;
+    std::string amc_path;  // optional
+    LoadOptions load;
+};
+
+// Prints the skeleton (bones, dofs, units, scale, standing height) and, with a motion, its frame
+// count and duration to `out`.
+core::Expected<void> RunInfo(const InfoOptions& options, std::FILE* out);
+
+struct JointsOptions {
+    enum class Format { kCsv, kJson };
+    std::string asf_path;
+    std::string amc_path;
+    LoadOptions load;
+    std::optional<double> output_fps;  // nullopt: one output frame per source frame
+    FrameRange frames;                 // output frames, half-open
+    Format format = Format::kCsv;
+    int precision = 6;                 // digits after the decimal point (metres: 6 = micrometres)
+    std::string output_path = "-";     // "-" = standard output
+};
+
+// Writes world joint positions per output frame: CSV `frame,bone,x,y,z` (one row per bone, bones
+// in file order with root first, each bone's end point; the root's position) or JSON.
+core::Expected<void> RunJoints(const JointsOptions& options);
+
+}  // namespace mocap::app

@@ -1,0 +1,20 @@
+// Copyright (c) 2026 mocap-render authors. MIT licence.
+//
+// The CLI's exit codes, documented in README.md. Stable: scripts and CI jobs depend on them.
+#pragma once
+
+#include "core/error.h"
+
+namespace mocap::app {
+
+enum class ExitCode : int {
+    kOk = 0,        // success
+    kUsage = 2,     // bad command line (unknown flag, bad value, missing argument)
+    kInput = 3,     // an input file is missing, unreadable or malformed
+    kOutput = 4,    // an output could not be written (nothing is left under its name)
+    kInternal = 70, // a bug: please report it
+};
+
+ExitCode ExitCodeFor(core::ErrorKind kind);
+
+}  // namespace mocap::app

@@ -1,0 +1,56 @@
+// Copyright (c) 2026 mocap-render authors. MIT licence.
+#include "app/frame_range.h"
+
+#include <charconv>
+
+#include <fmt/format.h>
+
+namespace mocap::app {
+namespace {
+
+bool ParseIndex(std::string_view s, int* out) {
+    if (s.empty()) return false;
+    const auto r = std::from_chars(s.data(), s.data() + s.size(), *out);
+    return r.ec == std::errc() && r.ptr == s.data() + s.size() && *out >= 0;
+}
+
+core::Error RangeError(std::string_view text, std::string_view what) {
+    return core::Error(core::ErrorKind::kUsage,
+                       fmt::format("--frames '{}': {} (expected A:B with 0 <= A < B, a half-open "
+                                   "range of 0-based output frames)",
+                                   text, what));
+}
+
+}  // namespace
+
+core::Expected<FrameRange> ParseFrameRange(std::string_view text) {
+    FrameRange range;
+    const auto colon = text.find(':');
+    if (colon == std::string_view::npos) {
+        if (!ParseIndex(text, &range.begin)) return RangeError(text, "not a frame number");
+        range.end = range.begin + 1;
+        return range;
+    }
+    const std::string_view a = text.substr(0, colon);
+    const std::string_view b = text.substr(colon + 1);
+    if (!a.empty() && !ParseIndex(a, &range.begin)) return RangeError(text, "bad start");
+    if (!b.empty() && !ParseIndex(b, &range.end)) return RangeError(text, "bad end");
+    if (range.end != FrameRange::kToEnd && range.end <= range.begin) {
+        return RangeError(text, "empty range");
+    }
+    return range;
+}
+
+core::Expected<FrameRange> FrameRange::Resolve(int count) const {
+    FrameRange r = *this;
+    if (r.end == kToEnd) r.end = count;
+    if (r.begin >= count || r.end > count) {
+        return core::Error(core::ErrorKind::kUsage,
+                           fmt::format("--frames {}:{} is outside the output's {} frames (0:{})",
+                                       begin, end == kToEnd ? std::string() : std::to_string(end),
+                                       count, count));
+    }
+    return r;
+}
+
+}  // namespace mocap::app

@@ -1,0 +1,78 @@
+// Copyright (c) 2026 mocap-render authors. MIT licence.
+#include <algorithm>
+
+#include <fmt/format.h>
+
+#include "anim/forward_kinematics.h"
+#include "app/commands.h"
+
+namespace mocap::app {
+namespace {
+
+std::string DofList(const std::vector<anim::Channel>& dofs) {
+    std::string s;
+    for (anim::Channel c : dofs) {
+        if (!s.empty()) s += ' ';
+        s += anim::ToString(c);
+    }
+    return s.empty() ? "-" : s;
+}
+
+}  // namespace
+
+core::Expected<void> RunInfo(const InfoOptions& options, std::FILE* out) {
+    auto loaded = LoadActor(options.asf_path, options.amc_path, options.load);
+    if (!loaded) return loaded.error();
+    const anim::RawSkeleton& raw = loaded->raw;
+    const anim::Skeleton& skeleton = loaded->skeleton;
+
+    int num_dofs = 0;
+    for (int b = 0; b < skeleton.num_bones(); ++b) {
+        num_dofs += static_cast<int>(skeleton.bone(b).dofs.size());
+    }
+    const anim::WorldPose rest = anim::RestPose(skeleton);
+    double lo = rest.positions[0].y();
+    double hi = lo;
+    for (const math::Vec3& p : rest.positions) {
+        lo = std::min(lo, p.y());
+        hi = std::max(hi, p.y());
+    }
+
+    fmt::print(out, "skeleton  {}\n", loaded->asf_path);
+    if (!raw.name.empty() || !raw.version.empty()) {
+        fmt::print(out, "  name      {}{}\n", raw.name.empty() ? "-" : raw.name,
+                   raw.version.empty() ? "" : fmt::format("  (version {})", raw.version));
+    }
+    fmt::print(out, "  units     length {:g} (1 unit = 1/{:g} inch), angle {}, mass {:g}\n",
+               raw.length_unit, raw.length_unit, raw.angles_in_degrees ? "deg" : "rad",
+               raw.mass_unit);
+    fmt::print(out, "  scale     {:.6g} m per file unit ({})\n", skeleton.scale(),
+               loaded->scale_from_user ? "from --scale"
+                                       : fmt::format("0.0254 / {:g}, from :units", raw.length_unit));
+    fmt::print(out, "  bones     {} (root + {}), {} dofs\n", skeleton.num_bones(),
+               skeleton.num_bones() - 1, num_dofs);
+    fmt::print(out, "  height    {:.3f} m standing (rest pose, lowest to highest joint)\n", hi - lo);
+    std::size_t width = 4;
+    for (int b = 0; b < skeleton.num_bones(); ++b) width = std::max(width, skeleton.bone(b).name.size());
+    fmt::print(out, "  {:<{}}  {:<{}}  {:<18} {:>10}\n", "bone", width, "parent", width, "dofs",
+               "length m");
+    for (int file_index = 0; file_index < skeleton.num_bones(); ++file_index) {
+        const int b = skeleton.FromFileIndex(file_index);
+        const anim::BoneInfo& info = skeleton.bone(b);
+        const int parent = skeleton.parents()[b];
+        const std::string parent_name = parent < 0 ? "-" : skeleton.bone(parent).name;
+        const std::string length = b == 0 ? "-" : fmt::format("{:.4f}", info.length);
+        fmt::print(out, "  {:<{}}  {:<{}}  {:<18} {:>10}\n", info.name, width, parent_name, width,
+                   DofList(info.dofs), length);
+    }
+    if (loaded->clip) {
+        const anim::Clip& clip = *loaded->clip;
+        fmt::print(out, "motion    {}\n", loaded->amc_path);
+        fmt::print(out, "  frames    {}\n", clip.num_frames());
+        fmt::print(out, "  duration  {:.4f} s at {:g} fps (source; the AMC stores no rate)\n",
+                   clip.duration(), clip.fps());
+    }
+    return {};
+}
+
+}  // namespace mocap::app

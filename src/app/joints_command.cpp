@@ -1,0 +1,128 @@
+// Copyright (c) 2026 mocap-render authors. MIT licence.
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "anim/forward_kinematics.h"
+#include "anim/sampling.h"
+#include "app/commands.h"
+#include "core/file_io.h"
+
+namespace mocap::app {
+namespace {
+
+// Flushes the text buffer to the output every this many bytes, so memory stays flat.
+constexpr std::size_t kFlushBytes = std::size_t{1} << 20;
+
+// A JSON string literal for `text` (quotes, backslashes and control bytes escaped).
+std::string JsonString(std::string_view text) {
+    std::string out = "\"";
+    for (const char c : text) {
+        if (c == '"' || c == '\\') {
+            out += '\\';
+            out += c;
+        } else if (static_cast<unsigned char>(c) < 0x20) {
+            out += fmt::format("\\u{:04x}", static_cast<unsigned char>(c));
+        } else {
+            out += c;
+        }
+    }
+    return out + "\"";
+}
+
+// Rounds values that print as zero to +0, so output never shows "-0.000000".
+double ZeroIfTiny(double v, double half_ulp_of_print) {
+    return std::abs(v) < half_ulp_of_print ? 0.0 : v;
+}
+
+}  // namespace
+
+core::Expected<void> RunJoints(const JointsOptions& options) {
+    if (options.output_fps && !(*options.output_fps > 0 && *options.output_fps <= 100000)) {
+        return core::Error(core::ErrorKind::kUsage,
+                           fmt::format("--fps {} is invalid (expected 0 < fps <= 100000)",
+                                       *options.output_fps));
+    }
+    if (options.precision < 0 || options.precision > 17) {
+        return core::Error(core::ErrorKind::kUsage, "--precision must be between 0 and 17");
+    }
+    auto loaded = LoadActor(options.asf_path, options.amc_path, options.load);
+    if (!loaded) return loaded.error();
+    const anim::Skeleton& skeleton = loaded->skeleton;
+    const anim::Clip& clip = *loaded->clip;
+
+    const int num_output_frames = options.output_fps
+                                      ? anim::CountOutputFrames(clip, *options.output_fps)
+                                      : clip.num_frames();
+    auto range = options.frames.Resolve(num_output_frames);
+    if (!range) return range.error();
+
+    const std::string inputs[] = {options.asf_path, options.amc_path};
+    auto out = core::OutputFile::Create(options.output_path, inputs);
+    if (!out) return out.error();
+
+    anim::LocalPose local(skeleton);
+    anim::WorldPose world(skeleton);
+    const int n = skeleton.num_bones();
+    const int precision = options.precision;
+    const double output_fps = options.output_fps.value_or(clip.fps());
+    const bool json = options.format == JointsOptions::Format::kJson;
+    const double half_ulp = 0.5 * std::pow(10.0, -precision);
+
+    fmt::memory_buffer buf;
+    if (json) {
+        fmt::format_to(std::back_inserter(buf),
+                       "{{\n  \"skeleton\": {},\n  \"motion\": {},\n  \"units\": \"m\",\n"
+                       "  \"scale\": {},\n  \"source_fps\": {},\n  \"fps\": {},\n  \"bones\": [",
+                       JsonString(options.asf_path), JsonString(options.amc_path),
+                       skeleton.scale(), clip.fps(),
+                       output_fps);
+        for (int i = 0; i < n; ++i) {
+            fmt::format_to(std::back_inserter(buf), "{}{}", i ? ", " : "",
+                           JsonString(skeleton.bone(skeleton.FromFileIndex(i)).name));
+        }
+        fmt::format_to(std::back_inserter(buf), "],\n  \"frames\": [");
+    } else {
+        fmt::format_to(std::back_inserter(buf), "frame,bone,x,y,z\n");
+    }
+
+    for (int k = range->begin; k < range->end; ++k) {
+        // Without --fps, output frame k is source frame k exactly (no resampling round-off).
+        if (options.output_fps) {
+            anim::SampleClip(skeleton, clip, k / output_fps, &local);
+        } else {
+            clip.GetFrame(skeleton, k, &local);
+        }
+        anim::ForwardKinematics(skeleton, local, &world);
+        if (json) {
+            fmt::format_to(std::back_inserter(buf),
+                           "{}\n    {{\"frame\": {}, \"time\": {}, \"positions\": [",
+                           k == range->begin ? "" : ",", k, k / output_fps);
+        }
+        for (int i = 0; i < n; ++i) {
+            const int b = skeleton.FromFileIndex(i);
+            const math::Vec3& w = world.positions[b];
+            const math::Vec3 p(ZeroIfTiny(w.x(), half_ulp), ZeroIfTiny(w.y(), half_ulp),
+                               ZeroIfTiny(w.z(), half_ulp));
+            if (json) {
+                fmt::format_to(std::back_inserter(buf), "{}[{:.{}f}, {:.{}f}, {:.{}f}]",
+                               i ? ", " : "", p.x(), precision, p.y(), precision, p.z(),
+                               precision);
+            } else {
+                fmt::format_to(std::back_inserter(buf), "{},{},{:.{}f},{:.{}f},{:.{}f}\n", k,
+                               skeleton.bone(b).name, p.x(), precision, p.y(), precision, p.z(),
+                               precision);
+            }
+        }
+        if (json) fmt::format_to(std::back_inserter(buf), "]}}");
+        if (buf.size() >= kFlushBytes) {
+            out->Write({buf.data(), buf.size()});
+            buf.clear();
+        }
+    }
+    if (json) fmt::format_to(std::back_inserter(buf), "\n  ]\n}}\n");
+    out->Write({buf.data(), buf.size()});
+    return out->Commit();
+}
+
+}  // namespace mocap::app

@@ -1,0 +1,114 @@
+// Copyright (c) 2026 mocap-render authors. MIT licence.
+//
+// mocap-render: the command line. Parses arguments (CLI11) into the options structs of
+// app/commands.h and runs one subcommand. Every failure is printed as one line,
+// "error: FILE:LINE:COL: what is wrong (what was expected)", with an exit code from ExitCode.
+#include <cstdio>
+#include <string>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include "app/commands.h"
+#include "app/exit_code.h"
+
+namespace {
+
+using mocap::app::ExitCode;
+
+int Fail(ExitCode code, const std::string& message) {
+    fmt::print(stderr, "error: {}\n", message);
+    return static_cast<int>(code);
+}
+
+// Shared by every subcommand that loads a motion.
+void AddLoadOptions(CLI::App* cmd, mocap::app::LoadOptions* load, double* scale) {
+    cmd->add_option("--scale", *scale,
+                    "World units (metres) per file length unit; default 0.0254/L from the ASF's "
+                    "':units length L' (--scale 1 keeps raw file units)")
+        ->check(CLI::PositiveNumber);
+    cmd->add_option("--source-fps", load->source_fps,
+                    "Frame rate of the AMC (the format stores none; CMU captures at 120)")
+        ->check(CLI::Range(1e-3, 1e5))
+        ->capture_default_str();
+    cmd->add_flag("-q,--quiet", load->quiet, "Do not print warnings");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    CLI::App app{"mocap-render: headless renderer and toolkit for Acclaim ASF/AMC motion capture",
+                 "mocap-render"};
+    app.set_version_flag("--version", "mocap-render 0.1.0");
+    app.require_subcommand(1);
+    app.get_formatter()->column_width(34);
+
+    // info
+    mocap::app::InfoOptions info;
+    double info_scale = 0;
+    CLI::App* info_cmd =
+        app.add_subcommand("info", "Describe a skeleton (bones, dofs, units, height) and a motion");
+    info_cmd->add_option("skeleton", info.asf_path, "ASF skeleton file")->required();
+    info_cmd->add_option("motion", info.amc_path, "AMC motion file (optional)");
+    AddLoadOptions(info_cmd, &info.load, &info_scale);
+
+    // joints
+    mocap::app::JointsOptions joints;
+    double joints_scale = 0;
+    double joints_fps = 0;
+    std::string joints_frames;
+    std::string joints_format = "csv";
+    CLI::App* joints_cmd = app.add_subcommand(
+        "joints", "Write world joint positions (metres) per output frame as CSV or JSON");
+    joints_cmd->add_option("skeleton", joints.asf_path, "ASF skeleton file")->required();
+    joints_cmd->add_option("motion", joints.amc_path, "AMC motion file")->required();
+    AddLoadOptions(joints_cmd, &joints.load, &joints_scale);
+    joints_cmd->add_option("--fps", joints_fps,
+                           "Output frame rate; the motion is resampled (slerp) at k/FPS seconds. "
+                           "Default: one output frame per source frame");
+    joints_cmd->add_option("--frames", joints_frames,
+                           "Output frames A:B, half-open (A <= frame < B), 0-based; A: or :B "
+                           "leave an end open");
+    joints_cmd->add_option("--format", joints_format, "Output format")
+        ->check(CLI::IsMember({"csv", "json"}))
+        ->capture_default_str();
+    joints_cmd->add_option("--precision", joints.precision, "Digits after the decimal point")
+        ->capture_default_str();
+    joints_cmd->add_option("-o,--output", joints.output_path,
+                           "Output file ('-' = standard output); written to a temporary name "
+                           "and renamed when complete")
+        ->capture_default_str();
+
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::CallForHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForAllHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForVersion& e) {
+        return app.exit(e);
+    } catch (const CLI::ParseError& e) {
+        return Fail(ExitCode::kUsage, fmt::format("{} (run 'mocap-render --help')", e.what()));
+    }
+
+    mocap::core::Expected<void> result;
+    if (info_cmd->parsed()) {
+        if (info_cmd->count("--scale")) info.load.scale = info_scale;
+        result = mocap::app::RunInfo(info, stdout);
+    } else if (joints_cmd->parsed()) {
+        if (joints_cmd->count("--scale")) joints.load.scale = joints_scale;
+        if (joints_cmd->count("--fps")) joints.output_fps = joints_fps;
+        if (!joints_frames.empty()) {
+            auto range = mocap::app::ParseFrameRange(joints_frames);
+            if (!range) return Fail(ExitCode::kUsage, range.error().ToString());
+            joints.frames = *range;
+        }
+        joints.format = joints_format == "json" ? mocap::app::JointsOptions::Format::kJson
+                                                : mocap::app::JointsOptions::Format::kCsv;
+        result = mocap::app::RunJoints(joints);
+    }
+    if (!result) {
+        return Fail(mocap::app::ExitCodeFor(result.error().kind()), result.error().ToString());
+    }
+    return static_cast<int>(ExitCode::kOk);
+}

@@ -1,0 +1,41 @@
+// Copyright (c) 2026 mocap-render authors. MIT licence.
+//
+// Rotation conventions shared by the whole project (column vectors, right-handed, radians).
+//
+// An Euler rotation order names the axes in the order they are applied. For order XYZ and angles
+// (x, y, z) about the X, Y and Z axes, R = Rz(z) * Ry(y) * Rx(x): x is applied first. This is the
+// Acclaim ASF convention for both a bone's `axis` and its motion channels.
+#pragma once
+
+#include <array>
+#include <optional>
+#include <string_view>
+
+#include <Eigen/Geometry>
+
+namespace mocap::math {
+
+using Vec3 = Eigen::Vector3d;
+using Quat = Eigen::Quaterniond;
+
+inline constexpr double kPi = 3.14159265358979323846;
+
+constexpr double DegToRad(double degrees) { return degrees * (kPi / 180.0); }
+constexpr double RadToDeg(double radians) { return radians * (180.0 / kPi); }
+
+enum class RotationOrder { kXYZ, kXZY, kYXZ, kYZX, kZXY, kZYX };
+
+// The axes (0 = X, 1 = Y, 2 = Z) in application order: kXYZ -> {0, 1, 2}.
+std::array<int, 3> AxesOf(RotationOrder order);
+
+// Parses "XYZ", "zyx", ... (case-insensitive); nullopt for anything else.
+std::optional<RotationOrder> ParseRotationOrder(std::string_view text);
+
+// "XYZ" etc.
+std::string_view ToString(RotationOrder order);
+
+// The rotation for angles about X, Y and Z (radians), indexed by axis (not by application order),
+// applied in `order`. The result is unit length.
+Quat EulerToQuaternion(const Vec3& angles_xyz, RotationOrder order);
+
+}  // namespace mocap::math
