@@ -1,1 +1,32 @@
+# One GoogleTest executable per module, mirroring src/. Reference clips come from
+# MOCAP_REFERENCE_DIR (default ../shared/mocap beside the checkout) or, at run time, from the
+# MOCAP_REFERENCE_DATA environment variable; tests that need them skip when absent.
+include(GoogleTest)
 
+set(MOCAP_REFERENCE_DIR "${PROJECT_SOURCE_DIR}/../shared/mocap" CACHE PATH
+    "Folder of the CMU reference clips used by tests and benchmarks")
+
+function(mocap_test name)
+    cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+    add_executable(${name} ${ARG_SOURCES})
+    target_link_libraries(${name} PRIVATE ${ARG_DEPS} Eigen3::Eigen GTest::gtest_main mocap_warnings)
+    target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+    target_compile_definitions(${name} PRIVATE
+        MOCAP_REFERENCE_DIR="${MOCAP_REFERENCE_DIR}"
+        MOCAP_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
+        MOCAP_BINARY="$<TARGET_FILE:mocap-render>"
+        MOCAP_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+mocap_test(core_test SOURCES core/error_test.cpp core/file_io_test.cpp DEPS mocap_core)
+mocap_test(math_test SOURCES math/rotation_test.cpp DEPS mocap_math)
+mocap_test(acclaim_test
+    SOURCES acclaim/tokenizer_test.cpp acclaim/asf_parser_test.cpp acclaim/amc_parser_test.cpp
+            acclaim/reference_clips_test.cpp
+    DEPS mocap_acclaim)
+mocap_test(anim_test
+    SOURCES anim/skeleton_test.cpp anim/forward_kinematics_test.cpp anim/sampling_test.cpp
+    DEPS mocap_acclaim mocap_anim)
+mocap_test(app_test SOURCES app/frame_range_test.cpp app/cli_test.cpp DEPS mocap_app)
+add_dependencies(app_test mocap-render)

@@ -1,12 +1,12 @@
 // Copyright (c) 2026 mocap-render authors. MIT licence.
 #include "acclaim/amc_parser.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <string>
 #include <unordered_map>
-
-#include <fmt/format.h>
 
 #include "acclaim/tokenizer.h"
 #include "core/file_io.h"
@@ -100,8 +100,8 @@ Expected<anim::RawMotion> ParseAmc(std::string_view text, const std::string& fil
                                                    number, expected_number));
             }
             if (motion.num_frames >= kMaxAmcFrames) {
-                return error_at(first, fmt::format("more than {} frames (the limit)",
-                                                   kMaxAmcFrames));
+                return error_at(first,
+                                fmt::format("more than {} frames (the limit)", kMaxAmcFrames));
             }
             expected_number = number + 1;
             if (motion.num_frames > 0) bones_in_previous_frame = bones_in_frame;
@@ -136,20 +136,20 @@ Expected<anim::RawMotion> ParseAmc(std::string_view text, const std::string& fil
         for (std::size_t c = 0; c < dofs.size(); ++c) {
             const Token v = tok.Next();
             if (v.ends_line()) {
-                return error_at(v, fmt::format("bone {} has {} values, expected {} ({})",
-                                               Quoted(name_of(bone)), c, dofs.size(),
-                                               DofNames(dofs)));
+                return error_at(
+                    v, fmt::format("bone {} has {} values, expected {} ({})", Quoted(name_of(bone)),
+                                   c, dofs.size(), DofNames(dofs)));
             }
             double value = 0;
             if (!v.is_word() || !ParseNumber(v.text, &value)) {
-                return error_at(v, fmt::format("expected a number for {} {}, found {}",
-                                               name_of(bone), anim::ToString(dofs[c]),
-                                               Describe(v)));
+                return error_at(v,
+                                fmt::format("expected a number for {} {}, found {}", name_of(bone),
+                                            anim::ToString(dofs[c]), Describe(v)));
             }
             if (!std::isfinite(value)) {
-                return error_at(v, fmt::format("{} {} is {} (expected a finite number)",
-                                               name_of(bone), anim::ToString(dofs[c]),
-                                               Quoted(v.text)));
+                return error_at(v,
+                                fmt::format("{} {} is {} (expected a finite number)", name_of(bone),
+                                            anim::ToString(dofs[c]), Quoted(v.text)));
             }
             out[c] = value;
         }

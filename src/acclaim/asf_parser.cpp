@@ -1,11 +1,11 @@
 // Copyright (c) 2026 mocap-render authors. MIT licence.
 #include "acclaim/asf_parser.h"
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <optional>
 #include <unordered_map>
-
-#include <fmt/format.h>
 
 #include "acclaim/tokenizer.h"
 #include "core/file_io.h"
@@ -22,12 +22,12 @@ using core::Expected;
 bool IsSectionStart(const Token& t) { return t.is_word() && t.text.front() == ':'; }
 
 class AsfParser {
-public:
+  public:
     AsfParser(std::string_view text, const std::string& filename) : tok_(text, filename) {}
 
     Expected<RawSkeleton> Parse();
 
-private:
+  private:
     Error ErrorAt(const Token& t, std::string message) const {
         return Error(core::ErrorKind::kInput, tok_.Loc(t), std::move(message));
     }
@@ -44,8 +44,8 @@ private:
     Expected<void> ExpectLineEnd(std::string_view after) {
         const Token t = tok_.Next();
         if (t.ends_line()) return {};
-        return ErrorAt(t, fmt::format("unexpected {} after {} (expected end of line)",
-                                      Describe(t), after));
+        return ErrorAt(
+            t, fmt::format("unexpected {} after {} (expected end of line)", Describe(t), after));
     }
     Expected<Token> ExpectWord(std::string_view expected) {
         const Token t = tok_.Next();
@@ -59,8 +59,8 @@ private:
             return ErrorAt(t, fmt::format("expected a number for {}, found {}", what, Describe(t)));
         }
         if (std::isnan(value) || (!allow_infinite && !std::isfinite(value))) {
-            return ErrorAt(t, fmt::format("{} is {} (expected a finite number)", what,
-                                          Quoted(t.text)));
+            return ErrorAt(
+                t, fmt::format("{} is {} (expected a finite number)", what, Quoted(t.text)));
         }
         return value;
     }
@@ -78,8 +78,8 @@ private:
         if (t.is_word()) {
             if (auto order = math::ParseRotationOrder(t.text)) return *order;
         }
-        return ErrorAt(t, fmt::format("expected a rotation order such as XYZ, found {}",
-                                      Describe(t)));
+        return ErrorAt(t,
+                       fmt::format("expected a rotation order such as XYZ, found {}", Describe(t)));
     }
 
     Expected<void> ParseUnits();
@@ -105,8 +105,9 @@ Expected<RawSkeleton> AsfParser::Parse() {
         const Token t = PeekLineStart();
         if (t.kind == Token::Kind::kEnd) break;
         if (!IsSectionStart(t)) {
-            return Unexpected(t, "a section keyword such as :version, :units, :root, :bonedata "
-                                 "or :hierarchy");
+            return Unexpected(t,
+                              "a section keyword such as :version, :units, :root, :bonedata "
+                              "or :hierarchy");
         }
         tok_.Next();
         const std::string_view key = t.text.substr(1);
@@ -172,8 +173,8 @@ Expected<void> AsfParser::ParseUnits() {
             } else if (KeywordIs(u, "rad") || KeywordIs(u, "radian") || KeywordIs(u, "radians")) {
                 raw_.angles_in_degrees = false;
             } else {
-                return ErrorAt(*unit, fmt::format("unknown angle unit {} (expected deg or rad)",
-                                                  Quoted(u)));
+                return ErrorAt(
+                    *unit, fmt::format("unknown angle unit {} (expected deg or rad)", Quoted(u)));
             }
         } else {
             tok_.SkipLine();  // other units (e.g. time) do not affect geometry
@@ -250,11 +251,11 @@ Expected<void> AsfParser::ParseBone(const Token& begin) {
     for (;;) {
         const Token key = PeekLineStart();
         if (key.kind == Token::Kind::kEnd || IsSectionStart(key)) {
-            return ErrorAt(key, fmt::format("{} inside the bone block begun at line {} (expected "
-                                            "'end')",
-                                            key.kind == Token::Kind::kEnd ? "file ends"
-                                                                          : "section starts",
-                                            begin.line));
+            return ErrorAt(
+                key, fmt::format("{} inside the bone block begun at line {} (expected "
+                                 "'end')",
+                                 key.kind == Token::Kind::kEnd ? "file ends" : "section starts",
+                                 begin.line));
         }
         tok_.Next();
         if (!key.is_word()) return Unexpected(key, "a bone keyword");
@@ -266,8 +267,8 @@ Expected<void> AsfParser::ParseBone(const Token& begin) {
             const Token v = tok_.Next();
             long long id = 0;
             if (!v.is_word() || !ParseInteger(v.text, &id) || id < 0 || id > 1'000'000'000) {
-                return ErrorAt(v, fmt::format("expected a bone id (an integer >= 0), found {}",
-                                              Describe(v)));
+                return ErrorAt(
+                    v, fmt::format("expected a bone id (an integer >= 0), found {}", Describe(v)));
             }
             bone.id = static_cast<int>(id);
         } else if (KeywordIs(key.text, "name")) {
@@ -327,8 +328,9 @@ Expected<void> AsfParser::ParseBone(const Token& begin) {
             auto v = ExpectNumber(key.text);
             if (!v) return v.error();
         } else {
-            return Unexpected(key, "id, name, direction, length, axis, dof, limits, bodymass, "
-                                   "cofmass or end");
+            return Unexpected(key,
+                              "id, name, direction, length, axis, dof, limits, bodymass, "
+                              "cofmass or end");
         }
         if (auto end = ExpectLineEnd(key.text); !end) return end;
     }
@@ -345,8 +347,9 @@ Expected<void> AsfParser::ParseBone(const Token& begin) {
 Expected<void> AsfParser::ParseLimits(RawBone* bone, const Token& keyword) {
     const std::size_t wanted = bone->dofs.size();
     if (wanted == 0) {
-        return ErrorAt(keyword, "'limits' before 'dof' or in a bone without dofs (expected "
-                                "'dof' first)");
+        return ErrorAt(keyword,
+                       "'limits' before 'dof' or in a bone without dofs (expected "
+                       "'dof' first)");
     }
     while (bone->limits.size() < wanted) {
         Token open = tok_.Next();
@@ -364,8 +367,8 @@ Expected<void> AsfParser::ParseLimits(RawBone* bone, const Token& keyword) {
         limit.hi = *hi;
         const Token close = tok_.Next();
         if (close.kind != Token::Kind::kRParen) {
-            return ErrorAt(close, fmt::format("expected ')' to close the limit, found {}",
-                                              Describe(close)));
+            return ErrorAt(
+                close, fmt::format("expected ')' to close the limit, found {}", Describe(close)));
         }
         bone->limits.push_back(limit);
     }

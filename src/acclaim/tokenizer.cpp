@@ -1,9 +1,9 @@
 // Copyright (c) 2026 mocap-render authors. MIT licence.
 #include "acclaim/tokenizer.h"
 
-#include <charconv>
-
 #include <fmt/format.h>
+
+#include <charconv>
 
 namespace mocap::acclaim {
 namespace {
@@ -128,9 +128,12 @@ std::string Quoted(std::string_view text) {
 
 std::string Describe(const Token& token) {
     switch (token.kind) {
-        case Token::Kind::kEnd: return "end of file";
-        case Token::Kind::kNewline: return "end of line";
-        default: return Quoted(token.text);
+        case Token::Kind::kEnd:
+            return "end of file";
+        case Token::Kind::kNewline:
+            return "end of line";
+        default:
+            return Quoted(token.text);
     }
 }
 

@@ -25,7 +25,7 @@ struct Token {
 };
 
 class Tokenizer {
-public:
+  public:
     Tokenizer(std::string_view text, std::string filename)
         : text_(text), filename_(std::move(filename)) {}
 
@@ -38,7 +38,7 @@ public:
     core::FileLoc Loc(const Token& token) const { return {filename_, token.line, token.column}; }
     const std::string& filename() const { return filename_; }
 
-private:
+  private:
     Token Scan();
 
     std::string_view text_;

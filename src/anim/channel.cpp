@@ -21,13 +21,20 @@ std::optional<Channel> ParseChannel(std::string_view text) {
 
 std::string_view ToString(Channel channel) {
     switch (channel) {
-        case Channel::kRx: return "rx";
-        case Channel::kRy: return "ry";
-        case Channel::kRz: return "rz";
-        case Channel::kTx: return "tx";
-        case Channel::kTy: return "ty";
-        case Channel::kTz: return "tz";
-        case Channel::kL: return "l";
+        case Channel::kRx:
+            return "rx";
+        case Channel::kRy:
+            return "ry";
+        case Channel::kRz:
+            return "rz";
+        case Channel::kTx:
+            return "tx";
+        case Channel::kTy:
+            return "ty";
+        case Channel::kTz:
+            return "tz";
+        case Channel::kL:
+            return "l";
     }
     return "?";
 }

@@ -1,9 +1,9 @@
 // Copyright (c) 2026 mocap-render authors. MIT licence.
 #include "anim/clip.h"
 
-#include <cmath>
-
 #include <fmt/format.h>
+
+#include <cmath>
 
 namespace mocap::anim {
 
@@ -40,9 +40,9 @@ core::Expected<Clip> BuildClip(const Skeleton& skeleton, const RawMotion& motion
         const int next = info.file_index + 1 < n ? motion.layout.offsets[info.file_index + 1]
                                                  : motion.layout.channels_per_frame;
         if (next - motion.layout.offsets[info.file_index] != static_cast<int>(info.dofs.size())) {
-            return core::Error(core::ErrorKind::kInternal,
-                               fmt::format("motion layout gives bone '{}' a wrong channel count",
-                                           info.name));
+            return core::Error(
+                core::ErrorKind::kInternal,
+                fmt::format("motion layout gives bone '{}' a wrong channel count", info.name));
         }
     }
 

@@ -19,7 +19,7 @@ namespace mocap::anim {
 inline constexpr double kDefaultSourceFps = 120.0;
 
 class Clip {
-public:
+  public:
     int num_frames() const { return num_frames_; }
     int num_bones() const { return num_bones_; }
     double fps() const { return fps_; }  // source frames per second
@@ -44,7 +44,7 @@ public:
     // Copies frame f (0 <= f < num_frames) into `pose`, which is sized for the clip's skeleton.
     void GetFrame(const Skeleton& skeleton, int f, LocalPose* pose) const;
 
-private:
+  private:
     friend core::Expected<Clip> BuildClip(const Skeleton& skeleton, const RawMotion& motion,
                                           double fps);
     Clip() = default;
@@ -54,9 +54,9 @@ private:
     int num_translating_ = 0;
     int num_lengthening_ = 0;
     double fps_ = kDefaultSourceFps;
-    std::vector<math::Quat> rotations_;      // num_frames x num_bones
-    std::vector<math::Vec3> translations_;   // num_frames x num_translating
-    std::vector<double> length_deltas_;      // num_frames x num_lengthening
+    std::vector<math::Quat> rotations_;     // num_frames x num_bones
+    std::vector<math::Vec3> translations_;  // num_frames x num_translating
+    std::vector<double> length_deltas_;     // num_frames x num_lengthening
 };
 
 // Converts `motion` (laid out for the RawSkeleton `skeleton` was built from) into a Clip at `fps`

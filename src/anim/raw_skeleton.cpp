@@ -1,10 +1,10 @@
 // Copyright (c) 2026 mocap-render authors. MIT licence.
 #include "anim/raw_skeleton.h"
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <unordered_map>
-
-#include <fmt/format.h>
 
 namespace mocap::anim {
 namespace {
@@ -29,8 +29,9 @@ core::Expected<void> RawSkeleton::Validate() const {
                   fmt::format("too many bones (the limit is {})", kMaxBones));
     }
     if (HasDuplicateChannel(root_order)) {
-        return At(root_loc, "root order lists a channel twice (expected each of TX TY TZ RX RY RZ "
-                            "at most once)");
+        return At(root_loc,
+                  "root order lists a channel twice (expected each of TX TY TZ RX RY RZ "
+                  "at most once)");
     }
     for (Channel c : root_order) {
         if (c == Channel::kL) return At(root_loc, "root order cannot have a length channel 'l'");
@@ -45,8 +46,8 @@ core::Expected<void> RawSkeleton::Validate() const {
         }
         if (!std::isfinite(b.length) || b.length < 0) {
             return At(b.decl_loc,
-                      fmt::format("bone '{}' has length {} (expected a finite length >= 0)",
-                                  b.name, b.length));
+                      fmt::format("bone '{}' has length {} (expected a finite length >= 0)", b.name,
+                                  b.length));
         }
         if (!b.direction.allFinite() || (b.length > 0 && b.direction.norm() < 1e-12)) {
             return At(b.decl_loc,

@@ -33,17 +33,17 @@ struct RawBone {
     static constexpr int kRootParent = -1;
     static constexpr int kUnresolvedParent = -2;
 
-    int id = 0;                  // the file's `id`; informational only
-    std::string name;            // unique, case-sensitive
+    int id = 0;                     // the file's `id`; informational only
+    std::string name;               // unique, case-sensitive
     math::Vec3 direction{0, 0, 0};  // rest direction in the world frame; normalised by the builder
-    double length = 0.0;         // file length units, >= 0
-    math::Vec3 axis{0, 0, 0};    // Euler angles of the bone's local frame C (file angle units)
+    double length = 0.0;            // file length units, >= 0
+    math::Vec3 axis{0, 0, 0};       // Euler angles of the bone's local frame C (file angle units)
     math::RotationOrder axis_order = math::RotationOrder::kXYZ;  // also the order of the motion
-    std::vector<Channel> dofs;   // channels in the order an AMC line lists them
+    std::vector<Channel> dofs;     // channels in the order an AMC line lists them
     std::vector<DofLimit> limits;  // empty, or one per dof
     int parent = kUnresolvedParent;
-    core::FileLoc decl_loc;      // where the bone's block begins
-    core::FileLoc parent_loc;    // where the hierarchy names it as a child
+    core::FileLoc decl_loc;    // where the bone's block begins
+    core::FileLoc parent_loc;  // where the hierarchy names it as a child
 };
 
 struct RawSkeleton {

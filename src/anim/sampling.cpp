@@ -6,8 +6,7 @@
 
 namespace mocap::anim {
 
-void SampleClip(const Skeleton& skeleton, const Clip& clip, double source_time_s,
-                LocalPose* pose) {
+void SampleClip(const Skeleton& skeleton, const Clip& clip, double source_time_s, LocalPose* pose) {
     const int last = clip.num_frames() - 1;
     const double x = std::clamp(source_time_s * clip.fps(), 0.0, static_cast<double>(last));
     int i = static_cast<int>(std::floor(x));
@@ -24,7 +23,8 @@ void SampleClip(const Skeleton& skeleton, const Clip& clip, double source_time_s
     const auto ra = clip.rotations(i);
     const auto rb = clip.rotations(i + 1);
     for (int b = 0; b < clip.num_bones(); ++b) {
-        pose->rotations[b] = ra[b].slerp(r, rb[b]).normalized();  // Eigen's slerp takes the short arc
+        pose->rotations[b] =
+            ra[b].slerp(r, rb[b]).normalized();  // Eigen's slerp takes the short arc
     }
     const auto ta = clip.translations(i);
     const auto tb = clip.translations(i + 1);

@@ -1,9 +1,9 @@
 // Copyright (c) 2026 mocap-render authors. MIT licence.
 #include "anim/skeleton.h"
 
-#include <cmath>
-
 #include <fmt/format.h>
+
+#include <cmath>
 
 namespace mocap::anim {
 namespace {
@@ -31,8 +31,9 @@ int Skeleton::Find(std::string_view name) const {
 
 core::Expected<Skeleton> BuildSkeleton(const RawSkeleton& raw, double scale) {
     if (!std::isfinite(scale) || scale <= 0) {
-        return core::Error(core::ErrorKind::kUsage,
-                           fmt::format("scale {} is invalid (expected a finite number > 0)", scale));
+        return core::Error(
+            core::ErrorKind::kUsage,
+            fmt::format("scale {} is invalid (expected a finite number > 0)", scale));
     }
     if (auto valid = raw.Validate(); !valid) return valid.error();
 
@@ -81,8 +82,8 @@ core::Expected<Skeleton> BuildSkeleton(const RawSkeleton& raw, double scale) {
     root.name = "root";
     root.dofs = raw.root_order;
     root.order = raw.root_axis_order;
-    const math::Vec3 root_orientation = degrees ? math::Vec3(raw.root_orientation * (math::kPi / 180.0))
-                                                : raw.root_orientation;
+    const math::Vec3 root_orientation =
+        degrees ? math::Vec3(raw.root_orientation * (math::kPi / 180.0)) : raw.root_orientation;
     root.axis = math::EulerToQuaternion(root_orientation, raw.root_axis_order);
     root.file_index = 0;
     s.parents_[0] = Skeleton::kNoParent;
@@ -105,7 +106,8 @@ core::Expected<Skeleton> BuildSkeleton(const RawSkeleton& raw, double scale) {
             info.limits.push_back(ConvertLimit(rb.limits[c], rb.dofs[c], degrees, scale));
         }
         info.order = rb.axis_order;
-        const math::Vec3 axis_angles = degrees ? math::Vec3(rb.axis * (math::kPi / 180.0)) : rb.axis;
+        const math::Vec3 axis_angles =
+            degrees ? math::Vec3(rb.axis * (math::kPi / 180.0)) : rb.axis;
         info.axis = math::EulerToQuaternion(axis_angles, rb.axis_order);
         info.length = rb.length * scale;
         info.direction = rb.length > 0 || rb.direction.norm() > 1e-12 ? rb.direction.normalized()

@@ -25,9 +25,9 @@
 namespace mocap::anim {
 
 struct BoneInfo {
-    std::string name;               // "root" for bone 0
-    std::vector<Channel> dofs;      // channel order in the motion file
-    std::vector<DofLimit> limits;   // radians or metres; empty when the file gives none
+    std::string name;              // "root" for bone 0
+    std::vector<Channel> dofs;     // channel order in the motion file
+    std::vector<DofLimit> limits;  // radians or metres; empty when the file gives none
     math::RotationOrder order = math::RotationOrder::kXYZ;  // of `axis` and of the motion
     math::Quat axis = math::Quat::Identity();  // C_b: the bone's rest frame in the world
     math::Vec3 direction{0, 0, 0};  // unit rest direction in the world (zero for the root)
@@ -36,7 +36,7 @@ struct BoneInfo {
 };
 
 class Skeleton {
-public:
+  public:
     static constexpr std::int16_t kNoParent = -1;
 
     int num_bones() const { return static_cast<int>(parents_.size()); }  // root included
@@ -56,10 +56,10 @@ public:
     int FromFileIndex(int file_index) const { return from_file_index_[file_index]; }
 
     const math::Vec3& root_position() const { return root_position_; }  // metres
-    double scale() const { return scale_; }  // metres per file length unit
+    double scale() const { return scale_; }            // metres per file length unit
     const std::string& name() const { return name_; }  // the file's `:name`
 
-private:
+  private:
     friend core::Expected<Skeleton> BuildSkeleton(const RawSkeleton& raw, double scale);
     Skeleton() = default;
 

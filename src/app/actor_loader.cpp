@@ -28,12 +28,9 @@ core::Expected<LoadedActor> LoadActor(const std::string& asf_path, const std::st
         if (!built) return built.error();
         clip.emplace(std::move(*built));
     }
-    return LoadedActor{asf_path,
-                       amc_path,
-                       std::move(*raw),
-                       std::move(*skeleton),
-                       std::move(clip),
-                       options.scale.has_value()};
+    return LoadedActor{asf_path,        amc_path,
+                       std::move(*raw), std::move(*skeleton),
+                       std::move(clip), options.scale.has_value()};
 }
 
 }  // namespace mocap::app

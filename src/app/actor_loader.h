@@ -15,9 +15,10 @@
 namespace mocap::app {
 
 struct LoadOptions {
-    std::optional<double> scale;                    // metres per file unit; nullopt: from :units
-    double source_fps = anim::kDefaultSourceFps;    // frames per second of the AMC
-    bool quiet = false;  // when false, parser warnings go to stderr as "warning: FILE:LINE:COL: ..."
+    std::optional<double> scale;                  // metres per file unit; nullopt: from :units
+    double source_fps = anim::kDefaultSourceFps;  // frames per second of the AMC
+    bool quiet =
+        false;  // when false, parser warnings go to stderr as "warning: FILE:LINE:COL: ..."
 };
 
 struct LoadedActor {

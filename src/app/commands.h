@@ -31,8 +31,8 @@ struct JointsOptions {
     std::optional<double> output_fps;  // nullopt: one output frame per source frame
     FrameRange frames;                 // output frames, half-open
     Format format = Format::kCsv;
-    int precision = 6;                 // digits after the decimal point (metres: 6 = micrometres)
-    std::string output_path = "-";     // "-" = standard output
+    int precision = 6;              // digits after the decimal point (metres: 6 = micrometres)
+    std::string output_path = "-";  // "-" = standard output
 };
 
 // Writes world joint positions per output frame: CSV `frame,bone,x,y,z` (one row per bone, bones

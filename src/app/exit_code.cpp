@@ -5,10 +5,14 @@ namespace mocap::app {
 
 ExitCode ExitCodeFor(core::ErrorKind kind) {
     switch (kind) {
-        case core::ErrorKind::kUsage: return ExitCode::kUsage;
-        case core::ErrorKind::kInput: return ExitCode::kInput;
-        case core::ErrorKind::kOutput: return ExitCode::kOutput;
-        case core::ErrorKind::kInternal: return ExitCode::kInternal;
+        case core::ErrorKind::kUsage:
+            return ExitCode::kUsage;
+        case core::ErrorKind::kInput:
+            return ExitCode::kInput;
+        case core::ErrorKind::kOutput:
+            return ExitCode::kOutput;
+        case core::ErrorKind::kInternal:
+            return ExitCode::kInternal;
     }
     return ExitCode::kInternal;
 }

@@ -8,11 +8,11 @@
 namespace mocap::app {
 
 enum class ExitCode : int {
-    kOk = 0,        // success
-    kUsage = 2,     // bad command line (unknown flag, bad value, missing argument)
-    kInput = 3,     // an input file is missing, unreadable or malformed
-    kOutput = 4,    // an output could not be written (nothing is left under its name)
-    kInternal = 70, // a bug: please report it
+    kOk = 0,         // success
+    kUsage = 2,      // bad command line (unknown flag, bad value, missing argument)
+    kInput = 3,      // an input file is missing, unreadable or malformed
+    kOutput = 4,     // an output could not be written (nothing is left under its name)
+    kInternal = 70,  // a bug: please report it
 };
 
 ExitCode ExitCodeFor(core::ErrorKind kind);

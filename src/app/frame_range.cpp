@@ -1,9 +1,9 @@
 // Copyright (c) 2026 mocap-render authors. MIT licence.
 #include "app/frame_range.h"
 
-#include <charconv>
-
 #include <fmt/format.h>
+
+#include <charconv>
 
 namespace mocap::app {
 namespace {
@@ -45,10 +45,10 @@ core::Expected<FrameRange> FrameRange::Resolve(int count) const {
     FrameRange r = *this;
     if (r.end == kToEnd) r.end = count;
     if (r.begin >= count || r.end > count) {
-        return core::Error(core::ErrorKind::kUsage,
-                           fmt::format("--frames {}:{} is outside the output's {} frames (0:{})",
-                                       begin, end == kToEnd ? std::string() : std::to_string(end),
-                                       count, count));
+        return core::Error(
+            core::ErrorKind::kUsage,
+            fmt::format("--frames {}:{} is outside the output's {} frames (0:{})", begin,
+                        end == kToEnd ? std::string() : std::to_string(end), count, count));
     }
     return r;
 }

@@ -1,7 +1,7 @@
 // Copyright (c) 2026 mocap-render authors. MIT licence.
-#include <algorithm>
-
 #include <fmt/format.h>
+
+#include <algorithm>
 
 #include "anim/forward_kinematics.h"
 #include "app/commands.h"
@@ -47,13 +47,16 @@ core::Expected<void> RunInfo(const InfoOptions& options, std::FILE* out) {
                raw.length_unit, raw.length_unit, raw.angles_in_degrees ? "deg" : "rad",
                raw.mass_unit);
     fmt::print(out, "  scale     {:.6g} m per file unit ({})\n", skeleton.scale(),
-               loaded->scale_from_user ? "from --scale"
-                                       : fmt::format("0.0254 / {:g}, from :units", raw.length_unit));
+               loaded->scale_from_user
+                   ? "from --scale"
+                   : fmt::format("0.0254 / {:g}, from :units", raw.length_unit));
     fmt::print(out, "  bones     {} (root + {}), {} dofs\n", skeleton.num_bones(),
                skeleton.num_bones() - 1, num_dofs);
-    fmt::print(out, "  height    {:.3f} m standing (rest pose, lowest to highest joint)\n", hi - lo);
+    fmt::print(out, "  height    {:.3f} m standing (rest pose, lowest to highest joint)\n",
+               hi - lo);
     std::size_t width = 4;
-    for (int b = 0; b < skeleton.num_bones(); ++b) width = std::max(width, skeleton.bone(b).name.size());
+    for (int b = 0; b < skeleton.num_bones(); ++b)
+        width = std::max(width, skeleton.bone(b).name.size());
     fmt::print(out, "  {:<{}}  {:<{}}  {:<18} {:>10}\n", "bone", width, "parent", width, "dofs",
                "length m");
     for (int file_index = 0; file_index < skeleton.num_bones(); ++file_index) {

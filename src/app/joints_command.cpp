@@ -1,7 +1,7 @@
 // Copyright (c) 2026 mocap-render authors. MIT licence.
-#include <cmath>
-
 #include <fmt/format.h>
+
+#include <cmath>
 
 #include "anim/forward_kinematics.h"
 #include "anim/sampling.h"
@@ -39,9 +39,9 @@ double ZeroIfTiny(double v, double half_ulp_of_print) {
 
 core::Expected<void> RunJoints(const JointsOptions& options) {
     if (options.output_fps && !(*options.output_fps > 0 && *options.output_fps <= 100000)) {
-        return core::Error(core::ErrorKind::kUsage,
-                           fmt::format("--fps {} is invalid (expected 0 < fps <= 100000)",
-                                       *options.output_fps));
+        return core::Error(
+            core::ErrorKind::kUsage,
+            fmt::format("--fps {} is invalid (expected 0 < fps <= 100000)", *options.output_fps));
     }
     if (options.precision < 0 || options.precision > 17) {
         return core::Error(core::ErrorKind::kUsage, "--precision must be between 0 and 17");
@@ -51,9 +51,8 @@ core::Expected<void> RunJoints(const JointsOptions& options) {
     const anim::Skeleton& skeleton = loaded->skeleton;
     const anim::Clip& clip = *loaded->clip;
 
-    const int num_output_frames = options.output_fps
-                                      ? anim::CountOutputFrames(clip, *options.output_fps)
-                                      : clip.num_frames();
+    const int num_output_frames =
+        options.output_fps ? anim::CountOutputFrames(clip, *options.output_fps) : clip.num_frames();
     auto range = options.frames.Resolve(num_output_frames);
     if (!range) return range.error();
 
@@ -74,9 +73,8 @@ core::Expected<void> RunJoints(const JointsOptions& options) {
         fmt::format_to(std::back_inserter(buf),
                        "{{\n  \"skeleton\": {},\n  \"motion\": {},\n  \"units\": \"m\",\n"
                        "  \"scale\": {},\n  \"source_fps\": {},\n  \"fps\": {},\n  \"bones\": [",
-                       JsonString(options.asf_path), JsonString(options.amc_path),
-                       skeleton.scale(), clip.fps(),
-                       output_fps);
+                       JsonString(options.asf_path), JsonString(options.amc_path), skeleton.scale(),
+                       clip.fps(), output_fps);
         for (int i = 0; i < n; ++i) {
             fmt::format_to(std::back_inserter(buf), "{}{}", i ? ", " : "",
                            JsonString(skeleton.bone(skeleton.FromFileIndex(i)).name));
@@ -106,8 +104,7 @@ core::Expected<void> RunJoints(const JointsOptions& options) {
                                ZeroIfTiny(w.z(), half_ulp));
             if (json) {
                 fmt::format_to(std::back_inserter(buf), "{}[{:.{}f}, {:.{}f}, {:.{}f}]",
-                               i ? ", " : "", p.x(), precision, p.y(), precision, p.z(),
-                               precision);
+                               i ? ", " : "", p.x(), precision, p.y(), precision, p.z(), precision);
             } else {
                 fmt::format_to(std::back_inserter(buf), "{},{},{:.{}f},{:.{}f},{:.{}f}\n", k,
                                skeleton.bone(b).name, p.x(), precision, p.y(), precision, p.z(),

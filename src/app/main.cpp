@@ -3,11 +3,11 @@
 // mocap-render: the command line. Parses arguments (CLI11) into the options structs of
 // app/commands.h and runs one subcommand. Every failure is printed as one line,
 // "error: FILE:LINE:COL: what is wrong (what was expected)", with an exit code from ExitCode.
-#include <cstdio>
-#include <string>
+#include <fmt/format.h>
 
 #include <CLI/CLI.hpp>
-#include <fmt/format.h>
+#include <cstdio>
+#include <string>
 
 #include "app/commands.h"
 #include "app/exit_code.h"
@@ -74,9 +74,10 @@ int main(int argc, char** argv) {
         ->capture_default_str();
     joints_cmd->add_option("--precision", joints.precision, "Digits after the decimal point")
         ->capture_default_str();
-    joints_cmd->add_option("-o,--output", joints.output_path,
-                           "Output file ('-' = standard output); written to a temporary name "
-                           "and renamed when complete")
+    joints_cmd
+        ->add_option("-o,--output", joints.output_path,
+                     "Output file ('-' = standard output); written to a temporary name "
+                     "and renamed when complete")
         ->capture_default_str();
 
     try {

@@ -21,18 +21,18 @@ std::string CheckOperands(const char* expr, const A& a, const B& b) {
 
 }  // namespace mocap::core
 
-#define CHECK(cond)                                                        \
-    do {                                                                   \
+#define CHECK(cond)                                                         \
+    do {                                                                    \
         if (!(cond)) ::mocap::core::CheckFailed(__FILE__, __LINE__, #cond); \
     } while (false)
 
-#define MOCAP_CHECK_OP(a, op, b)                                                       \
-    do {                                                                               \
-        const auto& mocap_check_a = (a);                                               \
-        const auto& mocap_check_b = (b);                                               \
-        if (!(mocap_check_a op mocap_check_b))                                         \
-            ::mocap::core::CheckFailed(                                                \
-                __FILE__, __LINE__,                                                    \
+#define MOCAP_CHECK_OP(a, op, b)                                                                \
+    do {                                                                                        \
+        const auto& mocap_check_a = (a);                                                        \
+        const auto& mocap_check_b = (b);                                                        \
+        if (!(mocap_check_a op mocap_check_b))                                                  \
+            ::mocap::core::CheckFailed(                                                         \
+                __FILE__, __LINE__,                                                             \
                 ::mocap::core::CheckOperands(#a " " #op " " #b, mocap_check_a, mocap_check_b)); \
     } while (false)
 

@@ -28,7 +28,7 @@ enum class ErrorKind {
 };
 
 class Error {
-public:
+  public:
     Error(ErrorKind kind, std::string message) : kind_(kind), message_(std::move(message)) {}
     Error(ErrorKind kind, FileLoc loc, std::string message)
         : kind_(kind), loc_(std::move(loc)), has_loc_(true), message_(std::move(message)) {}
@@ -42,7 +42,7 @@ public:
     // location): the form the CLI prints after "error: ".
     std::string ToString() const;
 
-private:
+  private:
     ErrorKind kind_;
     FileLoc loc_;
     bool has_loc_ = false;

@@ -20,7 +20,7 @@ struct Unexpected {
 
 template <typename T>
 class [[nodiscard]] Expected {
-public:
+  public:
     Expected(T value) : storage_(std::in_place_index<0>, std::move(value)) {}
     Expected(Unexpected u) : storage_(std::in_place_index<1>, std::move(u.error)) {}
     Expected(Error e) : storage_(std::in_place_index<1>, std::move(e)) {}
@@ -55,14 +55,14 @@ public:
         return std::get<1>(std::move(storage_));
     }
 
-private:
+  private:
     std::variant<T, Error> storage_;
 };
 
 // Expected<void>: success or an Error.
 template <>
 class [[nodiscard]] Expected<void> {
-public:
+  public:
     Expected() = default;
     Expected(Unexpected u) : error_(std::move(u.error)), has_error_(true) {}
     Expected(Error e) : error_(std::move(e)), has_error_(true) {}
@@ -74,7 +74,7 @@ public:
         return error_;
     }
 
-private:
+  private:
     Error error_{ErrorKind::kInternal, ""};
     bool has_error_ = false;
 };

@@ -28,7 +28,7 @@ Expected<std::string> ReadTextFile(const std::string& path,
                                    std::uint64_t max_bytes = kMaxTextFileBytes);
 
 class OutputFile {
-public:
+  public:
     // Opens a temporary file beside `path`. Fails with ErrorKind::kOutput if the directory does
     // not exist or is not writable, or if `path` names one of `inputs` (the same file on disk):
     // an output must never overwrite an input. The path "-" means standard output (written
@@ -51,7 +51,7 @@ public:
 
     const std::string& path() const { return path_; }
 
-private:
+  private:
     OutputFile() = default;
     void Discard();
 

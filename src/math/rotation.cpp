@@ -7,12 +7,18 @@ namespace mocap::math {
 
 std::array<int, 3> AxesOf(RotationOrder order) {
     switch (order) {
-        case RotationOrder::kXYZ: return {0, 1, 2};
-        case RotationOrder::kXZY: return {0, 2, 1};
-        case RotationOrder::kYXZ: return {1, 0, 2};
-        case RotationOrder::kYZX: return {1, 2, 0};
-        case RotationOrder::kZXY: return {2, 0, 1};
-        case RotationOrder::kZYX: return {2, 1, 0};
+        case RotationOrder::kXYZ:
+            return {0, 1, 2};
+        case RotationOrder::kXZY:
+            return {0, 2, 1};
+        case RotationOrder::kYXZ:
+            return {1, 0, 2};
+        case RotationOrder::kYZX:
+            return {1, 2, 0};
+        case RotationOrder::kZXY:
+            return {2, 0, 1};
+        case RotationOrder::kZYX:
+            return {2, 1, 0};
     }
     return {0, 1, 2};
 }
@@ -33,12 +39,18 @@ std::optional<RotationOrder> ParseRotationOrder(std::string_view text) {
 
 std::string_view ToString(RotationOrder order) {
     switch (order) {
-        case RotationOrder::kXYZ: return "XYZ";
-        case RotationOrder::kXZY: return "XZY";
-        case RotationOrder::kYXZ: return "YXZ";
-        case RotationOrder::kYZX: return "YZX";
-        case RotationOrder::kZXY: return "ZXY";
-        case RotationOrder::kZYX: return "ZYX";
+        case RotationOrder::kXYZ:
+            return "XYZ";
+        case RotationOrder::kXZY:
+            return "XZY";
+        case RotationOrder::kYXZ:
+            return "YXZ";
+        case RotationOrder::kYZX:
+            return "YZX";
+        case RotationOrder::kZXY:
+            return "ZXY";
+        case RotationOrder::kZYX:
+            return "ZYX";
     }
     return "XYZ";
 }

@@ -7,11 +7,10 @@
 // Acclaim ASF convention for both a bone's `axis` and its motion channels.
 #pragma once
 
+#include <Eigen/Geometry>
 #include <array>
 #include <optional>
 #include <string_view>
-
-#include <Eigen/Geometry>
 
 namespace mocap::math {
 

@@ -1,0 +1,181 @@
+// Copyright (c) 2026 mocap-render authors. MIT licence.
+//
+// End-to-end runs of the real mocap-render binary: output formats, exit codes, one-line errors
+// and safe outputs.
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include "test_support.h"
+
+namespace mocap::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct RunResult {
+    int exit_code = -1;
+    std::string out;
+    std::string err;
+};
+
+std::string Slurp(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+}
+
+// Runs the binary with `args` (already shell-quoted where needed) in `dir`.
+RunResult RunCli(const std::string& args, const std::string& dir) {
+    const std::string out = dir + "/stdout.txt";
+    const std::string err = dir + "/stderr.txt";
+    const std::string cmd = std::string("cd '") + dir + "' && '" + MOCAP_BINARY + "' " + args +
+                            " >'" + out + "' 2>'" + err + "' </dev/null";
+    const int status = std::system(cmd.c_str());
+    RunResult r;
+    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    r.out = Slurp(out);
+    r.err = Slurp(err);
+    fs::remove(out);
+    fs::remove(err);
+    return r;
+}
+
+std::vector<std::string> Lines(const std::string& text) {
+    std::vector<std::string> lines;
+    std::istringstream in(text);
+    for (std::string line; std::getline(in, line);) lines.push_back(line);
+    return lines;
+}
+
+// A tiny skeleton and motion written into the scratch folder.
+void WriteTinyClip(const std::string& dir) {
+    std::ofstream(dir + "/tiny.asf")
+        << ":units\n length 1\n angle deg\n:root\n order TX TY TZ RX RY RZ\n axis XYZ\n"
+           ":bonedata\n begin\n  name a\n  direction 0 1 0\n  length 2\n  axis 0 0 0 XYZ\n"
+           "  dof rx\n end\n begin\n  name b\n  direction 1 0 0\n  length 1\n  axis 0 0 0 XYZ\n"
+           " end\n:hierarchy\n begin\n  root a\n  a b\n end\n";
+    std::ofstream(dir + "/tiny.amc") << ":FULLY-SPECIFIED\n:DEGREES\n1\nroot 0 0 0 0 0 0\na 0\n"
+                                        "2\nroot 1 0 0 0 0 0\na 90\n3\nroot 2 0 0 0 0 0\na 0\n";
+}
+
+TEST(Cli, JointsCsvHasOneRowPerBonePerFrameInFileOrder) {
+    const std::string dir = testing::ScratchDir("cli_joints_csv");
+    WriteTinyClip(dir);
+    const RunResult r = RunCli("joints tiny.asf tiny.amc --scale 1", dir);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const auto lines = Lines(r.out);
+    ASSERT_EQ(lines.size(), 1u + 3 * 3);
+    EXPECT_EQ(lines[0], "frame,bone,x,y,z");
+    EXPECT_EQ(lines[1], "0,root,0.000000,0.000000,0.000000");
+    EXPECT_EQ(lines[2], "0,a,0.000000,2.000000,0.000000");
+    EXPECT_EQ(lines[3], "0,b,1.000000,2.000000,0.000000");
+    // Frame 1: root moved to x=1; a turned 90 degrees about x, so it points along +z.
+    EXPECT_EQ(lines[5], "1,a,1.000000,0.000000,2.000000");
+    EXPECT_EQ(lines[6], "1,b,2.000000,0.000000,2.000000");
+}
+
+TEST(Cli, JointsFramesRangeIsHalfOpenAndFpsResamples) {
+    const std::string dir = testing::ScratchDir("cli_joints_range");
+    WriteTinyClip(dir);
+    RunResult r = RunCli("joints tiny.asf tiny.amc --scale 1 --frames 1:2", dir);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    auto lines = Lines(r.out);
+    ASSERT_EQ(lines.size(), 4u);
+    EXPECT_EQ(lines[1].substr(0, 7), "1,root,");
+    // At 240 fps the 3 source frames (1/60 s) become 5 output frames; frame 1 is halfway between
+    // source frames 0 and 1: root at x = 0.5, a at 45 degrees.
+    r = RunCli("joints tiny.asf tiny.amc --scale 1 --fps 240", dir);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    lines = Lines(r.out);
+    ASSERT_EQ(lines.size(), 1u + 5 * 3);
+    EXPECT_EQ(lines[4], "1,root,0.500000,0.000000,0.000000");
+    EXPECT_EQ(lines[5], "1,a,0.500000,1.414214,1.414214");
+}
+
+TEST(Cli, JointsJsonCarriesTheSameData) {
+    const std::string dir = testing::ScratchDir("cli_joints_json");
+    WriteTinyClip(dir);
+    const RunResult r = RunCli("joints tiny.asf tiny.amc --scale 1 --format json -o out.json", dir);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const std::string json = Slurp(dir + "/out.json");
+    EXPECT_NE(json.find("\"bones\": [\"root\", \"a\", \"b\"]"), std::string::npos) << json;
+    EXPECT_NE(json.find("{\"frame\": 1, \"time\": 0.008333333333333333, \"positions\": "
+                        "[[1.000000, 0.000000, 0.000000], [1.000000, 0.000000, 2.000000], "
+                        "[2.000000, 0.000000, 2.000000]]}"),
+              std::string::npos)
+        << json;
+}
+
+TEST(Cli, InfoDescribesSkeletonAndMotion) {
+    const std::string dir = testing::ScratchDir("cli_info");
+    WriteTinyClip(dir);
+    const RunResult r = RunCli("info tiny.asf tiny.amc", dir);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_NE(r.out.find("scale     0.0254 m per file unit (0.0254 / 1, from :units)"),
+              std::string::npos)
+        << r.out;
+    EXPECT_NE(r.out.find("bones     3 (root + 2), 7 dofs"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("height    0.051 m standing"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("frames    3"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("duration  0.0167 s at 120 fps"), std::string::npos) << r.out;
+}
+
+TEST(Cli, BadInputIsOneLocatedLineAndExitCode3) {
+    const std::string dir = testing::ScratchDir("cli_bad_input");
+    WriteTinyClip(dir);
+    std::ofstream(dir + "/bad.amc") << "1\nroot 0 0 0 0 0 0\na 0 zero\n";
+    const RunResult r = RunCli("joints tiny.asf bad.amc -o out.csv", dir);
+    EXPECT_EQ(r.exit_code, 3);
+    EXPECT_EQ(r.err, "error: bad.amc:3:5: bone 'a' has more than 1 values (rx); unexpected "
+                     "'zero' (expected end of line)\n");
+    EXPECT_FALSE(fs::exists(dir + "/out.csv"));
+    const RunResult missing = RunCli("info nope.asf", dir);
+    EXPECT_EQ(missing.exit_code, 3);
+    EXPECT_EQ(missing.err.rfind("error: nope.asf: cannot open", 0), 0u) << missing.err;
+}
+
+TEST(Cli, BadFlagsExitWithCode2) {
+    const std::string dir = testing::ScratchDir("cli_bad_flags");
+    WriteTinyClip(dir);
+    for (const char* args : {"joints tiny.asf tiny.amc --bogus", "joints tiny.asf tiny.amc --scale -1",
+                             "joints tiny.asf tiny.amc --frames 5:2",
+                             "joints tiny.asf tiny.amc --frames 0:4",
+                             "joints tiny.asf tiny.amc --format xml", "joints tiny.asf", "",
+                             "frobnicate"}) {
+        const RunResult r = RunCli(args, dir);
+        EXPECT_EQ(r.exit_code, 2) << args << ": " << r.err;
+        EXPECT_EQ(r.err.rfind("error: ", 0), 0u) << args << ": " << r.err;
+        EXPECT_EQ(Lines(r.err).size(), 1u) << args << ": " << r.err;
+    }
+}
+
+TEST(Cli, OutputIsAtomicAndNeverOverwritesAnInput) {
+    const std::string dir = testing::ScratchDir("cli_output");
+    WriteTinyClip(dir);
+    const std::string amc_before = Slurp(dir + "/tiny.amc");
+    RunResult r = RunCli("joints tiny.asf tiny.amc -o tiny.amc", dir);
+    EXPECT_EQ(r.exit_code, 4) << r.err;
+    EXPECT_NE(r.err.find("same file as the input"), std::string::npos) << r.err;
+    EXPECT_EQ(Slurp(dir + "/tiny.amc"), amc_before);
+    // A failed run keeps a previous good output.
+    std::ofstream(dir + "/out.csv") << "previous\n";
+    r = RunCli("joints tiny.asf tiny.amc -o out.csv --frames 0:9", dir);
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_EQ(Slurp(dir + "/out.csv"), "previous\n");
+    r = RunCli("joints tiny.asf tiny.amc -o no/such/dir/out.csv", dir);
+    EXPECT_EQ(r.exit_code, 4);
+    // Nothing but the inputs and the kept output are left: no temporary files.
+    int entries = 0;
+    for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir)) ++entries;
+    EXPECT_EQ(entries, 3);
+}
+
+}  // namespace
+}  // namespace mocap::app

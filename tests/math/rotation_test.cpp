@@ -1,0 +1,60 @@
+// Copyright (c) 2026 mocap-render authors. MIT licence.
+#include "math/rotation.h"
+
+#include <gtest/gtest.h>
+
+#include "test_support.h"
+
+namespace mocap::math {
+namespace {
+
+Eigen::Matrix3d Rx(double a) { return Eigen::AngleAxisd(a, Vec3::UnitX()).toRotationMatrix(); }
+Eigen::Matrix3d Ry(double a) { return Eigen::AngleAxisd(a, Vec3::UnitY()).toRotationMatrix(); }
+Eigen::Matrix3d Rz(double a) { return Eigen::AngleAxisd(a, Vec3::UnitZ()).toRotationMatrix(); }
+
+TEST(RotationOrder, Parse) {
+    EXPECT_EQ(ParseRotationOrder("XYZ"), RotationOrder::kXYZ);
+    EXPECT_EQ(ParseRotationOrder("zyx"), RotationOrder::kZYX);
+    EXPECT_EQ(ParseRotationOrder("yZx"), RotationOrder::kYZX);
+    EXPECT_FALSE(ParseRotationOrder("XYX"));
+    EXPECT_FALSE(ParseRotationOrder("XY"));
+    EXPECT_FALSE(ParseRotationOrder(""));
+    for (RotationOrder o : {RotationOrder::kXYZ, RotationOrder::kXZY, RotationOrder::kYXZ,
+                            RotationOrder::kYZX, RotationOrder::kZXY, RotationOrder::kZYX}) {
+        EXPECT_EQ(ParseRotationOrder(ToString(o)), o);
+    }
+}
+
+// Order XYZ means x is applied first: R = Rz(z) Ry(y) Rx(x) for column vectors.
+TEST(EulerToQuaternion, XyzAppliesXFirst) {
+    const Vec3 a(DegToRad(30), DegToRad(45), DegToRad(60));
+    const Eigen::Matrix3d expected = Rz(a.z()) * Ry(a.y()) * Rx(a.x());
+    const Eigen::Matrix3d got = EulerToQuaternion(a, RotationOrder::kXYZ).toRotationMatrix();
+    EXPECT_LT((got - expected).norm(), 1e-12);
+}
+
+TEST(EulerToQuaternion, EveryOrderMatchesItsMatrixProduct) {
+    const Vec3 a(0.3, -1.1, 2.0);
+    const Eigen::Matrix3d R[3] = {Rx(a.x()), Ry(a.y()), Rz(a.z())};
+    for (RotationOrder o : {RotationOrder::kXYZ, RotationOrder::kXZY, RotationOrder::kYXZ,
+                            RotationOrder::kYZX, RotationOrder::kZXY, RotationOrder::kZYX}) {
+        const auto axes = AxesOf(o);
+        const Eigen::Matrix3d expected = R[axes[2]] * R[axes[1]] * R[axes[0]];
+        EXPECT_LT((EulerToQuaternion(a, o).toRotationMatrix() - expected).norm(), 1e-12)
+            << ToString(o);
+    }
+}
+
+// A non-symmetric case: XYZ and ZYX differ, and a known vector lands where worked out by hand.
+TEST(EulerToQuaternion, OrderMattersOnAKnownVector) {
+    const Vec3 a(DegToRad(90), DegToRad(90), 0);
+    // XYZ: Rx(90) takes +y to +z, then Ry(90) takes +z to +x.
+    EXPECT_TRUE(testing::VecNear(EulerToQuaternion(a, RotationOrder::kXYZ) * Vec3::UnitY(),
+                                 Vec3::UnitX(), 1e-12));
+    // ZYX (y then x): Ry(90) leaves +y, then Rx(90) takes +y to +z.
+    EXPECT_TRUE(testing::VecNear(EulerToQuaternion(a, RotationOrder::kZYX) * Vec3::UnitY(),
+                                 Vec3::UnitZ(), 1e-12));
+}
+
+}  // namespace
+}  // namespace mocap::math

@@ -1,0 +1,59 @@
+// Copyright (c) 2026 mocap-render authors. MIT licence.
+//
+// Helpers shared by the test executables: where the reference clips and the project's own data
+// are, scratch folders, and Eigen comparisons.
+#pragma once
+
+#include <cstdlib>
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include <Eigen/Geometry>
+#include <gtest/gtest.h>
+
+namespace mocap::testing {
+
+// The CMU reference clips: $MOCAP_REFERENCE_DATA if set, else the folder configured at build time
+// (../shared/mocap beside the checkout). nullopt when that folder has no skeleton.asf.
+inline std::optional<std::string> ReferenceDir() {
+    const char* env = std::getenv("MOCAP_REFERENCE_DATA");
+    const std::string dir = env && *env ? env : MOCAP_REFERENCE_DIR;
+    if (!std::filesystem::exists(std::filesystem::path(dir) / "skeleton.asf")) return std::nullopt;
+    return dir;
+}
+
+#define MOCAP_REQUIRE_REFERENCE_DIR(var)                                                     \
+    const auto var##_opt = ::mocap::testing::ReferenceDir();                                 \
+    if (!var##_opt)                                                                          \
+        GTEST_SKIP() << "reference clips not found at " MOCAP_REFERENCE_DIR                  \
+                        " (set MOCAP_REFERENCE_DATA to the folder holding skeleton.asf)";    \
+    const std::string var = *var##_opt
+
+inline std::string DataDir() { return MOCAP_DATA_DIR; }
+
+// A fresh, empty folder under the build tree for one test.
+inline std::string ScratchDir(const std::string& name) {
+    const std::filesystem::path dir = std::filesystem::path(MOCAP_TEST_TMP) / name;
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir);
+    return dir.string();
+}
+
+inline ::testing::AssertionResult VecNear(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                                          double tol) {
+    if ((a - b).cwiseAbs().maxCoeff() <= tol) return ::testing::AssertionSuccess();
+    return ::testing::AssertionFailure()
+           << "(" << a.transpose() << ") vs (" << b.transpose() << "), tolerance " << tol;
+}
+
+// Equal as rotations (q and -q are the same rotation).
+inline ::testing::AssertionResult QuatNear(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b,
+                                           double tol) {
+    const double d = std::min((a.coeffs() - b.coeffs()).norm(), (a.coeffs() + b.coeffs()).norm());
+    if (d <= tol) return ::testing::AssertionSuccess();
+    return ::testing::AssertionFailure() << "(" << a.coeffs().transpose() << ") vs ("
+                                         << b.coeffs().transpose() << "), tolerance " << tol;
+}
+
+}  // namespace mocap::testing
