@@ -5,13 +5,13 @@
 // own data/throw.amc. Reports postures per second (items_per_second) on one thread.
 //
 //   build/bench/fk_benchmark --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+#include <benchmark/benchmark.h>
+
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <optional>
 #include <string>
-
-#include <benchmark/benchmark.h>
 
 #include "acclaim/amc_parser.h"
 #include "acclaim/asf_parser.h"

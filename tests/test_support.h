@@ -4,13 +4,13 @@
 // are, scratch folders, and Eigen comparisons.
 #pragma once
 
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
 #include <cstdlib>
 #include <filesystem>
 #include <optional>
 #include <string>
-
-#include <Eigen/Geometry>
-#include <gtest/gtest.h>
 
 namespace mocap::testing {
 
@@ -23,11 +23,11 @@ inline std::optional<std::string> ReferenceDir() {
     return dir;
 }
 
-#define MOCAP_REQUIRE_REFERENCE_DIR(var)                                                     \
-    const auto var##_opt = ::mocap::testing::ReferenceDir();                                 \
-    if (!var##_opt)                                                                          \
-        GTEST_SKIP() << "reference clips not found at " MOCAP_REFERENCE_DIR                  \
-                        " (set MOCAP_REFERENCE_DATA to the folder holding skeleton.asf)";    \
+#define MOCAP_REQUIRE_REFERENCE_DIR(var)                                                  \
+    const auto var##_opt = ::mocap::testing::ReferenceDir();                              \
+    if (!var##_opt)                                                                       \
+        GTEST_SKIP() << "reference clips not found at " MOCAP_REFERENCE_DIR               \
+                        " (set MOCAP_REFERENCE_DATA to the folder holding skeleton.asf)"; \
     const std::string var = *var##_opt
 
 inline std::string DataDir() { return MOCAP_DATA_DIR; }

@@ -39,6 +39,23 @@ Expected<anim::RawMotion> ParseAmc(std::string_view text, const std::string& fil
     motion.angles_in_degrees = skeleton.angles_in_degrees;
     motion.layout = anim::ChannelLayout::Of(skeleton);
     const int row = motion.layout.channels_per_frame;
+    // Header lines, kept verbatim: everything before the first line that is not a comment, a
+    // keyword or blank.
+    for (std::size_t pos = 0; pos < text.size();) {
+        std::size_t eol = text.find('\n', pos);
+        if (eol == std::string_view::npos) eol = text.size();
+        std::string_view line = text.substr(pos, eol - pos);
+        while (!line.empty() &&
+               (line.back() == '\r' || line.back() == ' ' || line.back() == '\t')) {
+            line.remove_suffix(1);
+        }
+        const std::size_t first = line.find_first_not_of(" \t");
+        if (first != std::string_view::npos) {
+            if (line[first] != '#' && line[first] != ':') break;
+            motion.header.emplace_back(line.substr(first));
+        }
+        pos = eol + 1;
+    }
 
     // File index 0 is the root, i + 1 is skeleton.bones[i].
     const int num_bones = static_cast<int>(skeleton.bones.size()) + 1;
@@ -130,6 +147,7 @@ Expected<anim::RawMotion> ParseAmc(std::string_view text, const std::string& fil
         }
         seen_in_frame[bone] = frame;
         ++bones_in_frame;
+        if (frame == 0) motion.bone_order.push_back(bone);
         const auto& dofs = dofs_of(bone);
         double* out = motion.values.data() + static_cast<std::size_t>(frame) * row +
                       motion.layout.offsets[bone];

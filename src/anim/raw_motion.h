@@ -9,6 +9,7 @@
 #pragma once
 
 #include <span>
+#include <string>
 #include <vector>
 
 #include "anim/raw_skeleton.h"
@@ -30,6 +31,12 @@ struct RawMotion {
     int num_frames = 0;
     ChannelLayout layout;
     std::vector<double> values;  // num_frames * layout.channels_per_frame
+    // The file's header lines before the first frame (`#...` comments and `:KEYWORD`s), verbatim
+    // without line ends, so a rewritten file keeps the input's header style.
+    std::vector<std::string> header;
+    // The order in which the file's first frame lists its bones (file indices: 0 = root, i + 1 =
+    // RawSkeleton bone i); empty means the skeleton's order. Writers follow it.
+    std::vector<int> bone_order;
     // Non-fatal findings worth telling the user (e.g. a last frame that lists fewer bones than
     // the one before it, as in files cut short at a line end), located in the file.
     std::vector<core::Error> warnings;

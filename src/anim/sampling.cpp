@@ -3,12 +3,17 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace mocap::anim {
 
 void SampleClip(const Skeleton& skeleton, const Clip& clip, double source_time_s, LocalPose* pose) {
     const int last = clip.num_frames() - 1;
-    const double x = std::clamp(source_time_s * clip.fps(), 0.0, static_cast<double>(last));
+    // NaN clamps to frame 0 (std::clamp would pass it through).
+    double x = source_time_s * clip.fps();
+    x = x > 0 ? std::min(x, static_cast<double>(last)) : 0.0;
+    const double nearest = std::round(x);
+    if (std::abs(x - nearest) < 1e-9) x = nearest;  // frame times round-trip exactly
     int i = static_cast<int>(std::floor(x));
     double r = x - i;
     if (i >= last) {
@@ -38,6 +43,32 @@ void SampleClip(const Skeleton& skeleton, const Clip& clip, double source_time_s
     for (std::size_t k = 0; k < lengthening.size(); ++k) {
         pose->length_deltas[lengthening[k]] = (1.0 - r) * la[k] + r * lb[k];
     }
+}
+
+math::Quat ProjectToRotationAxes(const math::Quat& q, std::uint8_t axes_mask,
+                                 math::RotationOrder order) {
+    if (axes_mask == 0) return math::Quat::Identity();
+    if (axes_mask == 7) return q;
+    // Of the two Euler solution families, the one with the smaller turn about the missing axes.
+    const auto solutions = math::EulerSolutions(q, order);
+    double best_missing = std::numeric_limits<double>::infinity();
+    math::Vec3 best = solutions[0];
+    for (const math::Vec3& angles : solutions) {
+        double missing = 0.0;
+        for (int a = 0; a < 3; ++a) {
+            if (!(axes_mask & (1u << a))) {
+                missing += std::abs(math::NearestEquivalentAngle(angles[a], 0.0));
+            }
+        }
+        if (missing < best_missing) {
+            best_missing = missing;
+            best = angles;
+        }
+    }
+    for (int a = 0; a < 3; ++a) {
+        if (!(axes_mask & (1u << a))) best[a] = 0.0;
+    }
+    return math::EulerToQuaternion(best, order);
 }
 
 int CountOutputFrames(const Clip& clip, double output_fps) {

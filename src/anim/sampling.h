@@ -3,8 +3,14 @@
 // Sampling a Clip at a continuous source time (seconds). Between frames i and i + 1 with weight
 // r in [0, 1): translations and length changes lerp (1 - r) * a + r * b; rotations slerp along
 // the shortest arc and are renormalised. Euler angles are never interpolated. Times outside
-// [0, duration] clamp to the first or last frame. No allocation; `pose` is caller-owned and sized
-// for `skeleton`.
+// [0, duration] clamp to the first or last frame, and a time within 1e-9 frames of a frame time
+// returns that frame exactly. No allocation; `pose` is caller-owned and sized for `skeleton`.
+//
+// A bone can only turn about the axes it has dofs for. For one or three rotation dofs slerp stays
+// in that set; for two (e.g. CMU's `rx rz` feet) the slerp of two such rotations can gain a small
+// turn about the third axis (second order in the frame-to-frame change), so the result is
+// projected back: decomposed in the bone's order, the third angle dropped. A sampled pose is
+// therefore always one an AMC file can hold, and exporting it loses nothing.
 #pragma once
 
 #include "anim/clip.h"
@@ -12,6 +18,11 @@
 namespace mocap::anim {
 
 void SampleClip(const Skeleton& skeleton, const Clip& clip, double source_time_s, LocalPose* pose);
+
+// Drops the part of `q` that turns about axes outside `axes_mask` (see Skeleton::rotation_axes),
+// in rotation order `order`. Identity for an empty mask; `q` itself for a full one.
+math::Quat ProjectToRotationAxes(const math::Quat& q, std::uint8_t axes_mask,
+                                 math::RotationOrder order);
 
 // The number of output frames at `output_fps` that fit in the clip: frames at k / output_fps for
 // k = 0, 1, ... while k / output_fps <= duration (with a 1e-9 s tolerance, so an output rate

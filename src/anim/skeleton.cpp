@@ -76,6 +76,14 @@ core::Expected<Skeleton> BuildSkeleton(const RawSkeleton& raw, double scale) {
     s.local_offsets_.resize(num_bones);
     s.bones_.resize(num_bones);
     s.from_file_index_.resize(num_bones);
+    s.rotation_axes_.resize(num_bones);
+    auto axes_of = [](const std::vector<Channel>& dofs) {
+        std::uint8_t mask = 0;
+        for (Channel c : dofs) {
+            if (IsRotation(c)) mask = static_cast<std::uint8_t>(mask | (1u << AxisOf(c)));
+        }
+        return mask;
+    };
 
     // Root.
     BoneInfo& root = s.bones_[0];
@@ -91,6 +99,7 @@ core::Expected<Skeleton> BuildSkeleton(const RawSkeleton& raw, double scale) {
     s.local_offsets_[0] = math::Vec3::Zero();
     s.from_file_index_[0] = 0;
     s.translating_bones_.push_back(0);
+    s.rotation_axes_[0] = axes_of(root.dofs);
 
     std::vector<int> bone_of_raw(n + 1);
     bone_of_raw[n] = 0;
@@ -119,6 +128,7 @@ core::Expected<Skeleton> BuildSkeleton(const RawSkeleton& raw, double scale) {
         s.frame_offsets_[b] = (s.bones_[parent].axis.conjugate() * info.axis).normalized();
         s.local_offsets_[b] = info.axis.conjugate() * (info.direction * info.length);
         s.from_file_index_[info.file_index] = b;
+        s.rotation_axes_[b] = axes_of(rb.dofs);
 
         bool translates = false;
         bool lengthens = false;

@@ -45,6 +45,10 @@ class Skeleton {
     std::span<const math::Vec3> local_offsets() const { return local_offsets_; }
     const BoneInfo& bone(int b) const { return bones_[b]; }
 
+    // Per bone, which rotation axes its motion may turn about: bit a (a = 0, 1, 2 for X, Y, Z) is
+    // set when the bone has an r<axis> dof. Sampling keeps each rotation within this set.
+    std::span<const std::uint8_t> rotation_axes() const { return rotation_axes_; }
+
     // Bones whose motion carries a translation (tx/ty/tz), root first, and bones with a length
     // channel (l); each in increasing bone index. The root is always a translating bone.
     std::span<const std::int16_t> translating_bones() const { return translating_bones_; }
@@ -67,6 +71,7 @@ class Skeleton {
     std::vector<math::Quat> frame_offsets_;
     std::vector<math::Vec3> local_offsets_;
     std::vector<BoneInfo> bones_;
+    std::vector<std::uint8_t> rotation_axes_;
     std::vector<std::int16_t> translating_bones_;
     std::vector<std::int16_t> lengthening_bones_;
     std::vector<int> from_file_index_;

@@ -1,6 +1,7 @@
 mocap_module(app
     SOURCES actor_loader.cpp exit_code.cpp frame_range.cpp info_command.cpp joints_command.cpp
-    DEPS mocap_acclaim mocap_anim mocap_core fmt::fmt)
+            warp_command.cpp warp_options.cpp
+    DEPS mocap_acclaim mocap_anim mocap_core fmt::fmt CLI11::CLI11)
 
 add_executable(mocap-render main.cpp)
 target_link_libraries(mocap-render PRIVATE mocap_app CLI11::CLI11 mocap_warnings)

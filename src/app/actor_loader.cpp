@@ -15,6 +15,7 @@ core::Expected<LoadedActor> LoadActor(const std::string& asf_path, const std::st
     const double scale = options.scale.value_or(raw->DefaultScale());
     auto skeleton = anim::BuildSkeleton(*raw, scale);
     if (!skeleton) return skeleton.error();
+    std::optional<anim::RawMotion> raw_motion;
     std::optional<anim::Clip> clip;
     if (!amc_path.empty()) {
         auto motion = acclaim::ReadAmcFile(amc_path, *raw);
@@ -27,10 +28,15 @@ core::Expected<LoadedActor> LoadActor(const std::string& asf_path, const std::st
         auto built = anim::BuildClip(*skeleton, *motion, options.source_fps);
         if (!built) return built.error();
         clip.emplace(std::move(*built));
+        raw_motion.emplace(std::move(*motion));
     }
-    return LoadedActor{asf_path,        amc_path,
-                       std::move(*raw), std::move(*skeleton),
-                       std::move(clip), options.scale.has_value()};
+    return LoadedActor{asf_path,
+                       amc_path,
+                       std::move(*raw),
+                       std::move(*skeleton),
+                       std::move(raw_motion),
+                       std::move(clip),
+                       options.scale.has_value()};
 }
 
 }  // namespace mocap::app

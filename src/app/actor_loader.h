@@ -9,6 +9,7 @@
 #include <string>
 
 #include "anim/clip.h"
+#include "anim/raw_motion.h"
 #include "anim/raw_skeleton.h"
 #include "anim/skeleton.h"
 
@@ -26,8 +27,9 @@ struct LoadedActor {
     std::string amc_path;  // empty when no motion was loaded
     anim::RawSkeleton raw;
     anim::Skeleton skeleton;
-    std::optional<anim::Clip> clip;  // set when amc_path is not empty
-    bool scale_from_user = false;    // true when --scale overrode the file's units
+    std::optional<anim::RawMotion> raw_motion;  // the file's values; set with amc_path
+    std::optional<anim::Clip> clip;             // set when amc_path is not empty
+    bool scale_from_user = false;               // true when --scale overrode the file's units
 };
 
 core::Expected<LoadedActor> LoadActor(const std::string& asf_path, const std::string& amc_path,

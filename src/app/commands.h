@@ -10,6 +10,7 @@
 
 #include "app/actor_loader.h"
 #include "app/frame_range.h"
+#include "app/warp_options.h"
 
 namespace mocap::app {
 
@@ -28,8 +29,8 @@ struct JointsOptions {
     std::string asf_path;
     std::string amc_path;
     LoadOptions load;
-    std::optional<double> output_fps;  // nullopt: one output frame per source frame
-    FrameRange frames;                 // output frames, half-open
+    WarpOptions warp;   // without --fps the output rate is the source rate
+    FrameRange frames;  // output frames, half-open
     Format format = Format::kCsv;
     int precision = 6;              // digits after the decimal point (metres: 6 = micrometres)
     std::string output_path = "-";  // "-" = standard output
@@ -38,5 +39,18 @@ struct JointsOptions {
 // Writes world joint positions per output frame: CSV `frame,bone,x,y,z` (one row per bone, bones
 // in file order with root first, each bone's end point; the root's position) or JSON.
 core::Expected<void> RunJoints(const JointsOptions& options);
+
+struct WarpCommandOptions {
+    std::string asf_path;
+    std::string amc_path;
+    LoadOptions load;
+    WarpOptions warp;  // without --fps the output rate is the source rate, so the AMC stays
+                       // at the rate its readers assume
+    std::string output_path;
+};
+
+// Writes the warped motion as AMC (see acclaim/amc_writer.h); prints a one-line summary to
+// `log` unless quiet.
+core::Expected<void> RunWarp(const WarpCommandOptions& options, std::FILE* log);
 
 }  // namespace mocap::app

@@ -38,11 +38,6 @@ double ZeroIfTiny(double v, double half_ulp_of_print) {
 }  // namespace
 
 core::Expected<void> RunJoints(const JointsOptions& options) {
-    if (options.output_fps && !(*options.output_fps > 0 && *options.output_fps <= 100000)) {
-        return core::Error(
-            core::ErrorKind::kUsage,
-            fmt::format("--fps {} is invalid (expected 0 < fps <= 100000)", *options.output_fps));
-    }
     if (options.precision < 0 || options.precision > 17) {
         return core::Error(core::ErrorKind::kUsage, "--precision must be between 0 and 17");
     }
@@ -51,9 +46,9 @@ core::Expected<void> RunJoints(const JointsOptions& options) {
     const anim::Skeleton& skeleton = loaded->skeleton;
     const anim::Clip& clip = *loaded->clip;
 
-    const int num_output_frames =
-        options.output_fps ? anim::CountOutputFrames(clip, *options.output_fps) : clip.num_frames();
-    auto range = options.frames.Resolve(num_output_frames);
+    auto warp = ResolveWarp(options.warp, clip, clip.fps());
+    if (!warp) return warp.error();
+    auto range = options.frames.Resolve(warp->frames);
     if (!range) return range.error();
 
     const std::string inputs[] = {options.asf_path, options.amc_path};
@@ -64,7 +59,7 @@ core::Expected<void> RunJoints(const JointsOptions& options) {
     anim::WorldPose world(skeleton);
     const int n = skeleton.num_bones();
     const int precision = options.precision;
-    const double output_fps = options.output_fps.value_or(clip.fps());
+    const double output_fps = warp->fps;
     const bool json = options.format == JointsOptions::Format::kJson;
     const double half_ulp = 0.5 * std::pow(10.0, -precision);
 
@@ -72,9 +67,10 @@ core::Expected<void> RunJoints(const JointsOptions& options) {
     if (json) {
         fmt::format_to(std::back_inserter(buf),
                        "{{\n  \"skeleton\": {},\n  \"motion\": {},\n  \"units\": \"m\",\n"
-                       "  \"scale\": {},\n  \"source_fps\": {},\n  \"fps\": {},\n  \"bones\": [",
+                       "  \"scale\": {},\n  \"source_fps\": {},\n  \"fps\": {},\n"
+                       "  \"warp\": {},\n  \"bones\": [",
                        JsonString(options.asf_path), JsonString(options.amc_path), skeleton.scale(),
-                       clip.fps(), output_fps);
+                       clip.fps(), output_fps, JsonString(warp->description));
         for (int i = 0; i < n; ++i) {
             fmt::format_to(std::back_inserter(buf), "{}{}", i ? ", " : "",
                            JsonString(skeleton.bone(skeleton.FromFileIndex(i)).name));
@@ -85,17 +81,16 @@ core::Expected<void> RunJoints(const JointsOptions& options) {
     }
 
     for (int k = range->begin; k < range->end; ++k) {
-        // Without --fps, output frame k is source frame k exactly (no resampling round-off).
-        if (options.output_fps) {
-            anim::SampleClip(skeleton, clip, k / output_fps, &local);
-        } else {
-            clip.GetFrame(skeleton, k, &local);
-        }
+        // Without warp flags, output frame k is source frame k exactly (sampling at a frame
+        // time returns the frame).
+        anim::SampleClip(skeleton, clip, warp->map.Map(k / output_fps), &local);
         anim::ForwardKinematics(skeleton, local, &world);
         if (json) {
             fmt::format_to(std::back_inserter(buf),
-                           "{}\n    {{\"frame\": {}, \"time\": {}, \"positions\": [",
-                           k == range->begin ? "" : ",", k, k / output_fps);
+                           "{}\n    {{\"frame\": {}, \"time\": {}, \"source_time\": {}, "
+                           "\"positions\": [",
+                           k == range->begin ? "" : ",", k, k / output_fps,
+                           warp->map.Map(k / output_fps));
         }
         for (int i = 0; i < n; ++i) {
             const int b = skeleton.FromFileIndex(i);

@@ -54,8 +54,8 @@ int main(int argc, char** argv) {
 
     // joints
     mocap::app::JointsOptions joints;
+    mocap::app::WarpFlags joints_warp;
     double joints_scale = 0;
-    double joints_fps = 0;
     std::string joints_frames;
     std::string joints_format = "csv";
     CLI::App* joints_cmd = app.add_subcommand(
@@ -63,9 +63,7 @@ int main(int argc, char** argv) {
     joints_cmd->add_option("skeleton", joints.asf_path, "ASF skeleton file")->required();
     joints_cmd->add_option("motion", joints.amc_path, "AMC motion file")->required();
     AddLoadOptions(joints_cmd, &joints.load, &joints_scale);
-    joints_cmd->add_option("--fps", joints_fps,
-                           "Output frame rate; the motion is resampled (slerp) at k/FPS seconds. "
-                           "Default: one output frame per source frame");
+    joints_warp.AddTo(joints_cmd);
     joints_cmd->add_option("--frames", joints_frames,
                            "Output frames A:B, half-open (A <= frame < B), 0-based; A: or :B "
                            "leave an end open");
@@ -79,6 +77,22 @@ int main(int argc, char** argv) {
                      "Output file ('-' = standard output); written to a temporary name "
                      "and renamed when complete")
         ->capture_default_str();
+
+    // warp
+    mocap::app::WarpCommandOptions warp;
+    mocap::app::WarpFlags warp_flags;
+    double warp_scale = 0;
+    CLI::App* warp_cmd = app.add_subcommand(
+        "warp", "Time-warp a motion and write it as AMC (Euler angles in each bone's order)");
+    warp_cmd->add_option("skeleton", warp.asf_path, "ASF skeleton file")->required();
+    warp_cmd->add_option("motion", warp.amc_path, "AMC motion file")->required();
+    warp_cmd
+        ->add_option("-o,--output", warp.output_path,
+                     "Output AMC (never the input; written to a temporary name and renamed "
+                     "when complete)")
+        ->required();
+    AddLoadOptions(warp_cmd, &warp.load, &warp_scale);
+    warp_flags.AddTo(warp_cmd);
 
     try {
         app.parse(argc, argv);
@@ -98,7 +112,9 @@ int main(int argc, char** argv) {
         result = mocap::app::RunInfo(info, stdout);
     } else if (joints_cmd->parsed()) {
         if (joints_cmd->count("--scale")) joints.load.scale = joints_scale;
-        if (joints_cmd->count("--fps")) joints.output_fps = joints_fps;
+        auto warp_options = joints_warp.Collect(*joints_cmd);
+        if (!warp_options) return Fail(ExitCode::kUsage, warp_options.error().ToString());
+        joints.warp = std::move(*warp_options);
         if (!joints_frames.empty()) {
             auto range = mocap::app::ParseFrameRange(joints_frames);
             if (!range) return Fail(ExitCode::kUsage, range.error().ToString());
@@ -107,6 +123,12 @@ int main(int argc, char** argv) {
         joints.format = joints_format == "json" ? mocap::app::JointsOptions::Format::kJson
                                                 : mocap::app::JointsOptions::Format::kCsv;
         result = mocap::app::RunJoints(joints);
+    } else if (warp_cmd->parsed()) {
+        if (warp_cmd->count("--scale")) warp.load.scale = warp_scale;
+        auto warp_options = warp_flags.Collect(*warp_cmd);
+        if (!warp_options) return Fail(ExitCode::kUsage, warp_options.error().ToString());
+        warp.warp = std::move(*warp_options);
+        result = mocap::app::RunWarp(warp, stderr);
     }
     if (!result) {
         return Fail(mocap::app::ExitCodeFor(result.error().kind()), result.error().ToString());

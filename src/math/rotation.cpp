@@ -2,6 +2,8 @@
 #include "math/rotation.h"
 
 #include <cctype>
+#include <cmath>
+#include <limits>
 
 namespace mocap::math {
 
@@ -62,6 +64,43 @@ Quat EulerToQuaternion(const Vec3& angles_xyz, RotationOrder order) {
         q = Quat(Eigen::AngleAxisd(angles_xyz[axis], Vec3::Unit(axis))) * q;
     }
     return q.normalized();
+}
+
+double NearestEquivalentAngle(double angle, double reference) {
+    constexpr double kTwoPi = 2.0 * kPi;
+    return angle + kTwoPi * std::round((reference - angle) / kTwoPi);
+}
+
+std::array<Vec3, 2> EulerSolutions(const Quat& q, RotationOrder order) {
+    const auto axes = AxesOf(order);
+    // R = R_c(ec) R_b(eb) R_a(ea) for application order (a, b, c); Eigen's eulerAngles(c, b, a)
+    // returns one solution (ec, eb, ea).
+    const Vec3 e = q.normalized().toRotationMatrix().eulerAngles(axes[2], axes[1], axes[0]);
+    std::array<Vec3, 2> solutions;
+    solutions[0][axes[2]] = e[0];
+    solutions[0][axes[1]] = e[1];
+    solutions[0][axes[0]] = e[2];
+    // The other family of the same rotation, for every Tait-Bryan order: (ec + pi, pi - eb,
+    // ea + pi). (Pinned by QuaternionToEuler.RoundTripsEveryOrder.)
+    solutions[1][axes[2]] = e[0] + kPi;
+    solutions[1][axes[1]] = kPi - e[1];
+    solutions[1][axes[0]] = e[2] + kPi;
+    return solutions;
+}
+
+Vec3 QuaternionToEuler(const Quat& q, RotationOrder order, const Vec3& near) {
+    double best_distance = std::numeric_limits<double>::infinity();
+    Vec3 best = Vec3::Zero();
+    for (const Vec3& candidate : EulerSolutions(q, order)) {
+        Vec3 c;
+        for (int i = 0; i < 3; ++i) c[i] = NearestEquivalentAngle(candidate[i], near[i]);
+        const double distance = (c - near).cwiseAbs().maxCoeff();
+        if (distance < best_distance) {
+            best_distance = distance;
+            best = c;
+        }
+    }
+    return best;
 }
 
 }  // namespace mocap::math

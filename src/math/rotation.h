@@ -37,4 +37,18 @@ std::string_view ToString(RotationOrder order);
 // applied in `order`. The result is unit length.
 Quat EulerToQuaternion(const Vec3& angles_xyz, RotationOrder order);
 
+// The inverse of EulerToQuaternion: angles about X, Y and Z (radians, indexed by axis) with
+// EulerToQuaternion(result, order) == q (as rotations). Of the infinitely many solutions (two
+// families, each with 2*pi multiples per angle) it returns the one nearest `near` in the
+// max-norm, so a sequence converted frame by frame, each near the previous, has no +-360 degree
+// jumps and no flips between the two families except through gimbal lock.
+Vec3 QuaternionToEuler(const Quat& q, RotationOrder order, const Vec3& near = Vec3::Zero());
+
+// The two solution families of q (angles by axis, each in (-pi, pi] or [-pi, 2pi) before
+// wrapping): every Euler solution is one of these plus multiples of 2*pi per angle.
+std::array<Vec3, 2> EulerSolutions(const Quat& q, RotationOrder order);
+
+// `angle` plus the multiple of 2*pi that brings it nearest `reference`.
+double NearestEquivalentAngle(double angle, double reference);
+
 }  // namespace mocap::math

@@ -54,8 +54,8 @@ TEST(ParseAmc, RadiansKeywordAndDefaultFromSkeleton) {
 
 TEST(ParseAmc, ShortLastFrameIsAWarningNotAnError) {
     // The last frame lacks bone c, as when a file is cut at a line end (real CMU files are).
-    auto m = ParseAmc("1\nroot 0 0 0 0 0 0\na 1 2 3\nc 4\n2\nroot 0 0 0 0 0 0\na 1 2 3\n",
-                      "m.amc", Skeleton());
+    auto m = ParseAmc("1\nroot 0 0 0 0 0 0\na 1 2 3\nc 4\n2\nroot 0 0 0 0 0 0\na 1 2 3\n", "m.amc",
+                      Skeleton());
     ASSERT_TRUE(m) << m.error().ToString();
     EXPECT_EQ(m->num_frames, 2);
     ASSERT_EQ(m->warnings.size(), 1u);

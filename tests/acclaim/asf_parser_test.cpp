@@ -1,9 +1,9 @@
 // Copyright (c) 2026 mocap-render authors. MIT licence.
 #include "acclaim/asf_parser.h"
 
-#include <cmath>
-
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 namespace mocap::acclaim {
 namespace {
@@ -84,8 +84,10 @@ TEST(ParseAsf, ToleratesCrlfTabsTrailingSpacesAndKeywordCase) {
     std::string text = kAsf;
     std::string crlf;
     for (char c : text) {
-        if (c == '\n') crlf += "  \t\r\n";  // trailing blanks and CRLF on every line
-        else crlf += c;
+        if (c == '\n')
+            crlf += "  \t\r\n";  // trailing blanks and CRLF on every line
+        else
+            crlf += c;
     }
     for (const char* kw : {":units", ":root", ":bonedata", ":hierarchy", "begin", "direction"}) {
         std::string upper = kw;
@@ -155,7 +157,8 @@ TEST(ParseAsf, ErrorsNameLineColumnAndExpectation) {
          "not connected to the root"},
         {Edit("angle deg", "angle grad"), 7, 9, "unknown angle unit 'grad'"},
         {Edit("length 0.45", "length 0"), 6, 3, "must be > 0"},
-        {Edit("order TX TY TZ RX RY RZ", "order TX TY TZ RX RY RQ"), 11, 25, "unknown root channel"},
+        {Edit("order TX TY TZ RX RY RZ", "order TX TY TZ RX RY RQ"), 11, 25,
+         "unknown root channel"},
         {Edit("  end\n:hierarchy", ":hierarchy"), 35, 1, "inside the bone block begun at line 27"},
         {std::string(kAsf).substr(0, std::string(kAsf).find("  end\n  begin")), 26, 1,
          "file ends inside the bone block begun at line 16"},
@@ -179,7 +182,8 @@ TEST(ParseAsf, WholeFileErrors) {
     {
         auto r = ParseAsf("", "empty.asf");
         ASSERT_FALSE(r);
-        EXPECT_EQ(r.error().ToString(), "empty.asf: no :bonedata section (expected an ASF skeleton file)");
+        EXPECT_EQ(r.error().ToString(),
+                  "empty.asf: no :bonedata section (expected an ASF skeleton file)");
     }
     {
         // A bone no hierarchy line mentions.

@@ -18,8 +18,10 @@ TEST(ReferenceClips, EveryFileParses) {
         int frames;
     };
     const Clip clips[] = {
-        {"skeleton.asf", "running.amc", 148},   {"skeleton.asf", "shoot.amc", 329},
-        {"skeleton.asf", "walk.amc", 173},      {"skeleton.asf", "punch_kick.amc", 450},
+        {"skeleton.asf", "running.amc", 148},
+        {"skeleton.asf", "shoot.amc", 329},
+        {"skeleton.asf", "walk.amc", 173},
+        {"skeleton.asf", "punch_kick.amc", 450},
         {"cmu_07/07-walk.asf", "cmu_07/07_12-walk.amc", 245},
     };
     for (const Clip& c : clips) {

@@ -1,9 +1,9 @@
 // Copyright (c) 2026 mocap-render authors. MIT licence.
 #include "acclaim/tokenizer.h"
 
-#include <cmath>
-
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 namespace mocap::acclaim {
 namespace {

@@ -4,9 +4,9 @@
 // parser, built with scale 1 (file units = world units) unless told otherwise.
 #pragma once
 
-#include <string>
-
 #include <gtest/gtest.h>
+
+#include <string>
 
 #include "acclaim/amc_parser.h"
 #include "acclaim/asf_parser.h"

@@ -9,8 +9,8 @@
 namespace mocap::anim {
 namespace {
 
-using ::mocap::testing::VecNear;
 using math::Vec3;
+using ::mocap::testing::VecNear;
 using testing::Asf;
 using testing::Bone;
 
@@ -28,9 +28,9 @@ WorldPose PoseAt(const testing::Built& b, const std::string& amc_frame) {
 // A two-bone chain with known angles, positions worked out by hand:
 // a = Rx(90) takes its (0,2,0) to (0,0,2); b = Rx(90) Rz(90) takes (1,0,0) to (0,0,1).
 TEST(ForwardKinematics, TwoBoneChainByHand) {
-    const auto b = testing::Build(Asf(Bone("a", "0 1 0", 2, "0 0 0 XYZ", "rx ry rz") +
-                                          Bone("b", "1 0 0", 1, "0 0 0 XYZ", "rz"),
-                                      "  root a\n  a b\n"));
+    const auto b = testing::Build(Asf(
+        Bone("a", "0 1 0", 2, "0 0 0 XYZ", "rx ry rz") + Bone("b", "1 0 0", 1, "0 0 0 XYZ", "rz"),
+        "  root a\n  a b\n"));
     const WorldPose w = PoseAt(b, "root 1 2 3 0 0 0\na 90 0 0\nb 90\n");
     EXPECT_TRUE(VecNear(w.positions[0], Vec3(1, 2, 3), 1e-12));
     EXPECT_TRUE(VecNear(w.positions[1], Vec3(1, 2, 5), 1e-12));
@@ -66,8 +66,10 @@ TEST(ForwardKinematics, RotationOrderIsTheBonesAxisOrder) {
 
 // The dof order in the file is only the order of the values, not the rotation order.
 TEST(ForwardKinematics, DofListingOrderDoesNotChangeTheRotationOrder) {
-    const auto a = testing::Build(Asf(Bone("a", "0 1 0", 1, "0 0 0 XYZ", "rx ry rz"), "  root a\n"));
-    const auto b = testing::Build(Asf(Bone("a", "0 1 0", 1, "0 0 0 XYZ", "rz ry rx"), "  root a\n"));
+    const auto a =
+        testing::Build(Asf(Bone("a", "0 1 0", 1, "0 0 0 XYZ", "rx ry rz"), "  root a\n"));
+    const auto b =
+        testing::Build(Asf(Bone("a", "0 1 0", 1, "0 0 0 XYZ", "rz ry rx"), "  root a\n"));
     const WorldPose wa = PoseAt(a, std::string(kRootIdentity) + "a 90 90 0\n");
     const WorldPose wb = PoseAt(b, std::string(kRootIdentity) + "a 0 90 90\n");
     EXPECT_TRUE(VecNear(wa.positions[1], wb.positions[1], 1e-12));
@@ -94,9 +96,9 @@ TEST(ForwardKinematics, RootOrientationAndChannelOrder) {
 
 TEST(ForwardKinematics, TranslationAndLengthChannels) {
     // a translates along its frame's x, which C = Rz(90) maps to world +y; then b is 1 along +x.
-    const auto b = testing::Build(Asf(Bone("a", "1 0 0", 2, "0 0 90 XYZ", "tx l") +
-                                          Bone("b", "1 0 0", 1, "0 0 0 XYZ", ""),
-                                      "  root a\n  a b\n"));
+    const auto b = testing::Build(
+        Asf(Bone("a", "1 0 0", 2, "0 0 90 XYZ", "tx l") + Bone("b", "1 0 0", 1, "0 0 0 XYZ", ""),
+            "  root a\n  a b\n"));
     const WorldPose w = PoseAt(b, std::string(kRootIdentity) + "a 3 0.5\n");
     // start_a = (0,3,0); end_a = start + (2 + 0.5) * (1,0,0); b follows.
     EXPECT_TRUE(VecNear(w.positions[1], Vec3(2.5, 3, 0), 1e-12));
@@ -107,8 +109,10 @@ TEST(ForwardKinematics, TranslationAndLengthChannels) {
 TEST(ForwardKinematics, PreservesBoneLengthsOnReferenceClips) {
     MOCAP_REQUIRE_REFERENCE_DIR(dir);
     const std::pair<const char*, const char*> clips[] = {
-        {"skeleton.asf", "running.amc"},        {"skeleton.asf", "shoot.amc"},
-        {"skeleton.asf", "walk.amc"},           {"skeleton.asf", "punch_kick.amc"},
+        {"skeleton.asf", "running.amc"},
+        {"skeleton.asf", "shoot.amc"},
+        {"skeleton.asf", "walk.amc"},
+        {"skeleton.asf", "punch_kick.amc"},
         {"cmu_07/07-walk.asf", "cmu_07/07_12-walk.amc"},
     };
     for (const auto& [asf, amc] : clips) {

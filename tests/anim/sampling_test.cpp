@@ -9,10 +9,10 @@
 namespace mocap::anim {
 namespace {
 
-using ::mocap::testing::QuatNear;
-using ::mocap::testing::VecNear;
 using math::Quat;
 using math::Vec3;
+using ::mocap::testing::QuatNear;
+using ::mocap::testing::VecNear;
 
 testing::Built TwoBones() {
     return testing::Build(testing::Asf(testing::Bone("a", "0 1 0", 1, "0 0 0 XYZ", "rx ry rz") +
@@ -29,7 +29,8 @@ TEST(SampleClip, AtFrameTimesReproducesFrames) {
     for (int f = 0; f < 2; ++f) {
         SampleClip(b.skeleton, clip, f / 10.0, &sampled);
         clip.GetFrame(b.skeleton, f, &frame);
-        for (int i = 0; i < 3; ++i) EXPECT_TRUE(QuatNear(sampled.rotations[i], frame.rotations[i], 0));
+        for (int i = 0; i < 3; ++i)
+            EXPECT_TRUE(QuatNear(sampled.rotations[i], frame.rotations[i], 0));
         EXPECT_TRUE(VecNear(sampled.translations[0], frame.translations[0], 0));
     }
     // Outside the clip, time clamps.
@@ -46,8 +47,8 @@ TEST(SampleClip, MidpointSlerpIsTheKnownRotationAndTranslationsLerp) {
         b, "1\nroot 0 0 0 0 0 0\na 0 0 0\nb 10\n2\nroot 2 4 -6 0 0 0\na 0 0 90\nb 30\n", 120.0);
     LocalPose pose(b.skeleton);
     SampleClip(b.skeleton, clip, 0.5 / 120.0, &pose);
-    EXPECT_TRUE(QuatNear(pose.rotations[1], Quat(Eigen::AngleAxisd(math::kPi / 4, Vec3::UnitZ())),
-                         1e-12));
+    EXPECT_TRUE(
+        QuatNear(pose.rotations[1], Quat(Eigen::AngleAxisd(math::kPi / 4, Vec3::UnitZ())), 1e-12));
     EXPECT_TRUE(QuatNear(pose.rotations[2],
                          Quat(Eigen::AngleAxisd(math::DegToRad(20), Vec3::UnitX())), 1e-12));
     EXPECT_TRUE(VecNear(pose.translations[0], Vec3(1, 2, -3) * b.skeleton.scale(), 1e-12));
@@ -65,8 +66,8 @@ TEST(SampleClip, TakesTheShortArc) {
         b, "1\nroot 0 0 0 0 0 0\na 170 0 0\nb 0\n2\nroot 0 0 0 0 0 0\na -170 0 0\nb 0\n", 1.0);
     LocalPose pose(b.skeleton);
     SampleClip(b.skeleton, clip, 0.5, &pose);
-    EXPECT_TRUE(QuatNear(pose.rotations[1], Quat(Eigen::AngleAxisd(math::kPi, Vec3::UnitX())),
-                         1e-12));
+    EXPECT_TRUE(
+        QuatNear(pose.rotations[1], Quat(Eigen::AngleAxisd(math::kPi, Vec3::UnitX())), 1e-12));
     EXPECT_NEAR(pose.rotations[1].norm(), 1.0, 1e-15);
 }
 

@@ -56,10 +56,9 @@ TEST(BuildSkeleton, Validity) {
 // Bones declared out of depth-first order come out in DFS order, parents first, with the
 // file-order mapping intact.
 TEST(BuildSkeleton, OrdersBonesDepthFirst) {
-    const std::string bones = Bone("c", "0 1 0", 1, "0 0 0 XYZ", "rx") +
-                              Bone("a", "0 1 0", 1, "0 0 0 XYZ", "rx") +
-                              Bone("d", "1 0 0", 1, "0 0 0 XYZ", "") +
-                              Bone("b", "0 1 0", 1, "0 0 0 XYZ", "rx");
+    const std::string bones =
+        Bone("c", "0 1 0", 1, "0 0 0 XYZ", "rx") + Bone("a", "0 1 0", 1, "0 0 0 XYZ", "rx") +
+        Bone("d", "1 0 0", 1, "0 0 0 XYZ", "") + Bone("b", "0 1 0", 1, "0 0 0 XYZ", "rx");
     const auto built = testing::Build(Asf(bones, "  root a d\n  a b\n  b c\n"));
     const Skeleton& s = built.skeleton;
     ASSERT_EQ(s.num_bones(), 5);
@@ -67,8 +66,8 @@ TEST(BuildSkeleton, OrdersBonesDepthFirst) {
     for (int i = 0; i < 5; ++i) EXPECT_EQ(s.bone(i).name, expected[i]);
     for (int i = 1; i < 5; ++i) EXPECT_LT(s.parents()[i], i);
     EXPECT_EQ(s.parents()[0], Skeleton::kNoParent);
-    EXPECT_EQ(s.parents()[3], 2);  // c's parent is b
-    EXPECT_EQ(s.parents()[4], 0);  // d's parent is the root
+    EXPECT_EQ(s.parents()[3], 2);                     // c's parent is b
+    EXPECT_EQ(s.parents()[4], 0);                     // d's parent is the root
     EXPECT_EQ(s.bone(s.FromFileIndex(1)).name, "c");  // file order: root, c, a, d, b
     EXPECT_EQ(s.bone(s.FromFileIndex(4)).name, "b");
     EXPECT_EQ(s.Find("d"), 4);
@@ -88,12 +87,12 @@ TEST(BuildSkeleton, ScalesLengthsAndConvertsLimits) {
     ASSERT_TRUE(s);
     EXPECT_NEAR(s->bone(1).length, 9 * 0.0254 / 0.45, 1e-15);
     EXPECT_TRUE(::mocap::testing::VecNear(s->bone(1).direction, math::Vec3::UnitY(), 1e-15));
-    EXPECT_TRUE(::mocap::testing::VecNear(s->root_position(), math::Vec3(0, 10 * 0.0254 / 0.45, 0),
-                                          1e-15));
+    EXPECT_TRUE(
+        ::mocap::testing::VecNear(s->root_position(), math::Vec3(0, 10 * 0.0254 / 0.45, 0), 1e-15));
     ASSERT_EQ(s->bone(1).limits.size(), 2u);
-    EXPECT_NEAR(s->bone(1).limits[0].hi, math::kPi / 2, 1e-15);  // degrees -> radians
+    EXPECT_NEAR(s->bone(1).limits[0].hi, math::kPi / 2, 1e-15);   // degrees -> radians
     EXPECT_NEAR(s->bone(1).limits[1].lo, -0.0254 / 0.45, 1e-15);  // file units -> metres
-    ASSERT_EQ(s->translating_bones().size(), 2u);  // the root and a
+    ASSERT_EQ(s->translating_bones().size(), 2u);                 // the root and a
     EXPECT_EQ(s->translating_bones()[1], 1);
 }
 

@@ -2,14 +2,14 @@
 //
 // End-to-end runs of the real mocap-render binary: output formats, exit codes, one-line errors
 // and safe outputs.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
-
-#include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include "test_support.h"
 
@@ -106,7 +106,8 @@ TEST(Cli, JointsJsonCarriesTheSameData) {
     ASSERT_EQ(r.exit_code, 0) << r.err;
     const std::string json = Slurp(dir + "/out.json");
     EXPECT_NE(json.find("\"bones\": [\"root\", \"a\", \"b\"]"), std::string::npos) << json;
-    EXPECT_NE(json.find("{\"frame\": 1, \"time\": 0.008333333333333333, \"positions\": "
+    EXPECT_NE(json.find("{\"frame\": 1, \"time\": 0.008333333333333333, \"source_time\": "
+                        "0.008333333333333333, \"positions\": "
                         "[[1.000000, 0.000000, 0.000000], [1.000000, 0.000000, 2.000000], "
                         "[2.000000, 0.000000, 2.000000]]}"),
               std::string::npos)
@@ -133,8 +134,9 @@ TEST(Cli, BadInputIsOneLocatedLineAndExitCode3) {
     std::ofstream(dir + "/bad.amc") << "1\nroot 0 0 0 0 0 0\na 0 zero\n";
     const RunResult r = RunCli("joints tiny.asf bad.amc -o out.csv", dir);
     EXPECT_EQ(r.exit_code, 3);
-    EXPECT_EQ(r.err, "error: bad.amc:3:5: bone 'a' has more than 1 values (rx); unexpected "
-                     "'zero' (expected end of line)\n");
+    EXPECT_EQ(r.err,
+              "error: bad.amc:3:5: bone 'a' has more than 1 values (rx); unexpected "
+              "'zero' (expected end of line)\n");
     EXPECT_FALSE(fs::exists(dir + "/out.csv"));
     const RunResult missing = RunCli("info nope.asf", dir);
     EXPECT_EQ(missing.exit_code, 3);
@@ -144,11 +146,10 @@ TEST(Cli, BadInputIsOneLocatedLineAndExitCode3) {
 TEST(Cli, BadFlagsExitWithCode2) {
     const std::string dir = testing::ScratchDir("cli_bad_flags");
     WriteTinyClip(dir);
-    for (const char* args : {"joints tiny.asf tiny.amc --bogus", "joints tiny.asf tiny.amc --scale -1",
-                             "joints tiny.asf tiny.amc --frames 5:2",
-                             "joints tiny.asf tiny.amc --frames 0:4",
-                             "joints tiny.asf tiny.amc --format xml", "joints tiny.asf", "",
-                             "frobnicate"}) {
+    for (const char* args :
+         {"joints tiny.asf tiny.amc --bogus", "joints tiny.asf tiny.amc --scale -1",
+          "joints tiny.asf tiny.amc --frames 5:2", "joints tiny.asf tiny.amc --frames 0:4",
+          "joints tiny.asf tiny.amc --format xml", "joints tiny.asf", "", "frobnicate"}) {
         const RunResult r = RunCli(args, dir);
         EXPECT_EQ(r.exit_code, 2) << args << ": " << r.err;
         EXPECT_EQ(r.err.rfind("error: ", 0), 0u) << args << ": " << r.err;

@@ -1,11 +1,11 @@
 // Copyright (c) 2026 mocap-render authors. MIT licence.
 #include "core/file_io.h"
 
+#include <gtest/gtest.h>
+
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-
-#include <gtest/gtest.h>
 
 #include "test_support.h"
 

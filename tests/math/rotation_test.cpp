@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <random>
+
 #include "test_support.h"
 
 namespace mocap::math {
@@ -54,6 +56,47 @@ TEST(EulerToQuaternion, OrderMattersOnAKnownVector) {
     // ZYX (y then x): Ry(90) leaves +y, then Rx(90) takes +y to +z.
     EXPECT_TRUE(testing::VecNear(EulerToQuaternion(a, RotationOrder::kZYX) * Vec3::UnitY(),
                                  Vec3::UnitZ(), 1e-12));
+}
+
+}  // namespace
+}  // namespace mocap::math
+
+namespace mocap::math {
+namespace {
+
+// Random rotations in every order convert back to angles that rebuild the same rotation; both
+// solution families are exercised by asking for the one nearest angles of the other family.
+TEST(QuaternionToEuler, RoundTripsEveryOrder) {
+    std::mt19937 rng(12345);
+    std::uniform_real_distribution<double> angle(-kPi, kPi);
+    for (RotationOrder o : {RotationOrder::kXYZ, RotationOrder::kXZY, RotationOrder::kYXZ,
+                            RotationOrder::kYZX, RotationOrder::kZXY, RotationOrder::kZYX}) {
+        const auto axes = AxesOf(o);
+        for (int i = 0; i < 200; ++i) {
+            const Vec3 a(angle(rng), angle(rng), angle(rng));
+            const Quat q = EulerToQuaternion(a, o);
+            const Vec3 back = QuaternionToEuler(q, o, a);
+            EXPECT_TRUE(testing::QuatNear(EulerToQuaternion(back, o), q, 1e-9)) << ToString(o);
+            // Nearest `a` itself: the same angles come back.
+            EXPECT_TRUE(testing::VecNear(back, a, 1e-7)) << ToString(o);
+            Vec3 other = a;
+            other[axes[2]] += kPi;
+            other[axes[1]] = kPi - a[axes[1]];
+            other[axes[0]] += kPi;
+            EXPECT_TRUE(testing::VecNear(QuaternionToEuler(q, o, other), other, 1e-7))
+                << ToString(o);
+        }
+    }
+}
+
+// Angles near the previous frame's: crossing 180 degrees continues to 181, not -179.
+TEST(QuaternionToEuler, ChoosesTheSolutionNearestThePreviousFrame) {
+    const Vec3 prev(0, 0, DegToRad(179));
+    const Quat q = EulerToQuaternion(Vec3(0, 0, DegToRad(181)), RotationOrder::kXYZ);
+    EXPECT_TRUE(testing::VecNear(QuaternionToEuler(q, RotationOrder::kXYZ, prev),
+                                 Vec3(0, 0, DegToRad(181)), 1e-9));
+    EXPECT_NEAR(NearestEquivalentAngle(DegToRad(-179), DegToRad(179)), DegToRad(181), 1e-12);
+    EXPECT_NEAR(NearestEquivalentAngle(DegToRad(725), 0), DegToRad(5), 1e-12);
 }
 
 }  // namespace

@@ -1,0 +1,61 @@
+// Copyright (c) 2026 mocap-render authors. MIT licence.
+#include "anim/euler_export.h"
+
+namespace mocap::anim {
+
+EulerExporter::EulerExporter(const Skeleton& skeleton, ChannelLayout layout, bool degrees)
+    : skeleton_(skeleton), previous_angles_(skeleton.num_bones(), math::Vec3::Zero()) {
+    CHECK_EQ(static_cast<int>(layout.offsets.size()), skeleton.num_bones());
+    motion_.layout = std::move(layout);
+    motion_.angles_in_degrees = degrees;
+}
+
+void EulerExporter::Append(const LocalPose& pose, std::span<const double> reference) {
+    const int n = skeleton_.num_bones();
+    const int row = motion_.layout.channels_per_frame;
+    const double angle_scale = motion_.angles_in_degrees ? 180.0 / math::kPi : 1.0;
+    const double length_scale = 1.0 / skeleton_.scale();
+    const bool seed = !has_previous_ && static_cast<int>(reference.size()) == row;
+    motion_.values.resize(motion_.values.size() + row, 0.0);
+    double* out = motion_.values.data() + motion_.values.size() - row;
+    for (int b = 0; b < n; ++b) {
+        const BoneInfo& info = skeleton_.bone(b);
+        const int offset = motion_.layout.offsets[info.file_index];
+        if (seed) {
+            math::Vec3& near = previous_angles_[b];
+            for (std::size_t c = 0; c < info.dofs.size(); ++c) {
+                if (IsRotation(info.dofs[c])) near[AxisOf(info.dofs[c])] = reference[offset + c] / angle_scale;
+            }
+        }
+        const math::Vec3 angles =
+            math::QuaternionToEuler(pose.rotations[b], info.order, previous_angles_[b]);
+        previous_angles_[b] = angles;
+        const math::Vec3& t = pose.translations[b];
+        for (std::size_t c = 0; c < info.dofs.size(); ++c) {
+            const Channel ch = info.dofs[c];
+            double v;
+            if (IsRotation(ch)) {
+                v = angles[AxisOf(ch)] * angle_scale;
+            } else if (IsTranslation(ch)) {
+                v = t[AxisOf(ch)] * length_scale;
+            } else {
+                v = pose.length_deltas[b] * length_scale;
+            }
+            out[offset + c] = v;
+        }
+    }
+    has_previous_ = true;
+    ++motion_.num_frames;
+}
+
+RawMotion EulerExporter::Take(int first_frame_number) {
+    RawMotion m = std::move(motion_);
+    m.first_frame_number = first_frame_number;
+    motion_ = RawMotion{};
+    motion_.layout = m.layout;
+    motion_.angles_in_degrees = m.angles_in_degrees;
+    has_previous_ = false;
+    return m;
+}
+
+}  // namespace mocap::anim

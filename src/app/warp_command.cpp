@@ -1,0 +1,59 @@
+// Copyright (c) 2026 mocap-render authors. MIT licence.
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "acclaim/amc_writer.h"
+#include "anim/euler_export.h"
+#include "anim/sampling.h"
+#include "app/commands.h"
+#include "core/file_io.h"
+
+namespace mocap::app {
+
+core::Expected<void> RunWarp(const WarpCommandOptions& options, std::FILE* log) {
+    if (options.output_path.empty() || options.output_path == "-") {
+        return core::Error(core::ErrorKind::kUsage, "warp needs -o OUT.amc (a file path)");
+    }
+    auto loaded = LoadActor(options.asf_path, options.amc_path, options.load);
+    if (!loaded) return loaded.error();
+    const anim::Skeleton& skeleton = loaded->skeleton;
+    const anim::Clip& clip = *loaded->clip;
+    const anim::RawMotion& input = *loaded->raw_motion;
+    auto warp = ResolveWarp(options.warp, clip, clip.fps());
+    if (!warp) return warp.error();
+
+    const std::string inputs[] = {options.asf_path, options.amc_path};
+    auto out = core::OutputFile::Create(options.output_path, inputs);
+    if (!out) return out.error();
+
+    anim::EulerExporter exporter(skeleton, input.layout, input.angles_in_degrees);
+    anim::LocalPose pose(skeleton);
+    for (int k = 0; k < warp->frames; ++k) {
+        const double s = warp->map.Map(k / warp->fps);
+        anim::SampleClip(skeleton, clip, s, &pose);
+        // The first frame's angles are chosen near the input's nearest frame, so an identity
+        // warp writes back the input's own angles.
+        const int nearest = std::clamp(static_cast<int>(std::lround(s * clip.fps())), 0,
+                                       clip.num_frames() - 1);
+        exporter.Append(pose, k == 0 ? input.frame(nearest) : std::span<const double>());
+    }
+    anim::RawMotion motion = exporter.Take(input.first_frame_number);
+    motion.header = input.header;
+    motion.bone_order = input.bone_order;
+    const std::string comments[] = {
+        fmt::format("warped by mocap-render: {}; {} frames for {:g} fps (source {} frames at "
+                    "{:g} fps)",
+                    warp->description, warp->frames, warp->fps, clip.num_frames(), clip.fps())};
+    acclaim::WriteAmc(loaded->raw, motion, comments,
+                      [&](std::string_view chunk) { out->Write(chunk); });
+    if (auto committed = out->Commit(); !committed) return committed;
+    if (!options.load.quiet && log) {
+        fmt::print(log, "wrote {}: {} frames, {:.4f} s at {:g} fps (warp: {})\n",
+                   options.output_path, warp->frames, (warp->frames - 1) / warp->fps, warp->fps,
+                   warp->description);
+    }
+    return {};
+}
+
+}  // namespace mocap::app
