@@ -27,6 +27,7 @@ mocap_test(acclaim_test
     DEPS mocap_acclaim)
 mocap_test(anim_test
     SOURCES anim/skeleton_test.cpp anim/forward_kinematics_test.cpp anim/sampling_test.cpp
+            anim/time_map_test.cpp anim/warp_reference_test.cpp anim/euler_export_test.cpp
     DEPS mocap_acclaim mocap_anim)
 mocap_test(app_test SOURCES app/frame_range_test.cpp app/cli_test.cpp DEPS mocap_app)
 add_dependencies(app_test mocap-render)

@@ -564,7 +564,8 @@ class PeriodicCurve(object):
 class EasedSpline(object):
     """Monotone (Fritsch-Carlson) cubic Hermite spline through (time, value)
     keys: eases in and out of every local extremum and of the end keys, never
-    overshoots.  Constant outside the keys."""
+    overshoots.  Constant outside the keys.  A key (time, value, slope) sets
+    its slope explicitly (used for the whip of the throw)."""
 
     def __init__(self, keys):
         ks = sorted(keys)
@@ -575,7 +576,9 @@ class EasedSpline(object):
         m = [0.0] * n
         for i in range(1, n - 1):
             a, b = sec[i - 1], sec[i]
-            if a * b <= 0.0:
+            if len(ks[i]) > 2 and ks[i][2] is not None:
+                m[i] = ks[i][2]      # explicit slope (value per unit time)
+            elif a * b <= 0.0:
                 m[i] = 0.0
             else:
                 h0 = self.t[i] - self.t[i - 1]
@@ -950,8 +953,8 @@ def _run_upper(sk, k, prev):
     root_roll = 4.0 * math.sin(2 * math.pi * (ph + 0.05))
     pose["root"] = [root_x, root_y, 0.0, RUN_PELVIS_TILT, root_yaw, root_roll]
     twist = 4.0 * c
-    pose["lowerback"] = [3.0, twist, -0.27 * root_roll]
-    pose["upperback"] = [2.0, twist, -0.27 * root_roll]
+    pose["lowerback"] = [5.0, twist, -0.27 * root_roll]
+    pose["upperback"] = [3.0, twist, -0.27 * root_roll]
     pose["thorax"] = [0.0, twist, -0.27 * root_roll]
     pose["lclavicle"] = [4.0 * c, 2.0]
     pose["rclavicle"] = [4.0 * c, -2.0]
@@ -965,8 +968,8 @@ def _run_upper(sk, k, prev):
     set_neck(sk, pose, G["thorax"], rotx(4.0))
     for side, sgn, off in (("l", 1.0, 0.0), ("r", -1.0, 0.5)):
         p = ph + off
-        flex = 5.0 - 32.0 * math.cos(2 * math.pi * (p - 0.03))
-        elbow = 88.0 - 14.0 * math.cos(2 * math.pi * (p - 0.05))
+        flex = 2.0 - 29.0 * math.cos(2 * math.pi * (p - 0.03))
+        elbow = 84.0 - 10.0 * math.cos(2 * math.pi * (p - 0.05))
         R = mmul(rotz(sgn * 10.0), mmul(roty(-sgn * 12.0), rotx(-flex)))
         set_arm(sk, pose, side, G["thorax"], R, elbow, prev)
     return pose
@@ -1048,16 +1051,196 @@ def make_run(sk):
 
 
 # ----------------------------------------------------------------------------
-# The throw (placeholder until authored below)
+# The throw: an overarm right-handed throw toward +z, authored as eased
+# splines through keys (times in seconds).  Stand, wind up (turn right,
+# weight on the right foot, left knee up, right arm back), stride onto the
+# left foot, rotate hips then trunk, whip the arm through, release, follow
+# through, step the right foot up beside the left and stand.
 # ----------------------------------------------------------------------------
+
+THROW_FRAMES = 540          # 4.5 s
+S_ = None                   # marks a key whose slope is chosen automatically
+
+
+def _tracks(rows):
+    """rows: (t, v1, v2, ...) where each v may be a number or (value, slope).
+    Returns one EasedSpline per column."""
+    ncol = len(rows[0]) - 1
+    out = []
+    for c in range(ncol):
+        keys = []
+        for r in rows:
+            v = r[c + 1]
+            if v is None:
+                continue
+            if isinstance(v, tuple):
+                keys.append((r[0], v[0], v[1]))
+            else:
+                keys.append((r[0], v))
+        out.append(EasedSpline(keys))
+    return out
+
+
+# root: x, y, z (m), tilt rx (+ forward), yaw ry (+ = turned left), roll rz
+THROW_ROOT = _tracks([
+    (0.00, 0.00, 1.000, 0.00, 0, 0, 0),
+    (0.50, 0.00, 1.000, 0.00, 0, 0, 0),
+    (0.90, -0.05, 0.985, -0.03, 2, -35, 0),
+    (1.25, -0.07, 0.975, -0.05, 0, -50, 0),
+    (1.50, -0.05, 0.940, 0.12, -3, -50, 0),
+    (1.72, -0.02, 0.905, 0.36, -3, -32, -2),     # left foot lands
+    (1.80, 0.00, 0.900, 0.41, 0, 0, -3),
+    (1.90, 0.02, 0.895, 0.46, 5, 16, -3),
+    (2.20, 0.03, 0.875, 0.53, 10, 30, 0),
+    (2.50, 0.00, 0.900, 0.58, 8, 20, 0),
+    (2.90, -0.03, 0.950, 0.64, 3, 0, 0),
+    (3.40, -0.04, 0.995, 0.65, 0, -8, 0),
+    (3.90, -0.04, 1.000, 0.65, 0, -8, 0),
+])
+# spine total: flexion (+ forward), twist (+ left), side bend (+ right)
+THROW_SPINE = _tracks([
+    (0.00, 2, 0, 0), (0.50, 2, 0, 0), (0.90, 0, -15, 3), (1.25, -3, -25, 5),
+    (1.50, -6, -30, 8), (1.72, -8, -30, 6), (1.80, 4, -5, -12), (1.88, 12, 10, -20),
+    (2.00, 26, 16, -18), (2.25, 40, 15, -10), (2.60, 25, 5, -3), (3.20, 5, 0, 0),
+    (3.80, 2, 0, 0)])
+# head in the world: yaw, pitch (+ looking down)
+THROW_HEAD = _tracks([
+    (0.00, 0, 3), (0.50, 0, 3), (1.20, -10, -3), (1.72, -5, -5), (2.00, 5, 5),
+    (2.30, 10, 20), (3.00, 0, 5), (3.80, 0, 3)])
+# clavicles: right ry (+ forward), rz (- up); left ry (+ back), rz (+ up)
+THROW_CLAV = _tracks([
+    (0.00, 0, 0, 0, 0), (0.50, 0, 0, 0, 0), (1.50, -12, -8, -8, 8), (1.72, -15, -10, -6, 8),
+    (1.92, 10, -12, 12, 3), (2.20, 15, -5, 8, 0), (3.20, 0, 0, 0, 0)])
+# right arm relative to the thorax: plane, elevation, external rotation, elbow.
+# The whip: from maximum external rotation (1.78 s) every arm channel speeds
+# up linearly to the release (1.84 s, explicit slopes in deg/s) and slows
+# down after it, so the hand is fastest at the release.
+THROW_RARM = _tracks([
+    (0.00, 0, 8, 0, 12), (0.50, 0, 8, 0, 12), (0.85, -75, 30, -10, 20),
+    (1.15, -45, 65, 20, 50), (1.45, -25, 88, 70, 85), (1.70, -20, 92, 110, 92),
+    (1.78, -5.5, 112.5, 167, 95.5),
+    (1.84, (0, 180), (105, -255), (135, -1060), (85, -350)),
+    (1.90, 5.5, 97.5, 103, 74.5),
+    (2.10, 70, 70, 20, 35), (2.35, 100, 55, -30, 35), (2.70, 80, 35, -20, 35),
+    (3.30, 10, 8, 0, 12), (3.80, 0, 8, 0, 12)])
+# right hand: wrist ry (pronation -), hand rx (+ flexion), hand rz, fingers rx
+THROW_RHAND = _tracks([
+    (0.00, 0, 5, 0, 35), (1.45, 0, -25, 0, 35), (1.83, 0, -40, 0, 35),
+    (1.92, -20, 10, 0, 30), (2.05, -50, 35, 0, 25), (2.60, -20, 15, 0, 30),
+    (3.40, 0, 5, 0, 30)])
+# left arm relative to the thorax: plane, elevation, external rotation, elbow
+THROW_LARM = _tracks([
+    (0.00, 0, 8, 0, 12), (0.50, 0, 8, 0, 12), (0.90, 40, 40, 0, 30),
+    (1.30, 15, 88, 0, 20), (1.72, 20, 90, -10, 25), (1.92, 80, 50, -30, 100),
+    (2.20, 60, 30, -20, 90), (3.20, 5, 8, 0, 12), (3.80, 0, 8, 0, 12)])
+# feet: ball of the foot x, height, z (m), yaw (+ toes to +x), heel-up pitch
+THROW_LFOOT = _tracks([
+    (0.00, 0.10, 0.0, 0.13, 7, 0), (0.55, 0.10, 0.0, 0.13, 7, 0),
+    (0.85, None, 0.0, None, -10, 15), (1.05, 0.10, 0.0, 0.13, -20, 25),
+    (1.30, 0.02, 0.20, 0.10, -35, 35), (1.50, 0.05, 0.14, 0.50, -25, 15),
+    (1.60, None, None, None, None, -8), (1.66, 0.06, 0.03, 0.80, -18, None),
+    (1.72, 0.06, 0.0, 0.82, -15, 0)])
+THROW_RFOOT = _tracks([
+    (0.00, -0.10, 0.0, 0.13, -7, 0), (0.60, -0.10, 0.0, 0.13, -7, 0),
+    (0.85, None, None, None, None, 12), (1.10, None, None, None, -60, None),
+    (1.15, None, None, None, None, 0), (1.75, -0.10, 0.0, 0.13, -60, 0),
+    (1.95, None, None, None, None, 35), (2.10, None, None, None, -25, None),
+    (2.15, None, None, None, None, 60), (2.30, -0.10, 0.03, 0.20, None, 55),
+    (2.55, -0.13, 0.12, 0.50, -15, 25), (2.80, -0.14, 0.03, 0.76, -10, 0),
+    (2.90, -0.14, 0.0, 0.78, -10, 0)])
+THROW_LFOOT_DOWN = [(0.0, 1.10), (1.72, 99.0)]   # intervals with the ball on the floor
+THROW_RFOOT_DOWN = [(0.0, 2.30), (2.90, 99.0)]
+
+
+def _on_floor(intervals, t):
+    return any(a <= t <= b for a, b in intervals)
+
+
+def _throw_frame(sk, t, state):
+    pose = {}
+    x, y, z, tilt, yaw, roll = [c(t) for c in THROW_ROOT]
+    pose["root"] = [x, y, z, tilt, yaw, roll]
+    flex, twist, bend = [c(t) for c in THROW_SPINE]
+    for name, w in (("lowerback", 0.35), ("upperback", 0.35), ("thorax", 0.30)):
+        pose[name] = [flex * w, twist * w, bend * w]
+    rcy, rcz, lcy, lcz = [c(t) for c in THROW_CLAV]
+    pose["rclavicle"] = [rcy, rcz]
+    pose["lclavicle"] = [lcy, lcz]
+    wr, hx, hz, fx = [c(t) for c in THROW_RHAND]
+    pose["rwrist"] = [wr]
+    pose["rhand"] = [hx, hz]
+    pose["rfingers"] = [fx]
+    pose["rthumb"] = [-20.0, 15.0]
+    pose["lwrist"] = [0.0]
+    pose["lhand"] = [10.0, 0.0]
+    pose["lfingers"] = [25.0]
+    pose["lthumb"] = [10.0, 10.0]
+    G, _ = fk(sk, pose_fill(sk, pose))
+    hy, hp = [c(t) for c in THROW_HEAD]
+    set_neck(sk, pose, G["thorax"], mmul(roty(hy), rotx(hp)))
+    prev = state.get("pose")
+    p, e, r, el = [c(t) for c in THROW_RARM]
+    set_arm(sk, pose, "r", G["thorax"], arm_swing_twist("r", p, e, r), el, prev)
+    p, e, r, el = [c(t) for c in THROW_LARM]
+    set_arm(sk, pose, "l", G["thorax"], arm_swing_twist("l", p, e, r), el, prev)
+    targets = {}
+    for side, tr, down in (("l", THROW_LFOOT, THROW_LFOOT_DOWN), ("r", THROW_RFOOT, THROW_RFOOT_DOWN)):
+        bx, by, bz, fyaw, fpitch = [c(t) for c in tr]
+        ball = (bx, by + FLOOR_EPS, bz)
+        ankle, Gf = foot_target(sk, side, ball, fyaw, fpitch)
+        if _on_floor(down, t):
+            toes = -max(0.0, fpitch)
+        else:
+            toes = None
+        targets[side] = {"ankle": ankle, "Gf": Gf, "ball": ball, "w_full": 1.0,
+                         "free_q": [0.0, 0.0, 0.0], "toes": 0.0 if toes is None else toes}
+        state.setdefault("toes_air", {})[side] = toes is None
+    err = solve_legs(sk, pose, targets, state)
+    # toes in the air: relaxed but kept above the floor
+    G, P = fk(sk, pose)
+    for side in ("l", "r"):
+        if state["toes_air"][side]:
+            prev_t = prev[side + "toes"][0] if prev else 0.0
+            pose[side + "toes"] = [min(5.0, prev_t + 5.0, toes_for_tip_height(
+                sk, side, G, P, 0.2 * P[side + "foot"][1] + 0.8 * FLOOR_EPS))]
+    state["pose"] = pose
+    return pose, err
+
+
+def hand_point(P):
+    """The ball: the midpoint of the rfingers bone."""
+    return vscale(vadd(P["rhand"], P["rfingers"]), 0.5)
+
+
+def hand_speeds(sk, frames):
+    """Central-difference velocity (m/s) of the rfingers midpoint per frame."""
+    pts = [hand_point(fk(sk, f)[1]) for f in frames]
+    vel = [None] * len(pts)
+    for i in range(1, len(pts) - 1):
+        vel[i] = vscale(vsub(pts[i + 1], pts[i - 1]), FPS / 2.0)
+    return pts, vel
 
 
 def make_throw(sk):
+    state = {}
     frames = []
-    for i in range(540):
-        f = pose_fill(sk, {"root": [0.0, 1.0031, 0.0, 0.0, 0.0, 0.0]})
-        frames.append(f)
-    return frames, {"release": 1}
+    worst = 0.0
+    for i in range(THROW_FRAMES):
+        pose, err = _throw_frame(sk, i / float(FPS), state)
+        frames.append(pose)
+        worst = max(worst, err)
+    return frames, {"ik_residual": worst}
+
+
+def find_release(sk, frames):
+    """Release = the frame (1-based) of peak rfingers-midpoint speed."""
+    _, vel = hand_speeds(sk, frames)
+    best = None
+    for i, v in enumerate(vel):
+        if v is not None and (best is None or vlen(v) > vlen(vel[best])):
+            best = i
+    v = vel[best]
+    return best + 1, vlen(v), deg(math.atan2(v[1], math.hypot(v[0], v[2]))), v
 
 
 # ----------------------------------------------------------------------------
@@ -1123,13 +1306,18 @@ def main(argv=None):
     run, run_info = make_run(sk)
     write_file(os.path.join(args.out, "run.amc"), amc_text(sk, run))
     throw, throw_info = make_throw(sk)
-    rel = throw_info["release"]
-    comments = ["release at source frame %d (t = %d/120 s)" % (rel, rel)]
+    # the release frame is measured on the rounded data, as a reader sees it
+    text = amc_text(sk, throw)
+    rel, speed, elev, vel = find_release(sk, parse_amc(text, sk))
+    comments = ["release at source frame %d (t = %d/120 s)" % (rel - 1, rel - 1),
+                "source frames count from 0: source frame N is the AMC frame numbered N+1"]
     write_file(os.path.join(args.out, "throw.amc"), amc_text(sk, throw, comments))
     print("wrote skeleton.asf, run.amc (%d frames), throw.amc (%d frames) to %s"
           % (len(run), len(throw), args.out))
     print("run: %.2f m/s, leg IK residual %.2g m" % (run_info["speed"], run_info["ik_residual"]))
-    print("throw: release at source frame %d" % rel)
+    print("throw: leg IK residual %.2g m; release at source frame %d (1-based), hand %.2f m/s, "
+          "%.1f deg above horizontal, velocity (%.2f, %.2f, %.2f)"
+          % (throw_info["ik_residual"], rel, speed, elev, vel[0], vel[1], vel[2]))
     return 0
 
 

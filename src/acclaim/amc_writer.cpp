@@ -1,11 +1,11 @@
 // Copyright (c) 2026 mocap-render authors. MIT licence.
 #include "acclaim/amc_writer.h"
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <iterator>
 #include <vector>
-
-#include <fmt/format.h>
 
 #include "acclaim/tokenizer.h"
 
@@ -72,8 +72,9 @@ void WriteAmc(const anim::RawSkeleton& skeleton, const anim::RawMotion& motion,
         for (const int i : order) {
             const auto& dofs = i == 0 ? skeleton.root_order : skeleton.bones[i - 1].dofs;
             if (dofs.empty()) continue;
-            fmt::format_to(out, "{}", i == 0 ? std::string_view("root")
-                                             : std::string_view(skeleton.bones[i - 1].name));
+            fmt::format_to(
+                out, "{}",
+                i == 0 ? std::string_view("root") : std::string_view(skeleton.bones[i - 1].name));
             const double* values = row.data() + motion.layout.offsets[i];
             for (std::size_t c = 0; c < dofs.size(); ++c) {
                 fmt::format_to(out, " {}", RoundForPrinting(values[c]));

@@ -24,11 +24,14 @@ void EulerExporter::Append(const LocalPose& pose, std::span<const double> refere
         if (seed) {
             math::Vec3& near = previous_angles_[b];
             for (std::size_t c = 0; c < info.dofs.size(); ++c) {
-                if (IsRotation(info.dofs[c])) near[AxisOf(info.dofs[c])] = reference[offset + c] / angle_scale;
+                if (IsRotation(info.dofs[c]))
+                    near[AxisOf(info.dofs[c])] = reference[offset + c] / angle_scale;
             }
         }
+        const bool follow = has_previous_ || seed;
         const math::Vec3 angles =
-            math::QuaternionToEuler(pose.rotations[b], info.order, previous_angles_[b]);
+            math::ChooseEuler(pose.rotations[b], info.order, skeleton_.rotation_axes()[b],
+                              follow ? &previous_angles_[b] : nullptr);
         previous_angles_[b] = angles;
         const math::Vec3& t = pose.translations[b];
         for (std::size_t c = 0; c < info.dofs.size(); ++c) {

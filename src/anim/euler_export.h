@@ -15,20 +15,21 @@
 namespace mocap::anim {
 
 class EulerExporter {
-public:
+  public:
     // `layout` is the channel layout of the motion being rewritten (RawMotion::layout);
     // `degrees` the angle unit to write. The skeleton must outlive the exporter.
     EulerExporter(const Skeleton& skeleton, ChannelLayout layout, bool degrees);
 
     // Appends one frame converted from `pose`. `reference`, when given, is a row of file values
     // (e.g. the nearest frame of the input) whose angles the first frame's solution is chosen
-    // near; later frames follow the previous frame.
+    // near; without one it is the principal solution (math::QuaternionToEulerPrincipal). Later
+    // frames follow the previous frame.
     void Append(const LocalPose& pose, std::span<const double> reference = {});
 
     // The motion so far; first_frame_number as given.
     RawMotion Take(int first_frame_number = 1);
 
-private:
+  private:
     const Skeleton& skeleton_;
     RawMotion motion_;
     std::vector<math::Vec3> previous_angles_;  // per bone, radians, by axis

@@ -27,9 +27,14 @@ void SampleClip(const Skeleton& skeleton, const Clip& clip, double source_time_s
     CHECK_EQ(skeleton.num_bones(), clip.num_bones());
     const auto ra = clip.rotations(i);
     const auto rb = clip.rotations(i + 1);
+    const auto axes = skeleton.rotation_axes();
     for (int b = 0; b < clip.num_bones(); ++b) {
-        pose->rotations[b] =
-            ra[b].slerp(r, rb[b]).normalized();  // Eigen's slerp takes the short arc
+        // Eigen's slerp takes the short arc.
+        math::Quat q = ra[b].slerp(r, rb[b]).normalized();
+        if (axes[b] != 0 && axes[b] != 7 && (axes[b] & (axes[b] - 1)) != 0) {
+            q = ProjectToRotationAxes(q, axes[b], skeleton.bone(b).order);  // two dofs
+        }
+        pose->rotations[b] = q;
     }
     const auto ta = clip.translations(i);
     const auto tb = clip.translations(i + 1);
@@ -49,22 +54,8 @@ math::Quat ProjectToRotationAxes(const math::Quat& q, std::uint8_t axes_mask,
                                  math::RotationOrder order) {
     if (axes_mask == 0) return math::Quat::Identity();
     if (axes_mask == 7) return q;
-    // Of the two Euler solution families, the one with the smaller turn about the missing axes.
-    const auto solutions = math::EulerSolutions(q, order);
-    double best_missing = std::numeric_limits<double>::infinity();
-    math::Vec3 best = solutions[0];
-    for (const math::Vec3& angles : solutions) {
-        double missing = 0.0;
-        for (int a = 0; a < 3; ++a) {
-            if (!(axes_mask & (1u << a))) {
-                missing += std::abs(math::NearestEquivalentAngle(angles[a], 0.0));
-            }
-        }
-        if (missing < best_missing) {
-            best_missing = missing;
-            best = angles;
-        }
-    }
+    // The Euler solution with the smaller turn about the missing axes, which are then dropped.
+    math::Vec3 best = math::ChooseEuler(q, order, axes_mask, nullptr);
     for (int a = 0; a < 3; ++a) {
         if (!(axes_mask & (1u << a))) best[a] = 0.0;
     }

@@ -1,10 +1,10 @@
 // Copyright (c) 2026 mocap-render authors. MIT licence.
 #include "anim/time_map.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
-
-#include <fmt/format.h>
 
 namespace mocap::anim {
 namespace {
@@ -24,9 +24,12 @@ std::string Format(const TimeValue& v) {
 
 std::string WarpStep::Describe() const {
     switch (kind) {
-        case Kind::kSpeed: return fmt::format("speed {:g}", speed);
-        case Kind::kReverse: return "reverse";
-        case Kind::kResample: return fmt::format("resample {}", frames);
+        case Kind::kSpeed:
+            return fmt::format("speed {:g}", speed);
+        case Kind::kReverse:
+            return "reverse";
+        case Kind::kResample:
+            return fmt::format("resample {}", frames);
         case Kind::kKeys: {
             std::string s = "keys ";
             for (std::size_t i = 0; i < keys.size(); ++i) {
@@ -45,7 +48,8 @@ std::string WarpStep::Describe() const {
 
 double TimeMap::Stage::Apply(double t) const {
     switch (kind) {
-        case Kind::kAffine: return offset + slope * t;
+        case Kind::kAffine:
+            return offset + slope * t;
         case Kind::kKeys: {
             if (t <= keys.front().first) return keys.front().second;
             if (t >= keys.back().first) return keys.back().second;
@@ -67,7 +71,8 @@ double TimeMap::Stage::Apply(double t) const {
             const double phase = std::fmod(t, 2.0 * length);
             return begin + (phase <= length ? phase : 2.0 * length - phase);
         }
-        case Kind::kClamp: return std::clamp(t, begin, begin + length);
+        case Kind::kClamp:
+            return std::clamp(t, begin, begin + length);
         case Kind::kWrap: {
             if (length <= 0) return begin;
             double u = std::fmod(t - begin, length);
@@ -90,8 +95,7 @@ TimeMap TimeMap::Identity(double source_duration) {
 }
 
 core::Expected<TimeMap> TimeMap::Build(std::span<const WarpStep> steps, double source_duration,
-                                       double source_fps, double output_fps,
-                                       OutsidePolicy outside,
+                                       double source_fps, double output_fps, OutsidePolicy outside,
                                        std::optional<double> output_duration) {
     CHECK(source_duration >= 0 && source_fps > 0 && output_fps > 0);
     TimeMap map;
@@ -107,10 +111,11 @@ core::Expected<TimeMap> TimeMap::Build(std::span<const WarpStep> steps, double s
             case WarpStep::Kind::kSpeed: {
                 if (!std::isfinite(step.speed) || step.speed == 0 || std::abs(step.speed) > 1e6 ||
                     std::abs(step.speed) < 1e-6) {
-                    return UsageError(fmt::format("--speed {:g} is invalid (expected a non-zero "
-                                                  "factor with 1e-6 <= |k| <= 1e6; negative "
-                                                  "plays backwards)",
-                                                  step.speed));
+                    return UsageError(
+                        fmt::format("--speed {:g} is invalid (expected a non-zero "
+                                    "factor with 1e-6 <= |k| <= 1e6; negative "
+                                    "plays backwards)",
+                                    step.speed));
                 }
                 stage.slope = step.speed;
                 stage.offset = step.speed < 0 ? inner : 0.0;
@@ -123,9 +128,10 @@ core::Expected<TimeMap> TimeMap::Build(std::span<const WarpStep> steps, double s
                 break;
             case WarpStep::Kind::kResample: {
                 if (step.frames < 2) {
-                    return UsageError(fmt::format("--resample {} is invalid (expected at least 2 "
-                                                  "frames: the first and last frame of the clip)",
-                                                  step.frames));
+                    return UsageError(
+                        fmt::format("--resample {} is invalid (expected at least 2 "
+                                    "frames: the first and last frame of the clip)",
+                                    step.frames));
                 }
                 covers = (step.frames - 1) / output_fps;
                 stage.slope = inner / covers;
@@ -149,9 +155,10 @@ core::Expected<TimeMap> TimeMap::Build(std::span<const WarpStep> steps, double s
                             Format(tv), t < 0 ? "negative" : "not after the previous key"));
                     }
                     if (s < -kEdgeTolerance || s > inner + kEdgeTolerance) {
-                        return UsageError(fmt::format("--keys: source time {} is outside the clip "
-                                                      "(expected 0 to {:.6g} s)",
-                                                      Format(sv), inner));
+                        return UsageError(
+                            fmt::format("--keys: source time {} is outside the clip "
+                                        "(expected 0 to {:.6g} s)",
+                                        Format(sv), inner));
                     }
                     stage.keys.emplace_back(t, std::clamp(s, 0.0, inner));
                     previous_t = t;
@@ -167,14 +174,14 @@ core::Expected<TimeMap> TimeMap::Build(std::span<const WarpStep> steps, double s
                 const double a = step.begin.Seconds(source_fps);
                 const double b = step.end.Seconds(source_fps);
                 if (!(a >= -kEdgeTolerance && b <= inner + kEdgeTolerance && b > a)) {
-                    return UsageError(fmt::format("{} {}:{} is outside the clip or empty (expected "
-                                                  "0 <= A < B <= {:.6g} s)",
-                                                  flag, Format(step.begin), Format(step.end),
-                                                  inner));
+                    return UsageError(
+                        fmt::format("{} {}:{} is outside the clip or empty (expected "
+                                    "0 <= A < B <= {:.6g} s)",
+                                    flag, Format(step.begin), Format(step.end), inner));
                 }
                 if (step.cycles < 1 || step.cycles > 1'000'000) {
-                    return UsageError(fmt::format("{}: {} cycles (expected 1 to 1000000)", flag,
-                                                  step.cycles));
+                    return UsageError(
+                        fmt::format("{}: {} cycles (expected 1 to 1000000)", flag, step.cycles));
                 }
                 stage.kind = loop ? Stage::Kind::kLoop : Stage::Kind::kPingPong;
                 stage.begin = std::max(a, 0.0);

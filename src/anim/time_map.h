@@ -56,7 +56,7 @@ struct WarpStep {
 enum class OutsidePolicy { kClamp, kLoop };
 
 class TimeMap {
-public:
+  public:
     // The identity over a clip of `source_duration` seconds.
     static TimeMap Identity(double source_duration);
 
@@ -87,7 +87,7 @@ public:
 
     static constexpr double kMaxOutputSeconds = 24.0 * 3600.0;
 
-private:
+  private:
     struct Stage {
         enum class Kind { kAffine, kKeys, kLoop, kPingPong, kClamp, kWrap };
         Kind kind = Kind::kAffine;

@@ -1,7 +1,7 @@
 // Copyright (c) 2026 mocap-render authors. MIT licence.
-#include <cmath>
-
 #include <fmt/format.h>
+
+#include <cmath>
 
 #include "acclaim/amc_writer.h"
 #include "anim/euler_export.h"
@@ -34,8 +34,8 @@ core::Expected<void> RunWarp(const WarpCommandOptions& options, std::FILE* log) 
         anim::SampleClip(skeleton, clip, s, &pose);
         // The first frame's angles are chosen near the input's nearest frame, so an identity
         // warp writes back the input's own angles.
-        const int nearest = std::clamp(static_cast<int>(std::lround(s * clip.fps())), 0,
-                                       clip.num_frames() - 1);
+        const int nearest =
+            std::clamp(static_cast<int>(std::lround(s * clip.fps())), 0, clip.num_frames() - 1);
         exporter.Append(pose, k == 0 ? input.frame(nearest) : std::span<const double>());
     }
     anim::RawMotion motion = exporter.Take(input.first_frame_number);

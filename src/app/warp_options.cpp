@@ -1,12 +1,12 @@
 // Copyright (c) 2026 mocap-render authors. MIT licence.
 #include "app/warp_options.h"
 
+#include <fmt/format.h>
+
+#include <CLI/CLI.hpp>
 #include <charconv>
 #include <cmath>
 #include <map>
-
-#include <CLI/CLI.hpp>
-#include <fmt/format.h>
 
 namespace mocap::app {
 namespace {
@@ -32,9 +32,10 @@ core::Expected<anim::TimeValue> ParseTimeValue(std::string_view text, std::strin
         number.remove_suffix(1);
     }
     if (!ParseDouble(number, &v.value)) {
-        return UsageError(fmt::format("{}: '{}' is not a time (expected seconds such as 1.5, or "
-                                      "frames such as 180f)",
-                                      flag, text));
+        return UsageError(
+            fmt::format("{}: '{}' is not a time (expected seconds such as 1.5, or "
+                        "frames such as 180f)",
+                        flag, text));
     }
     return v;
 }
@@ -49,9 +50,10 @@ core::Expected<anim::WarpStep> ParseKeys(std::string_view text) {
         const std::string_view key = text.substr(pos, comma - pos);
         const std::size_t colon = key.find(':');
         if (colon == std::string_view::npos) {
-            return UsageError(fmt::format("--keys: '{}' is not a key (expected t:s, e.g. "
-                                          "0:0,2:1.5,90f:30f)",
-                                          key));
+            return UsageError(
+                fmt::format("--keys: '{}' is not a key (expected t:s, e.g. "
+                            "0:0,2:1.5,90f:30f)",
+                            key));
         }
         auto t = ParseTimeValue(key.substr(0, colon), "--keys");
         if (!t) return t.error();
@@ -75,17 +77,18 @@ core::Expected<anim::WarpStep> ParseRangeStep(std::string_view text, anim::WarpS
         int cycles = 0;
         const auto r = std::from_chars(count.data(), count.data() + count.size(), cycles);
         if (r.ec != std::errc() || r.ptr != count.data() + count.size() || cycles < 1) {
-            return UsageError(fmt::format("{} {}: bad repeat count (expected A:BxN with N >= 1)",
-                                          flag, text));
+            return UsageError(
+                fmt::format("{} {}: bad repeat count (expected A:BxN with N >= 1)", flag, text));
         }
         step.cycles = cycles;
         range = range.substr(0, x);
     }
     const std::size_t colon = range.find(':');
     if (colon == std::string_view::npos) {
-        return UsageError(fmt::format("{} {}: expected a source range A:B (seconds, or frames "
-                                      "with an f suffix)",
-                                      flag, text));
+        return UsageError(
+            fmt::format("{} {}: expected a source range A:B (seconds, or frames "
+                        "with an f suffix)",
+                        flag, text));
     }
     auto a = ParseTimeValue(range.substr(0, colon), flag);
     if (!a) return a.error();
@@ -99,16 +102,18 @@ core::Expected<anim::WarpStep> ParseRangeStep(std::string_view text, anim::WarpS
 void WarpFlags::AddTo(CLI::App* cmd) {
     auto* group = cmd->add_option_group("Time warp (applied in command-line order)");
     group->add_option("--speed")
-        ->description("Speed factor K: s = K t (0.25 = 4x slower, negative = "
-                                 "backwards)")
+        ->description(
+            "Speed factor K: s = K t (0.25 = 4x slower, negative = "
+            "backwards)")
         ->type_name("K");
     group->add_flag("--reverse")->description("Play the clip backwards");
     group->add_option("--resample")
         ->description("Exactly N output frames spanning the whole clip")
         ->type_name("N");
     group->add_option("--keys")
-        ->description("Piecewise-linear map t0:s0,t1:s1,... (seconds; f suffix = "
-                                "frames)")
+        ->description(
+            "Piecewise-linear map t0:s0,t1:s1,... (seconds; f suffix = "
+            "frames)")
         ->type_name("SPEC");
     group->add_option("--loop")
         ->description("Repeat source range A:B, N times (A:BxN, default 2)")
@@ -116,8 +121,10 @@ void WarpFlags::AddTo(CLI::App* cmd) {
     group->add_option("--pingpong")
         ->description("Play source range A:B forward then back, N times")
         ->type_name("A:B[xN]");
-    group->add_option("--duration", duration_, "Output length in seconds (default: as the warps "
-                                               "imply)")
+    group
+        ->add_option("--duration", duration_,
+                     "Output length in seconds (default: as the warps "
+                     "imply)")
         ->check(CLI::Range(0.0, anim::TimeMap::kMaxOutputSeconds));
     group->add_option("--outside", outside_, "Past the clip's ends: clamp (hold) or loop")
         ->check(CLI::IsMember({"clamp", "loop"}))

@@ -40,11 +40,11 @@ struct WarpOptions {
 // Registers the warp flags on a subcommand. Collect() reads them back after parsing, in
 // command-line order.
 class WarpFlags {
-public:
+  public:
     void AddTo(CLI::App* cmd);
     core::Expected<WarpOptions> Collect(const CLI::App& cmd) const;
 
-private:
+  private:
     double fps_ = 0;
     double duration_ = 0;
     std::string outside_ = "clamp";

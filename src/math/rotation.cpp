@@ -1,6 +1,7 @@
 // Copyright (c) 2026 mocap-render authors. MIT licence.
 #include "math/rotation.h"
 
+#include <array>
 #include <cctype>
 #include <cmath>
 #include <limits>
@@ -88,19 +89,38 @@ std::array<Vec3, 2> EulerSolutions(const Quat& q, RotationOrder order) {
     return solutions;
 }
 
-Vec3 QuaternionToEuler(const Quat& q, RotationOrder order, const Vec3& near) {
-    double best_distance = std::numeric_limits<double>::infinity();
-    Vec3 best = Vec3::Zero();
-    for (const Vec3& candidate : EulerSolutions(q, order)) {
-        Vec3 c;
-        for (int i = 0; i < 3; ++i) c[i] = NearestEquivalentAngle(candidate[i], near[i]);
-        const double distance = (c - near).cwiseAbs().maxCoeff();
-        if (distance < best_distance) {
-            best_distance = distance;
-            best = c;
+Vec3 ChooseEuler(const Quat& q, RotationOrder order, std::uint8_t free_axes, const Vec3* near) {
+    const int middle = AxesOf(order)[1];
+    const auto solutions = EulerSolutions(q, order);
+    std::array<Vec3, 2> wrapped;
+    std::array<double, 2> locked_turn{};  // how far each solution turns about non-free axes
+    for (int s = 0; s < 2; ++s) {
+        for (int i = 0; i < 3; ++i) {
+            wrapped[s][i] = NearestEquivalentAngle(solutions[s][i], near ? (*near)[i] : 0.0);
+            if (!(free_axes & (1u << i))) {
+                locked_turn[s] += std::abs(NearestEquivalentAngle(solutions[s][i], 0.0));
+            }
         }
     }
-    return best;
+    // A solution that turns about a locked axis cannot be written in the bone's dofs: prefer the
+    // other one whenever they differ there by more than round-off.
+    if (std::abs(locked_turn[0] - locked_turn[1]) > 1e-6) {
+        return wrapped[locked_turn[0] < locked_turn[1] ? 0 : 1];
+    }
+    if (near) {
+        return (wrapped[0] - *near).squaredNorm() <= (wrapped[1] - *near).squaredNorm()
+                   ? wrapped[0]
+                   : wrapped[1];
+    }
+    return std::abs(wrapped[0][middle]) <= kPi / 2 + 1e-12 ? wrapped[0] : wrapped[1];
+}
+
+Vec3 QuaternionToEulerPrincipal(const Quat& q, RotationOrder order) {
+    return ChooseEuler(q, order, 7, nullptr);
+}
+
+Vec3 QuaternionToEuler(const Quat& q, RotationOrder order, const Vec3& near) {
+    return ChooseEuler(q, order, 7, &near);
 }
 
 }  // namespace mocap::math

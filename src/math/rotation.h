@@ -9,6 +9,7 @@
 
 #include <Eigen/Geometry>
 #include <array>
+#include <cstdint>
 #include <optional>
 #include <string_view>
 
@@ -41,12 +42,23 @@ Quat EulerToQuaternion(const Vec3& angles_xyz, RotationOrder order);
 // EulerToQuaternion(result, order) == q (as rotations). Of the infinitely many solutions (two
 // families, each with 2*pi multiples per angle) it returns the one nearest `near` in the
 // max-norm, so a sequence converted frame by frame, each near the previous, has no +-360 degree
-// jumps and no flips between the two families except through gimbal lock.
+// jumps and no flips between the two families except through gimbal lock. "Nearest" is the
+// Euclidean distance between angle triples.
 Vec3 QuaternionToEuler(const Quat& q, RotationOrder order, const Vec3& near = Vec3::Zero());
 
 // The two solution families of q (angles by axis, each in (-pi, pi] or [-pi, 2pi) before
 // wrapping): every Euler solution is one of these plus multiples of 2*pi per angle.
 std::array<Vec3, 2> EulerSolutions(const Quat& q, RotationOrder order);
+
+// The principal solution: the middle angle (the second applied) in [-pi/2, pi/2], the others in
+// (-pi, pi]. What a first frame with nothing to follow is written as.
+Vec3 QuaternionToEulerPrincipal(const Quat& q, RotationOrder order);
+
+// The general chooser behind the two above. Among q's solutions it first prefers the one that
+// turns least about axes outside `free_axes` (bit a for axis a; 7 = all free), so a bone with
+// dofs `rx rz` gets angles it can hold; then the one nearest `near` if given, else the principal
+// one.
+Vec3 ChooseEuler(const Quat& q, RotationOrder order, std::uint8_t free_axes, const Vec3* near);
 
 // `angle` plus the multiple of 2*pi that brings it nearest `reference`.
 double NearestEquivalentAngle(double angle, double reference);

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <vector>
 
 #include "acclaim/amc_parser.h"
 #include "acclaim/asf_parser.h"
@@ -49,6 +50,37 @@ inline Clip BuildAmc(const Built& b, const std::string& amc, double fps = 120.0)
     auto clip = BuildClip(b.skeleton, *motion, fps);
     EXPECT_TRUE(clip) << clip.error().ToString();
     return std::move(*clip);
+}
+
+// A reference clip loaded from disk with everything the warp tests need.
+struct Loaded {
+    std::string name;
+    RawSkeleton raw;
+    RawMotion motion;
+    Skeleton skeleton;
+    Clip clip;
+};
+
+inline Loaded LoadFiles(const std::string& asf, const std::string& amc) {
+    auto raw = acclaim::ReadAsfFile(asf);
+    EXPECT_TRUE(raw) << raw.error().ToString();
+    auto skeleton = BuildSkeleton(*raw, raw->DefaultScale());
+    EXPECT_TRUE(skeleton) << skeleton.error().ToString();
+    auto motion = acclaim::ReadAmcFile(amc, *raw);
+    EXPECT_TRUE(motion) << motion.error().ToString();
+    auto clip = BuildClip(*skeleton, *motion);
+    EXPECT_TRUE(clip) << clip.error().ToString();
+    return {amc, std::move(*raw), std::move(*motion), std::move(*skeleton), std::move(*clip)};
+}
+
+// Every reference clip in `dir` (see ../shared/mocap/MANIFEST.md).
+inline std::vector<Loaded> LoadReferenceClips(const std::string& dir) {
+    std::vector<Loaded> clips;
+    for (const char* amc : {"running.amc", "shoot.amc", "walk.amc", "punch_kick.amc"}) {
+        clips.push_back(LoadFiles(dir + "/skeleton.asf", dir + "/" + amc));
+    }
+    clips.push_back(LoadFiles(dir + "/cmu_07/07-walk.asf", dir + "/cmu_07/07_12-walk.amc"));
+    return clips;
 }
 
 }  // namespace mocap::anim::testing
