@@ -1059,6 +1059,7 @@ def make_run(sk):
 # ----------------------------------------------------------------------------
 
 THROW_FRAMES = 540          # 4.5 s
+RELEASE_T = 221 / 120.0     # intended release (source frame 221)
 S_ = None                   # marks a key whose slope is chosen automatically
 
 
@@ -1085,12 +1086,12 @@ def _tracks(rows):
 THROW_ROOT = _tracks([
     (0.00, 0.00, 1.000, 0.00, 0, 0, 0),
     (0.50, 0.00, 1.000, 0.00, 0, 0, 0),
-    (0.90, -0.05, 0.985, -0.03, 2, -35, 0),
-    (1.25, -0.07, 0.975, -0.05, 0, -50, 0),
-    (1.50, -0.05, 0.940, 0.12, -3, -50, 0),
+    (0.90, -0.01, 0.975, 0.00, 2, -35, 0),
+    (1.25, 0.00, 0.960, 0.03, 0, -50, 0),
+    (1.50, -0.01, 0.935, 0.16, -3, -50, 0),
     (1.72, -0.02, 0.905, 0.36, -3, -32, -2),     # left foot lands
-    (1.80, 0.00, 0.900, 0.41, 0, 0, -3),
-    (1.90, 0.02, 0.895, 0.46, 5, 16, -3),
+    (1.79, 0.00, 0.900, 0.40, 0, 0, -3),
+    (1.90, 0.02, 0.895, 0.45, 5, 12, -3),
     (2.20, 0.03, 0.875, 0.53, 10, 30, 0),
     (2.50, 0.00, 0.900, 0.58, 8, 20, 0),
     (2.90, -0.03, 0.950, 0.64, 3, 0, 0),
@@ -1100,8 +1101,8 @@ THROW_ROOT = _tracks([
 # spine total: flexion (+ forward), twist (+ left), side bend (+ right)
 THROW_SPINE = _tracks([
     (0.00, 2, 0, 0), (0.50, 2, 0, 0), (0.90, 0, -15, 3), (1.25, -3, -25, 5),
-    (1.50, -6, -30, 8), (1.72, -8, -30, 6), (1.80, 4, -5, -12), (1.88, 12, 10, -20),
-    (2.00, 26, 16, -18), (2.25, 40, 15, -10), (2.60, 25, 5, -3), (3.20, 5, 0, 0),
+    (1.50, -6, -30, 8), (1.72, -8, -30, 6), (1.79, 4, -5, -12), (1.88, 10, 8, -20),
+    (2.00, 24, 16, -18), (2.25, 40, 15, -10), (2.60, 25, 5, -3), (3.20, 5, 0, 0),
     (3.80, 2, 0, 0)])
 # head in the world: yaw, pitch (+ looking down)
 THROW_HEAD = _tracks([
@@ -1112,16 +1113,18 @@ THROW_CLAV = _tracks([
     (0.00, 0, 0, 0, 0), (0.50, 0, 0, 0, 0), (1.50, -12, -8, -8, 8), (1.72, -15, -10, -6, 8),
     (1.92, 10, -12, 12, 3), (2.20, 15, -5, 8, 0), (3.20, 0, 0, 0, 0)])
 # right arm relative to the thorax: plane, elevation, external rotation, elbow.
-# The whip: from maximum external rotation (1.78 s) every arm channel speeds
-# up linearly to the release (1.84 s, explicit slopes in deg/s) and slows
-# down after it, so the hand is fastest at the release.
+# The whip: from maximum external rotation (0.06 s before the release) every
+# arm channel speeds up linearly to the release (explicit slopes in deg/s)
+# and slows down after it, so the hand is fastest at the release.  The
+# release posture and slopes were chosen for a hand velocity of about
+# 10.5 m/s, 32 degrees above horizontal, toward +z.
 THROW_RARM = _tracks([
     (0.00, 0, 8, 0, 12), (0.50, 0, 8, 0, 12), (0.85, -75, 30, -10, 20),
     (1.15, -45, 65, 20, 50), (1.45, -25, 88, 70, 85), (1.70, -20, 92, 110, 92),
-    (1.78, -5.5, 112.5, 167, 95.5),
-    (1.84, (0, 180), (105, -255), (135, -1060), (85, -350)),
-    (1.90, 5.5, 97.5, 103, 74.5),
-    (2.10, 70, 70, 20, 35), (2.35, 100, 55, -30, 35), (2.70, 80, 35, -20, 35),
+    (RELEASE_T - 0.06, -3.6, 105.7, 156.9, 104.4),
+    (RELEASE_T, (0, 121), (105, -22), (130, -895), (85, -648)),
+    (RELEASE_T + 0.06, 3.6, 100, 103.1, 65.6),
+    (2.05, 50, 78, 30, 30), (2.30, 100, 55, -30, 35), (2.70, 80, 35, -20, 35),
     (3.30, 10, 8, 0, 12), (3.80, 0, 8, 0, 12)])
 # right hand: wrist ry (pronation -), hand rx (+ flexion), hand rz, fingers rx
 THROW_RHAND = _tracks([
@@ -1142,9 +1145,9 @@ THROW_LFOOT = _tracks([
     (1.72, 0.06, 0.0, 0.82, -15, 0)])
 THROW_RFOOT = _tracks([
     (0.00, -0.10, 0.0, 0.13, -7, 0), (0.60, -0.10, 0.0, 0.13, -7, 0),
-    (0.85, None, None, None, None, 12), (1.10, None, None, None, -60, None),
-    (1.15, None, None, None, None, 0), (1.75, -0.10, 0.0, 0.13, -60, 0),
-    (1.95, None, None, None, None, 35), (2.10, None, None, None, -25, None),
+    (0.85, None, None, None, None, 12), (1.10, None, None, None, -35, None),
+    (1.15, None, None, None, None, 0), (1.75, -0.10, 0.0, 0.13, -35, 0),
+    (1.95, None, None, None, None, 35), (2.10, None, None, None, -20, None),
     (2.15, None, None, None, None, 60), (2.30, -0.10, 0.03, 0.20, None, 55),
     (2.55, -0.13, 0.12, 0.50, -15, 25), (2.80, -0.14, 0.03, 0.76, -10, 0),
     (2.90, -0.14, 0.0, 0.78, -10, 0)])

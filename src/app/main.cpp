@@ -112,7 +112,7 @@ int main(int argc, char** argv) {
         result = mocap::app::RunInfo(info, stdout);
     } else if (joints_cmd->parsed()) {
         if (joints_cmd->count("--scale")) joints.load.scale = joints_scale;
-        auto warp_options = joints_warp.Collect(*joints_cmd);
+        auto warp_options = joints_warp.Collect();
         if (!warp_options) return Fail(ExitCode::kUsage, warp_options.error().ToString());
         joints.warp = std::move(*warp_options);
         if (!joints_frames.empty()) {
@@ -125,7 +125,7 @@ int main(int argc, char** argv) {
         result = mocap::app::RunJoints(joints);
     } else if (warp_cmd->parsed()) {
         if (warp_cmd->count("--scale")) warp.load.scale = warp_scale;
-        auto warp_options = warp_flags.Collect(*warp_cmd);
+        auto warp_options = warp_flags.Collect();
         if (!warp_options) return Fail(ExitCode::kUsage, warp_options.error().ToString());
         warp.warp = std::move(*warp_options);
         result = mocap::app::RunWarp(warp, stderr);

@@ -101,6 +101,7 @@ core::Expected<anim::WarpStep> ParseRangeStep(std::string_view text, anim::WarpS
 
 void WarpFlags::AddTo(CLI::App* cmd) {
     auto* group = cmd->add_option_group("Time warp (applied in command-line order)");
+    group_ = group;
     group->add_option("--speed")
         ->description(
             "Speed factor K: s = K t (0.25 = 4x slower, negative = "
@@ -133,7 +134,9 @@ void WarpFlags::AddTo(CLI::App* cmd) {
         ->check(CLI::Range(1e-3, 1e5));
 }
 
-core::Expected<WarpOptions> WarpFlags::Collect(const CLI::App& cmd) const {
+core::Expected<WarpOptions> WarpFlags::Collect() const {
+    CHECK(group_ != nullptr);  // AddTo() first
+    const CLI::App& cmd = *group_;
     WarpOptions options;
     if (cmd.count("--fps")) options.output_fps = fps_;
     if (cmd.count("--duration")) options.duration = duration_;

@@ -42,9 +42,10 @@ struct WarpOptions {
 class WarpFlags {
   public:
     void AddTo(CLI::App* cmd);
-    core::Expected<WarpOptions> Collect(const CLI::App& cmd) const;
+    core::Expected<WarpOptions> Collect() const;
 
   private:
+    CLI::App* group_ = nullptr;  // the option group holding the flags (owned by the command)
     double fps_ = 0;
     double duration_ = 0;
     std::string outside_ = "clamp";

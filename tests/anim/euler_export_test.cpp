@@ -11,14 +11,14 @@ namespace {
 // A pose exported and rebuilt is the same pose; angles follow the previous frame across 180
 // degrees instead of wrapping to -180.
 TEST(EulerExporter, FollowsThePreviousFrameAcross180Degrees) {
-    const auto b = testing::Build(testing::Asf(
-        testing::Bone("a", "0 1 0", 1, "0 0 0 XYZ", "rx ry rz") +
-            testing::Bone("c", "1 0 0", 1, "0 0 0 ZYX", "rz"),
-        "  root a\n  a c\n"));
-    const Clip clip = testing::BuildAmc(
-        b, "1\nroot 1 2 3 0 0 170\na 10 20 175\nc 178\n"
-           "2\nroot 2 2 3 0 0 185\na 10 20 185\nc 190\n"
-           "3\nroot 3 2 3 0 0 200\na 10 20 195\nc 200\n");
+    const auto b =
+        testing::Build(testing::Asf(testing::Bone("a", "0 1 0", 1, "0 0 0 XYZ", "rx ry rz") +
+                                        testing::Bone("c", "1 0 0", 1, "0 0 0 ZYX", "rz"),
+                                    "  root a\n  a c\n"));
+    const Clip clip = testing::BuildAmc(b,
+                                        "1\nroot 1 2 3 0 0 170\na 10 20 175\nc 178\n"
+                                        "2\nroot 2 2 3 0 0 185\na 10 20 185\nc 190\n"
+                                        "3\nroot 3 2 3 0 0 200\na 10 20 195\nc 200\n");
     EulerExporter exporter(b.skeleton, ChannelLayout::Of(b.raw), /*degrees=*/true);
     LocalPose pose(b.skeleton);
     for (int f = 0; f < 3; ++f) {

@@ -1,9 +1,9 @@
 // Copyright (c) 2026 mocap-render authors. MIT licence.
 #include "anim/time_map.h"
 
-#include <random>
-
 #include <gtest/gtest.h>
+
+#include <random>
 
 namespace mocap::anim {
 namespace {
@@ -55,8 +55,7 @@ TEST(TimeMap, Validity) {
         auto map = TimeMap::Build(steps, 2.0, 120.0, 30.0);
         ASSERT_FALSE(map) << fragment;
         EXPECT_EQ(map.error().kind(), core::ErrorKind::kUsage);
-        EXPECT_NE(map.error().message().find(fragment), std::string::npos)
-            << map.error().message();
+        EXPECT_NE(map.error().message().find(fragment), std::string::npos) << map.error().message();
     };
     { fails({Speed(0)}, "--speed 0 is invalid"); }
     { fails({Speed(std::nan(""))}, "is invalid"); }
@@ -158,8 +157,8 @@ TEST(TimeMap, OutsidePolicyLoopWrapsPastTheEnd) {
 TEST(TimeMap, CompositionIsFunctionComposition) {
     std::mt19937 rng(7);
     std::uniform_real_distribution<double> t_dist(-0.5, 5.0);
-    const TimeMap outer = Build({Speed(0.5)}, 2.0);          // t in [0, 4] -> [0, 2]
-    const TimeMap inner = Build({Reverse()}, 2.0);           // [0, 2] -> [0, 2]
+    const TimeMap outer = Build({Speed(0.5)}, 2.0);  // t in [0, 4] -> [0, 2]
+    const TimeMap inner = Build({Reverse()}, 2.0);   // [0, 2] -> [0, 2]
     const TimeMap both = Build({Speed(0.5), Reverse()}, 2.0);
     const TimeMap composed = outer.Then(inner);
     EXPECT_DOUBLE_EQ(composed.output_duration(), both.output_duration());

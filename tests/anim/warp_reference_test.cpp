@@ -84,8 +84,8 @@ TEST(WarpReference, IdentityReproducesEveryFrame) {
         }
         EXPECT_LE(worst, 1e-12) << c.name;
         // A resample to the clip's own frame count is the identity too.
-        const TimeMap same = BuildMap(c, {Step(WarpStep::Kind::kResample, 1, c.clip.num_frames())},
-                                      c.clip.fps());
+        const TimeMap same =
+            BuildMap(c, {Step(WarpStep::Kind::kResample, 1, c.clip.num_frames())}, c.clip.fps());
         worst = 0;
         for (int f = 0; f < c.clip.num_frames(); ++f) {
             worst = std::max(worst, MaxDistance(WarpedPositions(c, same, c.clip.fps(), f),
@@ -135,10 +135,12 @@ double UpThenDownError(const Loaded& c, int up) {
     for (int f = 0; f < n; ++f) {
         SampleClip(c.skeleton, *up_clip, back_map->Map(f / fps), &local);
         ForwardKinematics(c.skeleton, local, &world);
-        worst = std::max(worst, MaxDistance(world.positions, FramePositions(c.skeleton, c.clip, f)));
+        worst =
+            std::max(worst, MaxDistance(world.positions, FramePositions(c.skeleton, c.clip, f)));
         if (f > 0) {
-            largest_step = std::max(largest_step, MaxDistance(FramePositions(c.skeleton, c.clip, f),
-                                                              FramePositions(c.skeleton, c.clip, f - 1)));
+            largest_step =
+                std::max(largest_step, MaxDistance(FramePositions(c.skeleton, c.clip, f),
+                                                   FramePositions(c.skeleton, c.clip, f - 1)));
         }
     }
     std::printf("%s: N -> %d -> N worst joint error %.3g m (%.3g of the largest frame step)\n",

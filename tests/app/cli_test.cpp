@@ -178,5 +178,79 @@ TEST(Cli, OutputIsAtomicAndNeverOverwritesAnInput) {
     EXPECT_EQ(entries, 3);
 }
 
+TEST(Cli, WarpWritesAnAmcThatReadsBack) {
+    const std::string dir = testing::ScratchDir("cli_warp");
+    WriteTinyClip(dir);
+    RunResult r = RunCli("warp tiny.asf tiny.amc --resample 5 -o slow.amc", dir);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(r.err, "wrote slow.amc: 5 frames, 0.0333 s at 120 fps (warp: resample 5)\n");
+    const std::string amc = Slurp(dir + "/slow.amc");
+    // A comment saying what was done, then the input's header keywords.
+    EXPECT_EQ(amc.rfind("# warped by mocap-render: resample 5; 5 frames for 120 fps (source 3 "
+                        "frames at 120 fps)\n:FULLY-SPECIFIED\n:DEGREES\n1\n",
+                        0),
+              0u)
+        << amc;
+    // Frame 2 of 5 is halfway between source frames 1 and 2: root x 0.5 file units, a at 45 deg.
+    EXPECT_NE(amc.find("\n2\nroot 0.5 0 0 0 0 0\na 45\n3\n"), std::string::npos) << amc;
+    // The joints of the written file equal the joints of the warp applied on the fly.
+    r = RunCli("joints tiny.asf slow.amc --scale 1", dir);
+    const RunResult direct = RunCli("joints tiny.asf tiny.amc --scale 1 --resample 5", dir);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    ASSERT_EQ(direct.exit_code, 0) << direct.err;
+    EXPECT_EQ(Lines(r.out).size(), 1u + 5 * 3);
+    EXPECT_EQ(r.out, direct.out);
+}
+
+TEST(Cli, WarpFlagsApplyInCommandLineOrder) {
+    const std::string dir = testing::ScratchDir("cli_warp_order");
+    WriteTinyClip(dir);
+    // Reverse then speed 0.5 (8 output frames from the end), against speed then reverse: the
+    // same frames here because both cover the whole clip; the order matters with ranges.
+    RunResult a = RunCli("joints tiny.asf tiny.amc --scale 1 --speed 0.5 --reverse", dir);
+    ASSERT_EQ(a.exit_code, 0) << a.err;
+    EXPECT_EQ(Lines(a.out).size(), 1u + 5 * 3);
+    EXPECT_EQ(Lines(a.out)[1], "0,root,2.000000,0.000000,0.000000");
+    // --loop over source frames 0:1 twice: x goes 0, 0.5, 0 (second cycle), 0.5, 1.
+    RunResult b = RunCli("joints tiny.asf tiny.amc --scale 1 --fps 240 --loop 0f:1fx2", dir);
+    ASSERT_EQ(b.exit_code, 0) << b.err;
+    std::vector<std::string> roots;
+    for (const std::string& line : Lines(b.out)) {
+        if (line.find(",root,") != std::string::npos)
+            roots.push_back(line.substr(line.find(",root,") + 6, 8));
+    }
+    EXPECT_EQ(roots, (std::vector<std::string>{"0.000000", "0.500000", "0.000000", "0.500000",
+                                               "1.000000"}));
+}
+
+TEST(Cli, BadWarpSpecsAreUsageErrors) {
+    const std::string dir = testing::ScratchDir("cli_bad_warps");
+    WriteTinyClip(dir);
+    const std::pair<const char*, const char*> cases[] = {
+        {"--resample 0", "--resample 0 is invalid"},
+        {"--resample 1", "at least 2 frames"},
+        {"--resample x", "not a frame count"},
+        {"--speed 0", "--speed 0 is invalid"},
+        {"--speed fast", "not a number"},
+        {"--keys 0:0,1:0.001,0.5:0", "strictly increasing"},
+        {"--keys '0:0;1:1'", "is not a time"},
+        {"--keys 0:0", "at least 2 keys"},
+        {"--keys 0:0,1:5", "outside the clip"},
+        {"--loop 1f:9f", "outside the clip or empty"},
+        {"--pingpong 2f:1f", "outside the clip or empty"},
+        {"--loop 0:1fx0", "bad repeat count"},
+        {"--fps 0", "--fps"},
+    };
+    for (const auto& [flags, fragment] : cases) {
+        const RunResult r = RunCli(std::string("warp tiny.asf tiny.amc -o out.amc ") + flags, dir);
+        EXPECT_EQ(r.exit_code, 2) << flags << ": " << r.err;
+        EXPECT_NE(r.err.find(fragment), std::string::npos) << flags << ": " << r.err;
+        EXPECT_EQ(Lines(r.err).size(), 1u) << r.err;
+        EXPECT_FALSE(fs::exists(dir + "/out.amc")) << flags;
+    }
+    const RunResult same = RunCli("warp tiny.asf tiny.amc -o tiny.amc --speed 2", dir);
+    EXPECT_EQ(same.exit_code, 4) << same.err;
+}
+
 }  // namespace
 }  // namespace mocap::app
