@@ -15,8 +15,10 @@
 
 #include "acclaim/amc_parser.h"
 #include "acclaim/asf_parser.h"
+#include "anim/euler_export.h"
 #include "anim/forward_kinematics.h"
 #include "anim/sampling.h"
+#include "anim/time_map.h"
 
 namespace {
 
@@ -98,6 +100,73 @@ void BM_SampleAndForwardKinematics(benchmark::State& state) {
     state.SetItemsProcessed(state.iterations());
 }
 BENCHMARK(BM_SampleAndForwardKinematics);
+
+// Sampling alone (lerp/slerp per bone, two-dof projection), reported as bone-samples per second.
+void BM_SampleClip(benchmark::State& state) {
+    const Loaded& d = Data();
+    anim::LocalPose local(d.skeleton);
+    const double step = 0.37 / d.clip.fps();
+    double t = 0;
+    for (auto _ : state) {
+        anim::SampleClip(d.skeleton, d.clip, t, &local);
+        benchmark::DoNotOptimize(local.rotations.data());
+        t += step;
+        if (t > d.clip.duration()) t = 0;
+    }
+    state.SetItemsProcessed(state.iterations() * d.skeleton.num_bones());
+    state.SetLabel("items = bone-samples");
+}
+BENCHMARK(BM_SampleClip);
+
+// A 10-minute, 120 fps clip (the reference clip tiled to 72000 frames), warped at speed 0.9 to
+// 80000 output frames of Euler channel values: the compute of `warp` between parsing and writing.
+void BM_WarpTenMinuteClip(benchmark::State& state) {
+    const Loaded& d = Data();
+    constexpr int kFrames = 10 * 60 * 120;
+    anim::RawMotion tiled;
+    tiled.layout.offsets.resize(d.skeleton.num_bones());
+    int offset = 0;
+    for (int file_index = 0; file_index < d.skeleton.num_bones(); ++file_index) {
+        tiled.layout.offsets[file_index] = offset;
+        offset +=
+            static_cast<int>(d.skeleton.bone(d.skeleton.FromFileIndex(file_index)).dofs.size());
+    }
+    tiled.layout.channels_per_frame = offset;
+    tiled.num_frames = kFrames;
+    tiled.values.assign(static_cast<std::size_t>(kFrames) * offset, 0.0);
+    // Channel values from the clip's frames, via the exporter (the inverse of BuildClip).
+    anim::EulerExporter source(d.skeleton, tiled.layout, true);
+    anim::LocalPose pose(d.skeleton);
+    for (int f = 0; f < d.clip.num_frames(); ++f) {
+        d.clip.GetFrame(d.skeleton, f, &pose);
+        source.Append(pose);
+    }
+    const anim::RawMotion one = source.Take();
+    for (int f = 0; f < kFrames; ++f) {
+        const auto row = one.frame(f % one.num_frames);
+        std::copy(row.begin(), row.end(),
+                  tiled.values.begin() + static_cast<std::size_t>(f) * offset);
+    }
+    auto clip = anim::BuildClip(d.skeleton, tiled);
+    if (!clip) {
+        state.SkipWithError("BuildClip failed");
+        return;
+    }
+    const anim::WarpStep speed{anim::WarpStep::Kind::kSpeed, 0.9};
+    auto map = anim::TimeMap::Build({&speed, 1}, clip->duration(), clip->fps(), clip->fps());
+    const int out_frames = map->FrameCount(clip->fps());
+    for (auto _ : state) {
+        anim::EulerExporter exporter(d.skeleton, tiled.layout, true);
+        for (int k = 0; k < out_frames; ++k) {
+            anim::SampleClip(d.skeleton, *clip, map->Map(k / clip->fps()), &pose);
+            exporter.Append(pose);
+        }
+        benchmark::DoNotOptimize(exporter.Take().values.data());
+    }
+    state.counters["output_frames"] = out_frames;
+    state.SetItemsProcessed(state.iterations() * out_frames);
+}
+BENCHMARK(BM_WarpTenMinuteClip)->Unit(benchmark::kMillisecond)->Iterations(3);
 
 }  // namespace
 

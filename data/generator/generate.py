@@ -925,13 +925,15 @@ RUN_PELVIS_TILT = 4.0
 # root height: lowest at mid-stance, highest in mid-flight (period = one step)
 RUN_Y_MEAN, RUN_Y_AMP = 0.945, 0.025
 # heel-up angle (deg) of a stance foot over its stance, frame 0 = touchdown
-RUN_PITCH = EasedSpline([(0, -4), (4, 0), (11, 0), (16, 8), (20, 24), (24, 50)])
+RUN_PITCH = EasedSpline([(0, -4), (4, 0), (10, 0), (15, 6), (19, 20), (24, 50)])
+RUN_TIP = 3                # last contact frames pivot over the toe tip ...
+RUN_TIP_ANGLE = 30.0       # ... lifting the ball of the foot by this angle
 # Swing keys of the left leg (frames after its touchdown), between the IK
 # solutions at toe-off and touchdown: femur rx (-hip flexion), tibia rx
 # (knee flexion), foot rx (+ plantarflexion).
-RUN_SW_FEMUR_RX = [(32, 0), (40, -14), (48, -32), (56, -44), (64, -47), (71, -40)]
-RUN_SW_KNEE = [(32, 45), (40, 86), (48, 110), (56, 106), (63, 75), (70, 30)]
-RUN_SW_ANKLE = [(32, 20), (40, 12), (52, 0), (64, -6), (72, -4)]
+RUN_SW_FEMUR_RX = [(30, 3), (38, -10), (46, -27), (54, -41), (62, -47), (71, -40)]
+RUN_SW_KNEE = [(30, 62), (38, 92), (46, 110), (54, 106), (62, 78), (70, 30)]
+RUN_SW_ANKLE = [(30, 20), (40, 12), (52, 0), (64, -6), (72, -4)]
 
 
 def _run_root(k):
@@ -996,13 +998,23 @@ def make_run(sk):
             for j in range(S):
                 pose = uppers[(j + off) % n]
                 r = pose["root"]
-                ball = (sgn * RUN_FOOT_X, FLOOR_EPS, RUN_TD_Z - v * j)
                 pitch = RUN_PITCH(j)
+                jb = S - RUN_TIP - 1     # last frame with the ball of the foot down
+                # (root-relative: a planted point moves back at the running speed)
+                ball = (sgn * RUN_FOOT_X, FLOOR_EPS, RUN_TD_Z - v * j)
+                toes[j] = -max(0.0, pitch)
+                if j > jb:
+                    # push off over the toe tip: it stays put, the ball rises
+                    th = RUN_TIP_ANGLE * (j - jb) / float(RUN_TIP)
+                    L = vlen(sk.by_name[side + "toes"].vec)
+                    Ry = roty(sgn * RUN_YAW)
+                    tip = vadd(ball, mvec(Ry, (0.0, 0.0, L)))
+                    ball = vadd(tip, mvec(Ry, (0.0, L * math.sin(rad(th)), -L * math.cos(rad(th)))))
+                    toes[j] = th - pitch
                 ankle, Gf = foot_target(sk, side, ball, sgn * RUN_YAW, pitch)
                 q0, err = leg_ik(sk, side, euler_xyz(r[3], r[4], r[5]), (r[0], r[1], r[2]),
                                  ankle, Gf, q0)
                 q[j] = q0
-                toes[j] = -max(0.0, pitch)
                 if rep == 1:
                     worst = max(worst, err)
             q0 = q[0]
@@ -1033,8 +1045,8 @@ def make_run(sk):
             relaxed = 4.0 * smoothstep(S + 4, S + 16, j) * (1.0 - smoothstep(n - 16, n - 4, j))
             # the toes may point down only as far as the ball's height allows
             # (and relax at most 5 degrees per frame)
-            toes[j] = min(relaxed, toes[j - 1] + 5.0, toes_for_tip_height(
-                sk, side, G, P, 0.2 * P[side + "foot"][1] + 0.8 * FLOOR_EPS))
+            need = min(0.5 * P[side + "foot"][1], 0.004 * (j - S + 1)) + FLOOR_EPS
+            toes[j] = min(relaxed, toes[j - 1] + 5.0, toes_for_tip_height(sk, side, G, P, need))
     frames = []
     for k in range(RUN_CYCLES * n):
         f = copy_pose(uppers[k % n])
@@ -1088,12 +1100,16 @@ THROW_ROOT = _tracks([
     (0.50, 0.00, 1.000, 0.00, 0, 0, 0),
     (0.90, -0.01, 0.975, 0.00, 2, -35, 0),
     (1.25, 0.00, 0.960, 0.03, 0, -50, 0),
-    (1.50, -0.01, 0.935, 0.16, -3, -50, 0),
-    (1.72, -0.02, 0.905, 0.36, -3, -32, -2),     # left foot lands
-    (1.79, 0.00, 0.900, 0.40, 0, 0, -3),
-    (1.90, 0.02, 0.895, 0.45, 5, 12, -3),
-    (2.20, 0.03, 0.875, 0.53, 10, 30, 0),
-    (2.50, 0.00, 0.900, 0.58, 8, 20, 0),
+    (1.50, -0.01, 0.935, 0.16, -3, -48, 0),
+    (1.65, None, None, None, None, -38, None),
+    (1.72, -0.02, 0.905, 0.36, -3, None, -2),    # left foot lands
+    (1.75, None, None, None, None, -18, None),
+    (1.79, 0.00, 0.900, 0.40, 0, None, -3),
+    (RELEASE_T, None, None, None, None, 2, None),
+    (1.90, 0.02, 0.895, 0.45, 5, None, -3),
+    (1.95, None, None, None, None, 16, None),
+    (2.20, 0.03, 0.875, 0.53, 10, 25, 0),
+    (2.50, 0.00, 0.900, 0.58, 8, 16, 0),
     (2.90, -0.03, 0.950, 0.64, 3, 0, 0),
     (3.40, -0.04, 0.995, 0.65, 0, -8, 0),
     (3.90, -0.04, 1.000, 0.65, 0, -8, 0),
@@ -1101,9 +1117,9 @@ THROW_ROOT = _tracks([
 # spine total: flexion (+ forward), twist (+ left), side bend (+ right)
 THROW_SPINE = _tracks([
     (0.00, 2, 0, 0), (0.50, 2, 0, 0), (0.90, 0, -15, 3), (1.25, -3, -25, 5),
-    (1.50, -6, -30, 8), (1.72, -8, -30, 6), (1.79, 4, -5, -12), (1.88, 10, 8, -20),
-    (2.00, 24, 16, -18), (2.25, 40, 15, -10), (2.60, 25, 5, -3), (3.20, 5, 0, 0),
-    (3.80, 2, 0, 0)])
+    (1.50, -6, -30, 8), (1.65, -8, -30, 6), (1.75, -3, -18, -4), (RELEASE_T, 8, 4, -16),
+    (1.95, 20, 14, -20), (2.10, 32, 16, -15), (2.25, 40, 15, -10), (2.60, 25, 5, -3),
+    (3.20, 5, 0, 0), (3.80, 2, 0, 0)])
 # head in the world: yaw, pitch (+ looking down)
 THROW_HEAD = _tracks([
     (0.00, 0, 3), (0.50, 0, 3), (1.20, -10, -3), (1.72, -5, -5), (2.00, 5, 5),
@@ -1121,10 +1137,10 @@ THROW_CLAV = _tracks([
 THROW_RARM = _tracks([
     (0.00, 0, 8, 0, 12), (0.50, 0, 8, 0, 12), (0.85, -75, 30, -10, 20),
     (1.15, -45, 65, 20, 50), (1.45, -25, 88, 70, 85), (1.70, -20, 92, 110, 92),
-    (RELEASE_T - 0.06, -3.6, 105.7, 156.9, 104.4),
-    (RELEASE_T, (0, 121), (105, -22), (130, -895), (85, -648)),
-    (RELEASE_T + 0.06, 3.6, 100, 103.1, 65.6),
-    (2.05, 50, 78, 30, 30), (2.30, 100, 55, -30, 35), (2.70, 80, 35, -20, 35),
+    (RELEASE_T - 0.06, 0.2, 101.6, 151.2, 103.4),
+    (RELEASE_T, (0, -7), (105, 113), (130, -705), (85, -613)),
+    (RELEASE_T + 0.06, 12, 101, 108.9, 66.6),
+    (2.05, 62, 75, 30, 30), (2.30, 100, 55, -30, 35), (2.70, 80, 35, -20, 35),
     (3.30, 10, 8, 0, 12), (3.80, 0, 8, 0, 12)])
 # right hand: wrist ry (pronation -), hand rx (+ flexion), hand rz, fingers rx
 THROW_RHAND = _tracks([
@@ -1141,8 +1157,8 @@ THROW_LFOOT = _tracks([
     (0.00, 0.10, 0.0, 0.13, 7, 0), (0.55, 0.10, 0.0, 0.13, 7, 0),
     (0.85, None, 0.0, None, -10, 15), (1.05, 0.10, 0.0, 0.13, -20, 25),
     (1.30, 0.02, 0.20, 0.10, -35, 35), (1.50, 0.05, 0.14, 0.50, -25, 15),
-    (1.60, None, None, None, None, -8), (1.66, 0.06, 0.03, 0.80, -18, None),
-    (1.72, 0.06, 0.0, 0.82, -15, 0)])
+    (1.60, None, None, None, None, -8), (1.66, 0.06, 0.03, 0.80, -10, None),
+    (1.72, 0.06, 0.0, 0.82, -8, 0)])
 THROW_RFOOT = _tracks([
     (0.00, -0.10, 0.0, 0.13, -7, 0), (0.60, -0.10, 0.0, 0.13, -7, 0),
     (0.85, None, None, None, None, 12), (1.10, None, None, None, -35, None),
@@ -1153,6 +1169,12 @@ THROW_RFOOT = _tracks([
     (2.90, -0.14, 0.0, 0.78, -10, 0)])
 THROW_LFOOT_DOWN = [(0.0, 1.10), (1.72, 99.0)]   # intervals with the ball on the floor
 THROW_RFOOT_DOWN = [(0.0, 2.30), (2.90, 99.0)]
+# In the air the foot is placed by position only with relaxed angles:
+# femur twist (ry), foot rx (+ plantarflexed), foot rz; blended with the full
+# foot-orientation solution over THROW_BLEND s after lift-off / before landing.
+THROW_LSWING = _tracks([(1.10, 0, 15, 0), (1.40, 5, 20, 0), (1.72, 10, 5, 0)])
+THROW_RSWING = _tracks([(2.30, 0, 25, 0), (2.60, 0, 15, 0), (2.90, 0, 0, 0)])
+THROW_BLEND = 0.12
 
 
 def _on_floor(intervals, t):
@@ -1187,16 +1209,21 @@ def _throw_frame(sk, t, state):
     p, e, r, el = [c(t) for c in THROW_LARM]
     set_arm(sk, pose, "l", G["thorax"], arm_swing_twist("l", p, e, r), el, prev)
     targets = {}
-    for side, tr, down in (("l", THROW_LFOOT, THROW_LFOOT_DOWN), ("r", THROW_RFOOT, THROW_RFOOT_DOWN)):
+    for side, tr, down, sw in (("l", THROW_LFOOT, THROW_LFOOT_DOWN, THROW_LSWING),
+                               ("r", THROW_RFOOT, THROW_RFOOT_DOWN, THROW_RSWING)):
         bx, by, bz, fyaw, fpitch = [c(t) for c in tr]
         ball = (bx, by + FLOOR_EPS, bz)
         ankle, Gf = foot_target(sk, side, ball, fyaw, fpitch)
         if _on_floor(down, t):
             toes = -max(0.0, fpitch)
+            w = 1.0
         else:
             toes = None
-        targets[side] = {"ankle": ankle, "Gf": Gf, "ball": ball, "w_full": 1.0,
-                         "free_q": [0.0, 0.0, 0.0], "toes": 0.0 if toes is None else toes}
+            a = max(e for s, e in down if e <= t)
+            b = min(s for s, e in down if s >= t)
+            w = max(1.0 - smoothstep(a, a + THROW_BLEND, t), smoothstep(b - THROW_BLEND, b, t))
+        targets[side] = {"ankle": ankle, "Gf": Gf, "ball": ball, "w_full": w,
+                         "free_q": [c(t) for c in sw], "toes": 0.0 if toes is None else toes}
         state.setdefault("toes_air", {})[side] = toes is None
     err = solve_legs(sk, pose, targets, state)
     # toes in the air: relaxed but kept above the floor

@@ -1,7 +1,38 @@
 // Copyright (c) 2026 mocap-render authors. MIT licence.
 #include "anim/euler_export.h"
 
+#include <cmath>
+
 namespace mocap::anim {
+namespace {
+
+// Euler angles (radians, by axis) for a rotation that turns only about the axes in `mask`,
+// nearest `near` if given, else each in (-pi, pi] (principal for three axes). One and two axes
+// have closed forms; three use the general decomposition.
+math::Vec3 ToAngles(const math::Quat& q, math::RotationOrder order, std::uint8_t mask,
+                    const math::Vec3* near) {
+    math::Vec3 angles = math::Vec3::Zero();
+    int free[3];
+    int count = 0;
+    for (int axis : math::AxesOf(order)) {
+        if (mask & (1u << axis)) free[count++] = axis;
+    }
+    if (count == 3) return math::ChooseEuler(q, order, mask, near);
+    if (count == 1) {
+        angles[free[0]] = 2.0 * std::atan2(q.vec()[free[0]], q.w());
+    } else if (count == 2) {
+        const math::TwoAxisAngles two = math::NearestTwoAxisAngles(q, free[0], free[1]);
+        angles[free[0]] = two.first;
+        angles[free[1]] = two.second;
+    }
+    for (int i = 0; i < count; ++i) {
+        const int a = free[i];
+        angles[a] = math::NearestEquivalentAngle(angles[a], near ? (*near)[a] : 0.0);
+    }
+    return angles;
+}
+
+}  // namespace
 
 EulerExporter::EulerExporter(const Skeleton& skeleton, ChannelLayout layout, bool degrees)
     : skeleton_(skeleton), previous_angles_(skeleton.num_bones(), math::Vec3::Zero()) {
@@ -30,8 +61,8 @@ void EulerExporter::Append(const LocalPose& pose, std::span<const double> refere
         }
         const bool follow = has_previous_ || seed;
         const math::Vec3 angles =
-            math::ChooseEuler(pose.rotations[b], info.order, skeleton_.rotation_axes()[b],
-                              follow ? &previous_angles_[b] : nullptr);
+            ToAngles(pose.rotations[b], info.order, skeleton_.rotation_axes()[b],
+                     follow ? &previous_angles_[b] : nullptr);
         previous_angles_[b] = angles;
         const math::Vec3& t = pose.translations[b];
         for (std::size_t c = 0; c < info.dofs.size(); ++c) {

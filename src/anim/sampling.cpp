@@ -54,12 +54,20 @@ math::Quat ProjectToRotationAxes(const math::Quat& q, std::uint8_t axes_mask,
                                  math::RotationOrder order) {
     if (axes_mask == 0) return math::Quat::Identity();
     if (axes_mask == 7) return q;
-    // The Euler solution with the smaller turn about the missing axes, which are then dropped.
-    math::Vec3 best = math::ChooseEuler(q, order, axes_mask, nullptr);
-    for (int a = 0; a < 3; ++a) {
-        if (!(axes_mask & (1u << a))) best[a] = 0.0;
+    int free[3];
+    int count = 0;
+    for (int axis : math::AxesOf(order)) {
+        if (axes_mask & (1u << axis)) free[count++] = axis;
     }
-    return math::EulerToQuaternion(best, order);
+    if (count == 1) {
+        // The twist about the one free axis (the swing-twist decomposition's twist).
+        math::Quat twist(q.w(), 0, 0, 0);
+        twist.vec()[free[0]] = q.vec()[free[0]];
+        const double norm = twist.norm();
+        return norm > 0 ? math::Quat(twist.coeffs() / norm) : math::Quat::Identity();
+    }
+    // Two axes, in application order: the nearest rotation of that form, in closed form.
+    return math::TwoAxisRotation(math::NearestTwoAxisAngles(q, free[0], free[1]), free[0], free[1]);
 }
 
 int CountOutputFrames(const Clip& clip, double output_fps) {

@@ -9,8 +9,8 @@
 // A bone can only turn about the axes it has dofs for. For one or three rotation dofs slerp stays
 // in that set; for two (e.g. CMU's `rx rz` feet) the slerp of two such rotations can gain a small
 // turn about the third axis (second order in the frame-to-frame change), so the result is
-// projected back: decomposed in the bone's order, the third angle dropped. A sampled pose is
-// therefore always one an AMC file can hold, and exporting it loses nothing.
+// projected back onto the nearest rotation about the bone's two axes (math::NearestTwoAxisAngles).
+// A sampled pose is therefore always one an AMC file can hold, and exporting it loses nothing.
 #pragma once
 
 #include "anim/clip.h"

@@ -115,6 +115,50 @@ Vec3 ChooseEuler(const Quat& q, RotationOrder order, std::uint8_t free_axes, con
     return std::abs(wrapped[0][middle]) <= kPi / 2 + 1e-12 ? wrapped[0] : wrapped[1];
 }
 
+namespace {
+
+// Quaternion vector component i (0 = x, 1 = y, 2 = z).
+double Component(const Quat& q, int axis) { return q.vec()[axis]; }
+
+// +1 when (second, first, third) is a cyclic order of (x, y, z): then e_second * e_first =
+// +e_third as quaternion units; -1 otherwise.
+double CrossSign(int first_axis, int second_axis) {
+    return (second_axis + 1) % 3 == first_axis ? 1.0 : -1.0;
+}
+
+}  // namespace
+
+TwoAxisAngles NearestTwoAxisAngles(const Quat& q, int first_axis, int second_axis) {
+    // q(a, b) = (cb + sb e_s)(ca + sa e_f) = cb ca + cb sa e_f + sb ca e_s + eps sb sa e_t, with
+    // half angles a, b and e_s e_f = eps e_t. Its dot with q is cb (X.u) + sb (Y.u) for
+    // u = (ca, sa), X = (w, q_f), Y = (q_s, eps q_t); maximised by u along the principal
+    // eigenvector of X X^T + Y Y^T, then tan b = (Y.u) / (X.u).
+    const int third_axis = 3 - first_axis - second_axis;
+    const double eps = CrossSign(first_axis, second_axis);
+    const double x0 = q.w(), x1 = Component(q, first_axis);
+    const double y0 = Component(q, second_axis), y1 = eps * Component(q, third_axis);
+    const double m00 = x0 * x0 + y0 * y0;
+    const double m11 = x1 * x1 + y1 * y1;
+    const double m01 = x0 * x1 + y0 * y1;
+    const double half_a = 0.5 * std::atan2(2.0 * m01, m00 - m11);
+    const double ca = std::cos(half_a), sa = std::sin(half_a);
+    const double half_b = std::atan2(y0 * ca + y1 * sa, x0 * ca + x1 * sa);
+    return {2.0 * half_a, 2.0 * half_b};
+}
+
+Quat TwoAxisRotation(const TwoAxisAngles& angles, int first_axis, int second_axis) {
+    const int third_axis = 3 - first_axis - second_axis;
+    const double eps = CrossSign(first_axis, second_axis);
+    const double ca = std::cos(0.5 * angles.first), sa = std::sin(0.5 * angles.first);
+    const double cb = std::cos(0.5 * angles.second), sb = std::sin(0.5 * angles.second);
+    Quat r;
+    r.w() = cb * ca;
+    r.vec()[first_axis] = cb * sa;
+    r.vec()[second_axis] = sb * ca;
+    r.vec()[third_axis] = eps * sb * sa;
+    return r;
+}
+
 Vec3 QuaternionToEulerPrincipal(const Quat& q, RotationOrder order) {
     return ChooseEuler(q, order, 7, nullptr);
 }

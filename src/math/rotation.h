@@ -60,6 +60,17 @@ Vec3 QuaternionToEulerPrincipal(const Quat& q, RotationOrder order);
 // one.
 Vec3 ChooseEuler(const Quat& q, RotationOrder order, std::uint8_t free_axes, const Vec3* near);
 
+// Rotations about two axes only: R = R_second(b) * R_first(a) (first applied first; the axes
+// differ). TwoAxisRotation finds the (a, b), in radians, whose rotation is nearest q (largest
+// |<q, q(a, b)>|, i.e. the smallest geodesic distance), in closed form: no Euler decomposition.
+// For q already of that form it returns q's own angles (modulo 2*pi).
+struct TwoAxisAngles {
+    double first = 0.0;   // about axis `first_axis`, radians
+    double second = 0.0;  // about axis `second_axis`, radians
+};
+TwoAxisAngles NearestTwoAxisAngles(const Quat& q, int first_axis, int second_axis);
+Quat TwoAxisRotation(const TwoAxisAngles& angles, int first_axis, int second_axis);
+
 // `angle` plus the multiple of 2*pi that brings it nearest `reference`.
 double NearestEquivalentAngle(double angle, double reference);
 

@@ -118,3 +118,49 @@ TEST(ChooseEuler, KeepsLockedAxesAtZero) {
 
 }  // namespace
 }  // namespace mocap::math
+
+namespace mocap::math {
+namespace {
+
+// Every pair of axes: a rotation of the two-axis form comes back with its own angles, and for a
+// perturbed rotation the closed form beats (or ties) a fine search over the angles.
+TEST(NearestTwoAxisAngles, RecoversAnglesAndIsNearest) {
+    std::mt19937 rng(99);
+    std::uniform_real_distribution<double> angle(-kPi, kPi);
+    std::normal_distribution<double> noise(0.0, 0.02);
+    for (int first = 0; first < 3; ++first) {
+        for (int second = 0; second < 3; ++second) {
+            if (first == second) continue;
+            for (int i = 0; i < 100; ++i) {
+                const double a = angle(rng), b = angle(rng);
+                Vec3 euler = Vec3::Zero();
+                euler[first] = a;
+                euler[second] = b;
+                // Build with the matrix path: R = R_second(b) R_first(a).
+                const Quat q = Quat(Eigen::AngleAxisd(b, Vec3::Unit(second))) *
+                               Quat(Eigen::AngleAxisd(a, Vec3::Unit(first)));
+                const TwoAxisAngles got = NearestTwoAxisAngles(q, first, second);
+                EXPECT_TRUE(testing::QuatNear(TwoAxisRotation(got, first, second), q, 1e-12));
+                EXPECT_NEAR(NearestEquivalentAngle(got.first, a), a, 1e-9);
+                EXPECT_NEAR(NearestEquivalentAngle(got.second, b), b, 1e-9);
+                // Off the two-axis set: no nearby angle pair does better.
+                const Quat off =
+                    (q * Quat(Eigen::AngleAxisd(noise(rng),
+                                                Vec3(noise(rng), noise(rng), 1).normalized())))
+                        .normalized();
+                const TwoAxisAngles p = NearestTwoAxisAngles(off, first, second);
+                const double best = std::abs(TwoAxisRotation(p, first, second).dot(off));
+                for (double da : {-1e-3, 0.0, 1e-3}) {
+                    for (double db : {-1e-3, 0.0, 1e-3}) {
+                        const double d = std::abs(
+                            TwoAxisRotation({p.first + da, p.second + db}, first, second).dot(off));
+                        EXPECT_LE(d, best + 1e-15);
+                    }
+                }
+            }
+        }
+    }
+}
+
+}  // namespace
+}  // namespace mocap::math
