@@ -152,7 +152,9 @@ void BM_WarpTenMinuteClip(benchmark::State& state) {
         state.SkipWithError("BuildClip failed");
         return;
     }
-    const anim::WarpStep speed{anim::WarpStep::Kind::kSpeed, 0.9};
+    anim::WarpStep speed;
+    speed.kind = anim::WarpStep::Kind::kSpeed;
+    speed.speed = 0.9;
     auto map = anim::TimeMap::Build({&speed, 1}, clip->duration(), clip->fps(), clip->fps());
     const int out_frames = map->FrameCount(clip->fps());
     for (auto _ : state) {

@@ -31,3 +31,15 @@ mocap_test(anim_test
     DEPS mocap_acclaim mocap_anim)
 mocap_test(app_test SOURCES app/frame_range_test.cpp app/cli_test.cpp DEPS mocap_app)
 add_dependencies(app_test mocap-render)
+
+# The demo data's generator (Python, stdlib only) is an independent FK implementation: the data
+# must equal its output, and the C++ joints must equal its joints.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+    target_compile_definitions(app_test PRIVATE MOCAP_PYTHON="${Python3_EXECUTABLE}")
+    add_test(NAME DataGenerator.ReproducesTheCommittedData
+             COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/data/check_generated.sh ${Python3_EXECUTABLE}
+                     ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/tmp/generated)
+else()
+    message(STATUS "python3 not found: the data generator checks are skipped (apt-get install python3)")
+endif()

@@ -86,10 +86,6 @@ def vdot(a, b):
     return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 
 
-def vcross(a, b):
-    return (a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0])
-
-
 def vlen(a):
     return math.sqrt(vdot(a, a))
 
@@ -360,7 +356,6 @@ def parse_asf(text):
     cur = None
     parents = {}
     lines = text.replace("\r", "").split("\n")
-    in_limits = False
     for raw in lines:
         line = raw.split("#", 1)[0].strip()
         if not line:
@@ -387,7 +382,6 @@ def parse_asf(text):
                 cur = Bone()
                 cur.dofs = []
                 cur.axis = (0.0, 0.0, 0.0)
-                in_limits = False
             elif key == "end":
                 sk.bones.append(cur)
                 sk.by_name[cur.name] = cur
@@ -524,41 +518,6 @@ def hermite(p0, m0, p1, m1, u):
     u3 = u2 * u
     return ((2 * u3 - 3 * u2 + 1) * p0 + (u3 - 2 * u2 + u) * m0
             + (-2 * u3 + 3 * u2) * p1 + (u3 - u2) * m1)
-
-
-class PeriodicCurve(object):
-    """Periodic Catmull-Rom (cardinal) spline through (phase, value) keys,
-    phase in [0, 1)."""
-
-    def __init__(self, keys):
-        self.keys = sorted(keys)
-        n = len(self.keys)
-        self.tan = []
-        for i in range(n):
-            t0, v0 = self.keys[i - 1]
-            t1, v1 = self.keys[(i + 1) % n]
-            if i == 0:
-                t0 -= 1.0
-            if i == n - 1:
-                t1 += 1.0
-            self.tan.append((v1 - v0) / (t1 - t0))
-
-    def __call__(self, ph):
-        ph = ph % 1.0
-        ks = self.keys
-        n = len(ks)
-        for i in range(n):
-            ta = ks[i][0]
-            tb = ks[(i + 1) % n][0] + (1.0 if i == n - 1 else 0.0)
-            p = ph
-            if i == n - 1 and ph < ks[0][0]:
-                p += 1.0
-            if ta <= p < tb or (i == n - 1):
-                h = tb - ta
-                u = (p - ta) / h
-                return hermite(ks[i][1], self.tan[i] * h, ks[(i + 1) % n][1],
-                               self.tan[(i + 1) % n] * h, u)
-        raise AssertionError
 
 
 class EasedSpline(object):
@@ -789,9 +748,6 @@ def amc_text(sk, frames, comments=()):
 # ----------------------------------------------------------------------------
 # Foot contact helpers
 # ----------------------------------------------------------------------------
-
-CONTACT_BONES = {"l": ("lfoot", "ltoes"), "r": ("rfoot", "rtoes")}
-
 
 def foot_pitch(sk, G, side):
     """Heel-up angle of a foot in degrees (0 = flat, like the rest pose)."""
@@ -1072,7 +1028,6 @@ def make_run(sk):
 
 THROW_FRAMES = 540          # 4.5 s
 RELEASE_T = 221 / 120.0     # intended release (source frame 221)
-S_ = None                   # marks a key whose slope is chosen automatically
 
 
 def _tracks(rows):
@@ -1144,7 +1099,7 @@ THROW_RARM = _tracks([
     (3.30, 10, 8, 0, 12), (3.80, 0, 8, 0, 12)])
 # right hand: wrist ry (pronation -), hand rx (+ flexion), hand rz, fingers rx
 THROW_RHAND = _tracks([
-    (0.00, 0, 5, 0, 35), (1.45, 0, -25, 0, 35), (1.83, 0, -40, 0, 35),
+    (0.00, 0, 5, 0, 35), (0.50, 0, 5, 0, 35), (1.45, 0, -25, 0, 35), (1.83, 0, -40, 0, 35),
     (1.92, -20, 10, 0, 30), (2.05, -50, 35, 0, 25), (2.60, -20, 15, 0, 30),
     (3.40, 0, 5, 0, 30)])
 # left arm relative to the thorax: plane, elevation, external rotation, elbow
@@ -1345,9 +1300,9 @@ def main(argv=None):
     print("wrote skeleton.asf, run.amc (%d frames), throw.amc (%d frames) to %s"
           % (len(run), len(throw), args.out))
     print("run: %.2f m/s, leg IK residual %.2g m" % (run_info["speed"], run_info["ik_residual"]))
-    print("throw: leg IK residual %.2g m; release at source frame %d (1-based), hand %.2f m/s, "
-          "%.1f deg above horizontal, velocity (%.2f, %.2f, %.2f)"
-          % (throw_info["ik_residual"], rel, speed, elev, vel[0], vel[1], vel[2]))
+    print("throw: leg IK residual %.2g m; release at source frame %d (0-based), hand %.2f m/s, "
+          "%.1f deg above horizontal, velocity (%.2f, %.2f, %.2f) m/s"
+          % (throw_info["ik_residual"], rel - 1, speed, elev, vel[0], vel[1], vel[2]))
     return 0
 
 

@@ -5,8 +5,11 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <array>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -176,6 +179,53 @@ TEST(Cli, OutputIsAtomicAndNeverOverwritesAnInput) {
     int entries = 0;
     for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir)) ++entries;
     EXPECT_EQ(entries, 3);
+}
+
+// The demo clips' joints from mocap-render equal those of the independent FK in
+// data/generator/generate.py (which reads the written files back). Directions there are used as
+// written (unit to about 1e-6); here they are normalised, hence the 2e-6 m tolerance.
+TEST(Cli, DemoJointsMatchTheGeneratorsIndependentFk) {
+#ifndef MOCAP_PYTHON
+    GTEST_SKIP() << "python3 not found at configure time";
+#else
+    const std::string dir = testing::ScratchDir("cli_generator_fk");
+    const std::string data = testing::DataDir();
+    for (const char* clip : {"run", "throw"}) {
+        const std::string frames = "0,100,221,400";
+        const std::string py = std::string("'") + MOCAP_PYTHON + "' '" + data +
+                               "/generator/generate.py' --joints " + frames + " --clip " + clip +
+                               " > '" + dir + "/expected.csv'";
+        ASSERT_EQ(std::system(py.c_str()), 0) << py;
+        const auto expected = Lines(Slurp(dir + "/expected.csv"));
+        const RunResult r = RunCli(
+            "joints '" + data + "/skeleton.asf' '" + data + "/" + clip + ".amc' --precision 9",
+            dir);
+        ASSERT_EQ(r.exit_code, 0) << r.err;
+        std::map<std::string, std::array<double, 3> > ours;
+        for (const std::string& line : Lines(r.out)) {
+            const auto c1 = line.find(',');
+            const auto c2 = line.find(',', c1 + 1);
+            if (c1 == std::string::npos || line[0] == 'f') continue;
+            std::array<double, 3> p{};
+            std::sscanf(line.c_str() + c2 + 1, "%lf,%lf,%lf", &p[0], &p[1], &p[2]);
+            ours[line.substr(0, c2)] = p;
+        }
+        ASSERT_GT(expected.size(), 4u * 31);
+        int compared = 0;
+        for (std::size_t i = 1; i < expected.size(); ++i) {
+            const std::string& line = expected[i];
+            const auto c2 = line.find(',', line.find(',') + 1);
+            std::array<double, 3> p{};
+            std::sscanf(line.c_str() + c2 + 1, "%lf,%lf,%lf", &p[0], &p[1], &p[2]);
+            const auto it = ours.find(line.substr(0, c2));
+            ASSERT_NE(it, ours.end()) << line;
+            for (int k = 0; k < 3; ++k)
+                EXPECT_NEAR(it->second[k], p[k], 2e-6) << clip << " " << line;
+            ++compared;
+        }
+        EXPECT_EQ(compared, 4 * 31) << clip;
+    }
+#endif
 }
 
 TEST(Cli, WarpWritesAnAmcThatReadsBack) {
