@@ -13,10 +13,16 @@ option(MOCAP_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(MOCAP_BUILD_BENCHMARKS "Build the Google Benchmark programs in bench/" ON)
 option(MOCAP_WERROR "Treat compiler warnings as errors" OFF)
 option(MOCAP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(MOCAP_BUILD_FUZZERS "Build the libFuzzer targets (clang; implies MOCAP_SANITIZE)" OFF)
+if(MOCAP_BUILD_FUZZERS)
+    set(MOCAP_SANITIZE ON)
+    # Every library gets coverage instrumentation for the fuzzer.
+    add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 message(STATUS "mocap-render options: MOCAP_BUILD_TESTS=${MOCAP_BUILD_TESTS} "
                "MOCAP_BUILD_BENCHMARKS=${MOCAP_BUILD_BENCHMARKS} MOCAP_WERROR=${MOCAP_WERROR} "
-               "MOCAP_SANITIZE=${MOCAP_SANITIZE}")
+               "MOCAP_SANITIZE=${MOCAP_SANITIZE} MOCAP_BUILD_FUZZERS=${MOCAP_BUILD_FUZZERS}")
 
 include(cmake/MocapDependencies.cmake)
 
@@ -41,4 +47,7 @@ if(MOCAP_BUILD_TESTS)
 endif()
 if(MOCAP_BUILD_BENCHMARKS)
     add_subdirectory(bench)
+endif()
+if(MOCAP_BUILD_FUZZERS)
+    add_subdirectory(tests/fuzz)
 endif()
