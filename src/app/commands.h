@@ -11,6 +11,7 @@
 #include "app/actor_loader.h"
 #include "app/frame_range.h"
 #include "app/warp_options.h"
+#include "scene/camera.h"
 
 namespace mocap::app {
 
@@ -48,6 +49,32 @@ struct WarpCommandOptions {
                        // at the rate its readers assume
     std::string output_path;
 };
+
+struct RenderCommandOptions {
+    std::string asf_path;
+    std::string amc_path;
+    LoadOptions load;
+    WarpOptions warp;          // default output rate 30 fps
+    FrameRange frames;         // output frames, half-open
+    std::optional<int> still;  // --frame K: one frame
+    std::string output_path;   // a frame pattern (frames/%04d.png) or, for one frame, a file
+    int width = 1280;
+    int height = 720;
+    int msaa = 4;
+    int shadow_map_size = 1024;
+    std::string gl_backend = "osmesa";
+    std::string sky = "day";
+    scene::CameraRig camera;
+    bool ball = true;
+    std::string ball_bone = "rfingers";
+    double ball_radius_m = 0.11;
+    std::string shader_dir;
+    bool verbose = false;
+};
+
+// Renders output frames to image files (OpenImageIO); file frame numbers are absolute output
+// frame numbers, so ranges rendered apart form one sequence.
+core::Expected<void> RunRender(const RenderCommandOptions& options, std::FILE* log);
 
 // Writes the warped motion as AMC (see acclaim/amc_writer.h); prints a one-line summary to
 // `log` unless quiet.

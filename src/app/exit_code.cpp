@@ -11,6 +11,8 @@ ExitCode ExitCodeFor(core::ErrorKind kind) {
             return ExitCode::kInput;
         case core::ErrorKind::kOutput:
             return ExitCode::kOutput;
+        case core::ErrorKind::kGl:
+            return ExitCode::kGl;
         case core::ErrorKind::kInternal:
             return ExitCode::kInternal;
     }

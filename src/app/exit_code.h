@@ -12,6 +12,7 @@ enum class ExitCode : int {
     kUsage = 2,      // bad command line (unknown flag, bad value, missing argument)
     kInput = 3,      // an input file is missing, unreadable or malformed
     kOutput = 4,     // an output could not be written (nothing is left under its name)
+    kGl = 5,         // no OpenGL context could be made, or rendering failed
     kInternal = 70,  // a bug: please report it
 };
 

@@ -94,6 +94,63 @@ int main(int argc, char** argv) {
     AddLoadOptions(warp_cmd, &warp.load, &warp_scale);
     warp_flags.AddTo(warp_cmd);
 
+    // render
+    mocap::app::RenderCommandOptions render;
+    mocap::app::WarpFlags render_warp;
+    double render_scale = 0;
+    std::string render_frames;
+    std::string camera_kind = "fit";
+    int still = -1;
+    CLI::App* render_cmd = app.add_subcommand(
+        "render", "Render the motion offscreen (OpenGL 4.5 core on OSMesa) to image files");
+    render_cmd->add_option("skeleton", render.asf_path, "ASF skeleton file")->required();
+    render_cmd->add_option("motion", render.amc_path, "AMC motion file")->required();
+    render_cmd
+        ->add_option("-o,--output", render.output_path,
+                     "Output: a frame pattern (frames/%04d.png, frames/####.png) or one "
+                     "file with --frame; format from the extension (png jpg tif exr)")
+        ->required();
+    AddLoadOptions(render_cmd, &render.load, &render_scale);
+    render_cmd->add_option("--frame", still, "Render only output frame K (0-based)");
+    render_cmd->add_option("--frames", render_frames, "Output frames A:B, half-open, 0-based");
+    render_cmd->add_option("--width", render.width, "Image width in pixels")->capture_default_str();
+    render_cmd->add_option("--height", render.height, "Image height in pixels")
+        ->capture_default_str();
+    render_cmd->add_option("--msaa", render.msaa, "Antialiasing samples (1 = off)")
+        ->capture_default_str();
+    render_cmd
+        ->add_option("--shadow-map", render.shadow_map_size,
+                     "Shadow map size in texels (fitted to the actors)")
+        ->check(CLI::Range(64, 8192))
+        ->capture_default_str();
+    render_cmd->add_option("--sky", render.sky, "Sky: day, dusk or studio")->capture_default_str();
+    render_cmd->add_option("--camera", camera_kind, "Camera rig: fit, orbit, follow or lookat")
+        ->check(CLI::IsMember({"fit", "orbit", "follow", "lookat"}))
+        ->capture_default_str();
+    render_cmd
+        ->add_option("--azimuth", render.camera.azimuth_deg,
+                     "Camera azimuth in degrees from +z (where the actor faces) toward +x")
+        ->capture_default_str();
+    render_cmd
+        ->add_option("--elevation", render.camera.elevation_deg,
+                     "Camera elevation in degrees above the floor")
+        ->capture_default_str();
+    render_cmd->add_option("--fov", render.camera.fov_y_deg, "Vertical field of view in degrees")
+        ->check(CLI::Range(5.0, 120.0))
+        ->capture_default_str();
+    double distance = 0;
+    render_cmd->add_option("--distance", distance, "Camera distance in metres (orbit, follow)")
+        ->check(CLI::PositiveNumber);
+    render_cmd->add_flag("!--no-ball", render.ball, "Do not draw the ball");
+    render_cmd->add_option("--ball-bone", render.ball_bone, "Bone holding the ball")
+        ->capture_default_str();
+    render_cmd->add_option("--gl", render.gl_backend, "OpenGL backend: osmesa, egl or auto")
+        ->capture_default_str();
+    render_cmd->add_option("--shader-dir", render.shader_dir,
+                           "Load GLSL from this folder instead of the embedded copies");
+    render_cmd->add_flag("-v,--verbose", render.verbose, "Report the GL renderer and version");
+    render_warp.AddTo(render_cmd);
+
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {
@@ -123,6 +180,24 @@ int main(int argc, char** argv) {
         joints.format = joints_format == "json" ? mocap::app::JointsOptions::Format::kJson
                                                 : mocap::app::JointsOptions::Format::kCsv;
         result = mocap::app::RunJoints(joints);
+    } else if (render_cmd->parsed()) {
+        if (render_cmd->count("--scale")) render.load.scale = render_scale;
+        if (render_cmd->count("--distance")) render.camera.distance_m = distance;
+        if (render_cmd->count("--frame")) render.still = still;
+        if (!render_frames.empty()) {
+            auto range = mocap::app::ParseFrameRange(render_frames);
+            if (!range) return Fail(ExitCode::kUsage, range.error().ToString());
+            render.frames = *range;
+        }
+        using Kind = mocap::scene::CameraRig::Kind;
+        render.camera.kind = camera_kind == "orbit"    ? Kind::kOrbit
+                             : camera_kind == "follow" ? Kind::kFollow
+                             : camera_kind == "lookat" ? Kind::kLookAt
+                                                       : Kind::kFit;
+        auto warp_options = render_warp.Collect();
+        if (!warp_options) return Fail(ExitCode::kUsage, warp_options.error().ToString());
+        render.warp = std::move(*warp_options);
+        result = mocap::app::RunRender(render, stderr);
     } else if (warp_cmd->parsed()) {
         if (warp_cmd->count("--scale")) warp.load.scale = warp_scale;
         auto warp_options = warp_flags.Collect();

@@ -24,6 +24,7 @@ enum class ErrorKind {
     kUsage,     // bad command line: unknown flag, bad value, conflicting options
     kInput,     // an input file is missing, unreadable or malformed
     kOutput,    // an output could not be written
+    kGl,        // no OpenGL context, or the GL failed (shader compile, framebuffer, GL error)
     kInternal,  // a bug or an impossible state reached; should never be seen
 };
 

@@ -1,0 +1,16 @@
+# Writes OUTPUT, a C++ file holding every GLSL file given in SHADERS (a ;-list) as a string, so
+# an installed binary needs no shader files. Run as: cmake -DOUTPUT=... -DSHADERS=a|b|c -P this.
+set(body "// Generated from shaders/ by cmake/EmbedShaders.cmake. Do not edit.\n")
+string(APPEND body "#include \"render/shader_library.h\"\n\nnamespace mocap::render {\n\n")
+string(APPEND body "const EmbeddedShader kEmbeddedShaders[] = {\n")
+string(REPLACE "|" ";" SHADERS "${SHADERS}")
+foreach(path ${SHADERS})
+    get_filename_component(name "${path}" NAME)
+    file(READ "${path}" text)
+    string(APPEND body "    {\"${name}\", R\"mocap_glsl(${text})mocap_glsl\"},\n")
+endforeach()
+string(APPEND body "};\nconst int kNumEmbeddedShaders = sizeof(kEmbeddedShaders) / sizeof(kEmbeddedShaders[0]);\n")
+string(APPEND body "\n}  // namespace mocap::render\n")
+file(WRITE "${OUTPUT}.tmp" "${body}")
+file(COPY_FILE "${OUTPUT}.tmp" "${OUTPUT}" ONLY_IF_DIFFERENT)
+file(REMOVE "${OUTPUT}.tmp")

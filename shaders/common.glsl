@@ -1,0 +1,43 @@
+// Shared by the lit programs. Linear lighting; the framebuffer encodes sRGB on write.
+// Included by the renderer before each lit fragment shader.
+
+uniform vec3 u_sun_dir;          // unit vector toward the sun (world)
+uniform vec3 u_sun_color;        // linear radiance scale
+uniform vec3 u_sky_color;        // hemisphere ambient from above (linear)
+uniform vec3 u_ground_color;     // hemisphere ambient from below (linear)
+uniform vec3 u_eye;              // camera position (world, metres)
+uniform mat4 u_light_vp;         // world -> light clip space of the shadow map
+uniform vec4 u_shadow_rect;      // light-space xy bounds of the casters, in [0,1] texture units
+uniform float u_shadow_texel;    // 1 / shadow map size
+uniform sampler2DShadow u_shadow_map;
+
+// Fraction of sunlight reaching `p` (1 = lit). Looks the map up only where a caster can shadow:
+// fragments whose light-space position falls outside the casters' rectangle are lit for free.
+float SunVisibility(vec3 p, vec3 n) {
+    vec4 lp = u_light_vp * vec4(p + n * 0.01, 1.0);  // normal offset against acne (1 cm)
+    vec3 uvz = lp.xyz / lp.w * 0.5 + 0.5;
+    if (uvz.x < u_shadow_rect.x || uvz.y < u_shadow_rect.y || uvz.x > u_shadow_rect.z ||
+        uvz.y > u_shadow_rect.w || uvz.z > 1.0) {
+        return 1.0;
+    }
+    // Four bilinear-filtered comparisons (hardware 2x2 PCF each) on a rotated grid: a 4x4-texel
+    // soft edge for four lookups.
+    float bias = 0.0015;
+    float s = 0.0;
+    s += texture(u_shadow_map, vec3(uvz.xy + vec2(-0.7, -1.6) * u_shadow_texel, uvz.z - bias));
+    s += texture(u_shadow_map, vec3(uvz.xy + vec2(1.6, -0.7) * u_shadow_texel, uvz.z - bias));
+    s += texture(u_shadow_map, vec3(uvz.xy + vec2(0.7, 1.6) * u_shadow_texel, uvz.z - bias));
+    s += texture(u_shadow_map, vec3(uvz.xy + vec2(-1.6, 0.7) * u_shadow_texel, uvz.z - bias));
+    return s * 0.25;
+}
+
+// Blinn-Phong sun plus hemispherical ambient, all linear.
+vec3 Shade(vec3 albedo, vec3 p, vec3 n, float shininess, float specular) {
+    vec3 v = normalize(u_eye - p);
+    float ndl = max(dot(n, u_sun_dir), 0.0);
+    float visibility = ndl > 0.0 ? SunVisibility(p, n) : 0.0;
+    vec3 h = normalize(u_sun_dir + v);
+    float spec = ndl > 0.0 ? pow(max(dot(n, h), 0.0), shininess) * specular : 0.0;
+    vec3 ambient = mix(u_ground_color, u_sky_color, n.y * 0.5 + 0.5);
+    return albedo * (ambient + u_sun_color * ndl * visibility) + u_sun_color * spec * visibility;
+}

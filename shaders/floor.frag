@@ -1,0 +1,26 @@
+// A procedural checker (1 m squares in two tones), box-filtered by its screen footprint so it
+// never aliases, fading into the sky's horizon colour with distance so the floor has no edge.
+in vec3 v_world;
+out vec4 o_color;
+
+uniform vec3 u_floor_color_a;
+uniform vec3 u_floor_color_b;
+uniform vec3 u_horizon_color;
+uniform float u_fade_start;   // metres from the eye
+uniform float u_fade_end;
+
+float FilteredChecker(vec2 p) {
+    vec2 w = max(fwidth(p), vec2(1e-4));
+    // Integral of the square wave over the footprint (analytic box filter).
+    vec2 i = 2.0 * (abs(fract((p - 0.5 * w) * 0.5) - 0.5) - abs(fract((p + 0.5 * w) * 0.5) - 0.5)) / w;
+    return 0.5 - 0.5 * i.x * i.y;
+}
+
+void main() {
+    float c = FilteredChecker(v_world.xz);
+    vec3 albedo = mix(u_floor_color_a, u_floor_color_b, c);
+    vec3 lit = Shade(albedo, v_world, vec3(0.0, 1.0, 0.0), 16.0, 0.03);
+    float d = distance(u_eye, v_world);
+    float fade = smoothstep(u_fade_start, u_fade_end, d);
+    o_color = vec4(mix(lit, u_horizon_color, fade), 1.0);
+}

@@ -1,0 +1,25 @@
+// An analytic sky: a zenith-to-horizon gradient below which the ground colour fades in, and a
+// sun disc with a soft glow. No textures, a handful of instructions per pixel.
+in vec2 v_ndc;
+out vec4 o_color;
+
+uniform mat4 u_inv_view_proj;
+uniform vec3 u_eye;
+uniform vec3 u_sun_dir;
+uniform vec3 u_zenith_color;
+uniform vec3 u_horizon_color;
+uniform vec3 u_ground_color;
+uniform vec3 u_sun_disc_color;
+
+void main() {
+    vec4 far_point = u_inv_view_proj * vec4(v_ndc, 1.0, 1.0);
+    vec3 dir = normalize(far_point.xyz / far_point.w - u_eye);
+    float up = dir.y;
+    vec3 sky = mix(u_horizon_color, u_zenith_color, pow(clamp(up, 0.0, 1.0), 0.6));
+    vec3 below = mix(u_horizon_color, u_ground_color, clamp(-up * 4.0, 0.0, 1.0));
+    vec3 color = up >= 0.0 ? sky : below;
+    float cos_sun = dot(dir, u_sun_dir);
+    color += u_sun_disc_color * (smoothstep(0.9995, 0.9998, cos_sun) * 8.0 +
+                                 pow(max(cos_sun, 0.0), 64.0) * 0.25);
+    o_color = vec4(color, 1.0);
+}

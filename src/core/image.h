@@ -1,0 +1,41 @@
+// Copyright (c) 2026 mocap-render authors. MIT licence.
+//
+// Image: an owned RGBA8 picture, rows top-down, 4 bytes per pixel, sRGB-encoded colour and
+// straight alpha. ImageView: a non-owning window on one (what renderers fill and sinks read).
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace mocap::core {
+
+struct ImageView {
+    const std::uint8_t* pixels = nullptr;  // top-down rows
+    int width = 0;
+    int height = 0;
+    int stride = 0;  // bytes from one row to the next (>= 4 * width)
+
+    const std::uint8_t* row(int y) const { return pixels + static_cast<std::size_t>(y) * stride; }
+};
+
+class Image {
+public:
+    Image() = default;
+    Image(int width, int height)
+        : width_(width), height_(height), pixels_(static_cast<std::size_t>(width) * height * 4) {}
+
+    int width() const { return width_; }
+    int height() const { return height_; }
+    std::uint8_t* data() { return pixels_.data(); }
+    const std::uint8_t* data() const { return pixels_.data(); }
+    std::size_t size_bytes() const { return pixels_.size(); }
+    ImageView view() const { return {pixels_.data(), width_, height_, width_ * 4}; }
+
+private:
+    int width_ = 0;
+    int height_ = 0;
+    std::vector<std::uint8_t> pixels_;
+};
+
+}  // namespace mocap::core

@@ -1,0 +1,3 @@
+mocap_module(io
+    SOURCES image_file.cpp
+    DEPS mocap_core fmt::fmt PkgConfig::OpenImageIO)

@@ -1,0 +1,175 @@
+// Copyright (c) 2026 mocap-render authors. MIT licence.
+#include "io/image_file.h"
+
+#include <unistd.h>
+
+#include <atomic>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <vector>
+
+#include <OpenImageIO/imagebuf.h>
+#include <OpenImageIO/imageio.h>
+#include <fmt/format.h>
+
+namespace mocap::io {
+namespace {
+
+core::Error OutputError(const std::string& path, const std::string& what) {
+    return core::Error(core::ErrorKind::kOutput, core::FileLoc{path, 0, 0}, what);
+}
+
+float SrgbToLinear(std::uint8_t v) {
+    const float c = v / 255.0f;
+    return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f);
+}
+
+bool IsFloatFormat(const std::string& path) {
+    const std::string ext = std::filesystem::path(path).extension().string();
+    return ext == ".exr" || ext == ".EXR" || ext == ".hdr" || ext == ".HDR";
+}
+
+}  // namespace
+
+core::Expected<FramePattern> FramePattern::Parse(const std::string& path) {
+    FramePattern p;
+    p.text_ = path;
+    const std::string name = std::filesystem::path(path).filename().string();
+    const std::size_t name_start = path.size() - name.size();
+    if (const std::size_t pct = name.find('%'); pct != std::string::npos) {
+        std::size_t i = pct + 1;
+        int width = 0;
+        while (i < name.size() && std::isdigit(static_cast<unsigned char>(name[i]))) {
+            width = width * 10 + (name[i] - '0');
+            if (width > 12) break;
+            ++i;
+        }
+        if (i >= name.size() || name[i] != 'd' || width > 12) {
+            return core::Error(core::ErrorKind::kUsage,
+                               fmt::format("output '{}': bad frame pattern (expected %d or %04d)",
+                                           path));
+        }
+        p.prefix_ = path.substr(0, name_start + pct);
+        p.suffix_ = path.substr(name_start + i + 1);
+        p.width_ = width;
+    } else if (const std::size_t hash = name.find('#'); hash != std::string::npos) {
+        std::size_t end = hash;
+        while (end < name.size() && name[end] == '#') ++end;
+        p.prefix_ = path.substr(0, name_start + hash);
+        p.suffix_ = path.substr(name_start + end);
+        p.width_ = static_cast<int>(end - hash);
+    }
+    if (p.has_pattern() &&
+        (p.suffix_.find('%') != std::string::npos || p.suffix_.find('#') != std::string::npos)) {
+        return core::Error(core::ErrorKind::kUsage,
+                           fmt::format("output '{}' has more than one frame pattern", path));
+    }
+    return p;
+}
+
+std::string FramePattern::Path(int frame) const {
+    if (!has_pattern()) return text_;
+    return fmt::format("{}{:0{}d}{}", prefix_, frame, std::max(width_, 1), suffix_);
+}
+
+bool CanWrite(const std::string& path) {
+    auto out = OIIO::ImageOutput::create(path);
+    return out != nullptr;
+}
+
+core::Expected<void> WriteImage(const std::string& path, const core::ImageView& image) {
+    namespace fs = std::filesystem;
+    auto out = OIIO::ImageOutput::create(path);
+    if (!out) {
+        return OutputError(path, fmt::format("no image format for this extension (expected .png, "
+                                             ".jpg, .tif or .exr; {})",
+                                             OIIO::geterror()));
+    }
+    const fs::path target(path);
+    const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
+    std::error_code ec;
+    if (!fs::is_directory(dir, ec)) {
+        return OutputError(path, fmt::format("directory '{}' does not exist", dir.string()));
+    }
+    static std::atomic<unsigned> counter{0};
+    const std::string temp =
+        (dir / fmt::format(".{}.tmp-{}-{}{}", target.filename().string(), getpid(), counter++,
+                           target.extension().string()))
+            .string();
+    const bool is_float = IsFloatFormat(path);
+    OIIO::ImageSpec spec(image.width, image.height, 4,
+                         is_float ? OIIO::TypeDesc::HALF : OIIO::TypeDesc::UINT8);
+    spec.attribute("oiio:ColorSpace", is_float ? "Linear" : "sRGB");
+    spec.attribute("Software", "mocap-render");
+    // JPEG has no alpha; write RGB there.
+    const std::string ext = target.extension().string();
+    const bool drop_alpha = ext == ".jpg" || ext == ".jpeg" || ext == ".JPG" || ext == ".JPEG";
+    if (drop_alpha) spec.nchannels = 3, spec.alpha_channel = -1;
+    bool ok = out->open(temp, spec);
+    if (ok) {
+        if (is_float || drop_alpha) {
+            const int channels = spec.nchannels;
+            std::vector<float> floats;
+            std::vector<std::uint8_t> bytes;
+            if (is_float) floats.resize(static_cast<std::size_t>(image.width) * image.height * 4);
+            else bytes.resize(static_cast<std::size_t>(image.width) * image.height * 3);
+            for (int y = 0; y < image.height; ++y) {
+                const std::uint8_t* row = image.row(y);
+                for (int x = 0; x < image.width; ++x) {
+                    const std::size_t i = static_cast<std::size_t>(y) * image.width + x;
+                    for (int c = 0; c < channels; ++c) {
+                        if (is_float) {
+                            floats[i * 4 + c] = c < 3 ? SrgbToLinear(row[x * 4 + c])
+                                                      : row[x * 4 + 3] / 255.0f;
+                        } else {
+                            bytes[i * 3 + c] = row[x * 4 + c];
+                        }
+                    }
+                }
+            }
+            ok = is_float ? out->write_image(OIIO::TypeDesc::FLOAT, floats.data())
+                          : out->write_image(OIIO::TypeDesc::UINT8, bytes.data());
+        } else {
+            ok = out->write_image(OIIO::TypeDesc::UINT8, image.pixels, 4, image.stride);
+        }
+    }
+    const std::string message = out->geterror();
+    ok = out->close() && ok;
+    if (!ok) {
+        fs::remove(temp, ec);
+        return OutputError(path, fmt::format("could not write the image: {}",
+                                             message.empty() ? out->geterror() : message));
+    }
+    fs::rename(temp, path, ec);
+    if (ec) {
+        fs::remove(temp, ec);
+        return OutputError(path, fmt::format("could not rename into place: {}", ec.message()));
+    }
+    return {};
+}
+
+core::Expected<core::Image> ReadImage(const std::string& path) {
+    OIIO::ImageBuf buf(path);
+    if (!buf.read(0, 0, true, OIIO::TypeDesc::UINT8)) {
+        return core::Error(core::ErrorKind::kInput, core::FileLoc{path, 0, 0},
+                           fmt::format("cannot read the image: {}", buf.geterror()));
+    }
+    const OIIO::ImageSpec& spec = buf.spec();
+    core::Image image(spec.width, spec.height);
+    std::vector<std::uint8_t> pixels(static_cast<std::size_t>(spec.width) * spec.height *
+                                     spec.nchannels);
+    buf.get_pixels(buf.roi(), OIIO::TypeDesc::UINT8, pixels.data());
+    for (std::size_t i = 0; i < static_cast<std::size_t>(spec.width) * spec.height; ++i) {
+        for (int c = 0; c < 4; ++c) {
+            std::uint8_t v = 255;
+            if (spec.nchannels >= 3 && c < 3) v = pixels[i * spec.nchannels + c];
+            else if (spec.nchannels < 3 && c < 3) v = pixels[i * spec.nchannels];
+            else if (c == 3 && spec.nchannels == 4) v = pixels[i * 4 + 3];
+            image.data()[i * 4 + c] = v;
+        }
+    }
+    return image;
+}
+
+}  // namespace mocap::io

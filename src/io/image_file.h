@@ -1,0 +1,43 @@
+// Copyright (c) 2026 mocap-render authors. MIT licence.
+//
+// Image files through OpenImageIO: the format comes from the extension (png, jpg, tif, exr, ...).
+// Writes go to a temporary file beside the target and are renamed into place when complete, so a
+// failed write never leaves a partial image under the requested name. 8-bit formats receive the
+// sRGB bytes as they are; float formats (exr) receive linear values (the sRGB curve undone).
+//
+// Frame patterns: `frames/%04d.png` (printf style, %d with optional zero-padded width) or
+// `frames/####.png` (one digit per #) name one file per frame number.
+#pragma once
+
+#include <string>
+
+#include "core/expected.h"
+#include "core/image.h"
+
+namespace mocap::io {
+
+class FramePattern {
+public:
+    // Parses `path`; a path without a pattern is valid (has_pattern() false, one file).
+    static core::Expected<FramePattern> Parse(const std::string& path);
+
+    bool has_pattern() const { return width_ >= 0; }
+    // The file for frame `frame` (the path itself when there is no pattern).
+    std::string Path(int frame) const;
+    const std::string& text() const { return text_; }
+
+private:
+    std::string text_;
+    std::string prefix_, suffix_;
+    int width_ = -1;  // digits (0 = no padding); -1: no pattern
+};
+
+// True when OpenImageIO can write files with this path's extension.
+bool CanWrite(const std::string& path);
+
+core::Expected<void> WriteImage(const std::string& path, const core::ImageView& image);
+
+// Reads an image as 8-bit RGBA (for comparisons and tests).
+core::Expected<core::Image> ReadImage(const std::string& path);
+
+}  // namespace mocap::io

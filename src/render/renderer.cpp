@@ -1,0 +1,431 @@
+// Copyright (c) 2026 mocap-render authors. MIT licence.
+#include "render/renderer.h"
+
+#include <cmath>
+#include <cstring>
+#include <vector>
+
+#include <fmt/format.h>
+
+namespace mocap::render {
+namespace {
+
+using Eigen::Matrix4f;
+using Eigen::Vector3f;
+
+// Largest number of capsules per frame (bones, joints, balls of all actors).
+constexpr int kMaxCapsules = 4096;
+
+struct Instance {
+    float start[4];  // xyz, radius
+    float end[4];
+    float color[4];  // rgb, specular
+};
+
+struct SkyLook {
+    Vector3f sun_dir;
+    Vector3f sun_color;
+    Vector3f zenith, horizon, ground;
+    Vector3f sun_disc;
+    Vector3f ambient_sky, ambient_ground;
+};
+
+// Colours are linear. The floor fades into `horizon` at a distance.
+SkyLook LookOf(scene::SkyPreset sky) {
+    switch (sky) {
+        case scene::SkyPreset::kDusk:
+            return {Vector3f(-0.62f, 0.30f, -0.72f).normalized(), {1.45f, 0.82f, 0.48f},
+                    {0.10f, 0.12f, 0.30f}, {0.95f, 0.45f, 0.22f}, {0.16f, 0.10f, 0.09f},
+                    {1.0f, 0.55f, 0.25f}, {0.26f, 0.22f, 0.32f}, {0.16f, 0.10f, 0.08f}};
+        case scene::SkyPreset::kStudio:
+            return {Vector3f(0.35f, 0.85f, 0.40f).normalized(), {1.05f, 1.03f, 1.0f},
+                    {0.30f, 0.31f, 0.33f}, {0.58f, 0.58f, 0.58f}, {0.50f, 0.50f, 0.50f},
+                    {0.0f, 0.0f, 0.0f}, {0.42f, 0.42f, 0.44f}, {0.22f, 0.22f, 0.22f}};
+        case scene::SkyPreset::kDay:
+        default:
+            return {Vector3f(0.45f, 0.78f, 0.42f).normalized(), {1.35f, 1.27f, 1.15f},
+                    {0.10f, 0.25f, 0.62f}, {0.58f, 0.70f, 0.86f}, {0.32f, 0.31f, 0.29f},
+                    {1.0f, 0.95f, 0.85f}, {0.30f, 0.38f, 0.52f}, {0.20f, 0.18f, 0.16f}};
+    }
+}
+
+// The unit sphere split at z = 0: rings from z = -1 to 1, the equator twice (once for each end).
+struct MeshVertex {
+    float unit[3];
+    float end;
+};
+
+void BuildCapsuleMesh(std::vector<MeshVertex>* vertices, std::vector<std::uint16_t>* indices) {
+    constexpr int kSlices = 20;
+    constexpr int kHalfStacks = 6;
+    std::vector<std::pair<double, float>> rings;  // polar angle from -z, end
+    for (int i = 0; i <= kHalfStacks; ++i) rings.push_back({math::kPi / 2 * i / kHalfStacks, 0.f});
+    for (int i = 0; i <= kHalfStacks; ++i) {
+        rings.push_back({math::kPi / 2 + math::kPi / 2 * i / kHalfStacks, 1.f});
+    }
+    for (const auto& [theta, end] : rings) {
+        for (int s = 0; s <= kSlices; ++s) {
+            const double phi = 2 * math::kPi * s / kSlices;
+            const double r = std::sin(theta);
+            vertices->push_back({{static_cast<float>(r * std::cos(phi)),
+                                  static_cast<float>(r * std::sin(phi)),
+                                  static_cast<float>(-std::cos(theta))},
+                                 end});
+        }
+    }
+    const int row = kSlices + 1;
+    for (std::size_t ring = 0; ring + 1 < rings.size(); ++ring) {
+        for (int s = 0; s < kSlices; ++s) {
+            const auto a = static_cast<std::uint16_t>(ring * row + s);
+            const auto b = static_cast<std::uint16_t>(a + 1);
+            const auto c = static_cast<std::uint16_t>(a + row);
+            const auto d = static_cast<std::uint16_t>(c + 1);
+            // Counter-clockwise seen from outside.
+            indices->insert(indices->end(), {a, c, b, b, c, d});
+        }
+    }
+}
+
+Matrix4f LookAt(const Vector3f& eye, const Vector3f& target, const Vector3f& up) {
+    const Vector3f f = (target - eye).normalized();
+    const Vector3f s = f.cross(up).normalized();
+    const Vector3f u = s.cross(f);
+    Matrix4f m = Matrix4f::Identity();
+    m.row(0) << s.x(), s.y(), s.z(), -s.dot(eye);
+    m.row(1) << u.x(), u.y(), u.z(), -u.dot(eye);
+    m.row(2) << -f.x(), -f.y(), -f.z(), f.dot(eye);
+    return m;
+}
+
+Matrix4f Ortho(float l, float r, float b, float t, float n, float f) {
+    Matrix4f m = Matrix4f::Identity();
+    m(0, 0) = 2 / (r - l);
+    m(1, 1) = 2 / (t - b);
+    m(2, 2) = -2 / (f - n);
+    m(0, 3) = -(r + l) / (r - l);
+    m(1, 3) = -(t + b) / (t - b);
+    m(2, 3) = -(f + n) / (f - n);
+    return m;
+}
+
+}  // namespace
+
+struct Renderer::State {
+    ShaderLibrary shaders;
+    gl::Program actor, floor, sky, shadow;
+    gl::VertexArray actor_vao;
+    gl::Buffer mesh_vertices, mesh_indices, instances;
+    int mesh_index_count = 0;
+    gl::VertexArray empty_vao;  // for attribute-less draws (floor, sky)
+    gl::Texture msaa_color, msaa_depth, resolved_color, shadow_depth;
+    gl::Framebuffer msaa_fbo, resolved_fbo, shadow_fbo;
+    gl::Buffer readback;  // PBO, width * height * 4 bytes
+    std::vector<Instance> staging;
+};
+
+Renderer::Renderer(RenderSettings settings) : settings_(std::move(settings)) {}
+Renderer::~Renderer() = default;
+
+namespace {
+
+core::Expected<gl::Program> Build(const ShaderLibrary& lib, const char* name, const char* vs_name,
+                                  const char* fs_name, bool lit) {
+    auto vs = lib.Get(vs_name);
+    if (!vs) return vs.error();
+    auto fs = lib.Get(fs_name);
+    if (!fs) return fs.error();
+    std::string fs_full = "#version 450 core\n";
+    if (lit) {
+        auto common = lib.Get("common.glsl");
+        if (!common) return common.error();
+        fs_full += *common;
+    }
+    fs_full += *fs;
+    return gl::BuildProgram(name, "#version 450 core\n" + *vs, fs_full);
+}
+
+GLint Loc(const gl::Program& p, const char* name) {
+    return gl::fn().GetUniformLocation(p.id(), name);
+}
+void Set(const gl::Program& p, const char* name, const Matrix4f& m) {
+    gl::fn().ProgramUniformMatrix4fv(p.id(), Loc(p, name), 1, GL_FALSE, m.data());
+}
+void Set(const gl::Program& p, const char* name, const Vector3f& v) {
+    gl::fn().ProgramUniform3fv(p.id(), Loc(p, name), 1, v.data());
+}
+void Set(const gl::Program& p, const char* name, float v) {
+    gl::fn().ProgramUniform1f(p.id(), Loc(p, name), v);
+}
+void SetInt(const gl::Program& p, const char* name, int v) {
+    gl::fn().ProgramUniform1i(p.id(), Loc(p, name), v);
+}
+
+}  // namespace
+
+core::Expected<std::unique_ptr<Renderer>> Renderer::Create(const RenderSettings& settings) {
+    if (settings.width < 16 || settings.height < 16 || settings.width > 8192 ||
+        settings.height > 8192) {
+        return core::Error(core::ErrorKind::kUsage,
+                           fmt::format("image size {}x{} is out of range (expected 16 to 8192 "
+                                       "pixels per side)",
+                                       settings.width, settings.height));
+    }
+    if (settings.msaa_samples != 1 && settings.msaa_samples != 2 && settings.msaa_samples != 4 &&
+        settings.msaa_samples != 8) {
+        return core::Error(core::ErrorKind::kUsage,
+                           fmt::format("--msaa {} is unsupported (expected 1, 2, 4 or 8)",
+                                       settings.msaa_samples));
+    }
+    std::unique_ptr<Renderer> r(new Renderer(settings));
+    r->state_ = std::make_unique<State>();
+    State& s = *r->state_;
+    s.shaders = ShaderLibrary(settings.shader_dir);
+    const gl::Functions& f = gl::fn();
+
+    struct ProgramSpec {
+        gl::Program* out;
+        const char* name;
+        const char* vs;
+        const char* fs;
+        bool lit;
+    };
+    const ProgramSpec programs[] = {{&s.actor, "actor", "actor.vert", "actor.frag", true},
+                                    {&s.floor, "floor", "floor.vert", "floor.frag", true},
+                                    {&s.sky, "sky", "sky.vert", "sky.frag", false},
+                                    {&s.shadow, "shadow", "shadow.vert", "shadow.frag", false}};
+    for (const ProgramSpec& p : programs) {
+        auto program = Build(s.shaders, p.name, p.vs, p.fs, p.lit);
+        if (!program) return program.error();
+        *p.out = std::move(*program);
+    }
+
+    // Capsule mesh and instance buffer.
+    std::vector<MeshVertex> vertices;
+    std::vector<std::uint16_t> indices;
+    BuildCapsuleMesh(&vertices, &indices);
+    s.mesh_index_count = static_cast<int>(indices.size());
+    s.mesh_vertices = gl::CreateBuffer(vertices.size() * sizeof(MeshVertex), vertices.data(), 0);
+    s.mesh_indices = gl::CreateBuffer(indices.size() * 2, indices.data(), 0);
+    s.instances = gl::CreateBuffer(kMaxCapsules * sizeof(Instance), nullptr,
+                                   GL_DYNAMIC_STORAGE_BIT);
+    s.actor_vao = gl::VertexArray::Create();
+    const GLuint vao = s.actor_vao.id();
+    f.VertexArrayVertexBuffer(vao, 0, s.mesh_vertices.id(), 0, sizeof(MeshVertex));
+    f.VertexArrayVertexBuffer(vao, 1, s.instances.id(), 0, sizeof(Instance));
+    f.VertexArrayBindingDivisor(vao, 1, 1);
+    f.VertexArrayElementBuffer(vao, s.mesh_indices.id());
+    auto attrib = [&](GLuint index, GLint size, GLuint offset, GLuint binding) {
+        f.EnableVertexArrayAttrib(vao, index);
+        f.VertexArrayAttribFormat(vao, index, size, GL_FLOAT, GL_FALSE, offset);
+        f.VertexArrayAttribBinding(vao, index, binding);
+    };
+    attrib(0, 3, offsetof(MeshVertex, unit), 0);
+    attrib(1, 1, offsetof(MeshVertex, end), 0);
+    attrib(2, 4, offsetof(Instance, start), 1);
+    attrib(3, 4, offsetof(Instance, end), 1);
+    attrib(4, 4, offsetof(Instance, color), 1);
+    s.empty_vao = gl::VertexArray::Create();
+
+    // Framebuffers.
+    const int w = settings.width, h = settings.height, n = settings.msaa_samples;
+    s.resolved_color = gl::CreateTexture(GL_TEXTURE_2D);
+    f.TextureStorage2D(s.resolved_color.id(), 1, GL_SRGB8_ALPHA8, w, h);
+    s.resolved_fbo = gl::Framebuffer::Create();
+    f.NamedFramebufferTexture(s.resolved_fbo.id(), GL_COLOR_ATTACHMENT0, s.resolved_color.id(), 0);
+    if (n > 1) {
+        s.msaa_color = gl::CreateTexture(GL_TEXTURE_2D_MULTISAMPLE);
+        f.TextureStorage2DMultisample(s.msaa_color.id(), n, GL_SRGB8_ALPHA8, w, h, GL_TRUE);
+        s.msaa_depth = gl::CreateTexture(GL_TEXTURE_2D_MULTISAMPLE);
+        f.TextureStorage2DMultisample(s.msaa_depth.id(), n, GL_DEPTH_COMPONENT24, w, h, GL_TRUE);
+        s.msaa_fbo = gl::Framebuffer::Create();
+        f.NamedFramebufferTexture(s.msaa_fbo.id(), GL_COLOR_ATTACHMENT0, s.msaa_color.id(), 0);
+        f.NamedFramebufferTexture(s.msaa_fbo.id(), GL_DEPTH_ATTACHMENT, s.msaa_depth.id(), 0);
+    } else {
+        s.msaa_depth = gl::CreateTexture(GL_TEXTURE_2D);
+        f.TextureStorage2D(s.msaa_depth.id(), 1, GL_DEPTH_COMPONENT24, w, h);
+        f.NamedFramebufferTexture(s.resolved_fbo.id(), GL_DEPTH_ATTACHMENT, s.msaa_depth.id(), 0);
+    }
+    const int sm = settings.shadow_map_size;
+    s.shadow_depth = gl::CreateTexture(GL_TEXTURE_2D);
+    f.TextureStorage2D(s.shadow_depth.id(), 1, GL_DEPTH_COMPONENT24, sm, sm);
+    f.TextureParameteri(s.shadow_depth.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    f.TextureParameteri(s.shadow_depth.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    f.TextureParameteri(s.shadow_depth.id(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    f.TextureParameteri(s.shadow_depth.id(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    f.TextureParameteri(s.shadow_depth.id(), GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
+    f.TextureParameteri(s.shadow_depth.id(), GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
+    s.shadow_fbo = gl::Framebuffer::Create();
+    f.NamedFramebufferTexture(s.shadow_fbo.id(), GL_DEPTH_ATTACHMENT, s.shadow_depth.id(), 0);
+    f.NamedFramebufferDrawBuffer(s.shadow_fbo.id(), GL_NONE);
+    for (const gl::Framebuffer* fb : {&s.resolved_fbo, &s.msaa_fbo, &s.shadow_fbo}) {
+        if (!*fb) continue;
+        const GLenum status = f.CheckNamedFramebufferStatus(fb->id(), GL_FRAMEBUFFER);
+        if (status != GL_FRAMEBUFFER_COMPLETE) {
+            return core::Error(core::ErrorKind::kGl,
+                               fmt::format("framebuffer incomplete (status 0x{:04x}) at {}x{} "
+                                           "with {} samples",
+                                           status, w, h, n));
+        }
+    }
+    s.readback = gl::CreateBuffer(static_cast<std::size_t>(w) * h * 4, nullptr, GL_MAP_READ_BIT);
+    s.staging.reserve(kMaxCapsules);
+    if (auto ok = gl::CheckError("while creating the renderer"); !ok) return ok.error();
+    return r;
+}
+
+core::Expected<void> Renderer::Render(const scene::FrameScene& scene, core::Image* image) {
+    State& s = *state_;
+    const gl::Functions& f = gl::fn();
+    const int w = settings_.width, h = settings_.height;
+    const SkyLook look = LookOf(scene.sky);
+
+    // Instances, and the casters' bounds in light space.
+    if (scene.capsules.size() > static_cast<std::size_t>(kMaxCapsules)) {
+        return core::Error(core::ErrorKind::kUsage,
+                           fmt::format("the scene has {} capsules (the limit is {})",
+                                       scene.capsules.size(), kMaxCapsules));
+    }
+    s.staging.clear();
+    for (const scene::Capsule& c : scene.capsules) {
+        s.staging.push_back({{c.start.x(), c.start.y(), c.start.z(), c.radius},
+                             {c.end.x(), c.end.y(), c.end.z(), 0.f},
+                             {c.color.x(), c.color.y(), c.color.z(), c.specular}});
+    }
+    if (!s.staging.empty()) {
+        f.NamedBufferSubData(s.instances.id(), 0, s.staging.size() * sizeof(Instance),
+                             s.staging.data());
+    }
+    const GLsizei count = static_cast<GLsizei>(s.staging.size());
+
+    // Light: orthographic, fitted to the casters as the sun sees them.
+    Vector3f center = Vector3f::Zero();
+    for (const scene::Capsule& c : scene.capsules) center += 0.5f * (c.start + c.end);
+    if (count > 0) center /= static_cast<float>(count);
+    const Vector3f light_up = std::abs(look.sun_dir.y()) > 0.99f ? Vector3f::UnitZ()
+                                                                 : Vector3f::UnitY();
+    const Matrix4f light_view = LookAt(center + look.sun_dir * 50.f, center, light_up);
+    Eigen::Vector3f lo(1e30f, 1e30f, 1e30f), hi(-1e30f, -1e30f, -1e30f);
+    for (const scene::Capsule& c : scene.capsules) {
+        for (const Vector3f& p : {c.start, c.end}) {
+            const Vector3f q = (light_view * p.homogeneous()).head<3>();
+            lo = lo.cwiseMin(q - Vector3f::Constant(c.radius));
+            hi = hi.cwiseMax(q + Vector3f::Constant(c.radius));
+        }
+    }
+    if (count == 0) lo = hi = Vector3f::Zero();
+    const float margin = 0.05f;
+    const Matrix4f light_proj = Ortho(lo.x() - margin, hi.x() + margin, lo.y() - margin,
+                                      hi.y() + margin, -hi.z() - 1.f, -lo.z() + 200.f);
+    const Matrix4f light_vp = light_proj * light_view;
+
+    f.Enable(GL_DEPTH_TEST);
+    f.DepthFunc(GL_LESS);
+    f.DepthMask(GL_TRUE);
+    f.Disable(GL_BLEND);
+
+    // 1. Shadow pass.
+    const int sm = settings_.shadow_map_size;
+    f.BindFramebuffer(GL_FRAMEBUFFER, s.shadow_fbo.id());
+    f.Viewport(0, 0, sm, sm);
+    f.ClearDepth(1.0);
+    f.Clear(GL_DEPTH_BUFFER_BIT);
+    f.Disable(GL_CULL_FACE);
+    f.Enable(GL_POLYGON_OFFSET_FILL);
+    f.PolygonOffset(1.5f, 2.0f);
+    if (count > 0) {
+        f.UseProgram(s.shadow.id());
+        Set(s.shadow, "u_view_proj", light_vp);
+        f.BindVertexArray(s.actor_vao.id());
+        f.DrawElementsInstanced(GL_TRIANGLES, s.mesh_index_count, GL_UNSIGNED_SHORT, nullptr,
+                                count);
+    }
+    f.Disable(GL_POLYGON_OFFSET_FILL);
+
+    // 2. Main pass.
+    const bool msaa = settings_.msaa_samples > 1;
+    f.BindFramebuffer(GL_FRAMEBUFFER, msaa ? s.msaa_fbo.id() : s.resolved_fbo.id());
+    f.Viewport(0, 0, w, h);
+    f.Enable(GL_FRAMEBUFFER_SRGB);
+    f.Clear(GL_DEPTH_BUFFER_BIT);
+    const double aspect = static_cast<double>(w) / h;
+    const Matrix4f view = scene.camera.View().cast<float>();
+    const Matrix4f proj = scene.camera.Projection(aspect, /*flip_y=*/true).cast<float>();
+    const Matrix4f view_proj = proj * view;
+    const Vector3f eye = scene.camera.eye.cast<float>();
+    // The y flip mirrors the image, so front faces wind clockwise on screen.
+    f.FrontFace(GL_CW);
+    f.Enable(GL_CULL_FACE);
+    f.CullFace(GL_BACK);
+    f.BindTextureUnit(0, s.shadow_depth.id());
+    // The casters fill the whole map: every light-space position inside it may be shadowed.
+    const float shadow_rect[4] = {0.f, 0.f, 1.f, 1.f};
+    for (const gl::Program* p : {&s.actor, &s.floor}) {
+        Set(*p, "u_view_proj", view_proj);
+        Set(*p, "u_light_vp", light_vp);
+        Set(*p, "u_sun_dir", look.sun_dir);
+        Set(*p, "u_sun_color", look.sun_color);
+        Set(*p, "u_sky_color", look.ambient_sky);
+        Set(*p, "u_ground_color", look.ambient_ground);
+        Set(*p, "u_eye", eye);
+        Set(*p, "u_shadow_texel", 1.0f / sm);
+        f.ProgramUniform4fv(p->id(), Loc(*p, "u_shadow_rect"), 1, shadow_rect);
+        SetInt(*p, "u_shadow_map", 0);
+    }
+    if (count > 0) {
+        f.UseProgram(s.actor.id());
+        f.BindVertexArray(s.actor_vao.id());
+        f.DrawElementsInstanced(GL_TRIANGLES, s.mesh_index_count, GL_UNSIGNED_SHORT, nullptr,
+                                count);
+    }
+    // Floor (both sides visible: no culling for the single quad).
+    f.Disable(GL_CULL_FACE);
+    f.UseProgram(s.floor.id());
+    f.BindVertexArray(s.empty_vao.id());
+    f.ProgramUniform1f(s.floor.id(), Loc(s.floor, "u_floor_half_size"), scene.floor.half_size_m);
+    const float floor_center[2] = {static_cast<float>(scene.floor_center.x()),
+                                   static_cast<float>(scene.floor_center.z())};
+    f.ProgramUniform2fv(s.floor.id(), Loc(s.floor, "u_floor_center"), 1, floor_center);
+    Set(s.floor, "u_floor_color_a", scene.floor.color_a);
+    Set(s.floor, "u_floor_color_b", scene.floor.color_b);
+    Set(s.floor, "u_horizon_color", look.horizon);
+    Set(s.floor, "u_fade_start", scene.floor.half_size_m * 0.25f);
+    Set(s.floor, "u_fade_end", scene.floor.half_size_m * 0.9f);
+    f.DrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+    // Sky last: only where nothing was drawn.
+    f.DepthFunc(GL_LEQUAL);
+    f.DepthMask(GL_FALSE);
+    f.UseProgram(s.sky.id());
+    Set(s.sky, "u_inv_view_proj", Matrix4f(view_proj.inverse()));
+    Set(s.sky, "u_eye", eye);
+    Set(s.sky, "u_sun_dir", look.sun_dir);
+    Set(s.sky, "u_zenith_color", look.zenith);
+    Set(s.sky, "u_horizon_color", look.horizon);
+    Set(s.sky, "u_ground_color", look.ground);
+    Set(s.sky, "u_sun_disc_color", look.sun_disc);
+    f.DrawArrays(GL_TRIANGLES, 0, 3);
+    f.DepthMask(GL_TRUE);
+    f.DepthFunc(GL_LESS);
+    f.FrontFace(GL_CCW);
+
+    // 3. Resolve and read back.
+    if (msaa) {
+        f.BlitNamedFramebuffer(s.msaa_fbo.id(), s.resolved_fbo.id(), 0, 0, w, h, 0, 0, w, h,
+                               GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    }
+    f.BindFramebuffer(GL_READ_FRAMEBUFFER, s.resolved_fbo.id());
+    f.BindBuffer(GL_PIXEL_PACK_BUFFER, s.readback.id());
+    f.PixelStorei(GL_PACK_ALIGNMENT, 4);
+    f.ReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+    const std::size_t bytes = static_cast<std::size_t>(w) * h * 4;
+    const void* mapped = f.MapNamedBufferRange(s.readback.id(), 0, static_cast<GLsizeiptr>(bytes),
+                                               GL_MAP_READ_BIT);
+    if (!mapped) return core::Error(core::ErrorKind::kGl, "could not map the readback buffer");
+    if (image->width() != w || image->height() != h) *image = core::Image(w, h);
+    std::memcpy(image->data(), mapped, bytes);
+    f.UnmapNamedBuffer(s.readback.id());
+    f.BindBuffer(GL_PIXEL_PACK_BUFFER, 0);
+    f.BindFramebuffer(GL_FRAMEBUFFER, 0);
+    return gl::CheckError("while rendering a frame");
+}
+
+}  // namespace mocap::render

@@ -1,0 +1,121 @@
+// Copyright (c) 2026 mocap-render authors. MIT licence.
+#include "scene/camera.h"
+
+#include <cmath>
+
+#include "anim/forward_kinematics.h"
+#include "anim/sampling.h"
+
+namespace mocap::scene {
+
+Eigen::Matrix4d Camera::View() const {
+    const math::Vec3 f = (target - eye).normalized();
+    const math::Vec3 s = f.cross(up).normalized();
+    const math::Vec3 u = s.cross(f);
+    Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
+    m.row(0) << s.x(), s.y(), s.z(), -s.dot(eye);
+    m.row(1) << u.x(), u.y(), u.z(), -u.dot(eye);
+    m.row(2) << -f.x(), -f.y(), -f.z(), f.dot(eye);
+    return m;
+}
+
+Eigen::Matrix4d Camera::Projection(double aspect, bool flip_y) const {
+    const double t = 1.0 / std::tan(math::DegToRad(fov_y_deg) / 2);
+    Eigen::Matrix4d p = Eigen::Matrix4d::Zero();
+    p(0, 0) = t / aspect;
+    p(1, 1) = flip_y ? -t : t;
+    p(2, 2) = -(far_m + near_m) / (far_m - near_m);
+    p(2, 3) = -2.0 * far_m * near_m / (far_m - near_m);
+    p(3, 2) = -1.0;
+    return p;
+}
+
+Bounds ClipBounds(const anim::Skeleton& skeleton, const anim::Clip& clip) {
+    anim::LocalPose local(skeleton);
+    anim::WorldPose world(skeleton);
+    Bounds b;
+    bool first = true;
+    const int step = std::max(1, clip.num_frames() / 200);
+    for (int f = 0; f < clip.num_frames(); f += step) {
+        clip.GetFrame(skeleton, f, &local);
+        anim::ForwardKinematics(skeleton, local, &world);
+        for (const math::Vec3& p : world.positions) {
+            if (first) {
+                b.min = b.max = p;
+                first = false;
+            }
+            b.Extend(p);
+        }
+    }
+    b.min.y() = std::min(b.min.y(), 0.0);  // include the floor under the actor
+    return b;
+}
+
+namespace {
+
+math::Vec3 Direction(double azimuth_deg, double elevation_deg) {
+    const double az = math::DegToRad(azimuth_deg);
+    const double el = math::DegToRad(elevation_deg);
+    return {std::cos(el) * std::sin(az), std::sin(el), std::cos(el) * std::cos(az)};
+}
+
+// The distance at which a sphere of `radius` fills the smaller field of view.
+double FitDistance(double radius, double fov_y_deg, double aspect) {
+    const double half_y = math::DegToRad(fov_y_deg) / 2;
+    const double half_x = std::atan(std::tan(half_y) * aspect);
+    return radius / std::sin(std::min(half_x, half_y));
+}
+
+math::Vec3 SmoothedRoot(const anim::Skeleton& skeleton, const anim::Clip& clip, double s,
+                        double half_width) {
+    anim::LocalPose local(skeleton);
+    constexpr int kTaps = 9;
+    math::Vec3 sum = math::Vec3::Zero();
+    for (int i = 0; i < kTaps; ++i) {
+        const double t = s + half_width * (2.0 * i / (kTaps - 1) - 1.0);
+        anim::SampleClip(skeleton, clip, t, &local);
+        sum += skeleton.root_position() + local.translations[0];
+    }
+    return sum / kTaps;
+}
+
+}  // namespace
+
+Camera EvaluateRig(const CameraRig& rig, const anim::Skeleton& skeleton, const anim::Clip& clip,
+                   const Bounds& bounds, double source_time_s, double aspect) {
+    Camera camera;
+    camera.fov_y_deg = rig.fov_y_deg;
+    const math::Vec3 dir = Direction(rig.azimuth_deg, rig.elevation_deg);
+    switch (rig.kind) {
+        case CameraRig::Kind::kFit:
+        case CameraRig::Kind::kOrbit: {
+            camera.target = rig.kind == CameraRig::Kind::kOrbit && rig.target ? *rig.target
+                                                                              : bounds.center();
+            const double radius = 0.5 * bounds.size().norm() * 1.05;
+            const double distance =
+                rig.kind == CameraRig::Kind::kOrbit && rig.distance_m
+                    ? *rig.distance_m
+                    : FitDistance(std::max(radius, 0.5), rig.fov_y_deg, aspect);
+            camera.eye = camera.target + dir * distance;
+            break;
+        }
+        case CameraRig::Kind::kFollow: {
+            math::Vec3 root = SmoothedRoot(skeleton, clip, source_time_s, rig.follow_smoothing_s);
+            camera.target = math::Vec3(root.x(), 0.5 * (bounds.min.y() + bounds.max.y()), root.z());
+            const double height = bounds.size().y();
+            const double distance =
+                rig.distance_m ? *rig.distance_m
+                               : FitDistance(std::max(0.75 * height, 0.5), rig.fov_y_deg, aspect);
+            camera.eye = camera.target + dir * distance;
+            break;
+        }
+        case CameraRig::Kind::kLookAt:
+            camera.eye = rig.eye.value_or(bounds.center() + dir * 5.0);
+            camera.target = rig.target.value_or(bounds.center());
+            break;
+    }
+    camera.far_m = std::max(400.0, (camera.eye - camera.target).norm() * 20);
+    return camera;
+}
+
+}  // namespace mocap::scene
