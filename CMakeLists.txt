@@ -10,6 +10,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(MOCAP_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(MOCAP_BUILD_GL_TESTS "Build the OpenGL (OSMesa) tests and golden frames" ON)
 option(MOCAP_BUILD_BENCHMARKS "Build the Google Benchmark programs in bench/" ON)
 option(MOCAP_WERROR "Treat compiler warnings as errors" OFF)
 option(MOCAP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)

@@ -34,6 +34,17 @@ add_dependencies(app_test mocap-render)
 
 # The demo data's generator (Python, stdlib only) is an independent FK implementation: the data
 # must equal its output, and the C++ joints must equal its joints.
+# GL tests: need only OSMesa, which every build has; labelled `gl`.
+if(MOCAP_BUILD_GL_TESTS)
+    mocap_test(gl_test SOURCES gl/context_test.cpp DEPS mocap_render mocap_gl)
+    mocap_test(render_test SOURCES render/golden_test.cpp DEPS mocap_io)
+    target_compile_definitions(render_test PRIVATE
+        MOCAP_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/golden_images"
+        MOCAP_TEST_OUTPUT="${PROJECT_BINARY_DIR}/test_output")
+    add_dependencies(render_test mocap-render)
+    set_property(DIRECTORY APPEND PROPERTY TEST_PROPERTIES_LABELS gl)
+endif()
+
 find_package(Python3 COMPONENTS Interpreter)
 if(Python3_Interpreter_FOUND)
     target_compile_definitions(app_test PRIVATE MOCAP_PYTHON="${Python3_EXECUTABLE}")

@@ -1,6 +1,6 @@
 mocap_module(app
     SOURCES actor_loader.cpp exit_code.cpp frame_range.cpp info_command.cpp joints_command.cpp
-            render_command.cpp warp_command.cpp warp_options.cpp
+            compare_command.cpp render_command.cpp warp_command.cpp warp_options.cpp
     DEPS mocap_render mocap_io mocap_gl mocap_scene mocap_acclaim mocap_anim mocap_core fmt::fmt
          CLI11::CLI11)
 

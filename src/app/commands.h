@@ -76,6 +76,19 @@ struct RenderCommandOptions {
 // frame numbers, so ranges rendered apart form one sequence.
 core::Expected<void> RunRender(const RenderCommandOptions& options, std::FILE* log);
 
+struct CompareCommandOptions {
+    std::string a_path;
+    std::string b_path;
+    double fail = 0.004;        // per-channel error above which a pixel fails (1/255 = 0.0039)
+    double fail_percent = 0.0;  // allowed % of failing pixels
+    double hard_fail = 1.0;     // no pixel may differ by more
+    std::string diff_path;      // write |a - b| x 4 here when set
+};
+
+// Prints idiff-style statistics to `out`. Returns the exit code (0 pass, 1 differ, 6 size) or
+// an Error for unreadable inputs and unwritable diffs.
+core::Expected<int> RunCompare(const CompareCommandOptions& options, std::FILE* out);
+
 // Writes the warped motion as AMC (see acclaim/amc_writer.h); prints a one-line summary to
 // `log` unless quiet.
 core::Expected<void> RunWarp(const WarpCommandOptions& options, std::FILE* log);

@@ -8,12 +8,14 @@
 namespace mocap::app {
 
 enum class ExitCode : int {
-    kOk = 0,         // success
-    kUsage = 2,      // bad command line (unknown flag, bad value, missing argument)
-    kInput = 3,      // an input file is missing, unreadable or malformed
-    kOutput = 4,     // an output could not be written (nothing is left under its name)
-    kGl = 5,         // no OpenGL context could be made, or rendering failed
-    kInternal = 70,  // a bug: please report it
+    kOk = 0,             // success
+    kDiffer = 1,         // compare: the images differ beyond the thresholds
+    kUsage = 2,          // bad command line (unknown flag, bad value, missing argument)
+    kInput = 3,          // an input file is missing, unreadable or malformed
+    kOutput = 4,         // an output could not be written (nothing is left under its name)
+    kGl = 5,             // no OpenGL context could be made, or rendering failed
+    kDifferentSize = 6,  // compare: the images differ in size or channel count
+    kInternal = 70,      // a bug: please report it
 };
 
 ExitCode ExitCodeFor(core::ErrorKind kind);

@@ -141,6 +141,16 @@ int main(int argc, char** argv) {
     double distance = 0;
     render_cmd->add_option("--distance", distance, "Camera distance in metres (orbit, follow)")
         ->check(CLI::PositiveNumber);
+    std::vector<double> eye, target;
+    render_cmd->add_option("--eye", eye, "Camera position X,Y,Z in metres (lookat)")
+        ->delimiter(',')
+        ->expected(3);
+    render_cmd
+        ->add_option("--target", target,
+                     "Point looked at X,Y,Z in metres (orbit, lookat; default: the clip's "
+                     "centre)")
+        ->delimiter(',')
+        ->expected(3);
     render_cmd->add_flag("!--no-ball", render.ball, "Do not draw the ball");
     render_cmd->add_option("--ball-bone", render.ball_bone, "Bone holding the ball")
         ->capture_default_str();
@@ -150,6 +160,23 @@ int main(int argc, char** argv) {
                            "Load GLSL from this folder instead of the embedded copies");
     render_cmd->add_flag("-v,--verbose", render.verbose, "Report the GL renderer and version");
     render_warp.AddTo(render_cmd);
+
+    // compare
+    mocap::app::CompareCommandOptions compare;
+    CLI::App* compare_cmd = app.add_subcommand(
+        "compare", "Compare two images (idiff-style); exit 0 same, 1 differ, 6 different size");
+    compare_cmd->add_option("a", compare.a_path, "First image")->required();
+    compare_cmd->add_option("b", compare.b_path, "Second image")->required();
+    compare_cmd
+        ->add_option("--fail", compare.fail, "Per-channel error (0..1) above which a pixel fails")
+        ->capture_default_str();
+    compare_cmd
+        ->add_option("--failpercent", compare.fail_percent, "Percentage of failing pixels allowed")
+        ->capture_default_str();
+    compare_cmd
+        ->add_option("--hardfail", compare.hard_fail, "Largest per-channel error allowed anywhere")
+        ->capture_default_str();
+    compare_cmd->add_option("--diff", compare.diff_path, "Write |a - b| x 4 to this image");
 
     try {
         app.parse(argc, argv);
@@ -180,9 +207,19 @@ int main(int argc, char** argv) {
         joints.format = joints_format == "json" ? mocap::app::JointsOptions::Format::kJson
                                                 : mocap::app::JointsOptions::Format::kCsv;
         result = mocap::app::RunJoints(joints);
+    } else if (compare_cmd->parsed()) {
+        auto code = mocap::app::RunCompare(compare, stdout);
+        if (!code) {
+            return Fail(mocap::app::ExitCodeFor(code.error().kind()), code.error().ToString());
+        }
+        return *code;
     } else if (render_cmd->parsed()) {
         if (render_cmd->count("--scale")) render.load.scale = render_scale;
         if (render_cmd->count("--distance")) render.camera.distance_m = distance;
+        if (eye.size() == 3) render.camera.eye = mocap::math::Vec3(eye[0], eye[1], eye[2]);
+        if (target.size() == 3) {
+            render.camera.target = mocap::math::Vec3(target[0], target[1], target[2]);
+        }
         if (render_cmd->count("--frame")) render.still = still;
         if (!render_frames.empty()) {
             auto range = mocap::app::ParseFrameRange(render_frames);

@@ -1,7 +1,8 @@
 // Copyright (c) 2026 mocap-render authors. MIT licence.
-#include <chrono>
-
 #include <fmt/format.h>
+
+#include <chrono>
+#include <filesystem>
 
 #include "anim/forward_kinematics.h"
 #include "anim/sampling.h"
@@ -61,6 +62,16 @@ core::Expected<void> RunRender(const RenderCommandOptions& options, std::FILE* l
                                        "rendered (use a frame pattern such as frames/%04d.png, "
                                        "or --frame K)",
                                        options.output_path, range->end - range->begin));
+    }
+    {
+        namespace fs = std::filesystem;
+        const fs::path first(pattern->Path(range->begin));
+        const fs::path dir = first.has_parent_path() ? first.parent_path() : fs::path(".");
+        std::error_code ec;
+        if (!fs::is_directory(dir, ec)) {
+            return core::Error(core::ErrorKind::kOutput, core::FileLoc{options.output_path, 0, 0},
+                               fmt::format("directory '{}' does not exist", dir.string()));
+        }
     }
     const int ball_bone = options.ball ? skeleton.Find(options.ball_bone) : -1;
     if (options.ball && ball_bone < 0) {

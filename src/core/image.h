@@ -20,7 +20,7 @@ struct ImageView {
 };
 
 class Image {
-public:
+  public:
     Image() = default;
     Image(int width, int height)
         : width_(width), height_(height), pixels_(static_cast<std::size_t>(width) * height * 4) {}
@@ -32,7 +32,7 @@ public:
     std::size_t size_bytes() const { return pixels_.size(); }
     ImageView view() const { return {pixels_.data(), width_, height_, width_ * 4}; }
 
-private:
+  private:
     int width_ = 0;
     int height_ = 0;
     std::vector<std::uint8_t> pixels_;

@@ -4,11 +4,10 @@
 #include <EGL/egl.h>
 #include <EGL/eglext.h>
 #include <GL/osmesa.h>
+#include <fmt/format.h>
 
 #include <cstring>
 #include <vector>
-
-#include <fmt/format.h>
 
 namespace mocap::gl {
 namespace {
@@ -21,7 +20,7 @@ void* OsMesaProc(const char* name) { return reinterpret_cast<void*>(OSMesaGetPro
 void* EglProc(const char* name) { return reinterpret_cast<void*>(eglGetProcAddress(name)); }
 
 class OsMesaBackend final : public Context {
-public:
+  public:
     static core::Expected<std::unique_ptr<Context>> Create(const ContextConfig& config) {
         const int attribs[] = {OSMESA_FORMAT,
                                OSMESA_RGBA,
@@ -38,9 +37,10 @@ public:
         std::unique_ptr<Context> owner(self);
         self->context_ = OSMesaCreateContextAttribs(attribs, nullptr);
         if (!self->context_) {
-            return ContextError(fmt::format("OSMesa could not create an OpenGL {}.{} core context "
-                                            "(is libosmesa6 from Mesa installed?)",
-                                            config.major_version, config.minor_version));
+            return ContextError(
+                fmt::format("OSMesa could not create an OpenGL {}.{} core context "
+                            "(is libosmesa6 from Mesa installed?)",
+                            config.major_version, config.minor_version));
         }
         if (!OSMesaMakeCurrent(self->context_, self->placeholder_, GL_UNSIGNED_BYTE, 1, 1)) {
             return ContextError("OSMesaMakeCurrent failed");
@@ -52,13 +52,13 @@ public:
         if (context_) OSMesaDestroyContext(context_);
     }
 
-private:
+  private:
     ::OSMesaContext context_ = nullptr;
     unsigned char placeholder_[4] = {};
 };
 
 class EglContext final : public Context {
-public:
+  public:
     static core::Expected<std::unique_ptr<Context>> Create(const ContextConfig& config) {
         EglContext* self = new EglContext();
         std::unique_ptr<Context> owner(self);
@@ -73,7 +73,7 @@ public:
         }
     }
 
-private:
+  private:
     core::Expected<void> Init(const ContextConfig& config) {
         // An EGL device (a GPU, or Mesa's software device) first, then the surfaceless platform.
         auto get_platform_display = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(
@@ -90,12 +90,13 @@ private:
         }
         EGLint major = 0, minor = 0;
         if (display_ == EGL_NO_DISPLAY || !eglInitialize(display_, &major, &minor)) {
-            display_ = get_platform_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY,
-                                            nullptr);
+            display_ =
+                get_platform_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
             if (display_ == EGL_NO_DISPLAY || !eglInitialize(display_, &major, &minor)) {
                 display_ = EGL_NO_DISPLAY;
-                return ContextError("EGL: no device and no surfaceless display could be "
-                                    "initialised (is libegl-mesa0 installed?)");
+                return ContextError(
+                    "EGL: no device and no surfaceless display could be "
+                    "initialised (is libegl-mesa0 installed?)");
             }
         }
         if (!eglBindAPI(EGL_OPENGL_API)) return ContextError("EGL: OpenGL API not available");
@@ -115,10 +116,10 @@ private:
         context_ = eglCreateContext(display_, have_config ? egl_config : EGL_NO_CONFIG_KHR,
                                     EGL_NO_CONTEXT, context_attribs);
         if (context_ == EGL_NO_CONTEXT) {
-            return ContextError(fmt::format("EGL could not create an OpenGL {}.{} core context "
-                                            "(error 0x{:x})",
-                                            config.major_version, config.minor_version,
-                                            eglGetError()));
+            return ContextError(
+                fmt::format("EGL could not create an OpenGL {}.{} core context "
+                            "(error 0x{:x})",
+                            config.major_version, config.minor_version, eglGetError()));
         }
         if (!eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_)) {
             return ContextError("eglMakeCurrent without a surface failed");
@@ -153,8 +154,10 @@ core::Expected<void> Context::Finish(Backend backend, GetProcAddressFn get_proc)
 
 core::Expected<std::unique_ptr<Context>> Context::Create(const ContextConfig& config) {
     switch (config.backend) {
-        case Backend::kOsMesa: return OsMesaBackend::Create(config);
-        case Backend::kEgl: return EglContext::Create(config);
+        case Backend::kOsMesa:
+            return OsMesaBackend::Create(config);
+        case Backend::kEgl:
+            return EglContext::Create(config);
         case Backend::kAuto: {
             auto egl = EglContext::Create(config);
             if (egl) return egl;
@@ -166,9 +169,12 @@ core::Expected<std::unique_ptr<Context>> Context::Create(const ContextConfig& co
 
 std::string_view ToString(Backend backend) {
     switch (backend) {
-        case Backend::kOsMesa: return "osmesa";
-        case Backend::kEgl: return "egl";
-        case Backend::kAuto: return "auto";
+        case Backend::kOsMesa:
+            return "osmesa";
+        case Backend::kEgl:
+            return "egl";
+        case Backend::kAuto:
+            return "auto";
     }
     return "?";
 }

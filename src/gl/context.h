@@ -24,7 +24,7 @@ struct ContextConfig {
 };
 
 class Context {
-public:
+  public:
     // Makes the context and makes it current. Fails (ErrorKind::kGl, with the backend's reason)
     // when no context of the requested version can be made.
     static core::Expected<std::unique_ptr<Context>> Create(const ContextConfig& config);
@@ -38,12 +38,12 @@ public:
     const std::string& version() const { return version_; }    // GL_VERSION
     const Functions& functions() const { return functions_; }
 
-protected:
+  protected:
     Context() = default;
     // Loads the entry points, reads GL_RENDERER/GL_VERSION, and makes the table current.
     core::Expected<void> Finish(Backend backend, GetProcAddressFn get_proc);
 
-private:
+  private:
     Backend backend_ = Backend::kOsMesa;
     std::string renderer_;
     std::string version_;

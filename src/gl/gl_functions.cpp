@@ -11,8 +11,8 @@ thread_local const Functions* current = nullptr;
 }  // namespace
 
 const char* LoadFunctions(GetProcAddressFn get_proc, Functions* table) {
-#define MOCAP_GL_LOAD(type, name)                                              \
-    table->name = reinterpret_cast<type>(get_proc("gl" #name));               \
+#define MOCAP_GL_LOAD(type, name)                               \
+    table->name = reinterpret_cast<type>(get_proc("gl" #name)); \
     if (!table->name) return "gl" #name;
     MOCAP_GL_FUNCTIONS(MOCAP_GL_LOAD)
 #undef MOCAP_GL_LOAD

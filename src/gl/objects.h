@@ -20,7 +20,7 @@ enum class ObjectType { kBuffer, kVertexArray, kTexture, kFramebuffer, kProgram 
 
 template <ObjectType kType>
 class Object {
-public:
+  public:
     Object() = default;
     explicit Object(GLuint name) : name_(name) {}
     Object(Object&& other) noexcept : name_(std::exchange(other.name_, 0)) {}
@@ -42,7 +42,7 @@ public:
     // A new object of this type (texture objects need a target: use CreateTexture).
     static Object Create();
 
-private:
+  private:
     void Reset();
     GLuint name_ = 0;
 };

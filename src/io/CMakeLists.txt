@@ -1,3 +1,3 @@
 mocap_module(io
-    SOURCES image_file.cpp
+    SOURCES image_compare.cpp image_file.cpp
     DEPS mocap_core fmt::fmt PkgConfig::OpenImageIO)

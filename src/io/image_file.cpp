@@ -1,6 +1,9 @@
 // Copyright (c) 2026 mocap-render authors. MIT licence.
 #include "io/image_file.h"
 
+#include <OpenImageIO/imagebuf.h>
+#include <OpenImageIO/imageio.h>
+#include <fmt/format.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -8,10 +11,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <vector>
-
-#include <OpenImageIO/imagebuf.h>
-#include <OpenImageIO/imageio.h>
-#include <fmt/format.h>
 
 namespace mocap::io {
 namespace {
@@ -46,9 +45,9 @@ core::Expected<FramePattern> FramePattern::Parse(const std::string& path) {
             ++i;
         }
         if (i >= name.size() || name[i] != 'd' || width > 12) {
-            return core::Error(core::ErrorKind::kUsage,
-                               fmt::format("output '{}': bad frame pattern (expected %d or %04d)",
-                                           path));
+            return core::Error(
+                core::ErrorKind::kUsage,
+                fmt::format("output '{}': bad frame pattern (expected %d or %04d)", path));
         }
         p.prefix_ = path.substr(0, name_start + pct);
         p.suffix_ = path.substr(name_start + i + 1);
@@ -93,10 +92,9 @@ core::Expected<void> WriteImage(const std::string& path, const core::ImageView& 
         return OutputError(path, fmt::format("directory '{}' does not exist", dir.string()));
     }
     static std::atomic<unsigned> counter{0};
-    const std::string temp =
-        (dir / fmt::format(".{}.tmp-{}-{}{}", target.filename().string(), getpid(), counter++,
-                           target.extension().string()))
-            .string();
+    const std::string temp = (dir / fmt::format(".{}.tmp-{}-{}{}", target.filename().string(),
+                                                getpid(), counter++, target.extension().string()))
+                                 .string();
     const bool is_float = IsFloatFormat(path);
     OIIO::ImageSpec spec(image.width, image.height, 4,
                          is_float ? OIIO::TypeDesc::HALF : OIIO::TypeDesc::UINT8);
@@ -112,16 +110,18 @@ core::Expected<void> WriteImage(const std::string& path, const core::ImageView& 
             const int channels = spec.nchannels;
             std::vector<float> floats;
             std::vector<std::uint8_t> bytes;
-            if (is_float) floats.resize(static_cast<std::size_t>(image.width) * image.height * 4);
-            else bytes.resize(static_cast<std::size_t>(image.width) * image.height * 3);
+            if (is_float)
+                floats.resize(static_cast<std::size_t>(image.width) * image.height * 4);
+            else
+                bytes.resize(static_cast<std::size_t>(image.width) * image.height * 3);
             for (int y = 0; y < image.height; ++y) {
                 const std::uint8_t* row = image.row(y);
                 for (int x = 0; x < image.width; ++x) {
                     const std::size_t i = static_cast<std::size_t>(y) * image.width + x;
                     for (int c = 0; c < channels; ++c) {
                         if (is_float) {
-                            floats[i * 4 + c] = c < 3 ? SrgbToLinear(row[x * 4 + c])
-                                                      : row[x * 4 + 3] / 255.0f;
+                            floats[i * 4 + c] =
+                                c < 3 ? SrgbToLinear(row[x * 4 + c]) : row[x * 4 + 3] / 255.0f;
                         } else {
                             bytes[i * 3 + c] = row[x * 4 + c];
                         }
@@ -163,9 +163,12 @@ core::Expected<core::Image> ReadImage(const std::string& path) {
     for (std::size_t i = 0; i < static_cast<std::size_t>(spec.width) * spec.height; ++i) {
         for (int c = 0; c < 4; ++c) {
             std::uint8_t v = 255;
-            if (spec.nchannels >= 3 && c < 3) v = pixels[i * spec.nchannels + c];
-            else if (spec.nchannels < 3 && c < 3) v = pixels[i * spec.nchannels];
-            else if (c == 3 && spec.nchannels == 4) v = pixels[i * 4 + 3];
+            if (spec.nchannels >= 3 && c < 3)
+                v = pixels[i * spec.nchannels + c];
+            else if (spec.nchannels < 3 && c < 3)
+                v = pixels[i * spec.nchannels];
+            else if (c == 3 && spec.nchannels == 4)
+                v = pixels[i * 4 + 3];
             image.data()[i * 4 + c] = v;
         }
     }

@@ -17,7 +17,7 @@
 namespace mocap::io {
 
 class FramePattern {
-public:
+  public:
     // Parses `path`; a path without a pattern is valid (has_pattern() false, one file).
     static core::Expected<FramePattern> Parse(const std::string& path);
 
@@ -26,7 +26,7 @@ public:
     std::string Path(int frame) const;
     const std::string& text() const { return text_; }
 
-private:
+  private:
     std::string text_;
     std::string prefix_, suffix_;
     int width_ = -1;  // digits (0 = no padding); -1: no pattern

@@ -1,11 +1,11 @@
 // Copyright (c) 2026 mocap-render authors. MIT licence.
 #include "render/renderer.h"
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <cstring>
 #include <vector>
-
-#include <fmt/format.h>
 
 namespace mocap::render {
 namespace {
@@ -34,18 +34,33 @@ struct SkyLook {
 SkyLook LookOf(scene::SkyPreset sky) {
     switch (sky) {
         case scene::SkyPreset::kDusk:
-            return {Vector3f(-0.62f, 0.30f, -0.72f).normalized(), {1.45f, 0.82f, 0.48f},
-                    {0.10f, 0.12f, 0.30f}, {0.95f, 0.45f, 0.22f}, {0.16f, 0.10f, 0.09f},
-                    {1.0f, 0.55f, 0.25f}, {0.26f, 0.22f, 0.32f}, {0.16f, 0.10f, 0.08f}};
+            return {Vector3f(-0.62f, 0.30f, -0.72f).normalized(),
+                    {1.45f, 0.82f, 0.48f},
+                    {0.10f, 0.12f, 0.30f},
+                    {0.95f, 0.45f, 0.22f},
+                    {0.16f, 0.10f, 0.09f},
+                    {1.0f, 0.55f, 0.25f},
+                    {0.26f, 0.22f, 0.32f},
+                    {0.16f, 0.10f, 0.08f}};
         case scene::SkyPreset::kStudio:
-            return {Vector3f(0.35f, 0.85f, 0.40f).normalized(), {1.05f, 1.03f, 1.0f},
-                    {0.30f, 0.31f, 0.33f}, {0.58f, 0.58f, 0.58f}, {0.50f, 0.50f, 0.50f},
-                    {0.0f, 0.0f, 0.0f}, {0.42f, 0.42f, 0.44f}, {0.22f, 0.22f, 0.22f}};
+            return {Vector3f(0.35f, 0.85f, 0.40f).normalized(),
+                    {1.05f, 1.03f, 1.0f},
+                    {0.30f, 0.31f, 0.33f},
+                    {0.58f, 0.58f, 0.58f},
+                    {0.50f, 0.50f, 0.50f},
+                    {0.0f, 0.0f, 0.0f},
+                    {0.42f, 0.42f, 0.44f},
+                    {0.22f, 0.22f, 0.22f}};
         case scene::SkyPreset::kDay:
         default:
-            return {Vector3f(0.45f, 0.78f, 0.42f).normalized(), {1.35f, 1.27f, 1.15f},
-                    {0.10f, 0.25f, 0.62f}, {0.58f, 0.70f, 0.86f}, {0.32f, 0.31f, 0.29f},
-                    {1.0f, 0.95f, 0.85f}, {0.30f, 0.38f, 0.52f}, {0.20f, 0.18f, 0.16f}};
+            return {Vector3f(0.45f, 0.78f, 0.42f).normalized(),
+                    {1.35f, 1.27f, 1.15f},
+                    {0.10f, 0.25f, 0.62f},
+                    {0.58f, 0.70f, 0.86f},
+                    {0.32f, 0.31f, 0.29f},
+                    {1.0f, 0.95f, 0.85f},
+                    {0.30f, 0.38f, 0.52f},
+                    {0.20f, 0.18f, 0.16f}};
     }
 }
 
@@ -67,10 +82,10 @@ void BuildCapsuleMesh(std::vector<MeshVertex>* vertices, std::vector<std::uint16
         for (int s = 0; s <= kSlices; ++s) {
             const double phi = 2 * math::kPi * s / kSlices;
             const double r = std::sin(theta);
-            vertices->push_back({{static_cast<float>(r * std::cos(phi)),
-                                  static_cast<float>(r * std::sin(phi)),
-                                  static_cast<float>(-std::cos(theta))},
-                                 end});
+            vertices->push_back(
+                {{static_cast<float>(r * std::cos(phi)), static_cast<float>(r * std::sin(phi)),
+                  static_cast<float>(-std::cos(theta))},
+                 end});
         }
     }
     const int row = kSlices + 1;
@@ -172,9 +187,9 @@ core::Expected<std::unique_ptr<Renderer>> Renderer::Create(const RenderSettings&
     }
     if (settings.msaa_samples != 1 && settings.msaa_samples != 2 && settings.msaa_samples != 4 &&
         settings.msaa_samples != 8) {
-        return core::Error(core::ErrorKind::kUsage,
-                           fmt::format("--msaa {} is unsupported (expected 1, 2, 4 or 8)",
-                                       settings.msaa_samples));
+        return core::Error(
+            core::ErrorKind::kUsage,
+            fmt::format("--msaa {} is unsupported (expected 1, 2, 4 or 8)", settings.msaa_samples));
     }
     std::unique_ptr<Renderer> r(new Renderer(settings));
     r->state_ = std::make_unique<State>();
@@ -206,8 +221,8 @@ core::Expected<std::unique_ptr<Renderer>> Renderer::Create(const RenderSettings&
     s.mesh_index_count = static_cast<int>(indices.size());
     s.mesh_vertices = gl::CreateBuffer(vertices.size() * sizeof(MeshVertex), vertices.data(), 0);
     s.mesh_indices = gl::CreateBuffer(indices.size() * 2, indices.data(), 0);
-    s.instances = gl::CreateBuffer(kMaxCapsules * sizeof(Instance), nullptr,
-                                   GL_DYNAMIC_STORAGE_BIT);
+    s.instances =
+        gl::CreateBuffer(kMaxCapsules * sizeof(Instance), nullptr, GL_DYNAMIC_STORAGE_BIT);
     s.actor_vao = gl::VertexArray::Create();
     const GLuint vao = s.actor_vao.id();
     f.VertexArrayVertexBuffer(vao, 0, s.mesh_vertices.id(), 0, sizeof(MeshVertex));
@@ -301,8 +316,8 @@ core::Expected<void> Renderer::Render(const scene::FrameScene& scene, core::Imag
     Vector3f center = Vector3f::Zero();
     for (const scene::Capsule& c : scene.capsules) center += 0.5f * (c.start + c.end);
     if (count > 0) center /= static_cast<float>(count);
-    const Vector3f light_up = std::abs(look.sun_dir.y()) > 0.99f ? Vector3f::UnitZ()
-                                                                 : Vector3f::UnitY();
+    const Vector3f light_up =
+        std::abs(look.sun_dir.y()) > 0.99f ? Vector3f::UnitZ() : Vector3f::UnitY();
     const Matrix4f light_view = LookAt(center + look.sun_dir * 50.f, center, light_up);
     Eigen::Vector3f lo(1e30f, 1e30f, 1e30f), hi(-1e30f, -1e30f, -1e30f);
     for (const scene::Capsule& c : scene.capsules) {
@@ -417,8 +432,8 @@ core::Expected<void> Renderer::Render(const scene::FrameScene& scene, core::Imag
     f.PixelStorei(GL_PACK_ALIGNMENT, 4);
     f.ReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
     const std::size_t bytes = static_cast<std::size_t>(w) * h * 4;
-    const void* mapped = f.MapNamedBufferRange(s.readback.id(), 0, static_cast<GLsizeiptr>(bytes),
-                                               GL_MAP_READ_BIT);
+    const void* mapped =
+        f.MapNamedBufferRange(s.readback.id(), 0, static_cast<GLsizeiptr>(bytes), GL_MAP_READ_BIT);
     if (!mapped) return core::Error(core::ErrorKind::kGl, "could not map the readback buffer");
     if (image->width() != w || image->height() != h) *image = core::Image(w, h);
     std::memcpy(image->data(), mapped, bytes);

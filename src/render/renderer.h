@@ -30,7 +30,7 @@ struct RenderSettings {
 };
 
 class Renderer {
-public:
+  public:
     // Builds programs, meshes and framebuffers. Fails (kGl) on a shader or framebuffer error,
     // (kUsage) on a size outside 16..8192 or unsupported sample count.
     static core::Expected<std::unique_ptr<Renderer>> Create(const RenderSettings& settings);
@@ -42,7 +42,7 @@ public:
 
     ~Renderer();
 
-private:
+  private:
     struct State;
     explicit Renderer(RenderSettings settings);
     RenderSettings settings_;

@@ -1,10 +1,10 @@
 // Copyright (c) 2026 mocap-render authors. MIT licence.
 #include "render/shader_library.h"
 
+#include <fmt/format.h>
+
 #include <cstdlib>
 #include <filesystem>
-
-#include <fmt/format.h>
 
 #include "core/file_io.h"
 

@@ -20,14 +20,14 @@ extern const EmbeddedShader kEmbeddedShaders[];
 extern const int kNumEmbeddedShaders;
 
 class ShaderLibrary {
-public:
+  public:
     // `override_dir` empty: $MOCAP_SHADER_DIR if set, else the embedded sources only.
     explicit ShaderLibrary(std::string override_dir = {});
 
     // The source of `name`, from the override folder when it holds the file.
     core::Expected<std::string> Get(const std::string& name) const;
 
-private:
+  private:
     std::string override_dir_;
 };
 

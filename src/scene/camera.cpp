@@ -89,13 +89,12 @@ Camera EvaluateRig(const CameraRig& rig, const anim::Skeleton& skeleton, const a
     switch (rig.kind) {
         case CameraRig::Kind::kFit:
         case CameraRig::Kind::kOrbit: {
-            camera.target = rig.kind == CameraRig::Kind::kOrbit && rig.target ? *rig.target
-                                                                              : bounds.center();
+            camera.target =
+                rig.kind == CameraRig::Kind::kOrbit && rig.target ? *rig.target : bounds.center();
             const double radius = 0.5 * bounds.size().norm() * 1.05;
-            const double distance =
-                rig.kind == CameraRig::Kind::kOrbit && rig.distance_m
-                    ? *rig.distance_m
-                    : FitDistance(std::max(radius, 0.5), rig.fov_y_deg, aspect);
+            const double distance = rig.kind == CameraRig::Kind::kOrbit && rig.distance_m
+                                        ? *rig.distance_m
+                                        : FitDistance(std::max(radius, 0.5), rig.fov_y_deg, aspect);
             camera.eye = camera.target + dir * distance;
             break;
         }

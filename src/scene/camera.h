@@ -12,9 +12,8 @@
 // from the floor, in degrees. Distances in metres.
 #pragma once
 
-#include <optional>
-
 #include <Eigen/Geometry>
+#include <optional>
 
 #include "anim/clip.h"
 #include "anim/time_map.h"
@@ -51,11 +50,11 @@ struct CameraRig {
     Kind kind = Kind::kFit;
     double azimuth_deg = 35.0;
     double elevation_deg = 12.0;
-    std::optional<double> distance_m;     // orbit/follow; default: fits the clip's box
-    std::optional<math::Vec3> target;     // orbit/lookat; default: the clip's box centre
-    std::optional<math::Vec3> eye;        // lookat
+    std::optional<double> distance_m;  // orbit/follow; default: fits the clip's box
+    std::optional<math::Vec3> target;  // orbit/lookat; default: the clip's box centre
+    std::optional<math::Vec3> eye;     // lookat
     double fov_y_deg = 35.0;
-    double follow_smoothing_s = 0.5;      // half-width of the follow rig's box filter
+    double follow_smoothing_s = 0.5;  // half-width of the follow rig's box filter
 };
 
 // Joint positions over a whole clip, sampled every few source frames, for rigs and shadows.

@@ -7,9 +7,12 @@ namespace mocap::scene {
 
 std::string_view ToString(SkyPreset sky) {
     switch (sky) {
-        case SkyPreset::kDay: return "day";
-        case SkyPreset::kDusk: return "dusk";
-        case SkyPreset::kStudio: return "studio";
+        case SkyPreset::kDay:
+            return "day";
+        case SkyPreset::kDusk:
+            return "dusk";
+        case SkyPreset::kStudio:
+            return "studio";
     }
     return "?";
 }

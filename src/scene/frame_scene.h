@@ -39,7 +39,7 @@ struct FrameScene {
 };
 
 struct ActorStyle {
-    Eigen::Vector3f color{0.85f, 0.36f, 0.20f};     // linear albedo
+    Eigen::Vector3f color{0.85f, 0.36f, 0.20f};      // linear albedo
     Eigen::Vector3f left_tint{0.90f, 0.95f, 1.10f};  // multiplies the colour of left-side bones
     float bone_radius_fraction = 0.16f;              // capsule radius / bone length
     float min_radius_m = 0.018f;

@@ -1,0 +1,143 @@
+// Copyright (c) 2026 mocap-render authors. MIT licence.
+//
+// Golden frames: the real binary renders small frames of the demo data (OSMesa) and each is
+// compared with golden_images/<case>.png. Thresholds (per channel, values in 0..1):
+//   a pixel fails above kFail = 0.02 (5/255); at most kFailPercent = 0.2% of pixels may fail, and
+//   no pixel may differ by more than kHardFail = 0.5.
+// llvmpipe is deterministic for one Mesa build, so here frames match exactly; the tolerance
+// absorbs antialiased edges moving by a sample under another Mesa/LLVM or CPU vector width,
+// while a missing shadow, bone, sky or a moved camera changes thousands of pixels by far more.
+// On failure the actual frame and a diff (|a - b| x 4) go to <build>/test_output/. Run
+// scripts/update-goldens (MOCAP_UPDATE_GOLDENS=1) to accept new frames.
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include "io/image_compare.h"
+#include "test_support.h"
+
+namespace mocap {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr double kFail = 0.02;
+constexpr double kFailPercent = 0.2;
+constexpr double kHardFail = 0.5;
+
+int RunCli(const std::string& args) {
+    const std::string cmd = std::string("'") + MOCAP_BINARY + "' " + args + " -q";
+    const int status = std::system(cmd.c_str());
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+std::string Slurp(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+}
+
+std::string Demo(const char* clip) {
+    return "'" + testing::DataDir() + "/skeleton.asf' '" + testing::DataDir() + "/" + clip +
+           ".amc'";
+}
+
+struct GoldenCase {
+    const char* name;
+    const char* clip;
+    const char* flags;
+};
+
+class Golden : public ::testing::TestWithParam<GoldenCase> {};
+
+TEST_P(Golden, MatchesTheGoldenFrame) {
+    const GoldenCase& c = GetParam();
+    const std::string out_dir = std::string(MOCAP_TEST_OUTPUT);
+    fs::create_directories(out_dir);
+    const std::string actual = out_dir + "/" + c.name + ".actual.png";
+    const std::string golden = std::string(MOCAP_GOLDEN_DIR) + "/" + c.name + ".png";
+    fs::remove(actual);
+    ASSERT_EQ(RunCli("render " + Demo(c.clip) + " --width 320 --height 180 " + c.flags + " -o '" +
+                  actual + "'"),
+              0);
+    const char* update = std::getenv("MOCAP_UPDATE_GOLDENS");
+    if (update && std::string(update) == "1") {
+        const bool changed = !fs::exists(golden) || Slurp(golden) != Slurp(actual);
+        fs::copy_file(actual, golden, fs::copy_options::overwrite_existing);
+        std::printf("%s %s\n", changed ? "updated" : "unchanged", golden.c_str());
+        return;
+    }
+    ASSERT_TRUE(fs::exists(golden)) << golden << " is missing: run scripts/update-goldens";
+    io::CompareThresholds t;
+    t.fail = kFail;
+    t.fail_percent = kFailPercent;
+    t.hard_fail = kHardFail;
+    auto r = io::CompareImageFiles(golden, actual, t);
+    ASSERT_TRUE(r) << r.error().ToString();
+    ASSERT_TRUE(r->same_size);
+    if (!r->passed) {
+        const std::string diff = out_dir + "/" + c.name + ".diff.png";
+        (void)io::WriteDiffImage(golden, actual, diff);
+        ADD_FAILURE() << c.name << ": " << r->failing_pixels << " pixels (" << r->failing_percent
+                      << "%) over " << kFail << ", max error " << r->max_error << " at ("
+                      << r->max_x << ", " << r->max_y << "); see " << actual << " and " << diff;
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Demo, Golden,
+    ::testing::Values(
+        // The throw at release, default fit camera and day sky: shadow, ball, floor, sky.
+        GoldenCase{"throw_release_day", "throw", "--frame 55"},
+        // The run under the follow rig at dusk (low sun, long shadow).
+        GoldenCase{"run_follow_dusk", "run", "--frame 30 --camera follow --sky dusk"},
+        // The studio sky with an orbit camera from the side.
+        GoldenCase{"throw_orbit_studio", "throw",
+                   "--frame 40 --camera orbit --azimuth 80 --distance 4 --sky studio"},
+        // A warped frame: four times slower, the same release moment at output frame 221.
+        GoldenCase{"throw_slowmo_release", "throw", "--speed 0.25 --frame 221"},
+        // A fixed look-at camera, no antialiasing.
+        GoldenCase{"run_lookat_noaa", "run",
+                   "--frame 12 --camera lookat --eye 3.5,1.4,4.5 --target 0,0.9,1.6 --msaa 1"}),
+    [](const ::testing::TestParamInfo<GoldenCase>& p) { return std::string(p.param.name); });
+
+// Frames are pure functions of the scene and the frame index.
+TEST(Determinism, SameFrameTwiceIsByteIdentical) {
+    const std::string dir = testing::ScratchDir("determinism_twice");
+    ASSERT_EQ(RunCli("render " + Demo("throw") + " --width 160 --height 90 --frame 60 -o '" + dir +
+                  "/a.png'"),
+              0);
+    ASSERT_EQ(RunCli("render " + Demo("throw") + " --width 160 --height 90 --frame 60 -o '" + dir +
+                  "/b.png'"),
+              0);
+    EXPECT_EQ(Slurp(dir + "/a.png"), Slurp(dir + "/b.png"));
+}
+
+TEST(Determinism, RangesRenderedApartEqualTheWholeSequence) {
+    const std::string dir = testing::ScratchDir("determinism_ranges");
+    const std::string base = "render " + Demo("run") + " --width 160 --height 90 --camera follow ";
+    // A missing output folder is an output error (exit 4), found before any rendering.
+    ASSERT_EQ(RunCli(base + "--frames 10:16 -o '" + dir + "/whole/%04d.png'"), 4);
+    fs::create_directories(dir + "/whole");
+    fs::create_directories(dir + "/parts");
+    ASSERT_EQ(RunCli(base + "--frames 10:16 -o '" + dir + "/whole/%04d.png'"), 0);
+    ASSERT_EQ(RunCli(base + "--frames 10:13 -o '" + dir + "/parts/####.png'"), 0);
+    ASSERT_EQ(RunCli(base + "--frames 13:16 -o '" + dir + "/parts/%04d.png'"), 0);
+    ASSERT_EQ(RunCli(base + "--frame 14 -o '" + dir + "/alone.png'"), 0);
+    for (int f = 10; f < 16; ++f) {
+        char name[16];
+        std::snprintf(name, sizeof(name), "/%04d.png", f);
+        ASSERT_TRUE(fs::exists(dir + "/whole" + name)) << name;
+        EXPECT_EQ(Slurp(dir + "/whole" + name), Slurp(dir + "/parts" + name)) << name;
+    }
+    EXPECT_EQ(Slurp(dir + "/alone.png"), Slurp(dir + "/whole/0014.png"));
+}
+
+}  // namespace
+}  // namespace mocap
