@@ -1,12 +1,18 @@
 // A procedural checker (1 m squares in two tones), box-filtered by its screen footprint so it
 // never aliases, fading into the sky's horizon colour with distance so the floor has no edge.
+// The floor's normal is +y everywhere, so its lighting is two constants from the CPU: the
+// factor in sunlight and the factor in shadow (hemisphere ambient only). That keeps the pass that
+// covers most of the frame cheap: no pow, no normalisation, and the shadow map is looked up only
+// where a caster can shadow (SunVisibility's rectangle test).
 in vec3 v_world;
 out vec4 o_color;
 
 uniform vec3 u_floor_color_a;
 uniform vec3 u_floor_color_b;
 uniform vec3 u_horizon_color;
-uniform float u_fade_start;   // metres from the eye
+uniform vec3 u_floor_lit;      // ambient + sun * max(dot(up, sun), 0)
+uniform vec3 u_floor_shadow;   // ambient
+uniform float u_fade_start;    // metres from the eye
 uniform float u_fade_end;
 
 float FilteredChecker(vec2 p) {
@@ -17,10 +23,10 @@ float FilteredChecker(vec2 p) {
 }
 
 void main() {
-    float c = FilteredChecker(v_world.xz);
-    vec3 albedo = mix(u_floor_color_a, u_floor_color_b, c);
-    vec3 lit = Shade(albedo, v_world, vec3(0.0, 1.0, 0.0), 16.0, 0.03);
-    float d = distance(u_eye, v_world);
-    float fade = smoothstep(u_fade_start, u_fade_end, d);
+    vec3 albedo = mix(u_floor_color_a, u_floor_color_b, FilteredChecker(v_world.xz));
+    float visibility = SunVisibility(v_world, vec3(0.0, 1.0, 0.0));
+    vec3 lit = albedo * mix(u_floor_shadow, u_floor_lit, visibility);
+    vec3 d = u_eye - v_world;
+    float fade = smoothstep(u_fade_start * u_fade_start, u_fade_end * u_fade_end, dot(d, d));
     o_color = vec4(mix(lit, u_horizon_color, fade), 1.0);
 }

@@ -1,11 +1,11 @@
 // Copyright (c) 2026 mocap-render authors. MIT licence.
 #include "io/image_compare.h"
 
-#include <cmath>
-
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
 #include <fmt/format.h>
+
+#include <cmath>
 
 #include "core/image.h"
 #include "io/image_file.h"

@@ -14,8 +14,8 @@
 namespace mocap::io {
 
 struct CompareThresholds {
-    double fail = 1e-6;          // a pixel "fails" when a channel differs by more than this
-    double fail_percent = 0.0;   // allowed percentage of failing pixels
+    double fail = 1e-6;         // a pixel "fails" when a channel differs by more than this
+    double fail_percent = 0.0;  // allowed percentage of failing pixels
     double hard_fail = std::numeric_limits<double>::infinity();  // no pixel may exceed this
 };
 

@@ -71,8 +71,8 @@ struct MeshVertex {
 };
 
 void BuildCapsuleMesh(std::vector<MeshVertex>* vertices, std::vector<std::uint16_t>* indices) {
-    constexpr int kSlices = 20;
-    constexpr int kHalfStacks = 6;
+    constexpr int kSlices = 16;
+    constexpr int kHalfStacks = 4;
     std::vector<std::pair<double, float>> rings;  // polar angle from -z, end
     for (int i = 0; i <= kHalfStacks; ++i) rings.push_back({math::kPi / 2 * i / kHalfStacks, 0.f});
     for (int i = 0; i <= kHalfStacks; ++i) {
@@ -400,6 +400,13 @@ core::Expected<void> Renderer::Render(const scene::FrameScene& scene, core::Imag
     const float floor_center[2] = {static_cast<float>(scene.floor_center.x()),
                                    static_cast<float>(scene.floor_center.z())};
     f.ProgramUniform2fv(s.floor.id(), Loc(s.floor, "u_floor_center"), 1, floor_center);
+    {
+        // Lighting of a surface facing +y, as Shade() in common.glsl computes it (no specular).
+        const float ndl = std::max(look.sun_dir.y(), 0.0f);
+        const Vector3f ambient = look.ambient_sky;  // mix(ground, sky, n.y * 0.5 + 0.5), n.y = 1
+        Set(s.floor, "u_floor_lit", Vector3f(ambient + look.sun_color * ndl));
+        Set(s.floor, "u_floor_shadow", ambient);
+    }
     Set(s.floor, "u_floor_color_a", scene.floor.color_a);
     Set(s.floor, "u_floor_color_b", scene.floor.color_b);
     Set(s.floor, "u_horizon_color", look.horizon);

@@ -9,14 +9,14 @@
 // while a missing shadow, bone, sky or a moved camera changes thousands of pixels by far more.
 // On failure the actual frame and a diff (|a - b| x 4) go to <build>/test_output/. Run
 // scripts/update-goldens (MOCAP_UPDATE_GOLDENS=1) to accept new frames.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
-
-#include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include "io/image_compare.h"
 #include "test_support.h"
@@ -64,7 +64,7 @@ TEST_P(Golden, MatchesTheGoldenFrame) {
     const std::string golden = std::string(MOCAP_GOLDEN_DIR) + "/" + c.name + ".png";
     fs::remove(actual);
     ASSERT_EQ(RunCli("render " + Demo(c.clip) + " --width 320 --height 180 " + c.flags + " -o '" +
-                  actual + "'"),
+                     actual + "'"),
               0);
     const char* update = std::getenv("MOCAP_UPDATE_GOLDENS");
     if (update && std::string(update) == "1") {
@@ -111,10 +111,10 @@ INSTANTIATE_TEST_SUITE_P(
 TEST(Determinism, SameFrameTwiceIsByteIdentical) {
     const std::string dir = testing::ScratchDir("determinism_twice");
     ASSERT_EQ(RunCli("render " + Demo("throw") + " --width 160 --height 90 --frame 60 -o '" + dir +
-                  "/a.png'"),
+                     "/a.png'"),
               0);
     ASSERT_EQ(RunCli("render " + Demo("throw") + " --width 160 --height 90 --frame 60 -o '" + dir +
-                  "/b.png'"),
+                     "/b.png'"),
               0);
     EXPECT_EQ(Slurp(dir + "/a.png"), Slurp(dir + "/b.png"));
 }

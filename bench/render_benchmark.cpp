@@ -1,0 +1,100 @@
+// Copyright (c) 2026 mocap-render authors. MIT licence.
+//
+// Render-only cost per frame of the built-in demo throw (OSMesa/llvmpipe): FK, scene building,
+// the GL passes and readback; no image encoding. Prints the median over repetitions of CPU
+// milliseconds per frame (process CPU time, all llvmpipe threads included) and wall-clock fps.
+// Thread count comes from LP_NUM_THREADS (see bench/render_bench).
+//
+//   render_benchmark WIDTH HEIGHT MSAA [FRAMES] [REPETITIONS]
+#include <time.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <vector>
+
+#include "acclaim/amc_parser.h"
+#include "acclaim/asf_parser.h"
+#include "anim/forward_kinematics.h"
+#include "anim/sampling.h"
+#include "gl/context.h"
+#include "render/renderer.h"
+#include "scene/frame_scene.h"
+
+namespace {
+
+double CpuSeconds() {
+    timespec ts{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+    return ts.tv_sec + ts.tv_nsec * 1e-9;
+}
+
+double Median(std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return v[v.size() / 2];
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    using namespace mocap;
+    if (argc < 4) {
+        std::fprintf(stderr, "usage: render_benchmark WIDTH HEIGHT MSAA [FRAMES] [REPETITIONS]\n");
+        return 2;
+    }
+    const int width = std::atoi(argv[1]), height = std::atoi(argv[2]), msaa = std::atoi(argv[3]);
+    const int frames = argc > 4 ? std::atoi(argv[4]) : 30;
+    const int repetitions = argc > 5 ? std::atoi(argv[5]) : 5;
+    auto raw = acclaim::ReadAsfFile(MOCAP_DATA_DIR "/skeleton.asf");
+    auto skeleton = anim::BuildSkeleton(*raw, raw->DefaultScale());
+    auto motion = acclaim::ReadAmcFile(MOCAP_DATA_DIR "/throw.amc", *raw);
+    auto clip = anim::BuildClip(*skeleton, *motion);
+    auto context = gl::Context::Create({gl::Backend::kOsMesa, 4, 5});
+    if (!context) {
+        std::fprintf(stderr, "%s\n", context.error().ToString().c_str());
+        return 5;
+    }
+    render::RenderSettings settings;
+    settings.width = width;
+    settings.height = height;
+    settings.msaa_samples = msaa;
+    auto renderer = render::Renderer::Create(settings);
+    if (!renderer) {
+        std::fprintf(stderr, "%s\n", renderer.error().ToString().c_str());
+        return 5;
+    }
+    const scene::Bounds bounds = scene::ClipBounds(*skeleton, *clip);
+    anim::LocalPose local(*skeleton);
+    anim::WorldPose world(*skeleton);
+    scene::FrameScene scene;
+    scene.floor_center = bounds.center();
+    core::Image image;
+    auto render_frame = [&](int k) {
+        const double s = k / 30.0;
+        anim::SampleClip(*skeleton, *clip, s, &local);
+        anim::ForwardKinematics(*skeleton, local, &world);
+        scene.capsules.clear();
+        scene::BuildActorGeometry(*skeleton, world, scene::ActorStyle{}, &scene.capsules);
+        scene.camera = scene::EvaluateRig(scene::CameraRig{}, *skeleton, *clip, bounds, s,
+                                          static_cast<double>(width) / height);
+        if (!(*renderer)->Render(scene, &image)) std::exit(5);
+    };
+    render_frame(0);  // warm-up: shader compilation
+    std::vector<double> cpu_ms, fps;
+    for (int r = 0; r < repetitions; ++r) {
+        const double cpu0 = CpuSeconds();
+        const auto wall0 = std::chrono::steady_clock::now();
+        for (int k = 0; k < frames; ++k) render_frame(30 + k);
+        const double wall =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+        cpu_ms.push_back((CpuSeconds() - cpu0) * 1000.0 / frames);
+        fps.push_back(frames / wall);
+    }
+    const char* threads = std::getenv("LP_NUM_THREADS");
+    std::printf("%dx%d msaa %d, LP_NUM_THREADS=%s: %.1f CPU-ms/frame, %.1f fps (median of %d x %d "
+                "frames) [%s]\n",
+                width, height, msaa, threads ? threads : "default", Median(cpu_ms), Median(fps),
+                repetitions, frames, (*context)->renderer().c_str());
+    return 0;
+}
