@@ -92,9 +92,10 @@ int main(int argc, char** argv) {
         fps.push_back(frames / wall);
     }
     const char* threads = std::getenv("LP_NUM_THREADS");
-    std::printf("%dx%d msaa %d, LP_NUM_THREADS=%s: %.1f CPU-ms/frame, %.1f fps (median of %d x %d "
-                "frames) [%s]\n",
-                width, height, msaa, threads ? threads : "default", Median(cpu_ms), Median(fps),
-                repetitions, frames, (*context)->renderer().c_str());
+    std::printf(
+        "%dx%d msaa %d, LP_NUM_THREADS=%s: %.1f CPU-ms/frame, %.1f fps (median of %d x %d "
+        "frames) [%s]\n",
+        width, height, msaa, threads ? threads : "default", Median(cpu_ms), Median(fps),
+        repetitions, frames, (*context)->renderer().c_str());
     return 0;
 }

@@ -18,6 +18,11 @@ if(NOT TARGET fmt::fmt)
     mocap_missing("fmt" "libfmt-dev")
 endif()
 
+find_package(tomlplusplus QUIET)
+if(NOT TARGET tomlplusplus::tomlplusplus)
+    mocap_missing("toml++" "libtomlplusplus-dev")
+endif()
+
 find_package(CLI11 QUIET)
 if(NOT TARGET CLI11::CLI11)
     mocap_missing("CLI11" "libcli11-dev")

@@ -11,6 +11,7 @@
 
 #include "app/commands.h"
 #include "app/exit_code.h"
+#include "app/scene_file.h"
 
 namespace {
 
@@ -102,14 +103,15 @@ int main(int argc, char** argv) {
     std::string camera_kind = "fit";
     int still = -1;
     CLI::App* render_cmd = app.add_subcommand(
-        "render", "Render the motion offscreen (OpenGL 4.5 core on OSMesa) to image files");
-    render_cmd->add_option("skeleton", render.asf_path, "ASF skeleton file")->required();
-    render_cmd->add_option("motion", render.amc_path, "AMC motion file")->required();
-    render_cmd
-        ->add_option("-o,--output", render.output_path,
-                     "Output: a frame pattern (frames/%04d.png, frames/####.png) or one "
-                     "file with --frame; format from the extension (png jpg tif exr)")
+        "render",
+        "Render the motion offscreen (OpenGL 4.5 core on OSMesa) to image files; "
+        "`render SCENE.toml [flags]` reads the settings from a scene file, flags overriding it");
+    render_cmd->add_option("skeleton", render.asf_path, "ASF skeleton file, or a SCENE.toml")
         ->required();
+    render_cmd->add_option("motion", render.amc_path, "AMC motion file (not with a scene file)");
+    render_cmd->add_option("-o,--output", render.output_path,
+                           "Output: a frame pattern (frames/%04d.png, frames/####.png) or one "
+                           "file with --frame; format from the extension (png jpg tif exr)");
     AddLoadOptions(render_cmd, &render.load, &render_scale);
     render_cmd->add_option("--frame", still, "Render only output frame K (0-based)");
     render_cmd->add_option("--frames", render_frames, "Output frames A:B, half-open, 0-based");
@@ -234,6 +236,24 @@ int main(int argc, char** argv) {
         auto warp_options = render_warp.Collect();
         if (!warp_options) return Fail(ExitCode::kUsage, warp_options.error().ToString());
         render.warp = std::move(*warp_options);
+        const std::string& first = render.asf_path;
+        const bool scene_file = first.size() > 5 && first.substr(first.size() - 5) == ".toml";
+        if (scene_file) {
+            if (!render.amc_path.empty()) {
+                return Fail(ExitCode::kUsage,
+                            "render SCENE.toml takes no motion file (the scene "
+                            "names it)");
+            }
+            auto given = [&](const char* flag) { return render_cmd->count(flag) > 0; };
+            if (auto ok = mocap::app::LoadSceneFile(first, given, &render); !ok) {
+                return Fail(mocap::app::ExitCodeFor(ok.error().kind()), ok.error().ToString());
+            }
+        } else if (render.amc_path.empty()) {
+            return Fail(ExitCode::kUsage, "render needs SKELETON.asf MOTION.amc (or SCENE.toml)");
+        }
+        if (render.output_path.empty()) {
+            return Fail(ExitCode::kUsage, "render needs -o OUT (or [output] path in the scene)");
+        }
         result = mocap::app::RunRender(render, stderr);
     } else if (warp_cmd->parsed()) {
         if (warp_cmd->count("--scale")) warp.load.scale = warp_scale;

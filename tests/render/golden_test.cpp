@@ -43,9 +43,16 @@ std::string Slurp(const std::string& path) {
     return ss.str();
 }
 
+// Built by appending: GCC 12 reports a false -Wrestrict on the equivalent operator+ chain.
 std::string Demo(const char* clip) {
-    return "'" + testing::DataDir() + "/skeleton.asf' '" + testing::DataDir() + "/" + clip +
-           ".amc'";
+    std::string s = "'";
+    s += testing::DataDir();
+    s += "/skeleton.asf' '";
+    s += testing::DataDir();
+    s += "/";
+    s += clip;
+    s += ".amc'";
+    return s;
 }
 
 struct GoldenCase {
@@ -137,6 +144,50 @@ TEST(Determinism, RangesRenderedApartEqualTheWholeSequence) {
         EXPECT_EQ(Slurp(dir + "/whole" + name), Slurp(dir + "/parts" + name)) << name;
     }
     EXPECT_EQ(Slurp(dir + "/alone.png"), Slurp(dir + "/whole/0014.png"));
+}
+
+// A scene file renders what the same flags render, and a flag overrides the file's key.
+TEST(SceneFile, EqualsTheFlagsAndFlagsOverrideIt) {
+    const std::string dir = testing::ScratchDir("scene_file");
+    {
+        std::ofstream toml(dir + "/scene.toml");
+        toml << "[actor]\nskeleton = \"" << testing::DataDir() << "/skeleton.asf\"\n"
+             << "motion = \"" << testing::DataDir() << "/throw.amc\"\n"
+             << "[output]\npath = \"from_file.png\"\nwidth = 160\nheight = 90\nframe = 60\n"
+             << "[camera]\nrig = \"orbit\"\nazimuth = 70\ndistance = 3.2\n"
+             << "[sky]\npreset = \"dusk\"\n[warp]\nsteps = [{ speed = 0.5 }]\n";
+    }
+    ASSERT_EQ(RunCli("render '" + dir + "/scene.toml'"), 0);
+    ASSERT_EQ(RunCli("render " + Demo("throw") +
+                     " --width 160 --height 90 --frame 60 --camera "
+                     "orbit --azimuth 70 --distance 3.2 --sky dusk --speed 0.5 -o '" +
+                     dir + "/from_flags.png'"),
+              0);
+    EXPECT_EQ(Slurp(dir + "/from_file.png"), Slurp(dir + "/from_flags.png"));
+    ASSERT_EQ(RunCli("render '" + dir + "/scene.toml' --sky dusk --frame 61 -o '" + dir +
+                     "/overridden.png'"),
+              0);
+    EXPECT_NE(Slurp(dir + "/overridden.png"), Slurp(dir + "/from_file.png"));
+    ASSERT_EQ(RunCli("render " + Demo("throw") +
+                     " --width 160 --height 90 --frame 61 --camera "
+                     "orbit --azimuth 70 --distance 3.2 --sky dusk --speed 0.5 -o '" +
+                     dir + "/frame61.png'"),
+              0);
+    EXPECT_EQ(Slurp(dir + "/overridden.png"), Slurp(dir + "/frame61.png"));
+}
+
+TEST(SceneFile, ErrorsNameTheLine) {
+    const std::string dir = testing::ScratchDir("scene_file_errors");
+    std::ofstream(dir + "/typo.toml") << "[actor]\nskeleton = \"a.asf\"\nmotion = \"b.amc\"\n"
+                                         "[camera]\nazimuht = 3\n";
+    const std::string cmd = std::string("'") + MOCAP_BINARY + "' render '" + dir +
+                            "/typo.toml' 2> '" + dir + "/err.txt'";
+    const int status = std::system(cmd.c_str());
+    EXPECT_EQ(WEXITSTATUS(status), 3);
+    std::string expected = "error: ";  // built by appending (GCC 12 -Wrestrict false positive)
+    expected += dir;
+    expected += "/typo.toml:5:1: unknown key 'azimuht' in [camera]\n";
+    EXPECT_EQ(Slurp(dir + "/err.txt"), expected);
 }
 
 }  // namespace

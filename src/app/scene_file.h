@@ -1,0 +1,36 @@
+// Copyright (c) 2026 mocap-render authors. MIT licence.
+//
+// Scene files for `render SCENE.toml`: the same settings as the command line, in TOML (toml++).
+// Every key is optional except actor.skeleton and actor.motion; paths are relative to the scene
+// file. A flag given on the command line overrides the file's key. Unknown keys and wrong types
+// are errors at FILE:LINE:COL. Keys (defaults as for the flags; see README.md):
+//
+//   [actor]   skeleton = "a.asf"   motion = "a.amc"   scale = 0.0564   source_fps = 120
+//             ball = true          ball_bone = "rfingers"
+//   [output]  path = "frames/%04d.png"   width = 1280   height = 720   fps = 30
+//             frames = "0:90"  |  frame = 55        msaa = 4       shadow_map = 1024
+//   [camera]  rig = "fit"|"orbit"|"follow"|"lookat"   azimuth = 35   elevation = 12
+//             distance = 4.0   fov = 35   eye = [x, y, z]   target = [x, y, z]
+//   [sky]     preset = "day"|"dusk"|"studio"
+//   [gl]      backend = "osmesa"|"egl"|"auto"
+//   [warp]    steps = [ { speed = 0.25 }, { reverse = true }, { resample = 600 },
+//                       { keys = "0:0,2:1.5" }, { loop = "1:2x3" }, { pingpong = "0:1" } ]
+//             duration = 10.0   outside = "clamp"|"loop"
+#pragma once
+
+#include <functional>
+#include <string>
+
+#include "app/commands.h"
+
+namespace mocap::app {
+
+// Fills `options` from the scene file at `path`, skipping every setting whose command-line flag
+// `given(flag)` reports as set (so flags win). `path` is taken by value: it may be a field of
+// `options` that this overwrites. Warp steps from the file apply before those
+// already in `options` (the command line's).
+core::Expected<void> LoadSceneFile(std::string path,
+                                   const std::function<bool(const char* flag)>& given,
+                                   RenderCommandOptions* options);
+
+}  // namespace mocap::app
