@@ -37,7 +37,7 @@ add_dependencies(app_test mocap-render)
 # GL tests: need only OSMesa, which every build has; labelled `gl`.
 if(MOCAP_BUILD_GL_TESTS)
     mocap_test(gl_test SOURCES gl/context_test.cpp DEPS mocap_render mocap_gl)
-    mocap_test(render_test SOURCES render/golden_test.cpp DEPS mocap_io)
+    mocap_test(render_test SOURCES render/golden_test.cpp DEPS mocap_io PkgConfig::OpenImageIO)
     target_compile_definitions(render_test PRIVATE
         MOCAP_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/golden_images"
         MOCAP_TEST_OUTPUT="${PROJECT_BINARY_DIR}/test_output")

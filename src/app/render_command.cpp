@@ -93,6 +93,8 @@ core::Expected<void> RunRender(const RenderCommandOptions& options, std::FILE* l
     settings.msaa_samples = options.msaa;
     settings.shadow_map_size = options.shadow_map_size;
     settings.shader_dir = options.shader_dir;
+    // OpenEXR keeps linear light: render into half floats and write them as they are.
+    settings.linear_float = io::IsFloatFormat(options.output_path);
     auto renderer = render::Renderer::Create(settings);
     if (!renderer) return renderer.error();
 
@@ -105,6 +107,7 @@ core::Expected<void> RunRender(const RenderCommandOptions& options, std::FILE* l
     frame.floor_center = bounds.center();
     const scene::ActorStyle style;
     core::Image image;
+    core::FloatImage linear_image;
     const auto start = std::chrono::steady_clock::now();
     for (int k = range->begin; k < range->end; ++k) {
         const double s = warp->map.Map(k / warp->fps);
@@ -121,8 +124,13 @@ core::Expected<void> RunRender(const RenderCommandOptions& options, std::FILE* l
             frame.capsules.push_back({mid, mid, r, {0.80f, 0.78f, 0.10f}, 0.6f});
         }
         frame.camera = scene::EvaluateRig(options.camera, skeleton, clip, bounds, s, aspect);
-        if (auto ok = (*renderer)->Render(frame, &image); !ok) return ok;
-        if (auto ok = io::WriteImage(pattern->Path(k), image.view()); !ok) return ok;
+        if (settings.linear_float) {
+            if (auto ok = (*renderer)->RenderLinear(frame, &linear_image); !ok) return ok;
+            if (auto ok = io::WriteImage(pattern->Path(k), linear_image.view()); !ok) return ok;
+        } else {
+            if (auto ok = (*renderer)->Render(frame, &image); !ok) return ok;
+            if (auto ok = io::WriteImage(pattern->Path(k), image.view()); !ok) return ok;
+        }
     }
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

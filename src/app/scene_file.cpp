@@ -1,11 +1,11 @@
 // Copyright (c) 2026 mocap-render authors. MIT licence.
 #include "app/scene_file.h"
 
-#include <filesystem>
-#include <set>
-
 #include <fmt/format.h>
 #include <toml++/toml.h>
+
+#include <filesystem>
+#include <set>
 
 namespace mocap::app {
 namespace {
@@ -19,7 +19,7 @@ core::Error At(const std::string& file, const toml::source_region& where, std::s
 
 // Reads the keys of one table, checking names and types as it goes.
 class TableReader {
-public:
+  public:
     TableReader(const std::string& file, const toml::table& table, std::string name,
                 const std::function<bool(const char*)>& given)
         : file_(file), table_(table), name_(std::move(name)), given_(given) {}
@@ -82,8 +82,8 @@ public:
     core::Expected<void> Finish() const {
         for (const auto& [k, v] : table_) {
             if (!seen_.count(std::string(k.str()))) {
-                return At(file_, k.source(), fmt::format("unknown key '{}' in [{}]", k.str(),
-                                                          name_));
+                return At(file_, k.source(),
+                          fmt::format("unknown key '{}' in [{}]", k.str(), name_));
             }
         }
         return {};
@@ -94,7 +94,7 @@ public:
                   fmt::format("[{}] {} has the wrong type (expected {})", name_, key, expected));
     }
 
-private:
+  private:
     const std::string& file_;
     const toml::table& table_;
     std::string name_;
@@ -138,9 +138,10 @@ core::Expected<anim::WarpStep> WarpStepFrom(const std::string& file, const toml:
     } else if (k == "keys" || k == "loop" || k == "pingpong") {
         auto v = value.value<std::string>();
         if (!v) return wrong("a string such as \"0:0,2:1.5\" or \"1:2x2\"");
-        auto parsed = k == "keys" ? ParseKeys(*v)
-                                  : ParseRangeStep(*v, k == "loop" ? anim::WarpStep::Kind::kLoop
-                                                                   : anim::WarpStep::Kind::kPingPong);
+        auto parsed = k == "keys"
+                          ? ParseKeys(*v)
+                          : ParseRangeStep(*v, k == "loop" ? anim::WarpStep::Kind::kLoop
+                                                           : anim::WarpStep::Kind::kPingPong);
         if (!parsed) return At(file, value.source(), parsed.error().message());
         step = *parsed;
     } else {
@@ -177,9 +178,10 @@ core::Expected<void> LoadSceneFile(std::string path,
         const std::string name(k.str());
         if (name != "actor" && name != "output" && name != "camera" && name != "sky" &&
             name != "gl" && name != "warp") {
-            return At(path, k.source(), fmt::format("unknown section [{}] (expected actor, output, "
-                                                    "camera, sky, gl or warp)",
-                                                    name));
+            return At(path, k.source(),
+                      fmt::format("unknown section [{}] (expected actor, output, "
+                                  "camera, sky, gl or warp)",
+                                  name));
         }
         if (!v.is_table()) return At(path, v.source(), fmt::format("{} must be a table", name));
     }
@@ -244,11 +246,16 @@ core::Expected<void> LoadSceneFile(std::string path,
         MOCAP_TRY(r.Read("rig", "--camera", &rig));
         using Kind = scene::CameraRig::Kind;
         if (!rig.empty()) {
-            if (rig == "fit") o->camera.kind = Kind::kFit;
-            else if (rig == "orbit") o->camera.kind = Kind::kOrbit;
-            else if (rig == "follow") o->camera.kind = Kind::kFollow;
-            else if (rig == "lookat") o->camera.kind = Kind::kLookAt;
-            else return r.Wrong(*r.Node("rig"), "rig", "fit, orbit, follow or lookat");
+            if (rig == "fit")
+                o->camera.kind = Kind::kFit;
+            else if (rig == "orbit")
+                o->camera.kind = Kind::kOrbit;
+            else if (rig == "follow")
+                o->camera.kind = Kind::kFollow;
+            else if (rig == "lookat")
+                o->camera.kind = Kind::kLookAt;
+            else
+                return r.Wrong(*r.Node("rig"), "rig", "fit, orbit, follow or lookat");
         }
         MOCAP_TRY(r.Read("azimuth", "--azimuth", &o->camera.azimuth_deg));
         MOCAP_TRY(r.Read("elevation", "--elevation", &o->camera.elevation_deg));
@@ -292,9 +299,12 @@ core::Expected<void> LoadSceneFile(std::string path,
         }
         std::string outside;
         MOCAP_TRY(r.Read("outside", "--outside", &outside));
-        if (outside == "loop") o->warp.outside = anim::OutsidePolicy::kLoop;
-        else if (outside == "clamp") o->warp.outside = anim::OutsidePolicy::kClamp;
-        else if (!outside.empty()) return r.Wrong(*r.Node("outside"), "outside", "clamp or loop");
+        if (outside == "loop")
+            o->warp.outside = anim::OutsidePolicy::kLoop;
+        else if (outside == "clamp")
+            o->warp.outside = anim::OutsidePolicy::kClamp;
+        else if (!outside.empty())
+            return r.Wrong(*r.Node("outside"), "outside", "clamp or loop");
         MOCAP_TRY(r.Finish());
     }
 #undef MOCAP_TRY

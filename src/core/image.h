@@ -38,4 +38,29 @@ class Image {
     std::vector<std::uint8_t> pixels_;
 };
 
+// Linear-light RGBA floats, rows top-down (what float formats such as OpenEXR store).
+struct FloatImageView {
+    const float* pixels = nullptr;  // width * height * 4, no padding
+    int width = 0;
+    int height = 0;
+};
+
+class FloatImage {
+  public:
+    FloatImage() = default;
+    FloatImage(int width, int height)
+        : width_(width), height_(height), pixels_(static_cast<std::size_t>(width) * height * 4) {}
+    int width() const { return width_; }
+    int height() const { return height_; }
+    float* data() { return pixels_.data(); }
+    const float* data() const { return pixels_.data(); }
+    std::size_t size_bytes() const { return pixels_.size() * sizeof(float); }
+    FloatImageView view() const { return {pixels_.data(), width_, height_}; }
+
+  private:
+    int width_ = 0;
+    int height_ = 0;
+    std::vector<float> pixels_;
+};
+
 }  // namespace mocap::core

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <vector>
 
 namespace mocap::io {
@@ -22,11 +23,6 @@ core::Error OutputError(const std::string& path, const std::string& what) {
 float SrgbToLinear(std::uint8_t v) {
     const float c = v / 255.0f;
     return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f);
-}
-
-bool IsFloatFormat(const std::string& path) {
-    const std::string ext = std::filesystem::path(path).extension().string();
-    return ext == ".exr" || ext == ".EXR" || ext == ".hdr" || ext == ".HDR";
 }
 
 }  // namespace
@@ -72,12 +68,22 @@ std::string FramePattern::Path(int frame) const {
     return fmt::format("{}{:0{}d}{}", prefix_, frame, std::max(width_, 1), suffix_);
 }
 
+bool IsFloatFormat(const std::string& path) {
+    const std::string ext = std::filesystem::path(path).extension().string();
+    return ext == ".exr" || ext == ".EXR" || ext == ".hdr" || ext == ".HDR";
+}
+
 bool CanWrite(const std::string& path) {
     auto out = OIIO::ImageOutput::create(path);
     return out != nullptr;
 }
 
-core::Expected<void> WriteImage(const std::string& path, const core::ImageView& image) {
+namespace {
+
+// Opens `path`'s format, writes to a temporary file beside it with `write`, and renames it into
+// place; on any failure the temporary file is removed and `path` is untouched.
+core::Expected<void> WriteAtomically(const std::string& path, const OIIO::ImageSpec& spec,
+                                     const std::function<bool(OIIO::ImageOutput&)>& write) {
     namespace fs = std::filesystem;
     auto out = OIIO::ImageOutput::create(path);
     if (!out) {
@@ -95,51 +101,12 @@ core::Expected<void> WriteImage(const std::string& path, const core::ImageView& 
     const std::string temp = (dir / fmt::format(".{}.tmp-{}-{}{}", target.filename().string(),
                                                 getpid(), counter++, target.extension().string()))
                                  .string();
-    const bool is_float = IsFloatFormat(path);
-    OIIO::ImageSpec spec(image.width, image.height, 4,
-                         is_float ? OIIO::TypeDesc::HALF : OIIO::TypeDesc::UINT8);
-    spec.attribute("oiio:ColorSpace", is_float ? "Linear" : "sRGB");
-    spec.attribute("Software", "mocap-render");
-    // JPEG has no alpha; write RGB there.
-    const std::string ext = target.extension().string();
-    const bool drop_alpha = ext == ".jpg" || ext == ".jpeg" || ext == ".JPG" || ext == ".JPEG";
-    if (drop_alpha) spec.nchannels = 3, spec.alpha_channel = -1;
-    bool ok = out->open(temp, spec);
-    if (ok) {
-        if (is_float || drop_alpha) {
-            const int channels = spec.nchannels;
-            std::vector<float> floats;
-            std::vector<std::uint8_t> bytes;
-            if (is_float)
-                floats.resize(static_cast<std::size_t>(image.width) * image.height * 4);
-            else
-                bytes.resize(static_cast<std::size_t>(image.width) * image.height * 3);
-            for (int y = 0; y < image.height; ++y) {
-                const std::uint8_t* row = image.row(y);
-                for (int x = 0; x < image.width; ++x) {
-                    const std::size_t i = static_cast<std::size_t>(y) * image.width + x;
-                    for (int c = 0; c < channels; ++c) {
-                        if (is_float) {
-                            floats[i * 4 + c] =
-                                c < 3 ? SrgbToLinear(row[x * 4 + c]) : row[x * 4 + 3] / 255.0f;
-                        } else {
-                            bytes[i * 3 + c] = row[x * 4 + c];
-                        }
-                    }
-                }
-            }
-            ok = is_float ? out->write_image(OIIO::TypeDesc::FLOAT, floats.data())
-                          : out->write_image(OIIO::TypeDesc::UINT8, bytes.data());
-        } else {
-            ok = out->write_image(OIIO::TypeDesc::UINT8, image.pixels, 4, image.stride);
-        }
-    }
+    bool ok = out->open(temp, spec) && write(*out);
     const std::string message = out->geterror();
     ok = out->close() && ok;
     if (!ok) {
         fs::remove(temp, ec);
-        return OutputError(path, fmt::format("could not write the image: {}",
-                                             message.empty() ? out->geterror() : message));
+        return OutputError(path, fmt::format("could not write the image: {}", message));
     }
     fs::rename(temp, path, ec);
     if (ec) {
@@ -147,6 +114,61 @@ core::Expected<void> WriteImage(const std::string& path, const core::ImageView& 
         return OutputError(path, fmt::format("could not rename into place: {}", ec.message()));
     }
     return {};
+}
+
+bool DropsAlpha(const std::string& path) {
+    const std::string ext = std::filesystem::path(path).extension().string();
+    return ext == ".jpg" || ext == ".jpeg" || ext == ".JPG" || ext == ".JPEG";
+}
+
+}  // namespace
+
+core::Expected<void> WriteImage(const std::string& path, const core::ImageView& image) {
+    const bool is_float = IsFloatFormat(path);
+    const bool drop_alpha = DropsAlpha(path);  // JPEG has no alpha channel
+    OIIO::ImageSpec spec(image.width, image.height, drop_alpha ? 3 : 4,
+                         is_float ? OIIO::TypeDesc::HALF : OIIO::TypeDesc::UINT8);
+    if (drop_alpha) spec.alpha_channel = -1;
+    spec.attribute("oiio:ColorSpace", is_float ? "Linear" : "sRGB");
+    spec.attribute("Software", "mocap-render");
+    return WriteAtomically(path, spec, [&](OIIO::ImageOutput& out) {
+        if (!is_float && !drop_alpha) {
+            return out.write_image(OIIO::TypeDesc::UINT8, image.pixels, 4, image.stride);
+        }
+        // Repack: linear floats for float formats (the sRGB curve undone), RGB bytes for JPEG.
+        const int channels = spec.nchannels;
+        const std::size_t count = static_cast<std::size_t>(image.width) * image.height;
+        std::vector<float> floats(is_float ? count * 4 : 0);
+        std::vector<std::uint8_t> bytes(is_float ? 0 : count * 3);
+        for (int y = 0; y < image.height; ++y) {
+            const std::uint8_t* row = image.row(y);
+            for (int x = 0; x < image.width; ++x) {
+                const std::size_t i = static_cast<std::size_t>(y) * image.width + x;
+                for (int c = 0; c < channels; ++c) {
+                    if (is_float) {
+                        floats[i * 4 + c] =
+                            c < 3 ? SrgbToLinear(row[x * 4 + c]) : row[x * 4 + 3] / 255.0f;
+                    } else {
+                        bytes[i * 3 + c] = row[x * 4 + c];
+                    }
+                }
+            }
+        }
+        return is_float ? out.write_image(OIIO::TypeDesc::FLOAT, floats.data())
+                        : out.write_image(OIIO::TypeDesc::UINT8, bytes.data());
+    });
+}
+
+core::Expected<void> WriteImage(const std::string& path, const core::FloatImageView& image) {
+    if (!IsFloatFormat(path)) {
+        return OutputError(path, "linear float frames need a float format (expected .exr)");
+    }
+    OIIO::ImageSpec spec(image.width, image.height, 4, OIIO::TypeDesc::HALF);
+    spec.attribute("oiio:ColorSpace", "Linear");
+    spec.attribute("Software", "mocap-render");
+    return WriteAtomically(path, spec, [&](OIIO::ImageOutput& out) {
+        return out.write_image(OIIO::TypeDesc::FLOAT, image.pixels);
+    });
 }
 
 core::Expected<core::Image> ReadImage(const std::string& path) {

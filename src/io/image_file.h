@@ -37,6 +37,11 @@ bool CanWrite(const std::string& path);
 
 core::Expected<void> WriteImage(const std::string& path, const core::ImageView& image);
 
+// True for formats that keep linear float values (exr, hdr): write those with the overload below.
+bool IsFloatFormat(const std::string& path);
+// Writes linear RGBA floats (as half floats for exr).
+core::Expected<void> WriteImage(const std::string& path, const core::FloatImageView& image);
+
 // Reads an image as 8-bit RGBA (for comparisons and tests).
 core::Expected<core::Image> ReadImage(const std::string& path);
 

@@ -244,12 +244,13 @@ core::Expected<std::unique_ptr<Renderer>> Renderer::Create(const RenderSettings&
     // Framebuffers.
     const int w = settings.width, h = settings.height, n = settings.msaa_samples;
     s.resolved_color = gl::CreateTexture(GL_TEXTURE_2D);
-    f.TextureStorage2D(s.resolved_color.id(), 1, GL_SRGB8_ALPHA8, w, h);
+    const GLenum color_format = settings.linear_float ? GL_RGBA16F : GL_SRGB8_ALPHA8;
+    f.TextureStorage2D(s.resolved_color.id(), 1, color_format, w, h);
     s.resolved_fbo = gl::Framebuffer::Create();
     f.NamedFramebufferTexture(s.resolved_fbo.id(), GL_COLOR_ATTACHMENT0, s.resolved_color.id(), 0);
     if (n > 1) {
         s.msaa_color = gl::CreateTexture(GL_TEXTURE_2D_MULTISAMPLE);
-        f.TextureStorage2DMultisample(s.msaa_color.id(), n, GL_SRGB8_ALPHA8, w, h, GL_TRUE);
+        f.TextureStorage2DMultisample(s.msaa_color.id(), n, color_format, w, h, GL_TRUE);
         s.msaa_depth = gl::CreateTexture(GL_TEXTURE_2D_MULTISAMPLE);
         f.TextureStorage2DMultisample(s.msaa_depth.id(), n, GL_DEPTH_COMPONENT24, w, h, GL_TRUE);
         s.msaa_fbo = gl::Framebuffer::Create();
@@ -282,13 +283,50 @@ core::Expected<std::unique_ptr<Renderer>> Renderer::Create(const RenderSettings&
                                            status, w, h, n));
         }
     }
-    s.readback = gl::CreateBuffer(static_cast<std::size_t>(w) * h * 4, nullptr, GL_MAP_READ_BIT);
+    const std::size_t bytes_per_pixel = settings.linear_float ? 16 : 4;
+    s.readback = gl::CreateBuffer(static_cast<std::size_t>(w) * h * bytes_per_pixel, nullptr,
+                                  GL_MAP_READ_BIT);
     s.staging.reserve(kMaxCapsules);
     if (auto ok = gl::CheckError("while creating the renderer"); !ok) return ok.error();
     return r;
 }
 
 core::Expected<void> Renderer::Render(const scene::FrameScene& scene, core::Image* image) {
+    CHECK(!settings_.linear_float);
+    if (auto ok = Draw(scene); !ok) return ok;
+    const int w = settings_.width, h = settings_.height;
+    if (image->width() != w || image->height() != h) *image = core::Image(w, h);
+    return ReadBack(GL_UNSIGNED_BYTE, image->size_bytes(), image->data());
+}
+
+core::Expected<void> Renderer::RenderLinear(const scene::FrameScene& scene,
+                                            core::FloatImage* image) {
+    CHECK(settings_.linear_float);
+    if (auto ok = Draw(scene); !ok) return ok;
+    const int w = settings_.width, h = settings_.height;
+    if (image->width() != w || image->height() != h) *image = core::FloatImage(w, h);
+    return ReadBack(GL_FLOAT, image->size_bytes(), image->data());
+}
+
+core::Expected<void> Renderer::ReadBack(GLenum type, std::size_t bytes, void* out) {
+    State& s = *state_;
+    const gl::Functions& f = gl::fn();
+    const int w = settings_.width, h = settings_.height;
+    f.BindFramebuffer(GL_READ_FRAMEBUFFER, s.resolved_fbo.id());
+    f.BindBuffer(GL_PIXEL_PACK_BUFFER, s.readback.id());
+    f.PixelStorei(GL_PACK_ALIGNMENT, 4);
+    f.ReadPixels(0, 0, w, h, GL_RGBA, type, nullptr);
+    const void* mapped =
+        f.MapNamedBufferRange(s.readback.id(), 0, static_cast<GLsizeiptr>(bytes), GL_MAP_READ_BIT);
+    if (!mapped) return core::Error(core::ErrorKind::kGl, "could not map the readback buffer");
+    std::memcpy(out, mapped, bytes);
+    f.UnmapNamedBuffer(s.readback.id());
+    f.BindBuffer(GL_PIXEL_PACK_BUFFER, 0);
+    f.BindFramebuffer(GL_FRAMEBUFFER, 0);
+    return gl::CheckError("while reading a frame back");
+}
+
+core::Expected<void> Renderer::Draw(const scene::FrameScene& scene) {
     State& s = *state_;
     const gl::Functions& f = gl::fn();
     const int w = settings_.width, h = settings_.height;
@@ -429,24 +467,11 @@ core::Expected<void> Renderer::Render(const scene::FrameScene& scene, core::Imag
     f.DepthFunc(GL_LESS);
     f.FrontFace(GL_CCW);
 
-    // 3. Resolve and read back.
+    // 3. Resolve (readback follows in Render / RenderLinear).
     if (msaa) {
         f.BlitNamedFramebuffer(s.msaa_fbo.id(), s.resolved_fbo.id(), 0, 0, w, h, 0, 0, w, h,
                                GL_COLOR_BUFFER_BIT, GL_NEAREST);
     }
-    f.BindFramebuffer(GL_READ_FRAMEBUFFER, s.resolved_fbo.id());
-    f.BindBuffer(GL_PIXEL_PACK_BUFFER, s.readback.id());
-    f.PixelStorei(GL_PACK_ALIGNMENT, 4);
-    f.ReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
-    const std::size_t bytes = static_cast<std::size_t>(w) * h * 4;
-    const void* mapped =
-        f.MapNamedBufferRange(s.readback.id(), 0, static_cast<GLsizeiptr>(bytes), GL_MAP_READ_BIT);
-    if (!mapped) return core::Error(core::ErrorKind::kGl, "could not map the readback buffer");
-    if (image->width() != w || image->height() != h) *image = core::Image(w, h);
-    std::memcpy(image->data(), mapped, bytes);
-    f.UnmapNamedBuffer(s.readback.id());
-    f.BindBuffer(GL_PIXEL_PACK_BUFFER, 0);
-    f.BindFramebuffer(GL_FRAMEBUFFER, 0);
     return gl::CheckError("while rendering a frame");
 }
 

@@ -27,6 +27,9 @@ struct RenderSettings {
     int msaa_samples = 4;        // 1 = no antialiasing
     int shadow_map_size = 1024;  // texels per side; the map covers only the casters
     std::string shader_dir;      // see ShaderLibrary
+    // Render into linear half-float targets and read back floats (RenderLinear) instead of
+    // sRGB bytes (Render): for OpenEXR output, which keeps the light values unquantised.
+    bool linear_float = false;
 };
 
 class Renderer {
@@ -35,8 +38,10 @@ class Renderer {
     // (kUsage) on a size outside 16..8192 or unsupported sample count.
     static core::Expected<std::unique_ptr<Renderer>> Create(const RenderSettings& settings);
 
-    // Draws `scene` and reads the frame into `image` (resized to the settings' size).
+    // Draws `scene` and reads the frame into `image` (resized to the settings' size). Render
+    // needs linear_float off; RenderLinear needs it on.
     core::Expected<void> Render(const scene::FrameScene& scene, core::Image* image);
+    core::Expected<void> RenderLinear(const scene::FrameScene& scene, core::FloatImage* image);
 
     const RenderSettings& settings() const { return settings_; }
 
@@ -45,6 +50,10 @@ class Renderer {
   private:
     struct State;
     explicit Renderer(RenderSettings settings);
+    // The three passes and the resolve; leaves the frame in the resolved framebuffer.
+    core::Expected<void> Draw(const scene::FrameScene& scene);
+    // Reads the resolved frame through the pixel buffer object into `out` (`bytes` bytes).
+    core::Expected<void> ReadBack(GLenum type, std::size_t bytes, void* out);
     RenderSettings settings_;
     std::unique_ptr<State> state_;
 };

@@ -9,9 +9,12 @@
 // while a missing shadow, bone, sky or a moved camera changes thousands of pixels by far more.
 // On failure the actual frame and a diff (|a - b| x 4) go to <build>/test_output/. Run
 // scripts/update-goldens (MOCAP_UPDATE_GOLDENS=1) to accept new frames.
+#include <OpenImageIO/imagebuf.h>
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -19,6 +22,7 @@
 #include <string>
 
 #include "io/image_compare.h"
+#include "io/image_file.h"
 #include "test_support.h"
 
 namespace mocap {
@@ -144,6 +148,38 @@ TEST(Determinism, RangesRenderedApartEqualTheWholeSequence) {
         EXPECT_EQ(Slurp(dir + "/whole" + name), Slurp(dir + "/parts" + name)) << name;
     }
     EXPECT_EQ(Slurp(dir + "/alone.png"), Slurp(dir + "/whole/0014.png"));
+}
+
+// OpenEXR output is linear half float: its values are the PNG's with the sRGB curve undone.
+TEST(ExrOutput, IsLinearHalfFloat) {
+    const std::string dir = testing::ScratchDir("exr_output");
+    const std::string args = "render " + Demo("throw") + " --width 160 --height 90 --frame 55 ";
+    ASSERT_EQ(RunCli(args + "-o '" + dir + "/f.exr'"), 0);
+    ASSERT_EQ(RunCli(args + "-o '" + dir + "/f.png'"), 0);
+    OIIO::ImageBuf exr(dir + "/f.exr");
+    ASSERT_TRUE(exr.read(0, 0, true, OIIO::TypeDesc::FLOAT)) << exr.geterror();
+    EXPECT_EQ(exr.nativespec().format, OIIO::TypeDesc::HALF);
+    auto png = io::ReadImage(dir + "/f.png");
+    ASSERT_TRUE(png);
+    std::vector<double> errors;
+    for (int y = 0; y < 90; y += 7) {
+        for (int x = 0; x < 160; x += 7) {
+            float linear[4];
+            exr.getpixel(x, y, linear, 4);
+            const std::uint8_t* p = png->data() + (y * 160 + x) * 4;
+            for (int c = 0; c < 3; ++c) {
+                const double s = p[c] / 255.0;
+                const double expected =
+                    s <= 0.04045 ? s / 12.92 : std::pow((s + 0.055) / 1.055, 2.4);
+                errors.push_back(std::abs(expected - linear[c]));
+            }
+        }
+    }
+    ASSERT_GT(errors.size(), 500u);
+    std::sort(errors.begin(), errors.end());
+    // Away from edges only 8-bit quantisation separates them; on antialiased edges the float
+    // target resolves in linear light and the sRGB one after encoding, so a few samples differ.
+    EXPECT_LT(errors[errors.size() * 95 / 100], 0.005);
 }
 
 // A scene file renders what the same flags render, and a flag overrides the file's key.
