@@ -14,6 +14,9 @@ uniform vec3 u_floor_lit;      // ambient + sun * max(dot(up, sun), 0)
 uniform vec3 u_floor_shadow;   // ambient
 uniform float u_fade_start;    // metres from the eye
 uniform float u_fade_end;
+uniform int u_floor_textured;      // 1: u_floor_texture tiles every u_floor_tile metres
+uniform sampler2D u_floor_texture;  // sRGB texture (sampled as linear), mipmapped
+uniform float u_floor_tile;
 
 float FilteredChecker(vec2 p) {
     vec2 w = max(fwidth(p), vec2(1e-4));
@@ -23,7 +26,9 @@ float FilteredChecker(vec2 p) {
 }
 
 void main() {
-    vec3 albedo = mix(u_floor_color_a, u_floor_color_b, FilteredChecker(v_world.xz));
+    vec3 albedo = u_floor_textured == 1
+                      ? texture(u_floor_texture, v_world.xz / u_floor_tile).rgb
+                      : mix(u_floor_color_a, u_floor_color_b, FilteredChecker(v_world.xz));
     float visibility = SunVisibility(v_world, vec3(0.0, 1.0, 0.0));
     vec3 lit = albedo * mix(u_floor_shadow, u_floor_lit, visibility);
     vec3 d = u_eye - v_world;

@@ -1,5 +1,7 @@
-// An analytic sky: a zenith-to-horizon gradient below which the ground colour fades in, and a
-// sun disc with a soft glow. No textures, a handful of instructions per pixel.
+// The sky behind everything. u_sky_mode 0: analytic (a zenith-to-horizon gradient below which the
+// ground colour fades in, and a sun disc with a soft glow; no textures, a handful of instructions
+// per pixel). 1: an equirectangular panorama (longitude along x from -z through +x, latitude
+// along y, top row straight up). 2: a cubemap of six faces. Image skies hold linear light.
 in vec2 v_ndc;
 out vec4 o_color;
 
@@ -10,10 +12,24 @@ uniform vec3 u_zenith_color;
 uniform vec3 u_horizon_color;
 uniform vec3 u_ground_color;
 uniform vec3 u_sun_disc_color;
+uniform int u_sky_mode;
+uniform sampler2D u_sky_panorama;
+uniform samplerCube u_sky_cube;
+
+const float kPi = 3.14159265358979;
 
 void main() {
     vec4 far_point = u_inv_view_proj * vec4(v_ndc, 1.0, 1.0);
     vec3 dir = normalize(far_point.xyz / far_point.w - u_eye);
+    if (u_sky_mode == 1) {
+        vec2 uv = vec2(atan(dir.x, -dir.z) / (2.0 * kPi) + 0.5, acos(clamp(dir.y, -1.0, 1.0)) / kPi);
+        o_color = vec4(textureLod(u_sky_panorama, uv, 0.0).rgb, 1.0);
+        return;
+    }
+    if (u_sky_mode == 2) {
+        o_color = vec4(texture(u_sky_cube, dir).rgb, 1.0);
+        return;
+    }
     float up = dir.y;
     vec3 sky = mix(u_horizon_color, u_zenith_color, pow(clamp(up, 0.0, 1.0), 0.6));
     vec3 below = mix(u_horizon_color, u_ground_color, clamp(-up * 4.0, 0.0, 1.0));

@@ -63,7 +63,10 @@ struct RenderCommandOptions {
     int msaa = 4;
     int shadow_map_size = 1024;
     std::string gl_backend = "osmesa";
-    std::string sky = "day";
+    std::string sky = "day";           // a preset, an image (equirectangular), or a folder of faces
+    std::string sky_lighting = "day";  // the preset that lights an image sky
+    std::string floor_image;           // empty: the procedural checker
+    double floor_tile_m = 2.0;
     scene::CameraRig camera;
     bool ball = true;
     std::string ball_bone = "rfingers";

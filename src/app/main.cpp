@@ -125,7 +125,20 @@ int main(int argc, char** argv) {
                      "Shadow map size in texels (fitted to the actors)")
         ->check(CLI::Range(64, 8192))
         ->capture_default_str();
-    render_cmd->add_option("--sky", render.sky, "Sky: day, dusk or studio")->capture_default_str();
+    render_cmd
+        ->add_option("--sky", render.sky,
+                     "Sky: day, dusk, studio, an equirectangular image (exr hdr png jpg), or a "
+                     "folder of cubemap faces px nx py ny pz nz")
+        ->capture_default_str();
+    render_cmd
+        ->add_option("--sky-lighting", render.sky_lighting,
+                     "Preset whose sun and ambient light an image sky")
+        ->check(CLI::IsMember({"day", "dusk", "studio"}))
+        ->capture_default_str();
+    render_cmd->add_option("--floor", render.floor_image,
+                           "Floor texture image (png jpg tif), tiled; default a checker");
+    render_cmd->add_option("--floor-tile", render.floor_tile_m, "Floor texture repeat in metres")
+        ->capture_default_str();
     render_cmd->add_option("--camera", camera_kind, "Camera rig: fit, orbit, follow or lookat")
         ->check(CLI::IsMember({"fit", "orbit", "follow", "lookat"}))
         ->capture_default_str();

@@ -36,7 +36,10 @@ core::Expected<scene::SkyPreset> ParseSky(const std::string& name) {
 core::Expected<void> RunRender(const RenderCommandOptions& options, std::FILE* log) {
     auto backend = ParseBackend(options.gl_backend);
     if (!backend) return backend.error();
-    auto sky = ParseSky(options.sky);
+    // --sky: a preset, else an image file (equirectangular panorama) or a folder of six faces.
+    const bool sky_is_preset =
+        options.sky == "day" || options.sky == "dusk" || options.sky == "studio";
+    auto sky = ParseSky(sky_is_preset ? options.sky : options.sky_lighting);
     if (!sky) return sky.error();
     auto pattern = io::FramePattern::Parse(options.output_path);
     if (!pattern) return pattern.error();
@@ -95,6 +98,51 @@ core::Expected<void> RunRender(const RenderCommandOptions& options, std::FILE* l
     settings.shader_dir = options.shader_dir;
     // OpenEXR keeps linear light: render into half floats and write them as they are.
     settings.linear_float = io::IsFloatFormat(options.output_path);
+    if (!sky_is_preset) {
+        namespace fs = std::filesystem;
+        std::error_code ec;
+        if (fs::is_directory(options.sky, ec)) {
+            static const char* kFaces[] = {"px", "nx", "py", "ny", "pz", "nz"};
+            for (const char* face : kFaces) {
+                std::string found;
+                for (const char* ext : {".exr", ".hdr", ".png", ".jpg", ".tif"}) {
+                    const std::string candidate =
+                        (fs::path(options.sky) / (face + std::string(ext))).string();
+                    if (fs::exists(candidate, ec)) {
+                        found = candidate;
+                        break;
+                    }
+                }
+                if (found.empty()) {
+                    return core::Error(core::ErrorKind::kInput, core::FileLoc{options.sky, 0, 0},
+                                       fmt::format("cubemap folder lacks face {} (expected px, "
+                                                   "nx, py, ny, pz, nz as .exr/.hdr/.png/.jpg)",
+                                                   face));
+                }
+                auto image = io::ReadLinearImage(found);
+                if (!image) return image.error();
+                settings.sky_faces.push_back(std::move(*image));
+            }
+        } else if (fs::exists(options.sky, ec)) {
+            auto image = io::ReadLinearImage(options.sky);
+            if (!image) return image.error();
+            settings.sky_panorama = std::move(*image);
+        } else {
+            return core::Error(core::ErrorKind::kUsage,
+                               fmt::format("--sky {}: not a preset (day, dusk, studio), an image "
+                                           "or a folder of cubemap faces",
+                                           options.sky));
+        }
+    }
+    if (!options.floor_image.empty()) {
+        auto image = io::ReadImage(options.floor_image);
+        if (!image) return image.error();
+        settings.floor_texture = std::move(*image);
+        if (!(options.floor_tile_m > 0)) {
+            return core::Error(core::ErrorKind::kUsage, "--floor-tile must be > 0 metres");
+        }
+        settings.floor_tile_m = static_cast<float>(options.floor_tile_m);
+    }
     auto renderer = render::Renderer::Create(settings);
     if (!renderer) return renderer.error();
 

@@ -177,10 +177,10 @@ core::Expected<void> LoadSceneFile(std::string path,
     for (const auto& [k, v] : root) {
         const std::string name(k.str());
         if (name != "actor" && name != "output" && name != "camera" && name != "sky" &&
-            name != "gl" && name != "warp") {
+            name != "floor" && name != "gl" && name != "warp") {
             return At(path, k.source(),
                       fmt::format("unknown section [{}] (expected actor, output, "
-                                  "camera, sky, gl or warp)",
+                                  "camera, sky, floor, gl or warp)",
                                   name));
         }
         if (!v.is_table()) return At(path, v.source(), fmt::format("{} must be a table", name));
@@ -272,6 +272,18 @@ core::Expected<void> LoadSceneFile(std::string path,
     {
         TableReader r(path, section("sky"), "sky", given);
         MOCAP_TRY(r.Read("preset", "--sky", &o->sky));
+        std::string image;
+        MOCAP_TRY(r.Read("image", "--sky", &image));
+        if (!image.empty()) o->sky = relative(image);
+        MOCAP_TRY(r.Read("lighting", "--sky-lighting", &o->sky_lighting));
+        MOCAP_TRY(r.Finish());
+    }
+    {
+        TableReader r(path, section("floor"), "floor", given);
+        std::string image;
+        MOCAP_TRY(r.Read("image", "--floor", &image));
+        if (!image.empty()) o->floor_image = relative(image);
+        MOCAP_TRY(r.Read("tile", "--floor-tile", &o->floor_tile_m));
         MOCAP_TRY(r.Finish());
     }
     {

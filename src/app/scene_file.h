@@ -11,7 +11,9 @@
 //             frames = "0:90"  |  frame = 55        msaa = 4       shadow_map = 1024
 //   [camera]  rig = "fit"|"orbit"|"follow"|"lookat"   azimuth = 35   elevation = 12
 //             distance = 4.0   fov = 35   eye = [x, y, z]   target = [x, y, z]
-//   [sky]     preset = "day"|"dusk"|"studio"
+//   [sky]     preset = "day"|"dusk"|"studio"   image = "pano.exr" | "cubemap_folder"
+//             lighting = "day"  (the preset lighting an image sky)
+//   [floor]   image = "wood.png"   tile = 2.0  (metres)
 //   [gl]      backend = "osmesa"|"egl"|"auto"
 //   [warp]    steps = [ { speed = 0.25 }, { reverse = true }, { resample = 600 },
 //                       { keys = "0:0,2:1.5" }, { loop = "1:2x3" }, { pingpong = "0:1" } ]

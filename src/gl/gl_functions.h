@@ -49,6 +49,9 @@ namespace mocap::gl {
     X(PFNGLTEXTURESTORAGE2DPROC, TextureStorage2D)                       \
     X(PFNGLTEXTURESTORAGE2DMULTISAMPLEPROC, TextureStorage2DMultisample) \
     X(PFNGLTEXTUREPARAMETERIPROC, TextureParameteri)                     \
+    X(PFNGLTEXTURESUBIMAGE2DPROC, TextureSubImage2D)                     \
+    X(PFNGLTEXTURESUBIMAGE3DPROC, TextureSubImage3D)                     \
+    X(PFNGLGENERATETEXTUREMIPMAPPROC, GenerateTextureMipmap)             \
     X(PFNGLTEXTUREPARAMETERFVPROC, TextureParameterfv)                   \
     X(PFNGLBINDTEXTUREUNITPROC, BindTextureUnit)                         \
     X(PFNGLCREATEFRAMEBUFFERSPROC, CreateFramebuffers)                   \

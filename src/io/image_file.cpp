@@ -171,6 +171,40 @@ core::Expected<void> WriteImage(const std::string& path, const core::FloatImageV
     });
 }
 
+core::Expected<core::FloatImage> ReadLinearImage(const std::string& path, long long max_pixels) {
+    OIIO::ImageBuf buf(path);
+    if (!buf.init_spec(path, 0, 0)) {
+        return core::Error(core::ErrorKind::kInput, core::FileLoc{path, 0, 0},
+                           fmt::format("cannot read the image: {}", buf.geterror()));
+    }
+    const OIIO::ImageSpec& spec = buf.spec();
+    if (static_cast<long long>(spec.width) * spec.height > max_pixels || spec.width <= 0 ||
+        spec.height <= 0) {
+        return core::Error(core::ErrorKind::kInput, core::FileLoc{path, 0, 0},
+                           fmt::format("image is {}x{} (expected at most {} pixels)", spec.width,
+                                       spec.height, max_pixels));
+    }
+    const bool integer = spec.format.is_floating_point() == false;
+    if (!buf.read(0, 0, true, OIIO::TypeDesc::FLOAT)) {
+        return core::Error(core::ErrorKind::kInput, core::FileLoc{path, 0, 0},
+                           fmt::format("cannot read the image: {}", buf.geterror()));
+    }
+    const int n = spec.nchannels;
+    std::vector<float> px(static_cast<std::size_t>(spec.width) * spec.height * n);
+    buf.get_pixels(buf.roi(), OIIO::TypeDesc::FLOAT, px.data());
+    core::FloatImage image(spec.width, spec.height);
+    for (std::size_t i = 0; i < static_cast<std::size_t>(spec.width) * spec.height; ++i) {
+        for (int c = 0; c < 4; ++c) {
+            float v = c == 3 ? (n >= 4 ? px[i * n + 3] : 1.0f) : px[i * n + std::min(c, n - 1)];
+            if (integer && c < 3) {
+                v = v <= 0.04045f ? v / 12.92f : std::pow((v + 0.055f) / 1.055f, 2.4f);
+            }
+            image.data()[i * 4 + c] = v;
+        }
+    }
+    return image;
+}
+
 core::Expected<core::Image> ReadImage(const std::string& path) {
     OIIO::ImageBuf buf(path);
     if (!buf.read(0, 0, true, OIIO::TypeDesc::UINT8)) {

@@ -42,7 +42,12 @@ bool IsFloatFormat(const std::string& path);
 // Writes linear RGBA floats (as half floats for exr).
 core::Expected<void> WriteImage(const std::string& path, const core::FloatImageView& image);
 
-// Reads an image as 8-bit RGBA (for comparisons and tests).
+// Reads an image as 8-bit RGBA, as stored (sRGB for 8-bit formats).
 core::Expected<core::Image> ReadImage(const std::string& path);
+
+// Reads an image as linear RGBA floats: float formats (exr, hdr) as they are, integer formats
+// (png, jpg, tif) with the sRGB curve undone. Fails past `max_pixels` (memory bound).
+core::Expected<core::FloatImage> ReadLinearImage(const std::string& path,
+                                                 long long max_pixels = 64ll << 20);
 
 }  // namespace mocap::io

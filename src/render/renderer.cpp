@@ -133,6 +133,9 @@ struct Renderer::State {
     int mesh_index_count = 0;
     gl::VertexArray empty_vao;  // for attribute-less draws (floor, sky)
     gl::Texture msaa_color, msaa_depth, resolved_color, shadow_depth;
+    gl::Texture sky_panorama, sky_cube, floor_texture;
+    int sky_mode = 0;                       // 0 analytic, 1 panorama, 2 cubemap (see sky.frag)
+    std::optional<Vector3f> image_horizon;  // an image sky's mean colour at the horizon
     gl::Framebuffer msaa_fbo, resolved_fbo, shadow_fbo;
     gl::Buffer readback;  // PBO, width * height * 4 bytes
     std::vector<Instance> staging;
@@ -284,6 +287,65 @@ core::Expected<std::unique_ptr<Renderer>> Renderer::Create(const RenderSettings&
         }
     }
     const std::size_t bytes_per_pixel = settings.linear_float ? 16 : 4;
+    // Image sky and floor textures.
+    if (settings.sky_panorama) {
+        const core::FloatImage& img = *settings.sky_panorama;
+        s.sky_panorama = gl::CreateTexture(GL_TEXTURE_2D);
+        f.TextureStorage2D(s.sky_panorama.id(), 1, GL_RGBA16F, img.width(), img.height());
+        f.TextureSubImage2D(s.sky_panorama.id(), 0, 0, 0, img.width(), img.height(), GL_RGBA,
+                            GL_FLOAT, img.data());
+        f.TextureParameteri(s.sky_panorama.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+        f.TextureParameteri(s.sky_panorama.id(), GL_TEXTURE_WRAP_S, GL_REPEAT);
+        f.TextureParameteri(s.sky_panorama.id(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+        s.sky_mode = 1;
+        // The floor fades into the sky's horizon: the panorama's middle row.
+        Vector3f sum = Vector3f::Zero();
+        const float* row =
+            img.data() + static_cast<std::size_t>(img.height() / 2) * img.width() * 4;
+        for (int x = 0; x < img.width(); ++x)
+            sum += Vector3f(row[x * 4], row[x * 4 + 1], row[x * 4 + 2]);
+        s.image_horizon = sum / static_cast<float>(img.width());
+    } else if (settings.sky_faces.size() == 6) {
+        const int size = settings.sky_faces[0].width();
+        for (const core::FloatImage& face : settings.sky_faces) {
+            if (face.width() != size || face.height() != size) {
+                return core::Error(core::ErrorKind::kInput,
+                                   "cubemap faces must be square and all the same size");
+            }
+        }
+        s.sky_cube = gl::CreateTexture(GL_TEXTURE_CUBE_MAP);
+        f.TextureStorage2D(s.sky_cube.id(), 1, GL_RGBA16F, size, size);
+        for (int face = 0; face < 6; ++face) {
+            f.TextureSubImage3D(s.sky_cube.id(), 0, 0, 0, face, size, size, 1, GL_RGBA, GL_FLOAT,
+                                settings.sky_faces[face].data());
+        }
+        f.TextureParameteri(s.sky_cube.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+        f.Enable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
+        s.sky_mode = 2;
+        // The floor fades into the sky's horizon: the middle rows of the four side faces.
+        Vector3f sum = Vector3f::Zero();
+        for (int face : {0, 1, 4, 5}) {
+            const float* row =
+                settings.sky_faces[face].data() + static_cast<std::size_t>(size / 2) * size * 4;
+            for (int x = 0; x < size; ++x)
+                sum += Vector3f(row[x * 4], row[x * 4 + 1], row[x * 4 + 2]);
+        }
+        s.image_horizon = sum / static_cast<float>(4 * size);
+    }
+    if (settings.floor_texture) {
+        const core::Image& img = *settings.floor_texture;
+        int levels = 1;
+        while ((std::max(img.width(), img.height()) >> levels) > 0) ++levels;
+        s.floor_texture = gl::CreateTexture(GL_TEXTURE_2D);
+        f.TextureStorage2D(s.floor_texture.id(), levels, GL_SRGB8_ALPHA8, img.width(),
+                           img.height());
+        f.TextureSubImage2D(s.floor_texture.id(), 0, 0, 0, img.width(), img.height(), GL_RGBA,
+                            GL_UNSIGNED_BYTE, img.data());
+        f.GenerateTextureMipmap(s.floor_texture.id());
+        f.TextureParameteri(s.floor_texture.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+        f.TextureParameteri(s.floor_texture.id(), GL_TEXTURE_WRAP_S, GL_REPEAT);
+        f.TextureParameteri(s.floor_texture.id(), GL_TEXTURE_WRAP_T, GL_REPEAT);
+    }
     s.readback = gl::CreateBuffer(static_cast<std::size_t>(w) * h * bytes_per_pixel, nullptr,
                                   GL_MAP_READ_BIT);
     s.staging.reserve(kMaxCapsules);
@@ -445,9 +507,13 @@ core::Expected<void> Renderer::Draw(const scene::FrameScene& scene) {
         Set(s.floor, "u_floor_lit", Vector3f(ambient + look.sun_color * ndl));
         Set(s.floor, "u_floor_shadow", ambient);
     }
+    SetInt(s.floor, "u_floor_textured", s.floor_texture ? 1 : 0);
+    SetInt(s.floor, "u_floor_texture", 1);
+    Set(s.floor, "u_floor_tile", settings_.floor_tile_m);
+    if (s.floor_texture) f.BindTextureUnit(1, s.floor_texture.id());
     Set(s.floor, "u_floor_color_a", scene.floor.color_a);
     Set(s.floor, "u_floor_color_b", scene.floor.color_b);
-    Set(s.floor, "u_horizon_color", look.horizon);
+    Set(s.floor, "u_horizon_color", s.image_horizon.value_or(look.horizon));
     Set(s.floor, "u_fade_start", scene.floor.half_size_m * 0.25f);
     Set(s.floor, "u_fade_end", scene.floor.half_size_m * 0.9f);
     f.DrawArrays(GL_TRIANGLE_STRIP, 0, 4);
@@ -462,6 +528,11 @@ core::Expected<void> Renderer::Draw(const scene::FrameScene& scene) {
     Set(s.sky, "u_horizon_color", look.horizon);
     Set(s.sky, "u_ground_color", look.ground);
     Set(s.sky, "u_sun_disc_color", look.sun_disc);
+    SetInt(s.sky, "u_sky_mode", s.sky_mode);
+    SetInt(s.sky, "u_sky_panorama", 2);
+    SetInt(s.sky, "u_sky_cube", 3);
+    if (s.sky_panorama) f.BindTextureUnit(2, s.sky_panorama.id());
+    if (s.sky_cube) f.BindTextureUnit(3, s.sky_cube.id());
     f.DrawArrays(GL_TRIANGLES, 0, 3);
     f.DepthMask(GL_TRUE);
     f.DepthFunc(GL_LESS);

@@ -13,6 +13,8 @@
 #pragma once
 
 #include <memory>
+#include <optional>
+#include <vector>
 
 #include "core/image.h"
 #include "gl/objects.h"
@@ -30,6 +32,14 @@ struct RenderSettings {
     // Render into linear half-float targets and read back floats (RenderLinear) instead of
     // sRGB bytes (Render): for OpenEXR output, which keeps the light values unquantised.
     bool linear_float = false;
+    // Image sky (instead of the analytic preset's gradient; its sun and ambient still light the
+    // scene): an equirectangular panorama, or six cubemap faces in GL order +x -x +y -y +z -z
+    // (square, equal size). Linear light, rows top-down.
+    std::optional<core::FloatImage> sky_panorama;
+    std::vector<core::FloatImage> sky_faces;
+    // Floor texture (sRGB, rows top-down), repeated every floor_tile_m metres; else the checker.
+    std::optional<core::Image> floor_texture;
+    float floor_tile_m = 2.0f;
 };
 
 class Renderer {

@@ -10,6 +10,7 @@
 // On failure the actual frame and a diff (|a - b| x 4) go to <build>/test_output/. Run
 // scripts/update-goldens (MOCAP_UPDATE_GOLDENS=1) to accept new frames.
 #include <OpenImageIO/imagebuf.h>
+#include <OpenImageIO/imagebufalgo.h>
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
@@ -67,16 +68,10 @@ struct GoldenCase {
 
 class Golden : public ::testing::TestWithParam<GoldenCase> {};
 
-TEST_P(Golden, MatchesTheGoldenFrame) {
-    const GoldenCase& c = GetParam();
+// Compares `actual` with golden_images/<name>.png (or, with MOCAP_UPDATE_GOLDENS=1, replaces it).
+void CheckGolden(const std::string& name, const std::string& actual) {
     const std::string out_dir = std::string(MOCAP_TEST_OUTPUT);
-    fs::create_directories(out_dir);
-    const std::string actual = out_dir + "/" + c.name + ".actual.png";
-    const std::string golden = std::string(MOCAP_GOLDEN_DIR) + "/" + c.name + ".png";
-    fs::remove(actual);
-    ASSERT_EQ(RunCli("render " + Demo(c.clip) + " --width 320 --height 180 " + c.flags + " -o '" +
-                     actual + "'"),
-              0);
+    const std::string golden = std::string(MOCAP_GOLDEN_DIR) + "/" + name + ".png";
     const char* update = std::getenv("MOCAP_UPDATE_GOLDENS");
     if (update && std::string(update) == "1") {
         const bool changed = !fs::exists(golden) || Slurp(golden) != Slurp(actual);
@@ -93,12 +88,49 @@ TEST_P(Golden, MatchesTheGoldenFrame) {
     ASSERT_TRUE(r) << r.error().ToString();
     ASSERT_TRUE(r->same_size);
     if (!r->passed) {
-        const std::string diff = out_dir + "/" + c.name + ".diff.png";
+        const std::string diff = out_dir + "/" + name + ".diff.png";
         (void)io::WriteDiffImage(golden, actual, diff);
-        ADD_FAILURE() << c.name << ": " << r->failing_pixels << " pixels (" << r->failing_percent
+        ADD_FAILURE() << name << ": " << r->failing_pixels << " pixels (" << r->failing_percent
                       << "%) over " << kFail << ", max error " << r->max_error << " at ("
                       << r->max_x << ", " << r->max_y << "); see " << actual << " and " << diff;
     }
+}
+
+std::string ActualPath(const std::string& name) {
+    const std::string out_dir = std::string(MOCAP_TEST_OUTPUT);
+    fs::create_directories(out_dir);
+    const std::string actual = out_dir + "/" + name + ".actual.png";
+    fs::remove(actual);
+    return actual;
+}
+
+TEST_P(Golden, MatchesTheGoldenFrame) {
+    const GoldenCase& c = GetParam();
+    const std::string actual = ActualPath(c.name);
+    ASSERT_EQ(RunCli("render " + Demo(c.clip) + " --width 320 --height 180 " + c.flags + " -o '" +
+                     actual + "'"),
+              0);
+    CheckGolden(c.name, actual);
+}
+
+// Image inputs: an equirectangular EXR sky (blue above, warm below) and a tiled floor texture,
+// both made here with OpenImageIO, so the golden needs no files outside the repository.
+TEST(GoldenImages, PanoramaSkyAndTexturedFloor) {
+    const std::string dir = testing::ScratchDir("golden_images_inputs");
+    OIIO::ImageBuf pano(OIIO::ImageSpec(256, 128, 3, OIIO::TypeDesc::HALF));
+    const float top[3] = {0.08f, 0.22f, 0.70f}, bottom[3] = {0.60f, 0.45f, 0.30f};
+    OIIO::ImageBufAlgo::fill(pano, top, top, bottom, bottom);
+    ASSERT_TRUE(pano.write(dir + "/sky.exr"));
+    OIIO::ImageBuf floor(OIIO::ImageSpec(128, 128, 3, OIIO::TypeDesc::UINT8));
+    const float a[3] = {0.62f, 0.45f, 0.30f}, b[3] = {0.50f, 0.34f, 0.20f};
+    OIIO::ImageBufAlgo::checker(floor, 16, 16, 1, a, b);
+    ASSERT_TRUE(floor.write(dir + "/floor.png"));
+    const std::string actual = ActualPath("panorama_sky_textured_floor");
+    ASSERT_EQ(
+        RunCli("render " + Demo("throw") + " --width 320 --height 180 --frame 55 --sky '" + dir +
+               "/sky.exr' --floor '" + dir + "/floor.png' --floor-tile 1.5 -o '" + actual + "'"),
+        0);
+    CheckGolden("panorama_sky_textured_floor", actual);
 }
 
 INSTANTIATE_TEST_SUITE_P(
