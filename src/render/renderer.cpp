@@ -65,6 +65,17 @@ SkyLook LookOf(scene::SkyPreset sky) {
 }
 
 // The unit sphere split at z = 0: rings from z = -1 to 1, the equator twice (once for each end).
+// Everything the background (sky + unshadowed floor) depends on besides the renderer's settings.
+struct BackgroundKey {
+    math::Vec3 eye, target, up;
+    double fov_y_deg, near_m, far_m;
+    scene::SkyPreset sky;
+    math::Vec3 floor_center;
+    Vector3f floor_a, floor_b;
+    float floor_half_size;
+    bool operator==(const BackgroundKey&) const = default;
+};
+
 struct MeshVertex {
     float unit[3];
     float end;
@@ -136,6 +147,10 @@ struct Renderer::State {
     gl::Texture sky_panorama, sky_cube, floor_texture;
     int sky_mode = 0;                       // 0 analytic, 1 panorama, 2 cubemap (see sky.frag)
     std::optional<Vector3f> image_horizon;  // an image sky's mean colour at the horizon
+    // The cached background (sky and unshadowed floor) and the view it was rendered for.
+    gl::Texture background_color, background_depth;
+    gl::Framebuffer background_fbo;
+    std::optional<BackgroundKey> background_key;
     gl::Framebuffer msaa_fbo, resolved_fbo, shadow_fbo;
     gl::Buffer readback;  // PBO, width * height * 4 bytes
     std::vector<Instance> staging;
@@ -264,6 +279,24 @@ core::Expected<std::unique_ptr<Renderer>> Renderer::Create(const RenderSettings&
         f.TextureStorage2D(s.msaa_depth.id(), 1, GL_DEPTH_COMPONENT24, w, h);
         f.NamedFramebufferTexture(s.resolved_fbo.id(), GL_DEPTH_ATTACHMENT, s.msaa_depth.id(), 0);
     }
+    // The background: same format and samples as the main target.
+    s.background_fbo = gl::Framebuffer::Create();
+    if (n > 1) {
+        s.background_color = gl::CreateTexture(GL_TEXTURE_2D_MULTISAMPLE);
+        f.TextureStorage2DMultisample(s.background_color.id(), n, color_format, w, h, GL_TRUE);
+        s.background_depth = gl::CreateTexture(GL_TEXTURE_2D_MULTISAMPLE);
+        f.TextureStorage2DMultisample(s.background_depth.id(), n, GL_DEPTH_COMPONENT24, w, h,
+                                      GL_TRUE);
+    } else {
+        s.background_color = gl::CreateTexture(GL_TEXTURE_2D);
+        f.TextureStorage2D(s.background_color.id(), 1, color_format, w, h);
+        s.background_depth = gl::CreateTexture(GL_TEXTURE_2D);
+        f.TextureStorage2D(s.background_depth.id(), 1, GL_DEPTH_COMPONENT24, w, h);
+    }
+    f.NamedFramebufferTexture(s.background_fbo.id(), GL_COLOR_ATTACHMENT0, s.background_color.id(),
+                              0);
+    f.NamedFramebufferTexture(s.background_fbo.id(), GL_DEPTH_ATTACHMENT, s.background_depth.id(),
+                              0);
     const int sm = settings.shadow_map_size;
     s.shadow_depth = gl::CreateTexture(GL_TEXTURE_2D);
     f.TextureStorage2D(s.shadow_depth.id(), 1, GL_DEPTH_COMPONENT24, sm, sm);
@@ -276,7 +309,8 @@ core::Expected<std::unique_ptr<Renderer>> Renderer::Create(const RenderSettings&
     s.shadow_fbo = gl::Framebuffer::Create();
     f.NamedFramebufferTexture(s.shadow_fbo.id(), GL_DEPTH_ATTACHMENT, s.shadow_depth.id(), 0);
     f.NamedFramebufferDrawBuffer(s.shadow_fbo.id(), GL_NONE);
-    for (const gl::Framebuffer* fb : {&s.resolved_fbo, &s.msaa_fbo, &s.shadow_fbo}) {
+    for (const gl::Framebuffer* fb :
+         {&s.resolved_fbo, &s.msaa_fbo, &s.shadow_fbo, &s.background_fbo}) {
         if (!*fb) continue;
         const GLenum status = f.CheckNamedFramebufferStatus(fb->id(), GL_FRAMEBUFFER);
         if (status != GL_FRAMEBUFFER_COMPLETE) {
@@ -456,24 +490,20 @@ core::Expected<void> Renderer::Draw(const scene::FrameScene& scene) {
     }
     f.Disable(GL_POLYGON_OFFSET_FILL);
 
-    // 2. Main pass.
+    // 2. Main pass. The sky and the unshadowed floor depend only on the camera and the look, so
+    // they are rendered once into a background framebuffer and copied for every frame with the
+    // same camera (the fit, orbit and look-at rigs never move). Each frame then redraws only the
+    // floor under the shadow map's footprint (with shadows) and the actors. Every frame takes
+    // this same path, so a frame is identical whether or not its background was cached.
     const bool msaa = settings_.msaa_samples > 1;
-    f.BindFramebuffer(GL_FRAMEBUFFER, msaa ? s.msaa_fbo.id() : s.resolved_fbo.id());
-    f.Viewport(0, 0, w, h);
-    f.Enable(GL_FRAMEBUFFER_SRGB);
-    f.Clear(GL_DEPTH_BUFFER_BIT);
+    const GLuint target = msaa ? s.msaa_fbo.id() : s.resolved_fbo.id();
     const double aspect = static_cast<double>(w) / h;
     const Matrix4f view = scene.camera.View().cast<float>();
     const Matrix4f proj = scene.camera.Projection(aspect, /*flip_y=*/true).cast<float>();
     const Matrix4f view_proj = proj * view;
     const Vector3f eye = scene.camera.eye.cast<float>();
-    // The y flip mirrors the image, so front faces wind clockwise on screen.
-    f.FrontFace(GL_CW);
-    f.Enable(GL_CULL_FACE);
-    f.CullFace(GL_BACK);
+    f.Enable(GL_FRAMEBUFFER_SRGB);
     f.BindTextureUnit(0, s.shadow_depth.id());
-    // The casters fill the whole map: every light-space position inside it may be shadowed.
-    const float shadow_rect[4] = {0.f, 0.f, 1.f, 1.f};
     for (const gl::Program* p : {&s.actor, &s.floor}) {
         Set(*p, "u_view_proj", view_proj);
         Set(*p, "u_light_vp", light_vp);
@@ -483,59 +513,120 @@ core::Expected<void> Renderer::Draw(const scene::FrameScene& scene) {
         Set(*p, "u_ground_color", look.ambient_ground);
         Set(*p, "u_eye", eye);
         Set(*p, "u_shadow_texel", 1.0f / sm);
-        f.ProgramUniform4fv(p->id(), Loc(*p, "u_shadow_rect"), 1, shadow_rect);
         SetInt(*p, "u_shadow_map", 0);
     }
-    if (count > 0) {
-        f.UseProgram(s.actor.id());
-        f.BindVertexArray(s.actor_vao.id());
-        f.DrawElementsInstanced(GL_TRIANGLES, s.mesh_index_count, GL_UNSIGNED_SHORT, nullptr,
-                                count);
-    }
-    // Floor (both sides visible: no culling for the single quad).
-    f.Disable(GL_CULL_FACE);
-    f.UseProgram(s.floor.id());
-    f.BindVertexArray(s.empty_vao.id());
-    f.ProgramUniform1f(s.floor.id(), Loc(s.floor, "u_floor_half_size"), scene.floor.half_size_m);
-    const float floor_center[2] = {static_cast<float>(scene.floor_center.x()),
-                                   static_cast<float>(scene.floor_center.z())};
-    f.ProgramUniform2fv(s.floor.id(), Loc(s.floor, "u_floor_center"), 1, floor_center);
+    // The floor's constant uniforms; the floor quad drawn over [center +- half_extent] (x, z).
     {
         // Lighting of a surface facing +y, as Shade() in common.glsl computes it (no specular).
         const float ndl = std::max(look.sun_dir.y(), 0.0f);
         const Vector3f ambient = look.ambient_sky;  // mix(ground, sky, n.y * 0.5 + 0.5), n.y = 1
         Set(s.floor, "u_floor_lit", Vector3f(ambient + look.sun_color * ndl));
         Set(s.floor, "u_floor_shadow", ambient);
+        SetInt(s.floor, "u_floor_textured", s.floor_texture ? 1 : 0);
+        SetInt(s.floor, "u_floor_texture", 1);
+        Set(s.floor, "u_floor_tile", settings_.floor_tile_m);
+        if (s.floor_texture) f.BindTextureUnit(1, s.floor_texture.id());
+        Set(s.floor, "u_floor_color_a", scene.floor.color_a);
+        Set(s.floor, "u_floor_color_b", scene.floor.color_b);
+        Set(s.floor, "u_horizon_color", s.image_horizon.value_or(look.horizon));
+        Set(s.floor, "u_fade_start", scene.floor.half_size_m * 0.25f);
+        Set(s.floor, "u_fade_end", scene.floor.half_size_m * 0.9f);
     }
-    SetInt(s.floor, "u_floor_textured", s.floor_texture ? 1 : 0);
-    SetInt(s.floor, "u_floor_texture", 1);
-    Set(s.floor, "u_floor_tile", settings_.floor_tile_m);
-    if (s.floor_texture) f.BindTextureUnit(1, s.floor_texture.id());
-    Set(s.floor, "u_floor_color_a", scene.floor.color_a);
-    Set(s.floor, "u_floor_color_b", scene.floor.color_b);
-    Set(s.floor, "u_horizon_color", s.image_horizon.value_or(look.horizon));
-    Set(s.floor, "u_fade_start", scene.floor.half_size_m * 0.25f);
-    Set(s.floor, "u_fade_end", scene.floor.half_size_m * 0.9f);
-    f.DrawArrays(GL_TRIANGLE_STRIP, 0, 4);
-    // Sky last: only where nothing was drawn.
-    f.DepthFunc(GL_LEQUAL);
-    f.DepthMask(GL_FALSE);
-    f.UseProgram(s.sky.id());
-    Set(s.sky, "u_inv_view_proj", Matrix4f(view_proj.inverse()));
-    Set(s.sky, "u_eye", eye);
-    Set(s.sky, "u_sun_dir", look.sun_dir);
-    Set(s.sky, "u_zenith_color", look.zenith);
-    Set(s.sky, "u_horizon_color", look.horizon);
-    Set(s.sky, "u_ground_color", look.ground);
-    Set(s.sky, "u_sun_disc_color", look.sun_disc);
-    SetInt(s.sky, "u_sky_mode", s.sky_mode);
-    SetInt(s.sky, "u_sky_panorama", 2);
-    SetInt(s.sky, "u_sky_cube", 3);
-    if (s.sky_panorama) f.BindTextureUnit(2, s.sky_panorama.id());
-    if (s.sky_cube) f.BindTextureUnit(3, s.sky_cube.id());
-    f.DrawArrays(GL_TRIANGLES, 0, 3);
-    f.DepthMask(GL_TRUE);
-    f.DepthFunc(GL_LESS);
+    auto draw_floor = [&](const Eigen::Vector2f& quad_center, const Eigen::Vector2f& half_extent) {
+        f.UseProgram(s.floor.id());
+        f.BindVertexArray(s.empty_vao.id());
+        f.ProgramUniform2fv(s.floor.id(), Loc(s.floor, "u_floor_center"), 1, quad_center.data());
+        f.ProgramUniform2fv(s.floor.id(), Loc(s.floor, "u_floor_half_extent"), 1,
+                            half_extent.data());
+        f.DrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+    };
+    // The sky last, at the far plane: only where nothing was drawn.
+    auto draw_sky = [&] {
+        f.DepthFunc(GL_LEQUAL);
+        f.DepthMask(GL_FALSE);
+        f.UseProgram(s.sky.id());
+        Set(s.sky, "u_inv_view_proj", Matrix4f(view_proj.inverse()));
+        Set(s.sky, "u_eye", eye);
+        Set(s.sky, "u_sun_dir", look.sun_dir);
+        Set(s.sky, "u_zenith_color", look.zenith);
+        Set(s.sky, "u_horizon_color", look.horizon);
+        Set(s.sky, "u_ground_color", look.ground);
+        Set(s.sky, "u_sun_disc_color", look.sun_disc);
+        SetInt(s.sky, "u_sky_mode", s.sky_mode);
+        SetInt(s.sky, "u_sky_panorama", 2);
+        SetInt(s.sky, "u_sky_cube", 3);
+        if (s.sky_panorama) f.BindTextureUnit(2, s.sky_panorama.id());
+        if (s.sky_cube) f.BindTextureUnit(3, s.sky_cube.id());
+        f.BindVertexArray(s.empty_vao.id());
+        f.DrawArrays(GL_TRIANGLES, 0, 3);
+        f.DepthMask(GL_TRUE);
+        f.DepthFunc(GL_LESS);
+    };
+    // The casters fill the whole map: every light-space position inside it may be shadowed.
+    const float shadow_everywhere[4] = {0.f, 0.f, 1.f, 1.f};
+    const float shadow_nowhere[4] = {2.f, 2.f, -1.f, -1.f};
+    f.ProgramUniform4fv(s.actor.id(), Loc(s.actor, "u_shadow_rect"), 1, shadow_everywhere);
+    // The floor is double-sided and the sky a screen triangle: no culling for them.
+    f.Disable(GL_CULL_FACE);
+    const BackgroundKey key{scene.camera.eye,
+                            scene.camera.target,
+                            scene.camera.up,
+                            scene.camera.fov_y_deg,
+                            scene.camera.near_m,
+                            scene.camera.far_m,
+                            scene.sky,
+                            scene.floor_center,
+                            scene.floor.color_a,
+                            scene.floor.color_b,
+                            scene.floor.half_size_m};
+    if (!s.background_key || !(*s.background_key == key)) {
+        f.BindFramebuffer(GL_FRAMEBUFFER, s.background_fbo.id());
+        f.Viewport(0, 0, w, h);
+        f.Clear(GL_DEPTH_BUFFER_BIT);
+        f.ProgramUniform4fv(s.floor.id(), Loc(s.floor, "u_shadow_rect"), 1, shadow_nowhere);
+        draw_floor(Eigen::Vector2f(static_cast<float>(scene.floor_center.x()),
+                                   static_cast<float>(scene.floor_center.z())),
+                   Eigen::Vector2f::Constant(scene.floor.half_size_m));
+        draw_sky();
+        s.background_key = key;
+    }
+    f.BlitNamedFramebuffer(s.background_fbo.id(), target, 0, 0, w, h, 0, 0, w, h,
+                           GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    f.BindFramebuffer(GL_FRAMEBUFFER, target);
+    f.Viewport(0, 0, w, h);
+    f.Clear(GL_DEPTH_BUFFER_BIT);
+    // The floor under the shadow map: where the light box meets y = 0, as an x-z rectangle.
+    if (count > 0) {
+        const Matrix4f light_to_world = light_view.inverse();
+        Eigen::Vector2f rect_lo(1e30f, 1e30f), rect_hi(-1e30f, -1e30f);
+        for (float x : {lo.x() - margin, hi.x() + margin}) {
+            for (float y : {lo.y() - margin, hi.y() + margin}) {
+                const Vector3f p = (light_to_world * Eigen::Vector4f(x, y, 0.f, 1.f)).head<3>();
+                const float t = look.sun_dir.y() > 0.05f ? p.y() / look.sun_dir.y() : 0.f;
+                const Vector3f on_floor = p - look.sun_dir * t;
+                rect_lo = rect_lo.cwiseMin(Eigen::Vector2f(on_floor.x(), on_floor.z()));
+                rect_hi = rect_hi.cwiseMax(Eigen::Vector2f(on_floor.x(), on_floor.z()));
+            }
+        }
+        const Eigen::Vector2f floor_c(static_cast<float>(scene.floor_center.x()),
+                                      static_cast<float>(scene.floor_center.z()));
+        const Eigen::Vector2f floor_lo = floor_c.array() - scene.floor.half_size_m;
+        const Eigen::Vector2f floor_hi = floor_c.array() + scene.floor.half_size_m;
+        rect_lo = rect_lo.cwiseMax(floor_lo);
+        rect_hi = rect_hi.cwiseMin(floor_hi);
+        if ((rect_hi.array() > rect_lo.array()).all()) {
+            f.ProgramUniform4fv(s.floor.id(), Loc(s.floor, "u_shadow_rect"), 1, shadow_everywhere);
+            draw_floor(0.5f * (rect_lo + rect_hi), 0.5f * (rect_hi - rect_lo));
+        }
+        // The y flip mirrors the image, so front faces wind clockwise on screen.
+        f.FrontFace(GL_CW);
+        f.Enable(GL_CULL_FACE);
+        f.CullFace(GL_BACK);
+        f.UseProgram(s.actor.id());
+        f.BindVertexArray(s.actor_vao.id());
+        f.DrawElementsInstanced(GL_TRIANGLES, s.mesh_index_count, GL_UNSIGNED_SHORT, nullptr,
+                                count);
+    }
     f.FrontFace(GL_CCW);
 
     // 3. Resolve (readback follows in Render / RenderLinear).
