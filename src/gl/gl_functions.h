@@ -17,6 +17,7 @@ namespace mocap::gl {
     X(PFNGLENABLEPROC, Enable)                                           \
     X(PFNGLDISABLEPROC, Disable)                                         \
     X(PFNGLVIEWPORTPROC, Viewport)                                       \
+    X(PFNGLSCISSORPROC, Scissor)                                         \
     X(PFNGLCLEARPROC, Clear)                                             \
     X(PFNGLCLEARCOLORPROC, ClearColor)                                   \
     X(PFNGLCLEARDEPTHPROC, ClearDepth)                                   \

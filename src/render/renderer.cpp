@@ -76,6 +76,44 @@ struct BackgroundKey {
     bool operator==(const BackgroundKey&) const = default;
 };
 
+// A rectangle of pixels in GL window coordinates, [x0, x1) x [y0, y1).
+struct PixelRect {
+    int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+    bool empty() const { return x1 <= x0 || y1 <= y0; }
+};
+
+PixelRect Union(const PixelRect& a, const PixelRect& b) {
+    if (a.empty()) return b;
+    if (b.empty()) return a;
+    return {std::min(a.x0, b.x0), std::min(a.y0, b.y0), std::max(a.x1, b.x1), std::max(a.y1, b.y1)};
+}
+
+// The pixels a world box can cover, with a margin for antialiasing; the whole frame when part
+// of the box is behind the eye.
+PixelRect ProjectBox(const Eigen::AlignedBox3f& box, const Matrix4f& view_proj, int w, int h) {
+    float x_lo = 1e30f, y_lo = 1e30f, x_hi = -1e30f, y_hi = -1e30f;
+    for (int i = 0; i < 8; ++i) {
+        const Vector3f corner = box.corner(static_cast<Eigen::AlignedBox3f::CornerType>(i));
+        const Eigen::Vector4f clip = view_proj * corner.homogeneous();
+        if (clip.w() <= 1e-4f) return {0, 0, w, h};
+        const float x = (clip.x() / clip.w() * 0.5f + 0.5f) * w;
+        const float y = (clip.y() / clip.w() * 0.5f + 0.5f) * h;
+        x_lo = std::min(x_lo, x);
+        x_hi = std::max(x_hi, x);
+        y_lo = std::min(y_lo, y);
+        y_hi = std::max(y_hi, y);
+    }
+    constexpr int kMargin = 2;
+    PixelRect r{
+        static_cast<int>(std::floor(x_lo)) - kMargin, static_cast<int>(std::floor(y_lo)) - kMargin,
+        static_cast<int>(std::ceil(x_hi)) + kMargin, static_cast<int>(std::ceil(y_hi)) + kMargin};
+    r.x0 = std::clamp(r.x0, 0, w);
+    r.x1 = std::clamp(r.x1, 0, w);
+    r.y0 = std::clamp(r.y0, 0, h);
+    r.y1 = std::clamp(r.y1, 0, h);
+    return r;
+}
+
 struct MeshVertex {
     float unit[3];
     float end;
@@ -151,6 +189,8 @@ struct Renderer::State {
     gl::Texture background_color, background_depth;
     gl::Framebuffer background_fbo;
     std::optional<BackgroundKey> background_key;
+    // What the previous frame drew over the background (valid while the key is unchanged).
+    std::optional<PixelRect> previous_drawn;
     gl::Framebuffer msaa_fbo, resolved_fbo, shadow_fbo;
     gl::Buffer readback;  // PBO, width * height * 4 bytes
     std::vector<Instance> staging;
@@ -579,7 +619,8 @@ core::Expected<void> Renderer::Draw(const scene::FrameScene& scene) {
                             scene.floor.color_a,
                             scene.floor.color_b,
                             scene.floor.half_size_m};
-    if (!s.background_key || !(*s.background_key == key)) {
+    const bool background_changed = !s.background_key || !(*s.background_key == key);
+    if (background_changed) {
         f.BindFramebuffer(GL_FRAMEBUFFER, s.background_fbo.id());
         f.Viewport(0, 0, w, h);
         f.Clear(GL_DEPTH_BUFFER_BIT);
@@ -590,15 +631,11 @@ core::Expected<void> Renderer::Draw(const scene::FrameScene& scene) {
         draw_sky();
         s.background_key = key;
     }
-    f.BlitNamedFramebuffer(s.background_fbo.id(), target, 0, 0, w, h, 0, 0, w, h,
-                           GL_COLOR_BUFFER_BIT, GL_NEAREST);
-    f.BindFramebuffer(GL_FRAMEBUFFER, target);
-    f.Viewport(0, 0, w, h);
-    f.Clear(GL_DEPTH_BUFFER_BIT);
+
     // The floor under the shadow map: where the light box meets y = 0, as an x-z rectangle.
+    Eigen::Vector2f rect_lo(1e30f, 1e30f), rect_hi(-1e30f, -1e30f);
     if (count > 0) {
         const Matrix4f light_to_world = light_view.inverse();
-        Eigen::Vector2f rect_lo(1e30f, 1e30f), rect_hi(-1e30f, -1e30f);
         for (float x : {lo.x() - margin, hi.x() + margin}) {
             for (float y : {lo.y() - margin, hi.y() + margin}) {
                 const Vector3f p = (light_to_world * Eigen::Vector4f(x, y, 0.f, 1.f)).head<3>();
@@ -610,14 +647,49 @@ core::Expected<void> Renderer::Draw(const scene::FrameScene& scene) {
         }
         const Eigen::Vector2f floor_c(static_cast<float>(scene.floor_center.x()),
                                       static_cast<float>(scene.floor_center.z()));
-        const Eigen::Vector2f floor_lo = floor_c.array() - scene.floor.half_size_m;
-        const Eigen::Vector2f floor_hi = floor_c.array() + scene.floor.half_size_m;
-        rect_lo = rect_lo.cwiseMax(floor_lo);
-        rect_hi = rect_hi.cwiseMin(floor_hi);
-        if ((rect_hi.array() > rect_lo.array()).all()) {
-            f.ProgramUniform4fv(s.floor.id(), Loc(s.floor, "u_shadow_rect"), 1, shadow_everywhere);
-            draw_floor(0.5f * (rect_lo + rect_hi), 0.5f * (rect_hi - rect_lo));
+        rect_lo = rect_lo.cwiseMax(Eigen::Vector2f(floor_c.array() - scene.floor.half_size_m));
+        rect_hi = rect_hi.cwiseMin(Eigen::Vector2f(floor_c.array() + scene.floor.half_size_m));
+    }
+    const bool has_decal = count > 0 && (rect_hi.array() > rect_lo.array()).all();
+
+    // Only the pixels this frame draws over, plus those the previous frame drew over, differ
+    // from the background: copy, clear and resolve just that rectangle. Outside it the targets
+    // already hold the background (the previous frame left it there), so the frame is the same
+    // as one drawn in full.
+    PixelRect drawn;  // this frame's actors and shadowed floor, on screen
+    if (count > 0) {
+        Eigen::AlignedBox3f box;
+        for (const scene::Capsule& c : scene.capsules) {
+            box.extend(c.start - Vector3f::Constant(c.radius));
+            box.extend(c.start + Vector3f::Constant(c.radius));
+            box.extend(c.end - Vector3f::Constant(c.radius));
+            box.extend(c.end + Vector3f::Constant(c.radius));
         }
+        if (has_decal) {
+            box.extend(Vector3f(rect_lo.x(), 0.f, rect_lo.y()));
+            box.extend(Vector3f(rect_hi.x(), 0.f, rect_hi.y()));
+        }
+        drawn = ProjectBox(box, view_proj, w, h);
+    }
+    const PixelRect full{0, 0, w, h};
+    const PixelRect dirty =
+        background_changed || !s.previous_drawn ? full : Union(drawn, *s.previous_drawn);
+    s.previous_drawn = drawn;
+    if (!dirty.empty()) {
+        f.BlitNamedFramebuffer(s.background_fbo.id(), target, dirty.x0, dirty.y0, dirty.x1,
+                               dirty.y1, dirty.x0, dirty.y0, dirty.x1, dirty.y1,
+                               GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    }
+    f.BindFramebuffer(GL_FRAMEBUFFER, target);
+    f.Viewport(0, 0, w, h);
+    f.Enable(GL_SCISSOR_TEST);
+    f.Scissor(dirty.x0, dirty.y0, dirty.x1 - dirty.x0, dirty.y1 - dirty.y0);
+    f.Clear(GL_DEPTH_BUFFER_BIT);
+    if (has_decal) {
+        f.ProgramUniform4fv(s.floor.id(), Loc(s.floor, "u_shadow_rect"), 1, shadow_everywhere);
+        draw_floor(0.5f * (rect_lo + rect_hi), 0.5f * (rect_hi - rect_lo));
+    }
+    if (count > 0) {
         // The y flip mirrors the image, so front faces wind clockwise on screen.
         f.FrontFace(GL_CW);
         f.Enable(GL_CULL_FACE);
@@ -627,11 +699,13 @@ core::Expected<void> Renderer::Draw(const scene::FrameScene& scene) {
         f.DrawElementsInstanced(GL_TRIANGLES, s.mesh_index_count, GL_UNSIGNED_SHORT, nullptr,
                                 count);
     }
+    f.Disable(GL_SCISSOR_TEST);
     f.FrontFace(GL_CCW);
 
-    // 3. Resolve (readback follows in Render / RenderLinear).
-    if (msaa) {
-        f.BlitNamedFramebuffer(s.msaa_fbo.id(), s.resolved_fbo.id(), 0, 0, w, h, 0, 0, w, h,
+    // 3. Resolve what changed (readback follows in Render / RenderLinear).
+    if (msaa && !dirty.empty()) {
+        f.BlitNamedFramebuffer(s.msaa_fbo.id(), s.resolved_fbo.id(), dirty.x0, dirty.y0, dirty.x1,
+                               dirty.y1, dirty.x0, dirty.y0, dirty.x1, dirty.y1,
                                GL_COLOR_BUFFER_BIT, GL_NEAREST);
     }
     return gl::CheckError("while rendering a frame");

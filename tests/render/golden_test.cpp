@@ -162,6 +162,22 @@ TEST(Determinism, SameFrameTwiceIsByteIdentical) {
     EXPECT_EQ(Slurp(dir + "/a.png"), Slurp(dir + "/b.png"));
 }
 
+// With a fixed camera (the default fit rig) frames after the first reuse the cached background
+// and redraw only what changed; each must still equal the frame rendered on its own.
+TEST(Determinism, CachedBackgroundFramesEqualFramesRenderedAlone) {
+    const std::string dir = testing::ScratchDir("determinism_cached");
+    const std::string base = "render " + Demo("throw") + " --width 200 --height 120 ";
+    ASSERT_EQ(RunCli(base + "--frames 40:70 -o '" + dir + "/seq_%04d.png'"), 0);
+    for (int f : {41, 55, 69}) {
+        char name[32];
+        std::snprintf(name, sizeof(name), "/alone_%04d.png", f);
+        ASSERT_EQ(RunCli(base + "--frame " + std::to_string(f) + " -o '" + dir + name + "'"), 0);
+        char seq[32];
+        std::snprintf(seq, sizeof(seq), "/seq_%04d.png", f);
+        EXPECT_EQ(Slurp(dir + name), Slurp(dir + seq)) << "frame " << f;
+    }
+}
+
 TEST(Determinism, RangesRenderedApartEqualTheWholeSequence) {
     const std::string dir = testing::ScratchDir("determinism_ranges");
     const std::string base = "render " + Demo("run") + " --width 160 --height 90 --camera follow ";
