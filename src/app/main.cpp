@@ -166,7 +166,7 @@ int main(int argc, char** argv) {
                      "centre)")
         ->delimiter(',')
         ->expected(3);
-    render_cmd->add_flag("!--no-ball", render.ball, "Do not draw the ball");
+    render_cmd->add_flag("--ball,!--no-ball", render.ball, "Draw the ball (default) or not");
     render_cmd->add_option("--ball-bone", render.ball_bone, "Bone holding the ball")
         ->capture_default_str();
     render_cmd->add_option("--gl", render.gl_backend, "OpenGL backend: osmesa, egl or auto")
