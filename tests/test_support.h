@@ -9,7 +9,9 @@
 #include <Eigen/Geometry>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <optional>
+#include <sstream>
 #include <string>
 
 namespace mocap::testing {
@@ -38,6 +40,14 @@ inline std::string ScratchDir(const std::string& name) {
     std::filesystem::remove_all(dir);
     std::filesystem::create_directories(dir);
     return dir.string();
+}
+
+// The whole file as bytes (empty when missing).
+inline std::string Slurp(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
 }
 
 inline ::testing::AssertionResult VecNear(const Eigen::Vector3d& a, const Eigen::Vector3d& b,

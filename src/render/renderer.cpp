@@ -201,20 +201,26 @@ Renderer::~Renderer() = default;
 
 namespace {
 
+// Builds a program from shaders/ files. Each stage is "#version 450 core", then its shared
+// snippets (`vs_include` / `fs_include`, may be null), then the stage's own file.
 core::Expected<gl::Program> Build(const ShaderLibrary& lib, const char* name, const char* vs_name,
-                                  const char* fs_name, bool lit) {
-    auto vs = lib.Get(vs_name);
+                                  const char* vs_include, const char* fs_name,
+                                  const char* fs_include) {
+    auto stage = [&](const char* file, const char* include) -> core::Expected<std::string> {
+        std::string text = "#version 450 core\n";
+        for (const char* part : {include, file}) {
+            if (!part) continue;
+            auto source = lib.Get(part);
+            if (!source) return source.error();
+            text += *source;
+        }
+        return text;
+    };
+    auto vs = stage(vs_name, vs_include);
     if (!vs) return vs.error();
-    auto fs = lib.Get(fs_name);
+    auto fs = stage(fs_name, fs_include);
     if (!fs) return fs.error();
-    std::string fs_full = "#version 450 core\n";
-    if (lit) {
-        auto common = lib.Get("common.glsl");
-        if (!common) return common.error();
-        fs_full += *common;
-    }
-    fs_full += *fs;
-    return gl::BuildProgram(name, "#version 450 core\n" + *vs, fs_full);
+    return gl::BuildProgram(name, *vs, *fs);
 }
 
 GLint Loc(const gl::Program& p, const char* name) {
@@ -259,15 +265,17 @@ core::Expected<std::unique_ptr<Renderer>> Renderer::Create(const RenderSettings&
         gl::Program* out;
         const char* name;
         const char* vs;
+        const char* vs_include;
         const char* fs;
-        bool lit;
+        const char* fs_include;
     };
-    const ProgramSpec programs[] = {{&s.actor, "actor", "actor.vert", "actor.frag", true},
-                                    {&s.floor, "floor", "floor.vert", "floor.frag", true},
-                                    {&s.sky, "sky", "sky.vert", "sky.frag", false},
-                                    {&s.shadow, "shadow", "shadow.vert", "shadow.frag", false}};
+    const ProgramSpec programs[] = {
+        {&s.actor, "actor", "actor.vert", "capsule.glsl", "actor.frag", "common.glsl"},
+        {&s.floor, "floor", "floor.vert", nullptr, "floor.frag", "common.glsl"},
+        {&s.sky, "sky", "sky.vert", nullptr, "sky.frag", nullptr},
+        {&s.shadow, "shadow", "shadow.vert", "capsule.glsl", "shadow.frag", nullptr}};
     for (const ProgramSpec& p : programs) {
-        auto program = Build(s.shaders, p.name, p.vs, p.fs, p.lit);
+        auto program = Build(s.shaders, p.name, p.vs, p.vs_include, p.fs, p.fs_include);
         if (!program) return program.error();
         *p.out = std::move(*program);
     }

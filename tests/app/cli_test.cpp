@@ -27,12 +27,7 @@ struct RunResult {
     std::string err;
 };
 
-std::string Slurp(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-}
+using ::mocap::testing::Slurp;
 
 // Runs the binary with `args` (already shell-quoted where needed) in `dir`.
 RunResult RunCli(const std::string& args, const std::string& dir) {

@@ -41,12 +41,7 @@ int RunCli(const std::string& args) {
     return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
-std::string Slurp(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-}
+using testing::Slurp;
 
 // Built by appending: GCC 12 reports a false -Wrestrict on the equivalent operator+ chain.
 std::string Demo(const char* clip) {
