@@ -7,7 +7,7 @@ set(MOCAP_REFERENCE_DIR "${PROJECT_SOURCE_DIR}/../shared/mocap" CACHE PATH
     "Folder of the CMU reference clips used by tests and benchmarks")
 
 function(mocap_test name)
-    cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+    cmake_parse_arguments(ARG "" "LABEL" "SOURCES;DEPS" ${ARGN})
     add_executable(${name} ${ARG_SOURCES})
     target_link_libraries(${name} PRIVATE ${ARG_DEPS} Eigen3::Eigen GTest::gtest_main mocap_warnings)
     target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -16,7 +16,11 @@ function(mocap_test name)
         MOCAP_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
         MOCAP_BINARY="$<TARGET_FILE:mocap-render>"
         MOCAP_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+    if(ARG_LABEL)
+        gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${ARG_LABEL})
+    else()
+        gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+    endif()
 endfunction()
 
 mocap_test(core_test SOURCES core/error_test.cpp core/file_io_test.cpp DEPS mocap_core)
@@ -36,13 +40,13 @@ add_dependencies(app_test mocap-render)
 # must equal its output, and the C++ joints must equal its joints.
 # GL tests: need only OSMesa, which every build has; labelled `gl`.
 if(MOCAP_BUILD_GL_TESTS)
-    mocap_test(gl_test SOURCES gl/context_test.cpp DEPS mocap_render mocap_gl)
-    mocap_test(render_test SOURCES render/golden_test.cpp DEPS mocap_io PkgConfig::OpenImageIO)
+    mocap_test(gl_test SOURCES gl/context_test.cpp DEPS mocap_render mocap_gl LABEL gl)
+    mocap_test(render_test SOURCES render/golden_test.cpp DEPS mocap_io PkgConfig::OpenImageIO
+               LABEL gl)
     target_compile_definitions(render_test PRIVATE
         MOCAP_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/golden_images"
         MOCAP_TEST_OUTPUT="${PROJECT_BINARY_DIR}/test_output")
     add_dependencies(render_test mocap-render)
-    set_property(DIRECTORY APPEND PROPERTY TEST_PROPERTIES_LABELS gl)
 endif()
 
 find_package(Python3 COMPONENTS Interpreter)
