@@ -17,7 +17,7 @@ math::Vec3 ToAngles(const math::Quat& q, math::RotationOrder order, std::uint8_t
     for (int axis : math::AxesOf(order)) {
         if (mask & (1u << axis)) free[count++] = axis;
     }
-    if (count == 3) return math::ChooseEuler(q, order, mask, near);
+    if (count == 3) return math::ChooseEuler(q, order, near);
     if (count == 1) {
         angles[free[0]] = 2.0 * std::atan2(q.vec()[free[0]], q.w());
     } else if (count == 2) {

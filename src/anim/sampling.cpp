@@ -70,9 +70,4 @@ math::Quat ProjectToRotationAxes(const math::Quat& q, std::uint8_t axes_mask,
     return math::TwoAxisRotation(math::NearestTwoAxisAngles(q, free[0], free[1]), free[0], free[1]);
 }
 
-int CountOutputFrames(const Clip& clip, double output_fps) {
-    const double frames = std::floor(clip.duration() * output_fps + 1e-9 * output_fps);
-    return static_cast<int>(std::min(frames, 1e9)) + 1;
-}
-
 }  // namespace mocap::anim

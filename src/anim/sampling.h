@@ -24,9 +24,4 @@ void SampleClip(const Skeleton& skeleton, const Clip& clip, double source_time_s
 math::Quat ProjectToRotationAxes(const math::Quat& q, std::uint8_t axes_mask,
                                  math::RotationOrder order);
 
-// The number of output frames at `output_fps` that fit in the clip: frames at k / output_fps for
-// k = 0, 1, ... while k / output_fps <= duration (with a 1e-9 s tolerance, so an output rate
-// equal to the source rate yields exactly one output frame per source frame).
-int CountOutputFrames(const Clip& clip, double output_fps);
-
 }  // namespace mocap::anim

@@ -89,23 +89,14 @@ std::array<Vec3, 2> EulerSolutions(const Quat& q, RotationOrder order) {
     return solutions;
 }
 
-Vec3 ChooseEuler(const Quat& q, RotationOrder order, std::uint8_t free_axes, const Vec3* near) {
+Vec3 ChooseEuler(const Quat& q, RotationOrder order, const Vec3* near) {
     const int middle = AxesOf(order)[1];
     const auto solutions = EulerSolutions(q, order);
     std::array<Vec3, 2> wrapped;
-    std::array<double, 2> locked_turn{};  // how far each solution turns about non-free axes
     for (int s = 0; s < 2; ++s) {
         for (int i = 0; i < 3; ++i) {
             wrapped[s][i] = NearestEquivalentAngle(solutions[s][i], near ? (*near)[i] : 0.0);
-            if (!(free_axes & (1u << i))) {
-                locked_turn[s] += std::abs(NearestEquivalentAngle(solutions[s][i], 0.0));
-            }
         }
-    }
-    // A solution that turns about a locked axis cannot be written in the bone's dofs: prefer the
-    // other one whenever they differ there by more than round-off.
-    if (std::abs(locked_turn[0] - locked_turn[1]) > 1e-6) {
-        return wrapped[locked_turn[0] < locked_turn[1] ? 0 : 1];
     }
     if (near) {
         return (wrapped[0] - *near).squaredNorm() <= (wrapped[1] - *near).squaredNorm()
@@ -160,11 +151,11 @@ Quat TwoAxisRotation(const TwoAxisAngles& angles, int first_axis, int second_axi
 }
 
 Vec3 QuaternionToEulerPrincipal(const Quat& q, RotationOrder order) {
-    return ChooseEuler(q, order, 7, nullptr);
+    return ChooseEuler(q, order, nullptr);
 }
 
 Vec3 QuaternionToEuler(const Quat& q, RotationOrder order, const Vec3& near) {
-    return ChooseEuler(q, order, 7, &near);
+    return ChooseEuler(q, order, &near);
 }
 
 }  // namespace mocap::math

@@ -54,11 +54,8 @@ std::array<Vec3, 2> EulerSolutions(const Quat& q, RotationOrder order);
 // (-pi, pi]. What a first frame with nothing to follow is written as.
 Vec3 QuaternionToEulerPrincipal(const Quat& q, RotationOrder order);
 
-// The general chooser behind the two above. Among q's solutions it first prefers the one that
-// turns least about axes outside `free_axes` (bit a for axis a; 7 = all free), so a bone with
-// dofs `rx rz` gets angles it can hold; then the one nearest `near` if given, else the principal
-// one.
-Vec3 ChooseEuler(const Quat& q, RotationOrder order, std::uint8_t free_axes, const Vec3* near);
+// The chooser behind the two above: the solution nearest `near` if given, else the principal one.
+Vec3 ChooseEuler(const Quat& q, RotationOrder order, const Vec3* near);
 
 // Rotations about two axes only: R = R_second(b) * R_first(a) (first applied first; the axes
 // differ). TwoAxisRotation finds the (a, b), in radians, whose rotation is nearest q (largest

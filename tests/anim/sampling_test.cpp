@@ -71,15 +71,5 @@ TEST(SampleClip, TakesTheShortArc) {
     EXPECT_NEAR(pose.rotations[1].norm(), 1.0, 1e-15);
 }
 
-TEST(CountOutputFrames, MatchesRates) {
-    const auto b = TwoBones();
-    std::string amc;
-    for (int f = 1; f <= 121; ++f) amc += std::to_string(f) + "\nroot 0 0 0 0 0 0\n";
-    const Clip clip = testing::BuildAmc(b, amc, 120.0);  // exactly 1 s
-    EXPECT_EQ(CountOutputFrames(clip, 120.0), 121);
-    EXPECT_EQ(CountOutputFrames(clip, 30.0), 31);
-    EXPECT_EQ(CountOutputFrames(clip, 7.0), 8);
-}
-
 }  // namespace
 }  // namespace mocap::anim

@@ -105,15 +105,14 @@ TEST(QuaternionToEuler, ChoosesTheSolutionNearestThePreviousFrame) {
 namespace mocap::math {
 namespace {
 
-// A bone with dofs `ry rz` (x locked) turned 120 degrees about y: the principal solution would
-// put 180 degrees on the locked x axis; ChooseEuler keeps x at 0 so the dofs can hold it.
-TEST(ChooseEuler, KeepsLockedAxesAtZero) {
+// The principal solution keeps the middle angle within +-90 degrees.
+TEST(QuaternionToEulerPrincipal, MiddleAngleWithinNinetyDegrees) {
     const Vec3 a(0, DegToRad(120), DegToRad(30));
     const Quat q = EulerToQuaternion(a, RotationOrder::kXYZ);
     const Vec3 principal = QuaternionToEulerPrincipal(q, RotationOrder::kXYZ);
-    EXPECT_NEAR(std::abs(principal.x()), kPi, 1e-9);  // the other family
-    const Vec3 kept = ChooseEuler(q, RotationOrder::kXYZ, /*free_axes=*/0b110, nullptr);
-    EXPECT_TRUE(testing::VecNear(kept, a, 1e-9));
+    EXPECT_LE(std::abs(principal.y()), kPi / 2 + 1e-12);
+    EXPECT_NEAR(std::abs(principal.x()), kPi, 1e-9);  // the other family: (180, 60, -150)
+    EXPECT_TRUE(testing::QuatNear(EulerToQuaternion(principal, RotationOrder::kXYZ), q, 1e-12));
 }
 
 }  // namespace
