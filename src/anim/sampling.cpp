@@ -7,19 +7,30 @@
 
 namespace mocap::anim {
 
-void SampleClip(const Skeleton& skeleton, const Clip& clip, double source_time_s, LocalPose* pose) {
+ClipPosition PositionInClip(const Clip& clip, double source_time_s) {
     const int last = clip.num_frames() - 1;
     // NaN clamps to frame 0 (std::clamp would pass it through).
     double x = source_time_s * clip.fps();
     x = x > 0 ? std::min(x, static_cast<double>(last)) : 0.0;
     const double nearest = std::round(x);
     if (std::abs(x - nearest) < 1e-9) x = nearest;  // frame times round-trip exactly
-    int i = static_cast<int>(std::floor(x));
-    double r = x - i;
-    if (i >= last) {
-        i = last;
-        r = 0.0;
-    }
+    ClipPosition p{static_cast<int>(std::floor(x)), 0.0};
+    p.weight = x - p.frame;
+    if (p.frame >= last) p = {last, 0.0};
+    return p;
+}
+
+math::Vec3 SampleRootTranslation(const Clip& clip, double source_time_s) {
+    const ClipPosition p = PositionInClip(clip, source_time_s);
+    const math::Vec3& a = clip.translations(p.frame)[0];
+    if (p.weight == 0.0) return a;
+    return (1.0 - p.weight) * a + p.weight * clip.translations(p.frame + 1)[0];
+}
+
+void SampleClip(const Skeleton& skeleton, const Clip& clip, double source_time_s, LocalPose* pose) {
+    const ClipPosition p = PositionInClip(clip, source_time_s);
+    const int i = p.frame;
+    const double r = p.weight;
     if (r == 0.0) {
         clip.GetFrame(skeleton, i, pose);
         return;

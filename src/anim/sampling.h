@@ -19,6 +19,18 @@ namespace mocap::anim {
 
 void SampleClip(const Skeleton& skeleton, const Clip& clip, double source_time_s, LocalPose* pose);
 
+// Where source time `source_time_s` falls: between `frame` and `frame + 1` at `weight` in [0, 1),
+// clamped to the clip, snapped to a frame within 1e-9 frames (as SampleClip samples).
+struct ClipPosition {
+    int frame = 0;
+    double weight = 0.0;
+};
+ClipPosition PositionInClip(const Clip& clip, double source_time_s);
+
+// The root's motion translation T (metres) at a source time, as SampleClip would give it, without
+// sampling the rest of the pose.
+math::Vec3 SampleRootTranslation(const Clip& clip, double source_time_s);
+
 // Drops the part of `q` that turns about axes outside `axes_mask` (see Skeleton::rotation_axes),
 // in rotation order `order`. Identity for an empty mask; `q` itself for a full one.
 math::Quat ProjectToRotationAxes(const math::Quat& q, std::uint8_t axes_mask,

@@ -66,15 +66,14 @@ double FitDistance(double radius, double fov_y_deg, double aspect) {
     return radius / std::sin(std::min(half_x, half_y));
 }
 
+// A box filter of the root path over [s - half_width, s + half_width] (9 taps); no allocation.
 math::Vec3 SmoothedRoot(const anim::Skeleton& skeleton, const anim::Clip& clip, double s,
                         double half_width) {
-    anim::LocalPose local(skeleton);
     constexpr int kTaps = 9;
     math::Vec3 sum = math::Vec3::Zero();
     for (int i = 0; i < kTaps; ++i) {
         const double t = s + half_width * (2.0 * i / (kTaps - 1) - 1.0);
-        anim::SampleClip(skeleton, clip, t, &local);
-        sum += skeleton.root_position() + local.translations[0];
+        sum += skeleton.root_position() + anim::SampleRootTranslation(clip, t);
     }
     return sum / kTaps;
 }
