@@ -73,6 +73,23 @@ class TableReader {
         return {};
     }
 
+    // A number that stays unset unless the file (and no flag) gives it; it must be > 0, or >= 0
+    // when `zero_allowed`.
+    core::Expected<void> ReadOptional(const char* key, const char* flag, bool zero_allowed,
+                                      std::optional<double>* out) {
+        const toml::node* node = Node(key);
+        if (!node || given_(flag)) return {};
+        double v = 0;
+        if (auto ok = Read(key, flag, &v); !ok) return ok;
+        if (!(v > 0 || (zero_allowed && v == 0))) {
+            return At(file_, node->source(),
+                      fmt::format("[{}] {} is {} (expected a number {} 0)", name_, key, v,
+                                  zero_allowed ? ">=" : ">"));
+        }
+        *out = v;
+        return {};
+    }
+
     const toml::node* Node(const char* key) {
         seen_.insert(key);
         return table_.get(key);
@@ -199,11 +216,7 @@ core::Expected<void> LoadSceneFile(std::string path,
         }
         o->asf_path = relative(skeleton);
         o->amc_path = relative(motion);
-        double scale = 0;
-        if (r.Node("scale") && !given("--scale")) {
-            MOCAP_TRY(r.Read("scale", "--scale", &scale));
-            o->load.scale = scale;
-        }
+        MOCAP_TRY(r.ReadOptional("scale", "--scale", false, &o->load.scale));
         MOCAP_TRY(r.Read("source_fps", "--source-fps", &o->load.source_fps));
         MOCAP_TRY(r.Read("ball", "--no-ball", &o->ball));
         MOCAP_TRY(r.Read("ball_bone", "--ball-bone", &o->ball_bone));
@@ -218,14 +231,7 @@ core::Expected<void> LoadSceneFile(std::string path,
         MOCAP_TRY(r.Read("height", "--height", &o->height));
         MOCAP_TRY(r.Read("msaa", "--msaa", &o->msaa));
         MOCAP_TRY(r.Read("shadow_map", "--shadow-map", &o->shadow_map_size));
-        double fps = 0;
-        if (r.Node("fps") && !given("--fps")) {
-            MOCAP_TRY(r.Read("fps", "--fps", &fps));
-            if (!(fps > 0 && fps <= 1e5)) {
-                return At(path, r.Node("fps")->source(), "[output] fps must be in (0, 100000]");
-            }
-            o->warp.output_fps = fps;
-        }
+        MOCAP_TRY(r.ReadOptional("fps", "--fps", false, &o->warp.output_fps));
         std::string frames;
         MOCAP_TRY(r.Read("frames", "--frames", &frames));
         if (!frames.empty() && !given("--frame")) {
@@ -260,11 +266,7 @@ core::Expected<void> LoadSceneFile(std::string path,
         MOCAP_TRY(r.Read("azimuth", "--azimuth", &o->camera.azimuth_deg));
         MOCAP_TRY(r.Read("elevation", "--elevation", &o->camera.elevation_deg));
         MOCAP_TRY(r.Read("fov", "--fov", &o->camera.fov_y_deg));
-        if (r.Node("distance") && !given("--distance")) {
-            double d = 0;
-            MOCAP_TRY(r.Read("distance", "--distance", &d));
-            o->camera.distance_m = d;
-        }
+        MOCAP_TRY(r.ReadOptional("distance", "--distance", false, &o->camera.distance_m));
         MOCAP_TRY(r.ReadVec3("eye", "--eye", &o->camera.eye));
         MOCAP_TRY(r.ReadVec3("target", "--target", &o->camera.target));
         MOCAP_TRY(r.Finish());
@@ -304,11 +306,7 @@ core::Expected<void> LoadSceneFile(std::string path,
             }
             o->warp.steps.insert(o->warp.steps.begin(), from_file.begin(), from_file.end());
         }
-        if (r.Node("duration") && !given("--duration")) {
-            double d = 0;
-            MOCAP_TRY(r.Read("duration", "--duration", &d));
-            o->warp.duration = d;
-        }
+        MOCAP_TRY(r.ReadOptional("duration", "--duration", true, &o->warp.duration));
         std::string outside;
         MOCAP_TRY(r.Read("outside", "--outside", &outside));
         if (outside == "loop")

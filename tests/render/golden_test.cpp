@@ -237,21 +237,20 @@ TEST(SceneFile, EqualsTheFlagsAndFlagsOverrideIt) {
              << "[sky]\npreset = \"dusk\"\n[warp]\nsteps = [{ speed = 0.5 }]\n";
     }
     ASSERT_EQ(RunCli("render '" + dir + "/scene.toml'"), 0);
-    ASSERT_EQ(RunCli("render " + Demo("throw") +
-                     " --width 160 --height 90 --frame 60 --camera "
-                     "orbit --azimuth 70 --distance 3.2 --sky dusk --speed 0.5 -o '" +
-                     dir + "/from_flags.png'"),
-              0);
+    // The scene's settings as flags, for frame `frame` into `file`.
+    auto with_flags = [&](int frame, const std::string& file) {
+        return RunCli("render " + Demo("throw") +
+                      " --width 160 --height 90 --camera orbit --azimuth 70 --distance 3.2 "
+                      "--sky dusk --speed 0.5 --frame " +
+                      std::to_string(frame) + " -o '" + dir + "/" + file + "'");
+    };
+    ASSERT_EQ(with_flags(60, "from_flags.png"), 0);
     EXPECT_EQ(Slurp(dir + "/from_file.png"), Slurp(dir + "/from_flags.png"));
     ASSERT_EQ(RunCli("render '" + dir + "/scene.toml' --sky dusk --frame 61 -o '" + dir +
                      "/overridden.png'"),
               0);
     EXPECT_NE(Slurp(dir + "/overridden.png"), Slurp(dir + "/from_file.png"));
-    ASSERT_EQ(RunCli("render " + Demo("throw") +
-                     " --width 160 --height 90 --frame 61 --camera "
-                     "orbit --azimuth 70 --distance 3.2 --sky dusk --speed 0.5 -o '" +
-                     dir + "/frame61.png'"),
-              0);
+    ASSERT_EQ(with_flags(61, "frame61.png"), 0);
     EXPECT_EQ(Slurp(dir + "/overridden.png"), Slurp(dir + "/frame61.png"));
 }
 
