@@ -266,6 +266,16 @@ TEST(SceneFile, ErrorsNameTheLine) {
     expected += dir;
     expected += "/typo.toml:5:1: unknown key 'azimuht' in [camera]\n";
     EXPECT_EQ(Slurp(dir + "/err.txt"), expected);
+    std::ofstream(dir + "/negative.toml") << "[actor]\nskeleton = \"a.asf\"\nmotion = \"b.amc\"\n"
+                                             "[camera]\ndistance = -2\n";
+    const std::string cmd2 = std::string("'") + MOCAP_BINARY + "' render '" + dir +
+                             "/negative.toml' 2> '" + dir + "/err2.txt'";
+    EXPECT_EQ(WEXITSTATUS(std::system(cmd2.c_str())), 3);
+    EXPECT_NE(Slurp(dir + "/err2.txt")
+                  .find("negative.toml:5:12: [camera] distance is -2 "
+                        "(expected a number > 0)"),
+              std::string::npos)
+        << Slurp(dir + "/err2.txt");
 }
 
 }  // namespace
