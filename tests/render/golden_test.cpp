@@ -254,6 +254,17 @@ TEST(SceneFile, EqualsTheFlagsAndFlagsOverrideIt) {
     EXPECT_EQ(Slurp(dir + "/overridden.png"), Slurp(dir + "/frame61.png"));
 }
 
+// The example scene shipped in data/scenes renders (flags override its output).
+TEST(SceneFile, ShippedExampleRenders) {
+    const std::string dir = testing::ScratchDir("scene_file_example");
+    ASSERT_EQ(RunCli("render '" + testing::DataDir() +
+                     "/scenes/throw_slowmo.toml' --width 160 "
+                     "--height 90 --frame 221 -o '" +
+                     dir + "/release.png'"),
+              0);
+    EXPECT_TRUE(fs::exists(dir + "/release.png"));
+}
+
 TEST(SceneFile, ErrorsNameTheLine) {
     const std::string dir = testing::ScratchDir("scene_file_errors");
     std::ofstream(dir + "/typo.toml") << "[actor]\nskeleton = \"a.asf\"\nmotion = \"b.amc\"\n"
