@@ -10,6 +10,10 @@
 namespace mocap::math {
 namespace {
 
+constexpr RotationOrder kAllOrders[] = {RotationOrder::kXYZ, RotationOrder::kXZY,
+                                        RotationOrder::kYXZ, RotationOrder::kYZX,
+                                        RotationOrder::kZXY, RotationOrder::kZYX};
+
 Eigen::Matrix3d Rx(double a) { return Eigen::AngleAxisd(a, Vec3::UnitX()).toRotationMatrix(); }
 Eigen::Matrix3d Ry(double a) { return Eigen::AngleAxisd(a, Vec3::UnitY()).toRotationMatrix(); }
 Eigen::Matrix3d Rz(double a) { return Eigen::AngleAxisd(a, Vec3::UnitZ()).toRotationMatrix(); }
@@ -21,8 +25,7 @@ TEST(RotationOrder, Parse) {
     EXPECT_FALSE(ParseRotationOrder("XYX"));
     EXPECT_FALSE(ParseRotationOrder("XY"));
     EXPECT_FALSE(ParseRotationOrder(""));
-    for (RotationOrder o : {RotationOrder::kXYZ, RotationOrder::kXZY, RotationOrder::kYXZ,
-                            RotationOrder::kYZX, RotationOrder::kZXY, RotationOrder::kZYX}) {
+    for (RotationOrder o : kAllOrders) {
         EXPECT_EQ(ParseRotationOrder(ToString(o)), o);
     }
 }
@@ -38,8 +41,7 @@ TEST(EulerToQuaternion, XyzAppliesXFirst) {
 TEST(EulerToQuaternion, EveryOrderMatchesItsMatrixProduct) {
     const Vec3 a(0.3, -1.1, 2.0);
     const Eigen::Matrix3d R[3] = {Rx(a.x()), Ry(a.y()), Rz(a.z())};
-    for (RotationOrder o : {RotationOrder::kXYZ, RotationOrder::kXZY, RotationOrder::kYXZ,
-                            RotationOrder::kYZX, RotationOrder::kZXY, RotationOrder::kZYX}) {
+    for (RotationOrder o : kAllOrders) {
         const auto axes = AxesOf(o);
         const Eigen::Matrix3d expected = R[axes[2]] * R[axes[1]] * R[axes[0]];
         EXPECT_LT((EulerToQuaternion(a, o).toRotationMatrix() - expected).norm(), 1e-12)
@@ -58,19 +60,12 @@ TEST(EulerToQuaternion, OrderMattersOnAKnownVector) {
                                  Vec3::UnitZ(), 1e-12));
 }
 
-}  // namespace
-}  // namespace mocap::math
-
-namespace mocap::math {
-namespace {
-
 // Random rotations in every order convert back to angles that rebuild the same rotation; both
 // solution families are exercised by asking for the one nearest angles of the other family.
 TEST(QuaternionToEuler, RoundTripsEveryOrder) {
     std::mt19937 rng(12345);
     std::uniform_real_distribution<double> angle(-kPi, kPi);
-    for (RotationOrder o : {RotationOrder::kXYZ, RotationOrder::kXZY, RotationOrder::kYXZ,
-                            RotationOrder::kYZX, RotationOrder::kZXY, RotationOrder::kZYX}) {
+    for (RotationOrder o : kAllOrders) {
         const auto axes = AxesOf(o);
         for (int i = 0; i < 200; ++i) {
             const Vec3 a(angle(rng), angle(rng), angle(rng));
@@ -99,12 +94,6 @@ TEST(QuaternionToEuler, ChoosesTheSolutionNearestThePreviousFrame) {
     EXPECT_NEAR(NearestEquivalentAngle(DegToRad(725), 0), DegToRad(5), 1e-12);
 }
 
-}  // namespace
-}  // namespace mocap::math
-
-namespace mocap::math {
-namespace {
-
 // The principal solution keeps the middle angle within +-90 degrees.
 TEST(QuaternionToEulerPrincipal, MiddleAngleWithinNinetyDegrees) {
     const Vec3 a(0, DegToRad(120), DegToRad(30));
@@ -114,12 +103,6 @@ TEST(QuaternionToEulerPrincipal, MiddleAngleWithinNinetyDegrees) {
     EXPECT_NEAR(std::abs(principal.x()), kPi, 1e-9);  // the other family: (180, 60, -150)
     EXPECT_TRUE(testing::QuatNear(EulerToQuaternion(principal, RotationOrder::kXYZ), q, 1e-12));
 }
-
-}  // namespace
-}  // namespace mocap::math
-
-namespace mocap::math {
-namespace {
 
 // Every pair of axes: a rotation of the two-axis form comes back with its own angles, and for a
 // perturbed rotation the closed form beats (or ties) a fine search over the angles.
