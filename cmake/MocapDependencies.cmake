@@ -51,6 +51,13 @@ if(NOT OpenImageIO_FOUND)
     mocap_missing("OpenImageIO" "libopenimageio-dev")
 endif()
 
+# FFmpeg's libraries, linked in process for video output (never an ffmpeg subprocess).
+pkg_check_modules(FFmpeg QUIET IMPORTED_TARGET libavformat libavcodec libavutil libswscale)
+if(NOT FFmpeg_FOUND)
+    mocap_missing("FFmpeg libraries (libavformat, libavcodec, libavutil, libswscale)"
+                  "libavformat-dev libavcodec-dev libavutil-dev libswscale-dev")
+endif()
+
 if(MOCAP_BUILD_TESTS)
     find_package(GTest QUIET)
     if(NOT TARGET GTest::gtest_main)

@@ -33,6 +33,10 @@ mocap_test(anim_test
     SOURCES anim/skeleton_test.cpp anim/forward_kinematics_test.cpp anim/sampling_test.cpp
             anim/time_map_test.cpp anim/warp_reference_test.cpp anim/euler_export_test.cpp
     DEPS mocap_acclaim mocap_anim)
+add_library(mocap_test_decode STATIC video/decode_video.cpp)
+target_link_libraries(mocap_test_decode PUBLIC mocap_core PkgConfig::FFmpeg PRIVATE mocap_warnings)
+target_include_directories(mocap_test_decode PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/video)
+mocap_test(video_test SOURCES video/video_sink_test.cpp DEPS mocap_video mocap_test_decode)
 mocap_test(app_test SOURCES app/frame_range_test.cpp app/cli_test.cpp DEPS mocap_app)
 add_dependencies(app_test mocap-render)
 

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 
 #include <Eigen/Geometry>
 #include <cstdlib>
@@ -48,6 +49,31 @@ inline std::string Slurp(const std::string& path) {
     std::stringstream ss;
     ss << in.rdbuf();
     return ss.str();
+}
+
+struct RunResult {
+    int exit_code = -1;  // -1 when killed by a signal
+    std::string out;
+    std::string err;
+};
+
+// Runs the mocap-render binary with `args` (already shell-quoted where needed) in `dir`, with
+// standard input empty, capturing standard output and error. `prefix` runs before it in the
+// same shell (e.g. "ulimit -f 64;").
+inline RunResult RunCli(const std::string& args, const std::string& dir,
+                        const std::string& prefix = "") {
+    const std::string out = dir + "/stdout.txt";
+    const std::string err = dir + "/stderr.txt";
+    std::string cmd = "cd '" + dir + "' && " + prefix + " '" + MOCAP_BINARY + "' ";
+    cmd += args + " >'" + out + "' 2>'" + err + "' </dev/null";
+    const int status = std::system(cmd.c_str());
+    RunResult r;
+    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    r.out = Slurp(out);
+    r.err = Slurp(err);
+    std::filesystem::remove(out);
+    std::filesystem::remove(err);
+    return r;
 }
 
 inline ::testing::AssertionResult VecNear(const Eigen::Vector3d& a, const Eigen::Vector3d& b,

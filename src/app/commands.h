@@ -7,11 +7,13 @@
 #include <cstdio>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "app/actor_loader.h"
 #include "app/frame_range.h"
 #include "app/warp_options.h"
 #include "scene/camera.h"
+#include "video/video_sink.h"
 
 namespace mocap::app {
 
@@ -73,11 +75,27 @@ struct RenderCommandOptions {
     double ball_radius_m = 0.11;
     std::string shader_dir;
     bool verbose = false;
+    // Video output (.mp4 .mkv .mov .webm); width, height and fps come from the fields above.
+    video::VideoSettings video;
+    bool json = false;  // print a machine-readable summary on standard output
 };
 
-// Renders output frames to image files (OpenImageIO); file frame numbers are absolute output
-// frame numbers, so ranges rendered apart form one sequence.
-core::Expected<void> RunRender(const RenderCommandOptions& options, std::FILE* log);
+// Renders output frames to a video file (libavcodec) or image files (OpenImageIO), rendering and
+// encoding on two threads. Image file frame numbers are absolute output frame numbers, so ranges
+// rendered apart form one sequence; video parts rendered apart join with RunConcat. Prints a
+// progress line on `log` when it is a terminal (unless quiet), a summary line on `log` unless
+// quiet, and with `json` a JSON summary on `out`. SIGINT/SIGTERM stop it (kInterrupted) with no
+// output left under the requested name.
+core::Expected<void> RunRender(const RenderCommandOptions& options, std::FILE* log, std::FILE* out);
+
+struct ConcatCommandOptions {
+    std::vector<std::string> parts;
+    std::string output_path;
+    bool quiet = false;
+};
+
+// Joins video parts without re-encoding (see video/concat.h).
+core::Expected<void> RunConcat(const ConcatCommandOptions& options, std::FILE* log);
 
 struct CompareCommandOptions {
     std::string a_path;

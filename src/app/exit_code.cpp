@@ -13,6 +13,8 @@ ExitCode ExitCodeFor(core::ErrorKind kind) {
             return ExitCode::kOutput;
         case core::ErrorKind::kGl:
             return ExitCode::kGl;
+        case core::ErrorKind::kInterrupted:
+            return ExitCode::kInterrupted;
         case core::ErrorKind::kInternal:
             return ExitCode::kInternal;
     }

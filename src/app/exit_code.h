@@ -16,6 +16,7 @@ enum class ExitCode : int {
     kGl = 5,             // no OpenGL context could be made, or rendering failed
     kDifferentSize = 6,  // compare: the images differ in size or channel count
     kInternal = 70,      // a bug: please report it
+    kInterrupted = 130,  // stopped by SIGINT/SIGTERM (128 + SIGINT, as shells report it)
 };
 
 ExitCode ExitCodeFor(core::ErrorKind kind);

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include <CLI/CLI.hpp>
+#include <csignal>
 #include <cstdio>
 #include <string>
 
@@ -104,14 +105,15 @@ int main(int argc, char** argv) {
     int still = -1;
     CLI::App* render_cmd = app.add_subcommand(
         "render",
-        "Render the motion offscreen (OpenGL 4.5 core on OSMesa) to image files; "
+        "Render the motion offscreen (OpenGL 4.5 core on OSMesa) to a video or image files; "
         "`render SCENE.toml [flags]` reads the settings from a scene file, flags overriding it");
     render_cmd->add_option("skeleton", render.asf_path, "ASF skeleton file, or a SCENE.toml")
         ->required();
     render_cmd->add_option("motion", render.amc_path, "AMC motion file (not with a scene file)");
     render_cmd->add_option("-o,--output", render.output_path,
-                           "Output: a frame pattern (frames/%04d.png, frames/####.png) or one "
-                           "file with --frame; format from the extension (png jpg tif exr)");
+                           "Output: a video (.mp4 .mkv .mov .webm), a frame pattern "
+                           "(frames/%04d.png, frames/####.png; png jpg tif exr) or one image "
+                           "with --frame");
     AddLoadOptions(render_cmd, &render.load, &render_scale);
     render_cmd->add_option("--frame", still, "Render only output frame K (0-based)");
     render_cmd->add_option("--frames", render_frames, "Output frames A:B, half-open, 0-based");
@@ -173,8 +175,38 @@ int main(int argc, char** argv) {
         ->capture_default_str();
     render_cmd->add_option("--shader-dir", render.shader_dir,
                            "Load GLSL from this folder instead of the embedded copies");
-    render_cmd->add_flag("-v,--verbose", render.verbose, "Report the GL renderer and version");
+    render_cmd->add_flag("-v,--verbose", render.verbose,
+                         "Report the GL renderer and version, and the encoder settings");
+    render_cmd->add_flag("--json", render.json,
+                         "Print a JSON summary (frames, seconds, fps per stage, bytes) on stdout");
+    render_cmd
+        ->add_option("--crf", render.video.crf,
+                     "Video quality, constant rate factor (x264 0..51, VP9 0..63; lower is "
+                     "better)")
+        ->capture_default_str();
+    render_cmd
+        ->add_option("--preset", render.video.preset,
+                     "x264 speed preset (ultrafast ... veryslow; mapped to VP9's cpu-used)")
+        ->capture_default_str();
+    render_cmd->add_option("--gop", render.video.gop_frames,
+                           "Key frame interval in frames (default: 2 seconds of video)");
+    render_cmd->add_flag("--lossless", render.video.lossless,
+                         "Lossless video: FFV1 planar RGB in .mkv (decodes to the rendered bytes)");
+    render_cmd
+        ->add_option("--encoder-threads", render.video.threads,
+                     "Video encoder threads (0 = the encoder's choice)")
+        ->check(CLI::Range(0, 64))
+        ->capture_default_str();
     render_warp.AddTo(render_cmd);
+
+    // concat
+    mocap::app::ConcatCommandOptions concat;
+    CLI::App* concat_cmd = app.add_subcommand(
+        "concat",
+        "Join videos rendered with the same settings (e.g. --frames parts) without re-encoding");
+    concat_cmd->add_option("parts", concat.parts, "Video files, in order")->required();
+    concat_cmd->add_option("-o,--output", concat.output_path, "Output video")->required();
+    concat_cmd->add_flag("-q,--quiet", concat.quiet, "Do not print the summary line");
 
     // compare
     mocap::app::CompareCommandOptions compare;
@@ -205,6 +237,9 @@ int main(int argc, char** argv) {
         return Fail(ExitCode::kUsage, fmt::format("{} (run 'mocap-render --help')", e.what()));
     }
 
+    // A file-size limit (ulimit -f) must fail a write with EFBIG, reported and cleaned up, not
+    // kill the process and leave its temporary file behind.
+    std::signal(SIGXFSZ, SIG_IGN);
     mocap::core::Expected<void> result;
     if (info_cmd->parsed()) {
         if (info_cmd->count("--scale")) info.load.scale = info_scale;
@@ -267,7 +302,9 @@ int main(int argc, char** argv) {
         if (render.output_path.empty()) {
             return Fail(ExitCode::kUsage, "render needs -o OUT (or [output] path in the scene)");
         }
-        result = mocap::app::RunRender(render, stderr);
+        result = mocap::app::RunRender(render, stderr, stdout);
+    } else if (concat_cmd->parsed()) {
+        result = mocap::app::RunConcat(concat, stderr);
     } else if (warp_cmd->parsed()) {
         if (warp_cmd->count("--scale")) warp.load.scale = warp_scale;
         auto warp_options = warp_flags.Collect();

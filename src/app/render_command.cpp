@@ -1,16 +1,22 @@
 // Copyright (c) 2026 mocap-render authors. MIT licence.
 #include <fmt/format.h>
 
-#include <chrono>
 #include <filesystem>
+#include <memory>
 
 #include "anim/forward_kinematics.h"
 #include "anim/sampling.h"
 #include "app/commands.h"
+#include "app/frame_pipeline.h"
+#include "app/interrupt.h"
+#include "app/progress.h"
 #include "gl/context.h"
 #include "io/image_file.h"
+#include "io/image_sequence_sink.h"
 #include "render/renderer.h"
 #include "scene/frame_scene.h"
+#include "video/ffmpeg_log.h"
+#include "video/muxer.h"
 
 namespace mocap::app {
 namespace {
@@ -23,6 +29,10 @@ core::Expected<gl::Backend> ParseBackend(const std::string& name) {
                        fmt::format("--gl {} (expected osmesa, egl or auto)", name));
 }
 
+bool IsSkyPreset(const std::string& name) {
+    return name == "day" || name == "dusk" || name == "studio";
+}
+
 core::Expected<scene::SkyPreset> ParseSky(const std::string& name) {
     if (name == "day") return scene::SkyPreset::kDay;
     if (name == "dusk") return scene::SkyPreset::kDusk;
@@ -31,24 +41,140 @@ core::Expected<scene::SkyPreset> ParseSky(const std::string& name) {
                        fmt::format("--sky {} (expected day, dusk or studio)", name));
 }
 
+// The frame sink for the output path: a video file by its extension, else an image sequence
+// (a frame pattern, or one file for one frame). Checks the output's directory exists.
+core::Expected<std::unique_ptr<io::FrameSink>> OpenSink(const RenderCommandOptions& options,
+                                                        double fps, int frame_count) {
+    const std::string& path = options.output_path;
+    if (video::IsVideoPath(path)) {
+        video::VideoSettings settings = options.video;
+        settings.width = options.width;
+        settings.height = options.height;
+        settings.fps = fps;
+        const std::string inputs[] = {options.asf_path, options.amc_path};
+        auto sink = video::VideoSink::Open(path, settings, inputs);
+        if (!sink) return sink.error();
+        return std::unique_ptr<io::FrameSink>(std::move(*sink));
+    }
+    auto pattern = io::FramePattern::Parse(path);
+    if (!pattern) return pattern.error();
+    if (!io::CanWrite(path)) {
+        return core::Error(core::ErrorKind::kUsage,
+                           fmt::format("output '{}': unknown format (expected a video .mp4, "
+                                       ".mkv, .mov, .webm or images .png, .jpg, .tif, .exr)",
+                                       path));
+    }
+    if (!pattern->has_pattern() && frame_count != 1) {
+        return core::Error(core::ErrorKind::kUsage,
+                           fmt::format("output '{}' names one file but {} frames would be "
+                                       "rendered (use a frame pattern such as frames/%04d.png, "
+                                       "a video such as out.mp4, or --frame K)",
+                                       path, frame_count));
+    }
+    namespace fs = std::filesystem;
+    const fs::path first(pattern->Path(0));
+    const fs::path dir = first.has_parent_path() ? first.parent_path() : fs::path(".");
+    std::error_code ec;
+    if (!fs::is_directory(dir, ec)) {
+        return core::Error(core::ErrorKind::kOutput, core::FileLoc{path, 0, 0},
+                           fmt::format("directory '{}' does not exist", dir.string()));
+    }
+    return std::unique_ptr<io::FrameSink>(new io::ImageSequenceSink(std::move(*pattern)));
+}
+
+// The image sky, when --sky names a file (equirectangular panorama) or a folder of six faces.
+core::Expected<void> LoadSkyImages(const std::string& sky, render::RenderSettings* settings) {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    if (fs::is_directory(sky, ec)) {
+        static const char* kFaces[] = {"px", "nx", "py", "ny", "pz", "nz"};
+        for (const char* face : kFaces) {
+            std::string found;
+            for (const char* ext : {".exr", ".hdr", ".png", ".jpg", ".tif"}) {
+                const std::string candidate = (fs::path(sky) / (face + std::string(ext))).string();
+                if (fs::exists(candidate, ec)) {
+                    found = candidate;
+                    break;
+                }
+            }
+            if (found.empty()) {
+                return core::Error(core::ErrorKind::kInput, core::FileLoc{sky, 0, 0},
+                                   fmt::format("cubemap folder lacks face {} (expected px, nx, "
+                                               "py, ny, pz, nz as .exr/.hdr/.png/.jpg)",
+                                               face));
+            }
+            auto image = io::ReadLinearImage(found);
+            if (!image) return image.error();
+            settings->sky_faces.push_back(std::move(*image));
+        }
+        return {};
+    }
+    if (fs::exists(sky, ec)) {
+        auto image = io::ReadLinearImage(sky);
+        if (!image) return image.error();
+        settings->sky_panorama = std::move(*image);
+        return {};
+    }
+    return core::Error(core::ErrorKind::kUsage,
+                       fmt::format("--sky {}: not a preset (day, dusk, studio), an image or a "
+                                   "folder of cubemap faces",
+                                   sky));
+}
+
+core::Expected<render::RenderSettings> MakeRenderSettings(const RenderCommandOptions& options,
+                                                          bool linear_float) {
+    render::RenderSettings settings;
+    settings.width = options.width;
+    settings.height = options.height;
+    settings.msaa_samples = options.msaa;
+    settings.shadow_map_size = options.shadow_map_size;
+    settings.shader_dir = options.shader_dir;
+    // OpenEXR keeps linear light: render into half floats and write them as they are.
+    settings.linear_float = linear_float;
+    if (!IsSkyPreset(options.sky)) {
+        if (auto ok = LoadSkyImages(options.sky, &settings); !ok) return ok.error();
+    }
+    if (!options.floor_image.empty()) {
+        if (!(options.floor_tile_m > 0)) {
+            return core::Error(core::ErrorKind::kUsage, "--floor-tile must be > 0 metres");
+        }
+        auto image = io::ReadImage(options.floor_image);
+        if (!image) return image.error();
+        settings.floor_texture = std::move(*image);
+        settings.floor_tile_m = static_cast<float>(options.floor_tile_m);
+    }
+    return settings;
+}
+
+void PrintJsonSummary(std::FILE* out, const RenderCommandOptions& options, double fps,
+                      const PipelineStats& stats, std::uint64_t bytes) {
+    auto rate = [](int frames, double seconds) { return seconds > 0 ? frames / seconds : 0.0; };
+    std::string escaped;
+    for (char c : options.output_path) {
+        if (c == '"' || c == '\\') escaped += '\\';
+        escaped += c;
+    }
+    fmt::print(out,
+               "{{\"output\": \"{}\", \"frames\": {}, \"width\": {}, \"height\": {}, "
+               "\"fps\": {}, \"seconds\": {:.4f}, \"frames_per_second\": {:.3f}, "
+               "\"render_seconds\": {:.4f}, \"render_fps\": {:.3f}, \"encode_seconds\": {:.4f}, "
+               "\"encode_fps\": {:.3f}, \"bytes\": {}}}\n",
+               escaped, stats.frames, options.width, options.height, fps, stats.seconds,
+               rate(stats.frames, stats.seconds), stats.render_s,
+               rate(stats.frames, stats.render_s), stats.sink_s, rate(stats.frames, stats.sink_s),
+               bytes);
+}
+
 }  // namespace
 
-core::Expected<void> RunRender(const RenderCommandOptions& options, std::FILE* log) {
+core::Expected<void> RunRender(const RenderCommandOptions& options, std::FILE* log,
+                               std::FILE* out) {
     auto backend = ParseBackend(options.gl_backend);
     if (!backend) return backend.error();
-    // --sky: a preset, else an image file (equirectangular panorama) or a folder of six faces.
-    const bool sky_is_preset =
-        options.sky == "day" || options.sky == "dusk" || options.sky == "studio";
-    auto sky = ParseSky(sky_is_preset ? options.sky : options.sky_lighting);
+    // --sky: a preset, else an image file (equirectangular panorama) or a folder of six faces,
+    // lit by the --sky-lighting preset.
+    auto sky = ParseSky(IsSkyPreset(options.sky) ? options.sky : options.sky_lighting);
     if (!sky) return sky.error();
-    auto pattern = io::FramePattern::Parse(options.output_path);
-    if (!pattern) return pattern.error();
-    if (!io::CanWrite(options.output_path)) {
-        return core::Error(core::ErrorKind::kUsage,
-                           fmt::format("output '{}': unknown image format (expected .png, .jpg, "
-                                       ".tif or .exr)",
-                                       options.output_path));
-    }
     auto loaded = LoadActor(options.asf_path, options.amc_path, options.load);
     if (!loaded) return loaded.error();
     const anim::Skeleton& skeleton = loaded->skeleton;
@@ -59,23 +185,6 @@ core::Expected<void> RunRender(const RenderCommandOptions& options, std::FILE* l
     if (options.still) wanted = FrameRange{*options.still, *options.still + 1};
     auto range = wanted.Resolve(warp->frames);
     if (!range) return range.error();
-    if (!pattern->has_pattern() && range->end - range->begin != 1) {
-        return core::Error(core::ErrorKind::kUsage,
-                           fmt::format("output '{}' names one file but {} frames would be "
-                                       "rendered (use a frame pattern such as frames/%04d.png, "
-                                       "or --frame K)",
-                                       options.output_path, range->end - range->begin));
-    }
-    {
-        namespace fs = std::filesystem;
-        const fs::path first(pattern->Path(range->begin));
-        const fs::path dir = first.has_parent_path() ? first.parent_path() : fs::path(".");
-        std::error_code ec;
-        if (!fs::is_directory(dir, ec)) {
-            return core::Error(core::ErrorKind::kOutput, core::FileLoc{options.output_path, 0, 0},
-                               fmt::format("directory '{}' does not exist", dir.string()));
-        }
-    }
     const int ball_bone = options.ball ? skeleton.Find(options.ball_bone) : -1;
     if (options.ball && ball_bone < 0) {
         return core::Error(core::ErrorKind::kUsage,
@@ -83,67 +192,20 @@ core::Expected<void> RunRender(const RenderCommandOptions& options, std::FILE* l
                                        "--ball-bone NAME or --no-ball)",
                                        options.ball_bone));
     }
+    video::ConfigureFfmpegLog(options.verbose);
+    auto sink = OpenSink(options, warp->fps, range->end - range->begin);
+    if (!sink) return sink.error();
+    auto settings = MakeRenderSettings(options, (*sink)->wants_linear());
+    if (!settings) return settings.error();
 
     auto context = gl::Context::Create({*backend, 4, 5});
     if (!context) return context.error();
     if (options.verbose && log) {
         fmt::print(log, "gl: {} backend, {} ({})\n", gl::ToString((*context)->backend()),
                    (*context)->renderer(), (*context)->version());
+        fmt::print(log, "{}\n", (*sink)->Describe());
     }
-    render::RenderSettings settings;
-    settings.width = options.width;
-    settings.height = options.height;
-    settings.msaa_samples = options.msaa;
-    settings.shadow_map_size = options.shadow_map_size;
-    settings.shader_dir = options.shader_dir;
-    // OpenEXR keeps linear light: render into half floats and write them as they are.
-    settings.linear_float = io::IsFloatFormat(options.output_path);
-    if (!sky_is_preset) {
-        namespace fs = std::filesystem;
-        std::error_code ec;
-        if (fs::is_directory(options.sky, ec)) {
-            static const char* kFaces[] = {"px", "nx", "py", "ny", "pz", "nz"};
-            for (const char* face : kFaces) {
-                std::string found;
-                for (const char* ext : {".exr", ".hdr", ".png", ".jpg", ".tif"}) {
-                    const std::string candidate =
-                        (fs::path(options.sky) / (face + std::string(ext))).string();
-                    if (fs::exists(candidate, ec)) {
-                        found = candidate;
-                        break;
-                    }
-                }
-                if (found.empty()) {
-                    return core::Error(core::ErrorKind::kInput, core::FileLoc{options.sky, 0, 0},
-                                       fmt::format("cubemap folder lacks face {} (expected px, "
-                                                   "nx, py, ny, pz, nz as .exr/.hdr/.png/.jpg)",
-                                                   face));
-                }
-                auto image = io::ReadLinearImage(found);
-                if (!image) return image.error();
-                settings.sky_faces.push_back(std::move(*image));
-            }
-        } else if (fs::exists(options.sky, ec)) {
-            auto image = io::ReadLinearImage(options.sky);
-            if (!image) return image.error();
-            settings.sky_panorama = std::move(*image);
-        } else {
-            return core::Error(core::ErrorKind::kUsage,
-                               fmt::format("--sky {}: not a preset (day, dusk, studio), an image "
-                                           "or a folder of cubemap faces",
-                                           options.sky));
-        }
-    }
-    if (!options.floor_image.empty()) {
-        auto image = io::ReadImage(options.floor_image);
-        if (!image) return image.error();
-        settings.floor_texture = std::move(*image);
-        if (!(options.floor_tile_m > 0)) {
-            return core::Error(core::ErrorKind::kUsage, "--floor-tile must be > 0 metres");
-        }
-        settings.floor_tile_m = static_cast<float>(options.floor_tile_m);
-    }
-    auto renderer = render::Renderer::Create(settings);
+    auto renderer = render::Renderer::Create(*settings);
     if (!renderer) return renderer.error();
 
     const scene::Bounds bounds = scene::ClipBounds(skeleton, clip);
@@ -154,10 +216,8 @@ core::Expected<void> RunRender(const RenderCommandOptions& options, std::FILE* l
     frame.sky = *sky;
     frame.floor_center = bounds.center();
     const scene::ActorStyle style;
-    core::Image image;
-    core::FloatImage linear_image;
-    const auto start = std::chrono::steady_clock::now();
-    for (int k = range->begin; k < range->end; ++k) {
+    const bool linear = (*sink)->wants_linear();
+    auto render_frame = [&](int k, FrameSlot* slot) -> core::Expected<void> {
         const double s = warp->map.Map(k / warp->fps);
         anim::SampleClip(skeleton, clip, s, &local);
         anim::ForwardKinematics(skeleton, local, &world);
@@ -172,22 +232,29 @@ core::Expected<void> RunRender(const RenderCommandOptions& options, std::FILE* l
             frame.capsules.push_back({mid, mid, r, {0.80f, 0.78f, 0.10f}, 0.6f});
         }
         frame.camera = scene::EvaluateRig(options.camera, skeleton, clip, bounds, s, aspect);
-        if (settings.linear_float) {
-            if (auto ok = (*renderer)->RenderLinear(frame, &linear_image); !ok) return ok;
-            if (auto ok = io::WriteImage(pattern->Path(k), linear_image.view()); !ok) return ok;
-        } else {
-            if (auto ok = (*renderer)->Render(frame, &image); !ok) return ok;
-            if (auto ok = io::WriteImage(pattern->Path(k), image.view()); !ok) return ok;
-        }
-    }
-    const double seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        return linear ? (*renderer)->RenderLinear(frame, &slot->linear)
+                      : (*renderer)->Render(frame, &slot->rgba);
+    };
+
+    InterruptGuard interrupt_guard;
+    ProgressLine progress(log, !options.load.quiet);
+    PipelineOptions pipeline;
+    pipeline.progress = [&](int done, int total) { progress.Update(done, total); };
+    pipeline.interrupted = [] { return InterruptGuard::received(); };
+    auto stats = RunFramePipeline(range->begin, range->end, render_frame, sink->get(), pipeline);
+    progress.Finish();
+    if (!stats) return stats.error();
+    const std::uint64_t bytes = (*sink)->bytes_written();
     if (!options.load.quiet && log) {
-        const int n = range->end - range->begin;
-        fmt::print(log, "rendered {} frame{} ({}x{}) to {} in {:.2f} s ({:.1f} fps)\n", n,
-                   n == 1 ? "" : "s", options.width, options.height, pattern->text(), seconds,
-                   n / std::max(seconds, 1e-9));
+        const int n = stats->frames;
+        fmt::print(log,
+                   "rendered {} frame{} ({}x{}) to {} in {:.2f} s ({:.1f} fps; render {:.1f} fps, "
+                   "encode {:.1f} fps)\n",
+                   n, n == 1 ? "" : "s", options.width, options.height, options.output_path,
+                   stats->seconds, n / std::max(stats->seconds, 1e-9),
+                   n / std::max(stats->render_s, 1e-9), n / std::max(stats->sink_s, 1e-9));
     }
+    if (options.json && out) PrintJsonSummary(out, options, warp->fps, *stats, bytes);
     return {};
 }
 

@@ -21,11 +21,12 @@ struct FileLoc {
 
 // What kind of failure; app/ maps each to a documented exit code.
 enum class ErrorKind {
-    kUsage,     // bad command line: unknown flag, bad value, conflicting options
-    kInput,     // an input file is missing, unreadable or malformed
-    kOutput,    // an output could not be written
-    kGl,        // no OpenGL context, or the GL failed (shader compile, framebuffer, GL error)
-    kInternal,  // a bug or an impossible state reached; should never be seen
+    kUsage,        // bad command line: unknown flag, bad value, conflicting options
+    kInput,        // an input file is missing, unreadable or malformed
+    kOutput,       // an output could not be written
+    kGl,           // no OpenGL context, or the GL failed (shader compile, framebuffer, GL error)
+    kInterrupted,  // stopped by SIGINT or SIGTERM before finishing (no partial output kept)
+    kInternal,     // a bug or an impossible state reached; should never be seen
 };
 
 class Error {

@@ -46,14 +46,7 @@ Expected<std::string> ReadTextFile(const std::string& path, std::uint64_t max_by
     return text;
 }
 
-Expected<OutputFile> OutputFile::Create(const std::string& path,
-                                        std::span<const std::string> inputs) {
-    OutputFile out;
-    out.path_ = path;
-    if (path == "-") {
-        out.file_ = stdout;
-        return out;
-    }
+Expected<void> CheckOutputPath(const std::string& path, std::span<const std::string> inputs) {
     namespace fs = std::filesystem;
     std::error_code ec;
     for (const std::string& input : inputs) {
@@ -71,16 +64,38 @@ Expected<OutputFile> OutputFile::Create(const std::string& path,
     if (!fs::is_directory(dir, ec)) {
         return OutputError(path, fmt::format("directory '{}' does not exist", dir.string()));
     }
+    return {};
+}
+
+std::string TempPathBeside(const std::string& path, std::string_view suffix) {
+    namespace fs = std::filesystem;
+    const fs::path target(path);
+    const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
     static std::atomic<unsigned> counter{0};
-    const std::string temp_name = fmt::format(".{}.tmp-{}-{}", target.filename().string(),
-                                              static_cast<long>(getpid()), counter++);
-    out.temp_path_ = (dir / temp_name).string();
+    return (dir / fmt::format(".{}.tmp-{}-{}{}", target.filename().string(),
+                              static_cast<long>(getpid()), counter++, suffix))
+        .string();
+}
+
+Expected<OutputFile> OutputFile::Create(const std::string& path,
+                                        std::span<const std::string> inputs) {
+    OutputFile out;
+    out.path_ = path;
+    if (path == "-") {
+        out.file_ = stdout;
+        return out;
+    }
+    if (auto ok = CheckOutputPath(path, inputs); !ok) return ok.error();
+    const std::filesystem::path target(path);
+    const std::string dir =
+        target.has_parent_path() ? target.parent_path().string() : std::string(".");
+    out.temp_path_ = TempPathBeside(path);
     const int fd = open(out.temp_path_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
     if (fd < 0) {
         const int err = errno;
         out.temp_path_.clear();
-        return OutputError(path, fmt::format("cannot create a file in '{}': {}", dir.string(),
-                                             std::strerror(err)));
+        return OutputError(
+            path, fmt::format("cannot create a file in '{}': {}", dir, std::strerror(err)));
     }
     out.file_ = fdopen(fd, "wb");
     if (!out.file_) {

@@ -27,6 +27,14 @@ inline constexpr std::uint64_t kMaxTextFileBytes = std::uint64_t{1} << 30;
 Expected<std::string> ReadTextFile(const std::string& path,
                                    std::uint64_t max_bytes = kMaxTextFileBytes);
 
+// Checks that `path` may be written as an output: it is not one of `inputs` (the same file on
+// disk), not a directory, and its directory exists. Fails with ErrorKind::kOutput naming `path`.
+Expected<void> CheckOutputPath(const std::string& path, std::span<const std::string> inputs = {});
+
+// A fresh name for a temporary file beside `path`: "DIR/.NAME.tmp-PID-N" followed by `suffix`
+// (e.g. the extension, for libraries that choose a format by name); unique within the process.
+std::string TempPathBeside(const std::string& path, std::string_view suffix = {});
+
 class OutputFile {
   public:
     // Opens a temporary file beside `path`. Fails with ErrorKind::kOutput if the directory does

@@ -4,14 +4,14 @@
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imageio.h>
 #include <fmt/format.h>
-#include <unistd.h>
 
-#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <functional>
 #include <vector>
+
+#include "core/file_io.h"
 
 namespace mocap::io {
 namespace {
@@ -97,10 +97,7 @@ core::Expected<void> WriteAtomically(const std::string& path, const OIIO::ImageS
     if (!fs::is_directory(dir, ec)) {
         return OutputError(path, fmt::format("directory '{}' does not exist", dir.string()));
     }
-    static std::atomic<unsigned> counter{0};
-    const std::string temp = (dir / fmt::format(".{}.tmp-{}-{}{}", target.filename().string(),
-                                                getpid(), counter++, target.extension().string()))
-                                 .string();
+    const std::string temp = core::TempPathBeside(path, target.extension().string());
     bool ok = out->open(temp, spec) && write(*out);
     const std::string message = out->geterror();
     ok = out->close() && ok;

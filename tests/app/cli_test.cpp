@@ -21,29 +21,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct RunResult {
-    int exit_code = -1;
-    std::string out;
-    std::string err;
-};
-
+using ::mocap::testing::RunCli;
+using ::mocap::testing::RunResult;
 using ::mocap::testing::Slurp;
-
-// Runs the binary with `args` (already shell-quoted where needed) in `dir`.
-RunResult RunCli(const std::string& args, const std::string& dir) {
-    const std::string out = dir + "/stdout.txt";
-    const std::string err = dir + "/stderr.txt";
-    const std::string cmd = std::string("cd '") + dir + "' && '" + MOCAP_BINARY + "' " + args +
-                            " >'" + out + "' 2>'" + err + "' </dev/null";
-    const int status = std::system(cmd.c_str());
-    RunResult r;
-    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.out = Slurp(out);
-    r.err = Slurp(err);
-    fs::remove(out);
-    fs::remove(err);
-    return r;
-}
 
 std::vector<std::string> Lines(const std::string& text) {
     std::vector<std::string> lines;

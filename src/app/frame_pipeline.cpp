@@ -1,0 +1,106 @@
+// Copyright (c) 2026 mocap-render authors. MIT licence.
+#include "app/frame_pipeline.h"
+
+#include <fmt/format.h>
+
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <optional>
+#include <thread>
+#include <vector>
+
+#include "core/bounded_queue.h"
+
+namespace mocap::app {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double SecondsSince(Clock::time_point start) {
+    return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+}  // namespace
+
+core::Expected<PipelineStats> RunFramePipeline(int begin, int end, const RenderFrameFn& render,
+                                               io::FrameSink* sink,
+                                               const PipelineOptions& options) {
+    const auto start = Clock::now();
+    const int slot_count = std::max(2, options.slots);
+    std::vector<FrameSlot> slots(static_cast<std::size_t>(slot_count));
+    core::BoundedQueue<int> free_slots(slots.size()), full_slots(slots.size());
+    for (int i = 0; i < slot_count; ++i) free_slots.Push(i);
+
+    PipelineStats stats;
+    std::atomic<int> sunk{0};
+    std::atomic<bool> sink_failed{false};
+    std::optional<core::Error> sink_error;  // written by the sink thread before sink_failed
+    double sink_seconds = 0;                // read after join
+    const bool linear = sink->wants_linear();
+
+    std::thread sink_thread([&] {
+        while (auto index = full_slots.Pop()) {
+            const FrameSlot& slot = slots[static_cast<std::size_t>(*index)];
+            io::Frame frame;
+            frame.number = slot.number;
+            if (linear) {
+                frame.linear = slot.linear.view();
+            } else {
+                frame.rgba = slot.rgba.view();
+            }
+            const auto t0 = Clock::now();
+            auto written = sink->Write(frame);
+            sink_seconds += SecondsSince(t0);
+            if (!written) {
+                sink_error = written.error();
+                sink_failed.store(true, std::memory_order_release);
+                free_slots.Close();  // wakes the renderer
+                return;
+            }
+            sunk.fetch_add(1, std::memory_order_relaxed);
+            free_slots.Push(*index);
+        }
+    });
+
+    std::optional<core::Error> render_error;
+    const int total = end - begin;
+    for (int k = begin; k < end; ++k) {
+        if (options.interrupted) {
+            if (const int signal = options.interrupted()) {
+                render_error = core::Error(
+                    core::ErrorKind::kInterrupted,
+                    fmt::format("interrupted by {} at frame {}; no output was kept",
+                                signal == SIGTERM ? "SIGTERM" : "SIGINT", k));
+                break;
+            }
+        }
+        auto index = free_slots.Pop();
+        if (!index) break;  // the sink failed
+        FrameSlot& slot = slots[static_cast<std::size_t>(*index)];
+        slot.number = k;
+        const auto t0 = Clock::now();
+        auto rendered = render(k, &slot);
+        stats.render_s += SecondsSince(t0);
+        if (!rendered) {
+            render_error = rendered.error();
+            break;
+        }
+        if (!full_slots.Push(*index)) break;
+        if (options.progress) options.progress(sunk.load(std::memory_order_relaxed), total);
+    }
+    full_slots.Close();
+    sink_thread.join();
+    stats.sink_s = sink_seconds;
+    stats.frames = sunk.load();
+    if (sink_failed.load(std::memory_order_acquire)) return *sink_error;
+    if (render_error) return *render_error;
+    const auto t0 = Clock::now();
+    if (auto finished = sink->Finish(); !finished) return finished.error();
+    stats.sink_s += SecondsSince(t0);
+    if (options.progress) options.progress(stats.frames, total);
+    stats.seconds = SecondsSince(start);
+    return stats;
+}
+
+}  // namespace mocap::app

@@ -1,0 +1,33 @@
+// Copyright (c) 2026 mocap-render authors. MIT licence.
+#include "app/interrupt.h"
+
+#include <csignal>
+
+namespace mocap::app {
+namespace {
+
+volatile std::sig_atomic_t g_received = 0;
+struct sigaction g_previous_int, g_previous_term;
+
+extern "C" void RecordSignal(int signal) { g_received = signal; }
+
+}  // namespace
+
+InterruptGuard::InterruptGuard() {
+    g_received = 0;
+    struct sigaction action = {};
+    action.sa_handler = RecordSignal;
+    sigemptyset(&action.sa_mask);
+    action.sa_flags = SA_RESTART;  // blocking I/O resumes; the loop checks received()
+    sigaction(SIGINT, &action, &g_previous_int);
+    sigaction(SIGTERM, &action, &g_previous_term);
+}
+
+InterruptGuard::~InterruptGuard() {
+    sigaction(SIGINT, &g_previous_int, nullptr);
+    sigaction(SIGTERM, &g_previous_term, nullptr);
+}
+
+int InterruptGuard::received() { return g_received; }
+
+}  // namespace mocap::app

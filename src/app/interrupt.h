@@ -1,0 +1,22 @@
+// Copyright (c) 2026 mocap-render authors. MIT licence.
+//
+// InterruptGuard: while alive, SIGINT and SIGTERM do not kill the process; they are recorded so
+// long-running work (render, encode) can stop between frames, discard its temporary output and
+// exit with ExitCode::kInterrupted. The previous handlers come back on destruction. Only one
+// guard is active at a time (the handler state is process-wide).
+#pragma once
+
+namespace mocap::app {
+
+class InterruptGuard {
+  public:
+    InterruptGuard();
+    ~InterruptGuard();
+    InterruptGuard(const InterruptGuard&) = delete;
+    InterruptGuard& operator=(const InterruptGuard&) = delete;
+
+    // The signal received since the guard was made (SIGINT or SIGTERM), or 0.
+    static int received();
+};
+
+}  // namespace mocap::app

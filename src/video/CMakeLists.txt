@@ -1,0 +1,3 @@
+mocap_module(video
+    SOURCES ffmpeg_log.cpp muxer.cpp video_sink.cpp concat.cpp
+    DEPS mocap_io mocap_core fmt::fmt PkgConfig::FFmpeg)

@@ -1,0 +1,60 @@
+// Copyright (c) 2026 mocap-render authors. MIT licence.
+//
+// VideoSink: encodes rendered frames (sRGB RGBA8) into a video file in process, with libavcodec
+// and swscale, through a Muxer (temporary file, renamed when complete).
+//  - H.264 (libx264) in .mp4/.mkv/.mov, VP9 (libvpx-vp9) in .webm: yuv420p, BT.709 primaries,
+//    transfer and matrix, limited range, all tagged in the stream; width and height must be even.
+//  - Lossless (--lossless): FFV1 in .mkv, RGB (bgr0), every frame intra: decoding gives
+//    back the rendered bytes exactly. Any size.
+// Frame k has the presentation time k / fps exactly (time base 1/fps where the container keeps
+// it). GOPs are closed and start with a key frame, so files rendered from consecutive --frames
+// ranges with the same settings can be joined without re-encoding (see concat.h). The encoder is
+// deterministic: the same frames and settings give the same file, whatever the thread timing.
+#pragma once
+
+#include <memory>
+#include <span>
+#include <string>
+
+#include "core/expected.h"
+#include "io/frame_sink.h"
+
+namespace mocap::video {
+
+struct VideoSettings {
+    int width = 1280;  // pixels
+    int height = 720;
+    double fps = 30.0;                 // output frames per second
+    int crf = 20;                      // constant rate factor: 0..51 for x264, 0..63 for VP9
+    std::string preset = "veryfast";   // x264 preset (ultrafast ... veryslow); mapped for VP9
+    int gop_frames = 0;                // frames per GOP (key frame interval); 0 = 2 s of video
+    bool lossless = false;             // FFV1 (needs .mkv)
+    int threads = 0;                   // encoder threads; 0 = the encoder's automatic choice
+};
+
+class VideoSink final : public io::FrameSink {
+  public:
+    // Validates the settings against the container (kUsage: unknown extension, odd size for
+    // yuv420p, lossless outside .mkv, bad crf/preset), opens the encoder (kOutput with FFmpeg's
+    // message when it fails) and the temporary output file.
+    static core::Expected<std::unique_ptr<VideoSink>> Open(
+        const std::string& path, const VideoSettings& settings,
+        std::span<const std::string> inputs = {});
+    ~VideoSink() override;
+
+    // Converts and encodes one frame (its size must be the settings' size). Frames are numbered
+    // in the order written; `frame.number` is not used for timing.
+    core::Expected<void> Write(const io::Frame& frame) override;
+    // Flushes the encoder, writes the trailer and renames the file into place.
+    core::Expected<void> Finish() override;
+    std::uint64_t bytes_written() const override;
+    std::string Describe() const override;
+
+  private:
+    struct State;
+    explicit VideoSink(std::unique_ptr<State> state);
+    core::Expected<void> Drain(bool flushing);
+    std::unique_ptr<State> state_;
+};
+
+}  // namespace mocap::video

@@ -1,0 +1,281 @@
+// Copyright (c) 2026 mocap-render authors. MIT licence.
+//
+// VideoSink and ConcatVideos on synthetic frames (no GL): what was written is decoded
+// independently (decode_video.h) and checked as a player would see it.
+#include "video/video_sink.h"
+
+#include <gtest/gtest.h>
+#include <sys/resource.h>
+
+#include <cmath>
+#include <csignal>
+#include <filesystem>
+
+#include "decode_video.h"
+#include "test_support.h"
+#include "video/concat.h"
+#include "video/ffmpeg_log.h"
+
+namespace mocap::video {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::DecodeVideo;
+using testing::ScratchDir;
+
+// Frame k: a smooth gradient with a bright square moving right, so frames differ and compress
+// like rendered ones.
+core::Image TestFrame(int k, int width, int height) {
+    core::Image image(width, height);
+    for (int y = 0; y < height; ++y) {
+        for (int x = 0; x < width; ++x) {
+            std::uint8_t* p = image.data() + (static_cast<std::size_t>(y) * width + x) * 4;
+            const bool square = x >= 4 * k && x < 4 * k + 24 && y >= 20 && y < 44;
+            p[0] = square ? 240 : static_cast<std::uint8_t>(40 + 150 * x / width);
+            p[1] = square ? 200 : static_cast<std::uint8_t>(60 + 120 * y / height);
+            p[2] = square ? 40 : static_cast<std::uint8_t>(180 - k);
+            p[3] = 255;
+        }
+    }
+    return image;
+}
+
+core::Expected<void> WriteVideo(const std::string& path, const VideoSettings& settings, int first,
+                                int count) {
+    auto sink = VideoSink::Open(path, settings);
+    if (!sink) return sink.error();
+    for (int k = first; k < first + count; ++k) {
+        const core::Image image = TestFrame(k, settings.width, settings.height);
+        io::Frame frame;
+        frame.number = k;
+        frame.rgba = image.view();
+        if (auto ok = (*sink)->Write(frame); !ok) return ok;
+    }
+    return (*sink)->Finish();
+}
+
+VideoSettings Small(bool lossless = false) {
+    VideoSettings s;
+    s.width = 160;
+    s.height = 96;
+    s.fps = 30;
+    s.lossless = lossless;
+    return s;
+}
+
+bool SameRgb(const core::Image& a, const core::Image& b) {
+    if (a.width() != b.width() || a.height() != b.height()) return false;
+    for (std::size_t i = 0; i < a.size_bytes(); ++i) {
+        if (i % 4 != 3 && a.data()[i] != b.data()[i]) return false;
+    }
+    return true;
+}
+
+std::vector<std::string> LeftoverTemps(const std::string& dir) {
+    std::vector<std::string> found;
+    for (const auto& e : fs::directory_iterator(dir)) {
+        if (e.path().filename().string().find(".tmp-") != std::string::npos) {
+            found.push_back(e.path().string());
+        }
+    }
+    return found;
+}
+
+TEST(VideoSink, H264Mp4IsTaggedTimedAndCloseToTheFrames) {
+    ConfigureFfmpegLog(false);
+    const std::string dir = ScratchDir("video_h264");
+    const std::string path = dir + "/clip.mp4";
+    ASSERT_TRUE(WriteVideo(path, Small(), 0, 30));
+    const auto v = DecodeVideo(path);
+    ASSERT_EQ(v.error, "");
+    EXPECT_EQ(v.codec, "h264");
+    EXPECT_EQ(v.width, 160);
+    EXPECT_EQ(v.height, 96);
+    EXPECT_EQ(v.pixel_format, "yuv420p");
+    EXPECT_EQ(v.primaries, "bt709");
+    EXPECT_EQ(v.transfer, "bt709");
+    EXPECT_EQ(v.matrix, "bt709");
+    EXPECT_EQ(v.range, "tv");
+    EXPECT_DOUBLE_EQ(v.frame_rate, 30.0);
+    ASSERT_EQ(v.frames.size(), 30u);
+    EXPECT_NEAR(v.duration_s, 1.0, 1e-6);
+    for (int k = 0; k < 30; ++k) {
+        EXPECT_NEAR(v.pts_s[k], k / 30.0, 1e-9) << "frame " << k;
+        // CRF 20 on a tiny frame of saturated edges and 4:2:0 chroma: about 34 dB measured.
+        EXPECT_GT(testing::Psnr(v.frames[k], TestFrame(k, 160, 96)), 32.0) << "frame " << k;
+    }
+    EXPECT_TRUE(v.key_frame[0]);
+    // +faststart: the index (moov) comes before the media data (mdat).
+    const std::string bytes = testing::Slurp(path);
+    EXPECT_LT(bytes.find("moov"), bytes.find("mdat"));
+}
+
+TEST(VideoSink, LosslessMkvDecodesToTheExactFrames) {
+    const std::string dir = ScratchDir("video_lossless");
+    const std::string path = dir + "/clip.mkv";
+    VideoSettings settings = Small(true);
+    settings.width = 161;  // lossless RGB has no even-size rule
+    ASSERT_TRUE(WriteVideo(path, settings, 0, 12));
+    const auto v = DecodeVideo(path);
+    ASSERT_EQ(v.error, "");
+    EXPECT_EQ(v.codec, "ffv1");
+    EXPECT_EQ(v.matrix, "gbr");  // RGB, no matrix
+    ASSERT_EQ(v.frames.size(), 12u);
+    for (int k = 0; k < 12; ++k) {
+        EXPECT_TRUE(SameRgb(v.frames[k], TestFrame(k, 161, 96))) << "frame " << k;
+        EXPECT_TRUE(v.key_frame[k]);
+    }
+}
+
+TEST(VideoSink, Vp9WebmIsTagged) {
+    const std::string dir = ScratchDir("video_vp9");
+    const std::string path = dir + "/clip.webm";
+    ASSERT_TRUE(WriteVideo(path, Small(), 0, 10));
+    const auto v = DecodeVideo(path);
+    ASSERT_EQ(v.error, "");
+    EXPECT_EQ(v.codec, "vp9");
+    EXPECT_EQ(v.pixel_format, "yuv420p");
+    EXPECT_EQ(v.matrix, "bt709");
+    EXPECT_EQ(v.range, "tv");
+    ASSERT_EQ(v.frames.size(), 10u);
+    EXPECT_GT(testing::Psnr(v.frames[5], TestFrame(5, 160, 96)), 30.0);
+}
+
+TEST(VideoSink, SameFramesGiveTheSameBytes) {
+    const std::string dir = ScratchDir("video_deterministic");
+    ASSERT_TRUE(WriteVideo(dir + "/a.mp4", Small(), 0, 20));
+    ASSERT_TRUE(WriteVideo(dir + "/b.mp4", Small(), 0, 20));
+    EXPECT_EQ(testing::Slurp(dir + "/a.mp4"), testing::Slurp(dir + "/b.mp4"));
+}
+
+TEST(VideoSink, BadSettingsAreUsageErrors) {
+    const std::string dir = ScratchDir("video_bad");
+    VideoSettings odd = Small();
+    odd.width = 161;
+    auto r = VideoSink::Open(dir + "/odd.mp4", odd);
+    ASSERT_FALSE(r);
+    EXPECT_EQ(r.error().kind(), core::ErrorKind::kUsage);
+    EXPECT_NE(r.error().message().find("even width and height"), std::string::npos);
+    r = VideoSink::Open(dir + "/x.avi", Small());
+    ASSERT_FALSE(r);
+    EXPECT_EQ(r.error().kind(), core::ErrorKind::kUsage);
+    r = VideoSink::Open(dir + "/x.mp4", Small(true));
+    ASSERT_FALSE(r);
+    EXPECT_NE(r.error().message().find(".mkv"), std::string::npos);
+    VideoSettings preset = Small();
+    preset.preset = "ludicrous";
+    r = VideoSink::Open(dir + "/x.mp4", preset);
+    ASSERT_FALSE(r);
+    EXPECT_NE(r.error().message().find("--preset ludicrous"), std::string::npos);
+    EXPECT_TRUE(fs::is_empty(dir));
+}
+
+TEST(VideoSink, UnwritableDirectoryIsAnOutputError) {
+    auto r = VideoSink::Open("/nonexistent-dir/clip.mp4", Small());
+    ASSERT_FALSE(r);
+    EXPECT_EQ(r.error().kind(), core::ErrorKind::kOutput);
+    EXPECT_NE(r.error().ToString().find("does not exist"), std::string::npos);
+}
+
+TEST(VideoSink, UnfinishedVideoLeavesNothingAndKeepsThePriorFile) {
+    const std::string dir = ScratchDir("video_unfinished");
+    const std::string path = dir + "/clip.mp4";
+    { std::ofstream(path) << "previous"; }
+    {
+        auto sink = VideoSink::Open(path, Small());
+        ASSERT_TRUE(sink);
+        const core::Image image = TestFrame(0, 160, 96);
+        io::Frame frame;
+        frame.rgba = image.view();
+        ASSERT_TRUE((*sink)->Write(frame));
+        EXPECT_EQ(LeftoverTemps(dir).size(), 1u);
+    }  // destroyed without Finish(): as on an error or an interrupt
+    EXPECT_EQ(testing::Slurp(path), "previous");
+    EXPECT_TRUE(LeftoverTemps(dir).empty());
+}
+
+TEST(VideoSink, DiskFullIsAnErrorWithNoPartialFile) {
+    const std::string dir = ScratchDir("video_disk_full");
+    const std::string path = dir + "/clip.mkv";
+    { std::ofstream(path) << "previous"; }
+    // A file-size limit stands in for a full disk: writes past 64 KiB fail with EFBIG.
+    std::signal(SIGXFSZ, SIG_IGN);
+    rlimit saved{};
+    ASSERT_EQ(getrlimit(RLIMIT_FSIZE, &saved), 0);
+    rlimit limited = saved;
+    limited.rlim_cur = 64 * 1024;
+    ASSERT_EQ(setrlimit(RLIMIT_FSIZE, &limited), 0);
+    VideoSettings settings = Small(true);
+    settings.width = 320;
+    settings.height = 240;
+    auto written = WriteVideo(path, settings, 0, 40);
+    ASSERT_EQ(setrlimit(RLIMIT_FSIZE, &saved), 0);
+    ASSERT_FALSE(written);
+    EXPECT_EQ(written.error().kind(), core::ErrorKind::kOutput);
+    EXPECT_NE(written.error().message().find("too large"), std::string::npos)
+        << written.error().ToString();
+    EXPECT_EQ(testing::Slurp(path), "previous");
+    EXPECT_TRUE(LeftoverTemps(dir).empty());
+}
+
+TEST(Concat, LosslessPartsJoinToTheFullVideo) {
+    const std::string dir = ScratchDir("concat_lossless");
+    const VideoSettings settings = Small(true);
+    ASSERT_TRUE(WriteVideo(dir + "/full.mkv", settings, 0, 25));
+    ASSERT_TRUE(WriteVideo(dir + "/a.mkv", settings, 0, 10));
+    ASSERT_TRUE(WriteVideo(dir + "/b.mkv", settings, 10, 7));
+    ASSERT_TRUE(WriteVideo(dir + "/c.mkv", settings, 17, 8));
+    const std::vector<std::string> parts = {dir + "/a.mkv", dir + "/b.mkv", dir + "/c.mkv"};
+    auto joined = ConcatVideos(parts, dir + "/joined.mkv");
+    ASSERT_TRUE(joined) << joined.error().ToString();
+    EXPECT_EQ(joined->frames, 25);
+    const auto full = DecodeVideo(dir + "/full.mkv");
+    const auto v = DecodeVideo(dir + "/joined.mkv");
+    ASSERT_EQ(v.frames.size(), 25u);
+    for (int k = 0; k < 25; ++k) {
+        EXPECT_TRUE(SameRgb(v.frames[k], full.frames[k])) << "frame " << k;
+        EXPECT_NEAR(v.pts_s[k], full.pts_s[k], 1e-9) << "frame " << k;
+    }
+    EXPECT_NEAR(v.duration_s, full.duration_s, 1e-3);
+}
+
+TEST(Concat, H264PartsJoinWithContinuousTimestamps) {
+    const std::string dir = ScratchDir("concat_h264");
+    const VideoSettings settings = Small();
+    ASSERT_TRUE(WriteVideo(dir + "/a.mp4", settings, 0, 20));
+    ASSERT_TRUE(WriteVideo(dir + "/b.mp4", settings, 20, 15));
+    const std::vector<std::string> parts = {dir + "/a.mp4", dir + "/b.mp4"};
+    ASSERT_TRUE(ConcatVideos(parts, dir + "/joined.mp4"));
+    const auto v = DecodeVideo(dir + "/joined.mp4");
+    ASSERT_EQ(v.error, "");
+    ASSERT_EQ(v.frames.size(), 35u);
+    EXPECT_NEAR(v.duration_s, 35 / 30.0, 1e-6);
+    for (int k = 0; k < 35; ++k) {
+        EXPECT_NEAR(v.pts_s[k], k / 30.0, 1e-9) << "frame " << k;
+        EXPECT_GT(testing::Psnr(v.frames[k], TestFrame(k, 160, 96)), 32.0) << "frame " << k;
+    }
+    EXPECT_TRUE(v.key_frame[20]);  // the second part starts with its own key frame
+}
+
+TEST(Concat, MismatchedPartsAreRefusedNamingThePart) {
+    const std::string dir = ScratchDir("concat_mismatch");
+    VideoSettings other = Small();
+    other.width = 128;
+    ASSERT_TRUE(WriteVideo(dir + "/a.mp4", Small(), 0, 5));
+    ASSERT_TRUE(WriteVideo(dir + "/b.mp4", other, 5, 5));
+    const std::vector<std::string> parts = {dir + "/a.mp4", dir + "/b.mp4"};
+    auto r = ConcatVideos(parts, dir + "/joined.mp4");
+    ASSERT_FALSE(r);
+    EXPECT_EQ(r.error().kind(), core::ErrorKind::kInput);
+    EXPECT_NE(r.error().ToString().find("b.mp4"), std::string::npos);
+    EXPECT_NE(r.error().ToString().find("128x96"), std::string::npos);
+    EXPECT_FALSE(fs::exists(dir + "/joined.mp4"));
+    EXPECT_TRUE(LeftoverTemps(dir).empty());
+    // The output may not be one of the parts.
+    r = ConcatVideos(parts, dir + "/a.mp4");
+    ASSERT_FALSE(r);
+    EXPECT_EQ(r.error().kind(), core::ErrorKind::kOutput);
+}
+
+}  // namespace
+}  // namespace mocap::video
