@@ -51,6 +51,9 @@ if(MOCAP_BUILD_GL_TESTS)
         MOCAP_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/golden_images"
         MOCAP_TEST_OUTPUT="${PROJECT_BINARY_DIR}/test_output")
     add_dependencies(render_test mocap-render)
+    mocap_test(video_render_test SOURCES render/video_render_test.cpp
+               DEPS mocap_io mocap_test_decode LABEL gl)
+    add_dependencies(video_render_test mocap-render)
 endif()
 
 find_package(Python3 COMPONENTS Interpreter)
