@@ -4,14 +4,18 @@
 // the GL passes and readback; no image encoding. Prints the median over repetitions of CPU
 // milliseconds per frame (process CPU time, all llvmpipe threads included) and wall-clock fps.
 // Thread count comes from LP_NUM_THREADS (see bench/render_bench).
+// With `encode` it instead renders FRAMES frames once into memory and times only their video
+// encoding (VideoSink: swscale + libx264 veryfast CRF 20 + MP4 muxing, as `render -o x.mp4`),
+// printing wall-clock fps (see bench/video_bench).
 //
-//   render_benchmark WIDTH HEIGHT MSAA [FRAMES] [REPETITIONS]
+//   render_benchmark WIDTH HEIGHT MSAA [FRAMES] [REPETITIONS] [encode]
 #include <time.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <string>
 #include <vector>
 
 #include "acclaim/amc_parser.h"
@@ -21,6 +25,8 @@
 #include "gl/context.h"
 #include "render/renderer.h"
 #include "scene/frame_scene.h"
+#include "video/ffmpeg_log.h"
+#include "video/video_sink.h"
 
 namespace {
 
@@ -81,6 +87,44 @@ int main(int argc, char** argv) {
         if (!(*renderer)->Render(scene, &image)) std::exit(5);
     };
     render_frame(0);  // warm-up: shader compilation
+    if (argc > 6 && std::string(argv[6]) == "encode") {
+        std::vector<core::Image> rendered;
+        for (int k = 0; k < frames; ++k) {
+            render_frame(30 + k);
+            rendered.push_back(image);
+        }
+        video::ConfigureFfmpegLog(false);
+        video::VideoSettings video;
+        video.width = width;
+        video.height = height;
+        const std::string path =
+            std::string(std::getenv("TMPDIR") ? std::getenv("TMPDIR") : "/tmp") +
+            "/mocap_encode_benchmark.mp4";
+        std::vector<double> fps;
+        for (int r = 0; r < repetitions; ++r) {
+            const auto wall0 = std::chrono::steady_clock::now();
+            auto sink = video::VideoSink::Open(path, video);
+            if (!sink) {
+                std::fprintf(stderr, "%s\n", sink.error().ToString().c_str());
+                return 4;
+            }
+            for (const core::Image& frame : rendered) {
+                io::Frame f;
+                f.rgba = frame.view();
+                if (!(*sink)->Write(f)) return 4;
+            }
+            if (!(*sink)->Finish()) return 4;
+            const double wall =
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+            fps.push_back(frames / wall);
+        }
+        std::remove(path.c_str());
+        std::printf(
+            "%dx%d encode-only (libx264 veryfast crf 20, mp4): %.1f fps (median of %d x %d "
+            "frames)\n",
+            width, height, Median(fps), repetitions, frames);
+        return 0;
+    }
     std::vector<double> cpu_ms, fps;
     for (int r = 0; r < repetitions; ++r) {
         const double cpu0 = CpuSeconds();

@@ -68,10 +68,10 @@ core::Expected<PipelineStats> RunFramePipeline(int begin, int end, const RenderF
     for (int k = begin; k < end; ++k) {
         if (options.interrupted) {
             if (const int signal = options.interrupted()) {
-                render_error = core::Error(
-                    core::ErrorKind::kInterrupted,
-                    fmt::format("interrupted by {} at frame {}; no output was kept",
-                                signal == SIGTERM ? "SIGTERM" : "SIGINT", k));
+                render_error =
+                    core::Error(core::ErrorKind::kInterrupted,
+                                fmt::format("interrupted by {} at frame {}; no output was kept",
+                                            signal == SIGTERM ? "SIGTERM" : "SIGINT", k));
                 break;
             }
         }

@@ -33,10 +33,10 @@ struct PipelineOptions {
 };
 
 struct PipelineStats {
-    int frames = 0;          // frames the sink received
-    double seconds = 0;      // wall time of the whole run
-    double render_s = 0;     // time the calling thread spent rendering (incl. readback)
-    double sink_s = 0;       // time the sink thread spent writing (conversion + encoding)
+    int frames = 0;       // frames the sink received
+    double seconds = 0;   // wall time of the whole run
+    double render_s = 0;  // time the calling thread spent rendering (incl. readback)
+    double sink_s = 0;    // time the sink thread spent writing (conversion + encoding)
 };
 
 using RenderFrameFn = std::function<core::Expected<void>(int frame, FrameSlot* slot)>;
@@ -45,7 +45,6 @@ using RenderFrameFn = std::function<core::Expected<void>(int frame, FrameSlot* s
 // sink->Finish(). Stops at the first error from either side (the sink is then not finished, so
 // it leaves no output) and returns it.
 core::Expected<PipelineStats> RunFramePipeline(int begin, int end, const RenderFrameFn& render,
-                                               io::FrameSink* sink,
-                                               const PipelineOptions& options);
+                                               io::FrameSink* sink, const PipelineOptions& options);
 
 }  // namespace mocap::app

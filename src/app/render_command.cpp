@@ -1,5 +1,6 @@
 // Copyright (c) 2026 mocap-render authors. MIT licence.
 #include <fmt/format.h>
+#include <sys/resource.h>
 
 #include <filesystem>
 #include <memory>
@@ -146,6 +147,13 @@ core::Expected<render::RenderSettings> MakeRenderSettings(const RenderCommandOpt
     return settings;
 }
 
+// The process's peak resident memory so far, in MiB.
+double PeakRssMb() {
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    return usage.ru_maxrss / 1024.0;  // ru_maxrss is in KiB on Linux
+}
+
 void PrintJsonSummary(std::FILE* out, const RenderCommandOptions& options, double fps,
                       const PipelineStats& stats, std::uint64_t bytes) {
     auto rate = [](int frames, double seconds) { return seconds > 0 ? frames / seconds : 0.0; };
@@ -158,11 +166,11 @@ void PrintJsonSummary(std::FILE* out, const RenderCommandOptions& options, doubl
                "{{\"output\": \"{}\", \"frames\": {}, \"width\": {}, \"height\": {}, "
                "\"fps\": {}, \"seconds\": {:.4f}, \"frames_per_second\": {:.3f}, "
                "\"render_seconds\": {:.4f}, \"render_fps\": {:.3f}, \"encode_seconds\": {:.4f}, "
-               "\"encode_fps\": {:.3f}, \"bytes\": {}}}\n",
+               "\"encode_fps\": {:.3f}, \"bytes\": {}, \"peak_rss_mb\": {:.1f}}}\n",
                escaped, stats.frames, options.width, options.height, fps, stats.seconds,
                rate(stats.frames, stats.seconds), stats.render_s,
                rate(stats.frames, stats.render_s), stats.sink_s, rate(stats.frames, stats.sink_s),
-               bytes);
+               bytes, PeakRssMb());
 }
 
 }  // namespace

@@ -80,8 +80,8 @@ core::Expected<ConcatSummary> ConcatVideos(std::span<const std::string> parts,
     const AVStream& reference = *first->first->streams[first->second];
     AVRational frame_rate = reference.avg_frame_rate;
     if (frame_rate.num <= 0 || frame_rate.den <= 0) {
-        frame_rate = av_guess_frame_rate(first->first.get(),
-                                         first->first->streams[first->second], nullptr);
+        frame_rate =
+            av_guess_frame_rate(first->first.get(), first->first->streams[first->second], nullptr);
     }
     if (frame_rate.num <= 0 || frame_rate.den <= 0) {
         return PartError(parts[0], "has no frame rate (expected a constant-rate video)");
@@ -108,15 +108,15 @@ core::Expected<ConcatSummary> ConcatVideos(std::span<const std::string> parts,
             later = std::move(part->first);
             input = later.get();
             index = part->second;
-            if (const std::string why = Mismatch(reference, *input->streams[index]);
-                !why.empty()) {
+            if (const std::string why = Mismatch(reference, *input->streams[index]); !why.empty()) {
                 return PartError(parts[i], fmt::format("cannot join: {} than {}", why, parts[0]));
             }
         }
         const AVRational in_base = input->streams[index]->time_base;
         // Timestamps in frames: exact even where the container rounds (Matroska keeps ms).
         auto to_frames = [&](std::int64_t ts) {
-            return static_cast<std::int64_t>(std::llround(av_q2d(in_base) * ts / av_q2d(frame_base)));
+            return static_cast<std::int64_t>(
+                std::llround(av_q2d(in_base) * ts / av_q2d(frame_base)));
         };
         std::int64_t part_end = 0;  // one past the last frame of this part
         for (;;) {

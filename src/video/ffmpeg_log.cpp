@@ -23,7 +23,8 @@ std::atomic<bool> g_verbose{false};
 
 void LogCallback(void* object, int level, const char* format, va_list args) {
     if (level > AV_LOG_WARNING) {
-        if (g_verbose.load() && level <= AV_LOG_INFO) av_log_default_callback(object, level, format, args);
+        if (g_verbose.load() && level <= AV_LOG_INFO)
+            av_log_default_callback(object, level, format, args);
         return;
     }
     char line[1024];

@@ -21,9 +21,8 @@ extern "C" {
 namespace mocap::video {
 namespace {
 
-constexpr std::array<const char*, 9> kPresets = {"ultrafast", "superfast", "veryfast",
-                                                 "faster",    "fast",      "medium",
-                                                 "slow",      "slower",    "veryslow"};
+constexpr std::array<const char*, 9> kPresets = {
+    "ultrafast", "superfast", "veryfast", "faster", "fast", "medium", "slow", "slower", "veryslow"};
 
 core::Error UsageError(const std::string& path, const std::string& what) {
     return core::Error(core::ErrorKind::kUsage, fmt::format("output '{}': {}", path, what));
@@ -83,10 +82,10 @@ core::Expected<std::unique_ptr<VideoSink>> VideoSink::Open(const std::string& pa
     } else {
         state->codec_name = *container == Container::kWebm ? "libvpx-vp9" : "libx264";
         if (settings.width % 2 != 0 || settings.height % 2 != 0) {
-            return UsageError(path, fmt::format("{}x{}: {} yuv420p needs an even width and "
-                                                "height (or use --lossless with .mkv)",
-                                                settings.width, settings.height,
-                                                state->codec_name));
+            return UsageError(path,
+                              fmt::format("{}x{}: {} yuv420p needs an even width and "
+                                          "height (or use --lossless with .mkv)",
+                                          settings.width, settings.height, state->codec_name));
         }
         const int max_crf = *container == Container::kWebm ? 63 : 51;
         if (settings.crf < 0 || settings.crf > max_crf) {
@@ -126,9 +125,9 @@ core::Expected<std::unique_ptr<VideoSink>> VideoSink::Open(const std::string& pa
     cc->framerate = frame_rate;
     cc->pix_fmt = state->pixel_format;
     cc->thread_count = settings.threads;
-    const int gop = settings.gop_frames > 0 ? settings.gop_frames
-                                            : std::max(1, static_cast<int>(std::lround(
-                                                              2.0 * settings.fps)));
+    const int gop = settings.gop_frames > 0
+                        ? settings.gop_frames
+                        : std::max(1, static_cast<int>(std::lround(2.0 * settings.fps)));
     cc->gop_size = settings.lossless ? 1 : gop;
     if (settings.lossless) {
         cc->color_primaries = AVCOL_PRI_BT709;
@@ -150,8 +149,8 @@ core::Expected<std::unique_ptr<VideoSink>> VideoSink::Open(const std::string& pa
         // Closed GOPs (x264's default, stated) so --frames parts join without re-encoding.
         av_dict_set(&options, "x264-params", "open-gop=0", 0);
     } else if (state->codec_name == "libvpx-vp9") {
-        const auto index = std::find(kPresets.begin(), kPresets.end(), settings.preset) -
-                           kPresets.begin();
+        const auto index =
+            std::find(kPresets.begin(), kPresets.end(), settings.preset) - kPresets.begin();
         const int cpu_used = std::clamp(8 - static_cast<int>(index), 0, 8);
         cc->bit_rate = 0;  // constant quality
         av_dict_set_int(&options, "crf", settings.crf, 0);
@@ -178,8 +177,8 @@ core::Expected<std::unique_ptr<VideoSink>> VideoSink::Open(const std::string& pa
     }
     if (auto ok = state->muxer->WriteHeader(); !ok) return ok.error();
 
-    state->scaler = sws_getContext(settings.width, settings.height, AV_PIX_FMT_RGBA,
-                                   settings.width, settings.height, state->pixel_format,
+    state->scaler = sws_getContext(settings.width, settings.height, AV_PIX_FMT_RGBA, settings.width,
+                                   settings.height, state->pixel_format,
                                    SWS_BILINEAR | SWS_ACCURATE_RND, nullptr, nullptr, nullptr);
     if (!state->scaler) return state->Fail("cannot set up the colour conversion", 0);
     if (!settings.lossless) {

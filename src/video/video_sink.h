@@ -24,12 +24,12 @@ namespace mocap::video {
 struct VideoSettings {
     int width = 1280;  // pixels
     int height = 720;
-    double fps = 30.0;                 // output frames per second
-    int crf = 20;                      // constant rate factor: 0..51 for x264, 0..63 for VP9
-    std::string preset = "veryfast";   // x264 preset (ultrafast ... veryslow); mapped for VP9
-    int gop_frames = 0;                // frames per GOP (key frame interval); 0 = 2 s of video
-    bool lossless = false;             // FFV1 (needs .mkv)
-    int threads = 0;                   // encoder threads; 0 = the encoder's automatic choice
+    double fps = 30.0;                // output frames per second
+    int crf = 20;                     // constant rate factor: 0..51 for x264, 0..63 for VP9
+    std::string preset = "veryfast";  // x264 preset (ultrafast ... veryslow); mapped for VP9
+    int gop_frames = 0;               // frames per GOP (key frame interval); 0 = 2 s of video
+    bool lossless = false;            // FFV1 (needs .mkv)
+    int threads = 0;                  // encoder threads; 0 = the encoder's automatic choice
 };
 
 class VideoSink final : public io::FrameSink {

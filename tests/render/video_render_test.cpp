@@ -95,10 +95,10 @@ TEST(VideoRender, H264MatchesTheRequestAndTheStills) {
     const std::string warped = " --speed 0.5";
     for (int k : {0, 30, 59}) {
         const std::string png = dir + "/still.png";
-        ASSERT_EQ(RunCli(Throw() + warped + " -q --frame " + std::to_string(k) + " -o still.png",
-                         dir)
-                      .exit_code,
-                  0);
+        ASSERT_EQ(
+            RunCli(Throw() + warped + " -q --frame " + std::to_string(k) + " -o still.png", dir)
+                .exit_code,
+            0);
         auto still = io::ReadImage(png);
         ASSERT_TRUE(still);
         EXPECT_GT(testing::Psnr(v.frames[k], *still), 35.0) << "frame " << k;
@@ -109,9 +109,8 @@ TEST(VideoRender, PartsJoinedWithConcatEqualTheFullRender) {
     const std::string dir = ScratchDir("video_render_concat");
     for (const char* part : {"0:17", "17:40", "40:"}) {
         const std::string name = std::string("part_") + part[0] + part[1] + ".mkv";
-        ASSERT_EQ(RunCli(Throw() + " -q --lossless --frames " + part + " -o " + name, dir)
-                      .exit_code,
-                  0);
+        ASSERT_EQ(
+            RunCli(Throw() + " -q --lossless --frames " + part + " -o " + name, dir).exit_code, 0);
     }
     ASSERT_EQ(RunCli(Throw() + " -q --lossless -o full.mkv", dir).exit_code, 0);
     const auto joined = RunCli("concat part_0:.mkv part_17.mkv part_40.mkv -o joined.mkv", dir);
@@ -131,7 +130,7 @@ TEST(VideoRender, JsonSummaryReportsTheRun) {
     const auto r = RunCli(Throw() + " -q --frames 0:10 --json -o clip.mp4", dir);
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_NE(r.out.find("\"frames\": 10,"), std::string::npos) << r.out;
-    EXPECT_NE(r.out.find("\"bytes\": " + std::to_string(fs::file_size(dir + "/clip.mp4")) + "}"),
+    EXPECT_NE(r.out.find("\"bytes\": " + std::to_string(fs::file_size(dir + "/clip.mp4")) + ","),
               std::string::npos)
         << r.out;
     EXPECT_EQ(r.err, "");  // --quiet: no progress, no summary line
@@ -172,9 +171,9 @@ TEST(VideoRender, InterruptStopsQuicklyLeavesNothingAndKeepsThePriorFile) {
     const std::string asf = testing::DataDir() + "/skeleton.asf";
     const std::string amc = testing::DataDir() + "/throw.amc";
     // 100x slow motion: 13 000 frames, far more than it renders before the signal.
-    std::vector<std::string> args = {MOCAP_BINARY, "render", asf,  amc, "--speed", "0.01",
-                                     "--width",    "320",    "--height", "180", "-q",
-                                     "-o",         out};
+    std::vector<std::string> args = {MOCAP_BINARY, "render",  asf,   amc,        "--speed",
+                                     "0.01",       "--width", "320", "--height", "180",
+                                     "-q",         "-o",      out};
     std::vector<char*> argv;
     for (auto& a : args) argv.push_back(a.data());
     argv.push_back(nullptr);
@@ -182,7 +181,8 @@ TEST(VideoRender, InterruptStopsQuicklyLeavesNothingAndKeepsThePriorFile) {
     ASSERT_EQ(posix_spawn(&pid, MOCAP_BINARY, nullptr, nullptr, argv.data(), environ), 0);
     // Wait until it is encoding (its temporary file exists), then a little more.
     const auto start = std::chrono::steady_clock::now();
-    while (!HasTempFiles(dir) && std::chrono::steady_clock::now() - start < std::chrono::seconds(20)) {
+    while (!HasTempFiles(dir) &&
+           std::chrono::steady_clock::now() - start < std::chrono::seconds(20)) {
         std::this_thread::sleep_for(std::chrono::milliseconds(20));
     }
     ASSERT_TRUE(HasTempFiles(dir));

@@ -64,17 +64,16 @@ DecodedVideo DecodeVideo(const std::string& path, bool keep_frames) {
             v.key_frame.push_back(frame->key_frame != 0);
             if (keep_frames) {
                 sws = sws_getCachedContext(sws, frame->width, frame->height,
-                                           static_cast<AVPixelFormat>(frame->format),
-                                           frame->width, frame->height, AV_PIX_FMT_RGBA,
+                                           static_cast<AVPixelFormat>(frame->format), frame->width,
+                                           frame->height, AV_PIX_FMT_RGBA,
                                            SWS_BILINEAR | SWS_ACCURATE_RND | SWS_FULL_CHR_H_INT,
                                            nullptr, nullptr, nullptr);
                 const bool rgb = frame->colorspace == AVCOL_SPC_RGB;
                 if (!rgb) {
-                    const int* m = sws_getCoefficients(frame->colorspace == AVCOL_SPC_BT709
-                                                           ? SWS_CS_ITU709
-                                                           : SWS_CS_DEFAULT);
-                    sws_setColorspaceDetails(sws, m, frame->color_range == AVCOL_RANGE_JPEG, m,
-                                             1, 0, 1 << 16, 1 << 16);
+                    const int* m = sws_getCoefficients(
+                        frame->colorspace == AVCOL_SPC_BT709 ? SWS_CS_ITU709 : SWS_CS_DEFAULT);
+                    sws_setColorspaceDetails(sws, m, frame->color_range == AVCOL_RANGE_JPEG, m, 1,
+                                             0, 1 << 16, 1 << 16);
                 }
                 core::Image image(frame->width, frame->height);
                 std::uint8_t* dst[1] = {image.data()};

@@ -14,16 +14,16 @@
 namespace mocap::testing {
 
 struct DecodedVideo {
-    std::string error;  // non-empty when the file could not be decoded
-    std::string container;  // libavformat's demuxer name, e.g. "mov,mp4,m4a,3gp,3g2,mj2"
-    std::string codec;      // e.g. "h264", "vp9", "ffv1"
+    std::string error;         // non-empty when the file could not be decoded
+    std::string container;     // libavformat's demuxer name, e.g. "mov,mp4,m4a,3gp,3g2,mj2"
+    std::string codec;         // e.g. "h264", "vp9", "ffv1"
     std::string pixel_format;  // e.g. "yuv420p"
     std::string primaries, transfer, matrix, range;  // e.g. "bt709", "bt709", "bt709", "tv"
     int width = 0, height = 0;
-    double frame_rate = 0;           // frames per second (the stream's average rate)
-    double duration_s = 0;           // the stream's duration (else the container's)
-    std::vector<double> pts_s;       // each decoded frame's presentation time, in order
-    std::vector<bool> key_frame;     // each decoded frame's key-frame flag
+    double frame_rate = 0;            // frames per second (the stream's average rate)
+    double duration_s = 0;            // the stream's duration (else the container's)
+    std::vector<double> pts_s;        // each decoded frame's presentation time, in order
+    std::vector<bool> key_frame;      // each decoded frame's key-frame flag
     std::vector<core::Image> frames;  // decoded RGBA8 (when keep_frames)
 };
 
