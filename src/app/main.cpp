@@ -194,7 +194,8 @@ int main(int argc, char** argv) {
                          "Lossless video: FFV1 planar RGB in .mkv (decodes to the rendered bytes)");
     render_cmd
         ->add_option("--encoder-threads", render.video.threads,
-                     "Video encoder threads (0 = the encoder's choice)")
+                     "Video encoder threads (0 = half the cores; pin it for byte-identical files "
+                     "across machines)")
         ->check(CLI::Range(0, 64))
         ->capture_default_str();
     render_warp.AddTo(render_cmd);

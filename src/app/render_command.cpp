@@ -59,7 +59,9 @@ core::Expected<std::unique_ptr<io::FrameSink>> OpenSink(const RenderCommandOptio
     }
     auto pattern = io::FramePattern::Parse(path);
     if (!pattern) return pattern.error();
-    if (!io::CanWrite(path)) {
+    auto writable = io::CanWrite(path);
+    if (!writable) return writable.error();
+    if (!*writable) {
         return core::Error(core::ErrorKind::kUsage,
                            fmt::format("output '{}': unknown format (expected a video .mp4, "
                                        ".mkv, .mov, .webm or images .png, .jpg, .tif, .exr)",

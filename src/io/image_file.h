@@ -9,6 +9,7 @@
 // `frames/####.png` (one digit per #) name one file per frame number.
 #pragma once
 
+#include <filesystem>
 #include <string>
 
 #include "core/expected.h"
@@ -32,13 +33,17 @@ class FramePattern {
     int width_ = -1;  // digits (0 = no padding); -1: no pattern
 };
 
-// True when OpenImageIO can write files with this path's extension.
-bool CanWrite(const std::string& path);
+// True when OpenImageIO can write files with this path's extension (an error when the image
+// module cannot be loaded; see image_backend.h).
+core::Expected<bool> CanWrite(const std::string& path);
 
 core::Expected<void> WriteImage(const std::string& path, const core::ImageView& image);
 
 // True for formats that keep linear float values (exr, hdr): write those with the overload below.
-bool IsFloatFormat(const std::string& path);
+inline bool IsFloatFormat(const std::string& path) {
+    const std::string ext = std::filesystem::path(path).extension().string();
+    return ext == ".exr" || ext == ".EXR" || ext == ".hdr" || ext == ".HDR";
+}
 // Writes linear RGBA floats (as half floats for exr).
 core::Expected<void> WriteImage(const std::string& path, const core::FloatImageView& image);
 

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <thread>
 
 #include "video/ffmpeg_log.h"
 #include "video/muxer.h"
@@ -124,7 +125,14 @@ core::Expected<std::unique_ptr<VideoSink>> VideoSink::Open(const std::string& pa
     cc->time_base = state->codec_time_base;
     cc->framerate = frame_rate;
     cc->pix_fmt = state->pixel_format;
-    cc->thread_count = settings.threads;
+    // Auto: half the cores, since the renderer (llvmpipe) works on the others at the same time.
+    // Measured on 2 cores at 720p: 1 thread gives the same end-to-end fps as x264's own choice
+    // (3 frame threads) with 30 MB less memory. x264's bytes depend on the thread count.
+    state->settings.threads =
+        settings.threads > 0
+            ? settings.threads
+            : std::max(1, static_cast<int>(std::thread::hardware_concurrency() / 2));
+    cc->thread_count = state->settings.threads;
     const int gop = settings.gop_frames > 0
                         ? settings.gop_frames
                         : std::max(1, static_cast<int>(std::lround(2.0 * settings.fps)));
@@ -257,10 +265,10 @@ std::string VideoSink::Describe() const {
                             s.codec_name, v.crf, v.preset, s.codec->gop_size);
     }
     const Container c = s.muxer->container();
-    return fmt::format("video: {} {}x{} @ {} fps, {}{}, {} threads", ContainerName(c), v.width,
-                       v.height, v.fps, codec,
+    return fmt::format("video: {} {}x{} @ {} fps, {}{}, {} encoder thread{}", ContainerName(c),
+                       v.width, v.height, v.fps, codec,
                        (c == Container::kMp4 || c == Container::kMov) ? ", +faststart" : "",
-                       v.threads == 0 ? std::string("auto") : std::to_string(v.threads));
+                       v.threads, v.threads == 1 ? "" : "s");
 }
 
 }  // namespace mocap::video

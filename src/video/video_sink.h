@@ -29,7 +29,8 @@ struct VideoSettings {
     std::string preset = "veryfast";  // x264 preset (ultrafast ... veryslow); mapped for VP9
     int gop_frames = 0;               // frames per GOP (key frame interval); 0 = 2 s of video
     bool lossless = false;            // FFV1 (needs .mkv)
-    int threads = 0;                  // encoder threads; 0 = the encoder's automatic choice
+    int threads = 0;  // encoder threads; 0 = half the cores (at least 1). The encoded bytes
+                      // depend on it: pin it for files identical across machines.
 };
 
 class VideoSink final : public io::FrameSink {

@@ -1,0 +1,40 @@
+// Copyright (c) 2026 mocap-render authors. MIT licence.
+//
+// The image file backend: OpenImageIO lives in a module (libmocap_oiio.so) that is loaded the
+// first time an image is read or written, not at program start. OIIO's dependency tree (OpenVDB,
+// GDAL, OpenColorIO, ... about 120 MB resident and half a second of loading) then costs nothing
+// for the commands that never touch an image file, such as `render -o clip.mp4` or `info`.
+//
+// The module is looked for, in order: $MOCAP_IMAGE_MODULE; beside the executable; in
+// ../lib/mocap-render/ from the executable (an installed tree); where the build put it.
+#pragma once
+
+#include <string>
+
+#include "core/expected.h"
+#include "core/image.h"
+#include "io/image_compare.h"
+
+namespace mocap::io {
+
+// What the module provides (see image_file.h and image_compare.h for each contract). Built by
+// the same compiler in the same build, so C++ types cross the boundary safely.
+struct ImageBackend {
+    bool (*can_write)(const std::string& path);
+    core::Expected<void> (*write_rgba8)(const std::string& path, const core::ImageView& image);
+    core::Expected<void> (*write_linear)(const std::string& path,
+                                         const core::FloatImageView& image);
+    core::Expected<core::Image> (*read_rgba8)(const std::string& path);
+    core::Expected<core::FloatImage> (*read_linear)(const std::string& path,
+                                                    long long max_pixels);
+    core::Expected<CompareResult> (*compare)(const std::string& a, const std::string& b,
+                                             const CompareThresholds& thresholds);
+    core::Expected<void> (*write_diff)(const std::string& a, const std::string& b,
+                                       const std::string& out, float gain);
+};
+
+// Loads the module once (thread-safe) and returns its table; a kInternal error naming the places
+// searched when it cannot be loaded.
+core::Expected<const ImageBackend*> GetImageBackend();
+
+}  // namespace mocap::io
