@@ -97,6 +97,11 @@ Expected<anim::RawMotion> ParseAmc(std::string_view text, const std::string& fil
             continue;
         }
         long long number = 0;
+        if (IsOutOfRangeNumber(first.text, /*integer=*/true)) {
+            return error_at(first, fmt::format("frame number {} is out of range (expected 0 to "
+                                               "1000000000)",
+                                               Quoted(first.text)));
+        }
         if (ParseInteger(first.text, &number)) {
             // A frame number line.
             const Token rest = tok.Next();
@@ -116,9 +121,24 @@ Expected<anim::RawMotion> ParseAmc(std::string_view text, const std::string& fil
                 return error_at(first, fmt::format("frame number {} out of sequence (expected {})",
                                                    number, expected_number));
             }
+            if (motion.num_frames > 0 && bones_in_frame == 0) {
+                return error_at(first, fmt::format("frame {} has no bone lines (expected bone "
+                                                   "lines after each frame number)",
+                                                   expected_number - 1));
+            }
             if (motion.num_frames >= kMaxAmcFrames) {
-                return error_at(first,
-                                fmt::format("more than {} frames (the limit)", kMaxAmcFrames));
+                return error_at(first, fmt::format("more than {} frames (the limit: 10 hours at "
+                                                   "120 fps)",
+                                                   kMaxAmcFrames));
+            }
+            const long long frames = motion.num_frames + 1;
+            if (frames * row > kMaxAmcValues || frames * num_bones > kMaxAmcBoneFrames) {
+                return error_at(
+                    first,
+                    fmt::format("frame {}: the motion is too large: {} frames of {} bones "
+                                "and {} channels (the limits are {} channel values and "
+                                "{} bone-frames)",
+                                number, frames, num_bones, row, kMaxAmcValues, kMaxAmcBoneFrames));
             }
             expected_number = number + 1;
             if (motion.num_frames > 0) bones_in_previous_frame = bones_in_frame;
@@ -159,6 +179,12 @@ Expected<anim::RawMotion> ParseAmc(std::string_view text, const std::string& fil
                                    c, dofs.size(), DofNames(dofs)));
             }
             double value = 0;
+            if (v.is_word() && IsOutOfRangeNumber(v.text)) {
+                return error_at(
+                    v, fmt::format("{} {} is {}, out of range (expected a finite "
+                                   "number)",
+                                   name_of(bone), anim::ToString(dofs[c]), Quoted(v.text)));
+            }
             if (!v.is_word() || !ParseNumber(v.text, &value)) {
                 return error_at(v,
                                 fmt::format("expected a number for {} {}, found {}", name_of(bone),

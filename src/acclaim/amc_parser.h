@@ -10,9 +10,10 @@
 //
 // Errors (kInput, located FILE:LINE:COL): an unknown bone, a bone twice in one frame, too few or
 // too many values, a value that is not a finite number, a frame number out of sequence, bone data
-// before the first frame number, no frames at all, and a file that ends right after a frame
-// number. A last frame that lists fewer bones than the frame before it (a file cut at a line end,
-// as real CMU files are) is accepted with a warning in RawMotion::warnings.
+// before the first frame number, no frames at all, a frame number with no bone lines after it,
+// and a motion over the limits below. A last frame that lists fewer bones than the frame before it
+// (a file cut at a line end, as real CMU files are) is accepted with a warning in
+// RawMotion::warnings.
 #pragma once
 
 #include <string>
@@ -24,6 +25,11 @@ namespace mocap::acclaim {
 
 // Largest frame count accepted; 10 hours at 120 fps.
 inline constexpr int kMaxAmcFrames = 4'320'000;
+// Memory bounds, whatever the file claims: at most this many channel values in all (2 GiB of
+// doubles; 10 h at 120 fps of the 62-channel CMU skeleton) and this many bone-frames (frames x
+// bones, root included; 4 GiB of rotations in the clip built from it; 10 h of 31 bones).
+inline constexpr long long kMaxAmcValues = 1ll << 28;
+inline constexpr long long kMaxAmcBoneFrames = 1ll << 27;
 
 core::Expected<anim::RawMotion> ParseAmc(std::string_view text, const std::string& filename,
                                          const anim::RawSkeleton& skeleton);

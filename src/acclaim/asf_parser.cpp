@@ -55,6 +55,10 @@ class AsfParser {
     Expected<double> ExpectNumber(std::string_view what, bool allow_infinite = false) {
         const Token t = tok_.Next();
         double value = 0;
+        if (t.is_word() && IsOutOfRangeNumber(t.text)) {
+            return ErrorAt(t, fmt::format("{} is {}, out of range (expected a finite number)", what,
+                                          Quoted(t.text)));
+        }
         if (!t.is_word() || !ParseNumber(t.text, &value)) {
             return ErrorAt(t, fmt::format("expected a number for {}, found {}", what, Describe(t)));
         }

@@ -100,6 +100,27 @@ bool ParseInteger(std::string_view text, long long* value) {
     return result.ec == std::errc() && result.ptr == last;
 }
 
+bool IsOutOfRangeNumber(std::string_view text, bool integer) {
+    if (text.empty()) return false;
+    const char* first = text.data();
+    const char* last = first + text.size();
+    if (*first == '+') ++first;
+    std::errc ec;
+    const char* end;
+    if (integer) {
+        long long value = 0;
+        const auto result = std::from_chars(first, last, value);
+        ec = result.ec;
+        end = result.ptr;
+    } else {
+        double value = 0;
+        const auto result = std::from_chars(first, last, value);
+        ec = result.ec;
+        end = result.ptr;
+    }
+    return ec == std::errc::result_out_of_range && end == last;
+}
+
 bool KeywordIs(std::string_view token, std::string_view lower_keyword) {
     if (token.size() != lower_keyword.size()) return false;
     for (std::size_t i = 0; i < token.size(); ++i) {

@@ -54,6 +54,9 @@ class Tokenizer {
 // callers check std::isfinite where only finite values make sense.
 bool ParseNumber(std::string_view text, double* value);
 bool ParseInteger(std::string_view text, long long* value);
+// True when `text` is a well-formed number too large for ParseNumber ("1e400") or, with
+// `integer`, an integer too large for ParseInteger ("99999999999999999999").
+bool IsOutOfRangeNumber(std::string_view text, bool integer = false);
 
 // Case-insensitive ASCII comparison of a token with a lower-case keyword.
 bool KeywordIs(std::string_view token, std::string_view lower_keyword);

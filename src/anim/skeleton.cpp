@@ -70,6 +70,12 @@ core::Expected<Skeleton> BuildSkeleton(const RawSkeleton& raw, double scale) {
     s.scale_ = scale;
     s.name_ = raw.name;
     s.root_position_ = raw.root_position * scale;
+    if (!(s.root_position_.cwiseAbs().maxCoeff() <= kMaxBoneLengthM)) {
+        return core::Error(core::ErrorKind::kInput, raw.root_loc,
+                           fmt::format("the root position is too large (expected at most {:g} m "
+                                       "from the origin; check :units length or --scale)",
+                                       kMaxBoneLengthM));
+    }
     const int num_bones = n + 1;
     s.parents_.resize(num_bones);
     s.frame_offsets_.resize(num_bones);
@@ -119,6 +125,12 @@ core::Expected<Skeleton> BuildSkeleton(const RawSkeleton& raw, double scale) {
             degrees ? math::Vec3(rb.axis * (math::kPi / 180.0)) : rb.axis;
         info.axis = math::EulerToQuaternion(axis_angles, rb.axis_order);
         info.length = rb.length * scale;
+        if (!(info.length <= kMaxBoneLengthM)) {
+            return core::Error(core::ErrorKind::kInput, rb.decl_loc,
+                               fmt::format("bone '{}' is {:g} m long, which is too large (expected "
+                                           "at most {:g} m; check :units length or --scale)",
+                                           rb.name, info.length, kMaxBoneLengthM));
+        }
         info.direction = rb.length > 0 || rb.direction.norm() > 1e-12 ? rb.direction.normalized()
                                                                       : math::Vec3::Zero();
         info.file_index = dfs_raw[k] + 1;

@@ -80,8 +80,13 @@ class Skeleton {
     std::string name_;
 };
 
+// Longest bone, and farthest root position from the origin, accepted in world units (metres):
+// beyond it a skeleton is a units mistake, and its sums would overflow.
+inline constexpr double kMaxBoneLengthM = 1e6;
+
 // Validates `raw` (RawSkeleton::Validate) and builds the runtime skeleton. `scale` is metres (world
-// units) per file length unit, usually raw.DefaultScale(); it must be finite and > 0.
+// units) per file length unit, usually raw.DefaultScale(); it must be finite and > 0. Fails
+// (kInput, at the bone) for a bone longer than kMaxBoneLengthM once scaled.
 core::Expected<Skeleton> BuildSkeleton(const RawSkeleton& raw, double scale);
 
 }  // namespace mocap::anim

@@ -4,17 +4,122 @@
 #include <fmt/format.h>
 #include <toml++/toml.h>
 
+#include <cmath>
 #include <filesystem>
+#include <limits>
+#include <optional>
 #include <set>
+#include <vector>
+
+#include "core/file_io.h"
 
 namespace mocap::app {
 namespace {
+
+// An integer value: an integer node, or a float node holding an integer in int64 range (toml++'s
+// own value<int64_t>() converts out-of-range floats with undefined behaviour).
+std::optional<std::int64_t> IntegerOf(const toml::node& node) {
+    if (const auto* i = node.as_integer()) return i->get();
+    if (const auto* f = node.as_floating_point()) {
+        const double v = f->get();
+        if (std::isfinite(v) && v >= -9.2e18 && v <= 9.2e18 && v == std::floor(v)) {
+            return static_cast<std::int64_t>(v);
+        }
+    }
+    return std::nullopt;
+}
 
 core::Error At(const std::string& file, const toml::source_region& where, std::string what) {
     return core::Error(core::ErrorKind::kInput,
                        core::FileLoc{file, static_cast<int>(where.begin.line),
                                      static_cast<int>(where.begin.column)},
                        std::move(what));
+}
+
+// toml++ recurses once per level of nested tables, so a key of tens of thousands of dotted parts
+// ([a.a.a...]) overflows the stack. Before parsing, this counts the nesting a key or value can
+// reach (dotted parts plus open brackets and braces, outside strings and comments) and refuses
+// more than kMaxNesting; a scene needs 3 ([warp] steps = [{ ... }]).
+constexpr int kMaxNesting = 512;
+
+std::optional<core::Error> CheckNesting(std::string_view text, const std::string& path) {
+    std::vector<int> stack;  // the depth at each open bracket or brace
+    int base = 0;            // the depth of the innermost open bracket or brace
+    int dots = 0;            // dots in the current key or value
+    int line = 1;
+    std::size_t line_start = 0;
+    for (std::size_t i = 0; i < text.size(); ++i) {
+        const char c = text[i];
+        if (c == '"' || c == '\'') {
+            // A string: basic or literal, single-line or multi-line ("""...""" or '''...''').
+            const std::string_view quote = c == '"' ? "\"\"\"" : "'''";
+            const bool multi = text.substr(i, 3) == quote;
+            const std::string_view close = multi ? quote : quote.substr(0, 1);
+            for (i += close.size(); i < text.size(); ++i) {
+                if (text[i] == '\n') {
+                    if (!multi) break;  // toml++ reports the unterminated string
+                    ++line;
+                    line_start = i + 1;
+                } else if (c == '"' && text[i] == '\\') {
+                    // An escape: the next character cannot close the string.
+                    if (i + 1 < text.size() && text[i + 1] == '\n') {
+                        ++line;
+                        line_start = i + 2;
+                    }
+                    ++i;
+                } else if (text.substr(i, close.size()) == close) {
+                    i += close.size() - 1;
+                    break;
+                }
+            }
+            if (i < text.size() && text[i] == '\n') {
+                --i;  // let the newline be counted below
+            }
+            continue;
+        }
+        switch (c) {
+            case '#':
+                while (i + 1 < text.size() && text[i + 1] != '\n') ++i;
+                break;
+            case '\n':
+                ++line;
+                line_start = i + 1;
+                dots = 0;
+                break;
+            case '=':
+            case ',':
+                dots = 0;
+                break;
+            case '.':
+                ++dots;
+                break;
+            case '[':
+            case '{':
+                stack.push_back(base);
+                base += dots + 1;
+                dots = 0;
+                break;
+            case ']':
+            case '}':
+                if (!stack.empty()) {
+                    base = stack.back();
+                    stack.pop_back();
+                }
+                dots = 0;
+                break;
+            default:
+                break;
+        }
+        if (base + dots > kMaxNesting) {
+            return core::Error(
+                core::ErrorKind::kInput,
+                core::FileLoc{path, line, static_cast<int>(i - line_start) + 1},
+                fmt::format("keys, tables and arrays nested more than {} deep (expected a scene "
+                            "such as [warp] steps = [{{ speed = 0.5 }}])",
+                            kMaxNesting));
+        }
+    }
+    return std::nullopt;
 }
 
 // Reads the keys of one table, checking names and types as it goes.
@@ -42,7 +147,13 @@ class TableReader {
             }
             return Wrong(*node, key, "true or false");
         } else if constexpr (std::is_integral_v<T>) {
-            if (auto v = node->value<std::int64_t>()) {
+            if (auto v = IntegerOf(*node)) {
+                if (*v < std::numeric_limits<T>::min() || *v > std::numeric_limits<T>::max()) {
+                    return At(file_, node->source(),
+                              fmt::format("[{}] {} is {} (expected an integer from {} to {})",
+                                          name_, key, *v, std::numeric_limits<T>::min(),
+                                          std::numeric_limits<T>::max()));
+                }
                 *out = static_cast<T>(*v);
                 return {};
             }
@@ -56,6 +167,20 @@ class TableReader {
         }
     }
 
+    // Read() of a number that must lie in [lo, hi] (so, for doubles, finite when the bounds are).
+    template <typename T>
+    core::Expected<void> ReadInRange(const char* key, const char* flag, T lo, T hi, T* out) {
+        T v = *out;
+        if (auto ok = Read(key, flag, &v); !ok) return ok;
+        if (!(v >= lo && v <= hi)) {
+            return At(file_, table_.get(key)->source(),
+                      fmt::format("[{}] {} is {} (expected {} from {} to {})", name_, key, v,
+                                  std::is_integral_v<T> ? "an integer" : "a number", lo, hi));
+        }
+        *out = v;
+        return {};
+    }
+
     core::Expected<void> ReadVec3(const char* key, const char* flag,
                                   std::optional<math::Vec3>* out) {
         seen_.insert(key);
@@ -66,7 +191,7 @@ class TableReader {
         math::Vec3 v;
         for (int i = 0; i < 3; ++i) {
             auto x = (*a)[static_cast<std::size_t>(i)].value<double>();
-            if (!x) return Wrong(*node, key, "an array of 3 numbers");
+            if (!x || !std::isfinite(*x)) return Wrong(*node, key, "an array of 3 finite numbers");
             v[i] = *x;
         }
         *out = v;
@@ -81,7 +206,7 @@ class TableReader {
         if (!node || given_(flag)) return {};
         double v = 0;
         if (auto ok = Read(key, flag, &v); !ok) return ok;
-        if (!(v > 0 || (zero_allowed && v == 0))) {
+        if (!(v > 0 || (zero_allowed && v == 0)) || !std::isfinite(v)) {
             return At(file_, node->source(),
                       fmt::format("[{}] {} is {} (expected a number {} 0)", name_, key, v,
                                   zero_allowed ? ">=" : ">"));
@@ -141,14 +266,16 @@ core::Expected<anim::WarpStep> WarpStepFrom(const std::string& file, const toml:
     anim::WarpStep step;
     if (k == "speed") {
         auto v = value.value<double>();
-        if (!v) return wrong("a number");
+        if (!v || !(std::abs(*v) >= 1e-6 && std::abs(*v) <= 1e6)) {
+            return wrong("a number k with 1e-6 <= |k| <= 1e6 (negative plays backwards)");
+        }
         step.kind = anim::WarpStep::Kind::kSpeed;
         step.speed = *v;
     } else if (k == "reverse") {
         if (value.value<bool>() != true) return wrong("true");
         step.kind = anim::WarpStep::Kind::kReverse;
     } else if (k == "resample") {
-        auto v = value.value<std::int64_t>();
+        auto v = IntegerOf(value);
         if (!v || *v < 0 || *v > kMaxOutputFrames) return wrong("a frame count");
         step.kind = anim::WarpStep::Kind::kResample;
         step.frames = static_cast<int>(*v);
@@ -172,10 +299,19 @@ core::Expected<anim::WarpStep> WarpStepFrom(const std::string& file, const toml:
 core::Expected<void> LoadSceneFile(std::string path,
                                    const std::function<bool(const char* flag)>& given,
                                    RenderCommandOptions* o) {
+    auto text = core::ReadTextFile(path, kMaxSceneFileBytes);
+    if (!text) return text.error();
+    return ParseSceneText(*text, std::move(path), given, o);
+}
+
+core::Expected<void> ParseSceneText(std::string_view text, std::string path,
+                                    const std::function<bool(const char* flag)>& given,
+                                    RenderCommandOptions* o) {
+    if (auto deep = CheckNesting(text, path)) return *deep;
     // Debian's toml++ is built with exceptions; they stop here and become an Error value.
     toml::table root;
     try {
-        root = toml::parse_file(path);
+        root = toml::parse(text, path);
     } catch (const toml::parse_error& e) {
         return core::Error(core::ErrorKind::kInput,
                            core::FileLoc{path, static_cast<int>(e.source().begin.line),
@@ -217,7 +353,7 @@ core::Expected<void> LoadSceneFile(std::string path,
         o->asf_path = relative(skeleton);
         o->amc_path = relative(motion);
         MOCAP_TRY(r.ReadOptional("scale", "--scale", false, &o->load.scale));
-        MOCAP_TRY(r.Read("source_fps", "--source-fps", &o->load.source_fps));
+        MOCAP_TRY(r.ReadInRange("source_fps", "--source-fps", 1e-3, 1e5, &o->load.source_fps));
         MOCAP_TRY(r.Read("ball", "--no-ball", &o->ball));
         MOCAP_TRY(r.Read("ball_bone", "--ball-bone", &o->ball_bone));
         MOCAP_TRY(r.Finish());
@@ -227,11 +363,15 @@ core::Expected<void> LoadSceneFile(std::string path,
         std::string out_path;
         MOCAP_TRY(r.Read("path", "--output", &out_path));
         if (!out_path.empty()) o->output_path = relative(out_path);
-        MOCAP_TRY(r.Read("width", "--width", &o->width));
-        MOCAP_TRY(r.Read("height", "--height", &o->height));
-        MOCAP_TRY(r.Read("msaa", "--msaa", &o->msaa));
-        MOCAP_TRY(r.Read("shadow_map", "--shadow-map", &o->shadow_map_size));
-        MOCAP_TRY(r.ReadOptional("fps", "--fps", false, &o->warp.output_fps));
+        MOCAP_TRY(r.ReadInRange("width", "--width", 16, 8192, &o->width));
+        MOCAP_TRY(r.ReadInRange("height", "--height", 16, 8192, &o->height));
+        MOCAP_TRY(r.ReadInRange("msaa", "--msaa", 1, 8, &o->msaa));
+        MOCAP_TRY(r.ReadInRange("shadow_map", "--shadow-map", 64, 8192, &o->shadow_map_size));
+        if (r.Node("fps") && !given("--fps")) {
+            double fps = 0;
+            MOCAP_TRY(r.ReadInRange("fps", "--fps", 1e-3, 1e5, &fps));
+            o->warp.output_fps = fps;
+        }
         std::string frames;
         MOCAP_TRY(r.Read("frames", "--frames", &frames));
         if (!frames.empty() && !given("--frame")) {
@@ -241,7 +381,7 @@ core::Expected<void> LoadSceneFile(std::string path,
         }
         if (r.Node("frame") && !given("--frame") && !given("--frames")) {
             int frame = 0;
-            MOCAP_TRY(r.Read("frame", "--frame", &frame));
+            MOCAP_TRY(r.ReadInRange("frame", "--frame", 0, kMaxOutputFrames, &frame));
             o->still = frame;
         }
         MOCAP_TRY(r.Finish());
@@ -263,9 +403,9 @@ core::Expected<void> LoadSceneFile(std::string path,
             else
                 return r.Wrong(*r.Node("rig"), "rig", "fit, orbit, follow or lookat");
         }
-        MOCAP_TRY(r.Read("azimuth", "--azimuth", &o->camera.azimuth_deg));
-        MOCAP_TRY(r.Read("elevation", "--elevation", &o->camera.elevation_deg));
-        MOCAP_TRY(r.Read("fov", "--fov", &o->camera.fov_y_deg));
+        MOCAP_TRY(r.ReadInRange("azimuth", "--azimuth", -1e6, 1e6, &o->camera.azimuth_deg));
+        MOCAP_TRY(r.ReadInRange("elevation", "--elevation", -1e6, 1e6, &o->camera.elevation_deg));
+        MOCAP_TRY(r.ReadInRange("fov", "--fov", 5.0, 120.0, &o->camera.fov_y_deg));
         MOCAP_TRY(r.ReadOptional("distance", "--distance", false, &o->camera.distance_m));
         MOCAP_TRY(r.ReadVec3("eye", "--eye", &o->camera.eye));
         MOCAP_TRY(r.ReadVec3("target", "--target", &o->camera.target));
@@ -285,7 +425,7 @@ core::Expected<void> LoadSceneFile(std::string path,
         std::string image;
         MOCAP_TRY(r.Read("image", "--floor", &image));
         if (!image.empty()) o->floor_image = relative(image);
-        MOCAP_TRY(r.Read("tile", "--floor-tile", &o->floor_tile_m));
+        MOCAP_TRY(r.ReadInRange("tile", "--floor-tile", 1e-3, 1e6, &o->floor_tile_m));
         MOCAP_TRY(r.Finish());
     }
     {
@@ -307,6 +447,12 @@ core::Expected<void> LoadSceneFile(std::string path,
             o->warp.steps.insert(o->warp.steps.begin(), from_file.begin(), from_file.end());
         }
         MOCAP_TRY(r.ReadOptional("duration", "--duration", true, &o->warp.duration));
+        if (o->warp.duration && *o->warp.duration > anim::TimeMap::kMaxOutputSeconds &&
+            !given("--duration")) {
+            return At(path, r.Node("duration")->source(),
+                      fmt::format("[warp] duration is {} s (expected at most {} s: 24 hours)",
+                                  *o->warp.duration, anim::TimeMap::kMaxOutputSeconds));
+        }
         std::string outside;
         MOCAP_TRY(r.Read("outside", "--outside", &outside));
         if (outside == "loop")

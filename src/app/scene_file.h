@@ -20,8 +20,10 @@
 //             duration = 10.0   outside = "clamp"|"loop"
 #pragma once
 
+#include <cstdint>
 #include <functional>
 #include <string>
+#include <string_view>
 
 #include "app/commands.h"
 
@@ -34,5 +36,14 @@ namespace mocap::app {
 core::Expected<void> LoadSceneFile(std::string path,
                                    const std::function<bool(const char* flag)>& given,
                                    RenderCommandOptions* options);
+
+// Largest scene file read (a scene is a few hundred bytes; this bounds the parser's memory).
+inline constexpr std::uint64_t kMaxSceneFileBytes = std::uint64_t{1} << 20;
+
+// LoadSceneFile on the file's text: `path` names the file in errors and is the base of relative
+// paths. For tests and the fuzzer.
+core::Expected<void> ParseSceneText(std::string_view text, std::string path,
+                                    const std::function<bool(const char* flag)>& given,
+                                    RenderCommandOptions* options);
 
 }  // namespace mocap::app

@@ -2,10 +2,12 @@
 if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "MOCAP_BUILD_FUZZERS needs clang (CXX=clang++; Debian package clang)")
 endif()
-foreach(target asf_fuzz amc_fuzz)
+foreach(target asf_fuzz amc_fuzz scene_fuzz)
     add_executable(${target} ${target}.cpp)
     target_link_libraries(${target} PRIVATE mocap_acclaim mocap_anim mocap_warnings)
     target_compile_options(${target} PRIVATE -fsanitize=fuzzer)
     target_link_options(${target} PRIVATE -fsanitize=fuzzer)
     target_compile_definitions(${target} PRIVATE MOCAP_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 endforeach()
+# The scene reader lives in the app module (toml++).
+target_link_libraries(scene_fuzz PRIVATE mocap_app)
