@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "app/actor_loader.h"
+#include "app/ball_options.h"
 #include "app/frame_range.h"
 #include "app/warp_options.h"
 #include "scene/camera.h"
@@ -35,8 +36,9 @@ struct JointsOptions {
     WarpOptions warp;   // without --fps the output rate is the source rate
     FrameRange frames;  // output frames, half-open
     Format format = Format::kCsv;
-    int precision = 6;              // digits after the decimal point (metres: 6 = micrometres)
-    std::string output_path = "-";  // "-" = standard output
+    int precision = 6;  // digits after the decimal point (metres: 6 = micrometres)
+    BallOptions ball = BallOptions::Off();  // --ball: add the ball's centre as bone "ball"
+    std::string output_path = "-";          // "-" = standard output
 };
 
 // Writes world joint positions per output frame: CSV `frame,bone,x,y,z` (one row per bone, bones
@@ -70,9 +72,7 @@ struct RenderCommandOptions {
     std::string floor_image;           // empty: the procedural checker
     double floor_tile_m = 2.0;
     scene::CameraRig camera;
-    bool ball = true;
-    std::string ball_bone = "rfingers";
-    double ball_radius_m = 0.11;
+    BallOptions ball;  // enabled by default
     std::string shader_dir;
     bool verbose = false;
     // Video output (.mp4 .mkv .mov .webm); width, height and fps come from the fields above.

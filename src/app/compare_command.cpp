@@ -1,6 +1,8 @@
 // Copyright (c) 2026 mocap-render authors. MIT licence.
 #include <fmt/format.h>
 
+#include <filesystem>
+
 #include "app/commands.h"
 #include "app/exit_code.h"
 #include "io/image_compare.h"
@@ -8,6 +10,17 @@
 namespace mocap::app {
 
 core::Expected<int> RunCompare(const CompareCommandOptions& options, std::FILE* out) {
+    if (!options.diff_path.empty()) {
+        std::error_code ec;
+        for (const std::string& input : {options.a_path, options.b_path}) {
+            if (std::filesystem::equivalent(options.diff_path, input, ec)) {
+                return core::Error(core::ErrorKind::kOutput, core::FileLoc{options.diff_path, 0, 0},
+                                   fmt::format("output is the same file as the input '{}' "
+                                               "(expected a different --diff path)",
+                                               input));
+            }
+        }
+    }
     io::CompareThresholds t;
     t.fail = options.fail;
     t.fail_percent = options.fail_percent;

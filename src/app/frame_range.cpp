@@ -44,7 +44,7 @@ core::Expected<FrameRange> ParseFrameRange(std::string_view text) {
 core::Expected<FrameRange> FrameRange::Resolve(int count) const {
     FrameRange r = *this;
     if (r.end == kToEnd) r.end = count;
-    if (r.begin >= count || r.end > count) {
+    if (r.begin < 0 || r.begin >= count || r.end > count) {
         return core::Error(
             core::ErrorKind::kUsage,
             fmt::format("--frames {}:{} is outside the output's {} frames (0:{})", begin,

@@ -41,6 +41,10 @@ core::Expected<void> RunJoints(const JointsOptions& options) {
     if (options.precision < 0 || options.precision > 17) {
         return core::Error(core::ErrorKind::kUsage, "--precision must be between 0 and 17");
     }
+    if (options.output_path.empty()) {
+        return core::Error(core::ErrorKind::kUsage,
+                           "-o is empty (expected a file path, or '-' for standard output)");
+    }
     auto loaded = LoadActor(options.asf_path, options.amc_path, options.load);
     if (!loaded) return loaded.error();
     const anim::Skeleton& skeleton = loaded->skeleton;
@@ -51,10 +55,13 @@ core::Expected<void> RunJoints(const JointsOptions& options) {
     auto range = options.frames.Resolve(warp->frames);
     if (!range) return range.error();
 
+    auto ball = MakeBallFlight(options.ball, skeleton, clip);
+    if (!ball) return ball.error();
     const std::string inputs[] = {options.asf_path, options.amc_path};
     auto out = core::OutputFile::Create(options.output_path, inputs);
     if (!out) return out.error();
 
+    if (*ball && !options.load.quiet) PrintBallRelease(**ball, clip, stderr);
     anim::LocalPose local(skeleton);
     anim::WorldPose world(skeleton);
     const int n = skeleton.num_bones();
@@ -75,6 +82,7 @@ core::Expected<void> RunJoints(const JointsOptions& options) {
             fmt::format_to(std::back_inserter(buf), "{}{}", i ? ", " : "",
                            JsonString(skeleton.bone(skeleton.FromFileIndex(i)).name));
         }
+        if (*ball) fmt::format_to(std::back_inserter(buf), ", \"ball\"");
         fmt::format_to(std::back_inserter(buf), "],\n  \"frames\": [");
     } else {
         fmt::format_to(std::back_inserter(buf), "frame,bone,x,y,z\n");
@@ -83,7 +91,8 @@ core::Expected<void> RunJoints(const JointsOptions& options) {
     for (int k = range->begin; k < range->end; ++k) {
         // Without warp flags, output frame k is source frame k exactly (sampling at a frame
         // time returns the frame).
-        anim::SampleClip(skeleton, clip, warp->map.Map(k / output_fps), &local);
+        const double s = warp->map.Map(k / output_fps);
+        anim::SampleClip(skeleton, clip, s, &local);
         anim::ForwardKinematics(skeleton, local, &world);
         if (json) {
             fmt::format_to(std::back_inserter(buf),
@@ -92,9 +101,10 @@ core::Expected<void> RunJoints(const JointsOptions& options) {
                            k == range->begin ? "" : ",", k, k / output_fps,
                            warp->map.Map(k / output_fps));
         }
-        for (int i = 0; i < n; ++i) {
-            const int b = skeleton.FromFileIndex(i);
-            const math::Vec3& w = world.positions[b];
+        for (int i = 0; i < n + (*ball ? 1 : 0); ++i) {
+            const bool is_ball = i == n;
+            const int b = is_ball ? -1 : skeleton.FromFileIndex(i);
+            const math::Vec3 w = is_ball ? (*ball)->Position(s, world) : world.positions[b];
             const math::Vec3 p(ZeroIfTiny(w.x(), half_ulp), ZeroIfTiny(w.y(), half_ulp),
                                ZeroIfTiny(w.z(), half_ulp));
             if (json) {
@@ -102,8 +112,8 @@ core::Expected<void> RunJoints(const JointsOptions& options) {
                                i ? ", " : "", p.x(), precision, p.y(), precision, p.z(), precision);
             } else {
                 fmt::format_to(std::back_inserter(buf), "{},{},{:.{}f},{:.{}f},{:.{}f}\n", k,
-                               skeleton.bone(b).name, p.x(), precision, p.y(), precision, p.z(),
-                               precision);
+                               is_ball ? std::string("ball") : skeleton.bone(b).name, p.x(),
+                               precision, p.y(), precision, p.z(), precision);
             }
         }
         if (json) fmt::format_to(std::back_inserter(buf), "]}}");

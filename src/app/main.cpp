@@ -66,6 +66,10 @@ int main(int argc, char** argv) {
     joints_cmd->add_option("motion", joints.amc_path, "AMC motion file")->required();
     AddLoadOptions(joints_cmd, &joints.load, &joints_scale);
     joints_warp.AddTo(joints_cmd);
+    joints_cmd->add_flag("--ball", joints.ball.enabled,
+                         "Add the ball's centre to every frame, as bone \"ball\"");
+    std::vector<double> joints_ball_offset;
+    mocap::app::AddBallFlags(joints_cmd, &joints.ball, &joints_ball_offset);
     joints_cmd->add_option("--frames", joints_frames,
                            "Output frames A:B, half-open (A <= frame < B), 0-based; A: or :B "
                            "leave an end open");
@@ -168,9 +172,10 @@ int main(int argc, char** argv) {
                      "centre)")
         ->delimiter(',')
         ->expected(3);
-    render_cmd->add_flag("--ball,!--no-ball", render.ball, "Draw the ball (default) or not");
-    render_cmd->add_option("--ball-bone", render.ball_bone, "Bone holding the ball")
-        ->capture_default_str();
+    render_cmd->add_flag("--ball,!--no-ball", render.ball.enabled,
+                         "Draw the ball (default) or not");
+    std::vector<double> render_ball_offset;
+    mocap::app::AddBallFlags(render_cmd, &render.ball, &render_ball_offset);
     render_cmd->add_option("--gl", render.gl_backend, "OpenGL backend: osmesa, egl or auto")
         ->capture_default_str();
     render_cmd->add_option("--shader-dir", render.shader_dir,
@@ -247,6 +252,7 @@ int main(int argc, char** argv) {
         result = mocap::app::RunInfo(info, stdout);
     } else if (joints_cmd->parsed()) {
         if (joints_cmd->count("--scale")) joints.load.scale = joints_scale;
+        mocap::app::CollectBallOffset(joints_ball_offset, &joints.ball);
         auto warp_options = joints_warp.Collect();
         if (!warp_options) return Fail(ExitCode::kUsage, warp_options.error().ToString());
         joints.warp = std::move(*warp_options);
@@ -266,7 +272,9 @@ int main(int argc, char** argv) {
         return *code;
     } else if (render_cmd->parsed()) {
         if (render_cmd->count("--scale")) render.load.scale = render_scale;
+        mocap::app::CollectBallOffset(render_ball_offset, &render.ball);
         if (render_cmd->count("--distance")) render.camera.distance_m = distance;
+        if (render_cmd->count("--azimuth")) render.camera.auto_azimuth = false;
         if (eye.size() == 3) render.camera.eye = mocap::math::Vec3(eye[0], eye[1], eye[2]);
         if (target.size() == 3) {
             render.camera.target = mocap::math::Vec3(target[0], target[1], target[2]);

@@ -195,13 +195,8 @@ core::Expected<void> RunRender(const RenderCommandOptions& options, std::FILE* l
     if (options.still) wanted = FrameRange{*options.still, *options.still + 1};
     auto range = wanted.Resolve(warp->frames);
     if (!range) return range.error();
-    const int ball_bone = options.ball ? skeleton.Find(options.ball_bone) : -1;
-    if (options.ball && ball_bone < 0) {
-        return core::Error(core::ErrorKind::kUsage,
-                           fmt::format("the skeleton has no bone '{}' to hold the ball (use "
-                                       "--ball-bone NAME or --no-ball)",
-                                       options.ball_bone));
-    }
+    auto ball = MakeBallFlight(options.ball, skeleton, clip);
+    if (!ball) return ball.error();
     video::ConfigureFfmpegLog(options.verbose);
     auto sink = OpenSink(options, warp->fps, range->end - range->begin);
     if (!sink) return sink.error();
@@ -218,7 +213,22 @@ core::Expected<void> RunRender(const RenderCommandOptions& options, std::FILE* l
     auto renderer = render::Renderer::Create(*settings);
     if (!renderer) return renderer.error();
 
-    const scene::Bounds bounds = scene::ClipBounds(skeleton, clip);
+    scene::Bounds bounds = scene::ClipBounds(skeleton, clip);
+    if (*ball && options.camera.kind == scene::CameraRig::Kind::kFit) {
+        // The fit camera frames the ball's whole flight too, landing included (the other rigs
+        // centre on the actor).
+        anim::LocalPose local_at(skeleton);
+        anim::WorldPose world_at(skeleton);
+        const math::Vec3 r = math::Vec3::Constant(options.ball.params.radius_m);
+        for (int f = 0; f < clip.num_frames(); ++f) {
+            const double s = f / clip.fps();
+            anim::SampleClip(skeleton, clip, s, &local_at);
+            anim::ForwardKinematics(skeleton, local_at, &world_at);
+            const math::Vec3 p = (*ball)->Position(s, world_at);
+            bounds.Extend(p - r);
+            bounds.Extend(p + r);
+        }
+    }
     const double aspect = static_cast<double>(options.width) / options.height;
     anim::LocalPose local(skeleton);
     anim::WorldPose world(skeleton);
@@ -233,19 +243,17 @@ core::Expected<void> RunRender(const RenderCommandOptions& options, std::FILE* l
         anim::ForwardKinematics(skeleton, local, &world);
         frame.capsules.clear();
         scene::BuildActorGeometry(skeleton, world, style, &frame.capsules);
-        if (ball_bone >= 0) {
-            // Held at the middle of the hand bone (the throw's flight belongs to the ball issue).
-            const int parent = skeleton.parents()[ball_bone];
-            const Eigen::Vector3f mid =
-                (0.5 * (world.positions[ball_bone] + world.positions[parent])).cast<float>();
-            const float r = static_cast<float>(options.ball_radius_m);
-            frame.capsules.push_back({mid, mid, r, {0.80f, 0.78f, 0.10f}, 0.6f});
+        if (*ball) {
+            const Eigen::Vector3f p = (*ball)->Position(s, world).cast<float>();
+            const float r = static_cast<float>(options.ball.params.radius_m);
+            frame.capsules.push_back({p, p, r, {0.80f, 0.78f, 0.10f}, 0.6f});
         }
         frame.camera = scene::EvaluateRig(options.camera, skeleton, clip, bounds, s, aspect);
         return linear ? (*renderer)->RenderLinear(frame, &slot->linear)
                       : (*renderer)->Render(frame, &slot->rgba);
     };
 
+    if (*ball && !options.load.quiet) PrintBallRelease(**ball, clip, log);
     InterruptGuard interrupt_guard;
     ProgressLine progress(log, !options.load.quiet);
     PipelineOptions pipeline;

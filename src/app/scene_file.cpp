@@ -354,8 +354,8 @@ core::Expected<void> ParseSceneText(std::string_view text, std::string path,
         o->amc_path = relative(motion);
         MOCAP_TRY(r.ReadOptional("scale", "--scale", false, &o->load.scale));
         MOCAP_TRY(r.ReadInRange("source_fps", "--source-fps", 1e-3, 1e5, &o->load.source_fps));
-        MOCAP_TRY(r.Read("ball", "--no-ball", &o->ball));
-        MOCAP_TRY(r.Read("ball_bone", "--ball-bone", &o->ball_bone));
+        MOCAP_TRY(r.Read("ball", "--no-ball", &o->ball.enabled));
+        MOCAP_TRY(r.Read("ball_bone", "--ball-bone", &o->ball.params.bone));
         MOCAP_TRY(r.Finish());
     }
     {
@@ -404,6 +404,7 @@ core::Expected<void> ParseSceneText(std::string_view text, std::string path,
                 return r.Wrong(*r.Node("rig"), "rig", "fit, orbit, follow or lookat");
         }
         MOCAP_TRY(r.ReadInRange("azimuth", "--azimuth", -1e6, 1e6, &o->camera.azimuth_deg));
+        if (r.Node("azimuth")) o->camera.auto_azimuth = false;
         MOCAP_TRY(r.ReadInRange("elevation", "--elevation", -1e6, 1e6, &o->camera.elevation_deg));
         MOCAP_TRY(r.ReadInRange("fov", "--fov", 5.0, 120.0, &o->camera.fov_y_deg));
         MOCAP_TRY(r.ReadOptional("distance", "--distance", false, &o->camera.distance_m));

@@ -39,8 +39,7 @@ core::Expected<const ImageBackend*> Load() {
         void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
         if (!handle) {
             return core::Error(core::ErrorKind::kInternal,
-                               fmt::format("cannot load the image module {}: {}", path,
-                                           dlerror()));
+                               fmt::format("cannot load the image module {}: {}", path, dlerror()));
         }
         using Entry = const ImageBackend* (*)();
         auto entry = reinterpret_cast<Entry>(dlsym(handle, "mocap_image_backend_v1"));

@@ -25,8 +25,7 @@ struct ImageBackend {
     core::Expected<void> (*write_linear)(const std::string& path,
                                          const core::FloatImageView& image);
     core::Expected<core::Image> (*read_rgba8)(const std::string& path);
-    core::Expected<core::FloatImage> (*read_linear)(const std::string& path,
-                                                    long long max_pixels);
+    core::Expected<core::FloatImage> (*read_linear)(const std::string& path, long long max_pixels);
     core::Expected<CompareResult> (*compare)(const std::string& a, const std::string& b,
                                              const CompareThresholds& thresholds);
     core::Expected<void> (*write_diff)(const std::string& a, const std::string& b,

@@ -1,6 +1,7 @@
 // Copyright (c) 2026 mocap-render authors. MIT licence.
 #include "scene/camera.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "anim/forward_kinematics.h"
@@ -66,6 +67,30 @@ double FitDistance(double radius, double fov_y_deg, double aspect) {
     return radius / std::sin(std::min(half_x, half_y));
 }
 
+// The distance from `target` along `dir` at which all eight corners of `bounds` fall inside the
+// view (with a 6% margin on each side): tighter than a bounding sphere, so a long box seen end
+// on (a throw's flight along the view) does not push the camera far away.
+double FitBoxDistance(const Bounds& bounds, const math::Vec3& target, const math::Vec3& dir,
+                      double fov_y_deg, double aspect) {
+    const math::Vec3 forward = -dir;
+    math::Vec3 right = forward.cross(math::Vec3::UnitY());
+    right = right.norm() > 1e-9 ? right.normalized() : math::Vec3::UnitX();
+    const math::Vec3 up = right.cross(forward);
+    const double tan_v = std::tan(math::DegToRad(fov_y_deg) / 2) / 1.06;
+    const double tan_h = tan_v * aspect;
+    double distance = FitDistance(0.5, fov_y_deg, aspect);  // never closer than a 1 m box
+    for (int corner = 0; corner < 8; ++corner) {
+        const math::Vec3 c((corner & 1) ? bounds.max.x() : bounds.min.x(),
+                           (corner & 2) ? bounds.max.y() : bounds.min.y(),
+                           (corner & 4) ? bounds.max.z() : bounds.min.z());
+        const math::Vec3 rel = c - target;
+        const double toward_eye = rel.dot(dir);
+        distance = std::max({distance, toward_eye + std::abs(rel.dot(right)) / tan_h,
+                             toward_eye + std::abs(rel.dot(up)) / tan_v});
+    }
+    return distance;
+}
+
 // A box filter of the root path over [s - half_width, s + half_width] (9 taps); no allocation.
 math::Vec3 SmoothedRoot(const anim::Skeleton& skeleton, const anim::Clip& clip, double s,
                         double half_width) {
@@ -84,16 +109,27 @@ Camera EvaluateRig(const CameraRig& rig, const anim::Skeleton& skeleton, const a
                    const Bounds& bounds, double source_time_s, double aspect) {
     Camera camera;
     camera.fov_y_deg = rig.fov_y_deg;
-    const math::Vec3 dir = Direction(rig.azimuth_deg, rig.elevation_deg);
+    math::Vec3 dir = Direction(rig.azimuth_deg, rig.elevation_deg);
+    if (rig.kind == CameraRig::Kind::kFit && rig.auto_azimuth) {
+        // A box over twice as long as it is wide (on the floor) is seen from its side: the
+        // side view nearest the asked-for azimuth.
+        const double along_x = bounds.size().x(), along_z = bounds.size().z();
+        if (std::max(along_x, along_z) > 2 * std::max(std::min(along_x, along_z), 0.5)) {
+            const double side = along_z > along_x ? 90.0 : 0.0;
+            const double wanted = std::remainder(rig.azimuth_deg - side, 360.0);
+            const double az = std::abs(wanted) <= 90 ? side : side + 180.0;
+            dir = Direction(az, rig.elevation_deg);
+        }
+    }
     switch (rig.kind) {
         case CameraRig::Kind::kFit:
         case CameraRig::Kind::kOrbit: {
             camera.target =
                 rig.kind == CameraRig::Kind::kOrbit && rig.target ? *rig.target : bounds.center();
-            const double radius = 0.5 * bounds.size().norm() * 1.05;
-            const double distance = rig.kind == CameraRig::Kind::kOrbit && rig.distance_m
-                                        ? *rig.distance_m
-                                        : FitDistance(std::max(radius, 0.5), rig.fov_y_deg, aspect);
+            const double distance =
+                rig.kind == CameraRig::Kind::kOrbit && rig.distance_m
+                    ? *rig.distance_m
+                    : FitBoxDistance(bounds, camera.target, dir, rig.fov_y_deg, aspect);
             camera.eye = camera.target + dir * distance;
             break;
         }

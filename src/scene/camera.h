@@ -4,6 +4,7 @@
 // computes one for an output frame as a pure function of the clip and the frame's source time,
 // so every frame renders on its own:
 //  - kFit (default): frames the bounding box of the whole clip from (azimuth, elevation); fixed.
+//    Without an explicit azimuth it may turn toward the side to see a long box across.
 //  - kOrbit: looks at `target` (default: the clip's box centre) from azimuth/elevation/distance.
 //  - kFollow: like orbit around a smoothed root path (a box filter over +-smoothing seconds of
 //    source time around the frame), so the actor stays in view without jitter.
@@ -49,6 +50,10 @@ struct CameraRig {
     enum class Kind { kFit, kOrbit, kFollow, kLookAt };
     Kind kind = Kind::kFit;
     double azimuth_deg = 35.0;
+    // kFit only: when no azimuth was asked for and the box is over twice as long as it is wide
+    // on the floor (a run, a throw's flight), view it from the side nearest azimuth_deg, across
+    // rather than end on.
+    bool auto_azimuth = true;
     double elevation_deg = 12.0;
     std::optional<double> distance_m;  // orbit/follow; default: fits the clip's box
     std::optional<math::Vec3> target;  // orbit/lookat; default: the clip's box centre

@@ -77,6 +77,38 @@ TEST(Cli, JointsFramesRangeIsHalfOpenAndFpsResamples) {
     EXPECT_EQ(lines[5], "1,a,0.500000,1.414214,1.414214");
 }
 
+// joints --ball: a "ball" row per frame, with the flight the same under a warp (the source
+// times of every other frame of 2x slow motion are those of the source frames: rows agree).
+TEST(Cli, JointsBallRowFollowsTheFlightInEveryWarp) {
+    const std::string dir = testing::ScratchDir("cli_joints_ball");
+    std::string clip = "'";  // built by appending (GCC 12 -Wrestrict false positive)
+    clip += testing::DataDir();
+    clip += "/skeleton.asf' '";
+    clip += testing::DataDir();
+    clip += "/throw.amc' --ball --release 221f";
+    auto ball_rows = [&](const std::string& flags) {
+        const RunResult r = RunCli("joints " + clip + " " + flags, dir);
+        EXPECT_EQ(r.exit_code, 0) << r.err;
+        std::vector<std::string> rows;
+        for (const std::string& line : Lines(r.out)) {
+            const auto comma = line.find(',');
+            if (line.compare(comma, 6, ",ball,") == 0) rows.push_back(line.substr(comma + 6));
+        }
+        return std::make_pair(rows, r.err);
+    };
+    const auto [source, source_err] = ball_rows("");
+    ASSERT_EQ(source.size(), 540u);  // one per source frame
+    EXPECT_NE(source_err.find("ball: released at source frame 221 (1.8417 s)"), std::string::npos)
+        << source_err;
+    const auto [slow, slow_err] = ball_rows("--speed 0.5");
+    ASSERT_EQ(slow.size(), 2 * 540u - 1);
+    for (std::size_t f = 0; f < source.size(); ++f) ASSERT_EQ(slow[2 * f], source[f]) << f;
+    // A bad release is a usage error naming the flag.
+    const RunResult bad = RunCli("joints " + clip + " --release 99s", dir);
+    EXPECT_EQ(bad.exit_code, 2);
+    EXPECT_NE(bad.err.find("--release"), std::string::npos) << bad.err;
+}
+
 TEST(Cli, JointsJsonCarriesTheSameData) {
     const std::string dir = testing::ScratchDir("cli_joints_json");
     WriteTinyClip(dir);

@@ -134,7 +134,11 @@ INSTANTIATE_TEST_SUITE_P(
         // The throw at release, default fit camera and day sky: shadow, ball, floor, sky.
         GoldenCase{"throw_release_day", "throw", "--frame 55"},
         // The run under the follow rig at dusk (low sun, long shadow).
-        GoldenCase{"run_follow_dusk", "run", "--frame 30 --camera follow --sky dusk"},
+        GoldenCase{"run_follow_dusk", "run",
+                   "--frame 30 --camera follow --sky dusk --release never"},
+        // The ball in flight under 4x slow motion, seen from the side: released at source
+        // frame 221 (found automatically), 0.24 s into its flight at output frame 250.
+        GoldenCase{"throw_slowmo_flight", "throw", "--speed 0.25 --frame 250 --azimuth 90"},
         // The studio sky with an orbit camera from the side.
         GoldenCase{"throw_orbit_studio", "throw",
                    "--frame 40 --camera orbit --azimuth 80 --distance 4 --sky studio"},

@@ -3,10 +3,36 @@
 // The OpenImageIO implementations behind io::ImageBackend (compiled only into libmocap_oiio.so).
 #pragma once
 
+#include <OpenImageIO/imagebuf.h>
+
+#include <string>
+
 #include "io/image_backend.h"
 #include "io/image_file.h"
 
 namespace mocap::io::oiio {
+
+// Largest image read (ReadImage, the compare inputs; ReadLinearImage takes its own bound): 64 M
+// pixels, so memory is bounded by this, not by what a file's header claims.
+inline constexpr long long kMaxReadPixels = 64ll << 20;
+
+// Reads `path`'s header into `buf` (pixels not yet read) and checks its size: 1 to `max_pixels`
+// pixels. Errors are kInput, one line. While it lives, a QuietStderr keeps libraries from writing
+// to stderr themselves (libpng prints "libpng error: ..." before OpenImageIO reports the same
+// message): the CLI prints exactly one line per failure.
+core::Expected<void> OpenImage(OIIO::ImageBuf* buf, const std::string& path, long long max_pixels);
+class QuietStderr {
+  public:
+    QuietStderr();
+    ~QuietStderr();
+    QuietStderr(const QuietStderr&) = delete;
+    QuietStderr& operator=(const QuietStderr&) = delete;
+
+  private:
+    int saved_ = -1;
+};
+// OpenImageIO's error text (often several lines) as one line.
+std::string OneLine(std::string message);
 
 bool CanWrite(const std::string& path);
 core::Expected<void> WriteImage(const std::string& path, const core::ImageView& image);

@@ -12,10 +12,12 @@ namespace mocap::io::oiio {
 namespace {
 
 core::Expected<OIIO::ImageBuf> Load(const std::string& path) {
-    OIIO::ImageBuf buf(path);
+    const QuietStderr quiet;
+    OIIO::ImageBuf buf;
+    if (auto ok = OpenImage(&buf, path, kMaxReadPixels); !ok) return ok.error();
     if (!buf.read(0, 0, true, OIIO::TypeDesc::FLOAT)) {
         return core::Error(core::ErrorKind::kInput, core::FileLoc{path, 0, 0},
-                           fmt::format("cannot read the image: {}", buf.geterror()));
+                           fmt::format("cannot read the image: {}", OneLine(buf.geterror())));
     }
     return buf;
 }

@@ -3,7 +3,9 @@
 // Image files through OpenImageIO (see io/image_file.h for the contract); part of the OIIO module.
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imageio.h>
+#include <fcntl.h>
 #include <fmt/format.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstdio>
@@ -27,6 +29,47 @@ float SrgbToLinear(std::uint8_t v) {
 }
 
 }  // namespace
+
+QuietStderr::QuietStderr() {
+    std::fflush(stderr);
+    saved_ = dup(STDERR_FILENO);
+    const int null = open("/dev/null", O_WRONLY | O_CLOEXEC);
+    if (saved_ >= 0 && null >= 0) dup2(null, STDERR_FILENO);
+    if (null >= 0) close(null);
+}
+
+QuietStderr::~QuietStderr() {
+    if (saved_ < 0) return;
+    std::fflush(stderr);
+    dup2(saved_, STDERR_FILENO);
+    close(saved_);
+}
+
+std::string OneLine(std::string message) {
+    while (!message.empty() && (message.back() == '\n' || message.back() == ' ')) {
+        message.pop_back();
+    }
+    for (std::size_t i = message.find('\n'); i != std::string::npos; i = message.find('\n', i)) {
+        message.replace(i, 1, "; ");
+    }
+    return message;
+}
+
+core::Expected<void> OpenImage(OIIO::ImageBuf* buf, const std::string& path, long long max_pixels) {
+    *buf = OIIO::ImageBuf(path);
+    if (!buf->init_spec(path, 0, 0)) {
+        return core::Error(core::ErrorKind::kInput, core::FileLoc{path, 0, 0},
+                           fmt::format("cannot read the image: {}", OneLine(buf->geterror())));
+    }
+    const OIIO::ImageSpec& spec = buf->spec();
+    if (spec.width <= 0 || spec.height <= 0 ||
+        static_cast<long long>(spec.width) * spec.height > max_pixels) {
+        return core::Error(core::ErrorKind::kInput, core::FileLoc{path, 0, 0},
+                           fmt::format("image is {}x{} (expected at most {} pixels)", spec.width,
+                                       spec.height, max_pixels));
+    }
+    return {};
+}
 
 bool CanWrite(const std::string& path) {
     auto out = OIIO::ImageOutput::create(path);
@@ -124,22 +167,14 @@ core::Expected<void> WriteImage(const std::string& path, const core::FloatImageV
 }
 
 core::Expected<core::FloatImage> ReadLinearImage(const std::string& path, long long max_pixels) {
-    OIIO::ImageBuf buf(path);
-    if (!buf.init_spec(path, 0, 0)) {
-        return core::Error(core::ErrorKind::kInput, core::FileLoc{path, 0, 0},
-                           fmt::format("cannot read the image: {}", buf.geterror()));
-    }
+    const QuietStderr quiet;
+    OIIO::ImageBuf buf;
+    if (auto ok = OpenImage(&buf, path, max_pixels); !ok) return ok.error();
     const OIIO::ImageSpec& spec = buf.spec();
-    if (static_cast<long long>(spec.width) * spec.height > max_pixels || spec.width <= 0 ||
-        spec.height <= 0) {
-        return core::Error(core::ErrorKind::kInput, core::FileLoc{path, 0, 0},
-                           fmt::format("image is {}x{} (expected at most {} pixels)", spec.width,
-                                       spec.height, max_pixels));
-    }
     const bool integer = spec.format.is_floating_point() == false;
     if (!buf.read(0, 0, true, OIIO::TypeDesc::FLOAT)) {
         return core::Error(core::ErrorKind::kInput, core::FileLoc{path, 0, 0},
-                           fmt::format("cannot read the image: {}", buf.geterror()));
+                           fmt::format("cannot read the image: {}", OneLine(buf.geterror())));
     }
     const int n = spec.nchannels;
     std::vector<float> px(static_cast<std::size_t>(spec.width) * spec.height * n);
@@ -158,10 +193,12 @@ core::Expected<core::FloatImage> ReadLinearImage(const std::string& path, long l
 }
 
 core::Expected<core::Image> ReadImage(const std::string& path) {
-    OIIO::ImageBuf buf(path);
+    const QuietStderr quiet;
+    OIIO::ImageBuf buf;
+    if (auto ok = OpenImage(&buf, path, kMaxReadPixels); !ok) return ok.error();
     if (!buf.read(0, 0, true, OIIO::TypeDesc::UINT8)) {
         return core::Error(core::ErrorKind::kInput, core::FileLoc{path, 0, 0},
-                           fmt::format("cannot read the image: {}", buf.geterror()));
+                           fmt::format("cannot read the image: {}", OneLine(buf.geterror())));
     }
     const OIIO::ImageSpec& spec = buf.spec();
     core::Image image(spec.width, spec.height);
