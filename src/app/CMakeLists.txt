@@ -1,7 +1,7 @@
 mocap_module(app
     SOURCES actor_loader.cpp ball_options.cpp concat_command.cpp exit_code.cpp frame_pipeline.cpp frame_range.cpp
             info_command.cpp interrupt.cpp joints_command.cpp compare_command.cpp progress.cpp
-            render_command.cpp scene_file.cpp warp_command.cpp warp_options.cpp
+            render_command.cpp scene_file.cpp stage.cpp warp_command.cpp warp_options.cpp
     DEPS mocap_render mocap_sim mocap_video mocap_io mocap_gl mocap_scene mocap_acclaim mocap_anim mocap_core fmt::fmt
          CLI11::CLI11 tomlplusplus::tomlplusplus)
 

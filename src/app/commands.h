@@ -12,6 +12,7 @@
 #include "app/actor_loader.h"
 #include "app/ball_options.h"
 #include "app/frame_range.h"
+#include "app/stage.h"
 #include "app/warp_options.h"
 #include "scene/camera.h"
 #include "video/video_sink.h"
@@ -73,6 +74,14 @@ struct RenderCommandOptions {
     double floor_tile_m = 2.0;
     scene::CameraRig camera;
     BallOptions ball;  // enabled by default
+    // More actors (from a scene file's further [[actor]] tables); the flags above describe the
+    // first. See app/stage.h.
+    std::vector<ActorOptions> extra_actors;
+    // --ghost: the first actor's unwarped motion (source time = output time) drawn translucent
+    // over it, or beside it with ghost_offset.
+    bool ghost = false;
+    math::Vec3 ghost_offset = math::Vec3::Zero();
+    float ghost_opacity = 0.35f;
     std::string shader_dir;
     bool verbose = false;
     // Video output (.mp4 .mkv .mov .webm); width, height and fps come from the fields above.

@@ -175,6 +175,14 @@ int main(int argc, char** argv) {
     render_cmd->add_flag("--ball,!--no-ball", render.ball.enabled,
                          "Draw the ball (default) or not");
     std::vector<double> render_ball_offset;
+    render_cmd->add_flag("--ghost", render.ghost,
+                         "Also draw the unwarped motion, translucent, over the warped one");
+    std::vector<double> ghost_offset;
+    render_cmd
+        ->add_option("--ghost-offset", ghost_offset,
+                     "Move the ghost by X,Y,Z metres (e.g. 1.5,0,0: beside the warped actor)")
+        ->delimiter(',')
+        ->expected(3);
     mocap::app::AddBallFlags(render_cmd, &render.ball, &render_ball_offset);
     render_cmd->add_option("--gl", render.gl_backend, "OpenGL backend: osmesa, egl or auto")
         ->capture_default_str();
@@ -273,6 +281,11 @@ int main(int argc, char** argv) {
     } else if (render_cmd->parsed()) {
         if (render_cmd->count("--scale")) render.load.scale = render_scale;
         mocap::app::CollectBallOffset(render_ball_offset, &render.ball);
+        if (ghost_offset.size() == 3) {
+            render.ghost = true;
+            render.ghost_offset =
+                mocap::math::Vec3(ghost_offset[0], ghost_offset[1], ghost_offset[2]);
+        }
         if (render_cmd->count("--distance")) render.camera.distance_m = distance;
         if (render_cmd->count("--azimuth")) render.camera.auto_azimuth = false;
         if (eye.size() == 3) render.camera.eye = mocap::math::Vec3(eye[0], eye[1], eye[2]);

@@ -124,6 +124,30 @@ core::Expected<void> LoadSkyImages(const std::string& sky, render::RenderSetting
                                    sky));
 }
 
+// The stage's actors: the first from the command line (or the scene file's first actor), the
+// scene file's others, and the ghost.
+std::vector<ActorOptions> StageActors(const RenderCommandOptions& options) {
+    std::vector<ActorOptions> actors;
+    ActorOptions first;
+    first.name = options.amc_path;
+    first.asf_path = options.asf_path;
+    first.amc_path = options.amc_path;
+    first.load = options.load;
+    first.warp = options.warp;
+    first.ball = options.ball;
+    actors.push_back(first);
+    for (const ActorOptions& extra : options.extra_actors) actors.push_back(extra);
+    if (options.ghost) {
+        ActorOptions ghost = first;
+        ghost.name = "ghost";
+        ghost.unwarped = true;
+        ghost.opacity = options.ghost_opacity;
+        ghost.placement.offset_m = options.ghost_offset;
+        actors.push_back(ghost);
+    }
+    return actors;
+}
+
 core::Expected<render::RenderSettings> MakeRenderSettings(const RenderCommandOptions& options,
                                                           bool linear_float) {
     render::RenderSettings settings;
@@ -185,20 +209,17 @@ core::Expected<void> RunRender(const RenderCommandOptions& options, std::FILE* l
     // lit by the --sky-lighting preset.
     auto sky = ParseSky(IsSkyPreset(options.sky) ? options.sky : options.sky_lighting);
     if (!sky) return sky.error();
-    auto loaded = LoadActor(options.asf_path, options.amc_path, options.load);
-    if (!loaded) return loaded.error();
-    const anim::Skeleton& skeleton = loaded->skeleton;
-    const anim::Clip& clip = *loaded->clip;
-    auto warp = ResolveWarp(options.warp, clip, 30.0);
-    if (!warp) return warp.error();
+    auto stage = Stage::Load(StageActors(options), 30.0);
+    if (!stage) return stage.error();
+    const anim::Skeleton& skeleton = stage->skeleton(0);
+    const anim::Clip& clip = stage->clip(0);
+    const double fps = stage->fps();
     FrameRange wanted = options.frames;
     if (options.still) wanted = FrameRange{*options.still, *options.still + 1};
-    auto range = wanted.Resolve(warp->frames);
+    auto range = wanted.Resolve(stage->frames());
     if (!range) return range.error();
-    auto ball = MakeBallFlight(options.ball, skeleton, clip);
-    if (!ball) return ball.error();
     video::ConfigureFfmpegLog(options.verbose);
-    auto sink = OpenSink(options, warp->fps, range->end - range->begin);
+    auto sink = OpenSink(options, fps, range->end - range->begin);
     if (!sink) return sink.error();
     auto settings = MakeRenderSettings(options, (*sink)->wants_linear());
     if (!settings) return settings.error();
@@ -213,47 +234,24 @@ core::Expected<void> RunRender(const RenderCommandOptions& options, std::FILE* l
     auto renderer = render::Renderer::Create(*settings);
     if (!renderer) return renderer.error();
 
-    scene::Bounds bounds = scene::ClipBounds(skeleton, clip);
-    if (*ball && options.camera.kind == scene::CameraRig::Kind::kFit) {
-        // The fit camera frames the ball's whole flight too, landing included (the other rigs
-        // centre on the actor).
-        anim::LocalPose local_at(skeleton);
-        anim::WorldPose world_at(skeleton);
-        const math::Vec3 r = math::Vec3::Constant(options.ball.params.radius_m);
-        for (int f = 0; f < clip.num_frames(); ++f) {
-            const double s = f / clip.fps();
-            anim::SampleClip(skeleton, clip, s, &local_at);
-            anim::ForwardKinematics(skeleton, local_at, &world_at);
-            const math::Vec3 p = (*ball)->Position(s, world_at);
-            bounds.Extend(p - r);
-            bounds.Extend(p + r);
-        }
-    }
+    // The fit camera frames every actor and every ball's whole flight; the other rigs centre on
+    // the first actor.
+    const bool fit = options.camera.kind == scene::CameraRig::Kind::kFit;
+    const scene::Bounds bounds = fit ? stage->Bounds(true) : scene::ClipBounds(skeleton, clip);
     const double aspect = static_cast<double>(options.width) / options.height;
-    anim::LocalPose local(skeleton);
-    anim::WorldPose world(skeleton);
     scene::FrameScene frame;
     frame.sky = *sky;
     frame.floor_center = bounds.center();
-    const scene::ActorStyle style;
     const bool linear = (*sink)->wants_linear();
     auto render_frame = [&](int k, FrameSlot* slot) -> core::Expected<void> {
-        const double s = warp->map.Map(k / warp->fps);
-        anim::SampleClip(skeleton, clip, s, &local);
-        anim::ForwardKinematics(skeleton, local, &world);
-        frame.capsules.clear();
-        scene::BuildActorGeometry(skeleton, world, style, &frame.capsules);
-        if (*ball) {
-            const Eigen::Vector3f p = (*ball)->Position(s, world).cast<float>();
-            const float r = static_cast<float>(options.ball.params.radius_m);
-            frame.capsules.push_back({p, p, r, {0.80f, 0.78f, 0.10f}, 0.6f});
-        }
-        frame.camera = scene::EvaluateRig(options.camera, skeleton, clip, bounds, s, aspect);
+        stage->Build(k, &frame);
+        frame.camera = scene::EvaluateRig(options.camera, skeleton, clip, bounds,
+                                          stage->SourceTime(0, k), aspect);
         return linear ? (*renderer)->RenderLinear(frame, &slot->linear)
                       : (*renderer)->Render(frame, &slot->rgba);
     };
 
-    if (*ball && !options.load.quiet) PrintBallRelease(**ball, clip, log);
+    if (log) stage->PrintBallReleases(log);
     InterruptGuard interrupt_guard;
     ProgressLine progress(log, !options.load.quiet);
     PipelineOptions pipeline;
@@ -272,7 +270,7 @@ core::Expected<void> RunRender(const RenderCommandOptions& options, std::FILE* l
                    stats->seconds, n / std::max(stats->seconds, 1e-9),
                    n / std::max(stats->render_s, 1e-9), n / std::max(stats->sink_s, 1e-9));
     }
-    if (options.json && out) PrintJsonSummary(out, options, warp->fps, *stats, bytes);
+    if (options.json && out) PrintJsonSummary(out, options, fps, *stats, bytes);
     return {};
 }
 

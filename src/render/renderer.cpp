@@ -194,6 +194,7 @@ struct Renderer::State {
     gl::Framebuffer msaa_fbo, resolved_fbo, shadow_fbo;
     gl::Buffer readback;  // PBO, width * height * 4 bytes
     std::vector<Instance> staging;
+    GLsizei solid_count = 0;  // staging[0, solid_count) are solid, the rest translucent
 };
 
 Renderer::Renderer(RenderSettings settings) : settings_(std::move(settings)) {}
@@ -482,34 +483,43 @@ core::Expected<void> Renderer::Draw(const scene::FrameScene& scene) {
                            fmt::format("the scene has {} capsules (the limit is {})",
                                        scene.capsules.size(), kMaxCapsules));
     }
+    // Solid capsules first, then the translucent ones (ghosts), each group in scene order.
     s.staging.clear();
-    for (const scene::Capsule& c : scene.capsules) {
-        s.staging.push_back({{c.start.x(), c.start.y(), c.start.z(), c.radius},
-                             {c.end.x(), c.end.y(), c.end.z(), 0.f},
-                             {c.color.x(), c.color.y(), c.color.z(), c.specular}});
+    for (const bool solid : {true, false}) {
+        for (const scene::Capsule& c : scene.capsules) {
+            if ((c.opacity >= 1.0f) != solid) continue;
+            s.staging.push_back({{c.start.x(), c.start.y(), c.start.z(), c.radius},
+                                 {c.end.x(), c.end.y(), c.end.z(), std::min(c.opacity, 1.0f)},
+                                 {c.color.x(), c.color.y(), c.color.z(), c.specular}});
+        }
+        if (solid) s.solid_count = static_cast<GLsizei>(s.staging.size());
     }
     if (!s.staging.empty()) {
         f.NamedBufferSubData(s.instances.id(), 0, s.staging.size() * sizeof(Instance),
                              s.staging.data());
     }
     const GLsizei count = static_cast<GLsizei>(s.staging.size());
+    const GLsizei solid_count = s.solid_count;
 
-    // Light: orthographic, fitted to the casters as the sun sees them.
+    // Light: orthographic, fitted to the casters (the solid capsules) as the sun sees them.
     Vector3f center = Vector3f::Zero();
-    for (const scene::Capsule& c : scene.capsules) center += 0.5f * (c.start + c.end);
-    if (count > 0) center /= static_cast<float>(count);
+    for (const scene::Capsule& c : scene.capsules) {
+        if (c.opacity >= 1.0f) center += 0.5f * (c.start + c.end);
+    }
+    if (solid_count > 0) center /= static_cast<float>(solid_count);
     const Vector3f light_up =
         std::abs(look.sun_dir.y()) > 0.99f ? Vector3f::UnitZ() : Vector3f::UnitY();
     const Matrix4f light_view = LookAt(center + look.sun_dir * 50.f, center, light_up);
     Eigen::Vector3f lo(1e30f, 1e30f, 1e30f), hi(-1e30f, -1e30f, -1e30f);
     for (const scene::Capsule& c : scene.capsules) {
+        if (c.opacity < 1.0f) continue;
         for (const Vector3f& p : {c.start, c.end}) {
             const Vector3f q = (light_view * p.homogeneous()).head<3>();
             lo = lo.cwiseMin(q - Vector3f::Constant(c.radius));
             hi = hi.cwiseMax(q + Vector3f::Constant(c.radius));
         }
     }
-    if (count == 0) lo = hi = Vector3f::Zero();
+    if (solid_count == 0) lo = hi = Vector3f::Zero();
     const float margin = 0.05f;
     const Matrix4f light_proj = Ortho(lo.x() - margin, hi.x() + margin, lo.y() - margin,
                                       hi.y() + margin, -hi.z() - 1.f, -lo.z() + 200.f);
@@ -529,12 +539,12 @@ core::Expected<void> Renderer::Draw(const scene::FrameScene& scene) {
     f.Disable(GL_CULL_FACE);
     f.Enable(GL_POLYGON_OFFSET_FILL);
     f.PolygonOffset(1.5f, 2.0f);
-    if (count > 0) {
+    if (solid_count > 0) {
         f.UseProgram(s.shadow.id());
         Set(s.shadow, "u_view_proj", light_vp);
         f.BindVertexArray(s.actor_vao.id());
         f.DrawElementsInstanced(GL_TRIANGLES, s.mesh_index_count, GL_UNSIGNED_SHORT, nullptr,
-                                count);
+                                solid_count);
     }
     f.Disable(GL_POLYGON_OFFSET_FILL);
 
@@ -642,7 +652,7 @@ core::Expected<void> Renderer::Draw(const scene::FrameScene& scene) {
 
     // The floor under the shadow map: where the light box meets y = 0, as an x-z rectangle.
     Eigen::Vector2f rect_lo(1e30f, 1e30f), rect_hi(-1e30f, -1e30f);
-    if (count > 0) {
+    if (solid_count > 0) {
         const Matrix4f light_to_world = light_view.inverse();
         for (float x : {lo.x() - margin, hi.x() + margin}) {
             for (float y : {lo.y() - margin, hi.y() + margin}) {
@@ -658,7 +668,7 @@ core::Expected<void> Renderer::Draw(const scene::FrameScene& scene) {
         rect_lo = rect_lo.cwiseMax(Eigen::Vector2f(floor_c.array() - scene.floor.half_size_m));
         rect_hi = rect_hi.cwiseMin(Eigen::Vector2f(floor_c.array() + scene.floor.half_size_m));
     }
-    const bool has_decal = count > 0 && (rect_hi.array() > rect_lo.array()).all();
+    const bool has_decal = solid_count > 0 && (rect_hi.array() > rect_lo.array()).all();
 
     // Only the pixels this frame draws over, plus those the previous frame drew over, differ
     // from the background: copy, clear and resolve just that rectangle. Outside it the targets
@@ -704,8 +714,29 @@ core::Expected<void> Renderer::Draw(const scene::FrameScene& scene) {
         f.CullFace(GL_BACK);
         f.UseProgram(s.actor.id());
         f.BindVertexArray(s.actor_vao.id());
-        f.DrawElementsInstanced(GL_TRIANGLES, s.mesh_index_count, GL_UNSIGNED_SHORT, nullptr,
-                                count);
+        if (solid_count > 0) {
+            f.DrawElementsInstanced(GL_TRIANGLES, s.mesh_index_count, GL_UNSIGNED_SHORT, nullptr,
+                                    solid_count);
+        }
+        if (count > solid_count) {
+            // Ghosts: their depth first, then their colour blended where they are nearest, so
+            // a ghost is one translucent layer (its own bones do not show through each other).
+            const GLsizei ghosts = count - solid_count;
+            const GLuint base = static_cast<GLuint>(solid_count);
+            f.ColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+            f.DrawElementsInstancedBaseInstance(GL_TRIANGLES, s.mesh_index_count, GL_UNSIGNED_SHORT,
+                                                nullptr, ghosts, base);
+            f.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+            f.DepthFunc(GL_LEQUAL);
+            f.DepthMask(GL_FALSE);
+            f.Enable(GL_BLEND);
+            f.BlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
+            f.DrawElementsInstancedBaseInstance(GL_TRIANGLES, s.mesh_index_count, GL_UNSIGNED_SHORT,
+                                                nullptr, ghosts, base);
+            f.Disable(GL_BLEND);
+            f.DepthMask(GL_TRUE);
+            f.DepthFunc(GL_LESS);
+        }
     }
     f.Disable(GL_SCISSOR_TEST);
     f.FrontFace(GL_CCW);

@@ -19,6 +19,9 @@ struct Capsule {
     float radius = 0.0f;  // metres
     Eigen::Vector3f color{0.8f, 0.8f, 0.8f};
     float specular = 0.3f;
+    // 1: solid. Below 1: a ghost, drawn translucent over the solid ones (as one layer: its
+    // nearest surface only) and casting no shadow.
+    float opacity = 1.0f;
 };
 
 enum class SkyPreset { kDay, kDusk, kStudio };
@@ -31,7 +34,7 @@ struct Floor {
 };
 
 struct FrameScene {
-    std::vector<Capsule> capsules;  // bones, joints and ball; all cast shadows
+    std::vector<Capsule> capsules;  // bones, joints and balls; the solid ones cast shadows
     Camera camera;
     SkyPreset sky = SkyPreset::kDay;
     Floor floor;

@@ -109,18 +109,18 @@ core::Expected<BallFlight> BallFlight::Create(const anim::Skeleton& skeleton,
     }
     ball.parent_ = skeleton.parents()[ball.bone_];
     if (!(params.radius_m > 0) || params.radius_m > 10) {
-        return core::Error(core::ErrorKind::kUsage,
-                           fmt::format("--ball-radius {} (expected 0 < metres <= 10)",
-                                       params.radius_m));
+        return core::Error(
+            core::ErrorKind::kUsage,
+            fmt::format("--ball-radius {} (expected 0 < metres <= 10)", params.radius_m));
     }
     if (!(params.gravity >= 0) || params.gravity > 1000) {
         return core::Error(core::ErrorKind::kUsage,
                            fmt::format("--gravity {} (expected 0..1000 m/s²)", params.gravity));
     }
     if (!(params.restitution >= 0 && params.restitution < 1)) {
-        return core::Error(core::ErrorKind::kUsage,
-                           fmt::format("--bounce {} (expected 0 <= restitution < 1)",
-                                       params.restitution));
+        return core::Error(
+            core::ErrorKind::kUsage,
+            fmt::format("--bounce {} (expected 0 <= restitution < 1)", params.restitution));
     }
     if (params.never_release || clip.num_frames() < 3) return ball;
 
@@ -137,8 +137,7 @@ core::Expected<BallFlight> BallFlight::Create(const anim::Skeleton& skeleton,
     } else {
         std::vector<Vec3> path(static_cast<std::size_t>(clip.num_frames()));
         for (int f = 0; f < clip.num_frames(); ++f) path[f] = held(f / fps);
-        const auto found =
-            FindRelease(path, fps, params.gravity, params.floor_y + params.radius_m);
+        const auto found = FindRelease(path, fps, params.gravity, params.floor_y + params.radius_m);
         if (!found) return ball;
         release.source_s = *found;
         release.automatic = true;

@@ -29,7 +29,7 @@
 namespace mocap::sim {
 
 struct BallParams {
-    std::string bone = "rfingers";            // the holding bone
+    std::string bone = "rfingers";           // the holding bone
     math::Vec3 offset = math::Vec3::Zero();  // metres, in the bone's axis frame
     double radius_m = 0.11;
     // Source time of the release in seconds; nullopt: found automatically (see above).
@@ -41,18 +41,18 @@ struct BallParams {
 };
 
 struct Release {
-    double source_s = 0;              // source seconds
-    math::Vec3 position;              // metres (world)
-    math::Vec3 velocity;              // metres per source second
-    bool automatic = false;           // found by the rule above rather than given
+    double source_s = 0;     // source seconds
+    math::Vec3 position;     // metres (world)
+    math::Vec3 velocity;     // metres per source second
+    bool automatic = false;  // found by the rule above rather than given
 };
 
 class BallFlight {
   public:
     // Resolves the bone and the release. kUsage when the bone does not exist (listing the
     // skeleton's hand bones) or the parameters are out of range.
-    static core::Expected<BallFlight> Create(const anim::Skeleton& skeleton,
-                                             const anim::Clip& clip, const BallParams& params);
+    static core::Expected<BallFlight> Create(const anim::Skeleton& skeleton, const anim::Clip& clip,
+                                             const BallParams& params);
 
     // The ball's centre at source time `s`, given the world pose at that same time (used while
     // the ball is held; ignored after the release).
@@ -74,9 +74,9 @@ class BallFlight {
     int bone_ = -1;
     int parent_ = -1;
     std::optional<Release> release_;
-    std::vector<Arc> arcs_;          // free flight pieces, in order; empty when never released
-    double rest_t_ = 0;              // seconds after the release when the ball comes to rest
-    math::Vec3 rest_position_;       // where it rests (floor contact)
+    std::vector<Arc> arcs_;     // free flight pieces, in order; empty when never released
+    double rest_t_ = 0;         // seconds after the release when the ball comes to rest
+    math::Vec3 rest_position_;  // where it rests (floor contact)
     bool comes_to_rest_ = false;
 };
 

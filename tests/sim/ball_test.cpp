@@ -21,8 +21,8 @@ namespace {
 
 using anim::TimeMap;
 using anim::WarpStep;
-using math::Vec3;
 using anim::testing::Loaded;
+using math::Vec3;
 
 constexpr int kShootRelease = 126;  // source frame, marked by hand on the reference clip
 
@@ -55,11 +55,11 @@ TEST(Ball, AutomaticReleaseFindsTheHandMarkedFrameOfTheReferenceThrow) {
 
 TEST(Ball, AutomaticReleaseFindsTheDemoThrowsRelease) {
     const Loaded c = anim::testing::LoadFiles(testing::DataDir() + "/skeleton.asf",
-                                        testing::DataDir() + "/throw.amc");
+                                              testing::DataDir() + "/throw.amc");
     const BallFlight ball = Flight(c, {});
     ASSERT_TRUE(ball.release());
     EXPECT_NEAR(ball.release()->source_s * c.clip.fps(), 221, 2.0);  // data/generator
-    EXPECT_NEAR(ball.release()->velocity.norm(), 10.7, 0.5);          // generator: 10.7 m/s
+    EXPECT_NEAR(ball.release()->velocity.norm(), 10.7, 0.5);         // generator: 10.7 m/s
 }
 
 // Every warp shows the same arc: resample to N frames and speed changes of the reference throw.
@@ -128,7 +128,7 @@ TEST(Ball, FlightIsTheSameInEveryWarpAndFollowsTheParabola) {
 
 TEST(Ball, IsHeldAtTheBoneMiddleUntilTheReleaseThenLeavesWithTheHandsVelocity) {
     const Loaded c = anim::testing::LoadFiles(testing::DataDir() + "/skeleton.asf",
-                                        testing::DataDir() + "/throw.amc");
+                                              testing::DataDir() + "/throw.amc");
     BallParams params;
     params.release_s = 221 / c.clip.fps();
     const BallFlight ball = Flight(c, params);
@@ -151,7 +151,7 @@ TEST(Ball, IsHeldAtTheBoneMiddleUntilTheReleaseThenLeavesWithTheHandsVelocity) {
 
 TEST(Ball, LandsAndRestsOnTheFloorAndBouncesLower) {
     const Loaded c = anim::testing::LoadFiles(testing::DataDir() + "/skeleton.asf",
-                                        testing::DataDir() + "/throw.amc");
+                                              testing::DataDir() + "/throw.amc");
     BallParams params;
     params.release_s = 221 / c.clip.fps();
     const BallFlight dead = Flight(c, params);
@@ -179,7 +179,7 @@ TEST(Ball, LandsAndRestsOnTheFloorAndBouncesLower) {
 
 TEST(Ball, AMissingBoneNamesTheHandBones) {
     const Loaded c = anim::testing::LoadFiles(testing::DataDir() + "/skeleton.asf",
-                                        testing::DataDir() + "/throw.amc");
+                                              testing::DataDir() + "/throw.amc");
     BallParams params;
     params.bone = "rpaw";
     auto ball = BallFlight::Create(c.skeleton, c.clip, params);
@@ -192,7 +192,7 @@ TEST(Ball, AMissingBoneNamesTheHandBones) {
 
 TEST(Ball, NeverReleasedStaysInTheHand) {
     const Loaded c = anim::testing::LoadFiles(testing::DataDir() + "/skeleton.asf",
-                                        testing::DataDir() + "/throw.amc");
+                                              testing::DataDir() + "/throw.amc");
     BallParams params;
     params.never_release = true;
     const BallFlight ball = Flight(c, params);

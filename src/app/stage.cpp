@@ -1,0 +1,154 @@
+// Copyright (c) 2026 mocap-render authors. MIT licence.
+#include "app/stage.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "anim/forward_kinematics.h"
+#include "anim/sampling.h"
+
+namespace mocap::app {
+namespace {
+
+// Linear albedos for actors without a colour, in order: terracotta, teal, gold, violet.
+const Eigen::Vector3f kPalette[] = {{0.85f, 0.36f, 0.20f},
+                                    {0.12f, 0.50f, 0.55f},
+                                    {0.80f, 0.60f, 0.12f},
+                                    {0.45f, 0.28f, 0.70f}};
+const Eigen::Vector3f kGhostColor{0.55f, 0.68f, 0.90f};
+const Eigen::Vector3f kBallColor{0.80f, 0.78f, 0.10f};
+
+math::Quat Heading(const ActorPlacement& p) {
+    return math::Quat(Eigen::AngleAxisd(math::DegToRad(p.heading_deg), math::Vec3::UnitY()));
+}
+
+}  // namespace
+
+core::Expected<Stage> Stage::Load(std::vector<ActorOptions> actors, double default_fps) {
+    if (actors.empty()) return core::Error(core::ErrorKind::kUsage, "the scene has no actor");
+    Stage stage;
+    for (std::size_t i = 0; i < actors.size(); ++i) {
+        ActorOptions& o = actors[i];
+        auto loaded = LoadActor(o.asf_path, o.amc_path, o.load);
+        if (!loaded) return loaded.error();
+        // Every actor runs on the first actor's output clock.
+        WarpOptions warp_options = o.warp;
+        if (i > 0) warp_options.output_fps = stage.fps_;
+        auto warp = ResolveWarp(warp_options, *loaded->clip, default_fps);
+        if (!warp) return warp.error();
+        if (i == 0) stage.fps_ = warp->fps;
+        Actor a{std::move(o), std::move(*loaded), std::move(*warp), {}, {}, {}, {}};
+        a.style.color = a.options.color.value_or(
+            a.options.unwarped ? kGhostColor : kPalette[i % std::size(kPalette)]);
+        auto ball = MakeBallFlight(a.options.ball, a.loaded.skeleton, *a.loaded.clip);
+        if (!ball) return ball.error();
+        a.ball = std::move(*ball);
+        a.local = anim::LocalPose(a.loaded.skeleton);
+        a.world = anim::WorldPose(a.loaded.skeleton);
+        const int frames =
+            a.options.unwarped
+                ? static_cast<int>(std::floor(a.loaded.clip->duration() * stage.fps_ + 1e-9)) + 1
+                : a.warp.frames;
+        stage.frames_ = std::max(stage.frames_, frames);
+        stage.actors_.push_back(std::move(a));
+    }
+    return stage;
+}
+
+double Stage::SourceTime(int i, int k) const {
+    const Actor& a = actors_[i];
+    const double t = k / fps_;
+    if (a.options.unwarped) return std::clamp(t, 0.0, a.loaded.clip->duration());
+    return a.warp.map.Map(t);
+}
+
+void Stage::Pose(Actor& a, double s) const {
+    anim::SampleClip(a.loaded.skeleton, *a.loaded.clip, s, &a.local);
+    anim::ForwardKinematics(a.loaded.skeleton, a.local, &a.world);
+    const ActorPlacement& p = a.options.placement;
+    if (p.heading_deg == 0.0 && p.offset_m.isZero()) return;
+    const math::Quat turn = Heading(p);
+    for (auto& position : a.world.positions) position = turn * position + p.offset_m;
+    for (auto& orientation : a.world.orientations) orientation = turn * orientation;
+}
+
+scene::Bounds Stage::Bounds(bool with_balls) const {
+    scene::Bounds box;
+    bool first = true;
+    auto extend = [&](const math::Vec3& p) {
+        if (first) box.min = box.max = p;
+        first = false;
+        box.Extend(p);
+    };
+    for (const Actor& a : actors_) {
+        const scene::Bounds clip_box = scene::ClipBounds(a.loaded.skeleton, *a.loaded.clip);
+        const math::Quat turn = Heading(a.options.placement);
+        for (int corner = 0; corner < 8; ++corner) {
+            const math::Vec3 c((corner & 1) ? clip_box.max.x() : clip_box.min.x(),
+                               (corner & 2) ? clip_box.max.y() : clip_box.min.y(),
+                               (corner & 4) ? clip_box.max.z() : clip_box.min.z());
+            extend(turn * c + a.options.placement.offset_m);
+        }
+        if (!with_balls || !a.ball) continue;
+        // The ball's path, sampled at the source frames (placed like the actor).
+        anim::LocalPose local(a.loaded.skeleton);
+        anim::WorldPose world(a.loaded.skeleton);
+        const math::Vec3 r = math::Vec3::Constant(a.options.ball.params.radius_m);
+        for (int f = 0; f < a.loaded.clip->num_frames(); ++f) {
+            const double s = f / a.loaded.clip->fps();
+            anim::SampleClip(a.loaded.skeleton, *a.loaded.clip, s, &local);
+            anim::ForwardKinematics(a.loaded.skeleton, local, &world);
+            const math::Vec3 p = turn * a.ball->Position(s, world) +
+                                 a.options.placement.offset_m;
+            extend(p - r);
+            extend(p + r);
+        }
+    }
+    box.min.y() = std::min(box.min.y(), 0.0);
+    return box;
+}
+
+void Stage::Build(int k, scene::FrameScene* scene) {
+    scene->capsules.clear();
+    for (int i = 0; i < size(); ++i) {
+        Actor& a = actors_[i];
+        const double s = SourceTime(i, k);
+        Pose(a, s);
+        const std::size_t first = scene->capsules.size();
+        scene::BuildActorGeometry(a.loaded.skeleton, a.world, a.style, &scene->capsules);
+        if (a.ball) {
+            // The flight is in the actor's own frame: place the unplaced position.
+            const ActorPlacement& p = a.options.placement;
+            const math::Quat turn = Heading(p);
+            math::Vec3 held_frame_position;
+            if (a.ball->release() && s > a.ball->release()->source_s) {
+                held_frame_position = turn * a.ball->Position(s, a.world) + p.offset_m;
+            } else {
+                held_frame_position = a.ball->HeldPosition(a.world);  // a.world is placed
+            }
+            const Eigen::Vector3f c = held_frame_position.cast<float>();
+            const float r = static_cast<float>(a.options.ball.params.radius_m);
+            scene->capsules.push_back({c, c, r, kBallColor, 0.6f});
+        }
+        if (a.options.opacity < 1.0f) {
+            for (std::size_t c = first; c < scene->capsules.size(); ++c) {
+                scene->capsules[c].opacity = a.options.opacity;
+            }
+        }
+    }
+}
+
+void Stage::PrintBallReleases(std::FILE* log) const {
+    const auto warped = std::count_if(actors_.begin(), actors_.end(),
+                                      [](const Actor& a) { return !a.options.unwarped; });
+    for (const Actor& a : actors_) {
+        if (a.ball && !a.options.load.quiet && !a.options.unwarped) {
+            if (warped > 1) fmt::print(log, "{}: ", a.options.name);
+            PrintBallRelease(*a.ball, *a.loaded.clip, log);
+        }
+    }
+}
+
+}  // namespace mocap::app
