@@ -76,6 +76,7 @@ struct RenderCommandOptions {
     BallOptions ball;  // enabled by default
     // More actors (from a scene file's further [[actor]] tables); the flags above describe the
     // first. See app/stage.h.
+    ActorLook look;  // the first actor's
     std::vector<ActorOptions> extra_actors;
     // --ghost: the first actor's unwarped motion (source time = output time) drawn translucent
     // over it, or beside it with ghost_offset.

@@ -129,20 +129,25 @@ core::Expected<void> LoadSkyImages(const std::string& sky, render::RenderSetting
 std::vector<ActorOptions> StageActors(const RenderCommandOptions& options) {
     std::vector<ActorOptions> actors;
     ActorOptions first;
-    first.name = options.amc_path;
+    first.look = options.look;
+    if (first.look.name.empty()) first.look.name = options.amc_path;
     first.asf_path = options.asf_path;
     first.amc_path = options.amc_path;
     first.load = options.load;
     first.warp = options.warp;
     first.ball = options.ball;
     actors.push_back(first);
-    for (const ActorOptions& extra : options.extra_actors) actors.push_back(extra);
+    for (ActorOptions extra : options.extra_actors) {
+        extra.load.quiet = extra.load.quiet || options.load.quiet;  // -q silences every actor
+        actors.push_back(std::move(extra));
+    }
     if (options.ghost) {
         ActorOptions ghost = first;
-        ghost.name = "ghost";
+        ghost.look.name = "ghost";
+        ghost.look.color.reset();
         ghost.unwarped = true;
-        ghost.opacity = options.ghost_opacity;
-        ghost.placement.offset_m = options.ghost_offset;
+        ghost.look.opacity = options.ghost_opacity;
+        ghost.look.placement.offset_m += options.ghost_offset;
         actors.push_back(ghost);
     }
     return actors;

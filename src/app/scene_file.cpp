@@ -185,7 +185,7 @@ class TableReader {
                                   std::optional<math::Vec3>* out) {
         seen_.insert(key);
         const toml::node* node = table_.get(key);
-        if (!node || given_(flag)) return {};
+        if (!node || (flag && given_(flag))) return {};
         const toml::array* a = node->as_array();
         if (!a || a->size() != 3) return Wrong(*node, key, "an array of 3 numbers");
         math::Vec3 v;
@@ -294,6 +294,91 @@ core::Expected<anim::WarpStep> WarpStepFrom(const std::string& file, const toml:
     return step;
 }
 
+// "#rrggbb" (sRGB) as a linear albedo.
+std::optional<Eigen::Vector3f> ParseColor(const std::string& text) {
+    if (text.size() != 7 || text[0] != '#') return std::nullopt;
+    Eigen::Vector3f linear;
+    for (int c = 0; c < 3; ++c) {
+        int v = 0;
+        for (int d = 0; d < 2; ++d) {
+            const char ch =
+                static_cast<char>(std::tolower(static_cast<unsigned char>(text[1 + 2 * c + d])));
+            if (ch >= '0' && ch <= '9') {
+                v = v * 16 + (ch - '0');
+            } else if (ch >= 'a' && ch <= 'f') {
+                v = v * 16 + (ch - 'a' + 10);
+            } else {
+                return std::nullopt;
+            }
+        }
+        const float s = v / 255.0f;
+        linear[c] = s <= 0.04045f ? s / 12.92f : std::pow((s + 0.055f) / 1.055f, 2.4f);
+    }
+    return linear;
+}
+
+// One actor's table: skeleton and motion (required), the loading and ball keys, its look and
+// placement, and its own warp steps. `given` reports the command-line flags that win.
+core::Expected<void> ReadActor(const std::string& path, const toml::table& table,
+                               const std::string& name,
+                               const std::function<bool(const char*)>& given,
+                               const std::function<std::string(const std::string&)>& relative,
+                               ActorOptions* a) {
+#define MOCAP_TRY(expr)                   \
+    if (auto ok = (expr); !ok) return ok; \
+    static_assert(true)
+    TableReader r(path, table, name, given);
+    std::string skeleton, motion;
+    MOCAP_TRY(r.Read("skeleton", nullptr, &skeleton));
+    MOCAP_TRY(r.Read("motion", nullptr, &motion));
+    if (skeleton.empty() || motion.empty()) {
+        return core::Error(
+            core::ErrorKind::kInput, core::FileLoc{path, 0, 0},
+            fmt::format("[{}] needs skeleton = \"...asf\" and motion = \"...amc\"", name));
+    }
+    a->asf_path = relative(skeleton);
+    a->amc_path = relative(motion);
+    MOCAP_TRY(r.Read("name", nullptr, &a->look.name));
+    MOCAP_TRY(r.ReadOptional("scale", "--scale", false, &a->load.scale));
+    MOCAP_TRY(r.ReadInRange("source_fps", "--source-fps", 1e-3, 1e5, &a->load.source_fps));
+    MOCAP_TRY(r.Read("ball", "--no-ball", &a->ball.enabled));
+    MOCAP_TRY(r.Read("ball_bone", "--ball-bone", &a->ball.params.bone));
+    MOCAP_TRY(r.ReadInRange("ball_radius", "--ball-radius", 1e-3, 10.0, &a->ball.params.radius_m));
+    if (const toml::node* release = r.Node("release"); release && !given("--release")) {
+        if (auto number = release->value<double>()) {
+            a->ball.release = fmt::format("{}", *number);
+        } else if (auto text = release->value<std::string>()) {
+            a->ball.release = *text;
+        } else {
+            return r.Wrong(*release, "release", "seconds, \"252f\", \"auto\" or \"never\"");
+        }
+    }
+    MOCAP_TRY(r.ReadInRange("gravity", "--gravity", 0.0, 1000.0, &a->ball.params.gravity));
+    MOCAP_TRY(r.ReadInRange("bounce", "--bounce", 0.0, 0.99, &a->ball.params.restitution));
+    std::string color;
+    MOCAP_TRY(r.Read("color", nullptr, &color));
+    if (!color.empty()) {
+        a->look.color = ParseColor(color);
+        if (!a->look.color) return r.Wrong(*r.Node("color"), "color", "\"#rrggbb\"");
+    }
+    MOCAP_TRY(r.ReadInRange("opacity", nullptr, 0.01f, 1.0f, &a->look.opacity));
+    std::optional<math::Vec3> offset;
+    MOCAP_TRY(r.ReadVec3("offset", nullptr, &offset));
+    if (offset) a->look.placement.offset_m = *offset;
+    MOCAP_TRY(r.ReadInRange("heading", nullptr, -1e6, 1e6, &a->look.placement.heading_deg));
+    if (const toml::node* steps = r.Node("warp")) {
+        const toml::array* list = steps->as_array();
+        if (!list) return r.Wrong(*steps, "warp", "an array of warp steps");
+        for (const toml::node& n : *list) {
+            auto step = WarpStepFrom(path, n);
+            if (!step) return step.error();
+            a->warp.steps.push_back(*step);
+        }
+    }
+    return r.Finish();
+#undef MOCAP_TRY
+}
+
 }  // namespace
 
 core::Expected<void> LoadSceneFile(std::string path,
@@ -330,32 +415,71 @@ core::Expected<void> ParseSceneText(std::string_view text, std::string path,
     for (const auto& [k, v] : root) {
         const std::string name(k.str());
         if (name != "actor" && name != "output" && name != "camera" && name != "sky" &&
-            name != "floor" && name != "gl" && name != "warp") {
+            name != "floor" && name != "gl" && name != "warp" && name != "ghost") {
             return At(path, k.source(),
                       fmt::format("unknown section [{}] (expected actor, output, "
-                                  "camera, sky, floor, gl or warp)",
+                                  "camera, sky, floor, gl, warp or ghost)",
                                   name));
         }
-        if (!v.is_table()) return At(path, v.source(), fmt::format("{} must be a table", name));
+        if (!v.is_table() && !(name == "actor" && v.is_array())) {
+            return At(path, v.source(), fmt::format("{} must be a table", name));
+        }
     }
 #define MOCAP_TRY(expr)                   \
     if (auto ok = (expr); !ok) return ok; \
     static_assert(true)
     {
-        TableReader r(path, section("actor"), "actor", given);
-        std::string skeleton, motion;
-        MOCAP_TRY(r.Read("skeleton", nullptr, &skeleton));
-        MOCAP_TRY(r.Read("motion", nullptr, &motion));
-        if (skeleton.empty() || motion.empty()) {
-            return core::Error(core::ErrorKind::kInput, core::FileLoc{path, 0, 0},
-                               "[actor] needs skeleton = \"...asf\" and motion = \"...amc\"");
+        // [actor] (one) or [[actor]] (several): the first takes the command line's flags.
+        std::vector<const toml::table*> tables;
+        if (const toml::array* many = root["actor"].as_array()) {
+            for (const toml::node& n : *many) {
+                if (!n.is_table()) return At(path, n.source(), "[[actor]] must hold tables");
+                tables.push_back(n.as_table());
+            }
+        } else {
+            tables.push_back(&section("actor"));
         }
-        o->asf_path = relative(skeleton);
-        o->amc_path = relative(motion);
-        MOCAP_TRY(r.ReadOptional("scale", "--scale", false, &o->load.scale));
-        MOCAP_TRY(r.ReadInRange("source_fps", "--source-fps", 1e-3, 1e5, &o->load.source_fps));
-        MOCAP_TRY(r.Read("ball", "--no-ball", &o->ball.enabled));
-        MOCAP_TRY(r.Read("ball_bone", "--ball-bone", &o->ball.params.bone));
+        if (tables.size() > kMaxSceneActors) {
+            return core::Error(core::ErrorKind::kInput, core::FileLoc{path, 0, 0},
+                               fmt::format("the scene has {} actors (expected at most {})",
+                                           tables.size(), kMaxSceneActors));
+        }
+        const std::function<bool(const char*)> no_flags = [](const char*) { return false; };
+        for (std::size_t i = 0; i < tables.size(); ++i) {
+            ActorOptions actor;
+            if (i == 0) {
+                actor.asf_path = o->asf_path;
+                actor.load = o->load;
+                actor.ball = o->ball;
+                actor.look = o->look;
+            }
+            const std::string name = tables.size() > 1 ? fmt::format("actor {}", i + 1) : "actor";
+            MOCAP_TRY(
+                ReadActor(path, *tables[i], name, i == 0 ? given : no_flags, relative, &actor));
+            if (i == 0) {
+                o->asf_path = actor.asf_path;
+                o->amc_path = actor.amc_path;
+                o->load = actor.load;
+                o->ball = actor.ball;
+                o->look = actor.look;
+                // The first actor's own warp steps come before [warp]'s and the flags'.
+                o->warp.steps.insert(o->warp.steps.begin(), actor.warp.steps.begin(),
+                                     actor.warp.steps.end());
+            } else {
+                o->extra_actors.push_back(std::move(actor));
+            }
+        }
+    }
+    {
+        TableReader r(path, section("ghost"), "ghost", given);
+        MOCAP_TRY(r.Read("enabled", "--ghost", &o->ghost));
+        std::optional<math::Vec3> offset;
+        MOCAP_TRY(r.ReadVec3("offset", "--ghost-offset", &offset));
+        if (offset) {
+            o->ghost_offset = *offset;
+            if (!r.Node("enabled")) o->ghost = true;
+        }
+        MOCAP_TRY(r.ReadInRange("opacity", nullptr, 0.01f, 1.0f, &o->ghost_opacity));
         MOCAP_TRY(r.Finish());
     }
     {

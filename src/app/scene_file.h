@@ -37,6 +37,9 @@ core::Expected<void> LoadSceneFile(std::string path,
                                    const std::function<bool(const char* flag)>& given,
                                    RenderCommandOptions* options);
 
+// Most actors in one scene (each costs a clip in memory and its capsules per frame).
+inline constexpr std::size_t kMaxSceneActors = 16;
+
 // Largest scene file read (a scene is a few hundred bytes; this bounds the parser's memory).
 inline constexpr std::uint64_t kMaxSceneFileBytes = std::uint64_t{1} << 20;
 

@@ -13,10 +13,8 @@ namespace mocap::app {
 namespace {
 
 // Linear albedos for actors without a colour, in order: terracotta, teal, gold, violet.
-const Eigen::Vector3f kPalette[] = {{0.85f, 0.36f, 0.20f},
-                                    {0.12f, 0.50f, 0.55f},
-                                    {0.80f, 0.60f, 0.12f},
-                                    {0.45f, 0.28f, 0.70f}};
+const Eigen::Vector3f kPalette[] = {
+    {0.85f, 0.36f, 0.20f}, {0.12f, 0.50f, 0.55f}, {0.80f, 0.60f, 0.12f}, {0.45f, 0.28f, 0.70f}};
 const Eigen::Vector3f kGhostColor{0.55f, 0.68f, 0.90f};
 const Eigen::Vector3f kBallColor{0.80f, 0.78f, 0.10f};
 
@@ -40,7 +38,7 @@ core::Expected<Stage> Stage::Load(std::vector<ActorOptions> actors, double defau
         if (!warp) return warp.error();
         if (i == 0) stage.fps_ = warp->fps;
         Actor a{std::move(o), std::move(*loaded), std::move(*warp), {}, {}, {}, {}};
-        a.style.color = a.options.color.value_or(
+        a.style.color = a.options.look.color.value_or(
             a.options.unwarped ? kGhostColor : kPalette[i % std::size(kPalette)]);
         auto ball = MakeBallFlight(a.options.ball, a.loaded.skeleton, *a.loaded.clip);
         if (!ball) return ball.error();
@@ -67,7 +65,7 @@ double Stage::SourceTime(int i, int k) const {
 void Stage::Pose(Actor& a, double s) const {
     anim::SampleClip(a.loaded.skeleton, *a.loaded.clip, s, &a.local);
     anim::ForwardKinematics(a.loaded.skeleton, a.local, &a.world);
-    const ActorPlacement& p = a.options.placement;
+    const ActorPlacement& p = a.options.look.placement;
     if (p.heading_deg == 0.0 && p.offset_m.isZero()) return;
     const math::Quat turn = Heading(p);
     for (auto& position : a.world.positions) position = turn * position + p.offset_m;
@@ -84,12 +82,12 @@ scene::Bounds Stage::Bounds(bool with_balls) const {
     };
     for (const Actor& a : actors_) {
         const scene::Bounds clip_box = scene::ClipBounds(a.loaded.skeleton, *a.loaded.clip);
-        const math::Quat turn = Heading(a.options.placement);
+        const math::Quat turn = Heading(a.options.look.placement);
         for (int corner = 0; corner < 8; ++corner) {
             const math::Vec3 c((corner & 1) ? clip_box.max.x() : clip_box.min.x(),
                                (corner & 2) ? clip_box.max.y() : clip_box.min.y(),
                                (corner & 4) ? clip_box.max.z() : clip_box.min.z());
-            extend(turn * c + a.options.placement.offset_m);
+            extend(turn * c + a.options.look.placement.offset_m);
         }
         if (!with_balls || !a.ball) continue;
         // The ball's path, sampled at the source frames (placed like the actor).
@@ -100,8 +98,8 @@ scene::Bounds Stage::Bounds(bool with_balls) const {
             const double s = f / a.loaded.clip->fps();
             anim::SampleClip(a.loaded.skeleton, *a.loaded.clip, s, &local);
             anim::ForwardKinematics(a.loaded.skeleton, local, &world);
-            const math::Vec3 p = turn * a.ball->Position(s, world) +
-                                 a.options.placement.offset_m;
+            const math::Vec3 p =
+                turn * a.ball->Position(s, world) + a.options.look.placement.offset_m;
             extend(p - r);
             extend(p + r);
         }
@@ -120,7 +118,7 @@ void Stage::Build(int k, scene::FrameScene* scene) {
         scene::BuildActorGeometry(a.loaded.skeleton, a.world, a.style, &scene->capsules);
         if (a.ball) {
             // The flight is in the actor's own frame: place the unplaced position.
-            const ActorPlacement& p = a.options.placement;
+            const ActorPlacement& p = a.options.look.placement;
             const math::Quat turn = Heading(p);
             math::Vec3 held_frame_position;
             if (a.ball->release() && s > a.ball->release()->source_s) {
@@ -132,9 +130,9 @@ void Stage::Build(int k, scene::FrameScene* scene) {
             const float r = static_cast<float>(a.options.ball.params.radius_m);
             scene->capsules.push_back({c, c, r, kBallColor, 0.6f});
         }
-        if (a.options.opacity < 1.0f) {
+        if (a.options.look.opacity < 1.0f) {
             for (std::size_t c = first; c < scene->capsules.size(); ++c) {
-                scene->capsules[c].opacity = a.options.opacity;
+                scene->capsules[c].opacity = a.options.look.opacity;
             }
         }
     }
@@ -145,7 +143,7 @@ void Stage::PrintBallReleases(std::FILE* log) const {
                                       [](const Actor& a) { return !a.options.unwarped; });
     for (const Actor& a : actors_) {
         if (a.ball && !a.options.load.quiet && !a.options.unwarped) {
-            if (warped > 1) fmt::print(log, "{}: ", a.options.name);
+            if (warped > 1) fmt::print(log, "{}: ", a.options.look.name);
             PrintBallRelease(*a.ball, *a.loaded.clip, log);
         }
     }

@@ -27,17 +27,22 @@ struct ActorPlacement {
     double heading_deg = 0.0;
 };
 
+// How an actor looks and where it stands.
+struct ActorLook {
+    std::string name;                      // for messages; default: the motion file
+    std::optional<Eigen::Vector3f> color;  // linear albedo; default: a colour per actor
+    float opacity = 1.0f;                  // < 1: translucent, no shadow
+    ActorPlacement placement;
+};
+
 // One actor as the user describes it (scene file [[actor]], or the command line for one).
 struct ActorOptions {
-    std::string name;  // for messages; defaults to the motion file
     std::string asf_path;
     std::string amc_path;
     LoadOptions load;
     WarpOptions warp;
     BallOptions ball;
-    std::optional<Eigen::Vector3f> color;  // linear albedo; default: a colour per actor
-    float opacity = 1.0f;                  // < 1: translucent, no shadow
-    ActorPlacement placement;
+    ActorLook look;
     bool unwarped = false;  // ghost: plays the clip at source time = output time
 };
 

@@ -128,6 +128,16 @@ TEST(GoldenImages, PanoramaSkyAndTexturedFloor) {
     CheckGolden("panorama_sky_textured_floor", actual);
 }
 
+// The built-in demo scene (several actors, each with its own warp and colour, balls in
+// flight): data/scenes/demo.toml at output frame 75.
+TEST(GoldenImages, DemoScene) {
+    const std::string actual = ActualPath("demo_scene");
+    ASSERT_EQ(RunCli("render '" + testing::DataDir() +
+                     "/scenes/demo.toml' --width 320 --height 180 --frame 75 -o '" + actual + "'"),
+              0);
+    CheckGolden("demo_scene", actual);
+}
+
 INSTANTIATE_TEST_SUITE_P(
     Demo, Golden,
     ::testing::Values(
@@ -139,6 +149,11 @@ INSTANTIATE_TEST_SUITE_P(
         // The ball in flight under 4x slow motion, seen from the side: released at source
         // frame 221 (found automatically), 0.24 s into its flight at output frame 250.
         GoldenCase{"throw_slowmo_flight", "throw", "--speed 0.25 --frame 250 --azimuth 90"},
+        // Original against warped: half speed, with the unwarped motion as a translucent ghost
+        // beside it (its ball already thrown; the warped thrower's still in the hand).
+        GoldenCase{"throw_ghost", "throw",
+                   "--speed 0.5 --frame 110 --ghost --ghost-offset 1.2,0,0 --camera orbit "
+                   "--azimuth 60 --distance 4.5"},
         // The studio sky with an orbit camera from the side.
         GoldenCase{"throw_orbit_studio", "throw",
                    "--frame 40 --camera orbit --azimuth 80 --distance 4 --sky studio"},
