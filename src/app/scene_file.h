@@ -5,8 +5,13 @@
 // file. A flag given on the command line overrides the file's key. Unknown keys and wrong types
 // are errors at FILE:LINE:COL. Keys (defaults as for the flags; see README.md):
 //
-//   [actor]   skeleton = "a.asf"   motion = "a.amc"   scale = 0.0564   source_fps = 120
-//             ball = true          ball_bone = "rfingers"
+//   [actor]   skeleton = "a.asf"   motion = "a.amc"   name = "thrower"   scale = 0.0564
+//             source_fps = 120     ball = true   ball_bone = "rfingers"   ball_radius = 0.11
+//             release = "auto"|"never"|2.1|"252f"   gravity = 9.81   bounce = 0.0
+//             color = "#d9603b"    opacity = 1.0   offset = [x, y, z]   heading = 0 (deg)
+//             warp = [ { speed = 0.25 }, ... ]  (this actor's own steps, as in [warp])
+//   [[actor]] the same keys, once per actor (up to kMaxSceneActors); flags set the first
+//   [ghost]   enabled = true   offset = [x, y, z]   opacity = 0.35
 //   [output]  path = "frames/%04d.png"   width = 1280   height = 720   fps = 30
 //             frames = "0:90"  |  frame = 55        msaa = 4       shadow_map = 1024
 //   [camera]  rig = "fit"|"orbit"|"follow"|"lookat"   azimuth = 35   elevation = 12
