@@ -491,6 +491,11 @@ core::Expected<void> ParseSceneText(std::string_view text, std::string path,
         MOCAP_TRY(r.ReadInRange("height", "--height", 16, 8192, &o->height));
         MOCAP_TRY(r.ReadInRange("msaa", "--msaa", 1, 8, &o->msaa));
         MOCAP_TRY(r.ReadInRange("shadow_map", "--shadow-map", 64, 8192, &o->shadow_map_size));
+        MOCAP_TRY(r.ReadInRange("crf", "--crf", 0, 63, &o->video.crf));
+        MOCAP_TRY(r.Read("preset", "--preset", &o->video.preset));
+        MOCAP_TRY(r.ReadInRange("gop", "--gop", 0, 100000, &o->video.gop_frames));
+        MOCAP_TRY(r.Read("lossless", "--lossless", &o->video.lossless));
+        MOCAP_TRY(r.ReadInRange("encoder_threads", "--encoder-threads", 0, 64, &o->video.threads));
         if (r.Node("fps") && !given("--fps")) {
             double fps = 0;
             MOCAP_TRY(r.ReadInRange("fps", "--fps", 1e-3, 1e5, &fps));
