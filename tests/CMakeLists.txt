@@ -66,3 +66,26 @@ if(Python3_Interpreter_FOUND)
 else()
     message(STATUS "python3 not found: the data generator checks are skipped (apt-get install python3)")
 endif()
+
+# --- Bad inputs (issue #7) -------------------------------------------------------------------
+# Malformed and hostile inputs through the real binary, listed in tests/bad_inputs/cases.txt:
+# exit codes, one-line located errors, no damaged, partial or temporary outputs, no crash, hang
+# or unbounded memory (RLIMIT_AS; off under AddressSanitizer, which reserves terabytes of address
+# space, and with a longer timeout there). Plus the parsers' limit tests.
+mocap_test(bad_input_unit_test SOURCES acclaim/amc_limits_test.cpp app/scene_file_test.cpp
+           DEPS mocap_app)
+if(Python3_Interpreter_FOUND)
+    if(MOCAP_SANITIZE)
+        set(mocap_bad_input_limits --memory-mb 0 --timeout 120)
+    else()
+        set(mocap_bad_input_limits --memory-mb 4096 --timeout 20)
+    endif()
+    add_test(NAME BadInputs.Corpus
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs/run_bad_inputs.py
+                     --binary $<TARGET_FILE:mocap-render> --data ${PROJECT_SOURCE_DIR}/data
+                     --work ${CMAKE_CURRENT_BINARY_DIR}/tmp/bad_inputs ${mocap_bad_input_limits})
+    set_tests_properties(BadInputs.Corpus PROPERTIES TIMEOUT 3600)
+    # The corpus runs the binary: building the tests builds it.
+    add_custom_target(bad_inputs_corpus ALL)
+    add_dependencies(bad_inputs_corpus mocap-render)
+endif()

@@ -15,11 +15,13 @@ namespace mocap::io::oiio {
 // Largest image read (ReadImage, the compare inputs; ReadLinearImage takes its own bound): 64 M
 // pixels, so memory is bounded by this, not by what a file's header claims.
 inline constexpr long long kMaxReadPixels = 64ll << 20;
+// Largest side of an image read: the smallest GL_MAX_TEXTURE_SIZE that OpenGL 4.5 allows.
+inline constexpr int kMaxReadSide = 16384;
 
 // Reads `path`'s header into `buf` (pixels not yet read) and checks its size: 1 to `max_pixels`
-// pixels. Errors are kInput, one line. While it lives, a QuietStderr keeps libraries from writing
-// to stderr themselves (libpng prints "libpng error: ..." before OpenImageIO reports the same
-// message): the CLI prints exactly one line per failure.
+// pixels, at most kMaxReadSide per side. Errors are kInput, one line. While it lives, a QuietStderr
+// keeps libraries from writing to stderr themselves (libpng prints "libpng error: ..." before
+// OpenImageIO reports the same message): the CLI prints exactly one line per failure.
 core::Expected<void> OpenImage(OIIO::ImageBuf* buf, const std::string& path, long long max_pixels);
 class QuietStderr {
   public:

@@ -62,11 +62,13 @@ core::Expected<void> OpenImage(OIIO::ImageBuf* buf, const std::string& path, lon
                            fmt::format("cannot read the image: {}", OneLine(buf->geterror())));
     }
     const OIIO::ImageSpec& spec = buf->spec();
-    if (spec.width <= 0 || spec.height <= 0 ||
+    if (spec.width <= 0 || spec.height <= 0 || spec.width > kMaxReadSide ||
+        spec.height > kMaxReadSide ||
         static_cast<long long>(spec.width) * spec.height > max_pixels) {
         return core::Error(core::ErrorKind::kInput, core::FileLoc{path, 0, 0},
-                           fmt::format("image is {}x{} (expected at most {} pixels)", spec.width,
-                                       spec.height, max_pixels));
+                           fmt::format("image is {}x{} (expected at most {} pixels per side and {} "
+                                       "in all)",
+                                       spec.width, spec.height, kMaxReadSide, max_pixels));
     }
     return {};
 }

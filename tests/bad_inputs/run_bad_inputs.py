@@ -1,0 +1,434 @@
+#!/usr/bin/env python3
+# Copyright (c) 2026 mocap-render authors. MIT licence.
+"""Runs the malformed and hostile inputs of tests/bad_inputs/cases.txt through the real binary.
+
+Each case runs in a fresh temporary folder ({tmp}) and must:
+  - exit with the expected code (never a signal: a crash fails; so does running past --timeout);
+  - for a failure, print exactly one line on stderr, "error: ...", containing the expected
+    fragment (and nothing on stderr but "warning: ..." lines for a success);
+  - leave no file named by `absent`, keep every `keep` file byte-identical, and leave no
+    temporary output (".NAME.tmp-*") in {tmp} or beside any output named by the case.
+
+The case format is described at the top of cases.txt. Usage:
+  run_bad_inputs.py --binary BIN [--cases FILE] [--data DIR] [--timeout S] [--memory-mb MB]
+                    [--filter SUBSTRING] [-v]
+--memory-mb caps each case's address space (RLIMIT_AS; 0 = off, as under AddressSanitizer, which
+reserves terabytes of address space), so input that makes memory grow without bound fails.
+"""
+
+import argparse
+import hashlib
+import os
+import re
+import resource
+import shlex
+import shutil
+import signal
+import stat
+import subprocess
+import sys
+import tempfile
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+
+
+# --- Generators for inputs too big (or too many) to commit -----------------------------------
+
+
+def gen_truncate(src, size, dst):
+    """The first SIZE bytes of SRC."""
+    with open(src, "rb") as f:
+        data = f.read(int(size))
+    with open(dst, "wb") as f:
+        f.write(data)
+
+
+def gen_write(dst, text):
+    """TEXT with Python escapes (\\n, \\x00, ...) decoded, as bytes (latin-1)."""
+    data = text.encode("latin-1").decode("unicode_escape").encode("latin-1")
+    with open(dst, "wb") as f:
+        f.write(data)
+
+
+def gen_copy(src, dst):
+    shutil.copyfile(src, dst)
+
+
+def gen_mkdir(path):
+    os.makedirs(path, exist_ok=True)
+
+
+def gen_chmod(mode, path):
+    os.chmod(path, int(mode, 8))
+
+
+def gen_asf_bones(count, shape, dst):
+    """An ASF with COUNT bones b0..b{COUNT-1}, each with dof rx: SHAPE 'flat' (all children of
+    root), 'flat-nodof' (the same without dofs), 'chain' (each the child of the one before), or
+    'cycle' (a chain whose first bone is also the last's child: no path to the root)."""
+    count = int(count)
+    out = [":version 1.10\n:name generated\n:units\n  length 1\n  angle deg\n:root\n"
+           "  order TX TY TZ RX RY RZ\n  axis XYZ\n  position 0 0 0\n  orientation 0 0 0\n"
+           ":bonedata\n"]
+    for i in range(count):
+        dof = "" if shape.endswith("-nodof") else "    dof rx\n"
+        out.append(f"  begin\n    id {i + 1}\n    name b{i}\n    direction 0 1 0\n"
+                   f"    length 0.01\n    axis 0 0 0 XYZ\n{dof}  end\n")
+    out.append(":hierarchy\n  begin\n")
+    if shape in ("flat", "flat-nodof"):
+        for start in range(0, count, 64):
+            out.append("    root " + " ".join(f"b{i}" for i in range(start, min(count, start + 64)))
+                       + "\n")
+    elif shape == "chain":
+        out.append("    root b0\n")
+        for i in range(1, count):
+            out.append(f"    b{i - 1} b{i}\n")
+    elif shape == "cycle":
+        for i in range(1, count):
+            out.append(f"    b{i - 1} b{i}\n")
+        out.append(f"    b{count - 1} b0\n")
+    else:
+        raise ValueError(f"asf_bones: unknown shape {shape}")
+    out.append("  end\n")
+    with open(dst, "w") as f:
+        f.write("".join(out))
+
+
+def gen_amc_frames(count, kind, dst):
+    """An AMC for data/skeleton.asf (kind 'root': a root line per frame) or for a bone-less,
+    channel-less skeleton (kind 'bare': frame lines with one 'b0' line each, see asf bare below)
+    or frame number lines only after a first real frame (kind 'claims')."""
+    count = int(count)
+    with open(dst, "w") as f:
+        f.write(":FULLY-SPECIFIED\n:DEGREES\n")
+        if kind == "root":
+            f.writelines(f"{i}\nroot 0 0 0 0 0 0\n" for i in range(1, count + 1))
+        elif kind == "bare":
+            f.writelines(f"{i}\nb0\n" for i in range(1, count + 1))
+        elif kind == "claims":
+            f.write("1\nroot 0 0 0 0 0 0\n")
+            f.writelines(f"{i}\n" for i in range(2, count + 1))
+            f.write("root 0 0 0 0 0 0\n")
+        else:
+            raise ValueError(f"amc_frames: unknown kind {kind}")
+
+
+def gen_repeat(text, count, dst):
+    """TEXT (escapes decoded) repeated COUNT times."""
+    data = text.encode("latin-1").decode("unicode_escape").encode("latin-1")
+    with open(dst, "wb") as f:
+        chunk = data * 4096
+        count = int(count)
+        while count >= 4096:
+            f.write(chunk)
+            count -= 4096
+        f.write(data * count)
+
+
+def gen_nested_tables(depth, dst):
+    """One table header DEPTH tables deep: [a.a.a...a]."""
+    with open(dst, "w") as f:
+        f.write("[" + "a." * (int(depth) - 1) + "a]\nk = 1\n")
+
+
+def gen_sparse(size, dst):
+    """A sparse file of SIZE bytes (zeros): a huge input that costs no disk."""
+    with open(dst, "wb") as f:
+        f.truncate(int(size))
+
+
+def gen_png(width, height, dst):
+    """A black PNG of WIDTH x HEIGHT (RGB, 8-bit). Up to 4 M pixels it is complete; a larger one
+    only claims its size, with one tiny IDAT: a decoder that trusts the header allocates
+    width x height x 3 bytes."""
+    import struct
+    import zlib
+
+    def chunk(kind, body):
+        return (struct.pack(">I", len(body)) + kind + body +
+                struct.pack(">I", zlib.crc32(kind + body) & 0xFFFFFFFF))
+
+    width, height = int(width), int(height)
+    ihdr = struct.pack(">IIBBBBB", width, height, 8, 2, 0, 0, 0)
+    if width * height <= 4 << 20:
+        row = b"\x00" * (1 + 3 * width)
+        idat = zlib.compress(row * height)
+    else:
+        idat = zlib.compress(b"\x00" * 64)
+    with open(dst, "wb") as f:
+        f.write(b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", ihdr) + chunk(b"IDAT", idat) +
+                chunk(b"IEND", b""))
+
+
+GENERATORS = {
+    "truncate": gen_truncate,
+    "write": gen_write,
+    "copy": gen_copy,
+    "mkdir": gen_mkdir,
+    "chmod": gen_chmod,
+    "asf_bones": gen_asf_bones,
+    "amc_frames": gen_amc_frames,
+    "repeat": gen_repeat,
+    "sparse": gen_sparse,
+    "nested_tables": gen_nested_tables,
+    "png": gen_png,
+}
+
+
+# --- The manifest ---------------------------------------------------------------------------
+
+
+class Case:
+    def __init__(self, name, line):
+        self.name = name
+        self.line = line
+        self.run = None
+        self.exit = None  # a set of allowed codes
+        self.stderr = []  # fragments the error line must contain
+        self.stderr_re = []
+        self.absent = []
+        self.keep = []
+        self.setup = []
+        self.each = None
+        self.needs = []  # "nonroot", "file:PATH"
+        self.known = None  # the reason a known open bug makes this case fail
+
+
+def parse_manifest(path):
+    cases = []
+    current = None
+    with open(path, encoding="utf-8") as f:
+        for number, raw in enumerate(f, 1):
+            line = raw.rstrip("\n")
+            stripped = line.strip()
+            if not stripped or stripped.startswith("#"):
+                continue
+            m = re.fullmatch(r"\[([A-Za-z0-9_.\-]+)\]", stripped)
+            if m:
+                current = Case(m.group(1), number)
+                cases.append(current)
+                continue
+            m = re.fullmatch(r"([a-z_~]+)\s*:\s*(.*)", stripped)
+            if not m or current is None:
+                sys.exit(f"{path}:{number}: expected [name] or 'key: value', found {line!r}")
+            key, value = m.group(1), m.group(2)
+            if key == "run":
+                current.run = value
+            elif key == "exit":
+                current.exit = {int(v) for v in value.split("|")}
+            elif key == "stderr":
+                current.stderr.append(value)
+            elif key == "stderr~":
+                current.stderr_re.append(value)
+            elif key == "absent":
+                current.absent.extend(value.split())
+            elif key == "keep":
+                current.keep.extend(value.split())
+            elif key == "setup":
+                current.setup.append(value)
+            elif key == "each":
+                current.each = value
+            elif key == "known":
+                current.known = value
+            elif key == "needs":
+                current.needs.extend(value.split())
+            else:
+                sys.exit(f"{path}:{number}: unknown key {key!r}")
+    names = set()
+    for c in cases:
+        if c.run is None or c.exit is None:
+            sys.exit(f"{path}:{c.line}: case [{c.name}] needs run: and exit:")
+        if c.name in names:
+            sys.exit(f"{path}:{c.line}: duplicate case [{c.name}]")
+        names.add(c.name)
+    return cases
+
+
+def expand_each(case, places):
+    """`each: offsets FILE N` (N offsets spread over FILE's size, plus a few small ones) or
+    `each: V1 V2 ...`; {each} in the case's fields is replaced by each value."""
+    if case.each is None:
+        return [(case.name, None)]
+    words = case.each.split()
+    if words[0] == "offsets":
+        size = os.path.getsize(substitute(words[1], places))
+        n = int(words[2])
+        values = sorted({1, 2, 7, 16, 33, size - 1, size - 2} |
+                        {size * (i + 1) // (n + 1) for i in range(n)})
+        values = [v for v in values if 0 < v < size]
+    else:
+        values = words
+    return [(f"{case.name}@{v}", str(v)) for v in values]
+
+
+def substitute(text, places, each=None):
+    out = text
+    for key, value in places.items():
+        out = out.replace("{" + key + "}", value)
+    if each is not None:
+        out = out.replace("{each}", each)
+    return out
+
+
+def digest(path):
+    with open(path, "rb") as f:
+        return hashlib.sha256(f.read()).hexdigest()
+
+
+def temp_leftovers(folders):
+    found = []
+    for folder in sorted(set(folders)):
+        if not os.path.isdir(folder):
+            continue
+        for name in os.listdir(folder):
+            if name.startswith(".") and ".tmp-" in name:
+                found.append(os.path.join(folder, name))
+    return found
+
+
+def run_case(name, case, each, args, places_base, is_root):
+    """Returns (status, message): status 'pass', 'fail' or 'skip'."""
+    for need in case.needs:
+        if need == "nonroot" and is_root:
+            return "skip", "runs as root, who can write anywhere"
+        if need.startswith("file:"):
+            path = substitute(need[5:], places_base, each)
+            if not os.path.exists(path):
+                return "skip", f"{path} is absent"
+    tmp = tempfile.mkdtemp(prefix="bad_input_", dir=args.work)
+    places = dict(places_base, tmp=tmp)
+    try:
+        for step in case.setup:
+            words = shlex.split(substitute(step, places, each))
+            gen = GENERATORS.get(words[0])
+            if gen is None:
+                return "fail", f"unknown setup step {words[0]!r}"
+            gen(*words[1:])
+        keep = [substitute(p, places, each) for p in case.keep]
+        absent = [substitute(p, places, each) for p in case.absent]
+        before = {p: digest(p) for p in keep}
+        argv = [args.binary] + shlex.split(substitute(case.run, places, each))
+
+        def limit():
+            if args.memory_mb > 0:
+                limit_bytes = args.memory_mb << 20
+                resource.setrlimit(resource.RLIMIT_AS, (limit_bytes, limit_bytes))
+
+        env = dict(os.environ)
+        if "ASAN_OPTIONS" in env and len(argv) > 1 and argv[1] in ("render", "compare"):
+            # Mesa and the image libraries keep process-lifetime allocations (see
+            # scripts/test-sanitize); ASan and UBSan still check these runs.
+            env["ASAN_OPTIONS"] += ":detect_leaks=0"
+        started = time.monotonic()
+        try:
+            proc = subprocess.run(argv, cwd=tmp, stdin=subprocess.DEVNULL, stdout=subprocess.PIPE,
+                                  stderr=subprocess.PIPE, timeout=args.timeout, preexec_fn=limit,
+                                  env=env)
+        except subprocess.TimeoutExpired as e:
+            return "fail", f"timed out after {args.timeout} s (stderr: {e.stderr!r:.300})"
+        seconds = time.monotonic() - started
+        err = proc.stderr.decode("utf-8", "replace")
+        problems = []
+        if proc.returncode < 0:
+            try:
+                sig = signal.Signals(-proc.returncode).name
+            except ValueError:
+                sig = str(-proc.returncode)
+            problems.append(f"killed by signal {sig}")
+        elif proc.returncode not in case.exit:
+            problems.append(f"exit code {proc.returncode}, expected "
+                            f"{'|'.join(str(c) for c in sorted(case.exit))}")
+        lines = err.splitlines()
+        if proc.returncode != 0:
+            if len(lines) != 1 or not lines[0].startswith("error: "):
+                problems.append(f"stderr is not exactly one 'error: ...' line: {err!r:.600}")
+            else:
+                for fragment in case.stderr:
+                    fragment = substitute(fragment, places, each)
+                    if fragment not in lines[0]:
+                        problems.append(f"stderr lacks {fragment!r}")
+                for pattern in case.stderr_re:
+                    if not re.search(substitute(pattern, places, each), lines[0]):
+                        problems.append(f"stderr does not match /{pattern}/")
+            for path in absent:
+                if os.path.lexists(path):
+                    problems.append(f"{path} exists after a failed run")
+        else:
+            bad = [line for line in lines if not line.startswith("warning: ")]
+            if bad and 0 not in case.exit:
+                problems.append(f"unexpected stderr {err!r:.600}")
+        for path in keep:
+            if not os.path.exists(path):
+                problems.append(f"{path} was removed")
+            elif digest(path) != before[path]:
+                problems.append(f"{path} was changed")
+        folders = [tmp] + [os.path.dirname(p) or "." for p in absent + keep]
+        leftovers = temp_leftovers(folders)
+        if leftovers:
+            problems.append(f"temporary files left: {leftovers}")
+        summary = f"exit {proc.returncode} in {seconds:.2f} s: {lines[0] if lines else ''}"
+        if problems:
+            cmd = " ".join(shlex.quote(a) for a in argv)
+            return "fail", "; ".join(problems) + f"\n    command: {cmd}\n    {summary}"
+        return "pass", summary
+    finally:
+        # Restore write permission so a read-only folder can be removed.
+        for root, dirs, _ in os.walk(tmp):
+            for d in dirs:
+                path = os.path.join(root, d)
+                try:
+                    os.chmod(path, os.stat(path).st_mode | stat.S_IWUSR | stat.S_IXUSR)
+                except OSError:
+                    pass
+        shutil.rmtree(tmp, ignore_errors=True)
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__,
+                                     formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--binary", required=True)
+    parser.add_argument("--cases", default=os.path.join(HERE, "cases.txt"))
+    parser.add_argument("--data", default=os.path.join(HERE, "..", "..", "data"))
+    parser.add_argument("--work", default=None, help="folder for the per-case temp folders")
+    parser.add_argument("--timeout", type=float, default=20.0)
+    parser.add_argument("--memory-mb", type=int, default=4096)
+    parser.add_argument("--filter", default="")
+    parser.add_argument("-v", "--verbose", action="store_true")
+    args = parser.parse_args()
+    args.binary = os.path.abspath(args.binary)
+    if args.work:
+        os.makedirs(args.work, exist_ok=True)
+    places = {
+        "data": os.path.abspath(args.data),
+        "cases": os.path.join(os.path.dirname(os.path.abspath(args.cases)), "files"),
+    }
+    cases = parse_manifest(args.cases)
+    is_root = os.geteuid() == 0
+    counts = {"pass": 0, "fail": 0, "skip": 0, "known": 0}
+    failures = []
+    for case in cases:
+        for name, each in expand_each(case, places):
+            if args.filter and args.filter not in name:
+                continue
+            status, message = run_case(name, case, each, args, places, is_root)
+            if case.known and status == "fail":
+                status, message = "known", f"known bug ({case.known}): {message}"
+            elif case.known and status == "pass":
+                status, message = "fail", f"passes now: remove 'known: {case.known}'"
+            counts[status] += 1
+            if status == "fail":
+                failures.append((name, message))
+                print(f"FAIL {name}: {message}", flush=True)
+            elif status in ("skip", "known"):
+                print(f"{status} {name}: {message}", flush=True)
+            elif args.verbose:
+                print(f"ok   {name}: {message}", flush=True)
+    total = sum(counts.values())
+    print(f"bad inputs: {total} cases from {len(cases)} entries: {counts['pass']} passed, "
+          f"{counts['fail']} failed, {counts['skip']} skipped, {counts['known']} known bugs")
+    return 1 if failures or total == 0 else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
