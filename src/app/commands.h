@@ -88,6 +88,10 @@ struct RenderCommandOptions {
     // Video output (.mp4 .mkv .mov .webm); width, height and fps come from the fields above.
     video::VideoSettings video;
     bool json = false;  // print a machine-readable summary on standard output
+    // A contact sheet (one image) of COLUMNS x ROWS evenly spaced frames, or of the frames at
+    // the output times `at_s` (seconds).
+    std::optional<std::pair<int, int>> contact_sheet;
+    std::vector<double> at_s;
 };
 
 // Renders output frames to a video file (libavcodec) or image files (OpenImageIO), rendering and

@@ -23,8 +23,8 @@ double SecondsSince(Clock::time_point start) {
 
 }  // namespace
 
-core::Expected<PipelineStats> RunFramePipeline(int begin, int end, const RenderFrameFn& render,
-                                               io::FrameSink* sink,
+core::Expected<PipelineStats> RunFramePipeline(int count, const std::function<int(int)>& frame_at,
+                                               const RenderFrameFn& render, io::FrameSink* sink,
                                                const PipelineOptions& options) {
     const auto start = Clock::now();
     const int slot_count = std::max(2, options.slots);
@@ -64,8 +64,9 @@ core::Expected<PipelineStats> RunFramePipeline(int begin, int end, const RenderF
     });
 
     std::optional<core::Error> render_error;
-    const int total = end - begin;
-    for (int k = begin; k < end; ++k) {
+    const int total = count;
+    for (int i = 0; i < count; ++i) {
+        const int k = frame_at(i);
         if (options.interrupted) {
             if (const int signal = options.interrupted()) {
                 render_error =

@@ -41,10 +41,11 @@ struct PipelineStats {
 
 using RenderFrameFn = std::function<core::Expected<void>(int frame, FrameSlot* slot)>;
 
-// Renders frames [begin, end) with `render` and writes them to `sink` in order, then calls
-// sink->Finish(). Stops at the first error from either side (the sink is then not finished, so
-// it leaves no output) and returns it.
-core::Expected<PipelineStats> RunFramePipeline(int begin, int end, const RenderFrameFn& render,
-                                               io::FrameSink* sink, const PipelineOptions& options);
+// Renders `count` frames, the i-th being output frame frame_at(i), with `render` and writes them
+// to `sink` in that order, then calls sink->Finish(). Stops at the first error from either side
+// (the sink is then not finished, so it leaves no output) and returns it.
+core::Expected<PipelineStats> RunFramePipeline(int count, const std::function<int(int)>& frame_at,
+                                               const RenderFrameFn& render, io::FrameSink* sink,
+                                               const PipelineOptions& options);
 
 }  // namespace mocap::app

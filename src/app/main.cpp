@@ -190,6 +190,14 @@ int main(int argc, char** argv) {
                            "Load GLSL from this folder instead of the embedded copies");
     render_cmd->add_flag("-v,--verbose", render.verbose,
                          "Report the GL renderer and version, and the encoder settings");
+    std::string contact_sheet;
+    render_cmd->add_option(
+        "--contact-sheet", contact_sheet,
+        "One image of COLSxROWS evenly spaced frames, captioned with their times");
+    render_cmd
+        ->add_option("--at", render.at_s,
+                     "Contact sheet of the frames at these output times T1,T2,... (s)")
+        ->delimiter(',');
     render_cmd->add_flag("--json", render.json,
                          "Print a JSON summary (frames, seconds, fps per stage, bytes) on stdout");
     render_cmd
@@ -287,6 +295,17 @@ int main(int argc, char** argv) {
                 mocap::math::Vec3(ghost_offset[0], ghost_offset[1], ghost_offset[2]);
         }
         if (render_cmd->count("--distance")) render.camera.distance_m = distance;
+        if (!contact_sheet.empty()) {
+            int columns = 0, rows = 0;
+            char x = 0, extra = 0;
+            if (std::sscanf(contact_sheet.c_str(), "%d%c%d%c", &columns, &x, &rows, &extra) != 3 ||
+                (x != 'x' && x != 'X')) {
+                return Fail(ExitCode::kUsage,
+                            fmt::format("--contact-sheet {} (expected COLSxROWS, e.g. 4x3)",
+                                        contact_sheet));
+            }
+            render.contact_sheet = std::make_pair(columns, rows);
+        }
         if (render_cmd->count("--azimuth")) render.camera.auto_azimuth = false;
         if (eye.size() == 3) render.camera.eye = mocap::math::Vec3(eye[0], eye[1], eye[2]);
         if (target.size() == 3) {

@@ -12,6 +12,7 @@
 #include "app/interrupt.h"
 #include "app/progress.h"
 #include "gl/context.h"
+#include "io/contact_sheet_sink.h"
 #include "io/image_file.h"
 #include "io/image_sequence_sink.h"
 #include "render/renderer.h"
@@ -83,6 +84,61 @@ core::Expected<std::unique_ptr<io::FrameSink>> OpenSink(const RenderCommandOptio
                            fmt::format("directory '{}' does not exist", dir.string()));
     }
     return std::unique_ptr<io::FrameSink>(new io::ImageSequenceSink(std::move(*pattern)));
+}
+
+// A contact sheet of `options.contact_sheet` tiles evenly spaced over `range` (or the output
+// times --at), each captioned with its output frame and times; fills `picks` with the frames.
+core::Expected<std::unique_ptr<io::FrameSink>> OpenContactSheet(const RenderCommandOptions& options,
+                                                                const Stage& stage,
+                                                                const FrameRange& range,
+                                                                std::vector<int>* picks) {
+    int columns = 0, rows = 0;
+    if (!options.at_s.empty()) {
+        for (double t : options.at_s) {
+            const int k = static_cast<int>(std::lround(t * stage.fps()));
+            if (!(t >= 0) || k >= stage.frames()) {
+                return core::Error(core::ErrorKind::kUsage,
+                                   fmt::format("--at {} s is outside the output (0 to {:.3f} s)", t,
+                                               (stage.frames() - 1) / stage.fps()));
+            }
+            picks->push_back(k);
+        }
+        const int n = static_cast<int>(picks->size());
+        columns = options.contact_sheet ? options.contact_sheet->first : std::min(n, 4);
+        rows = options.contact_sheet ? options.contact_sheet->second : (n + columns - 1) / columns;
+        if (columns * rows < n) {
+            return core::Error(
+                core::ErrorKind::kUsage,
+                fmt::format("--at names {} times but the sheet has {} tiles", n, columns * rows));
+        }
+    } else {
+        columns = options.contact_sheet->first;
+        rows = options.contact_sheet->second;
+        const int n = columns * rows;
+        const int span = range.end - 1 - range.begin;
+        for (int i = 0; i < n; ++i) {
+            picks->push_back(
+                range.begin +
+                (n == 1 ? 0 : static_cast<int>(std::lround(double(i) * span / (n - 1)))));
+        }
+    }
+    if (video::IsVideoPath(options.output_path) ||
+        options.output_path.find('%') != std::string::npos ||
+        options.output_path.find('#') != std::string::npos) {
+        return core::Error(core::ErrorKind::kUsage,
+                           fmt::format("output '{}': a contact sheet is one image (expected a "
+                                       "path such as sheet.png)",
+                                       options.output_path));
+    }
+    std::vector<std::string> captions;
+    for (int k : *picks) {
+        captions.push_back(fmt::format("frame {}   {:.2f} s   source {:.3f} s", k, k / stage.fps(),
+                                       stage.SourceTime(0, k)));
+    }
+    auto sheet = io::ContactSheetSink::Create(options.output_path, columns, rows, options.width,
+                                              options.height, std::move(captions));
+    if (!sheet) return sheet.error();
+    return std::unique_ptr<io::FrameSink>(std::move(*sheet));
 }
 
 // The image sky, when --sky names a file (equirectangular panorama) or a folder of six faces.
@@ -223,9 +279,21 @@ core::Expected<void> RunRender(const RenderCommandOptions& options, std::FILE* l
     if (options.still) wanted = FrameRange{*options.still, *options.still + 1};
     auto range = wanted.Resolve(stage->frames());
     if (!range) return range.error();
-    video::ConfigureFfmpegLog(options.verbose);
-    auto sink = OpenSink(options, fps, range->end - range->begin);
+    // The frames to render: the range, or a contact sheet's picks.
+    std::vector<int> picks;
+    core::Expected<std::unique_ptr<io::FrameSink>> sink =
+        core::Error(core::ErrorKind::kInternal, "");
+    if (options.contact_sheet || !options.at_s.empty()) {
+        auto sheet = OpenContactSheet(options, *stage, *range, &picks);
+        if (!sheet) return sheet.error();
+        sink = std::move(*sheet);
+    } else {
+        video::ConfigureFfmpegLog(options.verbose);
+        sink = OpenSink(options, fps, range->end - range->begin);
+    }
     if (!sink) return sink.error();
+    const int count = picks.empty() ? range->end - range->begin : static_cast<int>(picks.size());
+    auto frame_at = [&](int i) { return picks.empty() ? range->begin + i : picks[i]; };
     auto settings = MakeRenderSettings(options, (*sink)->wants_linear());
     if (!settings) return settings.error();
 
@@ -262,7 +330,7 @@ core::Expected<void> RunRender(const RenderCommandOptions& options, std::FILE* l
     PipelineOptions pipeline;
     pipeline.progress = [&](int done, int total) { progress.Update(done, total); };
     pipeline.interrupted = [] { return InterruptGuard::received(); };
-    auto stats = RunFramePipeline(range->begin, range->end, render_frame, sink->get(), pipeline);
+    auto stats = RunFramePipeline(count, frame_at, render_frame, sink->get(), pipeline);
     progress.Finish();
     if (!stats) return stats.error();
     const std::uint64_t bytes = (*sink)->bytes_written();

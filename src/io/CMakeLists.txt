@@ -1,9 +1,10 @@
 mocap_module(io
-    SOURCES image_backend.cpp image_compare.cpp image_file.cpp image_sequence_sink.cpp
+    SOURCES contact_sheet_sink.cpp image_backend.cpp image_compare.cpp image_file.cpp
+            image_sequence_sink.cpp
     DEPS mocap_core fmt::fmt ${CMAKE_DL_LIBS})
 
 # OpenImageIO is reached only through this module, loaded on first use (see image_backend.h).
-add_library(mocap_oiio MODULE oiio/oiio_image_file.cpp oiio/oiio_image_compare.cpp
+add_library(mocap_oiio MODULE oiio/oiio_image_file.cpp oiio/oiio_image_compare.cpp oiio/oiio_label.cpp
                               oiio/oiio_module.cpp)
 target_include_directories(mocap_oiio PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(mocap_oiio PRIVATE mocap_core fmt::fmt PkgConfig::OpenImageIO mocap_warnings)

@@ -30,6 +30,10 @@ struct ImageBackend {
                                              const CompareThresholds& thresholds);
     core::Expected<void> (*write_diff)(const std::string& a, const std::string& b,
                                        const std::string& out, float gain);
+    // Draws `text` (UTF-8) into `image` with its baseline's left end at (x, y) pixels, white
+    // with a dark shadow, `size` pixels high.
+    core::Expected<void> (*draw_label)(core::Image* image, int x, int y, const std::string& text,
+                                       int size);
 };
 
 // Loads the module once (thread-safe) and returns its table; a kInternal error naming the places

@@ -138,6 +138,17 @@ TEST(GoldenImages, DemoScene) {
     CheckGolden("demo_scene", actual);
 }
 
+// A report still: a 3x2 contact sheet of the throw in 2x slow motion, evenly spaced frames
+// captioned with their output frame, output time and source time (DejaVu Sans via OIIO).
+TEST(GoldenImages, ContactSheet) {
+    const std::string actual = ActualPath("contact_sheet");
+    ASSERT_EQ(
+        RunCli("render " + Demo("throw") +
+               " --speed 0.5 --width 192 --height 108 --contact-sheet 3x2 -o '" + actual + "'"),
+        0);
+    CheckGolden("contact_sheet", actual);
+}
+
 INSTANTIATE_TEST_SUITE_P(
     Demo, Golden,
     ::testing::Values(

@@ -16,6 +16,7 @@ mocap_image_backend_v1() {
         &oiio::ReadLinearImage,
         &oiio::CompareImageFiles,
         &oiio::WriteDiffImage,
+        &oiio::DrawLabel,
     };
     return &backend;
 }
