@@ -92,6 +92,8 @@ struct RenderCommandOptions {
     // the output times `at_s` (seconds).
     std::optional<std::pair<int, int>> contact_sheet;
     std::vector<double> at_s;
+    bool side_by_side = false;  // two viewports: the first actor unwarped | the stage
+    bool burn_in = false;       // caption every frame: clip, frame, times, warp
 };
 
 // Renders output frames to a video file (libavcodec) or image files (OpenImageIO), rendering and

@@ -190,6 +190,10 @@ int main(int argc, char** argv) {
                            "Load GLSL from this folder instead of the embedded copies");
     render_cmd->add_flag("-v,--verbose", render.verbose,
                          "Report the GL renderer and version, and the encoder settings");
+    render_cmd->add_flag("--side-by-side", render.side_by_side,
+                         "Two viewports in one frame: the unwarped motion | the warped one");
+    render_cmd->add_flag("--burn-in", render.burn_in,
+                         "Caption every frame: clip, output frame and time, source time, warp");
     std::string contact_sheet;
     render_cmd->add_option(
         "--contact-sheet", contact_sheet,

@@ -2,6 +2,8 @@
 #include <fmt/format.h>
 #include <sys/resource.h>
 
+#include <algorithm>
+#include <cstring>
 #include <filesystem>
 #include <memory>
 
@@ -13,6 +15,7 @@
 #include "app/progress.h"
 #include "gl/context.h"
 #include "io/contact_sheet_sink.h"
+#include "io/image_backend.h"
 #include "io/image_file.h"
 #include "io/image_sequence_sink.h"
 #include "render/renderer.h"
@@ -180,6 +183,83 @@ core::Expected<void> LoadSkyImages(const std::string& sky, render::RenderSetting
                                    sky));
 }
 
+// One viewport: a stage, its renderer and its camera's box.
+struct View {
+    Stage* stage = nullptr;
+    const RenderCommandOptions* options = nullptr;
+    std::unique_ptr<render::Renderer> renderer;
+    scene::Bounds bounds;
+    scene::FrameScene frame;
+    double aspect = 1;
+    core::Image image;  // this view's pixels, when it is one of several
+
+    core::Expected<void> Render(int k, core::Image* rgba, core::FloatImage* linear) {
+        stage->Build(k, &frame);
+        frame.camera = scene::EvaluateRig(options->camera, stage->skeleton(0), stage->clip(0),
+                                          bounds, stage->SourceTime(0, k), aspect);
+        return linear ? renderer->RenderLinear(frame, linear) : renderer->Render(frame, rgba);
+    }
+};
+
+core::Expected<View> MakeView(const RenderCommandOptions& options,
+                              const render::RenderSettings& settings, Stage& stage,
+                              scene::SkyPreset sky) {
+    View view;
+    view.stage = &stage;
+    view.options = &options;
+    auto renderer = render::Renderer::Create(settings);
+    if (!renderer) return renderer.error();
+    view.renderer = std::move(*renderer);
+    // The fit camera frames every actor and every ball's whole flight; the other rigs centre on
+    // the first actor.
+    const bool fit = options.camera.kind == scene::CameraRig::Kind::kFit;
+    view.bounds = fit ? stage.Bounds(true) : scene::ClipBounds(stage.skeleton(0), stage.clip(0));
+    view.aspect = static_cast<double>(settings.width) / settings.height;
+    view.frame.sky = sky;
+    view.frame.floor_center = view.bounds.center();
+    return view;
+}
+
+// `left` and `right` (equal heights) side by side in `out`.
+void JoinSideBySide(const core::Image& left, const core::Image& right, core::Image* out) {
+    const int w = left.width() + right.width(), h = left.height();
+    if (out->width() != w || out->height() != h) *out = core::Image(w, h);
+    for (int y = 0; y < h; ++y) {
+        std::uint8_t* row = out->data() + static_cast<std::size_t>(y) * w * 4;
+        std::memcpy(row, left.data() + static_cast<std::size_t>(y) * left.width() * 4,
+                    static_cast<std::size_t>(left.width()) * 4);
+        std::memcpy(row + static_cast<std::size_t>(left.width()) * 4,
+                    right.data() + static_cast<std::size_t>(y) * right.width() * 4,
+                    static_cast<std::size_t>(right.width()) * 4);
+    }
+}
+
+// --burn-in: a caption at the bottom left (clip, output frame and time, source time, warp);
+// with --side-by-side each half says which it is.
+core::Expected<void> BurnIn(const RenderCommandOptions& options, const Stage& stage,
+                            const Stage* original, int k, const io::ImageBackend& labels,
+                            core::Image* image) {
+    const int size = std::clamp(image->height() / 30, 10, 40);
+    const int margin = size / 2;
+    const int half = original ? image->width() / 2 : 0;
+    if (original) {
+        if (auto ok = labels.draw_label(image, margin, margin + size, "original", size); !ok) {
+            return ok;
+        }
+        if (auto ok = labels.draw_label(image, half + margin, margin + size,
+                                        "warped: " + stage.warp_description(0), size);
+            !ok) {
+            return ok;
+        }
+    }
+    if (!options.burn_in) return {};
+    const std::string clip = std::filesystem::path(options.amc_path).filename().string();
+    const std::string text =
+        fmt::format("{}   frame {}   {:.3f} s   source {:.3f} s   {}", clip, k, k / stage.fps(),
+                    stage.SourceTime(0, k), stage.warp_description(0));
+    return labels.draw_label(image, half + margin, image->height() - margin, text, size);
+}
+
 // The stage's actors: the first from the command line (or the scene file's first actor), the
 // scene file's others, and the ghost.
 std::vector<ActorOptions> StageActors(const RenderCommandOptions& options) {
@@ -272,12 +352,25 @@ core::Expected<void> RunRender(const RenderCommandOptions& options, std::FILE* l
     if (!sky) return sky.error();
     auto stage = Stage::Load(StageActors(options), 30.0);
     if (!stage) return stage.error();
-    const anim::Skeleton& skeleton = stage->skeleton(0);
-    const anim::Clip& clip = stage->clip(0);
+    // --side-by-side: the first actor unwarped on the left, the stage on the right.
+    std::optional<Stage> original;
+    if (options.side_by_side) {
+        if (options.width % 2 != 0) {
+            return core::Error(
+                core::ErrorKind::kUsage,
+                fmt::format("--side-by-side needs an even --width (got {})", options.width));
+        }
+        std::vector<ActorOptions> left = {StageActors(options).front()};
+        left[0].unwarped = true;
+        auto loaded = Stage::Load(std::move(left), stage->fps());
+        if (!loaded) return loaded.error();
+        original = std::move(*loaded);
+    }
     const double fps = stage->fps();
+    const int total_frames = std::max(stage->frames(), original ? original->frames() : 0);
     FrameRange wanted = options.frames;
     if (options.still) wanted = FrameRange{*options.still, *options.still + 1};
-    auto range = wanted.Resolve(stage->frames());
+    auto range = wanted.Resolve(total_frames);
     if (!range) return range.error();
     // The frames to render: the range, or a contact sheet's picks.
     std::vector<int> picks;
@@ -294,8 +387,14 @@ core::Expected<void> RunRender(const RenderCommandOptions& options, std::FILE* l
     if (!sink) return sink.error();
     const int count = picks.empty() ? range->end - range->begin : static_cast<int>(picks.size());
     auto frame_at = [&](int i) { return picks.empty() ? range->begin + i : picks[i]; };
-    auto settings = MakeRenderSettings(options, (*sink)->wants_linear());
+    const bool linear = (*sink)->wants_linear();
+    if (linear && (options.side_by_side || options.burn_in)) {
+        return core::Error(core::ErrorKind::kUsage,
+                           "--side-by-side and --burn-in need an 8-bit output (not .exr)");
+    }
+    auto settings = MakeRenderSettings(options, linear);
     if (!settings) return settings.error();
+    if (original) settings->width /= 2;
 
     auto context = gl::Context::Create({*backend, 4, 5});
     if (!context) return context.error();
@@ -304,24 +403,35 @@ core::Expected<void> RunRender(const RenderCommandOptions& options, std::FILE* l
                    (*context)->renderer(), (*context)->version());
         fmt::print(log, "{}\n", (*sink)->Describe());
     }
-    auto renderer = render::Renderer::Create(*settings);
-    if (!renderer) return renderer.error();
-
-    // The fit camera frames every actor and every ball's whole flight; the other rigs centre on
-    // the first actor.
-    const bool fit = options.camera.kind == scene::CameraRig::Kind::kFit;
-    const scene::Bounds bounds = fit ? stage->Bounds(true) : scene::ClipBounds(skeleton, clip);
-    const double aspect = static_cast<double>(options.width) / options.height;
-    scene::FrameScene frame;
-    frame.sky = *sky;
-    frame.floor_center = bounds.center();
-    const bool linear = (*sink)->wants_linear();
+    // One view per viewport, each with its own renderer (its background cache and dirty
+    // rectangles are per view) sharing the context.
+    std::vector<View> views;
+    for (Stage* s : {original ? &*original : nullptr, &*stage}) {
+        if (!s) continue;
+        auto view = MakeView(options, *settings, *s, *sky);
+        if (!view) return view.error();
+        views.push_back(std::move(*view));
+    }
+    const io::ImageBackend* labels = nullptr;
+    if (options.burn_in || original) {
+        auto images = io::GetImageBackend();
+        if (!images) return images.error();
+        labels = *images;
+    }
     auto render_frame = [&](int k, FrameSlot* slot) -> core::Expected<void> {
-        stage->Build(k, &frame);
-        frame.camera = scene::EvaluateRig(options.camera, skeleton, clip, bounds,
-                                          stage->SourceTime(0, k), aspect);
-        return linear ? (*renderer)->RenderLinear(frame, &slot->linear)
-                      : (*renderer)->Render(frame, &slot->rgba);
+        if (linear) return views[0].Render(k, nullptr, &slot->linear);
+        if (views.size() == 1) {
+            if (auto ok = views[0].Render(k, &slot->rgba, nullptr); !ok) return ok;
+        } else {
+            for (View& v : views) {
+                if (auto ok = v.Render(k, &v.image, nullptr); !ok) return ok;
+            }
+            JoinSideBySide(views[0].image, views[1].image, &slot->rgba);
+        }
+        if (labels)
+            return BurnIn(options, *stage, original ? &*original : nullptr, k, *labels,
+                          &slot->rgba);
+        return {};
     };
 
     if (log) stage->PrintBallReleases(log);

@@ -55,6 +55,11 @@ core::Expected<Stage> Stage::Load(std::vector<ActorOptions> actors, double defau
     return stage;
 }
 
+const std::string& Stage::warp_description(int i) const {
+    static const std::string kUnwarped = "unwarped";
+    return actors_[i].options.unwarped ? kUnwarped : actors_[i].warp.description;
+}
+
 double Stage::SourceTime(int i, int k) const {
     const Actor& a = actors_[i];
     const double t = k / fps_;

@@ -59,6 +59,8 @@ class Stage {
     const anim::Clip& clip(int i) const { return *actors_[i].loaded.clip; }
     const ActorOptions& options(int i) const { return actors_[i].options; }
     const std::optional<sim::BallFlight>& ball(int i) const { return actors_[i].ball; }
+    // Actor i's warp, described ("speed 0.25", "none"; "unwarped" for a ghost).
+    const std::string& warp_description(int i) const;
     // Actor i's source time at output frame k.
     double SourceTime(int i, int k) const;
 

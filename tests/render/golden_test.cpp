@@ -149,6 +149,18 @@ TEST(GoldenImages, ContactSheet) {
     CheckGolden("contact_sheet", actual);
 }
 
+// Original against warped in two viewports, with the burn-in caption: 4x slow motion, output
+// frame 240 (source 2.0 s: the warped ball just thrown; the original already finished).
+TEST(GoldenImages, SideBySideWithBurnIn) {
+    const std::string actual = ActualPath("side_by_side_burn_in");
+    ASSERT_EQ(RunCli("render " + Demo("throw") +
+                     " --speed 0.25 --side-by-side --burn-in --frame 240 --width 640 --height 180 "
+                     "-o '" +
+                     actual + "'"),
+              0);
+    CheckGolden("side_by_side_burn_in", actual);
+}
+
 INSTANTIATE_TEST_SUITE_P(
     Demo, Golden,
     ::testing::Values(
