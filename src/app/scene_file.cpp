@@ -496,6 +496,29 @@ core::Expected<void> ParseSceneText(std::string_view text, std::string path,
         MOCAP_TRY(r.ReadInRange("gop", "--gop", 0, 100000, &o->video.gop_frames));
         MOCAP_TRY(r.Read("lossless", "--lossless", &o->video.lossless));
         MOCAP_TRY(r.ReadInRange("encoder_threads", "--encoder-threads", 0, 64, &o->video.threads));
+        MOCAP_TRY(r.Read("side_by_side", "--side-by-side", &o->side_by_side));
+        MOCAP_TRY(r.Read("burn_in", "--burn-in", &o->burn_in));
+        std::string sheet;
+        MOCAP_TRY(r.Read("contact_sheet", "--contact-sheet", &sheet));
+        if (!sheet.empty()) {
+            int columns = 0, rows = 0;
+            char x = 0, extra = 0;
+            if (std::sscanf(sheet.c_str(), "%d%c%d%c", &columns, &x, &rows, &extra) != 3 ||
+                (x != 'x' && x != 'X')) {
+                return r.Wrong(*r.Node("contact_sheet"), "contact_sheet", "\"COLSxROWS\"");
+            }
+            o->contact_sheet = std::make_pair(columns, rows);
+        }
+        if (const toml::node* at = r.Node("at"); at && !given("--at")) {
+            const toml::array* times = at->as_array();
+            if (!times) return r.Wrong(*at, "at", "an array of output times in seconds");
+            o->at_s.clear();
+            for (const toml::node& t : *times) {
+                auto v = t.value<double>();
+                if (!v || !std::isfinite(*v)) return r.Wrong(t, "at", "numbers (seconds)");
+                o->at_s.push_back(*v);
+            }
+        }
         if (r.Node("fps") && !given("--fps")) {
             double fps = 0;
             MOCAP_TRY(r.ReadInRange("fps", "--fps", 1e-3, 1e5, &fps));

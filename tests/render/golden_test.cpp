@@ -296,15 +296,21 @@ TEST(SceneFile, EqualsTheFlagsAndFlagsOverrideIt) {
     EXPECT_EQ(Slurp(dir + "/overridden.png"), Slurp(dir + "/frame61.png"));
 }
 
-// The example scene shipped in data/scenes renders (flags override its output).
-TEST(SceneFile, ShippedExampleRenders) {
-    const std::string dir = testing::ScratchDir("scene_file_example");
-    ASSERT_EQ(RunCli("render '" + testing::DataDir() +
-                     "/scenes/throw_slowmo.toml' --width 160 "
-                     "--height 90 --frame 221 -o '" +
-                     dir + "/release.png'"),
-              0);
-    EXPECT_TRUE(fs::exists(dir + "/release.png"));
+// Every example scene shipped in data/scenes renders (flags override its output).
+TEST(SceneFile, ShippedExamplesRender) {
+    const std::string dir = testing::ScratchDir("scene_file_examples");
+    int scenes = 0;
+    for (const auto& entry : fs::directory_iterator(testing::DataDir() + "/scenes")) {
+        if (entry.path().extension() != ".toml") continue;
+        ++scenes;
+        const std::string out = dir + "/" + entry.path().stem().string() + ".png";
+        EXPECT_EQ(RunCli("render '" + entry.path().string() +
+                         "' --width 160 --height 90 --frame 0 -o '" + out + "'"),
+                  0)
+            << entry.path();
+        EXPECT_TRUE(fs::exists(out)) << entry.path();
+    }
+    EXPECT_GE(scenes, 4);
 }
 
 TEST(SceneFile, ErrorsNameTheLine) {
