@@ -14,6 +14,7 @@
 #include <optional>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace mocap::testing {
 
@@ -49,6 +50,17 @@ inline std::string Slurp(const std::string& path) {
     std::stringstream ss;
     ss << in.rdbuf();
     return ss.str();
+}
+
+// The temporary files (".NAME.tmp-...", see core/file_io.h) left in `dir`.
+inline std::vector<std::string> TempFilesIn(const std::string& dir) {
+    std::vector<std::string> found;
+    for (const auto& e : std::filesystem::directory_iterator(dir)) {
+        if (e.path().filename().string().find(".tmp-") != std::string::npos) {
+            found.push_back(e.path().string());
+        }
+    }
+    return found;
 }
 
 struct RunResult {

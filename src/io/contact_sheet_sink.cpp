@@ -16,20 +16,21 @@ core::Expected<std::unique_ptr<ContactSheetSink>> ContactSheetSink::Create(
     std::string path, int columns, int rows, int tile_width, int tile_height,
     std::vector<std::string> captions) {
     if (columns < 1 || rows < 1 || columns > 64 || rows > 64) {
-        return core::Error(core::ErrorKind::kUsage,
-                           fmt::format("--contact-sheet {}x{} (expected 1..64 columns and rows)",
-                                       columns, rows));
+        return core::Error(
+            core::ErrorKind::kUsage,
+            fmt::format("--contact-sheet {}x{} (expected 1..64 columns and rows)", columns, rows));
     }
     std::unique_ptr<ContactSheetSink> sink(new ContactSheetSink);
     sink->gap_ = std::max(2, tile_width / 160);
-    const long long width = static_cast<long long>(columns) * tile_width + (columns + 1) * sink->gap_;
+    const long long width =
+        static_cast<long long>(columns) * tile_width + (columns + 1) * sink->gap_;
     const long long height = static_cast<long long>(rows) * tile_height + (rows + 1) * sink->gap_;
     if (width > kMaxSheetSide || height > kMaxSheetSide) {
-        return core::Error(core::ErrorKind::kUsage,
-                           fmt::format("a {}x{} contact sheet of {}x{} frames is {}x{} pixels "
-                                       "(expected at most {} per side; lower --width/--height)",
-                                       columns, rows, tile_width, tile_height, width, height,
-                                       kMaxSheetSide));
+        return core::Error(
+            core::ErrorKind::kUsage,
+            fmt::format("a {}x{} contact sheet of {}x{} frames is {}x{} pixels "
+                        "(expected at most {} per side; lower --width/--height)",
+                        columns, rows, tile_width, tile_height, width, height, kMaxSheetSide));
     }
     sink->path_ = std::move(path);
     sink->columns_ = columns;

@@ -38,21 +38,6 @@ std::string Throw(int width = 320) {
     return s;
 }
 
-bool SameRgb(const core::Image& a, const core::Image& b) {
-    if (a.width() != b.width() || a.height() != b.height()) return false;
-    for (std::size_t i = 0; i < a.size_bytes(); ++i) {
-        if (i % 4 != 3 && a.data()[i] != b.data()[i]) return false;
-    }
-    return true;
-}
-
-bool HasTempFiles(const std::string& dir) {
-    for (const auto& e : fs::directory_iterator(dir)) {
-        if (e.path().filename().string().find(".tmp-") != std::string::npos) return true;
-    }
-    return false;
-}
-
 core::Image Still(const std::string& dir, int frame) {
     const std::string png = dir + "/still_" + std::to_string(frame) + ".png";
     EXPECT_EQ(RunCli(Throw() + " -q --frame " + std::to_string(frame) + " -o '" + png + "'", dir)
@@ -70,7 +55,8 @@ TEST(VideoRender, LosslessFramesAreTheRenderedStills) {
     const auto v = DecodeVideo(dir + "/clip.mkv");
     ASSERT_EQ(v.error, "");
     ASSERT_EQ(v.frames.size(), 12u);
-    for (int k : {0, 5, 11}) EXPECT_TRUE(SameRgb(v.frames[k], Still(dir, k))) << "frame " << k;
+    for (int k : {0, 5, 11})
+        EXPECT_TRUE(testing::SameRgb(v.frames[k], Still(dir, k))) << "frame " << k;
 }
 
 TEST(VideoRender, H264MatchesTheRequestAndTheStills) {
@@ -83,11 +69,7 @@ TEST(VideoRender, H264MatchesTheRequestAndTheStills) {
     EXPECT_EQ(v.codec, "h264");
     EXPECT_EQ(v.width, 320);
     EXPECT_EQ(v.height, 180);
-    EXPECT_EQ(v.pixel_format, "yuv420p");
-    EXPECT_EQ(v.matrix, "bt709");
-    EXPECT_EQ(v.primaries, "bt709");
-    EXPECT_EQ(v.transfer, "bt709");
-    EXPECT_EQ(v.range, "tv");
+    EXPECT_TRUE(testing::IsBt709Yuv420pLimited(v));
     ASSERT_EQ(v.frames.size(), 60u);
     EXPECT_NEAR(v.duration_s, 2.0, 1e-6);
     for (int k = 0; k < 60; ++k) ASSERT_NEAR(v.pts_s[k], k / 30.0, 1e-9) << "frame " << k;
@@ -120,7 +102,7 @@ TEST(VideoRender, PartsJoinedWithConcatEqualTheFullRender) {
     ASSERT_EQ(full.frames.size(), 135u);
     ASSERT_EQ(v.frames.size(), full.frames.size());
     for (std::size_t k = 0; k < v.frames.size(); ++k) {
-        ASSERT_TRUE(SameRgb(v.frames[k], full.frames[k])) << "frame " << k;
+        ASSERT_TRUE(testing::SameRgb(v.frames[k], full.frames[k])) << "frame " << k;
         ASSERT_NEAR(v.pts_s[k], full.pts_s[k], 1e-9) << "frame " << k;
     }
 }
@@ -161,7 +143,7 @@ TEST(VideoRender, FullDiskFailsCleanlyAndKeepsThePriorFile) {
     EXPECT_NE(r.err.find("File too large"), std::string::npos) << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
     EXPECT_EQ(Slurp(dir + "/clip.mkv"), "previous");
-    EXPECT_FALSE(HasTempFiles(dir));
+    EXPECT_TRUE(testing::TempFilesIn(dir).empty());
 }
 
 TEST(VideoRender, InterruptStopsQuicklyLeavesNothingAndKeepsThePriorFile) {
@@ -181,11 +163,11 @@ TEST(VideoRender, InterruptStopsQuicklyLeavesNothingAndKeepsThePriorFile) {
     ASSERT_EQ(posix_spawn(&pid, MOCAP_BINARY, nullptr, nullptr, argv.data(), environ), 0);
     // Wait until it is encoding (its temporary file exists), then a little more.
     const auto start = std::chrono::steady_clock::now();
-    while (!HasTempFiles(dir) &&
+    while (testing::TempFilesIn(dir).empty() &&
            std::chrono::steady_clock::now() - start < std::chrono::seconds(20)) {
         std::this_thread::sleep_for(std::chrono::milliseconds(20));
     }
-    ASSERT_TRUE(HasTempFiles(dir));
+    ASSERT_FALSE(testing::TempFilesIn(dir).empty());
     std::this_thread::sleep_for(std::chrono::milliseconds(500));
     const auto signalled = std::chrono::steady_clock::now();
     ASSERT_EQ(kill(pid, SIGINT), 0);
@@ -197,7 +179,7 @@ TEST(VideoRender, InterruptStopsQuicklyLeavesNothingAndKeepsThePriorFile) {
     EXPECT_EQ(WEXITSTATUS(status), 130);
     EXPECT_LT(stop_s, 2.0);  // a frame or two, plus tearing down the encoder
     EXPECT_EQ(Slurp(out), "previous");
-    EXPECT_FALSE(HasTempFiles(dir));
+    EXPECT_TRUE(testing::TempFilesIn(dir).empty());
 }
 
 }  // namespace

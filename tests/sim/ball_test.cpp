@@ -35,6 +35,12 @@ Vec3 BallAt(const Loaded& c, const BallFlight& ball, double s) {
     return ball.Position(s, world);
 }
 
+// The demo's throw (data/), released by the generator at source frame 221.
+Loaded DemoThrow() {
+    return anim::testing::LoadFiles(testing::DataDir() + "/skeleton.asf",
+                                    testing::DataDir() + "/throw.amc");
+}
+
 BallFlight Flight(const Loaded& c, BallParams params) {
     auto ball = BallFlight::Create(c.skeleton, c.clip, params);
     EXPECT_TRUE(ball) << ball.error().ToString();
@@ -54,8 +60,7 @@ TEST(Ball, AutomaticReleaseFindsTheHandMarkedFrameOfTheReferenceThrow) {
 }
 
 TEST(Ball, AutomaticReleaseFindsTheDemoThrowsRelease) {
-    const Loaded c = anim::testing::LoadFiles(testing::DataDir() + "/skeleton.asf",
-                                              testing::DataDir() + "/throw.amc");
+    const Loaded c = DemoThrow();
     const BallFlight ball = Flight(c, {});
     ASSERT_TRUE(ball.release());
     EXPECT_NEAR(ball.release()->source_s * c.clip.fps(), 221, 2.0);  // data/generator
@@ -127,8 +132,7 @@ TEST(Ball, FlightIsTheSameInEveryWarpAndFollowsTheParabola) {
 }
 
 TEST(Ball, IsHeldAtTheBoneMiddleUntilTheReleaseThenLeavesWithTheHandsVelocity) {
-    const Loaded c = anim::testing::LoadFiles(testing::DataDir() + "/skeleton.asf",
-                                              testing::DataDir() + "/throw.amc");
+    const Loaded c = DemoThrow();
     BallParams params;
     params.release_s = 221 / c.clip.fps();
     const BallFlight ball = Flight(c, params);
@@ -150,8 +154,7 @@ TEST(Ball, IsHeldAtTheBoneMiddleUntilTheReleaseThenLeavesWithTheHandsVelocity) {
 }
 
 TEST(Ball, LandsAndRestsOnTheFloorAndBouncesLower) {
-    const Loaded c = anim::testing::LoadFiles(testing::DataDir() + "/skeleton.asf",
-                                              testing::DataDir() + "/throw.amc");
+    const Loaded c = DemoThrow();
     BallParams params;
     params.release_s = 221 / c.clip.fps();
     const BallFlight dead = Flight(c, params);
@@ -178,8 +181,7 @@ TEST(Ball, LandsAndRestsOnTheFloorAndBouncesLower) {
 }
 
 TEST(Ball, AMissingBoneNamesTheHandBones) {
-    const Loaded c = anim::testing::LoadFiles(testing::DataDir() + "/skeleton.asf",
-                                              testing::DataDir() + "/throw.amc");
+    const Loaded c = DemoThrow();
     BallParams params;
     params.bone = "rpaw";
     auto ball = BallFlight::Create(c.skeleton, c.clip, params);
@@ -191,8 +193,7 @@ TEST(Ball, AMissingBoneNamesTheHandBones) {
 }
 
 TEST(Ball, NeverReleasedStaysInTheHand) {
-    const Loaded c = anim::testing::LoadFiles(testing::DataDir() + "/skeleton.asf",
-                                              testing::DataDir() + "/throw.amc");
+    const Loaded c = DemoThrow();
     BallParams params;
     params.never_release = true;
     const BallFlight ball = Flight(c, params);

@@ -101,6 +101,24 @@ DecodedVideo DecodeVideo(const std::string& path, bool keep_frames) {
     return v;
 }
 
+::testing::AssertionResult IsBt709Yuv420pLimited(const DecodedVideo& v) {
+    if (v.pixel_format == "yuv420p" && v.primaries == "bt709" && v.transfer == "bt709" &&
+        v.matrix == "bt709" && v.range == "tv") {
+        return ::testing::AssertionSuccess();
+    }
+    return ::testing::AssertionFailure()
+           << v.pixel_format << " primaries " << v.primaries << ", transfer " << v.transfer
+           << ", matrix " << v.matrix << ", range " << v.range;
+}
+
+bool SameRgb(const core::Image& a, const core::Image& b) {
+    if (a.width() != b.width() || a.height() != b.height()) return false;
+    for (std::size_t i = 0; i < a.size_bytes(); ++i) {
+        if (i % 4 != 3 && a.data()[i] != b.data()[i]) return false;
+    }
+    return true;
+}
+
 double Psnr(const core::Image& a, const core::Image& b) {
     double sum = 0;
     std::size_t n = 0;

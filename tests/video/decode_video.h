@@ -6,6 +6,8 @@
 // with the matrix the stream is tagged with).
 #pragma once
 
+#include <gtest/gtest.h>
+
 #include <string>
 #include <vector>
 
@@ -28,6 +30,12 @@ struct DecodedVideo {
 };
 
 DecodedVideo DecodeVideo(const std::string& path, bool keep_frames = true);
+
+// Passes when the stream is yuv420p tagged BT.709 (primaries, transfer, matrix), limited range.
+::testing::AssertionResult IsBt709Yuv420pLimited(const DecodedVideo& v);
+
+// True when the two images have the same size and the same RGB bytes (alpha ignored).
+bool SameRgb(const core::Image& a, const core::Image& b);
 
 // Peak signal-to-noise ratio (dB) over the RGB channels of two equally sized images.
 double Psnr(const core::Image& a, const core::Image& b);

@@ -63,24 +63,6 @@ VideoSettings Small(bool lossless = false) {
     return s;
 }
 
-bool SameRgb(const core::Image& a, const core::Image& b) {
-    if (a.width() != b.width() || a.height() != b.height()) return false;
-    for (std::size_t i = 0; i < a.size_bytes(); ++i) {
-        if (i % 4 != 3 && a.data()[i] != b.data()[i]) return false;
-    }
-    return true;
-}
-
-std::vector<std::string> LeftoverTemps(const std::string& dir) {
-    std::vector<std::string> found;
-    for (const auto& e : fs::directory_iterator(dir)) {
-        if (e.path().filename().string().find(".tmp-") != std::string::npos) {
-            found.push_back(e.path().string());
-        }
-    }
-    return found;
-}
-
 TEST(VideoSink, H264Mp4IsTaggedTimedAndCloseToTheFrames) {
     ConfigureFfmpegLog(false);
     const std::string dir = ScratchDir("video_h264");
@@ -91,11 +73,7 @@ TEST(VideoSink, H264Mp4IsTaggedTimedAndCloseToTheFrames) {
     EXPECT_EQ(v.codec, "h264");
     EXPECT_EQ(v.width, 160);
     EXPECT_EQ(v.height, 96);
-    EXPECT_EQ(v.pixel_format, "yuv420p");
-    EXPECT_EQ(v.primaries, "bt709");
-    EXPECT_EQ(v.transfer, "bt709");
-    EXPECT_EQ(v.matrix, "bt709");
-    EXPECT_EQ(v.range, "tv");
+    EXPECT_TRUE(testing::IsBt709Yuv420pLimited(v));
     EXPECT_DOUBLE_EQ(v.frame_rate, 30.0);
     ASSERT_EQ(v.frames.size(), 30u);
     EXPECT_NEAR(v.duration_s, 1.0, 1e-6);
@@ -122,7 +100,7 @@ TEST(VideoSink, LosslessMkvDecodesToTheExactFrames) {
     EXPECT_EQ(v.matrix, "gbr");  // RGB, no matrix
     ASSERT_EQ(v.frames.size(), 12u);
     for (int k = 0; k < 12; ++k) {
-        EXPECT_TRUE(SameRgb(v.frames[k], TestFrame(k, 161, 96))) << "frame " << k;
+        EXPECT_TRUE(testing::SameRgb(v.frames[k], TestFrame(k, 161, 96))) << "frame " << k;
         EXPECT_TRUE(v.key_frame[k]);
     }
 }
@@ -134,9 +112,7 @@ TEST(VideoSink, Vp9WebmIsTagged) {
     const auto v = DecodeVideo(path);
     ASSERT_EQ(v.error, "");
     EXPECT_EQ(v.codec, "vp9");
-    EXPECT_EQ(v.pixel_format, "yuv420p");
-    EXPECT_EQ(v.matrix, "bt709");
-    EXPECT_EQ(v.range, "tv");
+    EXPECT_TRUE(testing::IsBt709Yuv420pLimited(v));
     ASSERT_EQ(v.frames.size(), 10u);
     EXPECT_GT(testing::Psnr(v.frames[5], TestFrame(5, 160, 96)), 30.0);
 }
@@ -188,10 +164,10 @@ TEST(VideoSink, UnfinishedVideoLeavesNothingAndKeepsThePriorFile) {
         io::Frame frame;
         frame.rgba = image.view();
         ASSERT_TRUE((*sink)->Write(frame));
-        EXPECT_EQ(LeftoverTemps(dir).size(), 1u);
+        EXPECT_EQ(testing::TempFilesIn(dir).size(), 1u);
     }  // destroyed without Finish(): as on an error or an interrupt
     EXPECT_EQ(testing::Slurp(path), "previous");
-    EXPECT_TRUE(LeftoverTemps(dir).empty());
+    EXPECT_TRUE(testing::TempFilesIn(dir).empty());
 }
 
 TEST(VideoSink, DiskFullIsAnErrorWithNoPartialFile) {
@@ -215,7 +191,7 @@ TEST(VideoSink, DiskFullIsAnErrorWithNoPartialFile) {
     EXPECT_NE(written.error().message().find("too large"), std::string::npos)
         << written.error().ToString();
     EXPECT_EQ(testing::Slurp(path), "previous");
-    EXPECT_TRUE(LeftoverTemps(dir).empty());
+    EXPECT_TRUE(testing::TempFilesIn(dir).empty());
 }
 
 TEST(Concat, LosslessPartsJoinToTheFullVideo) {
@@ -233,7 +209,7 @@ TEST(Concat, LosslessPartsJoinToTheFullVideo) {
     const auto v = DecodeVideo(dir + "/joined.mkv");
     ASSERT_EQ(v.frames.size(), 25u);
     for (int k = 0; k < 25; ++k) {
-        EXPECT_TRUE(SameRgb(v.frames[k], full.frames[k])) << "frame " << k;
+        EXPECT_TRUE(testing::SameRgb(v.frames[k], full.frames[k])) << "frame " << k;
         EXPECT_NEAR(v.pts_s[k], full.pts_s[k], 1e-9) << "frame " << k;
     }
     EXPECT_NEAR(v.duration_s, full.duration_s, 1e-3);
@@ -270,7 +246,7 @@ TEST(Concat, MismatchedPartsAreRefusedNamingThePart) {
     EXPECT_NE(r.error().ToString().find("b.mp4"), std::string::npos);
     EXPECT_NE(r.error().ToString().find("128x96"), std::string::npos);
     EXPECT_FALSE(fs::exists(dir + "/joined.mp4"));
-    EXPECT_TRUE(LeftoverTemps(dir).empty());
+    EXPECT_TRUE(testing::TempFilesIn(dir).empty());
     // The output may not be one of the parts.
     r = ConcatVideos(parts, dir + "/a.mp4");
     ASSERT_FALSE(r);

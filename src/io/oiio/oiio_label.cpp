@@ -30,8 +30,7 @@ core::Expected<void> DrawLabel(core::Image* image, int x, int y, const std::stri
     const float shadow[4] = {0.0f, 0.0f, 0.0f, 1.0f};
     const float white[4] = {1.0f, 1.0f, 1.0f, 1.0f};
     const int offset = std::max(1, size / 14);
-    if (!OIIO::ImageBufAlgo::render_text(buf, x + offset, y + offset, text, size, kFont,
-                                         shadow) ||
+    if (!OIIO::ImageBufAlgo::render_text(buf, x + offset, y + offset, text, size, kFont, shadow) ||
         !OIIO::ImageBufAlgo::render_text(buf, x, y, text, size, kFont, white)) {
         return core::Error(core::ErrorKind::kInternal,
                            fmt::format("cannot draw the label '{}': {}", text, buf.geterror()));
