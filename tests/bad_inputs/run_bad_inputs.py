@@ -304,7 +304,10 @@ def run_case(name, case, each, args, places_base, is_root):
             gen = GENERATORS.get(words[0])
             if gen is None:
                 return "fail", f"unknown setup step {words[0]!r}"
-            gen(*words[1:])
+            try:
+                gen(*words[1:])
+            except (TypeError, ValueError, OSError) as e:
+                return "fail", f"setup step {step!r} failed (quote text with spaces): {e}"
         keep = [substitute(p, places, each) for p in case.keep]
         absent = [substitute(p, places, each) for p in case.absent]
         before = {p: digest(p) for p in keep}
