@@ -3,6 +3,7 @@
 
 #include <fmt/format.h>
 
+#include "app/cli_checks.h"
 #include "app/warp_options.h"
 
 namespace mocap::app {
@@ -15,15 +16,18 @@ void AddBallFlags(CLI::App* cmd, BallOptions* ball, std::vector<double>* offset)
         ->delimiter(',')
         ->expected(3);
     cmd->add_option("--ball-radius", ball->params.radius_m, "Ball radius in metres")
+        ->check(mocap::app::Finite())
         ->capture_default_str();
     cmd->add_option("--release", ball->release,
                     "Release at a source time: seconds (2.1) or source frames (252f); auto "
                     "finds it from the hand's motion, never keeps the ball held")
         ->capture_default_str();
     cmd->add_option("--gravity", ball->params.gravity, "Gravity in m/s^2 after the release")
+        ->check(mocap::app::Finite())
         ->capture_default_str();
     cmd->add_option("--bounce", ball->params.restitution,
                     "Floor bounce restitution 0..<1 (0: the ball stops where it lands)")
+        ->check(mocap::app::Finite())
         ->capture_default_str();
 }
 

@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <string>
 
+#include "app/cli_checks.h"
 #include "app/commands.h"
 #include "app/exit_code.h"
 #include "app/scene_file.h"
@@ -28,9 +29,11 @@ void AddLoadOptions(CLI::App* cmd, mocap::app::LoadOptions* load, double* scale)
     cmd->add_option("--scale", *scale,
                     "World units (metres) per file length unit; default 0.0254/L from the ASF's "
                     "':units length L' (--scale 1 keeps raw file units)")
+        ->check(mocap::app::Finite())
         ->check(CLI::PositiveNumber);
     cmd->add_option("--source-fps", load->source_fps,
                     "Frame rate of the AMC (the format stores none; CMU captures at 120)")
+        ->check(mocap::app::Finite())
         ->check(CLI::Range(1e-3, 1e5))
         ->capture_default_str();
     cmd->add_flag("-q,--quiet", load->quiet, "Do not print warnings");
@@ -38,7 +41,25 @@ void AddLoadOptions(CLI::App* cmd, mocap::app::LoadOptions* load, double* scale)
 
 }  // namespace
 
+namespace {
+int Run(int argc, char** argv);
+}  // namespace
+
+// Anything thrown past the subcommands (out of memory, a library's exception) is still one line
+// and a documented exit code, never an abort.
 int main(int argc, char** argv) {
+    try {
+        return Run(argc, argv);
+    } catch (const std::bad_alloc&) {
+        return Fail(ExitCode::kInternal, "out of memory");
+    } catch (const std::exception& e) {
+        return Fail(ExitCode::kInternal, fmt::format("unexpected failure: {}", e.what()));
+    }
+}
+
+namespace {
+
+int Run(int argc, char** argv) {
     CLI::App app{"mocap-render: headless renderer and toolkit for Acclaim ASF/AMC motion capture",
                  "mocap-render"};
     app.set_version_flag("--version", "mocap-render 0.1.0");
@@ -144,6 +165,7 @@ int main(int argc, char** argv) {
     render_cmd->add_option("--floor", render.floor_image,
                            "Floor texture image (png jpg tif), tiled; default a checker");
     render_cmd->add_option("--floor-tile", render.floor_tile_m, "Floor texture repeat in metres")
+        ->check(mocap::app::Finite())
         ->capture_default_str();
     render_cmd->add_option("--camera", camera_kind, "Camera rig: fit, orbit, follow or lookat")
         ->check(CLI::IsMember({"fit", "orbit", "follow", "lookat"}))
@@ -151,16 +173,20 @@ int main(int argc, char** argv) {
     render_cmd
         ->add_option("--azimuth", render.camera.azimuth_deg,
                      "Camera azimuth in degrees from +z (where the actor faces) toward +x")
+        ->check(mocap::app::Finite())
         ->capture_default_str();
     render_cmd
         ->add_option("--elevation", render.camera.elevation_deg,
                      "Camera elevation in degrees above the floor")
+        ->check(mocap::app::Finite())
         ->capture_default_str();
     render_cmd->add_option("--fov", render.camera.fov_y_deg, "Vertical field of view in degrees")
+        ->check(mocap::app::Finite())
         ->check(CLI::Range(5.0, 120.0))
         ->capture_default_str();
     double distance = 0;
     render_cmd->add_option("--distance", distance, "Camera distance in metres (orbit, follow)")
+        ->check(mocap::app::Finite())
         ->check(CLI::PositiveNumber);
     std::vector<double> eye, target;
     render_cmd->add_option("--eye", eye, "Camera position X,Y,Z in metres (lookat)")
@@ -362,3 +388,5 @@ int main(int argc, char** argv) {
     }
     return static_cast<int>(ExitCode::kOk);
 }
+
+}  // namespace

@@ -13,6 +13,7 @@
 #include "app/frame_pipeline.h"
 #include "app/interrupt.h"
 #include "app/progress.h"
+#include "core/file_io.h"
 #include "gl/context.h"
 #include "io/contact_sheet_sink.h"
 #include "io/image_backend.h"
@@ -48,15 +49,27 @@ core::Expected<scene::SkyPreset> ParseSky(const std::string& name) {
 
 // The frame sink for the output path: a video file by its extension, else an image sequence
 // (a frame pattern, or one file for one frame). Checks the output's directory exists.
+// Every file the render reads, which no output may overwrite.
+std::vector<std::string> RenderInputs(const RenderCommandOptions& options) {
+    std::vector<std::string> inputs = {options.asf_path, options.amc_path};
+    for (const ActorOptions& a : options.extra_actors) {
+        inputs.push_back(a.asf_path);
+        inputs.push_back(a.amc_path);
+    }
+    if (!IsSkyPreset(options.sky)) inputs.push_back(options.sky);
+    if (!options.floor_image.empty()) inputs.push_back(options.floor_image);
+    return inputs;
+}
+
 core::Expected<std::unique_ptr<io::FrameSink>> OpenSink(const RenderCommandOptions& options,
                                                         double fps, int frame_count) {
     const std::string& path = options.output_path;
+    const std::vector<std::string> inputs = RenderInputs(options);
     if (video::IsVideoPath(path)) {
         video::VideoSettings settings = options.video;
         settings.width = options.width;
         settings.height = options.height;
         settings.fps = fps;
-        const std::string inputs[] = {options.asf_path, options.amc_path};
         auto sink = video::VideoSink::Open(path, settings, inputs);
         if (!sink) return sink.error();
         return std::unique_ptr<io::FrameSink>(std::move(*sink));
@@ -86,7 +99,7 @@ core::Expected<std::unique_ptr<io::FrameSink>> OpenSink(const RenderCommandOptio
         return core::Error(core::ErrorKind::kOutput, core::FileLoc{path, 0, 0},
                            fmt::format("directory '{}' does not exist", dir.string()));
     }
-    return std::unique_ptr<io::FrameSink>(new io::ImageSequenceSink(std::move(*pattern)));
+    return std::unique_ptr<io::FrameSink>(new io::ImageSequenceSink(std::move(*pattern), inputs));
 }
 
 // A contact sheet of `options.contact_sheet` tiles evenly spaced over `range` (or the output
@@ -137,6 +150,9 @@ core::Expected<std::unique_ptr<io::FrameSink>> OpenContactSheet(const RenderComm
     for (int k : *picks) {
         captions.push_back(fmt::format("frame {}   {:.2f} s   source {:.3f} s", k, k / stage.fps(),
                                        stage.SourceTime(0, k)));
+    }
+    if (auto ok = core::CheckOutputPath(options.output_path, RenderInputs(options)); !ok) {
+        return ok.error();
     }
     auto sheet = io::ContactSheetSink::Create(options.output_path, columns, rows, options.width,
                                               options.height, std::move(captions));

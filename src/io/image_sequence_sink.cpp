@@ -5,10 +5,13 @@
 
 #include <filesystem>
 
+#include "core/file_io.h"
+
 namespace mocap::io {
 
 core::Expected<void> ImageSequenceSink::Write(const Frame& frame) {
     const std::string path = pattern_.Path(frame.number);
+    if (auto ok = core::CheckOutputPath(path, inputs_); !ok) return ok;
     auto written = linear_ ? WriteImage(path, frame.linear) : WriteImage(path, frame.rgba);
     if (!written) return written;
     std::error_code ec;

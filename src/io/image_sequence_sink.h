@@ -5,6 +5,9 @@
 // renamed when complete, so an interrupted run leaves only whole frames.
 #pragma once
 
+#include <string>
+#include <vector>
+
 #include "io/frame_sink.h"
 #include "io/image_file.h"
 
@@ -12,8 +15,11 @@ namespace mocap::io {
 
 class ImageSequenceSink final : public FrameSink {
   public:
-    explicit ImageSequenceSink(FramePattern pattern)
-        : pattern_(std::move(pattern)), linear_(IsFloatFormat(pattern_.text())) {}
+    // `inputs`: files no frame may be written over (see core::CheckOutputPath).
+    explicit ImageSequenceSink(FramePattern pattern, std::vector<std::string> inputs = {})
+        : pattern_(std::move(pattern)),
+          inputs_(std::move(inputs)),
+          linear_(IsFloatFormat(pattern_.text())) {}
 
     bool wants_linear() const override { return linear_; }
     core::Expected<void> Write(const Frame& frame) override;
@@ -23,6 +29,7 @@ class ImageSequenceSink final : public FrameSink {
 
   private:
     FramePattern pattern_;
+    std::vector<std::string> inputs_;
     bool linear_;
     std::uint64_t bytes_ = 0;
 };
