@@ -183,6 +183,14 @@ core::Expected<void> LoadSkyImages(const std::string& sky, render::RenderSetting
             }
             auto image = io::ReadLinearImage(found);
             if (!image) return image.error();
+            const int side =
+                settings->sky_faces.empty() ? image->width() : settings->sky_faces[0].width();
+            if (image->width() != image->height() || image->width() != side) {
+                return core::Error(core::ErrorKind::kInput, core::FileLoc{found, 0, 0},
+                                   fmt::format("cubemap face is {}x{} (expected square, {}x{} "
+                                               "like the first face)",
+                                               image->width(), image->height(), side, side));
+            }
             settings->sky_faces.push_back(std::move(*image));
         }
         return {};
