@@ -22,6 +22,22 @@ math::Quat Heading(const ActorPlacement& p) {
     return math::Quat(Eigen::AngleAxisd(math::DegToRad(p.heading_deg), math::Vec3::UnitY()));
 }
 
+// Fills `world` with the actor at source time s, placed on the stage, and returns the centre of
+// its ball there (zero without one). The flight is computed from the unplaced pose and placed
+// with it: placement turns and moves the whole actor, the ball's path included.
+math::Vec3 PoseAt(const anim::Skeleton& skeleton, const anim::Clip& clip,
+                  const std::optional<sim::BallFlight>& ball, const ActorPlacement& p, double s,
+                  anim::LocalPose* local, anim::WorldPose* world) {
+    anim::SampleClip(skeleton, clip, s, local);
+    anim::ForwardKinematics(skeleton, *local, world);
+    math::Vec3 centre = ball ? ball->Position(s, *world) : math::Vec3::Zero();
+    if (p.heading_deg == 0.0 && p.offset_m.isZero()) return centre;
+    const math::Quat turn = Heading(p);
+    for (auto& position : world->positions) position = turn * position + p.offset_m;
+    for (auto& orientation : world->orientations) orientation = turn * orientation;
+    return ball ? math::Vec3(turn * centre + p.offset_m) : centre;
+}
+
 }  // namespace
 
 core::Expected<Stage> Stage::Load(std::vector<ActorOptions> actors, double default_fps) {
@@ -45,37 +61,21 @@ core::Expected<Stage> Stage::Load(std::vector<ActorOptions> actors, double defau
         a.ball = std::move(*ball);
         a.local = anim::LocalPose(a.loaded.skeleton);
         a.world = anim::WorldPose(a.loaded.skeleton);
-        const int frames =
-            a.options.unwarped
-                ? static_cast<int>(std::floor(a.loaded.clip->duration() * stage.fps_ + 1e-9)) + 1
-                : a.warp.frames;
-        stage.frames_ = std::max(stage.frames_, frames);
+        if (a.options.unwarped) {
+            // A ghost plays its clip in real time: source time = output time.
+            a.warp.map = anim::TimeMap::Identity(a.loaded.clip->duration());
+            a.warp.frames = a.warp.map.FrameCount(stage.fps_);
+            a.warp.description = "unwarped";
+        }
+        stage.frames_ = std::max(stage.frames_, a.warp.frames);
         stage.actors_.push_back(std::move(a));
     }
     return stage;
 }
 
-const std::string& Stage::warp_description(int i) const {
-    static const std::string kUnwarped = "unwarped";
-    return actors_[i].options.unwarped ? kUnwarped : actors_[i].warp.description;
-}
+const std::string& Stage::warp_description(int i) const { return actors_[i].warp.description; }
 
-double Stage::SourceTime(int i, int k) const {
-    const Actor& a = actors_[i];
-    const double t = k / fps_;
-    if (a.options.unwarped) return std::clamp(t, 0.0, a.loaded.clip->duration());
-    return a.warp.map.Map(t);
-}
-
-void Stage::Pose(Actor& a, double s) const {
-    anim::SampleClip(a.loaded.skeleton, *a.loaded.clip, s, &a.local);
-    anim::ForwardKinematics(a.loaded.skeleton, a.local, &a.world);
-    const ActorPlacement& p = a.options.look.placement;
-    if (p.heading_deg == 0.0 && p.offset_m.isZero()) return;
-    const math::Quat turn = Heading(p);
-    for (auto& position : a.world.positions) position = turn * position + p.offset_m;
-    for (auto& orientation : a.world.orientations) orientation = turn * orientation;
-}
+double Stage::SourceTime(int i, int k) const { return actors_[i].warp.map.Map(k / fps_); }
 
 scene::Bounds Stage::Bounds(bool with_balls) const {
     scene::Bounds box;
@@ -95,16 +95,14 @@ scene::Bounds Stage::Bounds(bool with_balls) const {
             extend(turn * c + a.options.look.placement.offset_m);
         }
         if (!with_balls || !a.ball) continue;
-        // The ball's path, sampled at the source frames (placed like the actor).
+        // The ball's path, sampled at the source frames.
         anim::LocalPose local(a.loaded.skeleton);
         anim::WorldPose world(a.loaded.skeleton);
         const math::Vec3 r = math::Vec3::Constant(a.options.ball.params.radius_m);
         for (int f = 0; f < a.loaded.clip->num_frames(); ++f) {
-            const double s = f / a.loaded.clip->fps();
-            anim::SampleClip(a.loaded.skeleton, *a.loaded.clip, s, &local);
-            anim::ForwardKinematics(a.loaded.skeleton, local, &world);
             const math::Vec3 p =
-                turn * a.ball->Position(s, world) + a.options.look.placement.offset_m;
+                PoseAt(a.loaded.skeleton, *a.loaded.clip, a.ball, a.options.look.placement,
+                       f / a.loaded.clip->fps(), &local, &world);
             extend(p - r);
             extend(p + r);
         }
@@ -117,21 +115,13 @@ void Stage::Build(int k, scene::FrameScene* scene) {
     scene->capsules.clear();
     for (int i = 0; i < size(); ++i) {
         Actor& a = actors_[i];
-        const double s = SourceTime(i, k);
-        Pose(a, s);
+        const math::Vec3 ball =
+            PoseAt(a.loaded.skeleton, *a.loaded.clip, a.ball, a.options.look.placement,
+                   SourceTime(i, k), &a.local, &a.world);
         const std::size_t first = scene->capsules.size();
         scene::BuildActorGeometry(a.loaded.skeleton, a.world, a.style, &scene->capsules);
         if (a.ball) {
-            // The flight is in the actor's own frame: place the unplaced position.
-            const ActorPlacement& p = a.options.look.placement;
-            const math::Quat turn = Heading(p);
-            math::Vec3 held_frame_position;
-            if (a.ball->release() && s > a.ball->release()->source_s) {
-                held_frame_position = turn * a.ball->Position(s, a.world) + p.offset_m;
-            } else {
-                held_frame_position = a.ball->HeldPosition(a.world);  // a.world is placed
-            }
-            const Eigen::Vector3f c = held_frame_position.cast<float>();
+            const Eigen::Vector3f c = ball.cast<float>();
             const float r = static_cast<float>(a.options.ball.params.radius_m);
             scene->capsules.push_back({c, c, r, kBallColor, 0.6f});
         }

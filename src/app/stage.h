@@ -84,8 +84,6 @@ class Stage {
         anim::LocalPose local;
         anim::WorldPose world;
     };
-    // Samples actor a at source time s and places its world pose.
-    void Pose(Actor& a, double s) const;
     std::vector<Actor> actors_;
     double fps_ = 30.0;
     int frames_ = 0;
