@@ -4,6 +4,8 @@
 #include <fmt/format.h>
 
 #include <charconv>
+#include <cstdio>
+#include <string>
 
 namespace mocap::app {
 namespace {
@@ -39,6 +41,18 @@ core::Expected<FrameRange> ParseFrameRange(std::string_view text) {
         return RangeError(text, "empty range");
     }
     return range;
+}
+
+core::Expected<std::pair<int, int>> ParseSheetLayout(std::string_view text) {
+    const std::string s(text);
+    int columns = 0, rows = 0;
+    char x = 0, extra = 0;
+    if (std::sscanf(s.c_str(), "%d%c%d%c", &columns, &x, &rows, &extra) != 3 ||
+        (x != 'x' && x != 'X')) {
+        return core::Error(core::ErrorKind::kUsage,
+                           fmt::format("--contact-sheet {} (expected COLSxROWS, e.g. 4x3)", s));
+    }
+    return std::make_pair(columns, rows);
 }
 
 core::Expected<FrameRange> FrameRange::Resolve(int count) const {

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <string_view>
+#include <utility>
 
 #include "core/expected.h"
 
@@ -20,5 +21,9 @@ struct FrameRange {
 };
 
 core::Expected<FrameRange> ParseFrameRange(std::string_view text);
+
+// A contact sheet's layout, `COLSxROWS` (e.g. "4x3"): {columns, rows}. Fails (kUsage) on any
+// other text; the counts themselves are checked by the sheet.
+core::Expected<std::pair<int, int>> ParseSheetLayout(std::string_view text);
 
 }  // namespace mocap::app

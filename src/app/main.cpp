@@ -326,15 +326,9 @@ int Run(int argc, char** argv) {
         }
         if (render_cmd->count("--distance")) render.camera.distance_m = distance;
         if (!contact_sheet.empty()) {
-            int columns = 0, rows = 0;
-            char x = 0, extra = 0;
-            if (std::sscanf(contact_sheet.c_str(), "%d%c%d%c", &columns, &x, &rows, &extra) != 3 ||
-                (x != 'x' && x != 'X')) {
-                return Fail(ExitCode::kUsage,
-                            fmt::format("--contact-sheet {} (expected COLSxROWS, e.g. 4x3)",
-                                        contact_sheet));
-            }
-            render.contact_sheet = std::make_pair(columns, rows);
+            auto layout = mocap::app::ParseSheetLayout(contact_sheet);
+            if (!layout) return Fail(ExitCode::kUsage, layout.error().ToString());
+            render.contact_sheet = *layout;
         }
         if (render_cmd->count("--azimuth")) render.camera.auto_azimuth = false;
         if (eye.size() == 3) render.camera.eye = mocap::math::Vec3(eye[0], eye[1], eye[2]);

@@ -47,8 +47,6 @@ core::Expected<scene::SkyPreset> ParseSky(const std::string& name) {
                        fmt::format("--sky {} (expected day, dusk or studio)", name));
 }
 
-// The frame sink for the output path: a video file by its extension, else an image sequence
-// (a frame pattern, or one file for one frame). Checks the output's directory exists.
 // Every file the render reads, which no output may overwrite.
 std::vector<std::string> RenderInputs(const RenderCommandOptions& options) {
     std::vector<std::string> inputs = {options.asf_path, options.amc_path};
@@ -61,6 +59,8 @@ std::vector<std::string> RenderInputs(const RenderCommandOptions& options) {
     return inputs;
 }
 
+// The frame sink for the output path: a video file by its extension, else an image sequence
+// (a frame pattern, or one file for one frame). Checks the output's directory exists.
 core::Expected<std::unique_ptr<io::FrameSink>> OpenSink(const RenderCommandOptions& options,
                                                         double fps, int frame_count) {
     const std::string& path = options.output_path;
@@ -374,7 +374,9 @@ core::Expected<void> RunRender(const RenderCommandOptions& options, std::FILE* l
     // lit by the --sky-lighting preset.
     auto sky = ParseSky(IsSkyPreset(options.sky) ? options.sky : options.sky_lighting);
     if (!sky) return sky.error();
-    auto stage = Stage::Load(StageActors(options), 30.0);
+    std::vector<ActorOptions> actors = StageActors(options);
+    ActorOptions first = actors.front();
+    auto stage = Stage::Load(std::move(actors), 30.0);
     if (!stage) return stage.error();
     // --side-by-side: the first actor unwarped on the left, the stage on the right.
     std::optional<Stage> original;
@@ -384,9 +386,8 @@ core::Expected<void> RunRender(const RenderCommandOptions& options, std::FILE* l
                 core::ErrorKind::kUsage,
                 fmt::format("--side-by-side needs an even --width (got {})", options.width));
         }
-        std::vector<ActorOptions> left = {StageActors(options).front()};
-        left[0].unwarped = true;
-        auto loaded = Stage::Load(std::move(left), stage->fps());
+        first.unwarped = true;
+        auto loaded = Stage::Load({std::move(first)}, stage->fps());
         if (!loaded) return loaded.error();
         original = std::move(*loaded);
     }

@@ -501,13 +501,9 @@ core::Expected<void> ParseSceneText(std::string_view text, std::string path,
         std::string sheet;
         MOCAP_TRY(r.Read("contact_sheet", "--contact-sheet", &sheet));
         if (!sheet.empty()) {
-            int columns = 0, rows = 0;
-            char x = 0, extra = 0;
-            if (std::sscanf(sheet.c_str(), "%d%c%d%c", &columns, &x, &rows, &extra) != 3 ||
-                (x != 'x' && x != 'X')) {
-                return r.Wrong(*r.Node("contact_sheet"), "contact_sheet", "\"COLSxROWS\"");
-            }
-            o->contact_sheet = std::make_pair(columns, rows);
+            auto layout = ParseSheetLayout(sheet);
+            if (!layout) return r.Wrong(*r.Node("contact_sheet"), "contact_sheet", "\"COLSxROWS\"");
+            o->contact_sheet = *layout;
         }
         if (const toml::node* at = r.Node("at"); at && !given("--at")) {
             const toml::array* times = at->as_array();
