@@ -19,8 +19,7 @@ namespace mocap::video {
 namespace {
 
 core::Error PartError(const std::string& path, const std::string& what, int code = 0) {
-    return core::Error(core::ErrorKind::kInput, core::FileLoc{path, 0, 0},
-                       DescribeFfmpegFailure(what, code));
+    return FfmpegError(core::ErrorKind::kInput, path, what, code);
 }
 
 struct InputCloser {

@@ -53,12 +53,13 @@ std::string TakeLastFfmpegMessage() {
     return last;
 }
 
-std::string DescribeFfmpegFailure(const std::string& what, int code) {
+core::Error FfmpegError(core::ErrorKind kind, const std::string& path, const std::string& what,
+                        int code) {
     std::string text = code ? fmt::format("{}: {}", what, AvErrorText(code)) : what;
     if (const std::string logged = TakeLastFfmpegMessage(); !logged.empty()) {
         text += fmt::format(" ({})", logged);
     }
-    return text;
+    return core::Error(kind, core::FileLoc{path, 0, 0}, std::move(text));
 }
 
 }  // namespace mocap::video

@@ -8,6 +8,8 @@
 
 #include <string>
 
+#include "core/error.h"
+
 namespace mocap::video {
 
 // Installs the log callback (idempotent; thread-safe).
@@ -16,7 +18,9 @@ void ConfigureFfmpegLog(bool verbose);
 // The last warning/error FFmpeg logged since the previous call (trimmed), or "".
 std::string TakeLastFfmpegMessage();
 
-// "what: FFmpeg's text for `code` (the last logged message)": the body of an error message.
-std::string DescribeFfmpegFailure(const std::string& what, int code);
+// The error for a failed FFmpeg call on the file `path`: "what: FFmpeg's text for `code` (the
+// last message FFmpeg logged)"; code 0 adds no error text.
+core::Error FfmpegError(core::ErrorKind kind, const std::string& path, const std::string& what,
+                        int code);
 
 }  // namespace mocap::video

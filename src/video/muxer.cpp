@@ -49,8 +49,7 @@ std::string AvErrorText(int code) {
 }
 
 core::Error Muxer::Fail(const std::string& what, int code) const {
-    return core::Error(core::ErrorKind::kOutput, core::FileLoc{path_, 0, 0},
-                       DescribeFfmpegFailure(what, code));
+    return FfmpegError(core::ErrorKind::kOutput, path_, what, code);
 }
 
 core::Expected<std::unique_ptr<Muxer>> Muxer::Open(const std::string& path,

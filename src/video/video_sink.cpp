@@ -53,8 +53,7 @@ struct VideoSink::State {
     }
 
     core::Error Fail(const std::string& what, int code) const {
-        return core::Error(core::ErrorKind::kOutput, core::FileLoc{path, 0, 0},
-                           DescribeFfmpegFailure(what, code));
+        return FfmpegError(core::ErrorKind::kOutput, path, what, code);
     }
 };
 
