@@ -8,13 +8,15 @@
 // encoding (VideoSink: swscale + libx264 veryfast CRF 20 + MP4 muxing, as `render -o x.mp4`),
 // printing wall-clock fps (see bench/video_bench).
 //
-//   render_benchmark WIDTH HEIGHT MSAA [FRAMES] [REPETITIONS] [encode]
+//   render_benchmark WIDTH HEIGHT AA [FRAMES] [REPETITIONS] [encode]
+// AA: analytic, msaa2, msaa4, msaa8 or none (as render --aa).
 #include <time.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -46,10 +48,15 @@ double Median(std::vector<double> v) {
 int main(int argc, char** argv) {
     using namespace mocap;
     if (argc < 4) {
-        std::fprintf(stderr, "usage: render_benchmark WIDTH HEIGHT MSAA [FRAMES] [REPETITIONS]\n");
+        std::fprintf(stderr, "usage: render_benchmark WIDTH HEIGHT AA [FRAMES] [REPETITIONS]\n");
         return 2;
     }
-    const int width = std::atoi(argv[1]), height = std::atoi(argv[2]), msaa = std::atoi(argv[3]);
+    const int width = std::atoi(argv[1]), height = std::atoi(argv[2]);
+    const std::optional<render::Antialiasing> aa = render::ParseAntialiasing(argv[3]);
+    if (!aa) {
+        std::fprintf(stderr, "unknown AA %s (analytic, msaa2, msaa4, msaa8 or none)\n", argv[3]);
+        return 2;
+    }
     const int frames = argc > 4 ? std::atoi(argv[4]) : 30;
     const int repetitions = argc > 5 ? std::atoi(argv[5]) : 5;
     auto raw = acclaim::ReadAsfFile(MOCAP_DATA_DIR "/skeleton.asf");
@@ -64,7 +71,7 @@ int main(int argc, char** argv) {
     render::RenderSettings settings;
     settings.width = width;
     settings.height = height;
-    settings.msaa_samples = msaa;
+    settings.antialiasing = *aa;
     auto renderer = render::Renderer::Create(settings);
     if (!renderer) {
         std::fprintf(stderr, "%s\n", renderer.error().ToString().c_str());
@@ -137,9 +144,9 @@ int main(int argc, char** argv) {
     }
     const char* threads = std::getenv("LP_NUM_THREADS");
     std::printf(
-        "%dx%d msaa %d, LP_NUM_THREADS=%s: %.1f CPU-ms/frame, %.1f fps (median of %d x %d "
+        "%dx%d aa %s, LP_NUM_THREADS=%s: %.1f CPU-ms/frame, %.1f fps (median of %d x %d "
         "frames) [%s]\n",
-        width, height, msaa, threads ? threads : "default", Median(cpu_ms), Median(fps),
+        width, height, argv[3], threads ? threads : "default", Median(cpu_ms), Median(fps),
         repetitions, frames, (*context)->renderer().c_str());
     return 0;
 }

@@ -1,4 +1,5 @@
-// Capsules (bones) and spheres (joints, ball) in one instanced draw (see capsule.glsl).
+// Capsules (bones) and spheres (joints, ball) in one instanced draw. The mesh only brings
+// fragments; actor.frag finds the exact surface (see capsule.glsl).
 layout(location = 0) in vec3 a_unit;      // unit-sphere position = normal
 layout(location = 1) in float a_end;
 layout(location = 2) in vec4 i_start;     // xyz start (m), w radius (m)
@@ -6,15 +7,26 @@ layout(location = 3) in vec4 i_end;       // xyz end (m), w opacity
 layout(location = 4) in vec4 i_color;     // linear albedo, a: specular strength
 
 uniform mat4 u_view_proj;
+uniform vec3 u_eye;
+uniform vec3 u_view_forward;  // unit view direction (world)
+uniform float u_pixel_per_m;  // one pixel's height (m) at 1 m view depth; 0: no coverage ramp
 
 out vec3 v_world;
-out vec3 v_normal;
-out vec4 v_color;
-out float v_opacity;
+flat out vec4 v_start;  // xyz start (m), w radius (m)
+flat out vec4 v_end;    // xyz end (m), w opacity
+flat out vec4 v_color;
+
+// The coverage passes draw the same triangles twice and rely on equal depths.
+invariant gl_Position;
 
 void main() {
-    v_world = CapsuleVertex(a_unit, a_end, i_start, i_end.xyz, v_normal);
+    // Widened by one pixel, so that every pixel the coverage ramp reaches gets a fragment.
+    vec3 center = mix(i_start.xyz, i_end.xyz, a_end);
+    float pixel_m = u_pixel_per_m * max(dot(center - u_eye, u_view_forward), 1e-3);
+    vec3 normal;
+    v_world = CapsuleVertex(a_unit, a_end, i_start, i_end.xyz, pixel_m, normal);
+    v_start = i_start;
+    v_end = i_end;
     v_color = i_color;
-    v_opacity = i_end.w;
     gl_Position = u_view_proj * vec4(v_world, 1.0);
 }

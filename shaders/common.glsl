@@ -9,6 +9,7 @@ uniform vec3 u_eye;              // camera position (world, metres)
 uniform mat4 u_light_vp;         // world -> light clip space of the shadow map
 uniform vec4 u_shadow_rect;      // light-space xy bounds of the casters, in [0,1] texture units
 uniform float u_shadow_texel;    // 1 / shadow map size
+uniform float u_shadow_bias;     // depth bias in the map's depth units (a few mm)
 uniform sampler2DShadow u_shadow_map;
 
 // Fraction of sunlight reaching `p` (1 = lit). Looks the map up only where a caster can shadow:
@@ -16,13 +17,15 @@ uniform sampler2DShadow u_shadow_map;
 float SunVisibility(vec3 p, vec3 n) {
     vec4 lp = u_light_vp * vec4(p + n * 0.01, 1.0);  // normal offset against acne (1 cm)
     vec3 uvz = lp.xyz / lp.w * 0.5 + 0.5;
+    // Depth is not tested here: the map's range spans only the casters, and a receiver beyond
+    // it compares at depth 1 (fixed-point depth clamps), so it is shadowed where they are.
     if (uvz.x < u_shadow_rect.x || uvz.y < u_shadow_rect.y || uvz.x > u_shadow_rect.z ||
-        uvz.y > u_shadow_rect.w || uvz.z > 1.0) {
+        uvz.y > u_shadow_rect.w) {
         return 1.0;
     }
     // Four bilinear-filtered comparisons (hardware 2x2 PCF each) on a rotated grid: a 4x4-texel
     // soft edge for four lookups.
-    float bias = 0.0015;
+    float bias = u_shadow_bias;
     float s = 0.0;
     s += texture(u_shadow_map, vec3(uvz.xy + vec2(-0.7, -1.6) * u_shadow_texel, uvz.z - bias));
     s += texture(u_shadow_map, vec3(uvz.xy + vec2(1.6, -0.7) * u_shadow_texel, uvz.z - bias));

@@ -6,7 +6,14 @@ layout(location = 3) in vec4 i_end;
 
 uniform mat4 u_view_proj;
 
+out vec3 v_world;
+flat out vec4 v_start;
+flat out vec3 v_end;
+
 void main() {
     vec3 normal;
-    gl_Position = u_view_proj * vec4(CapsuleVertex(a_unit, a_end, i_start, i_end.xyz, normal), 1.0);
+    v_world = CapsuleVertex(a_unit, a_end, i_start, i_end.xyz, 0.0, normal);
+    v_start = i_start;
+    v_end = i_end.xyz;
+    gl_Position = u_view_proj * vec4(v_world, 1.0);
 }

@@ -46,6 +46,7 @@ add_dependencies(app_test mocap-render)
 # GL tests: need only OSMesa, which every build has; labelled `gl`.
 if(MOCAP_BUILD_GL_TESTS)
     mocap_test(gl_test SOURCES gl/context_test.cpp DEPS mocap_render mocap_gl LABEL gl)
+    mocap_test(renderer_test SOURCES render/renderer_test.cpp DEPS mocap_render mocap_gl LABEL gl)
     mocap_test(render_test SOURCES render/golden_test.cpp DEPS mocap_io PkgConfig::OpenImageIO
                LABEL gl)
     target_compile_definitions(render_test PRIVATE

@@ -65,8 +65,8 @@ struct RenderCommandOptions {
     std::string output_path;   // a frame pattern (frames/%04d.png) or, for one frame, a file
     int width = 1280;
     int height = 720;
-    int msaa = 4;
-    int shadow_map_size = 1024;
+    std::string antialiasing = "analytic";  // see render::ParseAntialiasing
+    int shadow_map_size = 512;
     std::string gl_backend = "osmesa";
     std::string sky = "day";           // a preset, an image (equirectangular), or a folder of faces
     std::string sky_lighting = "day";  // the preset that lights an image sky

@@ -145,7 +145,11 @@ int Run(int argc, char** argv) {
     render_cmd->add_option("--width", render.width, "Image width in pixels")->capture_default_str();
     render_cmd->add_option("--height", render.height, "Image height in pixels")
         ->capture_default_str();
-    render_cmd->add_option("--msaa", render.msaa, "Antialiasing samples (1 = off)")
+    render_cmd
+        ->add_option("--aa", render.antialiasing,
+                     "Antialiasing: analytic (each pixel's exact coverage of the capsules), "
+                     "msaa2, msaa4, msaa8 (hardware multisampling) or none")
+        ->check(CLI::IsMember({"analytic", "msaa2", "msaa4", "msaa8", "none"}))
         ->capture_default_str();
     render_cmd
         ->add_option("--shadow-map", render.shadow_map_size,

@@ -318,7 +318,7 @@ core::Expected<render::RenderSettings> MakeRenderSettings(const RenderCommandOpt
     render::RenderSettings settings;
     settings.width = options.width;
     settings.height = options.height;
-    settings.msaa_samples = options.msaa;
+    settings.antialiasing = *render::ParseAntialiasing(options.antialiasing);
     settings.shadow_map_size = options.shadow_map_size;
     settings.shader_dir = options.shader_dir;
     // OpenEXR keeps linear light: render into half floats and write them as they are.

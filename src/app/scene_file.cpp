@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "core/file_io.h"
+#include "render/renderer.h"
 
 namespace mocap::app {
 namespace {
@@ -489,7 +490,10 @@ core::Expected<void> ParseSceneText(std::string_view text, std::string path,
         if (!out_path.empty()) o->output_path = relative(out_path);
         MOCAP_TRY(r.ReadInRange("width", "--width", 16, 8192, &o->width));
         MOCAP_TRY(r.ReadInRange("height", "--height", 16, 8192, &o->height));
-        MOCAP_TRY(r.ReadInRange("msaa", "--msaa", 1, 8, &o->msaa));
+        MOCAP_TRY(r.Read("aa", "--aa", &o->antialiasing));
+        if (!render::ParseAntialiasing(o->antialiasing)) {
+            return r.Wrong(*r.Node("aa"), "aa", "analytic, msaa2, msaa4, msaa8 or none");
+        }
         MOCAP_TRY(r.ReadInRange("shadow_map", "--shadow-map", 64, 8192, &o->shadow_map_size));
         MOCAP_TRY(r.ReadInRange("crf", "--crf", 0, 63, &o->video.crf));
         MOCAP_TRY(r.Read("preset", "--preset", &o->video.preset));

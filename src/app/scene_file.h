@@ -13,7 +13,7 @@
 //   [[actor]] the same keys, once per actor (up to kMaxSceneActors); flags set the first
 //   [ghost]   enabled = true   offset = [x, y, z]   opacity = 0.35
 //   [output]  path = "frames/%04d.png"   width = 1280   height = 720   fps = 30
-//             frames = "0:90"  |  frame = 55        msaa = 4       shadow_map = 1024
+//             frames = "0:90"  |  frame = 55   aa = "analytic"|"msaa4"|...   shadow_map = 512
 //             crf = 20   preset = "veryfast"   gop = 60   lossless = false   encoder_threads = 0
 //             side_by_side = false   burn_in = false   contact_sheet = "4x3"   at = [0.5, 1.8]
 //   [camera]  rig = "fit"|"orbit"|"follow"|"lookat"   azimuth = 35   elevation = 12

@@ -3,6 +3,7 @@
 
 #include <fmt/format.h>
 
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <vector>
@@ -15,6 +16,10 @@ using Eigen::Vector3f;
 
 // Largest number of capsules per frame (bones, joints, balls of all actors).
 constexpr int kMaxCapsules = 4096;
+
+// How far behind the nearest caster (along the sun's rays, metres) a point must be to count as
+// shadowed; with the normal offset in common.glsl it keeps lit surfaces free of acne.
+constexpr float kShadowBiasM = 0.005f;
 
 struct Instance {
     float start[4];  // xyz, radius
@@ -119,17 +124,31 @@ struct MeshVertex {
     float end;
 };
 
-void BuildCapsuleMesh(std::vector<MeshVertex>* vertices, std::vector<std::uint16_t>* indices) {
-    constexpr int kSlices = 16;
-    constexpr int kHalfStacks = 4;
+// One tessellation of the capsule mesh inside the shared vertex and index buffers.
+struct CapsuleMesh {
+    GLsizei index_count = 0;
+    std::uintptr_t first_index_bytes = 0;  // offset into the index buffer
+    // How far its vertices are pushed out (x radius) so that its triangles contain the exact
+    // capsule: 1 / the smallest distance from the centre to a face plane of the unit mesh.
+    float inflate = 1.0f;
+};
+
+// Appends a unit sphere of `slices` x (2 * `half_stacks`) quads, split at z = 0, to the
+// buffers. Coarse tessellations serve the ray-traced passes (the mesh only has to contain the
+// capsule); the fine one is for multisampling, where the mesh's own edges are the silhouette.
+CapsuleMesh AppendCapsuleMesh(int slices, int half_stacks, std::vector<MeshVertex>* vertices,
+                              std::vector<std::uint16_t>* indices) {
+    CapsuleMesh mesh;
+    mesh.first_index_bytes = indices->size() * sizeof(std::uint16_t);
+    const std::size_t first_vertex = vertices->size();
     std::vector<std::pair<double, float>> rings;  // polar angle from -z, end
-    for (int i = 0; i <= kHalfStacks; ++i) rings.push_back({math::kPi / 2 * i / kHalfStacks, 0.f});
-    for (int i = 0; i <= kHalfStacks; ++i) {
-        rings.push_back({math::kPi / 2 + math::kPi / 2 * i / kHalfStacks, 1.f});
+    for (int i = 0; i <= half_stacks; ++i) rings.push_back({math::kPi / 2 * i / half_stacks, 0.f});
+    for (int i = 0; i <= half_stacks; ++i) {
+        rings.push_back({math::kPi / 2 + math::kPi / 2 * i / half_stacks, 1.f});
     }
     for (const auto& [theta, end] : rings) {
-        for (int s = 0; s <= kSlices; ++s) {
-            const double phi = 2 * math::kPi * s / kSlices;
+        for (int s = 0; s <= slices; ++s) {
+            const double phi = 2 * math::kPi * s / slices;
             const double r = std::sin(theta);
             vertices->push_back(
                 {{static_cast<float>(r * std::cos(phi)), static_cast<float>(r * std::sin(phi)),
@@ -137,17 +156,32 @@ void BuildCapsuleMesh(std::vector<MeshVertex>* vertices, std::vector<std::uint16
                  end});
         }
     }
-    const int row = kSlices + 1;
+    const std::size_t row = slices + 1;
+    double nearest_face = 1.0;
     for (std::size_t ring = 0; ring + 1 < rings.size(); ++ring) {
-        for (int s = 0; s < kSlices; ++s) {
-            const auto a = static_cast<std::uint16_t>(ring * row + s);
-            const auto b = static_cast<std::uint16_t>(a + 1);
-            const auto c = static_cast<std::uint16_t>(a + row);
-            const auto d = static_cast<std::uint16_t>(c + 1);
-            // Counter-clockwise seen from outside.
-            indices->insert(indices->end(), {a, c, b, b, c, d});
+        for (int s = 0; s < slices; ++s) {
+            const std::size_t a = first_vertex + ring * row + s, b = a + 1, c = a + row, d = c + 1;
+            // Counter-clockwise seen from outside: a -> b turns around +z, a -> c goes up.
+            for (const std::size_t i : {a, b, c, b, d, c}) {
+                indices->push_back(static_cast<std::uint16_t>(i));
+            }
+            for (const auto& [i, j, k] : {std::array{a, b, c}, std::array{b, d, c}}) {
+                const Eigen::Vector3d p(vertices->at(i).unit[0], vertices->at(i).unit[1],
+                                        vertices->at(i).unit[2]);
+                const Eigen::Vector3d q(vertices->at(j).unit[0], vertices->at(j).unit[1],
+                                        vertices->at(j).unit[2]);
+                const Eigen::Vector3d r(vertices->at(k).unit[0], vertices->at(k).unit[1],
+                                        vertices->at(k).unit[2]);
+                const Eigen::Vector3d normal = (q - p).cross(r - p);
+                if (normal.norm() < 1e-9) continue;  // degenerate at a pole, or the z = 0 seam
+                nearest_face = std::min(nearest_face, std::abs(normal.normalized().dot(p)));
+            }
         }
     }
+    CHECK(vertices->size() <= 65536);
+    mesh.index_count = static_cast<GLsizei>(indices->size() - mesh.first_index_bytes / 2);
+    mesh.inflate = static_cast<float>(1.0 / nearest_face);
+    return mesh;
 }
 
 Matrix4f LookAt(const Vector3f& eye, const Vector3f& target, const Vector3f& up) {
@@ -179,7 +213,8 @@ struct Renderer::State {
     gl::Program actor, floor, sky, shadow;
     gl::VertexArray actor_vao;
     gl::Buffer mesh_vertices, mesh_indices, instances;
-    int mesh_index_count = 0;
+    CapsuleMesh coarse_mesh;    // the ray-traced passes (analytic or no antialiasing; shadows)
+    CapsuleMesh fine_mesh;      // multisampling
     gl::VertexArray empty_vao;  // for attribute-less draws (floor, sky)
     gl::Texture msaa_color, msaa_depth, resolved_color, shadow_depth;
     gl::Texture sky_panorama, sky_cube, floor_texture;
@@ -197,29 +232,53 @@ struct Renderer::State {
     GLsizei solid_count = 0;  // staging[0, solid_count) are solid, the rest translucent
 };
 
+std::optional<Antialiasing> ParseAntialiasing(std::string_view name) {
+    if (name == "analytic") return Antialiasing::kAnalytic;
+    if (name == "msaa2") return Antialiasing::kMsaa2;
+    if (name == "msaa4") return Antialiasing::kMsaa4;
+    if (name == "msaa8") return Antialiasing::kMsaa8;
+    if (name == "none") return Antialiasing::kNone;
+    return std::nullopt;
+}
+
+int SampleCount(Antialiasing aa) {
+    switch (aa) {
+        case Antialiasing::kMsaa2:
+            return 2;
+        case Antialiasing::kMsaa4:
+            return 4;
+        case Antialiasing::kMsaa8:
+            return 8;
+        case Antialiasing::kAnalytic:
+        case Antialiasing::kNone:
+            break;
+    }
+    return 1;
+}
+
 Renderer::Renderer(RenderSettings settings) : settings_(std::move(settings)) {}
 Renderer::~Renderer() = default;
 
 namespace {
 
-// Builds a program from shaders/ files. Each stage is "#version 450 core", then its shared
-// snippets (`vs_include` / `fs_include`, may be null), then the stage's own file.
-core::Expected<gl::Program> Build(const ShaderLibrary& lib, const char* name, const char* vs_name,
-                                  const char* vs_include, const char* fs_name,
-                                  const char* fs_include) {
-    auto stage = [&](const char* file, const char* include) -> core::Expected<std::string> {
+// The files one shader stage is made of: shared snippets first, the stage's own file last.
+using StageFiles = std::vector<const char*>;
+
+// Builds a program from shaders/ files. Each stage is "#version 450 core", then its files.
+core::Expected<gl::Program> Build(const ShaderLibrary& lib, const char* name,
+                                  const StageFiles& vs_files, const StageFiles& fs_files) {
+    auto stage = [&](const StageFiles& files) -> core::Expected<std::string> {
         std::string text = "#version 450 core\n";
-        for (const char* part : {include, file}) {
-            if (!part) continue;
+        for (const char* part : files) {
             auto source = lib.Get(part);
             if (!source) return source.error();
             text += *source;
         }
         return text;
     };
-    auto vs = stage(vs_name, vs_include);
+    auto vs = stage(vs_files);
     if (!vs) return vs.error();
-    auto fs = stage(fs_name, fs_include);
+    auto fs = stage(fs_files);
     if (!fs) return fs.error();
     return gl::BuildProgram(name, *vs, *fs);
 }
@@ -250,12 +309,6 @@ core::Expected<std::unique_ptr<Renderer>> Renderer::Create(const RenderSettings&
                                        "pixels per side)",
                                        settings.width, settings.height));
     }
-    if (settings.msaa_samples != 1 && settings.msaa_samples != 2 && settings.msaa_samples != 4 &&
-        settings.msaa_samples != 8) {
-        return core::Error(
-            core::ErrorKind::kUsage,
-            fmt::format("--msaa {} is unsupported (expected 1, 2, 4 or 8)", settings.msaa_samples));
-    }
     std::unique_ptr<Renderer> r(new Renderer(settings));
     r->state_ = std::make_unique<State>();
     State& s = *r->state_;
@@ -265,18 +318,18 @@ core::Expected<std::unique_ptr<Renderer>> Renderer::Create(const RenderSettings&
     struct ProgramSpec {
         gl::Program* out;
         const char* name;
-        const char* vs;
-        const char* vs_include;
-        const char* fs;
-        const char* fs_include;
+        StageFiles vs, fs;
     };
     const ProgramSpec programs[] = {
-        {&s.actor, "actor", "actor.vert", "capsule.glsl", "actor.frag", "common.glsl"},
-        {&s.floor, "floor", "floor.vert", nullptr, "floor.frag", "common.glsl"},
-        {&s.sky, "sky", "sky.vert", nullptr, "sky.frag", nullptr},
-        {&s.shadow, "shadow", "shadow.vert", "capsule.glsl", "shadow.frag", nullptr}};
+        {&s.actor,
+         "actor",
+         {"capsule.glsl", "actor.vert"},
+         {"capsule.glsl", "common.glsl", "actor.frag"}},
+        {&s.floor, "floor", {"floor.vert"}, {"common.glsl", "floor.frag"}},
+        {&s.sky, "sky", {"sky.vert"}, {"sky.frag"}},
+        {&s.shadow, "shadow", {"capsule.glsl", "shadow.vert"}, {"capsule.glsl", "shadow.frag"}}};
     for (const ProgramSpec& p : programs) {
-        auto program = Build(s.shaders, p.name, p.vs, p.vs_include, p.fs, p.fs_include);
+        auto program = Build(s.shaders, p.name, p.vs, p.fs);
         if (!program) return program.error();
         *p.out = std::move(*program);
     }
@@ -284,8 +337,8 @@ core::Expected<std::unique_ptr<Renderer>> Renderer::Create(const RenderSettings&
     // Capsule mesh and instance buffer.
     std::vector<MeshVertex> vertices;
     std::vector<std::uint16_t> indices;
-    BuildCapsuleMesh(&vertices, &indices);
-    s.mesh_index_count = static_cast<int>(indices.size());
+    s.coarse_mesh = AppendCapsuleMesh(8, 2, &vertices, &indices);
+    s.fine_mesh = AppendCapsuleMesh(16, 4, &vertices, &indices);
     s.mesh_vertices = gl::CreateBuffer(vertices.size() * sizeof(MeshVertex), vertices.data(), 0);
     s.mesh_indices = gl::CreateBuffer(indices.size() * 2, indices.data(), 0);
     s.instances =
@@ -309,7 +362,7 @@ core::Expected<std::unique_ptr<Renderer>> Renderer::Create(const RenderSettings&
     s.empty_vao = gl::VertexArray::Create();
 
     // Framebuffers.
-    const int w = settings.width, h = settings.height, n = settings.msaa_samples;
+    const int w = settings.width, h = settings.height, n = SampleCount(settings.antialiasing);
     s.resolved_color = gl::CreateTexture(GL_TEXTURE_2D);
     const GLenum color_format = settings.linear_float ? GL_RGBA16F : GL_SRGB8_ALPHA8;
     f.TextureStorage2D(s.resolved_color.id(), 1, color_format, w, h);
@@ -520,15 +573,24 @@ core::Expected<void> Renderer::Draw(const scene::FrameScene& scene) {
         }
     }
     if (solid_count == 0) lo = hi = Vector3f::Zero();
+    // The depth range spans just the casters, so the depth bias is small in metres; receivers
+    // beyond it (the floor) compare at depth 1, shadowed wherever a caster was drawn.
     const float margin = 0.05f;
-    const Matrix4f light_proj = Ortho(lo.x() - margin, hi.x() + margin, lo.y() - margin,
-                                      hi.y() + margin, -hi.z() - 1.f, -lo.z() + 200.f);
+    const float near_m = -hi.z() - margin, far_m = -lo.z() + margin;
+    const Matrix4f light_proj =
+        Ortho(lo.x() - margin, hi.x() + margin, lo.y() - margin, hi.y() + margin, near_m, far_m);
     const Matrix4f light_vp = light_proj * light_view;
 
     f.Enable(GL_DEPTH_TEST);
     f.DepthFunc(GL_LESS);
     f.DepthMask(GL_TRUE);
     f.Disable(GL_BLEND);
+
+    auto draw_capsules = [&](const CapsuleMesh& mesh, GLsizei first, GLsizei n) {
+        f.DrawElementsInstancedBaseInstance(GL_TRIANGLES, mesh.index_count, GL_UNSIGNED_SHORT,
+                                            reinterpret_cast<const void*>(mesh.first_index_bytes),
+                                            n, static_cast<GLuint>(first));
+    };
 
     // 1. Shadow pass.
     const int sm = settings_.shadow_map_size;
@@ -537,23 +599,21 @@ core::Expected<void> Renderer::Draw(const scene::FrameScene& scene) {
     f.ClearDepth(1.0);
     f.Clear(GL_DEPTH_BUFFER_BIT);
     f.Disable(GL_CULL_FACE);
-    f.Enable(GL_POLYGON_OFFSET_FILL);
-    f.PolygonOffset(1.5f, 2.0f);
     if (solid_count > 0) {
         f.UseProgram(s.shadow.id());
         Set(s.shadow, "u_view_proj", light_vp);
+        Set(s.shadow, "u_light_dir", Vector3f(-look.sun_dir));
+        Set(s.shadow, "u_mesh_inflate", s.coarse_mesh.inflate);
         f.BindVertexArray(s.actor_vao.id());
-        f.DrawElementsInstanced(GL_TRIANGLES, s.mesh_index_count, GL_UNSIGNED_SHORT, nullptr,
-                                solid_count);
+        draw_capsules(s.coarse_mesh, 0, solid_count);
     }
-    f.Disable(GL_POLYGON_OFFSET_FILL);
 
     // 2. Main pass. The sky and the unshadowed floor depend only on the camera and the look, so
     // they are rendered once into a background framebuffer and copied for every frame with the
     // same camera (the fit, orbit and look-at rigs never move). Each frame then redraws only the
     // floor under the shadow map's footprint (with shadows) and the actors. Every frame takes
     // this same path, so a frame is identical whether or not its background was cached.
-    const bool msaa = settings_.msaa_samples > 1;
+    const bool msaa = SampleCount(settings_.antialiasing) > 1;
     const GLuint target = msaa ? s.msaa_fbo.id() : s.resolved_fbo.id();
     const double aspect = static_cast<double>(w) / h;
     const Matrix4f view = scene.camera.View().cast<float>();
@@ -571,6 +631,7 @@ core::Expected<void> Renderer::Draw(const scene::FrameScene& scene) {
         Set(*p, "u_ground_color", look.ambient_ground);
         Set(*p, "u_eye", eye);
         Set(*p, "u_shadow_texel", 1.0f / sm);
+        Set(*p, "u_shadow_bias", kShadowBiasM / (far_m - near_m));
         SetInt(*p, "u_shadow_map", 0);
     }
     // The floor's constant uniforms; the floor quad drawn over [center +- half_extent] (x, z).
@@ -590,12 +651,24 @@ core::Expected<void> Renderer::Draw(const scene::FrameScene& scene) {
         Set(s.floor, "u_fade_start", scene.floor.half_size_m * 0.25f);
         Set(s.floor, "u_fade_end", scene.floor.half_size_m * 0.9f);
     }
-    auto draw_floor = [&](const Eigen::Vector2f& quad_center, const Eigen::Vector2f& half_extent) {
+    // A floor quad (x, z corners in triangle-strip order: x-, x+ at one end, then the other).
+    using FloorQuad = std::array<Eigen::Vector2f, 4>;
+    auto corners_of = [](const Eigen::AlignedBox2f& box) {
+        FloorQuad quad;
+        for (int i = 0; i < 4; ++i) {
+            quad[i] = Eigen::Vector2f(i & 1 ? box.max().x() : box.min().x(),
+                                      i & 2 ? box.max().y() : box.min().y());
+        }
+        return quad;
+    };
+    const Eigen::Vector2f floor_center(static_cast<float>(scene.floor_center.x()),
+                                       static_cast<float>(scene.floor_center.z()));
+    const Eigen::AlignedBox2f floor_box(floor_center.array() - scene.floor.half_size_m,
+                                        floor_center.array() + scene.floor.half_size_m);
+    auto draw_floor = [&](const FloorQuad& corners) {
         f.UseProgram(s.floor.id());
         f.BindVertexArray(s.empty_vao.id());
-        f.ProgramUniform2fv(s.floor.id(), Loc(s.floor, "u_floor_center"), 1, quad_center.data());
-        f.ProgramUniform2fv(s.floor.id(), Loc(s.floor, "u_floor_half_extent"), 1,
-                            half_extent.data());
+        f.ProgramUniform2fv(s.floor.id(), Loc(s.floor, "u_floor_corners"), 4, corners[0].data());
         f.DrawArrays(GL_TRIANGLE_STRIP, 0, 4);
     };
     // The sky last, at the far plane: only where nothing was drawn.
@@ -643,32 +716,34 @@ core::Expected<void> Renderer::Draw(const scene::FrameScene& scene) {
         f.Viewport(0, 0, w, h);
         f.Clear(GL_DEPTH_BUFFER_BIT);
         f.ProgramUniform4fv(s.floor.id(), Loc(s.floor, "u_shadow_rect"), 1, shadow_nowhere);
-        draw_floor(Eigen::Vector2f(static_cast<float>(scene.floor_center.x()),
-                                   static_cast<float>(scene.floor_center.z())),
-                   Eigen::Vector2f::Constant(scene.floor.half_size_m));
+        draw_floor(corners_of(floor_box));
         draw_sky();
         s.background_key = key;
     }
 
-    // The floor under the shadow map: where the light box meets y = 0, as an x-z rectangle.
-    Eigen::Vector2f rect_lo(1e30f, 1e30f), rect_hi(-1e30f, -1e30f);
+    // The floor under the shadow map: the light box's cross-section carried along the sun's rays
+    // to y = 0, a parallelogram. Where that leaves the floor, its bounding rectangle clipped to
+    // the floor instead (the decal must not draw floor over the sky).
+    FloorQuad decal;
+    bool has_decal = false;
     if (solid_count > 0) {
         const Matrix4f light_to_world = light_view.inverse();
-        for (float x : {lo.x() - margin, hi.x() + margin}) {
-            for (float y : {lo.y() - margin, hi.y() + margin}) {
-                const Vector3f p = (light_to_world * Eigen::Vector4f(x, y, 0.f, 1.f)).head<3>();
-                const float t = look.sun_dir.y() > 0.05f ? p.y() / look.sun_dir.y() : 0.f;
-                const Vector3f on_floor = p - look.sun_dir * t;
-                rect_lo = rect_lo.cwiseMin(Eigen::Vector2f(on_floor.x(), on_floor.z()));
-                rect_hi = rect_hi.cwiseMax(Eigen::Vector2f(on_floor.x(), on_floor.z()));
-            }
+        Eigen::AlignedBox2f bounds;
+        for (int i = 0; i < 4; ++i) {
+            const float x = i & 1 ? hi.x() + margin : lo.x() - margin;
+            const float y = i & 2 ? hi.y() + margin : lo.y() - margin;
+            const Vector3f p = (light_to_world * Eigen::Vector4f(x, y, 0.f, 1.f)).head<3>();
+            const float t = look.sun_dir.y() > 0.05f ? p.y() / look.sun_dir.y() : 0.f;
+            const Vector3f on_floor = p - look.sun_dir * t;
+            decal[i] = Eigen::Vector2f(on_floor.x(), on_floor.z());
+            bounds.extend(decal[i]);
         }
-        const Eigen::Vector2f floor_c(static_cast<float>(scene.floor_center.x()),
-                                      static_cast<float>(scene.floor_center.z()));
-        rect_lo = rect_lo.cwiseMax(Eigen::Vector2f(floor_c.array() - scene.floor.half_size_m));
-        rect_hi = rect_hi.cwiseMin(Eigen::Vector2f(floor_c.array() + scene.floor.half_size_m));
+        if (!floor_box.contains(bounds)) {
+            bounds = bounds.intersection(floor_box);
+            decal = corners_of(bounds);
+        }
+        has_decal = !bounds.isEmpty();
     }
-    const bool has_decal = solid_count > 0 && (rect_hi.array() > rect_lo.array()).all();
 
     // Only the pixels this frame draws over, plus those the previous frame drew over, differ
     // from the background: copy, clear and resolve just that rectangle. Outside it the targets
@@ -684,8 +759,8 @@ core::Expected<void> Renderer::Draw(const scene::FrameScene& scene) {
             box.extend(c.end + Vector3f::Constant(c.radius));
         }
         if (has_decal) {
-            box.extend(Vector3f(rect_lo.x(), 0.f, rect_lo.y()));
-            box.extend(Vector3f(rect_hi.x(), 0.f, rect_hi.y()));
+            for (const Eigen::Vector2f& corner : decal)
+                box.extend(Vector3f(corner.x(), 0.f, corner.y()));
         }
         drawn = ProjectBox(box, view_proj, w, h);
     }
@@ -705,7 +780,7 @@ core::Expected<void> Renderer::Draw(const scene::FrameScene& scene) {
     f.Clear(GL_DEPTH_BUFFER_BIT);
     if (has_decal) {
         f.ProgramUniform4fv(s.floor.id(), Loc(s.floor, "u_shadow_rect"), 1, shadow_everywhere);
-        draw_floor(0.5f * (rect_lo + rect_hi), 0.5f * (rect_hi - rect_lo));
+        draw_floor(decal);
     }
     if (count > 0) {
         // The y flip mirrors the image, so front faces wind clockwise on screen.
@@ -714,28 +789,51 @@ core::Expected<void> Renderer::Draw(const scene::FrameScene& scene) {
         f.CullFace(GL_BACK);
         f.UseProgram(s.actor.id());
         f.BindVertexArray(s.actor_vao.id());
+        // Multisampling draws the fine mesh as it is; otherwise the coarse mesh, inflated to
+        // contain the capsules, and actor.frag keeps the pixels the exact capsule covers.
+        // Analytic edges also widen it by a pixel and ramp the coverage over one pixel.
+        const bool analytic = settings_.antialiasing == Antialiasing::kAnalytic;
+        const CapsuleMesh& mesh = msaa ? s.fine_mesh : s.coarse_mesh;
+        const double pixel_per_m =
+            analytic ? 2.0 * std::tan(scene.camera.fov_y_deg * math::kPi / 360.0) / h : 0.0;
+        Set(s.actor, "u_mesh_inflate", msaa ? 1.0f : mesh.inflate);
+        Set(s.actor, "u_pixel_per_m", static_cast<float>(pixel_per_m));
+        Set(s.actor, "u_view_forward",
+            Vector3f((scene.camera.target - scene.camera.eye).normalized().cast<float>()));
+        const GLint pass = Loc(s.actor, "u_coverage_pass");  // see actor.frag
+        auto set_pass = [&](int p) { f.ProgramUniform1i(s.actor.id(), pass, p); };
+        auto blend = [&](bool on, GLenum depth_func) {
+            f.DepthFunc(depth_func);
+            f.DepthMask(on ? GL_FALSE : GL_TRUE);
+            if (!on) return f.Disable(GL_BLEND);
+            f.Enable(GL_BLEND);
+            f.BlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
+        };
         if (solid_count > 0) {
-            f.DrawElementsInstanced(GL_TRIANGLES, s.mesh_index_count, GL_UNSIGNED_SHORT, nullptr,
-                                    solid_count);
+            set_pass(msaa ? 0 : 1);
+            draw_capsules(mesh, 0, solid_count);
+            if (analytic) {
+                // The partly covered pixels over what is there: depth tested (an interior
+                // drawn above has the same depth and fails), not written, so every edge that
+                // reaches a pixel blends into it.
+                set_pass(2);
+                blend(true, GL_LESS);
+                draw_capsules(mesh, 0, solid_count);
+                blend(false, GL_LESS);
+            }
         }
         if (count > solid_count) {
             // Ghosts: their depth first, then their colour blended where they are nearest, so
             // a ghost is one translucent layer (its own bones do not show through each other).
             const GLsizei ghosts = count - solid_count;
-            const GLuint base = static_cast<GLuint>(solid_count);
+            set_pass(msaa ? 0 : 1);
             f.ColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
-            f.DrawElementsInstancedBaseInstance(GL_TRIANGLES, s.mesh_index_count, GL_UNSIGNED_SHORT,
-                                                nullptr, ghosts, base);
+            draw_capsules(mesh, solid_count, ghosts);
             f.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-            f.DepthFunc(GL_LEQUAL);
-            f.DepthMask(GL_FALSE);
-            f.Enable(GL_BLEND);
-            f.BlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
-            f.DrawElementsInstancedBaseInstance(GL_TRIANGLES, s.mesh_index_count, GL_UNSIGNED_SHORT,
-                                                nullptr, ghosts, base);
-            f.Disable(GL_BLEND);
-            f.DepthMask(GL_TRUE);
-            f.DepthFunc(GL_LESS);
+            set_pass(msaa ? 0 : 3);
+            blend(true, GL_LEQUAL);
+            draw_capsules(mesh, solid_count, ghosts);
+            blend(false, GL_LESS);
         }
     }
     f.Disable(GL_SCISSOR_TEST);

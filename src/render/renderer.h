@@ -3,17 +3,20 @@
 // Renderer: draws a scene::FrameScene with OpenGL 4.5 core into an offscreen framebuffer and
 // reads it back into a core::Image (RGBA8, sRGB, rows top-down). Passes, per frame:
 //  1. shadow: the casters' depth from the sun into a shadow map fitted to their bounds;
-//  2. main, into a multisampled sRGB framebuffer: instanced capsules (bones, joints, ball), the
-//     floor (filtered procedural checker, shadowed where a caster can shadow it), then the
-//     analytic sky behind everything (depth test LEQUAL at the far plane);
-//  3. resolve, then readback through a pixel buffer object. The projection is flipped in y, so
-//     GL's bottom-up rows arrive top-down with no CPU flip.
+//  2. main, into an sRGB framebuffer (multisampled only with the kMsaa modes): the cached
+//     background (the analytic sky and the filtered procedural floor), the floor again where a
+//     caster can shadow it, then the instanced capsules (bones, joints, ball), ray-traced on
+//     a coarse mesh's fragments; with analytic antialiasing, the fully covered pixels first,
+//     then the partly covered ones blended by their coverage;
+//  3. resolve (multisampling only), then readback through a pixel buffer object. The projection
+//     is flipped in y, so GL's bottom-up rows arrive top-down with no CPU flip.
 // Lighting is linear; the sRGB framebuffer encodes on write. Requires a current Context; owns
 // its GL objects; reuses every buffer across frames (no per-frame allocation at steady state).
 #pragma once
 
 #include <memory>
 #include <optional>
+#include <string_view>
 #include <vector>
 
 #include "core/image.h"
@@ -23,12 +26,23 @@
 
 namespace mocap::render {
 
+// How the actors' edges are antialiased (the floor and sky filter themselves).
+//  kAnalytic: each pixel's exact coverage of each capsule, from its eye ray (see actor.frag);
+//    smooth round silhouettes at no multisampling cost. The default.
+//  kMsaa2/4/8: hardware multisampling of a finer mesh.
+//  kNone: the exact capsule, one sample per pixel.
+enum class Antialiasing { kAnalytic, kMsaa2, kMsaa4, kMsaa8, kNone };
+// "analytic", "msaa2", "msaa4", "msaa8", "none"; nullopt for anything else.
+std::optional<Antialiasing> ParseAntialiasing(std::string_view name);
+// Samples per pixel of the framebuffer: 1 except for the kMsaa modes.
+int SampleCount(Antialiasing aa);
+
 struct RenderSettings {
     int width = 1280;
     int height = 720;
-    int msaa_samples = 4;        // 1 = no antialiasing
-    int shadow_map_size = 1024;  // texels per side; the map covers only the casters
-    std::string shader_dir;      // see ShaderLibrary
+    Antialiasing antialiasing = Antialiasing::kAnalytic;
+    int shadow_map_size = 512;  // texels per side; the map covers only the casters
+    std::string shader_dir;     // see ShaderLibrary
     // Render into linear half-float targets and read back floats (RenderLinear) instead of
     // sRGB bytes (Render): for OpenEXR output, which keeps the light values unquantised.
     bool linear_float = false;
@@ -45,7 +59,7 @@ struct RenderSettings {
 class Renderer {
   public:
     // Builds programs, meshes and framebuffers. Fails (kGl) on a shader or framebuffer error,
-    // (kUsage) on a size outside 16..8192 or unsupported sample count.
+    // (kUsage) on a size outside 16..8192.
     static core::Expected<std::unique_ptr<Renderer>> Create(const RenderSettings& settings);
 
     // Draws `scene` and reads the frame into `image` (resized to the settings' size). Render

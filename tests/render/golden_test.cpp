@@ -182,9 +182,12 @@ INSTANTIATE_TEST_SUITE_P(
                    "--frame 40 --camera orbit --azimuth 80 --distance 4 --sky studio"},
         // A warped frame: four times slower, the same release moment at output frame 221.
         GoldenCase{"throw_slowmo_release", "throw", "--speed 0.25 --frame 221"},
+        // Hardware 4x multisampling (the fine mesh) instead of analytic edges.
+        GoldenCase{"throw_orbit_msaa4", "throw",
+                   "--frame 40 --camera orbit --azimuth 200 --distance 3.5 --aa msaa4"},
         // A fixed look-at camera, no antialiasing.
         GoldenCase{"run_lookat_noaa", "run",
-                   "--frame 12 --camera lookat --eye 3.5,1.4,4.5 --target 0,0.9,1.6 --msaa 1"}),
+                   "--frame 12 --camera lookat --eye 3.5,1.4,4.5 --target 0,0.9,1.6 --aa none"}),
     [](const ::testing::TestParamInfo<GoldenCase>& p) { return std::string(p.param.name); });
 
 // Frames are pure functions of the scene and the frame index.

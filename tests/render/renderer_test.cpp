@@ -1,0 +1,169 @@
+// Copyright (c) 2026 mocap-render authors. MIT licence.
+//
+// The renderer in process (OSMesa): what each antialiasing mode draws, measured against a 4x4
+// supersampled reference, and which surface of a capsule is seen.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "gl/context.h"
+#include "render/renderer.h"
+
+namespace mocap::render {
+namespace {
+
+constexpr int kWidth = 320, kHeight = 180;
+
+// Limbs at several angles and radii (the thinnest about 2 pixels across), a sphere, crossings
+// and a limb in front of another: the edges antialiasing has to get right.
+scene::FrameScene Limbs() {
+    scene::FrameScene s;
+    const Eigen::Vector3f skin(0.85f, 0.36f, 0.20f), blue(0.20f, 0.30f, 0.80f);
+    s.capsules.push_back({{0.0f, 0.3f, 0.0f}, {0.1f, 1.5f, 0.0f}, 0.09f, skin, 0.35f});
+    s.capsules.push_back({{-0.7f, 1.2f, 0.2f}, {0.7f, 0.9f, -0.2f}, 0.05f, blue, 0.35f});
+    s.capsules.push_back({{-0.6f, 0.2f, 0.4f}, {0.5f, 1.6f, 0.4f}, 0.012f, skin, 0.35f});
+    s.capsules.push_back({{0.45f, 0.6f, 0.3f}, {0.45f, 0.6f, 0.3f}, 0.14f, blue, 0.35f});
+    s.capsules.push_back({{-0.3f, 0.1f, 0.6f}, {-0.9f, 0.5f, 0.1f}, 0.035f, skin, 0.35f});
+    s.camera.eye = {0.4, 1.1, 3.2};
+    s.camera.target = {0.0, 0.85, 0.0};
+    return s;
+}
+
+class RendererTest : public ::testing::Test {
+  protected:
+    void SetUp() override {
+        auto context = gl::Context::Create({gl::Backend::kOsMesa, 4, 5});
+        ASSERT_TRUE(context) << context.error().ToString();
+        context_ = std::move(*context);
+    }
+
+    core::Image Render(const scene::FrameScene& scene, Antialiasing aa, int width = kWidth,
+                       int height = kHeight) {
+        RenderSettings settings;
+        settings.width = width;
+        settings.height = height;
+        settings.antialiasing = aa;
+        auto renderer = Renderer::Create(settings);
+        EXPECT_TRUE(renderer) << renderer.error().ToString();
+        core::Image image;
+        if (!renderer) return image;
+        auto ok = (*renderer)->Render(scene, &image);
+        EXPECT_TRUE(ok) << ok.error().ToString();
+        return image;
+    }
+
+    std::unique_ptr<gl::Context> context_;
+};
+
+// Pixel (x, y) of an RGBA8 image, rows top-down.
+const std::uint8_t* Pixel(const core::Image& image, int x, int y) {
+    return image.data() + (static_cast<std::size_t>(y) * image.width() + x) * 4;
+}
+
+double ToLinear(std::uint8_t v) {
+    const double c = v / 255.0;
+    return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
+}
+
+double ToSrgb(double linear) {
+    return linear <= 0.0031308 ? linear * 12.92 : 1.055 * std::pow(linear, 1 / 2.4) - 0.055;
+}
+
+// The mean of each `factor` x `factor` block in linear light, as sRGB values in 0..1 (RGB only).
+std::vector<double> Downsample(const core::Image& big, int factor) {
+    const int w = big.width() / factor, h = big.height() / factor;
+    std::vector<double> out(static_cast<std::size_t>(w) * h * 3);
+    for (int y = 0; y < h; ++y) {
+        for (int x = 0; x < w; ++x) {
+            for (int c = 0; c < 3; ++c) {
+                double sum = 0;
+                for (int dy = 0; dy < factor; ++dy) {
+                    for (int dx = 0; dx < factor; ++dx) {
+                        sum += ToLinear(Pixel(big, x * factor + dx, y * factor + dy)[c]);
+                    }
+                }
+                out[(static_cast<std::size_t>(y) * w + x) * 3 + c] =
+                    ToSrgb(sum / (factor * factor));
+            }
+        }
+    }
+    return out;
+}
+
+// PSNR (dB, peak 1) of `image` against `reference` over the pixels where the reference differs
+// from `background` (the capsules, their shadows and a pixel around), where antialiasing acts.
+double PsnrOverActors(const core::Image& image, const std::vector<double>& reference,
+                      const core::Image& background) {
+    double sum = 0;
+    int n = 0;
+    for (int y = 1; y + 1 < kHeight; ++y) {
+        for (int x = 1; x + 1 < kWidth; ++x) {
+            bool near_actor = false;
+            for (int dy = -1; dy <= 1 && !near_actor; ++dy) {
+                for (int dx = -1; dx <= 1 && !near_actor; ++dx) {
+                    for (int c = 0; c < 3; ++c) {
+                        if (Pixel(image, x + dx, y + dy)[c] != Pixel(background, x + dx, y + dy)[c])
+                            near_actor = true;
+                    }
+                }
+            }
+            if (!near_actor) continue;
+            for (int c = 0; c < 3; ++c) {
+                const double d = Pixel(image, x, y)[c] / 255.0 -
+                                 reference[(static_cast<std::size_t>(y) * kWidth + x) * 3 + c];
+                sum += d * d;
+                ++n;
+            }
+        }
+    }
+    EXPECT_GT(n, 3000);  // the capsules are on screen
+    return 10 * std::log10(1.0 / (sum / n));
+}
+
+// Analytic coverage is at least as close to the supersampled truth as 4x multisampling, and
+// far closer than one sample per pixel.
+TEST_F(RendererTest, AnalyticEdgesMatchSupersamplingAsWellAsMsaa4) {
+    const scene::FrameScene scene = Limbs();
+    const std::vector<double> reference =
+        Downsample(Render(scene, Antialiasing::kNone, kWidth * 4, kHeight * 4), 4);
+    scene::FrameScene empty = scene;
+    empty.capsules.clear();
+    const core::Image background = Render(empty, Antialiasing::kNone);
+    const double analytic =
+        PsnrOverActors(Render(scene, Antialiasing::kAnalytic), reference, background);
+    const double msaa4 = PsnrOverActors(Render(scene, Antialiasing::kMsaa4), reference, background);
+    const double none = PsnrOverActors(Render(scene, Antialiasing::kNone), reference, background);
+    std::printf("PSNR against 4x4 supersampling: analytic %.1f dB, msaa4 %.1f dB, none %.1f dB\n",
+                analytic, msaa4, none);
+    EXPECT_GE(analytic, msaa4 - 0.5);
+    EXPECT_GE(analytic, none + 6.0);
+}
+
+// A capsule inside a larger sphere is hidden by it: the renderer draws each capsule's near
+// side (an inverted winding would show far sides, and the inner capsule through the sphere).
+TEST_F(RendererTest, ACapsuleInsideASphereIsHidden) {
+    scene::FrameScene scene;
+    const Eigen::Vector3f red(0.9f, 0.05f, 0.05f), green(0.05f, 0.9f, 0.05f);
+    scene.capsules.push_back({{0.0f, 1.0f, 0.0f}, {0.0f, 1.0f, 0.0f}, 0.5f, red, 0.0f});
+    scene.capsules.push_back({{-0.1f, 0.9f, 0.0f}, {0.1f, 1.1f, 0.0f}, 0.2f, green, 0.0f});
+    scene.camera.eye = {0.0, 1.0, 3.0};
+    scene.camera.target = {0.0, 1.0, 0.0};
+    for (Antialiasing aa : {Antialiasing::kAnalytic, Antialiasing::kMsaa4, Antialiasing::kNone}) {
+        const core::Image image = Render(scene, aa);
+        const std::uint8_t* centre = Pixel(image, kWidth / 2, kHeight / 2);
+        EXPECT_GT(centre[0], 2 * centre[1]) << "mode " << static_cast<int>(aa);
+    }
+}
+
+TEST(Antialiasing, NamesParse) {
+    EXPECT_EQ(ParseAntialiasing("analytic"), Antialiasing::kAnalytic);
+    EXPECT_EQ(ParseAntialiasing("msaa8"), Antialiasing::kMsaa8);
+    EXPECT_EQ(ParseAntialiasing("none"), Antialiasing::kNone);
+    EXPECT_FALSE(ParseAntialiasing("msaa3"));
+    EXPECT_EQ(SampleCount(Antialiasing::kMsaa4), 4);
+    EXPECT_EQ(SampleCount(Antialiasing::kAnalytic), 1);
+}
+
+}  // namespace
+}  // namespace mocap::render
