@@ -768,19 +768,25 @@ core::Expected<void> Renderer::Draw(const scene::FrameScene& scene) {
     const PixelRect dirty =
         background_changed || !s.previous_drawn ? full : Union(drawn, *s.previous_drawn);
     s.previous_drawn = drawn;
+    // Colour and depth both: the floor's depth then stands for the decal's (a same-format copy
+    // is a plain memory copy; a scissored clear would be a drawn quad).
     if (!dirty.empty()) {
         f.BlitNamedFramebuffer(s.background_fbo.id(), target, dirty.x0, dirty.y0, dirty.x1,
                                dirty.y1, dirty.x0, dirty.y0, dirty.x1, dirty.y1,
-                               GL_COLOR_BUFFER_BIT, GL_NEAREST);
+                               GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT, GL_NEAREST);
     }
     f.BindFramebuffer(GL_FRAMEBUFFER, target);
     f.Viewport(0, 0, w, h);
     f.Enable(GL_SCISSOR_TEST);
     f.Scissor(dirty.x0, dirty.y0, dirty.x1 - dirty.x0, dirty.y1 - dirty.y0);
-    f.Clear(GL_DEPTH_BUFFER_BIT);
     if (has_decal) {
+        // Over the floor's own depth from the background; nothing is below the floor.
+        f.DepthFunc(GL_ALWAYS);
+        f.DepthMask(GL_FALSE);
         f.ProgramUniform4fv(s.floor.id(), Loc(s.floor, "u_shadow_rect"), 1, shadow_everywhere);
         draw_floor(decal);
+        f.DepthMask(GL_TRUE);
+        f.DepthFunc(GL_LESS);
     }
     if (count > 0) {
         // The y flip mirrors the image, so front faces wind clockwise on screen.
