@@ -6,9 +6,10 @@
 // Thread count comes from LP_NUM_THREADS (see bench/render_bench).
 // With `encode` it instead renders FRAMES frames once into memory and times only their video
 // encoding (VideoSink: swscale + libx264 veryfast CRF 20 + MP4 muxing, as `render -o x.mp4`),
-// printing wall-clock fps (see bench/video_bench).
+// printing wall-clock fps (see bench/video_bench). With `follow` the camera is the follow rig
+// (it moves every frame, so the sky and floor are redrawn in full) instead of the fixed fit.
 //
-//   render_benchmark WIDTH HEIGHT AA [FRAMES] [REPETITIONS] [encode]
+//   render_benchmark WIDTH HEIGHT AA [FRAMES] [REPETITIONS] [encode] [follow]
 // AA: analytic, msaa2, msaa4, msaa8 or none (as render --aa).
 #include <time.h>
 
@@ -78,6 +79,12 @@ int main(int argc, char** argv) {
         return 5;
     }
     const scene::Bounds bounds = scene::ClipBounds(*skeleton, *clip);
+    const std::vector<std::string> words(argv + std::min(argc, 6), argv + argc);
+    auto has_word = [&](const char* word) {
+        return std::find(words.begin(), words.end(), word) != words.end();
+    };
+    scene::CameraRig rig;
+    if (has_word("follow")) rig.kind = scene::CameraRig::Kind::kFollow;
     anim::LocalPose local(*skeleton);
     anim::WorldPose world(*skeleton);
     scene::FrameScene scene;
@@ -89,12 +96,12 @@ int main(int argc, char** argv) {
         anim::ForwardKinematics(*skeleton, local, &world);
         scene.capsules.clear();
         scene::BuildActorGeometry(*skeleton, world, scene::ActorStyle{}, &scene.capsules);
-        scene.camera = scene::EvaluateRig(scene::CameraRig{}, *skeleton, *clip, bounds, s,
+        scene.camera = scene::EvaluateRig(rig, *skeleton, *clip, bounds, s,
                                           static_cast<double>(width) / height);
         if (!(*renderer)->Render(scene, &image)) std::exit(5);
     };
     render_frame(0);  // warm-up: shader compilation
-    if (argc > 6 && std::string(argv[6]) == "encode") {
+    if (has_word("encode")) {
         std::vector<core::Image> rendered;
         for (int k = 0; k < frames; ++k) {
             render_frame(30 + k);

@@ -7,22 +7,19 @@ uniform vec3 u_sky_color;        // hemisphere ambient from above (linear)
 uniform vec3 u_ground_color;     // hemisphere ambient from below (linear)
 uniform vec3 u_eye;              // camera position (world, metres)
 uniform mat4 u_light_vp;         // world -> light clip space of the shadow map
-uniform vec4 u_shadow_rect;      // light-space xy bounds of the casters, in [0,1] texture units
 uniform float u_shadow_texel;    // 1 / shadow map size
 uniform float u_shadow_bias;     // depth bias in the map's depth units (a few mm)
 uniform sampler2DShadow u_shadow_map;
 
-// Fraction of sunlight reaching `p` (1 = lit). Looks the map up only where a caster can shadow:
-// fragments whose light-space position falls outside the casters' rectangle are lit for free.
+// Fraction of sunlight reaching `p` (1 = lit). The map spans just the casters (with a margin
+// left clear, so lookups clamped at its edge read "lit"); its depth range too, and a receiver
+// beyond it (the floor) compares at depth 1 (fixed-point depth clamps), so it is shadowed
+// wherever a caster was drawn. Callers only draw where shadows can fall (the renderer's floor
+// decal) or need them (the casters themselves): no branch here, since llvmpipe would run the
+// lookups under an untaken branch anyway.
 float SunVisibility(vec3 p, vec3 n) {
     vec4 lp = u_light_vp * vec4(p + n * 0.01, 1.0);  // normal offset against acne (1 cm)
     vec3 uvz = lp.xyz / lp.w * 0.5 + 0.5;
-    // Depth is not tested here: the map's range spans only the casters, and a receiver beyond
-    // it compares at depth 1 (fixed-point depth clamps), so it is shadowed where they are.
-    if (uvz.x < u_shadow_rect.x || uvz.y < u_shadow_rect.y || uvz.x > u_shadow_rect.z ||
-        uvz.y > u_shadow_rect.w) {
-        return 1.0;
-    }
     // Four bilinear-filtered comparisons (hardware 2x2 PCF each) on a rotated grid: a 4x4-texel
     // soft edge for four lookups.
     float bias = u_shadow_bias;

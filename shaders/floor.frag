@@ -1,9 +1,10 @@
 // A procedural checker (1 m squares in two tones), box-filtered by its screen footprint so it
-// never aliases, fading into the sky's horizon colour with distance so the floor has no edge.
-// The floor's normal is +y everywhere, so its lighting is two constants from the CPU: the
-// factor in sunlight and the factor in shadow (hemisphere ambient only). That keeps the pass that
-// covers most of the frame cheap: no pow, no normalisation, and the shadow map is looked up only
-// where a caster can shadow (SunVisibility's rectangle test).
+// never aliases, or a mipmapped texture (FLOOR_TEXTURED), fading into the sky's horizon colour
+// with distance so the floor has no edge. The floor's normal is +y everywhere, so its lighting
+// is two constants from the CPU: the factor in sunlight and the factor in shadow (hemisphere
+// ambient only). That keeps the pass that covers most of the frame cheap: no pow, no
+// normalisation, and the shadow map is looked up only in the FLOOR_SHADOWED variant, drawn
+// just where shadows can fall.
 in vec3 v_world;
 out vec4 o_color;
 
@@ -14,9 +15,10 @@ uniform vec3 u_floor_lit;      // ambient + sun * max(dot(up, sun), 0)
 uniform vec3 u_floor_shadow;   // ambient
 uniform float u_fade_start;    // metres from the eye
 uniform float u_fade_end;
-uniform int u_floor_textured;      // 1: u_floor_texture tiles every u_floor_tile metres
+#if FLOOR_TEXTURED
 uniform sampler2D u_floor_texture;  // sRGB texture (sampled as linear), mipmapped
-uniform float u_floor_tile;
+uniform float u_floor_tile;         // metres per repeat
+#endif
 
 float FilteredChecker(vec2 p) {
     vec2 w = max(fwidth(p), vec2(1e-4));
@@ -26,11 +28,16 @@ float FilteredChecker(vec2 p) {
 }
 
 void main() {
-    vec3 albedo = u_floor_textured == 1
-                      ? texture(u_floor_texture, v_world.xz / u_floor_tile).rgb
-                      : mix(u_floor_color_a, u_floor_color_b, FilteredChecker(v_world.xz));
-    float visibility = SunVisibility(v_world, vec3(0.0, 1.0, 0.0));
-    vec3 lit = albedo * mix(u_floor_shadow, u_floor_lit, visibility);
+#if FLOOR_TEXTURED
+    vec3 albedo = texture(u_floor_texture, v_world.xz / u_floor_tile).rgb;
+#else
+    vec3 albedo = mix(u_floor_color_a, u_floor_color_b, FilteredChecker(v_world.xz));
+#endif
+#if FLOOR_SHADOWED
+    vec3 lit = albedo * mix(u_floor_shadow, u_floor_lit, SunVisibility(v_world, vec3(0, 1, 0)));
+#else
+    vec3 lit = albedo * u_floor_lit;
+#endif
     vec3 d = u_eye - v_world;
     float fade = smoothstep(u_fade_start * u_fade_start, u_fade_end * u_fade_end, dot(d, d));
     o_color = vec4(mix(lit, u_horizon_color, fade), 1.0);

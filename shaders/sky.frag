@@ -1,7 +1,8 @@
-// The sky behind everything. u_sky_mode 0: analytic (a zenith-to-horizon gradient below which the
+// The sky behind everything. SKY_MODE 0: analytic (a zenith-to-horizon gradient below which the
 // ground colour fades in, and a sun disc with a soft glow; no textures, a handful of instructions
 // per pixel). 1: an equirectangular panorama (longitude along x from -z through +x, latitude
-// along y, top row straight up). 2: a cubemap of six faces. Image skies hold linear light.
+// along y, top row straight up). 2: a cubemap of six faces. Image skies hold linear light. The
+// mode is compiled in (the renderer defines it), not a uniform: see Build in renderer.cpp.
 in vec2 v_ndc;
 out vec4 o_color;
 
@@ -12,24 +13,23 @@ uniform vec3 u_zenith_color;
 uniform vec3 u_horizon_color;
 uniform vec3 u_ground_color;
 uniform vec3 u_sun_disc_color;
-uniform int u_sky_mode;
+#if SKY_MODE == 1
 uniform sampler2D u_sky_panorama;
+#elif SKY_MODE == 2
 uniform samplerCube u_sky_cube;
+#endif
 
 const float kPi = 3.14159265358979;
 
 void main() {
     vec4 far_point = u_inv_view_proj * vec4(v_ndc, 1.0, 1.0);
     vec3 dir = normalize(far_point.xyz / far_point.w - u_eye);
-    if (u_sky_mode == 1) {
-        vec2 uv = vec2(atan(dir.x, -dir.z) / (2.0 * kPi) + 0.5, acos(clamp(dir.y, -1.0, 1.0)) / kPi);
-        o_color = vec4(textureLod(u_sky_panorama, uv, 0.0).rgb, 1.0);
-        return;
-    }
-    if (u_sky_mode == 2) {
-        o_color = vec4(texture(u_sky_cube, dir).rgb, 1.0);
-        return;
-    }
+#if SKY_MODE == 1
+    vec2 uv = vec2(atan(dir.x, -dir.z) / (2.0 * kPi) + 0.5, acos(clamp(dir.y, -1.0, 1.0)) / kPi);
+    o_color = vec4(textureLod(u_sky_panorama, uv, 0.0).rgb, 1.0);
+#elif SKY_MODE == 2
+    o_color = vec4(texture(u_sky_cube, dir).rgb, 1.0);
+#else
     float up = dir.y;
     vec3 sky = mix(u_horizon_color, u_zenith_color, pow(clamp(up, 0.0, 1.0), 0.6));
     vec3 below = mix(u_horizon_color, u_ground_color, clamp(-up * 4.0, 0.0, 1.0));
@@ -38,4 +38,5 @@ void main() {
     color += u_sun_disc_color * (smoothstep(0.9995, 0.9998, cos_sun) * 8.0 +
                                  pow(max(cos_sun, 0.0), 64.0) * 0.25);
     o_color = vec4(color, 1.0);
+#endif
 }

@@ -210,7 +210,9 @@ Matrix4f Ortho(float l, float r, float b, float t, float n, float f) {
 
 struct Renderer::State {
     ShaderLibrary shaders;
-    gl::Program actor, floor, sky, shadow;
+    gl::Program actor, sky, shadow;
+    gl::Program floor_lit;       // the background's floor: no shadow lookups
+    gl::Program floor_shadowed;  // the floor where shadows can fall, drawn every frame
     gl::VertexArray actor_vao;
     gl::Buffer mesh_vertices, mesh_indices, instances;
     CapsuleMesh coarse_mesh;    // the ray-traced passes (analytic or no antialiasing; shadows)
@@ -218,7 +220,7 @@ struct Renderer::State {
     gl::VertexArray empty_vao;  // for attribute-less draws (floor, sky)
     gl::Texture msaa_color, msaa_depth, resolved_color, shadow_depth;
     gl::Texture sky_panorama, sky_cube, floor_texture;
-    int sky_mode = 0;                       // 0 analytic, 1 panorama, 2 cubemap (see sky.frag)
+    int sky_mode = 0;                       // SKY_MODE: 0 analytic, 1 panorama, 2 cubemap
     std::optional<Vector3f> image_horizon;  // an image sky's mean colour at the horizon
     // The cached background (sky and unshadowed floor) and the view it was rendered for.
     gl::Texture background_color, background_depth;
@@ -264,11 +266,15 @@ namespace {
 // The files one shader stage is made of: shared snippets first, the stage's own file last.
 using StageFiles = std::vector<const char*>;
 
-// Builds a program from shaders/ files. Each stage is "#version 450 core", then its files.
+// Builds a program from shaders/ files. Each stage is "#version 450 core", then `defines`
+// (#define lines choosing the program's variant), then its files. Variants are compiled rather
+// than chosen by uniforms at run time: llvmpipe executes both sides of a branch (masked), so a
+// texture lookup behind an untaken `if` still costs its full price on every pixel.
 core::Expected<gl::Program> Build(const ShaderLibrary& lib, const char* name,
-                                  const StageFiles& vs_files, const StageFiles& fs_files) {
+                                  const std::string& defines, const StageFiles& vs_files,
+                                  const StageFiles& fs_files) {
     auto stage = [&](const StageFiles& files) -> core::Expected<std::string> {
-        std::string text = "#version 450 core\n";
+        std::string text = "#version 450 core\n" + defines;
         for (const char* part : files) {
             auto source = lib.Get(part);
             if (!source) return source.error();
@@ -318,18 +324,39 @@ core::Expected<std::unique_ptr<Renderer>> Renderer::Create(const RenderSettings&
     struct ProgramSpec {
         gl::Program* out;
         const char* name;
+        std::string defines;
         StageFiles vs, fs;
     };
-    const ProgramSpec programs[] = {
-        {&s.actor,
-         "actor",
-         {"capsule.glsl", "actor.vert"},
-         {"capsule.glsl", "common.glsl", "actor.frag"}},
-        {&s.floor, "floor", {"floor.vert"}, {"common.glsl", "floor.frag"}},
-        {&s.sky, "sky", {"sky.vert"}, {"sky.frag"}},
-        {&s.shadow, "shadow", {"capsule.glsl", "shadow.vert"}, {"capsule.glsl", "shadow.frag"}}};
+    s.sky_mode = settings.sky_panorama ? 1 : settings.sky_faces.size() == 6 ? 2 : 0;
+    const std::string floor_defines =
+        fmt::format("#define FLOOR_TEXTURED {}\n", settings.floor_texture ? 1 : 0);
+    const ProgramSpec programs[] = {{&s.actor,
+                                     "actor",
+                                     "",
+                                     {"capsule.glsl", "actor.vert"},
+                                     {"capsule.glsl", "common.glsl", "actor.frag"}},
+                                    {&s.floor_lit,
+                                     "floor",
+                                     floor_defines + "#define FLOOR_SHADOWED 0\n",
+                                     {"floor.vert"},
+                                     {"common.glsl", "floor.frag"}},
+                                    {&s.floor_shadowed,
+                                     "floor",
+                                     floor_defines + "#define FLOOR_SHADOWED 1\n",
+                                     {"floor.vert"},
+                                     {"common.glsl", "floor.frag"}},
+                                    {&s.sky,
+                                     "sky",
+                                     fmt::format("#define SKY_MODE {}\n", s.sky_mode),
+                                     {"sky.vert"},
+                                     {"sky.frag"}},
+                                    {&s.shadow,
+                                     "shadow",
+                                     "",
+                                     {"capsule.glsl", "shadow.vert"},
+                                     {"capsule.glsl", "shadow.frag"}}};
     for (const ProgramSpec& p : programs) {
-        auto program = Build(s.shaders, p.name, p.vs, p.fs);
+        auto program = Build(s.shaders, p.name, p.defines, p.vs, p.fs);
         if (!program) return program.error();
         *p.out = std::move(*program);
     }
@@ -433,7 +460,6 @@ core::Expected<std::unique_ptr<Renderer>> Renderer::Create(const RenderSettings&
         f.TextureParameteri(s.sky_panorama.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
         f.TextureParameteri(s.sky_panorama.id(), GL_TEXTURE_WRAP_S, GL_REPEAT);
         f.TextureParameteri(s.sky_panorama.id(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-        s.sky_mode = 1;
         // The floor fades into the sky's horizon: the panorama's middle row.
         Vector3f sum = Vector3f::Zero();
         const float* row =
@@ -457,7 +483,6 @@ core::Expected<std::unique_ptr<Renderer>> Renderer::Create(const RenderSettings&
         }
         f.TextureParameteri(s.sky_cube.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
         f.Enable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
-        s.sky_mode = 2;
         // The floor fades into the sky's horizon: the middle rows of the four side faces.
         Vector3f sum = Vector3f::Zero();
         for (int face : {0, 1, 4, 5}) {
@@ -622,7 +647,7 @@ core::Expected<void> Renderer::Draw(const scene::FrameScene& scene) {
     const Vector3f eye = scene.camera.eye.cast<float>();
     f.Enable(GL_FRAMEBUFFER_SRGB);
     f.BindTextureUnit(0, s.shadow_depth.id());
-    for (const gl::Program* p : {&s.actor, &s.floor}) {
+    for (const gl::Program* p : {&s.actor, &s.floor_lit, &s.floor_shadowed}) {
         Set(*p, "u_view_proj", view_proj);
         Set(*p, "u_light_vp", light_vp);
         Set(*p, "u_sun_dir", look.sun_dir);
@@ -634,23 +659,22 @@ core::Expected<void> Renderer::Draw(const scene::FrameScene& scene) {
         Set(*p, "u_shadow_bias", kShadowBiasM / (far_m - near_m));
         SetInt(*p, "u_shadow_map", 0);
     }
-    // The floor's constant uniforms; the floor quad drawn over [center +- half_extent] (x, z).
-    {
+    // The floor programs' constant uniforms.
+    for (const gl::Program* p : {&s.floor_lit, &s.floor_shadowed}) {
         // Lighting of a surface facing +y, as Shade() in common.glsl computes it (no specular).
         const float ndl = std::max(look.sun_dir.y(), 0.0f);
         const Vector3f ambient = look.ambient_sky;  // mix(ground, sky, n.y * 0.5 + 0.5), n.y = 1
-        Set(s.floor, "u_floor_lit", Vector3f(ambient + look.sun_color * ndl));
-        Set(s.floor, "u_floor_shadow", ambient);
-        SetInt(s.floor, "u_floor_textured", s.floor_texture ? 1 : 0);
-        SetInt(s.floor, "u_floor_texture", 1);
-        Set(s.floor, "u_floor_tile", settings_.floor_tile_m);
-        if (s.floor_texture) f.BindTextureUnit(1, s.floor_texture.id());
-        Set(s.floor, "u_floor_color_a", scene.floor.color_a);
-        Set(s.floor, "u_floor_color_b", scene.floor.color_b);
-        Set(s.floor, "u_horizon_color", s.image_horizon.value_or(look.horizon));
-        Set(s.floor, "u_fade_start", scene.floor.half_size_m * 0.25f);
-        Set(s.floor, "u_fade_end", scene.floor.half_size_m * 0.9f);
+        Set(*p, "u_floor_lit", Vector3f(ambient + look.sun_color * ndl));
+        Set(*p, "u_floor_shadow", ambient);
+        SetInt(*p, "u_floor_texture", 1);
+        Set(*p, "u_floor_tile", settings_.floor_tile_m);
+        Set(*p, "u_floor_color_a", scene.floor.color_a);
+        Set(*p, "u_floor_color_b", scene.floor.color_b);
+        Set(*p, "u_horizon_color", s.image_horizon.value_or(look.horizon));
+        Set(*p, "u_fade_start", scene.floor.half_size_m * 0.25f);
+        Set(*p, "u_fade_end", scene.floor.half_size_m * 0.9f);
     }
+    if (s.floor_texture) f.BindTextureUnit(1, s.floor_texture.id());
     // A floor quad (x, z corners in triangle-strip order: x-, x+ at one end, then the other).
     using FloorQuad = std::array<Eigen::Vector2f, 4>;
     auto corners_of = [](const Eigen::AlignedBox2f& box) {
@@ -665,10 +689,10 @@ core::Expected<void> Renderer::Draw(const scene::FrameScene& scene) {
                                        static_cast<float>(scene.floor_center.z()));
     const Eigen::AlignedBox2f floor_box(floor_center.array() - scene.floor.half_size_m,
                                         floor_center.array() + scene.floor.half_size_m);
-    auto draw_floor = [&](const FloorQuad& corners) {
-        f.UseProgram(s.floor.id());
+    auto draw_floor = [&](const gl::Program& program, const FloorQuad& corners) {
+        f.UseProgram(program.id());
         f.BindVertexArray(s.empty_vao.id());
-        f.ProgramUniform2fv(s.floor.id(), Loc(s.floor, "u_floor_corners"), 4, corners[0].data());
+        f.ProgramUniform2fv(program.id(), Loc(program, "u_floor_corners"), 4, corners[0].data());
         f.DrawArrays(GL_TRIANGLE_STRIP, 0, 4);
     };
     // The sky last, at the far plane: only where nothing was drawn.
@@ -683,7 +707,6 @@ core::Expected<void> Renderer::Draw(const scene::FrameScene& scene) {
         Set(s.sky, "u_horizon_color", look.horizon);
         Set(s.sky, "u_ground_color", look.ground);
         Set(s.sky, "u_sun_disc_color", look.sun_disc);
-        SetInt(s.sky, "u_sky_mode", s.sky_mode);
         SetInt(s.sky, "u_sky_panorama", 2);
         SetInt(s.sky, "u_sky_cube", 3);
         if (s.sky_panorama) f.BindTextureUnit(2, s.sky_panorama.id());
@@ -693,10 +716,6 @@ core::Expected<void> Renderer::Draw(const scene::FrameScene& scene) {
         f.DepthMask(GL_TRUE);
         f.DepthFunc(GL_LESS);
     };
-    // The casters fill the whole map: every light-space position inside it may be shadowed.
-    const float shadow_everywhere[4] = {0.f, 0.f, 1.f, 1.f};
-    const float shadow_nowhere[4] = {2.f, 2.f, -1.f, -1.f};
-    f.ProgramUniform4fv(s.actor.id(), Loc(s.actor, "u_shadow_rect"), 1, shadow_everywhere);
     // The floor is double-sided and the sky a screen triangle: no culling for them.
     f.Disable(GL_CULL_FACE);
     const BackgroundKey key{scene.camera.eye,
@@ -715,8 +734,7 @@ core::Expected<void> Renderer::Draw(const scene::FrameScene& scene) {
         f.BindFramebuffer(GL_FRAMEBUFFER, s.background_fbo.id());
         f.Viewport(0, 0, w, h);
         f.Clear(GL_DEPTH_BUFFER_BIT);
-        f.ProgramUniform4fv(s.floor.id(), Loc(s.floor, "u_shadow_rect"), 1, shadow_nowhere);
-        draw_floor(corners_of(floor_box));
+        draw_floor(s.floor_lit, corners_of(floor_box));
         draw_sky();
         s.background_key = key;
     }
@@ -783,8 +801,7 @@ core::Expected<void> Renderer::Draw(const scene::FrameScene& scene) {
         // Over the floor's own depth from the background; nothing is below the floor.
         f.DepthFunc(GL_ALWAYS);
         f.DepthMask(GL_FALSE);
-        f.ProgramUniform4fv(s.floor.id(), Loc(s.floor, "u_shadow_rect"), 1, shadow_everywhere);
-        draw_floor(decal);
+        draw_floor(s.floor_shadowed, decal);
         f.DepthMask(GL_TRUE);
         f.DepthFunc(GL_LESS);
     }

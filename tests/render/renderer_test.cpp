@@ -2,13 +2,14 @@
 //
 // The renderer in process (OSMesa): what each antialiasing mode draws, measured against a 4x4
 // supersampled reference, and which surface of a capsule is seen.
+#include "render/renderer.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <vector>
 
 #include "gl/context.h"
-#include "render/renderer.h"
 
 namespace mocap::render {
 namespace {
