@@ -2,6 +2,7 @@
 #include "scene/frame_scene.h"
 
 #include <algorithm>
+#include <optional>
 
 namespace mocap::scene {
 
@@ -20,6 +21,12 @@ std::string_view ToString(SkyPreset sky) {
 void BuildActorGeometry(const anim::Skeleton& skeleton, const anim::WorldPose& pose,
                         const ActorStyle& style, std::vector<Capsule>* out) {
     const auto parents = skeleton.parents();
+    // Bones as capsules; the largest radius of the bones meeting at each joint, and how many.
+    std::vector<Capsule> bones;
+    std::vector<float> joint_radius(static_cast<std::size_t>(skeleton.num_bones()), 0.0f);
+    std::vector<int> joint_bones(joint_radius.size(), 0);
+    std::vector<Eigen::Vector3f> joint_color(joint_radius.size(), style.color);
+    std::optional<Capsule> head;
     for (int b = 1; b < skeleton.num_bones(); ++b) {
         const anim::BoneInfo& info = skeleton.bone(b);
         if (info.length <= 1e-4) continue;
@@ -35,12 +42,29 @@ void BuildActorGeometry(const anim::Skeleton& skeleton, const anim::WorldPose& p
         }
         const Eigen::Vector3f start = pose.positions[parents[b]].cast<float>();
         const Eigen::Vector3f end = pose.positions[b].cast<float>();
-        out->push_back({start, end, radius, color, 0.35f});
-        if (info.name == "head") {
-            const Eigen::Vector3f top = end;
-            const Eigen::Vector3f dir = (end - start).normalized();
-            out->push_back({top - dir * 0.06f, top - dir * 0.06f, 0.105f, color, 0.35f});
+        bones.push_back({start, end, radius, color, 0.35f});
+        for (const int joint : {static_cast<int>(parents[b]), b}) {
+            ++joint_bones[joint];
+            if (radius > joint_radius[joint]) {
+                joint_radius[joint] = radius;
+                joint_color[joint] = color;
+            }
         }
+        if (info.name == "head") {
+            const Eigen::Vector3f dir = (end - start).normalized();
+            head = Capsule{end - dir * 0.06f, end - dir * 0.06f, 0.105f, color, 0.35f};
+        }
+    }
+    // The bones, the head, and where two or more bones meet a joint sphere slightly wider than
+    // the thickest and a shade darker: the articulation (the tips keep their round caps).
+    out->insert(out->end(), bones.begin(), bones.end());
+    if (head) out->push_back(*head);
+    for (int j = 0; j < skeleton.num_bones(); ++j) {
+        if (joint_bones[j] < 2) continue;
+        const Eigen::Vector3f p = pose.positions[j].cast<float>();
+        if (head && (p - head->start).norm() + joint_radius[j] < head->radius) continue;
+        out->push_back({p, p, joint_radius[j] * style.joint_radius_scale,
+                        joint_color[j] * style.joint_shade, 0.35f});
     }
 }
 

@@ -47,10 +47,12 @@ struct ActorStyle {
     float bone_radius_fraction = 0.16f;              // capsule radius / bone length
     float min_radius_m = 0.018f;
     float max_radius_m = 0.065f;
+    float joint_radius_scale = 1.1f;  // joint sphere radius / the thickest bone meeting there
+    float joint_shade = 0.7f;         // joint sphere colour / that bone's colour
 };
 
-// Appends capsules for every bone with length (radius from its length), a sphere per joint and a
-// head, to `out`.
+// Appends to `out` a capsule for every bone with length (radius from its length), a sphere at
+// every joint such a bone meets, and a head.
 void BuildActorGeometry(const anim::Skeleton& skeleton, const anim::WorldPose& pose,
                         const ActorStyle& style, std::vector<Capsule>* out);
 
