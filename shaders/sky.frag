@@ -32,7 +32,9 @@ void main() {
 #else
     float up = dir.y;
     vec3 sky = mix(u_horizon_color, u_zenith_color, pow(clamp(up, 0.0, 1.0), 0.6));
-    vec3 below = mix(u_horizon_color, u_ground_color, clamp(-up * 4.0, 0.0, 1.0));
+    // Below the horizon only the far floor's edge shows, and the floor fades into the horizon
+    // colour there: the ground colour comes in only well below, so the edge does not show.
+    vec3 below = mix(u_horizon_color, u_ground_color, smoothstep(0.1, 0.4, -up));
     vec3 color = up >= 0.0 ? sky : below;
     float cos_sun = dot(dir, u_sun_dir);
     color += u_sun_disc_color * (smoothstep(0.9995, 0.9998, cos_sun) * 8.0 +

@@ -236,6 +236,11 @@ class TableReader {
         return At(file_, node.source(),
                   fmt::format("[{}] {} has the wrong type (expected {})", name_, key, expected));
     }
+    // A string of the right type but not one of the values `key` takes.
+    core::Error Invalid(const char* key, const std::string& value, const char* expected) const {
+        return At(file_, table_.get(key)->source(),
+                  fmt::format("[{}] {} is \"{}\" (expected {})", name_, key, value, expected));
+    }
 
   private:
     const std::string& file_;
@@ -360,7 +365,7 @@ core::Expected<void> ReadActor(const std::string& path, const toml::table& table
     MOCAP_TRY(r.Read("color", nullptr, &color));
     if (!color.empty()) {
         a->look.color = ParseColor(color);
-        if (!a->look.color) return r.Wrong(*r.Node("color"), "color", "\"#rrggbb\"");
+        if (!a->look.color) return r.Invalid("color", color, "\"#rrggbb\"");
     }
     MOCAP_TRY(r.ReadInRange("opacity", nullptr, 0.01f, 1.0f, &a->look.opacity));
     std::optional<math::Vec3> offset;
@@ -492,7 +497,7 @@ core::Expected<void> ParseSceneText(std::string_view text, std::string path,
         MOCAP_TRY(r.ReadInRange("height", "--height", 16, 8192, &o->height));
         MOCAP_TRY(r.Read("aa", "--aa", &o->antialiasing));
         if (!render::ParseAntialiasing(o->antialiasing)) {
-            return r.Wrong(*r.Node("aa"), "aa", "analytic, msaa2, msaa4, msaa8 or none");
+            return r.Invalid("aa", o->antialiasing, "analytic, msaa2, msaa4, msaa8 or none");
         }
         MOCAP_TRY(r.ReadInRange("shadow_map", "--shadow-map", 64, 8192, &o->shadow_map_size));
         MOCAP_TRY(r.ReadInRange("crf", "--crf", 0, 63, &o->video.crf));
@@ -506,7 +511,7 @@ core::Expected<void> ParseSceneText(std::string_view text, std::string path,
         MOCAP_TRY(r.Read("contact_sheet", "--contact-sheet", &sheet));
         if (!sheet.empty()) {
             auto layout = ParseSheetLayout(sheet);
-            if (!layout) return r.Wrong(*r.Node("contact_sheet"), "contact_sheet", "\"COLSxROWS\"");
+            if (!layout) return r.Invalid("contact_sheet", sheet, "\"COLSxROWS\"");
             o->contact_sheet = *layout;
         }
         if (const toml::node* at = r.Node("at"); at && !given("--at")) {
@@ -553,7 +558,7 @@ core::Expected<void> ParseSceneText(std::string_view text, std::string path,
             else if (rig == "lookat")
                 o->camera.kind = Kind::kLookAt;
             else
-                return r.Wrong(*r.Node("rig"), "rig", "fit, orbit, follow or lookat");
+                return r.Invalid("rig", rig, "fit, orbit, follow or lookat");
         }
         MOCAP_TRY(r.ReadInRange("azimuth", "--azimuth", -1e6, 1e6, &o->camera.azimuth_deg));
         if (r.Node("azimuth")) o->camera.auto_azimuth = false;
@@ -613,7 +618,7 @@ core::Expected<void> ParseSceneText(std::string_view text, std::string path,
         else if (outside == "clamp")
             o->warp.outside = anim::OutsidePolicy::kClamp;
         else if (!outside.empty())
-            return r.Wrong(*r.Node("outside"), "outside", "clamp or loop");
+            return r.Invalid("outside", outside, "clamp or loop");
         MOCAP_TRY(r.Finish());
     }
 #undef MOCAP_TRY
