@@ -157,6 +157,13 @@ CapsuleMesh AppendCapsuleMesh(int slices, int half_stacks, std::vector<MeshVerte
         }
     }
     const std::size_t row = slices + 1;
+    auto unit = [&](std::size_t i) {
+        const MeshVertex& v = (*vertices)[i];
+        return Eigen::Vector3d(v.unit[0], v.unit[1], v.unit[2]);
+    };
+    // The mesh is convex, so it contains the capsule when every face plane is at least the
+    // radius from the axis. The body's faces (the z = 0 seam, stretched) are cos(pi / slices)
+    // from it, farther than the caps' nearest.
     double nearest_face = 1.0;
     for (std::size_t ring = 0; ring + 1 < rings.size(); ++ring) {
         for (int s = 0; s < slices; ++s) {
@@ -166,12 +173,7 @@ CapsuleMesh AppendCapsuleMesh(int slices, int half_stacks, std::vector<MeshVerte
                 indices->push_back(static_cast<std::uint16_t>(i));
             }
             for (const auto& [i, j, k] : {std::array{a, b, c}, std::array{b, d, c}}) {
-                const Eigen::Vector3d p(vertices->at(i).unit[0], vertices->at(i).unit[1],
-                                        vertices->at(i).unit[2]);
-                const Eigen::Vector3d q(vertices->at(j).unit[0], vertices->at(j).unit[1],
-                                        vertices->at(j).unit[2]);
-                const Eigen::Vector3d r(vertices->at(k).unit[0], vertices->at(k).unit[1],
-                                        vertices->at(k).unit[2]);
+                const Eigen::Vector3d p = unit(i), q = unit(j), r = unit(k);
                 const Eigen::Vector3d normal = (q - p).cross(r - p);
                 if (normal.norm() < 1e-9) continue;  // degenerate at a pole, or the z = 0 seam
                 nearest_face = std::min(nearest_face, std::abs(normal.normalized().dot(p)));
