@@ -3,10 +3,9 @@
 // per pixel). 1: an equirectangular panorama (longitude along x from -z through +x, latitude
 // along y, top row straight up). 2: a cubemap of six faces. Image skies hold linear light. The
 // mode is compiled in (the renderer defines it), not a uniform: see Build in renderer.cpp.
-in vec2 v_ndc;
+noperspective in vec4 v_far_point;  // this pixel's point on the far plane (world, homogeneous)
 out vec4 o_color;
 
-uniform mat4 u_inv_view_proj;
 uniform vec3 u_eye;
 uniform vec3 u_sun_dir;
 uniform vec3 u_zenith_color;
@@ -22,8 +21,7 @@ uniform samplerCube u_sky_cube;
 const float kPi = 3.14159265358979;
 
 void main() {
-    vec4 far_point = u_inv_view_proj * vec4(v_ndc, 1.0, 1.0);
-    vec3 dir = normalize(far_point.xyz / far_point.w - u_eye);
+    vec3 dir = normalize(v_far_point.xyz / v_far_point.w - u_eye);
 #if SKY_MODE == 1
     vec2 uv = vec2(atan(dir.x, -dir.z) / (2.0 * kPi) + 0.5, acos(clamp(dir.y, -1.0, 1.0)) / kPi);
     o_color = vec4(textureLod(u_sky_panorama, uv, 0.0).rgb, 1.0);
@@ -37,8 +35,14 @@ void main() {
     vec3 below = mix(u_horizon_color, u_ground_color, smoothstep(0.1, 0.4, -up));
     vec3 color = up >= 0.0 ? sky : below;
     float cos_sun = dot(dir, u_sun_dir);
-    color += u_sun_disc_color * (smoothstep(0.9995, 0.9998, cos_sun) * 8.0 +
-                                 pow(max(cos_sun, 0.0), 64.0) * 0.25);
+    float glow = max(cos_sun, 0.0);  // glow^64 by squaring: six multiplies, not a pow
+    glow *= glow;
+    glow *= glow;
+    glow *= glow;
+    glow *= glow;
+    glow *= glow;
+    glow *= glow;
+    color += u_sun_disc_color * (smoothstep(0.9995, 0.9998, cos_sun) * 8.0 + glow * 0.25);
     o_color = vec4(color, 1.0);
 #endif
 }

@@ -1,7 +1,10 @@
 // A full-screen triangle at the far plane; the depth test (LEQUAL) leaves only uncovered pixels.
-out vec2 v_ndc;
+// Each corner's world-space point on the far plane, homogeneous: it is linear in screen space,
+// so interpolated without perspective it gives every pixel's far point for one division.
+uniform mat4 u_inv_view_proj;
+noperspective out vec4 v_far_point;
 void main() {
     vec2 p = vec2((gl_VertexID == 1) ? 3.0 : -1.0, (gl_VertexID == 2) ? 3.0 : -1.0);
-    v_ndc = p;
+    v_far_point = u_inv_view_proj * vec4(p, 1.0, 1.0);
     gl_Position = vec4(p, 1.0, 1.0);
 }
