@@ -26,12 +26,11 @@ double RoundForPrinting(double v) {
 
 }  // namespace
 
-void WriteAmc(const anim::RawSkeleton& skeleton, const anim::RawMotion& motion,
-              std::span<const std::string> extra_comments,
-              const std::function<void(std::string_view)>& sink) {
-    fmt::memory_buffer buf;
-    auto out = std::back_inserter(buf);
-    const char* angle_keyword = motion.angles_in_degrees ? ":DEGREES" : ":RADIANS";
+AmcWriter::AmcWriter(const anim::RawSkeleton& skeleton, const anim::RawMotion& format,
+                     std::span<const std::string> extra_comments, Sink sink)
+    : skeleton_(skeleton), offsets_(format.layout.offsets), sink_(std::move(sink)) {
+    auto out = std::back_inserter(buffer_);
+    const char* angle_keyword = format.angles_in_degrees ? ":DEGREES" : ":RADIANS";
     bool wrote_angle = false;
     bool wrote_comments = false;
     auto write_comments = [&] {
@@ -39,7 +38,7 @@ void WriteAmc(const anim::RawSkeleton& skeleton, const anim::RawMotion& motion,
         for (const std::string& c : extra_comments) fmt::format_to(out, "# {}\n", c);
         wrote_comments = true;
     };
-    for (const std::string& line : motion.header) {
+    for (const std::string& line : format.header) {
         if (line.front() == ':') {
             write_comments();  // after the input's leading comments, before its keywords
             if (KeywordIs(line, ":degrees") || KeywordIs(line, ":radians")) {
@@ -55,38 +54,52 @@ void WriteAmc(const anim::RawSkeleton& skeleton, const anim::RawMotion& motion,
 
     // The input's bone order, then any bone with dofs it did not list, in skeleton order.
     const std::size_t num_bones = skeleton.bones.size() + 1;
-    std::vector<int> order;
     std::vector<bool> listed(num_bones, false);
-    for (int i : motion.bone_order) {
+    for (int i : format.bone_order) {
         if (i >= 0 && static_cast<std::size_t>(i) < num_bones && !listed[i]) {
-            order.push_back(i);
+            order_.push_back(i);
             listed[i] = true;
         }
     }
     for (std::size_t i = 0; i < num_bones; ++i) {
-        if (!listed[i]) order.push_back(static_cast<int>(i));
+        if (!listed[i]) order_.push_back(static_cast<int>(i));
     }
+}
+
+void AmcWriter::WriteFrame(int frame_number, std::span<const double> row) {
+    auto out = std::back_inserter(buffer_);
+    fmt::format_to(out, "{}\n", frame_number);
+    for (const int i : order_) {
+        const auto& dofs = i == 0 ? skeleton_.root_order : skeleton_.bones[i - 1].dofs;
+        if (dofs.empty()) continue;
+        fmt::format_to(
+            out, "{}",
+            i == 0 ? std::string_view("root") : std::string_view(skeleton_.bones[i - 1].name));
+        const double* values = row.data() + offsets_[i];
+        for (std::size_t c = 0; c < dofs.size(); ++c) {
+            fmt::format_to(out, " {}", RoundForPrinting(values[c]));
+        }
+        buffer_.push_back('\n');
+    }
+    if (buffer_.size() >= kChunkBytes) {
+        sink_({buffer_.data(), buffer_.size()});
+        buffer_.clear();
+    }
+}
+
+void AmcWriter::Finish() {
+    sink_({buffer_.data(), buffer_.size()});
+    buffer_.clear();
+}
+
+void WriteAmc(const anim::RawSkeleton& skeleton, const anim::RawMotion& motion,
+              std::span<const std::string> extra_comments,
+              const std::function<void(std::string_view)>& sink) {
+    AmcWriter writer(skeleton, motion, extra_comments, sink);
     for (int f = 0; f < motion.num_frames; ++f) {
-        fmt::format_to(out, "{}\n", motion.first_frame_number + f);
-        const auto row = motion.frame(f);
-        for (const int i : order) {
-            const auto& dofs = i == 0 ? skeleton.root_order : skeleton.bones[i - 1].dofs;
-            if (dofs.empty()) continue;
-            fmt::format_to(
-                out, "{}",
-                i == 0 ? std::string_view("root") : std::string_view(skeleton.bones[i - 1].name));
-            const double* values = row.data() + motion.layout.offsets[i];
-            for (std::size_t c = 0; c < dofs.size(); ++c) {
-                fmt::format_to(out, " {}", RoundForPrinting(values[c]));
-            }
-            buf.push_back('\n');
-        }
-        if (buf.size() >= kChunkBytes) {
-            sink({buf.data(), buf.size()});
-            buf.clear();
-        }
+        writer.WriteFrame(motion.first_frame_number + f, motion.frame(f));
     }
-    sink({buf.data(), buf.size()});
+    writer.Finish();
 }
 
 }  // namespace mocap::acclaim

@@ -1,6 +1,7 @@
 // Copyright (c) 2026 mocap-render authors. MIT licence.
 #include "anim/euler_export.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace mocap::anim {
@@ -42,13 +43,21 @@ EulerExporter::EulerExporter(const Skeleton& skeleton, ChannelLayout layout, boo
 }
 
 void EulerExporter::Append(const LocalPose& pose, std::span<const double> reference) {
+    const std::size_t row = motion_.layout.channels_per_frame;
+    motion_.values.resize(motion_.values.size() + row, 0.0);
+    Convert(pose, reference, std::span<double>(motion_.values).last(row));
+    ++motion_.num_frames;
+}
+
+void EulerExporter::Convert(const LocalPose& pose, std::span<const double> reference,
+                            std::span<double> out) {
     const int n = skeleton_.num_bones();
     const int row = motion_.layout.channels_per_frame;
+    CHECK_EQ(static_cast<int>(out.size()), row);
     const double angle_scale = motion_.angles_in_degrees ? 180.0 / math::kPi : 1.0;
     const double length_scale = 1.0 / skeleton_.scale();
     const bool seed = !has_previous_ && static_cast<int>(reference.size()) == row;
-    motion_.values.resize(motion_.values.size() + row, 0.0);
-    double* out = motion_.values.data() + motion_.values.size() - row;
+    std::fill(out.begin(), out.end(), 0.0);
     for (int b = 0; b < n; ++b) {
         const BoneInfo& info = skeleton_.bone(b);
         const int offset = motion_.layout.offsets[info.file_index];
@@ -79,7 +88,6 @@ void EulerExporter::Append(const LocalPose& pose, std::span<const double> refere
         }
     }
     has_previous_ = true;
-    ++motion_.num_frames;
 }
 
 RawMotion EulerExporter::Take(int first_frame_number) {

@@ -20,10 +20,13 @@ class EulerExporter {
     // `degrees` the angle unit to write. The skeleton must outlive the exporter.
     EulerExporter(const Skeleton& skeleton, ChannelLayout layout, bool degrees);
 
-    // Appends one frame converted from `pose`. `reference`, when given, is a row of file values
-    // (e.g. the nearest frame of the input) whose angles the first frame's solution is chosen
-    // near; without one it is the principal solution (math::QuaternionToEulerPrincipal). Later
-    // frames follow the previous frame.
+    // Converts the next frame from `pose` into `row` (layout.channels_per_frame values).
+    // `reference`, when given, is a row of file values (e.g. the nearest frame of the input)
+    // whose angles the first frame's solution is chosen near; without one it is the principal
+    // solution (math::QuaternionToEulerPrincipal). Later frames follow the previous frame.
+    void Convert(const LocalPose& pose, std::span<const double> reference, std::span<double> row);
+
+    // Converts the next frame (as Convert) and appends it to the motion Take returns.
     void Append(const LocalPose& pose, std::span<const double> reference = {});
 
     // The motion so far; first_frame_number as given.

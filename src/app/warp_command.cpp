@@ -1,7 +1,9 @@
 // Copyright (c) 2026 mocap-render authors. MIT licence.
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "acclaim/amc_writer.h"
 #include "anim/euler_export.h"
@@ -27,8 +29,22 @@ core::Expected<void> RunWarp(const WarpCommandOptions& options, std::FILE* log) 
     auto out = core::OutputFile::Create(options.output_path, inputs);
     if (!out) return out.error();
 
+    // Streamed: each output frame is sampled, converted and written in turn, so memory stays
+    // flat however long the warped motion is.
+    anim::RawMotion format;  // the input's header, angle unit, layout and bone order
+    format.header = input.header;
+    format.bone_order = input.bone_order;
+    format.layout = input.layout;
+    format.angles_in_degrees = input.angles_in_degrees;
+    const std::string comments[] = {
+        fmt::format("warped by mocap-render: {}; {} frames for {:g} fps (source {} frames at "
+                    "{:g} fps)",
+                    warp->description, warp->frames, warp->fps, clip.num_frames(), clip.fps())};
+    acclaim::AmcWriter writer(loaded->raw, format, comments,
+                              [&](std::string_view chunk) { out->Write(chunk); });
     anim::EulerExporter exporter(skeleton, input.layout, input.angles_in_degrees);
     anim::LocalPose pose(skeleton);
+    std::vector<double> row(static_cast<std::size_t>(input.layout.channels_per_frame));
     for (int k = 0; k < warp->frames; ++k) {
         const double s = warp->map.Map(k / warp->fps);
         anim::SampleClip(skeleton, clip, s, &pose);
@@ -36,17 +52,10 @@ core::Expected<void> RunWarp(const WarpCommandOptions& options, std::FILE* log) 
         // warp writes back the input's own angles.
         const int nearest =
             std::clamp(static_cast<int>(std::lround(s * clip.fps())), 0, clip.num_frames() - 1);
-        exporter.Append(pose, k == 0 ? input.frame(nearest) : std::span<const double>());
+        exporter.Convert(pose, k == 0 ? input.frame(nearest) : std::span<const double>(), row);
+        writer.WriteFrame(input.first_frame_number + k, row);
     }
-    anim::RawMotion motion = exporter.Take(input.first_frame_number);
-    motion.header = input.header;
-    motion.bone_order = input.bone_order;
-    const std::string comments[] = {
-        fmt::format("warped by mocap-render: {}; {} frames for {:g} fps (source {} frames at "
-                    "{:g} fps)",
-                    warp->description, warp->frames, warp->fps, clip.num_frames(), clip.fps())};
-    acclaim::WriteAmc(loaded->raw, motion, comments,
-                      [&](std::string_view chunk) { out->Write(chunk); });
+    writer.Finish();
     if (auto committed = out->Commit(); !committed) return committed;
     if (!options.load.quiet && log) {
         fmt::print(log, "wrote {}: {} frames, {:.4f} s at {:g} fps (warp: {})\n",
