@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "core/file_io.h"
+#include "core/srgb.h"
 #include "render/renderer.h"
 
 namespace mocap::app {
@@ -317,8 +318,7 @@ std::optional<Eigen::Vector3f> ParseColor(const std::string& text) {
                 return std::nullopt;
             }
         }
-        const float s = v / 255.0f;
-        linear[c] = s <= 0.04045f ? s / 12.92f : std::pow((s + 0.055f) / 1.055f, 2.4f);
+        linear[c] = core::SrgbToLinear(v / 255.0f);
     }
     return linear;
 }

@@ -22,6 +22,7 @@
 #include <sstream>
 #include <string>
 
+#include "core/srgb.h"
 #include "io/image_compare.h"
 #include "io/image_file.h"
 #include "test_support.h"
@@ -256,9 +257,7 @@ TEST(ExrOutput, IsLinearHalfFloat) {
             exr.getpixel(x, y, linear, 4);
             const std::uint8_t* p = png->data() + (y * 160 + x) * 4;
             for (int c = 0; c < 3; ++c) {
-                const double s = p[c] / 255.0;
-                const double expected =
-                    s <= 0.04045 ? s / 12.92 : std::pow((s + 0.055) / 1.055, 2.4);
+                const double expected = core::SrgbToLinear(p[c] / 255.0);
                 errors.push_back(std::abs(expected - linear[c]));
             }
         }

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <vector>
 
+#include "core/srgb.h"
 #include "gl/context.h"
 
 namespace mocap::render {
@@ -59,16 +60,7 @@ class RendererTest : public ::testing::Test {
 
 // Pixel (x, y) of an RGBA8 image, rows top-down.
 const std::uint8_t* Pixel(const core::Image& image, int x, int y) {
-    return image.data() + (static_cast<std::size_t>(y) * image.width() + x) * 4;
-}
-
-double ToLinear(std::uint8_t v) {
-    const double c = v / 255.0;
-    return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
-}
-
-double ToSrgb(double linear) {
-    return linear <= 0.0031308 ? linear * 12.92 : 1.055 * std::pow(linear, 1 / 2.4) - 0.055;
+    return image.view().row(y) + static_cast<std::size_t>(x) * 4;
 }
 
 // The mean of each `factor` x `factor` block in linear light, as sRGB values in 0..1 (RGB only).
@@ -81,11 +73,12 @@ std::vector<double> Downsample(const core::Image& big, int factor) {
                 double sum = 0;
                 for (int dy = 0; dy < factor; ++dy) {
                     for (int dx = 0; dx < factor; ++dx) {
-                        sum += ToLinear(Pixel(big, x * factor + dx, y * factor + dy)[c]);
+                        sum += core::SrgbToLinear(Pixel(big, x * factor + dx, y * factor + dy)[c] /
+                                                  255.0);
                     }
                 }
                 out[(static_cast<std::size_t>(y) * w + x) * 3 + c] =
-                    ToSrgb(sum / (factor * factor));
+                    core::LinearToSrgb(sum / (factor * factor));
             }
         }
     }

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "core/file_io.h"
+#include "core/srgb.h"
 #include "io/oiio/oiio_backend.h"
 
 namespace mocap::io::oiio {
@@ -23,10 +24,7 @@ core::Error OutputError(const std::string& path, const std::string& what) {
     return core::Error(core::ErrorKind::kOutput, core::FileLoc{path, 0, 0}, what);
 }
 
-float SrgbToLinear(std::uint8_t v) {
-    const float c = v / 255.0f;
-    return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f);
-}
+float SrgbToLinear(std::uint8_t v) { return core::SrgbToLinear(v / 255.0f); }
 
 }  // namespace
 
@@ -186,7 +184,7 @@ core::Expected<core::FloatImage> ReadLinearImage(const std::string& path, long l
         for (int c = 0; c < 4; ++c) {
             float v = c == 3 ? (n >= 4 ? px[i * n + 3] : 1.0f) : px[i * n + std::min(c, n - 1)];
             if (integer && c < 3) {
-                v = v <= 0.04045f ? v / 12.92f : std::pow((v + 0.055f) / 1.055f, 2.4f);
+                v = core::SrgbToLinear(v);
             }
             image.data()[i * 4 + c] = v;
         }
