@@ -4,8 +4,9 @@
 //
 // The mesh is a coarse unit sphere split at z = 0; each vertex belongs to the end its
 // hemisphere faces (end: 0 = start, 1 = end) and is moved there. The mesh only has to cover
-// the capsule: the fragment shaders find the exact surface from the ray (CapsuleHit,
-// CapsuleCoverage), so silhouettes are round and normals exact whatever the tessellation.
+// the capsule: the fragment shaders find the exact surface from the ray (CapsuleHit) and the
+// pixel's coverage from the ray's gap to the axis (RaySegmentGap), so silhouettes are round and
+// normals exact whatever the tessellation.
 // The inscribed mesh reaches in to u_mesh_inflate^-1 of the radius between its vertices, so
 // its vertices are pushed out to radius * u_mesh_inflate (the renderer computes it from the
 // tessellation).

@@ -22,12 +22,12 @@ float SunVisibility(vec3 p, vec3 n) {
     vec3 uvz = lp.xyz / lp.w * 0.5 + 0.5;
     // Four bilinear-filtered comparisons (hardware 2x2 PCF each) on a rotated grid: a 4x4-texel
     // soft edge for four lookups.
-    float bias = u_shadow_bias;
+    float z = uvz.z - u_shadow_bias;
     float s = 0.0;
-    s += texture(u_shadow_map, vec3(uvz.xy + vec2(-0.7, -1.6) * u_shadow_texel, uvz.z - bias));
-    s += texture(u_shadow_map, vec3(uvz.xy + vec2(1.6, -0.7) * u_shadow_texel, uvz.z - bias));
-    s += texture(u_shadow_map, vec3(uvz.xy + vec2(0.7, 1.6) * u_shadow_texel, uvz.z - bias));
-    s += texture(u_shadow_map, vec3(uvz.xy + vec2(-1.6, 0.7) * u_shadow_texel, uvz.z - bias));
+    s += texture(u_shadow_map, vec3(uvz.xy + vec2(-0.7, -1.6) * u_shadow_texel, z));
+    s += texture(u_shadow_map, vec3(uvz.xy + vec2(1.6, -0.7) * u_shadow_texel, z));
+    s += texture(u_shadow_map, vec3(uvz.xy + vec2(0.7, 1.6) * u_shadow_texel, z));
+    s += texture(u_shadow_map, vec3(uvz.xy + vec2(-1.6, 0.7) * u_shadow_texel, z));
     return s * 0.25;
 }
 

@@ -217,12 +217,11 @@ struct Renderer::State {
     gl::Program floor_shadowed;  // the floor where shadows can fall, drawn every frame
     gl::VertexArray actor_vao;
     gl::Buffer mesh_vertices, mesh_indices, instances;
-    CapsuleMesh coarse_mesh;    // the ray-traced passes (analytic or no antialiasing; shadows)
-    CapsuleMesh fine_mesh;      // multisampling
+    CapsuleMesh shadow_mesh;    // coarse and inflated: the shadow pass ray-traces on it
+    CapsuleMesh actor_mesh;     // the same, except with multisampling: fine, not inflated
     gl::VertexArray empty_vao;  // for attribute-less draws (floor, sky)
     gl::Texture msaa_color, msaa_depth, resolved_color, shadow_depth;
     gl::Texture sky_panorama, sky_cube, floor_texture;
-    int sky_mode = 0;                       // SKY_MODE: 0 analytic, 1 panorama, 2 cubemap
     std::optional<Vector3f> image_horizon;  // an image sky's mean colour at the horizon
     // The cached background (sky and unshadowed floor) and the view it was rendered for.
     gl::Texture background_color, background_depth;
@@ -329,34 +328,32 @@ core::Expected<std::unique_ptr<Renderer>> Renderer::Create(const RenderSettings&
         std::string defines;
         StageFiles vs, fs;
     };
-    s.sky_mode = settings.sky_panorama ? 1 : settings.sky_faces.size() == 6 ? 2 : 0;
+    // SKY_MODE in sky.frag: 0 analytic, 1 panorama, 2 cubemap.
+    const int sky_mode = settings.sky_panorama ? 1 : settings.sky_faces.size() == 6 ? 2 : 0;
     const std::string floor_defines =
         fmt::format("#define FLOOR_TEXTURED {}\n", settings.floor_texture ? 1 : 0);
-    const ProgramSpec programs[] = {{&s.actor,
-                                     "actor",
-                                     "",
-                                     {"capsule.glsl", "actor.vert"},
-                                     {"capsule.glsl", "common.glsl", "actor.frag"}},
-                                    {&s.floor_lit,
-                                     "floor",
-                                     floor_defines + "#define FLOOR_SHADOWED 0\n",
-                                     {"floor.vert"},
-                                     {"common.glsl", "floor.frag"}},
-                                    {&s.floor_shadowed,
-                                     "floor",
-                                     floor_defines + "#define FLOOR_SHADOWED 1\n",
-                                     {"floor.vert"},
-                                     {"common.glsl", "floor.frag"}},
-                                    {&s.sky,
-                                     "sky",
-                                     fmt::format("#define SKY_MODE {}\n", s.sky_mode),
-                                     {"sky.vert"},
-                                     {"sky.frag"}},
-                                    {&s.shadow,
-                                     "shadow",
-                                     "",
-                                     {"capsule.glsl", "shadow.vert"},
-                                     {"capsule.glsl", "shadow.frag"}}};
+    const ProgramSpec programs[] = {
+        {&s.actor,
+         "actor",
+         "",
+         {"capsule.glsl", "actor.vert"},
+         {"capsule.glsl", "common.glsl", "actor.frag"}},
+        {&s.floor_lit,
+         "floor",
+         floor_defines + "#define FLOOR_SHADOWED 0\n",
+         {"floor.vert"},
+         {"common.glsl", "floor.frag"}},
+        {&s.floor_shadowed,
+         "floor",
+         floor_defines + "#define FLOOR_SHADOWED 1\n",
+         {"floor.vert"},
+         {"common.glsl", "floor.frag"}},
+        {&s.sky, "sky", fmt::format("#define SKY_MODE {}\n", sky_mode), {"sky.vert"}, {"sky.frag"}},
+        {&s.shadow,
+         "shadow",
+         "",
+         {"capsule.glsl", "shadow.vert"},
+         {"capsule.glsl", "shadow.frag"}}};
     for (const ProgramSpec& p : programs) {
         auto program = Build(s.shaders, p.name, p.defines, p.vs, p.fs);
         if (!program) return program.error();
@@ -366,8 +363,16 @@ core::Expected<std::unique_ptr<Renderer>> Renderer::Create(const RenderSettings&
     // Capsule mesh and instance buffer.
     std::vector<MeshVertex> vertices;
     std::vector<std::uint16_t> indices;
-    s.coarse_mesh = AppendCapsuleMesh(8, 2, &vertices, &indices);
-    s.fine_mesh = AppendCapsuleMesh(16, 4, &vertices, &indices);
+    s.shadow_mesh = AppendCapsuleMesh(8, 2, &vertices, &indices);
+    s.actor_mesh = s.shadow_mesh;
+    if (SampleCount(settings.antialiasing) > 1) {
+        // Multisampling antialiases the mesh's own edges: they are the silhouette, so a fine
+        // mesh, drawn as it is.
+        s.actor_mesh = AppendCapsuleMesh(16, 4, &vertices, &indices);
+        s.actor_mesh.inflate = 1.0f;
+    }
+    Set(s.shadow, "u_mesh_inflate", s.shadow_mesh.inflate);
+    Set(s.actor, "u_mesh_inflate", s.actor_mesh.inflate);
     s.mesh_vertices = gl::CreateBuffer(vertices.size() * sizeof(MeshVertex), vertices.data(), 0);
     s.mesh_indices = gl::CreateBuffer(indices.size() * 2, indices.data(), 0);
     s.instances =
@@ -630,9 +635,8 @@ core::Expected<void> Renderer::Draw(const scene::FrameScene& scene) {
         f.UseProgram(s.shadow.id());
         Set(s.shadow, "u_view_proj", light_vp);
         Set(s.shadow, "u_light_dir", Vector3f(-look.sun_dir));
-        Set(s.shadow, "u_mesh_inflate", s.coarse_mesh.inflate);
         f.BindVertexArray(s.actor_vao.id());
-        draw_capsules(s.coarse_mesh, 0, solid_count);
+        draw_capsules(s.shadow_mesh, 0, solid_count);
     }
 
     // 2. Main pass. The sky and the unshadowed floor depend only on the camera and the look, so
@@ -814,14 +818,12 @@ core::Expected<void> Renderer::Draw(const scene::FrameScene& scene) {
         f.CullFace(GL_BACK);
         f.UseProgram(s.actor.id());
         f.BindVertexArray(s.actor_vao.id());
-        // Multisampling draws the fine mesh as it is; otherwise the coarse mesh, inflated to
-        // contain the capsules, and actor.frag keeps the pixels the exact capsule covers.
-        // Analytic edges also widen it by a pixel and ramp the coverage over one pixel.
+        // Without multisampling actor.frag keeps the pixels the exact capsule covers; analytic
+        // edges also widen the mesh by a pixel and ramp the coverage over one pixel.
         const bool analytic = settings_.antialiasing == Antialiasing::kAnalytic;
-        const CapsuleMesh& mesh = msaa ? s.fine_mesh : s.coarse_mesh;
+        const CapsuleMesh& mesh = s.actor_mesh;
         const double pixel_per_m =
             analytic ? 2.0 * std::tan(scene.camera.fov_y_deg * math::kPi / 360.0) / h : 0.0;
-        Set(s.actor, "u_mesh_inflate", msaa ? 1.0f : mesh.inflate);
         Set(s.actor, "u_pixel_per_m", static_cast<float>(pixel_per_m));
         Set(s.actor, "u_view_forward",
             Vector3f((scene.camera.target - scene.camera.eye).normalized().cast<float>()));

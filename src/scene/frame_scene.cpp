@@ -22,7 +22,6 @@ void BuildActorGeometry(const anim::Skeleton& skeleton, const anim::WorldPose& p
                         const ActorStyle& style, std::vector<Capsule>* out) {
     const auto parents = skeleton.parents();
     // Bones as capsules; the largest radius of the bones meeting at each joint, and how many.
-    std::vector<Capsule> bones;
     std::vector<float> joint_radius(static_cast<std::size_t>(skeleton.num_bones()), 0.0f);
     std::vector<int> joint_bones(joint_radius.size(), 0);
     std::vector<Eigen::Vector3f> joint_color(joint_radius.size(), style.color);
@@ -42,7 +41,7 @@ void BuildActorGeometry(const anim::Skeleton& skeleton, const anim::WorldPose& p
         }
         const Eigen::Vector3f start = pose.positions[parents[b]].cast<float>();
         const Eigen::Vector3f end = pose.positions[b].cast<float>();
-        bones.push_back({start, end, radius, color, 0.35f});
+        out->push_back({start, end, radius, color, 0.35f});
         for (const int joint : {static_cast<int>(parents[b]), b}) {
             ++joint_bones[joint];
             if (radius > joint_radius[joint]) {
@@ -55,9 +54,8 @@ void BuildActorGeometry(const anim::Skeleton& skeleton, const anim::WorldPose& p
             head = Capsule{end - dir * 0.06f, end - dir * 0.06f, 0.105f, color, 0.35f};
         }
     }
-    // The bones, the head, and where two or more bones meet a joint sphere slightly wider than
-    // the thickest and a shade darker: the articulation (the tips keep their round caps).
-    out->insert(out->end(), bones.begin(), bones.end());
+    // After the bones, the head, and where two or more bones meet a joint sphere slightly wider
+    // than the thickest and a shade darker: the articulation (the tips keep their round caps).
     if (head) out->push_back(*head);
     for (int j = 0; j < skeleton.num_bones(); ++j) {
         if (joint_bones[j] < 2) continue;

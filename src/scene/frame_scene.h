@@ -51,8 +51,8 @@ struct ActorStyle {
     float joint_shade = 0.7f;         // joint sphere colour / that bone's colour
 };
 
-// Appends to `out` a capsule for every bone with length (radius from its length), a sphere at
-// every joint such a bone meets, and a head.
+// Appends to `out` a capsule for every bone with length (radius from its length), a head, and a
+// sphere at every joint where two or more such bones meet (outside the head).
 void BuildActorGeometry(const anim::Skeleton& skeleton, const anim::WorldPose& pose,
                         const ActorStyle& style, std::vector<Capsule>* out);
 
