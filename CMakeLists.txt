@@ -27,6 +27,13 @@ message(STATUS "mocap-render options: MOCAP_BUILD_TESTS=${MOCAP_BUILD_TESTS} "
 
 include(cmake/MocapDependencies.cmake)
 
+# JSON output (`joints --format json`) goes through nlohmann::json (header-only). Reported like
+# the packages in cmake/MocapDependencies.cmake: a miss names the Debian package to install.
+find_package(nlohmann_json 3 QUIET)
+if(NOT TARGET nlohmann_json::nlohmann_json)
+    mocap_missing("nlohmann::json (JSON for Modern C++) 3.x" "nlohmann-json3-dev")
+endif()
+
 # Warnings and sanitizers travel through one INTERFACE target that every module links.
 # No -march=native: golden outputs must reproduce on any x86-64 machine.
 add_library(mocap_warnings INTERFACE)

@@ -28,6 +28,7 @@
 #include "gl/context.h"
 #include "render/renderer.h"
 #include "scene/frame_scene.h"
+#include "spec/settings_table.h"
 #include "video/ffmpeg_log.h"
 #include "video/video_sink.h"
 
@@ -53,9 +54,9 @@ int main(int argc, char** argv) {
         return 2;
     }
     const int width = std::atoi(argv[1]), height = std::atoi(argv[2]);
-    const std::optional<render::Antialiasing> aa = render::ParseAntialiasing(argv[3]);
+    const std::optional<render::Antialiasing> aa = spec::AntialiasingNamed(argv[3]);
     if (!aa) {
-        std::fprintf(stderr, "unknown AA %s (analytic, msaa2, msaa4, msaa8 or none)\n", argv[3]);
+        std::fprintf(stderr, "unknown AA %s (see mocap-render settings: [output] aa)\n", argv[3]);
         return 2;
     }
     const int frames = argc > 4 ? std::atoi(argv[4]) : 30;

@@ -1,5 +1,6 @@
 # One static library per module; dependencies point one way (see STYLE.md):
-#   app -> acclaim, anim -> math -> core;  acclaim -> anim (Raw* only), math, core.
+#   app -> spec, pipeline, render, video, io, acclaim, scene ...;  spec -> render, video, gl,
+#   scene, sim, anim;  scene -> sim -> anim -> math -> core;  acclaim -> anim (Raw* only).
 function(mocap_module name)
     cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
     add_library(mocap_${name} STATIC ${ARG_SOURCES})
@@ -17,4 +18,6 @@ add_subdirectory(gl)
 add_subdirectory(render)
 add_subdirectory(io)
 add_subdirectory(video)
+add_subdirectory(pipeline)
+add_subdirectory(spec)
 add_subdirectory(app)

@@ -38,8 +38,15 @@ add_library(mocap_test_decode STATIC video/decode_video.cpp)
 target_link_libraries(mocap_test_decode PUBLIC mocap_core PkgConfig::FFmpeg PRIVATE mocap_warnings)
 target_include_directories(mocap_test_decode PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/video)
 mocap_test(video_test SOURCES video/video_sink_test.cpp DEPS mocap_video mocap_test_decode)
-mocap_test(app_test SOURCES app/frame_range_test.cpp app/cli_test.cpp DEPS mocap_app)
+mocap_test(spec_test SOURCES spec/frame_range_test.cpp spec/settings_table_test.cpp DEPS mocap_spec)
+mocap_test(app_test SOURCES app/cli_test.cpp app/joints_json_test.cpp
+           DEPS mocap_app nlohmann_json::nlohmann_json)
 add_dependencies(app_test mocap-render)
+# docs/settings.md is generated from the option table: it must be what the binary prints
+# (after changing a setting, run `build/mocap-render settings > docs/settings.md`).
+add_test(NAME Docs.SettingsReferenceIsCurrent
+         COMMAND sh -c "\"$1\" settings | diff -u \"$2\" -" sh $<TARGET_FILE:mocap-render>
+                 ${PROJECT_SOURCE_DIR}/docs/settings.md)
 
 # The demo data's generator (Python, stdlib only) is an independent FK implementation: the data
 # must equal its output, and the C++ joints must equal its joints.
@@ -73,8 +80,8 @@ endif()
 # exit codes, one-line located errors, no damaged, partial or temporary outputs, no crash, hang
 # or unbounded memory (RLIMIT_AS; off under AddressSanitizer, which reserves terabytes of address
 # space, and with a longer timeout there). Plus the parsers' limit tests.
-mocap_test(bad_input_unit_test SOURCES acclaim/amc_limits_test.cpp app/scene_file_test.cpp
-           DEPS mocap_app)
+mocap_test(bad_input_unit_test SOURCES acclaim/amc_limits_test.cpp spec/scene_reader_test.cpp
+           DEPS mocap_spec mocap_acclaim)
 if(Python3_Interpreter_FOUND)
     if(MOCAP_SANITIZE)
         set(mocap_bad_input_limits --memory-mb 0 --timeout 120)

@@ -238,9 +238,8 @@ Expected<anim::RawMotion> ParseAmc(std::string_view text, const std::string& fil
 }
 
 Expected<anim::RawMotion> ReadAmcFile(const std::string& path, const anim::RawSkeleton& skeleton) {
-    auto text = core::ReadTextFile(path);
-    if (!text) return text.error();
-    return ParseAmc(*text, path, skeleton);
+    MOCAP_ASSIGN_OR_RETURN(const std::string text, core::ReadTextFile(path));
+    return ParseAmc(text, path, skeleton);
 }
 
 }  // namespace mocap::acclaim

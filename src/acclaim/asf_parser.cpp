@@ -71,9 +71,7 @@ class AsfParser {
     Expected<math::Vec3> ExpectVec3(std::string_view what) {
         math::Vec3 v;
         for (int i = 0; i < 3; ++i) {
-            auto value = ExpectNumber(what);
-            if (!value) return value.error();
-            v[i] = *value;
+            MOCAP_ASSIGN_OR_RETURN(v[i], ExpectNumber(what));
         }
         return v;
     }
@@ -115,7 +113,6 @@ Expected<RawSkeleton> AsfParser::Parse() {
         }
         tok_.Next();
         const std::string_view key = t.text.substr(1);
-        Expected<void> ok;
         if (KeywordIs(key, "version") || KeywordIs(key, "name")) {
             std::string value;
             for (Token w = tok_.Next(); !w.ends_line(); w = tok_.Next()) {
@@ -124,23 +121,22 @@ Expected<RawSkeleton> AsfParser::Parse() {
             }
             (KeywordIs(key, "version") ? raw_.version : raw_.name) = value;
         } else if (KeywordIs(key, "units")) {
-            ok = ParseUnits();
+            MOCAP_TRY(ParseUnits());
         } else if (KeywordIs(key, "root")) {
-            ok = ParseRoot(t);
+            MOCAP_TRY(ParseRoot(t));
         } else if (KeywordIs(key, "bonedata")) {
-            ok = ParseBoneData();
+            MOCAP_TRY(ParseBoneData());
         } else if (KeywordIs(key, "hierarchy")) {
-            ok = ParseHierarchy(t);
+            MOCAP_TRY(ParseHierarchy(t));
         } else {
             SkipSection();  // :documentation, :skin and sections we do not use
         }
-        if (!ok) return ok.error();
     }
     if (!seen_bonedata_) {
         return Error(core::ErrorKind::kInput, core::FileLoc{tok_.filename(), 0, 0},
                      "no :bonedata section (expected an ASF skeleton file)");
     }
-    if (auto valid = raw_.Validate(); !valid) return valid.error();
+    MOCAP_TRY(raw_.Validate());
     return std::move(raw_);
 }
 
@@ -154,7 +150,7 @@ void AsfParser::SkipSection() {
 }
 
 Expected<void> AsfParser::ParseUnits() {
-    if (auto end = ExpectLineEnd(":units"); !end) return end;
+    MOCAP_TRY(ExpectLineEnd(":units"));
     for (;;) {
         const Token key = PeekLineStart();
         if (key.kind == Token::Kind::kEnd || IsSectionStart(key)) return {};
@@ -162,29 +158,28 @@ Expected<void> AsfParser::ParseUnits() {
         if (!key.is_word()) return Unexpected(key, "a unit such as 'length 0.45'");
         if (KeywordIs(key.text, "mass") || KeywordIs(key.text, "length")) {
             const bool is_length = KeywordIs(key.text, "length");
-            auto value = ExpectNumber(is_length ? "the length unit" : "the mass unit");
-            if (!value) return value.error();
-            if (*value <= 0) {
-                return ErrorAt(key, fmt::format("{} unit {} must be > 0", key.text, *value));
+            MOCAP_ASSIGN_OR_RETURN(const double value,
+                                   ExpectNumber(is_length ? "the length unit" : "the mass unit"));
+            if (value <= 0) {
+                return ErrorAt(key, fmt::format("{} unit {} must be > 0", key.text, value));
             }
-            (is_length ? raw_.length_unit : raw_.mass_unit) = *value;
+            (is_length ? raw_.length_unit : raw_.mass_unit) = value;
         } else if (KeywordIs(key.text, "angle")) {
-            auto unit = ExpectWord("'deg' or 'rad'");
-            if (!unit) return unit.error();
-            const std::string_view u = unit->text;
+            MOCAP_ASSIGN_OR_RETURN(const Token unit, ExpectWord("'deg' or 'rad'"));
+            const std::string_view u = unit.text;
             if (KeywordIs(u, "deg") || KeywordIs(u, "degree") || KeywordIs(u, "degrees")) {
                 raw_.angles_in_degrees = true;
             } else if (KeywordIs(u, "rad") || KeywordIs(u, "radian") || KeywordIs(u, "radians")) {
                 raw_.angles_in_degrees = false;
             } else {
                 return ErrorAt(
-                    *unit, fmt::format("unknown angle unit {} (expected deg or rad)", Quoted(u)));
+                    unit, fmt::format("unknown angle unit {} (expected deg or rad)", Quoted(u)));
             }
         } else {
             tok_.SkipLine();  // other units (e.g. time) do not affect geometry
             continue;
         }
-        if (auto end = ExpectLineEnd(key.text); !end) return end;
+        MOCAP_TRY(ExpectLineEnd(key.text));
     }
 }
 
@@ -192,7 +187,7 @@ Expected<void> AsfParser::ParseRoot(const Token& section) {
     if (seen_root_) return ErrorAt(section, "second :root section (expected only one)");
     seen_root_ = true;
     raw_.root_loc = tok_.Loc(section);
-    if (auto end = ExpectLineEnd(":root"); !end) return end;
+    MOCAP_TRY(ExpectLineEnd(":root"));
     for (;;) {
         const Token key = PeekLineStart();
         if (key.kind == Token::Kind::kEnd || IsSectionStart(key)) return {};
@@ -216,31 +211,29 @@ Expected<void> AsfParser::ParseRoot(const Token& section) {
             continue;
         }
         if (KeywordIs(key.text, "axis")) {
-            auto order = ExpectRotationOrder();
-            if (!order) return order.error();
-            raw_.root_axis_order = *order;
+            MOCAP_ASSIGN_OR_RETURN(raw_.root_axis_order, ExpectRotationOrder());
         } else if (KeywordIs(key.text, "position") || KeywordIs(key.text, "orientation")) {
             const bool is_position = KeywordIs(key.text, "position");
-            auto v = ExpectVec3(is_position ? "the root position" : "the root orientation");
-            if (!v) return v.error();
-            (is_position ? raw_.root_position : raw_.root_orientation) = *v;
+            math::Vec3& target = is_position ? raw_.root_position : raw_.root_orientation;
+            MOCAP_ASSIGN_OR_RETURN(
+                target, ExpectVec3(is_position ? "the root position" : "the root orientation"));
         } else {
             return Unexpected(key, "order, axis, position or orientation in :root");
         }
-        if (auto end = ExpectLineEnd(key.text); !end) return end;
+        MOCAP_TRY(ExpectLineEnd(key.text));
     }
 }
 
 Expected<void> AsfParser::ParseBoneData() {
     seen_bonedata_ = true;
-    if (auto end = ExpectLineEnd(":bonedata"); !end) return end;
+    MOCAP_TRY(ExpectLineEnd(":bonedata"));
     for (;;) {
         const Token t = PeekLineStart();
         if (t.kind == Token::Kind::kEnd || IsSectionStart(t)) return {};
         tok_.Next();
         if (!KeywordIs(t.text, "begin")) return Unexpected(t, "'begin' to start a bone");
-        if (auto end = ExpectLineEnd("begin"); !end) return end;
-        if (auto bone = ParseBone(t); !bone) return bone;
+        MOCAP_TRY(ExpectLineEnd("begin"));
+        MOCAP_TRY(ParseBone(t));
     }
 }
 
@@ -264,7 +257,7 @@ Expected<void> AsfParser::ParseBone(const Token& begin) {
         tok_.Next();
         if (!key.is_word()) return Unexpected(key, "a bone keyword");
         if (KeywordIs(key.text, "end")) {
-            if (auto end = ExpectLineEnd("end"); !end) return end;
+            MOCAP_TRY(ExpectLineEnd("end"));
             break;
         }
         if (KeywordIs(key.text, "id")) {
@@ -276,37 +269,30 @@ Expected<void> AsfParser::ParseBone(const Token& begin) {
             }
             bone.id = static_cast<int>(id);
         } else if (KeywordIs(key.text, "name")) {
-            auto name = ExpectWord("a bone name");
-            if (!name) return name.error();
+            MOCAP_ASSIGN_OR_RETURN(const Token name, ExpectWord("a bone name"));
             if (has_name) return ErrorAt(key, "second 'name' in one bone");
             has_name = true;
-            bone.name = std::string(name->text);
+            bone.name = std::string(name.text);
             if (bone.name == "root") {
-                return ErrorAt(*name, "a bone cannot be named 'root' (the root is implicit)");
+                return ErrorAt(name, "a bone cannot be named 'root' (the root is implicit)");
             }
             if (bone_index_.count(bone.name)) {
-                return ErrorAt(*name, fmt::format("duplicate bone {} (expected unique names)",
-                                                  Quoted(bone.name)));
+                return ErrorAt(name, fmt::format("duplicate bone {} (expected unique names)",
+                                                 Quoted(bone.name)));
             }
         } else if (KeywordIs(key.text, "direction")) {
-            auto v = ExpectVec3("the bone direction");
-            if (!v) return v.error();
-            bone.direction = *v;
+            MOCAP_ASSIGN_OR_RETURN(bone.direction, ExpectVec3("the bone direction"));
         } else if (KeywordIs(key.text, "length")) {
             const Token at = tok_.Peek();
-            auto v = ExpectNumber("the bone length");
-            if (!v) return v.error();
-            if (*v < 0) {
-                return ErrorAt(at, fmt::format("bone length {} is negative (expected >= 0)", *v));
+            MOCAP_ASSIGN_OR_RETURN(const double length, ExpectNumber("the bone length"));
+            if (length < 0) {
+                return ErrorAt(at,
+                               fmt::format("bone length {} is negative (expected >= 0)", length));
             }
-            bone.length = *v;
+            bone.length = length;
         } else if (KeywordIs(key.text, "axis")) {
-            auto v = ExpectVec3("the bone axis");
-            if (!v) return v.error();
-            bone.axis = *v;
-            auto order = ExpectRotationOrder();
-            if (!order) return order.error();
-            bone.axis_order = *order;
+            MOCAP_ASSIGN_OR_RETURN(bone.axis, ExpectVec3("the bone axis"));
+            MOCAP_ASSIGN_OR_RETURN(bone.axis_order, ExpectRotationOrder());
         } else if (KeywordIs(key.text, "dof")) {
             if (!bone.dofs.empty()) return ErrorAt(key, "second 'dof' line in one bone");
             for (Token w = tok_.Next(); !w.ends_line(); w = tok_.Next()) {
@@ -326,17 +312,16 @@ Expected<void> AsfParser::ParseBone(const Token& begin) {
         } else if (KeywordIs(key.text, "limits")) {
             if (has_limits) return ErrorAt(key, "second 'limits' in one bone");
             has_limits = true;
-            if (auto limits = ParseLimits(&bone, key); !limits) return limits;
+            MOCAP_TRY(ParseLimits(&bone, key));
             continue;  // ParseLimits consumes through the last pair's line end
         } else if (KeywordIs(key.text, "bodymass") || KeywordIs(key.text, "cofmass")) {
-            auto v = ExpectNumber(key.text);
-            if (!v) return v.error();
+            MOCAP_TRY(ExpectNumber(key.text));
         } else {
             return Unexpected(key,
                               "id, name, direction, length, axis, dof, limits, bodymass, "
                               "cofmass or end");
         }
-        if (auto end = ExpectLineEnd(key.text); !end) return end;
+        MOCAP_TRY(ExpectLineEnd(key.text));
     }
     if (!has_name) {
         return Error(core::ErrorKind::kInput, bone.decl_loc,
@@ -363,12 +348,8 @@ Expected<void> AsfParser::ParseLimits(RawBone* bone, const Token& keyword) {
                                              bone->limits.size() + 1, wanted, Describe(open)));
         }
         anim::DofLimit limit;
-        auto lo = ExpectNumber("the lower limit", /*allow_infinite=*/true);
-        if (!lo) return lo.error();
-        auto hi = ExpectNumber("the upper limit", /*allow_infinite=*/true);
-        if (!hi) return hi.error();
-        limit.lo = *lo;
-        limit.hi = *hi;
+        MOCAP_ASSIGN_OR_RETURN(limit.lo, ExpectNumber("the lower limit", /*allow_infinite=*/true));
+        MOCAP_ASSIGN_OR_RETURN(limit.hi, ExpectNumber("the upper limit", /*allow_infinite=*/true));
         const Token close = tok_.Next();
         if (close.kind != Token::Kind::kRParen) {
             return ErrorAt(
@@ -380,13 +361,13 @@ Expected<void> AsfParser::ParseLimits(RawBone* bone, const Token& keyword) {
 }
 
 Expected<void> AsfParser::ParseHierarchy(const Token& section) {
-    if (auto end = ExpectLineEnd(":hierarchy"); !end) return end;
+    MOCAP_TRY(ExpectLineEnd(":hierarchy"));
     const Token begin = PeekLineStart();
     if (!begin.is_word() || !KeywordIs(begin.text, "begin")) {
         return Unexpected(begin, "'begin' after :hierarchy");
     }
     tok_.Next();
-    if (auto end = ExpectLineEnd("begin"); !end) return end;
+    MOCAP_TRY(ExpectLineEnd("begin"));
     for (;;) {
         const Token parent = PeekLineStart();
         if (parent.kind == Token::Kind::kEnd || IsSectionStart(parent)) {
@@ -442,9 +423,8 @@ Expected<anim::RawSkeleton> ParseAsf(std::string_view text, const std::string& f
 }
 
 Expected<anim::RawSkeleton> ReadAsfFile(const std::string& path) {
-    auto text = core::ReadTextFile(path);
-    if (!text) return text.error();
-    return ParseAsf(*text, path);
+    MOCAP_ASSIGN_OR_RETURN(const std::string text, core::ReadTextFile(path));
+    return ParseAsf(text, path);
 }
 
 }  // namespace mocap::acclaim

@@ -35,7 +35,7 @@ core::Expected<Skeleton> BuildSkeleton(const RawSkeleton& raw, double scale) {
             core::ErrorKind::kUsage,
             fmt::format("scale {} is invalid (expected a finite number > 0)", scale));
     }
-    if (auto valid = raw.Validate(); !valid) return valid.error();
+    MOCAP_TRY(raw.Validate());
 
     const bool degrees = raw.angles_in_degrees;
     const int n = static_cast<int>(raw.bones.size());
@@ -73,7 +73,7 @@ core::Expected<Skeleton> BuildSkeleton(const RawSkeleton& raw, double scale) {
     if (!(s.root_position_.cwiseAbs().maxCoeff() <= kMaxBoneLengthM)) {
         return core::Error(core::ErrorKind::kInput, raw.root_loc,
                            fmt::format("the root position is too large (expected at most {:g} m "
-                                       "from the origin; check :units length or --scale)",
+                                       "from the origin; check :units length or the scale)",
                                        kMaxBoneLengthM));
     }
     const int num_bones = n + 1;
@@ -128,7 +128,7 @@ core::Expected<Skeleton> BuildSkeleton(const RawSkeleton& raw, double scale) {
         if (!(info.length <= kMaxBoneLengthM)) {
             return core::Error(core::ErrorKind::kInput, rb.decl_loc,
                                fmt::format("bone '{}' is {:g} m long, which is too large (expected "
-                                           "at most {:g} m; check :units length or --scale)",
+                                           "at most {:g} m; check :units length or the scale)",
                                            rb.name, info.length, kMaxBoneLengthM));
         }
         info.direction = rb.length > 0 || rb.direction.norm() > 1e-12 ? rb.direction.normalized()

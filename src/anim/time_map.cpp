@@ -46,6 +46,78 @@ std::string WarpStep::Describe() const {
     return "?";
 }
 
+core::Expected<void> WarpStep::Validate() const {
+    switch (kind) {
+        case Kind::kSpeed:
+            if (!std::isfinite(speed) || !(std::abs(speed) >= kMinSpeed) ||
+                std::abs(speed) > kMaxSpeed) {
+                // kMinSpeed and kMaxSpeed, written as a user would.
+                return UsageError(fmt::format(
+                    "speed {:g} is outside 1e-6..1e6 (expected a non-zero factor; negative "
+                    "plays backwards)",
+                    speed));
+            }
+            return {};
+        case Kind::kReverse:
+            return {};
+        case Kind::kResample:
+            if (frames < 2) {
+                return UsageError(fmt::format(
+                    "resample to {} frames is invalid (expected at least 2 frames: the first "
+                    "and last frame of the clip)",
+                    frames));
+            }
+            return {};
+        case Kind::kKeys: {
+            if (keys.size() < 2) {
+                return UsageError(
+                    fmt::format("keys: {} key{} given (expected at least 2 keys, t0:s0,t1:s1,...)",
+                                keys.size(), keys.size() == 1 ? "" : "s"));
+            }
+            for (std::size_t i = 0; i < keys.size(); ++i) {
+                const auto& [tv, sv] = keys[i];
+                for (const TimeValue* v : {&tv, &sv}) {
+                    if (!std::isfinite(v->value)) {
+                        return UsageError(fmt::format(
+                            "keys: {} time {} is not a finite number (expected finite times)",
+                            v == &tv ? "output" : "source", Format(*v)));
+                    }
+                }
+                const bool negative = tv.value < 0;
+                const TimeValue* previous = i > 0 ? &keys[i - 1].first : nullptr;
+                const bool not_after = previous && previous->in_frames == tv.in_frames &&
+                                       !(tv.value > previous->value);
+                if (negative || not_after) {
+                    return UsageError(fmt::format(
+                        "keys: output time {} is {} (expected times >= 0 and strictly "
+                        "increasing)",
+                        Format(tv), negative ? "negative" : "not after the previous key"));
+                }
+            }
+            return {};
+        }
+        case Kind::kLoop:
+        case Kind::kPingPong: {
+            const char* name = kind == Kind::kLoop ? "loop" : "pingpong";
+            if (cycles < 1 || cycles > kMaxCycles) {
+                return UsageError(fmt::format(
+                    "{} cycles {} is outside 1..{} (expected a whole number of repeats)", name,
+                    cycles, kMaxCycles));
+            }
+            if (!std::isfinite(begin.value) || !std::isfinite(end.value)) {
+                return UsageError(fmt::format("{} {}:{} is invalid (expected finite times A < B)",
+                                              name, Format(begin), Format(end)));
+            }
+            if (begin.in_frames == end.in_frames && !(end.value > begin.value)) {
+                return UsageError(fmt::format("{} {}:{} is empty (expected A < B)", name,
+                                              Format(begin), Format(end)));
+            }
+            return {};
+        }
+    }
+    return {};
+}
+
 double TimeMap::Stage::Apply(double t) const {
     switch (kind) {
         case Kind::kAffine:
@@ -98,6 +170,7 @@ core::Expected<TimeMap> TimeMap::Build(std::span<const WarpStep> steps, double s
                                        double source_fps, double output_fps, OutsidePolicy outside,
                                        std::optional<double> output_duration) {
     CHECK(source_duration >= 0 && source_fps > 0 && output_fps > 0);
+    for (const WarpStep& step : steps) MOCAP_TRY(step.Validate());
     TimeMap map;
     map.source_duration_ = source_duration;
     // Resolve from the clip outward: `inner` is the duration the step's result ranges over.
@@ -109,14 +182,6 @@ core::Expected<TimeMap> TimeMap::Build(std::span<const WarpStep> steps, double s
         double covers = inner;  // the step's own input duration
         switch (step.kind) {
             case WarpStep::Kind::kSpeed: {
-                if (!std::isfinite(step.speed) || step.speed == 0 || std::abs(step.speed) > 1e6 ||
-                    std::abs(step.speed) < 1e-6) {
-                    return UsageError(
-                        fmt::format("--speed {:g} is invalid (expected a non-zero "
-                                    "factor with 1e-6 <= |k| <= 1e6; negative "
-                                    "plays backwards)",
-                                    step.speed));
-                }
                 stage.slope = step.speed;
                 stage.offset = step.speed < 0 ? inner : 0.0;
                 covers = inner / std::abs(step.speed);
@@ -127,36 +192,24 @@ core::Expected<TimeMap> TimeMap::Build(std::span<const WarpStep> steps, double s
                 stage.offset = inner;
                 break;
             case WarpStep::Kind::kResample: {
-                if (step.frames < 2) {
-                    return UsageError(
-                        fmt::format("--resample {} is invalid (expected at least 2 "
-                                    "frames: the first and last frame of the clip)",
-                                    step.frames));
-                }
                 covers = (step.frames - 1) / output_fps;
                 stage.slope = inner / covers;
                 break;
             }
             case WarpStep::Kind::kKeys: {
-                if (step.keys.size() < 2) {
-                    return UsageError("--keys needs at least 2 keys (expected t0:s0,t1:s1,...)");
-                }
                 double previous_t = -1;
                 for (const auto& [tv, sv] : step.keys) {
                     const double t = tv.Seconds(output_fps);
                     const double s = sv.Seconds(source_fps);
-                    if (!std::isfinite(t) || !std::isfinite(s)) {
-                        return UsageError("--keys: every time must be a finite number");
-                    }
-                    if (t < 0 || t <= previous_t) {
+                    if (t <= previous_t) {  // frames beside seconds; Validate() compared the rest
                         return UsageError(fmt::format(
-                            "--keys: output time {} is {} (expected times >= 0 and strictly "
-                            "increasing)",
-                            Format(tv), t < 0 ? "negative" : "not after the previous key"));
+                            "keys: output time {} is not after the previous key (expected times "
+                            ">= 0 and strictly increasing)",
+                            Format(tv)));
                     }
                     if (s < -kEdgeTolerance || s > inner + kEdgeTolerance) {
                         return UsageError(
-                            fmt::format("--keys: source time {} is outside the clip "
+                            fmt::format("keys: source time {} is outside the clip "
                                         "(expected 0 to {:.6g} s)",
                                         Format(sv), inner));
                     }
@@ -170,18 +223,14 @@ core::Expected<TimeMap> TimeMap::Build(std::span<const WarpStep> steps, double s
             case WarpStep::Kind::kLoop:
             case WarpStep::Kind::kPingPong: {
                 const bool loop = step.kind == WarpStep::Kind::kLoop;
-                const char* flag = loop ? "--loop" : "--pingpong";
+                const char* name = loop ? "loop" : "pingpong";
                 const double a = step.begin.Seconds(source_fps);
                 const double b = step.end.Seconds(source_fps);
                 if (!(a >= -kEdgeTolerance && b <= inner + kEdgeTolerance && b > a)) {
                     return UsageError(
                         fmt::format("{} {}:{} is outside the clip or empty (expected "
                                     "0 <= A < B <= {:.6g} s)",
-                                    flag, Format(step.begin), Format(step.end), inner));
-                }
-                if (step.cycles < 1 || step.cycles > 1'000'000) {
-                    return UsageError(
-                        fmt::format("{}: {} cycles (expected 1 to 1000000)", flag, step.cycles));
+                                    name, Format(step.begin), Format(step.end), inner));
                 }
                 stage.kind = loop ? Stage::Kind::kLoop : Stage::Kind::kPingPong;
                 stage.begin = std::max(a, 0.0);

@@ -20,6 +20,11 @@
 
 namespace mocap::anim {
 
+// Bounds a WarpStep must stay within (WarpStep::Validate); settings tables reuse the numbers.
+inline constexpr double kMinSpeed = 1e-6;     // smallest |speed| factor
+inline constexpr double kMaxSpeed = 1e6;      // largest |speed| factor
+inline constexpr int kMaxCycles = 1'000'000;  // most repeats of a loop or pingpong
+
 // A time given on the command line: seconds, or frames (`30f`) at a rate the context names.
 struct TimeValue {
     double value = 0.0;
@@ -51,6 +56,18 @@ struct WarpStep {
     int cycles = 1;
 
     std::string Describe() const;  // e.g. "speed 0.5", "resample 600", "loop 1:2 x2"
+
+    // Checks what can be checked without the clip or the frame rates. Fails (kUsage, no
+    // location; the message names the quantity, e.g. "speed 0 is outside 1e-6..1e6 (...)") on:
+    //  - kSpeed: a speed that is not finite, or with |speed| outside kMinSpeed..kMaxSpeed;
+    //  - kResample: fewer than 2 frames;
+    //  - kKeys: fewer than 2 keys; a time that is not finite; a negative output time; an output
+    //    time not after the previous key's (compared only when both are in the same unit:
+    //    seconds and frames need the output rate, which TimeMap::Build checks);
+    //  - kLoop / kPingPong: cycles outside 1..kMaxCycles; a time that is not finite; an end
+    //    not after the begin (when both are in the same unit).
+    // TimeMap::Build calls it first.
+    core::Expected<void> Validate() const;
 };
 
 enum class OutsidePolicy { kClamp, kLoop };
@@ -62,10 +79,12 @@ class TimeMap {
 
     // Resolves `steps` (output side first) against a clip of `source_duration` seconds at
     // `source_fps`, for output at `output_fps`. `output_duration` overrides the duration the
-    // steps imply (e.g. to loop a clip for 10 s with OutsidePolicy::kLoop). Fails (kUsage) on
-    // a zero, non-finite or absurd speed; a resample to fewer than 2 frames; fewer than 2 keys,
-    // keys not strictly increasing in t, or a key or range outside the time it maps into; an
-    // empty range; cycles < 1; or an output longer than kMaxOutputSeconds.
+    // steps imply (e.g. to loop a clip for 10 s with OutsidePolicy::kLoop). Fails (kUsage) on:
+    //  - a step that fails WarpStep::Validate();
+    //  - keys whose output times, in seconds, are not strictly increasing;
+    //  - a key's source time, or a loop / pingpong range, outside the time it maps into (the
+    //    clip, for the last step), or a range that is empty in seconds;
+    //  - an output longer than kMaxOutputSeconds.
     static core::Expected<TimeMap> Build(std::span<const WarpStep> steps, double source_duration,
                                          double source_fps, double output_fps,
                                          OutsidePolicy outside = OutsidePolicy::kClamp,

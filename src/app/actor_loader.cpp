@@ -9,7 +9,7 @@
 namespace mocap::app {
 
 core::Expected<LoadedActor> LoadActor(const std::string& asf_path, const std::string& amc_path,
-                                      const LoadOptions& options) {
+                                      const spec::LoadSpec& options) {
     auto raw = acclaim::ReadAsfFile(asf_path);
     if (!raw) return raw.error();
     const double scale = options.scale.value_or(raw->DefaultScale());

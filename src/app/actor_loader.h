@@ -12,15 +12,9 @@
 #include "anim/raw_motion.h"
 #include "anim/raw_skeleton.h"
 #include "anim/skeleton.h"
+#include "spec/render_spec.h"
 
 namespace mocap::app {
-
-struct LoadOptions {
-    std::optional<double> scale;                  // metres per file unit; nullopt: from :units
-    double source_fps = anim::kDefaultSourceFps;  // frames per second of the AMC
-    bool quiet =
-        false;  // when false, parser warnings go to stderr as "warning: FILE:LINE:COL: ..."
-};
 
 struct LoadedActor {
     std::string asf_path;
@@ -33,6 +27,6 @@ struct LoadedActor {
 };
 
 core::Expected<LoadedActor> LoadActor(const std::string& asf_path, const std::string& amc_path,
-                                      const LoadOptions& options);
+                                      const spec::LoadSpec& options);
 
 }  // namespace mocap::app

@@ -1,28 +1,28 @@
 // Copyright (c) 2026 mocap-render authors. MIT licence.
 //
-// The subcommands, each a function from its parsed options to success or an Error. main.cpp only
-// parses the command line and maps an Error to one printed line and an exit code.
+// The subcommands, each a function from its parsed options to success or an Error, and each
+// registered on the command line by its own Add*Command (its arguments in option groups; the
+// render settings' flags come from the option table, spec/flag_reader.h). main.cpp only parses
+// and maps an Error to one printed line and an exit code.
 #pragma once
 
 #include <cstdio>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "app/actor_loader.h"
-#include "app/ball_options.h"
-#include "app/frame_range.h"
-#include "app/stage.h"
-#include "app/warp_options.h"
-#include "scene/camera.h"
-#include "video/video_sink.h"
+#include "app/stage_loader.h"
+#include "spec/frame_range.h"
+#include "spec/render_spec.h"
 
 namespace mocap::app {
 
 struct InfoOptions {
     std::string asf_path;
     std::string amc_path;  // optional
-    LoadOptions load;
+    spec::LoadSpec load;
 };
 
 // Prints the skeleton (bones, dofs, units, scale, standing height) and, with a motion, its frame
@@ -33,13 +33,13 @@ struct JointsOptions {
     enum class Format { kCsv, kJson };
     std::string asf_path;
     std::string amc_path;
-    LoadOptions load;
-    WarpOptions warp;   // without --fps the output rate is the source rate
-    FrameRange frames;  // output frames, half-open
+    spec::LoadSpec load;
+    spec::WarpSpec warp;      // without --fps the output rate is the source rate
+    spec::FrameRange frames;  // output frames, half-open
     Format format = Format::kCsv;
-    int precision = 6;  // digits after the decimal point (metres: 6 = micrometres)
-    BallOptions ball = BallOptions::Off();  // --ball: add the ball's centre as bone "ball"
-    std::string output_path = "-";          // "-" = standard output
+    int precision = 6;              // digits after the decimal point (metres: 6 = micrometres)
+    spec::BallSpec ball;            // enabled (--ball): add the ball's centre as bone "ball"
+    std::string output_path = "-";  // "-" = standard output
 };
 
 // Writes world joint positions per output frame: CSV `frame,bone,x,y,z` (one row per bone, bones
@@ -49,60 +49,19 @@ core::Expected<void> RunJoints(const JointsOptions& options);
 struct WarpCommandOptions {
     std::string asf_path;
     std::string amc_path;
-    LoadOptions load;
-    WarpOptions warp;  // without --fps the output rate is the source rate, so the AMC stays
-                       // at the rate its readers assume
+    spec::LoadSpec load;
+    spec::WarpSpec warp;  // without --fps the output rate is the source rate, so the AMC stays
+                          // at the rate its readers assume
     std::string output_path;
 };
 
-struct RenderCommandOptions {
-    std::string asf_path;
-    std::string amc_path;
-    LoadOptions load;
-    WarpOptions warp;          // default output rate 30 fps
-    FrameRange frames;         // output frames, half-open
-    std::optional<int> still;  // --frame K: one frame
-    std::string output_path;   // a frame pattern (frames/%04d.png) or, for one frame, a file
-    int width = 1280;
-    int height = 720;
-    std::string antialiasing = "analytic";  // see render::ParseAntialiasing
-    int shadow_map_size = 512;
-    std::string gl_backend = "osmesa";
-    std::string sky = "day";           // a preset, an image (equirectangular), or a folder of faces
-    std::string sky_lighting = "day";  // the preset that lights an image sky
-    std::string floor_image;           // empty: the procedural checker
-    double floor_tile_m = 2.0;
-    scene::CameraRig camera;
-    BallOptions ball;  // enabled by default
-    // More actors (from a scene file's further [[actor]] tables); the flags above describe the
-    // first. See app/stage.h.
-    ActorLook look;  // the first actor's
-    std::vector<ActorOptions> extra_actors;
-    // --ghost: the first actor's unwarped motion (source time = output time) drawn translucent
-    // over it, or beside it with ghost_offset.
-    bool ghost = false;
-    math::Vec3 ghost_offset = math::Vec3::Zero();
-    float ghost_opacity = 0.35f;
-    std::string shader_dir;
-    bool verbose = false;
-    // Video output (.mp4 .mkv .mov .webm); width, height and fps come from the fields above.
-    video::VideoSettings video;
-    bool json = false;  // print a machine-readable summary on standard output
-    // A contact sheet (one image) of COLUMNS x ROWS evenly spaced frames, or of the frames at
-    // the output times `at_s` (seconds).
-    std::optional<std::pair<int, int>> contact_sheet;
-    std::vector<double> at_s;
-    bool side_by_side = false;  // two viewports: the first actor unwarped | the stage
-    bool burn_in = false;       // caption every frame: clip, frame, times, warp
-};
-
-// Renders output frames to a video file (libavcodec) or image files (OpenImageIO), rendering and
-// encoding on two threads. Image file frame numbers are absolute output frame numbers, so ranges
-// rendered apart form one sequence; video parts rendered apart join with RunConcat. Prints a
-// progress line on `log` when it is a terminal (unless quiet), a summary line on `log` unless
-// quiet, and with `json` a JSON summary on `out`. SIGINT/SIGTERM stop it (kInterrupted) with no
-// output left under the requested name.
-core::Expected<void> RunRender(const RenderCommandOptions& options, std::FILE* log, std::FILE* out);
+// Renders the spec's output frames to a video file (libavcodec) or image files (OpenImageIO),
+// rendering and encoding on two threads. Image file frame numbers are absolute output frame
+// numbers, so ranges rendered apart form one sequence; video parts rendered apart join with
+// RunConcat. Prints a progress line on `log` when it is a terminal (unless quiet), a summary
+// line on `log` unless quiet, and with output.json a JSON summary on `out`. SIGINT/SIGTERM stop
+// it (kInterrupted) with no output left under the requested name.
+core::Expected<void> RunRender(const spec::RenderSpec& spec, std::FILE* log, std::FILE* out);
 
 struct ConcatCommandOptions {
     std::vector<std::string> parts;
@@ -129,5 +88,28 @@ core::Expected<int> RunCompare(const CompareCommandOptions& options, std::FILE* 
 // Writes the warped motion as AMC (see acclaim/amc_writer.h); prints a one-line summary to
 // `log` unless quiet.
 core::Expected<void> RunWarp(const WarpCommandOptions& options, std::FILE* log);
+
+}  // namespace mocap::app
+
+namespace CLI {
+class App;
+}
+
+namespace mocap::app {
+
+// A subcommand on the command line: `cli` is owned by the parent CLI::App; `run` does the work
+// once parsing succeeded and returns the exit code (0 but for compare's 1 and 6).
+struct Command {
+    CLI::App* cli = nullptr;
+    std::function<core::Expected<int>()> run;
+};
+
+Command AddInfoCommand(CLI::App* app);
+Command AddJointsCommand(CLI::App* app);
+Command AddWarpCommand(CLI::App* app);
+Command AddRenderCommand(CLI::App* app);
+Command AddConcatCommand(CLI::App* app);
+Command AddCompareCommand(CLI::App* app);
+Command AddSettingsCommand(CLI::App* app);
 
 }  // namespace mocap::app

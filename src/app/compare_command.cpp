@@ -1,7 +1,9 @@
 // Copyright (c) 2026 mocap-render authors. MIT licence.
 #include <fmt/format.h>
 
+#include <CLI/CLI.hpp>
 #include <filesystem>
+#include <memory>
 
 #include "app/commands.h"
 #include "app/exit_code.h"
@@ -46,6 +48,26 @@ core::Expected<int> RunCompare(const CompareCommandOptions& options, std::FILE* 
     }
     fmt::print(out, "{}\n", r->passed ? "PASS" : "FAILURE");
     return static_cast<int>(r->passed ? ExitCode::kOk : ExitCode::kDiffer);
+}
+
+}  // namespace mocap::app
+
+namespace mocap::app {
+
+Command AddCompareCommand(CLI::App* app) {
+    auto options = std::make_shared<CompareCommandOptions>();
+    CLI::App* cmd = app->add_subcommand(
+        "compare", "Compare two images (idiff-style); exit 0 same, 1 differ, 6 different size");
+    cmd->add_option("a", options->a_path, "First image")->required();
+    cmd->add_option("b", options->b_path, "Second image")->required();
+    cmd->add_option("--fail", options->fail, "Per-channel error (0..1) above which a pixel fails")
+        ->capture_default_str();
+    cmd->add_option("--failpercent", options->fail_percent, "Percentage of failing pixels allowed")
+        ->capture_default_str();
+    cmd->add_option("--hardfail", options->hard_fail, "Largest per-channel error allowed anywhere")
+        ->capture_default_str();
+    cmd->add_option("--diff", options->diff_path, "Write |a - b| x 4 to this image");
+    return {cmd, [options] { return RunCompare(*options, stdout); }};
 }
 
 }  // namespace mocap::app

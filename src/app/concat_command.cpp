@@ -1,6 +1,9 @@
 // Copyright (c) 2026 mocap-render authors. MIT licence.
 #include <fmt/format.h>
 
+#include <CLI/CLI.hpp>
+#include <memory>
+
 #include "app/commands.h"
 #include "video/concat.h"
 #include "video/ffmpeg_log.h"
@@ -17,6 +20,24 @@ core::Expected<void> RunConcat(const ConcatCommandOptions& options, std::FILE* l
                    options.output_path);
     }
     return {};
+}
+
+}  // namespace mocap::app
+
+namespace mocap::app {
+
+Command AddConcatCommand(CLI::App* app) {
+    auto options = std::make_shared<ConcatCommandOptions>();
+    CLI::App* cmd = app->add_subcommand(
+        "concat",
+        "Join videos rendered with the same settings (e.g. --frames parts) without re-encoding");
+    cmd->add_option("parts", options->parts, "Video files, in order")->required();
+    cmd->add_option("-o,--output", options->output_path, "Output video")->required();
+    cmd->add_flag("-q,--quiet", options->quiet, "Do not print the summary line");
+    return {cmd, [options]() -> core::Expected<int> {
+                MOCAP_TRY(RunConcat(*options, stderr));
+                return 0;
+            }};
 }
 
 }  // namespace mocap::app

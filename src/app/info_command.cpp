@@ -1,10 +1,13 @@
 // Copyright (c) 2026 mocap-render authors. MIT licence.
 #include <fmt/format.h>
 
+#include <CLI/CLI.hpp>
 #include <algorithm>
+#include <memory>
 
 #include "anim/forward_kinematics.h"
 #include "app/commands.h"
+#include "spec/flag_reader.h"
 
 namespace mocap::app {
 namespace {
@@ -76,6 +79,31 @@ core::Expected<void> RunInfo(const InfoOptions& options, std::FILE* out) {
                    clip.duration(), clip.fps());
     }
     return {};
+}
+
+}  // namespace mocap::app
+
+namespace mocap::app {
+
+Command AddInfoCommand(CLI::App* app) {
+    struct Args {
+        InfoOptions options;
+        std::optional<spec::FlagReader> flags;
+    };
+    auto args = std::make_shared<Args>();
+    CLI::App* cmd = app->add_subcommand(
+        "info", "Describe a skeleton (bones, dofs, units, height) and a motion");
+    cmd->add_option("skeleton", args->options.asf_path, "ASF skeleton file")->required();
+    cmd->add_option("motion", args->options.amc_path, "AMC motion file (optional)");
+    args->flags.emplace(cmd, spec::kInfoCommand);
+    return {cmd, [args]() -> core::Expected<int> {
+                spec::ActorSpec actor;
+                std::vector<spec::Origin> given;
+                MOCAP_TRY(args->flags->Apply({nullptr, &actor}, &given));
+                args->options.load = actor.load;
+                MOCAP_TRY(RunInfo(args->options, stdout));
+                return 0;
+            }};
 }
 
 }  // namespace mocap::app

@@ -2,6 +2,10 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <string_view>
+#include <utility>
 
 #include "anim/forward_kinematics.h"
 #include "anim/sampling.h"
@@ -11,28 +15,37 @@
 namespace mocap::app {
 namespace {
 
+// Keys keep the order they are added in, so the output reads in the documented order.
+using Json = nlohmann::ordered_json;
+
 // Flushes the text buffer to the output every this many bytes, so memory stays flat.
 constexpr std::size_t kFlushBytes = std::size_t{1} << 20;
 
-// A JSON string literal for `text` (quotes, backslashes and control bytes escaped).
-std::string JsonString(std::string_view text) {
-    std::string out = "\"";
-    for (const char c : text) {
-        if (c == '"' || c == '\\') {
-            out += '\\';
-            out += c;
-        } else if (static_cast<unsigned char>(c) < 0x20) {
-            out += fmt::format("\\u{:04x}", static_cast<unsigned char>(c));
-        } else {
-            out += c;
-        }
-    }
-    return out + "\"";
+// `value` as compact JSON text. nlohmann::json escapes quotes, backslashes and control bytes in
+// strings; bone names and paths are bytes, not necessarily UTF-8, so a byte that is not valid
+// UTF-8 becomes U+FFFD instead of throwing.
+std::string Dump(const Json& value) {
+    return value.dump(-1, ' ', /*ensure_ascii=*/false, Json::error_handler_t::replace);
 }
 
-// Rounds values that print as zero to +0, so output never shows "-0.000000".
+// CSV: rounds values that print as zero to +0, so output never shows "-0.000000".
 double ZeroIfTiny(double v, double half_ulp_of_print) {
     return std::abs(v) < half_ulp_of_print ? 0.0 : v;
+}
+
+// JSON: `v` rounded to P digits after the decimal point, `scale` being 10^P. nlohmann::json prints
+// the shortest text that reads back as the double, so a rounded value prints with at most P
+// digits after the point (trailing zeros dropped), never as -0. Where the scaled value is past a
+// double's exact integers (P near 17), `v` is already as precise as it can print and is kept.
+double RoundForJson(double v, double scale) {
+    const double scaled = v * scale;
+    if (!(std::abs(scaled) < 0x1p53)) return v;
+    const double rounded = std::round(scaled) / scale;
+    return rounded == 0.0 ? 0.0 : rounded;  // -0 == 0: both become +0
+}
+
+void Append(fmt::memory_buffer& buf, std::string_view text) {
+    buf.append(text.data(), text.data() + text.size());
 }
 
 }  // namespace
@@ -70,59 +83,71 @@ core::Expected<void> RunJoints(const JointsOptions& options) {
     const bool json = options.format == JointsOptions::Format::kJson;
     const double half_ulp = 0.5 * std::pow(10.0, -precision);
 
+    // JSON is streamed: the header object's members first, then one frame object at a time, each
+    // serialised by nlohmann::json, so memory does not grow with the clip.
     fmt::memory_buffer buf;
     if (json) {
-        fmt::format_to(std::back_inserter(buf),
-                       "{{\n  \"skeleton\": {},\n  \"motion\": {},\n  \"units\": \"m\",\n"
-                       "  \"scale\": {},\n  \"source_fps\": {},\n  \"fps\": {},\n"
-                       "  \"warp\": {},\n  \"bones\": [",
-                       JsonString(options.asf_path), JsonString(options.amc_path), skeleton.scale(),
-                       clip.fps(), output_fps, JsonString(warp->description));
-        for (int i = 0; i < n; ++i) {
-            fmt::format_to(std::back_inserter(buf), "{}{}", i ? ", " : "",
-                           JsonString(skeleton.bone(skeleton.FromFileIndex(i)).name));
+        Json header;
+        header["skeleton"] = options.asf_path;
+        header["motion"] = options.amc_path;
+        header["units"] = "m";
+        header["scale"] = skeleton.scale();
+        header["source_fps"] = clip.fps();
+        header["fps"] = output_fps;
+        header["warp"] = warp->description;
+        Json bones = Json::array();
+        for (int i = 0; i < n; ++i) bones.push_back(skeleton.bone(skeleton.FromFileIndex(i)).name);
+        if (*ball) bones.push_back("ball");
+        header["bones"] = std::move(bones);
+        Append(buf, "{\n");
+        for (const auto& [key, value] : header.items()) {
+            Append(buf, "  " + Dump(key) + ": " + Dump(value) + ",\n");
         }
-        if (*ball) fmt::format_to(std::back_inserter(buf), ", \"ball\"");
-        fmt::format_to(std::back_inserter(buf), "],\n  \"frames\": [");
+        Append(buf, "  \"frames\": [");
     } else {
         fmt::format_to(std::back_inserter(buf), "frame,bone,x,y,z\n");
     }
 
+    const double json_scale = std::pow(10.0, precision);
     for (int k = range->begin; k < range->end; ++k) {
         // Without warp flags, output frame k is source frame k exactly (sampling at a frame
         // time returns the frame).
-        const double s = warp->map.Map(k / output_fps);
+        const double t = k / output_fps;
+        const double s = warp->map.Map(t);
         anim::SampleClip(skeleton, clip, s, &local);
         anim::ForwardKinematics(skeleton, local, &world);
-        if (json) {
-            fmt::format_to(std::back_inserter(buf),
-                           "{}\n    {{\"frame\": {}, \"time\": {}, \"source_time\": {}, "
-                           "\"positions\": [",
-                           k == range->begin ? "" : ",", k, k / output_fps,
-                           warp->map.Map(k / output_fps));
-        }
+        Json positions = Json::array();
         for (int i = 0; i < n + (*ball ? 1 : 0); ++i) {
             const bool is_ball = i == n;
             const int b = is_ball ? -1 : skeleton.FromFileIndex(i);
             const math::Vec3 w = is_ball ? (*ball)->Position(s, world) : world.positions[b];
-            const math::Vec3 p(ZeroIfTiny(w.x(), half_ulp), ZeroIfTiny(w.y(), half_ulp),
-                               ZeroIfTiny(w.z(), half_ulp));
             if (json) {
-                fmt::format_to(std::back_inserter(buf), "{}[{:.{}f}, {:.{}f}, {:.{}f}]",
-                               i ? ", " : "", p.x(), precision, p.y(), precision, p.z(), precision);
+                positions.push_back({RoundForJson(w.x(), json_scale),
+                                     RoundForJson(w.y(), json_scale),
+                                     RoundForJson(w.z(), json_scale)});
             } else {
+                const math::Vec3 p(ZeroIfTiny(w.x(), half_ulp), ZeroIfTiny(w.y(), half_ulp),
+                                   ZeroIfTiny(w.z(), half_ulp));
                 fmt::format_to(std::back_inserter(buf), "{},{},{:.{}f},{:.{}f},{:.{}f}\n", k,
                                is_ball ? std::string("ball") : skeleton.bone(b).name, p.x(),
                                precision, p.y(), precision, p.z(), precision);
             }
         }
-        if (json) fmt::format_to(std::back_inserter(buf), "]}}");
+        if (json) {
+            Json frame;
+            frame["frame"] = k;
+            frame["time"] = t;
+            frame["source_time"] = s;
+            frame["positions"] = std::move(positions);
+            Append(buf, k == range->begin ? "\n    " : ",\n    ");
+            Append(buf, Dump(frame));
+        }
         if (buf.size() >= kFlushBytes) {
             out->Write({buf.data(), buf.size()});
             buf.clear();
         }
     }
-    if (json) fmt::format_to(std::back_inserter(buf), "\n  ]\n}}\n");
+    if (json) Append(buf, "\n  ]\n}\n");
     out->Write({buf.data(), buf.size()});
     return out->Commit();
 }

@@ -1,8 +1,10 @@
 // Copyright (c) 2026 mocap-render authors. MIT licence.
 #include <fmt/format.h>
 
+#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <vector>
 
 #include "acclaim/amc_writer.h"
@@ -10,6 +12,7 @@
 #include "anim/sampling.h"
 #include "app/commands.h"
 #include "core/file_io.h"
+#include "spec/flag_reader.h"
 
 namespace mocap::app {
 
@@ -63,6 +66,36 @@ core::Expected<void> RunWarp(const WarpCommandOptions& options, std::FILE* log) 
                    warp->description);
     }
     return {};
+}
+
+}  // namespace mocap::app
+
+namespace mocap::app {
+
+Command AddWarpCommand(CLI::App* app) {
+    struct Args {
+        WarpCommandOptions options;
+        std::optional<spec::FlagReader> flags;
+    };
+    auto args = std::make_shared<Args>();
+    CLI::App* cmd = app->add_subcommand(
+        "warp", "Time-warp a motion and write it as AMC (Euler angles in each bone's order)");
+    cmd->add_option("skeleton", args->options.asf_path, "ASF skeleton file")->required();
+    cmd->add_option("motion", args->options.amc_path, "AMC motion file")->required();
+    cmd->add_option("-o,--output", args->options.output_path,
+                    "Output AMC (never the input; written to a temporary name and renamed when "
+                    "complete)")
+        ->required();
+    args->flags.emplace(cmd, spec::kWarpCommand);
+    return {cmd, [args]() -> core::Expected<int> {
+                spec::ActorSpec actor;
+                std::vector<spec::Origin> given;
+                MOCAP_TRY(args->flags->Apply({nullptr, &actor}, &given));
+                args->options.load = actor.load;
+                args->options.warp = actor.warp;
+                MOCAP_TRY(RunWarp(args->options, stderr));
+                return 0;
+            }};
 }
 
 }  // namespace mocap::app

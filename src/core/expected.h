@@ -73,6 +73,10 @@ class [[nodiscard]] Expected<void> {
         CHECK(has_error_);
         return error_;
     }
+    Error&& error() && {
+        CHECK(has_error_);
+        return std::move(error_);
+    }
 
   private:
     Error error_{ErrorKind::kInternal, ""};
@@ -80,3 +84,24 @@ class [[nodiscard]] Expected<void> {
 };
 
 }  // namespace mocap::core
+
+// Error propagation, as absl's RETURN_IF_ERROR / ASSIGN_OR_RETURN. Both work in any function
+// returning an Expected<U> (or an Error): the failure is returned as it is.
+//
+//   MOCAP_TRY(WriteHeader(file));                  // Expected<void> or Expected<T>, value dropped
+//   MOCAP_ASSIGN_OR_RETURN(auto clip, BuildClip(raw));  // declares (or assigns) the value
+#define MOCAP_TRY(expr)                                              \
+    do {                                                             \
+        if (auto mocap_try_result_ = (expr); !mocap_try_result_) {   \
+            return std::move(mocap_try_result_).error();             \
+        }                                                            \
+    } while (false)
+
+#define MOCAP_ASSIGN_OR_RETURN(lhs, expr) \
+    MOCAP_ASSIGN_OR_RETURN_IMPL_(MOCAP_CONCAT_(mocap_assign_, __LINE__), lhs, expr)
+#define MOCAP_CONCAT_INNER_(a, b) a##b
+#define MOCAP_CONCAT_(a, b) MOCAP_CONCAT_INNER_(a, b)
+#define MOCAP_ASSIGN_OR_RETURN_IMPL_(tmp, lhs, expr) \
+    auto tmp = (expr);                               \
+    if (!tmp) return std::move(tmp).error();         \
+    lhs = std::move(tmp).value()

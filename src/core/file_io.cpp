@@ -85,7 +85,7 @@ Expected<OutputFile> OutputFile::Create(const std::string& path,
         out.file_ = stdout;
         return out;
     }
-    if (auto ok = CheckOutputPath(path, inputs); !ok) return ok.error();
+    MOCAP_TRY(CheckOutputPath(path, inputs));
     const std::filesystem::path target(path);
     const std::string dir =
         target.has_parent_path() ? target.parent_path().string() : std::string(".");

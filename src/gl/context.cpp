@@ -45,7 +45,7 @@ class OsMesaBackend final : public Context {
         if (!OSMesaMakeCurrent(self->context_, self->placeholder_, GL_UNSIGNED_BYTE, 1, 1)) {
             return ContextError("OSMesaMakeCurrent failed");
         }
-        if (auto ok = self->Finish(Backend::kOsMesa, &OsMesaProc); !ok) return ok.error();
+        MOCAP_TRY(self->Finish(Backend::kOsMesa, &OsMesaProc));
         return owner;
     }
     ~OsMesaBackend() override {
@@ -62,7 +62,7 @@ class EglContext final : public Context {
     static core::Expected<std::unique_ptr<Context>> Create(const ContextConfig& config) {
         EglContext* self = new EglContext();
         std::unique_ptr<Context> owner(self);
-        if (auto ok = self->Init(config); !ok) return ok.error();
+        MOCAP_TRY(self->Init(config));
         return owner;
     }
     ~EglContext() override {

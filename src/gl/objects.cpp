@@ -77,19 +77,18 @@ core::Expected<GLuint> Compile(std::string_view name, GLenum stage, std::string_
 
 core::Expected<Program> BuildProgram(std::string_view name, std::string_view vertex_source,
                                      std::string_view fragment_source) {
-    auto vs = Compile(name, GL_VERTEX_SHADER, vertex_source);
-    if (!vs) return vs.error();
+    MOCAP_ASSIGN_OR_RETURN(const GLuint vs, Compile(name, GL_VERTEX_SHADER, vertex_source));
     auto fs = Compile(name, GL_FRAGMENT_SHADER, fragment_source);
     const Functions& f = fn();
     if (!fs) {
-        f.DeleteShader(*vs);
-        return fs.error();
+        f.DeleteShader(vs);  // the vertex shader is ours until it is attached
+        return std::move(fs).error();
     }
     Program program = Program::Create();
-    f.AttachShader(program.id(), *vs);
+    f.AttachShader(program.id(), vs);
     f.AttachShader(program.id(), *fs);
     f.LinkProgram(program.id());
-    f.DeleteShader(*vs);
+    f.DeleteShader(vs);
     f.DeleteShader(*fs);
     GLint ok = GL_FALSE;
     f.GetProgramiv(program.id(), GL_LINK_STATUS, &ok);

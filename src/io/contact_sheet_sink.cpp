@@ -18,7 +18,7 @@ core::Expected<std::unique_ptr<ContactSheetSink>> ContactSheetSink::Create(
     if (columns < 1 || rows < 1 || columns > 64 || rows > 64) {
         return core::Error(
             core::ErrorKind::kUsage,
-            fmt::format("--contact-sheet {}x{} (expected 1..64 columns and rows)", columns, rows));
+            fmt::format("contact sheet {}x{} is outside 1..64 columns and rows", columns, rows));
     }
     std::unique_ptr<ContactSheetSink> sink(new ContactSheetSink);
     sink->gap_ = std::max(2, tile_width / 160);
@@ -29,7 +29,7 @@ core::Expected<std::unique_ptr<ContactSheetSink>> ContactSheetSink::Create(
         return core::Error(
             core::ErrorKind::kUsage,
             fmt::format("a {}x{} contact sheet of {}x{} frames is {}x{} pixels "
-                        "(expected at most {} per side; lower --width/--height)",
+                        "(expected at most {} per side; lower the frame width or height)",
                         columns, rows, tile_width, tile_height, width, height, kMaxSheetSide));
     }
     sink->path_ = std::move(path);
@@ -65,16 +65,15 @@ core::Expected<void> ContactSheetSink::Write(const Frame& frame) {
 }
 
 core::Expected<void> ContactSheetSink::Finish() {
-    auto backend = GetImageBackend();
-    if (!backend) return backend.error();
+    MOCAP_ASSIGN_OR_RETURN(const ImageBackend* backend, GetImageBackend());
     const int size = std::clamp(tile_height_ / 14, 10, 48);
     for (int i = 0; i < written_ && i < static_cast<int>(captions_.size()); ++i) {
         const int column = i % columns_, row = i / columns_;
         const int x = gap_ + column * (tile_width_ + gap_) + size / 2;
         const int y = gap_ + row * (tile_height_ + gap_) + tile_height_ - size / 2;
-        if (auto ok = (*backend)->draw_label(&sheet_, x, y, captions_[i], size); !ok) return ok;
+        MOCAP_TRY(backend->draw_label(&sheet_, x, y, captions_[i], size));
     }
-    if (auto ok = WriteImage(path_, sheet_.view()); !ok) return ok;
+    MOCAP_TRY(WriteImage(path_, sheet_.view()));
     std::error_code ec;
     bytes_ = std::filesystem::file_size(path_, ec);
     return {};

@@ -7,16 +7,14 @@ namespace mocap::io {
 
 core::Expected<CompareResult> CompareImageFiles(const std::string& a, const std::string& b,
                                                 const CompareThresholds& thresholds) {
-    auto backend = GetImageBackend();
-    if (!backend) return backend.error();
-    return (*backend)->compare(a, b, thresholds);
+    MOCAP_ASSIGN_OR_RETURN(const ImageBackend* backend, GetImageBackend());
+    return backend->compare(a, b, thresholds);
 }
 
 core::Expected<void> WriteDiffImage(const std::string& a, const std::string& b,
                                     const std::string& out, float gain) {
-    auto backend = GetImageBackend();
-    if (!backend) return backend.error();
-    return (*backend)->write_diff(a, b, out, gain);
+    MOCAP_ASSIGN_OR_RETURN(const ImageBackend* backend, GetImageBackend());
+    return backend->write_diff(a, b, out, gain);
 }
 
 }  // namespace mocap::io

@@ -52,33 +52,28 @@ std::string FramePattern::Path(int frame) const {
 }
 
 core::Expected<bool> CanWrite(const std::string& path) {
-    auto backend = GetImageBackend();
-    if (!backend) return backend.error();
-    return (*backend)->can_write(path);
+    MOCAP_ASSIGN_OR_RETURN(const ImageBackend* backend, GetImageBackend());
+    return backend->can_write(path);
 }
 
 core::Expected<void> WriteImage(const std::string& path, const core::ImageView& image) {
-    auto backend = GetImageBackend();
-    if (!backend) return backend.error();
-    return (*backend)->write_rgba8(path, image);
+    MOCAP_ASSIGN_OR_RETURN(const ImageBackend* backend, GetImageBackend());
+    return backend->write_rgba8(path, image);
 }
 
 core::Expected<void> WriteImage(const std::string& path, const core::FloatImageView& image) {
-    auto backend = GetImageBackend();
-    if (!backend) return backend.error();
-    return (*backend)->write_linear(path, image);
+    MOCAP_ASSIGN_OR_RETURN(const ImageBackend* backend, GetImageBackend());
+    return backend->write_linear(path, image);
 }
 
 core::Expected<core::Image> ReadImage(const std::string& path) {
-    auto backend = GetImageBackend();
-    if (!backend) return backend.error();
-    return (*backend)->read_rgba8(path);
+    MOCAP_ASSIGN_OR_RETURN(const ImageBackend* backend, GetImageBackend());
+    return backend->read_rgba8(path);
 }
 
 core::Expected<core::FloatImage> ReadLinearImage(const std::string& path, long long max_pixels) {
-    auto backend = GetImageBackend();
-    if (!backend) return backend.error();
-    return (*backend)->read_linear(path, max_pixels);
+    MOCAP_ASSIGN_OR_RETURN(const ImageBackend* backend, GetImageBackend());
+    return backend->read_linear(path, max_pixels);
 }
 
 }  // namespace mocap::io

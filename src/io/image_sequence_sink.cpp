@@ -11,9 +11,8 @@ namespace mocap::io {
 
 core::Expected<void> ImageSequenceSink::Write(const Frame& frame) {
     const std::string path = pattern_.Path(frame.number);
-    if (auto ok = core::CheckOutputPath(path, inputs_); !ok) return ok;
-    auto written = linear_ ? WriteImage(path, frame.linear) : WriteImage(path, frame.rgba);
-    if (!written) return written;
+    MOCAP_TRY(core::CheckOutputPath(path, inputs_));
+    MOCAP_TRY(linear_ ? WriteImage(path, frame.linear) : WriteImage(path, frame.rgba));
     std::error_code ec;
     const auto size = std::filesystem::file_size(path, ec);
     if (!ec) bytes_ += size;

@@ -3,9 +3,12 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstring>
+#include <optional>
+#include <utility>
 #include <vector>
 
 namespace mocap::render {
@@ -69,14 +72,13 @@ SkyLook LookOf(scene::SkyPreset sky) {
     }
 }
 
-// The unit sphere split at z = 0: rings from z = -1 to 1, the equator twice (once for each end).
-// Everything the background (sky + unshadowed floor) depends on besides the renderer's settings.
+// Everything the background (sky + unshadowed floor) depends on besides the renderer's settings
+// (the floor's colours, tile and texture are settings).
 struct BackgroundKey {
     math::Vec3 eye, target, up;
     double fov_y_deg, near_m, far_m;
     scene::SkyPreset sky;
     math::Vec3 floor_center;
-    Vector3f floor_a, floor_b;
     float floor_half_size;
     bool operator==(const BackgroundKey&) const = default;
 };
@@ -208,8 +210,112 @@ Matrix4f Ortho(float l, float r, float b, float t, float n, float f) {
     return m;
 }
 
+// A floor quad (x, z corners in metres, in triangle-strip order: x-, x+ at one end, then the
+// other).
+using FloorQuad = std::array<Eigen::Vector2f, 4>;
+
+FloorQuad CornersOf(const Eigen::AlignedBox2f& box) {
+    FloorQuad quad;
+    for (int i = 0; i < 4; ++i) {
+        quad[i] = Eigen::Vector2f(i & 1 ? box.max().x() : box.min().x(),
+                                  i & 2 ? box.max().y() : box.min().y());
+    }
+    return quad;
+}
+
+// How far the light box reaches beyond the casters on every side, metres.
+constexpr float kLightMarginM = 0.05f;
+
+// The sun's orthographic view, fitted to the casters (the solid capsules) as the sun sees them.
+struct LightFit {
+    Matrix4f view;       // world -> light space, metres; looks at the casters' centre
+    Matrix4f view_proj;  // world -> the shadow map's clip space
+    // The casters' bounds in light space, metres, without the margin (both zero without casters).
+    Vector3f lo, hi;
+    // The depth range, metres along the sun's rays: it spans just the casters, so the depth bias
+    // is small in metres; receivers beyond it (the floor) compare at depth 1, shadowed wherever
+    // a caster was drawn.
+    float near_m = 0, far_m = 0;
+};
+
+LightFit FitLight(const scene::FrameScene& scene, const SkyLook& look, GLsizei solid_count) {
+    Vector3f center = Vector3f::Zero();
+    for (const scene::Capsule& c : scene.capsules) {
+        if (c.opacity >= 1.0f) center += 0.5f * (c.start + c.end);
+    }
+    if (solid_count > 0) center /= static_cast<float>(solid_count);
+    const Vector3f light_up =
+        std::abs(look.sun_dir.y()) > 0.99f ? Vector3f::UnitZ() : Vector3f::UnitY();
+    LightFit light;
+    light.view = LookAt(center + look.sun_dir * 50.f, center, light_up);
+    Eigen::Vector3f lo(1e30f, 1e30f, 1e30f), hi(-1e30f, -1e30f, -1e30f);
+    for (const scene::Capsule& c : scene.capsules) {
+        if (c.opacity < 1.0f) continue;
+        for (const Vector3f& p : {c.start, c.end}) {
+            const Vector3f q = (light.view * p.homogeneous()).head<3>();
+            lo = lo.cwiseMin(q - Vector3f::Constant(c.radius));
+            hi = hi.cwiseMax(q + Vector3f::Constant(c.radius));
+        }
+    }
+    if (solid_count == 0) lo = hi = Vector3f::Zero();
+    light.lo = lo;
+    light.hi = hi;
+    const float margin = kLightMarginM;
+    light.near_m = -hi.z() - margin;
+    light.far_m = -lo.z() + margin;
+    const Matrix4f light_proj = Ortho(lo.x() - margin, hi.x() + margin, lo.y() - margin,
+                                      hi.y() + margin, light.near_m, light.far_m);
+    light.view_proj = light_proj * light.view;
+    return light;
+}
+
+// The floor under the shadow map: the light box's cross-section carried along the sun's rays to
+// y = 0, a parallelogram. Where that leaves the floor, its bounding rectangle clipped to the
+// floor instead (the decal must not draw floor over the sky). Nullopt where none of it is on
+// the floor. Needs casters (a fitted light box).
+std::optional<FloorQuad> ShadowDecal(const LightFit& light, const SkyLook& look,
+                                     const Eigen::AlignedBox2f& floor_box) {
+    const float margin = kLightMarginM;
+    const Matrix4f light_to_world = light.view.inverse();
+    FloorQuad decal;
+    Eigen::AlignedBox2f bounds;
+    for (int i = 0; i < 4; ++i) {
+        const float x = i & 1 ? light.hi.x() + margin : light.lo.x() - margin;
+        const float y = i & 2 ? light.hi.y() + margin : light.lo.y() - margin;
+        const Vector3f p = (light_to_world * Eigen::Vector4f(x, y, 0.f, 1.f)).head<3>();
+        const float t = look.sun_dir.y() > 0.05f ? p.y() / look.sun_dir.y() : 0.f;
+        const Vector3f on_floor = p - look.sun_dir * t;
+        decal[i] = Eigen::Vector2f(on_floor.x(), on_floor.z());
+        bounds.extend(decal[i]);
+    }
+    if (!floor_box.contains(bounds)) {
+        bounds = bounds.intersection(floor_box);
+        decal = CornersOf(bounds);
+    }
+    if (bounds.isEmpty()) return std::nullopt;
+    return decal;
+}
+
+// The pixels of a `w` x `h` image that the capsules and the decal can cover.
+PixelRect DrawnRect(const scene::FrameScene& scene, const std::optional<FloorQuad>& decal,
+                    const Matrix4f& view_proj, int w, int h) {
+    Eigen::AlignedBox3f box;
+    for (const scene::Capsule& c : scene.capsules) {
+        box.extend(c.start - Vector3f::Constant(c.radius));
+        box.extend(c.start + Vector3f::Constant(c.radius));
+        box.extend(c.end - Vector3f::Constant(c.radius));
+        box.extend(c.end + Vector3f::Constant(c.radius));
+    }
+    if (decal) {
+        for (const Eigen::Vector2f& corner : *decal)
+            box.extend(Vector3f(corner.x(), 0.f, corner.y()));
+    }
+    return ProjectBox(box, view_proj, w, h);
+}
+
 }  // namespace
 
+// Owned by the Renderer; every GL object is created in Create and lives as long as it.
 struct Renderer::State {
     ShaderLibrary shaders;
     gl::Program actor, sky, shadow;
@@ -220,29 +326,39 @@ struct Renderer::State {
     CapsuleMesh shadow_mesh;    // coarse and inflated: the shadow pass ray-traces on it
     CapsuleMesh actor_mesh;     // the same, except with multisampling: fine, not inflated
     gl::VertexArray empty_vao;  // for attribute-less draws (floor, sky)
+    // Main target: msaa_color only with multisampling; msaa_depth is single-sampled (and
+    // attached to resolved_fbo) without it.
     gl::Texture msaa_color, msaa_depth, resolved_color, shadow_depth;
-    gl::Texture sky_panorama, sky_cube, floor_texture;
-    std::optional<Vector3f> image_horizon;  // an image sky's mean colour at the horizon
+    gl::Texture sky_panorama, sky_cube, floor_texture;  // each only when its setting is given
+    std::optional<Vector3f> image_horizon;  // an image sky's mean colour at the horizon (linear)
     // The cached background (sky and unshadowed floor) and the view it was rendered for.
     gl::Texture background_color, background_depth;
     gl::Framebuffer background_fbo;
     std::optional<BackgroundKey> background_key;
     // What the previous frame drew over the background (valid while the key is unchanged).
     std::optional<PixelRect> previous_drawn;
-    gl::Framebuffer msaa_fbo, resolved_fbo, shadow_fbo;
-    gl::Buffer readback;  // PBO, width * height * 4 bytes
-    std::vector<Instance> staging;
-    GLsizei solid_count = 0;  // staging[0, solid_count) are solid, the rest translucent
+    gl::Framebuffer msaa_fbo, resolved_fbo, shadow_fbo;  // msaa_fbo only with multisampling
+    gl::Buffer readback;            // PBO, width * height * 4 bytes (16 with linear_float)
+    std::vector<Instance> staging;  // this frame's instances; capacity kMaxCapsules
+    GLsizei solid_count = 0;        // staging[0, solid_count) are solid, the rest translucent
 };
 
-std::optional<Antialiasing> ParseAntialiasing(std::string_view name) {
-    if (name == "analytic") return Antialiasing::kAnalytic;
-    if (name == "msaa2") return Antialiasing::kMsaa2;
-    if (name == "msaa4") return Antialiasing::kMsaa4;
-    if (name == "msaa8") return Antialiasing::kMsaa8;
-    if (name == "none") return Antialiasing::kNone;
-    return std::nullopt;
-}
+// One frame's plan, computed on the CPU before any drawing (PlanFrame), except `dirty`, which
+// depends on the cached background (BeginMainPass). Matrices map world metres to clip space.
+struct Renderer::Frame {
+    SkyLook look;
+    LightFit light;
+    GLsizei count = 0;               // capsules staged this frame
+    GLsizei solid_count = 0;         // of which solid (drawn first, cast shadows)
+    Matrix4f view_proj;              // the camera, flipped in y so rows read back top-down
+    Vector3f eye;                    // the camera's position, metres
+    bool msaa = false;               // multisampled main target (the kMsaa modes)
+    GLuint target = 0;               // the main pass's framebuffer: msaa_fbo or resolved_fbo
+    Eigen::AlignedBox2f floor_box;   // the floor's x, z extent, metres
+    std::optional<FloorQuad> decal;  // the floor under the shadow map, where it is on the floor
+    PixelRect drawn;  // the pixels this frame's actors and decal can cover (empty: no capsules)
+    PixelRect dirty;  // the pixels that differ from the background: drawn and previously drawn
+};
 
 int SampleCount(Antialiasing aa) {
     switch (aa) {
@@ -257,6 +373,46 @@ int SampleCount(Antialiasing aa) {
             break;
     }
     return 1;
+}
+
+namespace {
+
+core::Error SettingError(std::string message) {
+    return core::Error(core::ErrorKind::kUsage, std::move(message));
+}
+
+bool InUnitRange(const Eigen::Vector3f& color) {
+    for (int i = 0; i < 3; ++i) {
+        if (!std::isfinite(color[i]) || color[i] < 0.0f || color[i] > 1.0f) return false;
+    }
+    return true;
+}
+
+}  // namespace
+
+core::Expected<void> RenderSettings::Validate() const {
+    for (const auto& [name, size] : {std::pair{"width", width}, std::pair{"height", height}}) {
+        if (size < kMinImageSize || size > kMaxImageSize) {
+            return SettingError(fmt::format("{} {} is outside {}..{} pixels", name, size,
+                                            kMinImageSize, kMaxImageSize));
+        }
+    }
+    if (shadow_map_size < kMinShadowMap || shadow_map_size > kMaxShadowMap) {
+        return SettingError(fmt::format("shadow map size {} is outside {}..{} texels",
+                                        shadow_map_size, kMinShadowMap, kMaxShadowMap));
+    }
+    if (!std::isfinite(floor_tile_m) || !(floor_tile_m > 0.0f)) {
+        return SettingError(
+            fmt::format("floor tile size {} m is not a finite length above 0", floor_tile_m));
+    }
+    for (const auto& [name, color] :
+         {std::pair{"a", &floor_color_a}, std::pair{"b", &floor_color_b}}) {
+        if (!InUnitRange(*color)) {
+            return SettingError(fmt::format("floor colour {} ({}, {}, {}) is outside 0..1", name,
+                                            color->x(), color->y(), color->z()));
+        }
+    }
+    return {};
 }
 
 Renderer::Renderer(RenderSettings settings) : settings_(std::move(settings)) {}
@@ -277,17 +433,14 @@ core::Expected<gl::Program> Build(const ShaderLibrary& lib, const char* name,
     auto stage = [&](const StageFiles& files) -> core::Expected<std::string> {
         std::string text = "#version 450 core\n" + defines;
         for (const char* part : files) {
-            auto source = lib.Get(part);
-            if (!source) return source.error();
-            text += *source;
+            MOCAP_ASSIGN_OR_RETURN(const std::string source, lib.Get(part));
+            text += source;
         }
         return text;
     };
-    auto vs = stage(vs_files);
-    if (!vs) return vs.error();
-    auto fs = stage(fs_files);
-    if (!fs) return fs.error();
-    return gl::BuildProgram(name, *vs, *fs);
+    MOCAP_ASSIGN_OR_RETURN(const std::string vs, stage(vs_files));
+    MOCAP_ASSIGN_OR_RETURN(const std::string fs, stage(fs_files));
+    return gl::BuildProgram(name, vs, fs);
 }
 
 GLint Loc(const gl::Program& p, const char* name) {
@@ -306,28 +459,83 @@ void SetInt(const gl::Program& p, const char* name, int v) {
     gl::fn().ProgramUniform1i(p.id(), Loc(p, name), v);
 }
 
+// Draws `n` capsule instances from `first` with `mesh` (the capsule VAO bound).
+void DrawCapsules(const CapsuleMesh& mesh, GLsizei first, GLsizei n) {
+    gl::fn().DrawElementsInstancedBaseInstance(
+        GL_TRIANGLES, mesh.index_count, GL_UNSIGNED_SHORT,
+        reinterpret_cast<const void*>(mesh.first_index_bytes), n, static_cast<GLuint>(first));
+}
+
+// Draws the floor quad `corners` with a floor program (attribute-less: `empty_vao`).
+void DrawFloorQuad(const gl::Program& program, const gl::VertexArray& empty_vao,
+                   const FloorQuad& corners) {
+    const gl::Functions& f = gl::fn();
+    f.UseProgram(program.id());
+    f.BindVertexArray(empty_vao.id());
+    f.ProgramUniform2fv(program.id(), Loc(program, "u_floor_corners"), 4, corners[0].data());
+    f.DrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+}
+
+// Which fragments actor.frag keeps: 0 all (multisampling), 1 the fully covered, 2 the partly
+// covered, 3 a ghost's colour.
+void SetCoveragePass(const gl::Program& actor, int pass) {
+    gl::fn().ProgramUniform1i(actor.id(), Loc(actor, "u_coverage_pass"), pass);
+}
+
+// Blending by source alpha (colour only; destination alpha kept) with depth writes off, or no
+// blending with depth writes on; either way depth tested with `depth_func`.
+void SetBlending(bool on, GLenum depth_func) {
+    const gl::Functions& f = gl::fn();
+    f.DepthFunc(depth_func);
+    f.DepthMask(on ? GL_FALSE : GL_TRUE);
+    if (!on) return f.Disable(GL_BLEND);
+    f.Enable(GL_BLEND);
+    f.BlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
+}
+
+struct ProgramSpec {
+    gl::Program* out;
+    const char* name;
+    std::string defines;
+    StageFiles vs, fs;
+};
+
 }  // namespace
 
+// ---------------------------------------------------------------------------------------------
+// Create and its steps.
+
 core::Expected<std::unique_ptr<Renderer>> Renderer::Create(const RenderSettings& settings) {
-    if (settings.width < 16 || settings.height < 16 || settings.width > 8192 ||
-        settings.height > 8192) {
-        return core::Error(core::ErrorKind::kUsage,
-                           fmt::format("image size {}x{} is out of range (expected 16 to 8192 "
-                                       "pixels per side)",
-                                       settings.width, settings.height));
-    }
+    MOCAP_TRY(settings.Validate());
     std::unique_ptr<Renderer> r(new Renderer(settings));
     r->state_ = std::make_unique<State>();
     State& s = *r->state_;
     s.shaders = ShaderLibrary(settings.shader_dir);
-    const gl::Functions& f = gl::fn();
+    MOCAP_TRY(r->BuildPrograms());
+    r->CreateCapsuleMeshes();
+    r->CreateMainTargets();
+    r->CreateBackgroundTarget();
+    r->CreateShadowMap();
+    MOCAP_TRY(r->CheckFramebuffers());
+    if (settings.sky_panorama) {
+        r->UploadSkyPanorama();
+    } else if (settings.sky_faces.size() == 6) {
+        MOCAP_TRY(r->UploadSkyCube());
+    }
+    if (settings.floor_texture) r->UploadFloorTexture();
+    const std::size_t bytes_per_pixel = settings.linear_float ? 16 : 4;
+    s.readback = gl::CreateBuffer(
+        static_cast<std::size_t>(settings.width) * settings.height * bytes_per_pixel, nullptr,
+        GL_MAP_READ_BIT);
+    s.staging.reserve(kMaxCapsules);
+    MOCAP_TRY(gl::CheckError("while creating the renderer"));
+    return r;
+}
 
-    struct ProgramSpec {
-        gl::Program* out;
-        const char* name;
-        std::string defines;
-        StageFiles vs, fs;
-    };
+// The five programs, and the uniforms that depend only on the settings.
+core::Expected<void> Renderer::BuildPrograms() {
+    State& s = *state_;
+    const RenderSettings& settings = settings_;
     // SKY_MODE in sky.frag: 0 analytic, 1 panorama, 2 cubemap.
     const int sky_mode = settings.sky_panorama ? 1 : settings.sky_faces.size() == 6 ? 2 : 0;
     const std::string floor_defines =
@@ -355,17 +563,26 @@ core::Expected<std::unique_ptr<Renderer>> Renderer::Create(const RenderSettings&
          {"capsule.glsl", "shadow.vert"},
          {"capsule.glsl", "shadow.frag"}}};
     for (const ProgramSpec& p : programs) {
-        auto program = Build(s.shaders, p.name, p.defines, p.vs, p.fs);
-        if (!program) return program.error();
-        *p.out = std::move(*program);
+        MOCAP_ASSIGN_OR_RETURN(*p.out, Build(s.shaders, p.name, p.defines, p.vs, p.fs));
     }
+    for (const gl::Program* p : {&s.floor_lit, &s.floor_shadowed}) {
+        SetInt(*p, "u_floor_texture", 1);
+        Set(*p, "u_floor_tile", settings.floor_tile_m);
+        Set(*p, "u_floor_color_a", settings.floor_color_a);
+        Set(*p, "u_floor_color_b", settings.floor_color_b);
+    }
+    return {};
+}
 
-    // Capsule mesh and instance buffer.
+// The capsule meshes (one shared vertex and index buffer), the instance buffer and the VAOs.
+void Renderer::CreateCapsuleMeshes() {
+    State& s = *state_;
+    const gl::Functions& f = gl::fn();
     std::vector<MeshVertex> vertices;
     std::vector<std::uint16_t> indices;
     s.shadow_mesh = AppendCapsuleMesh(8, 2, &vertices, &indices);
     s.actor_mesh = s.shadow_mesh;
-    if (SampleCount(settings.antialiasing) > 1) {
+    if (SampleCount(settings_.antialiasing) > 1) {
         // Multisampling antialiases the mesh's own edges: they are the silhouette, so a fine
         // mesh, drawn as it is.
         s.actor_mesh = AppendCapsuleMesh(16, 4, &vertices, &indices);
@@ -394,11 +611,16 @@ core::Expected<std::unique_ptr<Renderer>> Renderer::Create(const RenderSettings&
     attrib(3, 4, offsetof(Instance, end), 1);
     attrib(4, 4, offsetof(Instance, color), 1);
     s.empty_vao = gl::VertexArray::Create();
+}
 
-    // Framebuffers.
-    const int w = settings.width, h = settings.height, n = SampleCount(settings.antialiasing);
+// The resolved target (read back), and the multisampled one it is resolved from; without
+// multisampling the main pass draws into the resolved target, with a single-sampled depth.
+void Renderer::CreateMainTargets() {
+    State& s = *state_;
+    const gl::Functions& f = gl::fn();
+    const int w = settings_.width, h = settings_.height, n = SampleCount(settings_.antialiasing);
+    const GLenum color_format = settings_.linear_float ? GL_RGBA16F : GL_SRGB8_ALPHA8;
     s.resolved_color = gl::CreateTexture(GL_TEXTURE_2D);
-    const GLenum color_format = settings.linear_float ? GL_RGBA16F : GL_SRGB8_ALPHA8;
     f.TextureStorage2D(s.resolved_color.id(), 1, color_format, w, h);
     s.resolved_fbo = gl::Framebuffer::Create();
     f.NamedFramebufferTexture(s.resolved_fbo.id(), GL_COLOR_ATTACHMENT0, s.resolved_color.id(), 0);
@@ -415,7 +637,15 @@ core::Expected<std::unique_ptr<Renderer>> Renderer::Create(const RenderSettings&
         f.TextureStorage2D(s.msaa_depth.id(), 1, GL_DEPTH_COMPONENT24, w, h);
         f.NamedFramebufferTexture(s.resolved_fbo.id(), GL_DEPTH_ATTACHMENT, s.msaa_depth.id(), 0);
     }
-    // The background: same format and samples as the main target.
+}
+
+// The cached background: the same format and samples as the main target, so a copy between
+// them is a plain blit.
+void Renderer::CreateBackgroundTarget() {
+    State& s = *state_;
+    const gl::Functions& f = gl::fn();
+    const int w = settings_.width, h = settings_.height, n = SampleCount(settings_.antialiasing);
+    const GLenum color_format = settings_.linear_float ? GL_RGBA16F : GL_SRGB8_ALPHA8;
     s.background_fbo = gl::Framebuffer::Create();
     if (n > 1) {
         s.background_color = gl::CreateTexture(GL_TEXTURE_2D_MULTISAMPLE);
@@ -433,7 +663,13 @@ core::Expected<std::unique_ptr<Renderer>> Renderer::Create(const RenderSettings&
                               0);
     f.NamedFramebufferTexture(s.background_fbo.id(), GL_DEPTH_ATTACHMENT, s.background_depth.id(),
                               0);
-    const int sm = settings.shadow_map_size;
+}
+
+// The shadow map: shadow_map_size^2 depth texels, sampled with hardware depth comparison.
+void Renderer::CreateShadowMap() {
+    State& s = *state_;
+    const gl::Functions& f = gl::fn();
+    const int sm = settings_.shadow_map_size;
     s.shadow_depth = gl::CreateTexture(GL_TEXTURE_2D);
     f.TextureStorage2D(s.shadow_depth.id(), 1, GL_DEPTH_COMPONENT24, sm, sm);
     f.TextureParameteri(s.shadow_depth.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
@@ -445,6 +681,11 @@ core::Expected<std::unique_ptr<Renderer>> Renderer::Create(const RenderSettings&
     s.shadow_fbo = gl::Framebuffer::Create();
     f.NamedFramebufferTexture(s.shadow_fbo.id(), GL_DEPTH_ATTACHMENT, s.shadow_depth.id(), 0);
     f.NamedFramebufferDrawBuffer(s.shadow_fbo.id(), GL_NONE);
+}
+
+core::Expected<void> Renderer::CheckFramebuffers() const {
+    const State& s = *state_;
+    const gl::Functions& f = gl::fn();
     for (const gl::Framebuffer* fb :
          {&s.resolved_fbo, &s.msaa_fbo, &s.shadow_fbo, &s.background_fbo}) {
         if (!*fb) continue;
@@ -453,77 +694,86 @@ core::Expected<std::unique_ptr<Renderer>> Renderer::Create(const RenderSettings&
             return core::Error(core::ErrorKind::kGl,
                                fmt::format("framebuffer incomplete (status 0x{:04x}) at {}x{} "
                                            "with {} samples",
-                                           status, w, h, n));
+                                           status, settings_.width, settings_.height,
+                                           SampleCount(settings_.antialiasing)));
         }
     }
-    const std::size_t bytes_per_pixel = settings.linear_float ? 16 : 4;
-    // Image sky and floor textures.
-    if (settings.sky_panorama) {
-        const core::FloatImage& img = *settings.sky_panorama;
-        s.sky_panorama = gl::CreateTexture(GL_TEXTURE_2D);
-        f.TextureStorage2D(s.sky_panorama.id(), 1, GL_RGBA16F, img.width(), img.height());
-        f.TextureSubImage2D(s.sky_panorama.id(), 0, 0, 0, img.width(), img.height(), GL_RGBA,
-                            GL_FLOAT, img.data());
-        f.TextureParameteri(s.sky_panorama.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-        f.TextureParameteri(s.sky_panorama.id(), GL_TEXTURE_WRAP_S, GL_REPEAT);
-        f.TextureParameteri(s.sky_panorama.id(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-        // The floor fades into the sky's horizon: the panorama's middle row.
-        Vector3f sum = Vector3f::Zero();
-        const float* row =
-            img.data() + static_cast<std::size_t>(img.height() / 2) * img.width() * 4;
-        for (int x = 0; x < img.width(); ++x)
-            sum += Vector3f(row[x * 4], row[x * 4 + 1], row[x * 4 + 2]);
-        s.image_horizon = sum / static_cast<float>(img.width());
-    } else if (settings.sky_faces.size() == 6) {
-        const int size = settings.sky_faces[0].width();
-        for (const core::FloatImage& face : settings.sky_faces) {
-            if (face.width() != size || face.height() != size) {
-                return core::Error(core::ErrorKind::kInput,
-                                   "cubemap faces must be square and all the same size");
-            }
-        }
-        s.sky_cube = gl::CreateTexture(GL_TEXTURE_CUBE_MAP);
-        f.TextureStorage2D(s.sky_cube.id(), 1, GL_RGBA16F, size, size);
-        for (int face = 0; face < 6; ++face) {
-            f.TextureSubImage3D(s.sky_cube.id(), 0, 0, 0, face, size, size, 1, GL_RGBA, GL_FLOAT,
-                                settings.sky_faces[face].data());
-        }
-        f.TextureParameteri(s.sky_cube.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-        f.Enable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
-        // The floor fades into the sky's horizon: the middle rows of the four side faces.
-        Vector3f sum = Vector3f::Zero();
-        for (int face : {0, 1, 4, 5}) {
-            const float* row =
-                settings.sky_faces[face].data() + static_cast<std::size_t>(size / 2) * size * 4;
-            for (int x = 0; x < size; ++x)
-                sum += Vector3f(row[x * 4], row[x * 4 + 1], row[x * 4 + 2]);
-        }
-        s.image_horizon = sum / static_cast<float>(4 * size);
-    }
-    if (settings.floor_texture) {
-        const core::Image& img = *settings.floor_texture;
-        int levels = 1;
-        while ((std::max(img.width(), img.height()) >> levels) > 0) ++levels;
-        s.floor_texture = gl::CreateTexture(GL_TEXTURE_2D);
-        f.TextureStorage2D(s.floor_texture.id(), levels, GL_SRGB8_ALPHA8, img.width(),
-                           img.height());
-        f.TextureSubImage2D(s.floor_texture.id(), 0, 0, 0, img.width(), img.height(), GL_RGBA,
-                            GL_UNSIGNED_BYTE, img.data());
-        f.GenerateTextureMipmap(s.floor_texture.id());
-        f.TextureParameteri(s.floor_texture.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
-        f.TextureParameteri(s.floor_texture.id(), GL_TEXTURE_WRAP_S, GL_REPEAT);
-        f.TextureParameteri(s.floor_texture.id(), GL_TEXTURE_WRAP_T, GL_REPEAT);
-    }
-    s.readback = gl::CreateBuffer(static_cast<std::size_t>(w) * h * bytes_per_pixel, nullptr,
-                                  GL_MAP_READ_BIT);
-    s.staging.reserve(kMaxCapsules);
-    if (auto ok = gl::CheckError("while creating the renderer"); !ok) return ok.error();
-    return r;
+    return {};
 }
+
+// The equirectangular sky (linear, half float) and its horizon colour: the mean of its middle
+// row, which the floor fades into.
+void Renderer::UploadSkyPanorama() {
+    State& s = *state_;
+    const gl::Functions& f = gl::fn();
+    const core::FloatImage& img = *settings_.sky_panorama;
+    s.sky_panorama = gl::CreateTexture(GL_TEXTURE_2D);
+    f.TextureStorage2D(s.sky_panorama.id(), 1, GL_RGBA16F, img.width(), img.height());
+    f.TextureSubImage2D(s.sky_panorama.id(), 0, 0, 0, img.width(), img.height(), GL_RGBA, GL_FLOAT,
+                        img.data());
+    f.TextureParameteri(s.sky_panorama.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    f.TextureParameteri(s.sky_panorama.id(), GL_TEXTURE_WRAP_S, GL_REPEAT);
+    f.TextureParameteri(s.sky_panorama.id(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    Vector3f sum = Vector3f::Zero();
+    const float* row = img.data() + static_cast<std::size_t>(img.height() / 2) * img.width() * 4;
+    for (int x = 0; x < img.width(); ++x)
+        sum += Vector3f(row[x * 4], row[x * 4 + 1], row[x * 4 + 2]);
+    s.image_horizon = sum / static_cast<float>(img.width());
+}
+
+// The six-face sky (linear, half float; faces square and of one size, else kInput) and its
+// horizon colour: the mean of the middle rows of the four side faces.
+core::Expected<void> Renderer::UploadSkyCube() {
+    State& s = *state_;
+    const gl::Functions& f = gl::fn();
+    const std::vector<core::FloatImage>& faces = settings_.sky_faces;
+    const int size = faces[0].width();
+    for (const core::FloatImage& face : faces) {
+        if (face.width() != size || face.height() != size) {
+            return core::Error(core::ErrorKind::kInput,
+                               "cubemap faces must be square and all the same size");
+        }
+    }
+    s.sky_cube = gl::CreateTexture(GL_TEXTURE_CUBE_MAP);
+    f.TextureStorage2D(s.sky_cube.id(), 1, GL_RGBA16F, size, size);
+    for (int face = 0; face < 6; ++face) {
+        f.TextureSubImage3D(s.sky_cube.id(), 0, 0, 0, face, size, size, 1, GL_RGBA, GL_FLOAT,
+                            faces[face].data());
+    }
+    f.TextureParameteri(s.sky_cube.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    f.Enable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
+    Vector3f sum = Vector3f::Zero();
+    for (int face : {0, 1, 4, 5}) {
+        const float* row = faces[face].data() + static_cast<std::size_t>(size / 2) * size * 4;
+        for (int x = 0; x < size; ++x) sum += Vector3f(row[x * 4], row[x * 4 + 1], row[x * 4 + 2]);
+    }
+    s.image_horizon = sum / static_cast<float>(4 * size);
+    return {};
+}
+
+// The floor texture (sRGB, mipmapped, repeating).
+void Renderer::UploadFloorTexture() {
+    State& s = *state_;
+    const gl::Functions& f = gl::fn();
+    const core::Image& img = *settings_.floor_texture;
+    int levels = 1;
+    while ((std::max(img.width(), img.height()) >> levels) > 0) ++levels;
+    s.floor_texture = gl::CreateTexture(GL_TEXTURE_2D);
+    f.TextureStorage2D(s.floor_texture.id(), levels, GL_SRGB8_ALPHA8, img.width(), img.height());
+    f.TextureSubImage2D(s.floor_texture.id(), 0, 0, 0, img.width(), img.height(), GL_RGBA,
+                        GL_UNSIGNED_BYTE, img.data());
+    f.GenerateTextureMipmap(s.floor_texture.id());
+    f.TextureParameteri(s.floor_texture.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+    f.TextureParameteri(s.floor_texture.id(), GL_TEXTURE_WRAP_S, GL_REPEAT);
+    f.TextureParameteri(s.floor_texture.id(), GL_TEXTURE_WRAP_T, GL_REPEAT);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Rendering a frame.
 
 core::Expected<void> Renderer::Render(const scene::FrameScene& scene, core::Image* image) {
     CHECK(!settings_.linear_float);
-    if (auto ok = Draw(scene); !ok) return ok;
+    MOCAP_TRY(Draw(scene));
     const int w = settings_.width, h = settings_.height;
     if (image->width() != w || image->height() != h) *image = core::Image(w, h);
     return ReadBack(GL_UNSIGNED_BYTE, image->size_bytes(), image->data());
@@ -532,7 +782,7 @@ core::Expected<void> Renderer::Render(const scene::FrameScene& scene, core::Imag
 core::Expected<void> Renderer::RenderLinear(const scene::FrameScene& scene,
                                             core::FloatImage* image) {
     CHECK(settings_.linear_float);
-    if (auto ok = Draw(scene); !ok) return ok;
+    MOCAP_TRY(Draw(scene));
     const int w = settings_.width, h = settings_.height;
     if (image->width() != w || image->height() != h) *image = core::FloatImage(w, h);
     return ReadBack(GL_FLOAT, image->size_bytes(), image->data());
@@ -556,19 +806,34 @@ core::Expected<void> Renderer::ReadBack(GLenum type, std::size_t bytes, void* ou
     return gl::CheckError("while reading a frame back");
 }
 
+// The sky and the unshadowed floor depend only on the camera and the look, so they are rendered
+// once into the background framebuffer and copied for every frame with the same camera (the
+// fit, orbit and look-at rigs never move). Each frame then redraws only the floor under the
+// shadow map's footprint (with shadows) and the actors, in the pixels that can differ from the
+// background. Every frame takes this same path, so a frame is identical whether or not its
+// background was cached.
 core::Expected<void> Renderer::Draw(const scene::FrameScene& scene) {
-    State& s = *state_;
-    const gl::Functions& f = gl::fn();
-    const int w = settings_.width, h = settings_.height;
-    const SkyLook look = LookOf(scene.sky);
+    MOCAP_TRY(StageCapsules(scene));
+    Frame frame = PlanFrame(scene);
+    DrawShadowPass(frame);
+    SetFrameUniforms(frame, scene);
+    const bool background_changed = UpdateBackground(frame, scene);
+    BeginMainPass(background_changed, &frame);
+    DrawShadowedFloor(frame);
+    DrawActors(frame, scene);
+    Resolve(frame);
+    return gl::CheckError("while rendering a frame");
+}
 
-    // Instances, and the casters' bounds in light space.
+// Fills the instance buffer: solid capsules first, then the translucent ones (ghosts), each
+// group in scene order. Fails (kUsage) above kMaxCapsules.
+core::Expected<void> Renderer::StageCapsules(const scene::FrameScene& scene) {
+    State& s = *state_;
     if (scene.capsules.size() > static_cast<std::size_t>(kMaxCapsules)) {
         return core::Error(core::ErrorKind::kUsage,
                            fmt::format("the scene has {} capsules (the limit is {})",
                                        scene.capsules.size(), kMaxCapsules));
     }
-    // Solid capsules first, then the translucent ones (ghosts), each group in scene order.
     s.staging.clear();
     for (const bool solid : {true, false}) {
         for (const scene::Capsule& c : scene.capsules) {
@@ -580,299 +845,248 @@ core::Expected<void> Renderer::Draw(const scene::FrameScene& scene) {
         if (solid) s.solid_count = static_cast<GLsizei>(s.staging.size());
     }
     if (!s.staging.empty()) {
-        f.NamedBufferSubData(s.instances.id(), 0, s.staging.size() * sizeof(Instance),
-                             s.staging.data());
+        gl::fn().NamedBufferSubData(s.instances.id(), 0, s.staging.size() * sizeof(Instance),
+                                    s.staging.data());
     }
-    const GLsizei count = static_cast<GLsizei>(s.staging.size());
-    const GLsizei solid_count = s.solid_count;
+    return {};
+}
 
-    // Light: orthographic, fitted to the casters (the solid capsules) as the sun sees them.
-    Vector3f center = Vector3f::Zero();
-    for (const scene::Capsule& c : scene.capsules) {
-        if (c.opacity >= 1.0f) center += 0.5f * (c.start + c.end);
-    }
-    if (solid_count > 0) center /= static_cast<float>(solid_count);
-    const Vector3f light_up =
-        std::abs(look.sun_dir.y()) > 0.99f ? Vector3f::UnitZ() : Vector3f::UnitY();
-    const Matrix4f light_view = LookAt(center + look.sun_dir * 50.f, center, light_up);
-    Eigen::Vector3f lo(1e30f, 1e30f, 1e30f), hi(-1e30f, -1e30f, -1e30f);
-    for (const scene::Capsule& c : scene.capsules) {
-        if (c.opacity < 1.0f) continue;
-        for (const Vector3f& p : {c.start, c.end}) {
-            const Vector3f q = (light_view * p.homogeneous()).head<3>();
-            lo = lo.cwiseMin(q - Vector3f::Constant(c.radius));
-            hi = hi.cwiseMax(q + Vector3f::Constant(c.radius));
-        }
-    }
-    if (solid_count == 0) lo = hi = Vector3f::Zero();
-    // The depth range spans just the casters, so the depth bias is small in metres; receivers
-    // beyond it (the floor) compare at depth 1, shadowed wherever a caster was drawn.
-    const float margin = 0.05f;
-    const float near_m = -hi.z() - margin, far_m = -lo.z() + margin;
-    const Matrix4f light_proj =
-        Ortho(lo.x() - margin, hi.x() + margin, lo.y() - margin, hi.y() + margin, near_m, far_m);
-    const Matrix4f light_vp = light_proj * light_view;
+Renderer::Frame Renderer::PlanFrame(const scene::FrameScene& scene) const {
+    const State& s = *state_;
+    const int w = settings_.width, h = settings_.height;
+    Frame frame;
+    frame.look = LookOf(scene.sky);
+    frame.count = static_cast<GLsizei>(s.staging.size());
+    frame.solid_count = s.solid_count;
+    frame.light = FitLight(scene, frame.look, frame.solid_count);
+    frame.msaa = SampleCount(settings_.antialiasing) > 1;
+    frame.target = frame.msaa ? s.msaa_fbo.id() : s.resolved_fbo.id();
+    const double aspect = static_cast<double>(w) / h;
+    const Matrix4f view = scene.camera.View().cast<float>();
+    const Matrix4f proj = scene.camera.Projection(aspect, /*flip_y=*/true).cast<float>();
+    frame.view_proj = proj * view;
+    frame.eye = scene.camera.eye.cast<float>();
+    const Eigen::Vector2f floor_center(static_cast<float>(scene.floor_center.x()),
+                                       static_cast<float>(scene.floor_center.z()));
+    frame.floor_box = Eigen::AlignedBox2f(floor_center.array() - scene.floor.half_size_m,
+                                          floor_center.array() + scene.floor.half_size_m);
+    if (frame.solid_count > 0) frame.decal = ShadowDecal(frame.light, frame.look, frame.floor_box);
+    if (frame.count > 0) frame.drawn = DrawnRect(scene, frame.decal, frame.view_proj, w, h);
+    return frame;
+}
 
+// Pass 1: the solid capsules' depth from the sun, ray-traced on the coarse inflated mesh.
+// Also sets the depth and blend state every later pass starts from.
+void Renderer::DrawShadowPass(const Frame& frame) {
+    State& s = *state_;
+    const gl::Functions& f = gl::fn();
     f.Enable(GL_DEPTH_TEST);
     f.DepthFunc(GL_LESS);
     f.DepthMask(GL_TRUE);
     f.Disable(GL_BLEND);
-
-    auto draw_capsules = [&](const CapsuleMesh& mesh, GLsizei first, GLsizei n) {
-        f.DrawElementsInstancedBaseInstance(GL_TRIANGLES, mesh.index_count, GL_UNSIGNED_SHORT,
-                                            reinterpret_cast<const void*>(mesh.first_index_bytes),
-                                            n, static_cast<GLuint>(first));
-    };
-
-    // 1. Shadow pass.
     const int sm = settings_.shadow_map_size;
     f.BindFramebuffer(GL_FRAMEBUFFER, s.shadow_fbo.id());
     f.Viewport(0, 0, sm, sm);
     f.ClearDepth(1.0);
     f.Clear(GL_DEPTH_BUFFER_BIT);
     f.Disable(GL_CULL_FACE);
-    if (solid_count > 0) {
-        f.UseProgram(s.shadow.id());
-        Set(s.shadow, "u_view_proj", light_vp);
-        Set(s.shadow, "u_light_dir", Vector3f(-look.sun_dir));
-        f.BindVertexArray(s.actor_vao.id());
-        draw_capsules(s.shadow_mesh, 0, solid_count);
-    }
+    if (frame.solid_count == 0) return;
+    f.UseProgram(s.shadow.id());
+    Set(s.shadow, "u_view_proj", frame.light.view_proj);
+    Set(s.shadow, "u_light_dir", Vector3f(-frame.look.sun_dir));
+    f.BindVertexArray(s.actor_vao.id());
+    DrawCapsules(s.shadow_mesh, 0, frame.solid_count);
+}
 
-    // 2. Main pass. The sky and the unshadowed floor depend only on the camera and the look, so
-    // they are rendered once into a background framebuffer and copied for every frame with the
-    // same camera (the fit, orbit and look-at rigs never move). Each frame then redraws only the
-    // floor under the shadow map's footprint (with shadows) and the actors. Every frame takes
-    // this same path, so a frame is identical whether or not its background was cached.
-    const bool msaa = SampleCount(settings_.antialiasing) > 1;
-    const GLuint target = msaa ? s.msaa_fbo.id() : s.resolved_fbo.id();
-    const double aspect = static_cast<double>(w) / h;
-    const Matrix4f view = scene.camera.View().cast<float>();
-    const Matrix4f proj = scene.camera.Projection(aspect, /*flip_y=*/true).cast<float>();
-    const Matrix4f view_proj = proj * view;
-    const Vector3f eye = scene.camera.eye.cast<float>();
+// The lit programs' per-frame uniforms (camera, sun, shadow map, the floor's lighting and
+// fade), and the shadow map and floor texture bound to units 0 and 1; sRGB encoding on.
+void Renderer::SetFrameUniforms(const Frame& frame, const scene::FrameScene& scene) {
+    State& s = *state_;
+    const gl::Functions& f = gl::fn();
+    const SkyLook& look = frame.look;
+    const int sm = settings_.shadow_map_size;
     f.Enable(GL_FRAMEBUFFER_SRGB);
     f.BindTextureUnit(0, s.shadow_depth.id());
     for (const gl::Program* p : {&s.actor, &s.floor_lit, &s.floor_shadowed}) {
-        Set(*p, "u_view_proj", view_proj);
-        Set(*p, "u_light_vp", light_vp);
+        Set(*p, "u_view_proj", frame.view_proj);
+        Set(*p, "u_light_vp", frame.light.view_proj);
         Set(*p, "u_sun_dir", look.sun_dir);
         Set(*p, "u_sun_color", look.sun_color);
         Set(*p, "u_sky_color", look.ambient_sky);
         Set(*p, "u_ground_color", look.ambient_ground);
-        Set(*p, "u_eye", eye);
+        Set(*p, "u_eye", frame.eye);
         Set(*p, "u_shadow_texel", 1.0f / sm);
-        Set(*p, "u_shadow_bias", kShadowBiasM / (far_m - near_m));
+        Set(*p, "u_shadow_bias", kShadowBiasM / (frame.light.far_m - frame.light.near_m));
         SetInt(*p, "u_shadow_map", 0);
     }
-    // The floor programs' constant uniforms.
     for (const gl::Program* p : {&s.floor_lit, &s.floor_shadowed}) {
         // Lighting of a surface facing +y, as Shade() in common.glsl computes it (no specular).
         const float ndl = std::max(look.sun_dir.y(), 0.0f);
         const Vector3f ambient = look.ambient_sky;  // mix(ground, sky, n.y * 0.5 + 0.5), n.y = 1
         Set(*p, "u_floor_lit", Vector3f(ambient + look.sun_color * ndl));
         Set(*p, "u_floor_shadow", ambient);
-        SetInt(*p, "u_floor_texture", 1);
-        Set(*p, "u_floor_tile", settings_.floor_tile_m);
-        Set(*p, "u_floor_color_a", scene.floor.color_a);
-        Set(*p, "u_floor_color_b", scene.floor.color_b);
         Set(*p, "u_horizon_color", s.image_horizon.value_or(look.horizon));
         Set(*p, "u_fade_start", scene.floor.half_size_m * 0.25f);
         Set(*p, "u_fade_end", scene.floor.half_size_m * 0.9f);
     }
     if (s.floor_texture) f.BindTextureUnit(1, s.floor_texture.id());
-    // A floor quad (x, z corners in triangle-strip order: x-, x+ at one end, then the other).
-    using FloorQuad = std::array<Eigen::Vector2f, 4>;
-    auto corners_of = [](const Eigen::AlignedBox2f& box) {
-        FloorQuad quad;
-        for (int i = 0; i < 4; ++i) {
-            quad[i] = Eigen::Vector2f(i & 1 ? box.max().x() : box.min().x(),
-                                      i & 2 ? box.max().y() : box.min().y());
-        }
-        return quad;
-    };
-    const Eigen::Vector2f floor_center(static_cast<float>(scene.floor_center.x()),
-                                       static_cast<float>(scene.floor_center.z()));
-    const Eigen::AlignedBox2f floor_box(floor_center.array() - scene.floor.half_size_m,
-                                        floor_center.array() + scene.floor.half_size_m);
-    auto draw_floor = [&](const gl::Program& program, const FloorQuad& corners) {
-        f.UseProgram(program.id());
-        f.BindVertexArray(s.empty_vao.id());
-        f.ProgramUniform2fv(program.id(), Loc(program, "u_floor_corners"), 4, corners[0].data());
-        f.DrawArrays(GL_TRIANGLE_STRIP, 0, 4);
-    };
-    // The sky last, at the far plane: only where nothing was drawn.
-    auto draw_sky = [&] {
-        f.DepthFunc(GL_LEQUAL);
-        f.DepthMask(GL_FALSE);
-        f.UseProgram(s.sky.id());
-        Set(s.sky, "u_inv_view_proj", Matrix4f(view_proj.inverse()));
-        Set(s.sky, "u_eye", eye);
-        Set(s.sky, "u_sun_dir", look.sun_dir);
-        Set(s.sky, "u_zenith_color", look.zenith);
-        Set(s.sky, "u_horizon_color", look.horizon);
-        Set(s.sky, "u_ground_color", look.ground);
-        Set(s.sky, "u_sun_disc_color", look.sun_disc);
-        SetInt(s.sky, "u_sky_panorama", 2);
-        SetInt(s.sky, "u_sky_cube", 3);
-        if (s.sky_panorama) f.BindTextureUnit(2, s.sky_panorama.id());
-        if (s.sky_cube) f.BindTextureUnit(3, s.sky_cube.id());
-        f.BindVertexArray(s.empty_vao.id());
-        f.DrawArrays(GL_TRIANGLES, 0, 3);
-        f.DepthMask(GL_TRUE);
-        f.DepthFunc(GL_LESS);
-    };
+}
+
+// Pass 2a: re-renders the cached background (the whole floor unshadowed, then the sky) when
+// the camera, sky or floor placement changed since it was drawn. Returns whether it did.
+bool Renderer::UpdateBackground(const Frame& frame, const scene::FrameScene& scene) {
+    State& s = *state_;
+    const gl::Functions& f = gl::fn();
     // The floor is double-sided and the sky a screen triangle: no culling for them.
     f.Disable(GL_CULL_FACE);
-    const BackgroundKey key{scene.camera.eye,
-                            scene.camera.target,
-                            scene.camera.up,
-                            scene.camera.fov_y_deg,
-                            scene.camera.near_m,
-                            scene.camera.far_m,
-                            scene.sky,
-                            scene.floor_center,
-                            scene.floor.color_a,
-                            scene.floor.color_b,
-                            scene.floor.half_size_m};
-    const bool background_changed = !s.background_key || !(*s.background_key == key);
-    if (background_changed) {
-        f.BindFramebuffer(GL_FRAMEBUFFER, s.background_fbo.id());
-        f.Viewport(0, 0, w, h);
-        f.Clear(GL_DEPTH_BUFFER_BIT);
-        draw_floor(s.floor_lit, corners_of(floor_box));
-        draw_sky();
-        s.background_key = key;
-    }
+    const BackgroundKey key{
+        scene.camera.eye,       scene.camera.target, scene.camera.up, scene.camera.fov_y_deg,
+        scene.camera.near_m,    scene.camera.far_m,  scene.sky,       scene.floor_center,
+        scene.floor.half_size_m};
+    if (s.background_key && *s.background_key == key) return false;
+    f.BindFramebuffer(GL_FRAMEBUFFER, s.background_fbo.id());
+    f.Viewport(0, 0, settings_.width, settings_.height);
+    f.Clear(GL_DEPTH_BUFFER_BIT);
+    DrawFloorQuad(s.floor_lit, s.empty_vao, CornersOf(frame.floor_box));
+    DrawSky(frame);
+    s.background_key = key;
+    return true;
+}
 
-    // The floor under the shadow map: the light box's cross-section carried along the sun's rays
-    // to y = 0, a parallelogram. Where that leaves the floor, its bounding rectangle clipped to
-    // the floor instead (the decal must not draw floor over the sky).
-    FloorQuad decal;
-    bool has_decal = false;
-    if (solid_count > 0) {
-        const Matrix4f light_to_world = light_view.inverse();
-        Eigen::AlignedBox2f bounds;
-        for (int i = 0; i < 4; ++i) {
-            const float x = i & 1 ? hi.x() + margin : lo.x() - margin;
-            const float y = i & 2 ? hi.y() + margin : lo.y() - margin;
-            const Vector3f p = (light_to_world * Eigen::Vector4f(x, y, 0.f, 1.f)).head<3>();
-            const float t = look.sun_dir.y() > 0.05f ? p.y() / look.sun_dir.y() : 0.f;
-            const Vector3f on_floor = p - look.sun_dir * t;
-            decal[i] = Eigen::Vector2f(on_floor.x(), on_floor.z());
-            bounds.extend(decal[i]);
-        }
-        if (!floor_box.contains(bounds)) {
-            bounds = bounds.intersection(floor_box);
-            decal = corners_of(bounds);
-        }
-        has_decal = !bounds.isEmpty();
-    }
+// The sky last, at the far plane: only where nothing was drawn. Leaves depth state as found.
+void Renderer::DrawSky(const Frame& frame) {
+    State& s = *state_;
+    const gl::Functions& f = gl::fn();
+    const SkyLook& look = frame.look;
+    f.DepthFunc(GL_LEQUAL);
+    f.DepthMask(GL_FALSE);
+    f.UseProgram(s.sky.id());
+    Set(s.sky, "u_inv_view_proj", Matrix4f(frame.view_proj.inverse()));
+    Set(s.sky, "u_eye", frame.eye);
+    Set(s.sky, "u_sun_dir", look.sun_dir);
+    Set(s.sky, "u_zenith_color", look.zenith);
+    Set(s.sky, "u_horizon_color", look.horizon);
+    Set(s.sky, "u_ground_color", look.ground);
+    Set(s.sky, "u_sun_disc_color", look.sun_disc);
+    SetInt(s.sky, "u_sky_panorama", 2);
+    SetInt(s.sky, "u_sky_cube", 3);
+    if (s.sky_panorama) f.BindTextureUnit(2, s.sky_panorama.id());
+    if (s.sky_cube) f.BindTextureUnit(3, s.sky_cube.id());
+    f.BindVertexArray(s.empty_vao.id());
+    f.DrawArrays(GL_TRIANGLES, 0, 3);
+    f.DepthMask(GL_TRUE);
+    f.DepthFunc(GL_LESS);
+}
 
-    // Only the pixels this frame draws over, plus those the previous frame drew over, differ
-    // from the background: copy, clear and resolve just that rectangle. Outside it the targets
-    // already hold the background (the previous frame left it there), so the frame is the same
-    // as one drawn in full.
-    PixelRect drawn;  // this frame's actors and shadowed floor, on screen
-    if (count > 0) {
-        Eigen::AlignedBox3f box;
-        for (const scene::Capsule& c : scene.capsules) {
-            box.extend(c.start - Vector3f::Constant(c.radius));
-            box.extend(c.start + Vector3f::Constant(c.radius));
-            box.extend(c.end - Vector3f::Constant(c.radius));
-            box.extend(c.end + Vector3f::Constant(c.radius));
-        }
-        if (has_decal) {
-            for (const Eigen::Vector2f& corner : decal)
-                box.extend(Vector3f(corner.x(), 0.f, corner.y()));
-        }
-        drawn = ProjectBox(box, view_proj, w, h);
-    }
+// Pass 2b: only the pixels this frame draws over, plus those the previous frame drew over,
+// differ from the background: sets frame->dirty to that rectangle (the whole frame after a
+// background change), copies the background there and scissors the main target to it. Outside
+// it the targets already hold the background (the previous frame left it there), so the frame
+// is the same as one drawn in full.
+void Renderer::BeginMainPass(bool background_changed, Frame* frame) {
+    State& s = *state_;
+    const gl::Functions& f = gl::fn();
+    const int w = settings_.width, h = settings_.height;
     const PixelRect full{0, 0, w, h};
-    const PixelRect dirty =
-        background_changed || !s.previous_drawn ? full : Union(drawn, *s.previous_drawn);
-    s.previous_drawn = drawn;
+    frame->dirty =
+        background_changed || !s.previous_drawn ? full : Union(frame->drawn, *s.previous_drawn);
+    s.previous_drawn = frame->drawn;
+    const PixelRect& dirty = frame->dirty;
     // Colour and depth both: the floor's depth then stands for the decal's (a same-format copy
     // is a plain memory copy; a scissored clear would be a drawn quad).
     if (!dirty.empty()) {
-        f.BlitNamedFramebuffer(s.background_fbo.id(), target, dirty.x0, dirty.y0, dirty.x1,
+        f.BlitNamedFramebuffer(s.background_fbo.id(), frame->target, dirty.x0, dirty.y0, dirty.x1,
                                dirty.y1, dirty.x0, dirty.y0, dirty.x1, dirty.y1,
                                GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT, GL_NEAREST);
     }
-    f.BindFramebuffer(GL_FRAMEBUFFER, target);
+    f.BindFramebuffer(GL_FRAMEBUFFER, frame->target);
     f.Viewport(0, 0, w, h);
     f.Enable(GL_SCISSOR_TEST);
     f.Scissor(dirty.x0, dirty.y0, dirty.x1 - dirty.x0, dirty.y1 - dirty.y0);
-    if (has_decal) {
-        // Over the floor's own depth from the background; nothing is below the floor.
-        f.DepthFunc(GL_ALWAYS);
-        f.DepthMask(GL_FALSE);
-        draw_floor(s.floor_shadowed, decal);
-        f.DepthMask(GL_TRUE);
-        f.DepthFunc(GL_LESS);
-    }
-    if (count > 0) {
-        // The y flip mirrors the image, so front faces wind clockwise on screen.
-        f.FrontFace(GL_CW);
-        f.Enable(GL_CULL_FACE);
-        f.CullFace(GL_BACK);
-        f.UseProgram(s.actor.id());
-        f.BindVertexArray(s.actor_vao.id());
-        // Without multisampling actor.frag keeps the pixels the exact capsule covers; analytic
-        // edges also widen the mesh by a pixel and ramp the coverage over one pixel.
-        const bool analytic = settings_.antialiasing == Antialiasing::kAnalytic;
-        const CapsuleMesh& mesh = s.actor_mesh;
-        const double pixel_per_m =
-            analytic ? 2.0 * std::tan(scene.camera.fov_y_deg * math::kPi / 360.0) / h : 0.0;
-        Set(s.actor, "u_pixel_per_m", static_cast<float>(pixel_per_m));
-        Set(s.actor, "u_view_forward",
-            Vector3f((scene.camera.target - scene.camera.eye).normalized().cast<float>()));
-        const GLint pass = Loc(s.actor, "u_coverage_pass");  // see actor.frag
-        auto set_pass = [&](int p) { f.ProgramUniform1i(s.actor.id(), pass, p); };
-        auto blend = [&](bool on, GLenum depth_func) {
-            f.DepthFunc(depth_func);
-            f.DepthMask(on ? GL_FALSE : GL_TRUE);
-            if (!on) return f.Disable(GL_BLEND);
-            f.Enable(GL_BLEND);
-            f.BlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
-        };
-        if (solid_count > 0) {
-            set_pass(msaa ? 0 : 1);
-            draw_capsules(mesh, 0, solid_count);
-            if (analytic) {
-                // The partly covered pixels over what is there: depth tested (an interior
-                // drawn above has the same depth and fails), not written, so every edge that
-                // reaches a pixel blends into it.
-                set_pass(2);
-                blend(true, GL_LESS);
-                draw_capsules(mesh, 0, solid_count);
-                blend(false, GL_LESS);
-            }
-        }
-        if (count > solid_count) {
-            // Ghosts: their depth first, then their colour blended where they are nearest, so
-            // a ghost is one translucent layer (its own bones do not show through each other).
-            const GLsizei ghosts = count - solid_count;
-            set_pass(msaa ? 0 : 1);
-            f.ColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
-            draw_capsules(mesh, solid_count, ghosts);
-            f.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-            set_pass(msaa ? 0 : 3);
-            blend(true, GL_LEQUAL);
-            draw_capsules(mesh, solid_count, ghosts);
-            blend(false, GL_LESS);
-        }
-    }
+}
+
+// Pass 2c: the floor under the shadow map, with shadows, over the floor's own depth from the
+// background (nothing is below the floor).
+void Renderer::DrawShadowedFloor(const Frame& frame) {
+    if (!frame.decal) return;
+    State& s = *state_;
+    const gl::Functions& f = gl::fn();
+    f.DepthFunc(GL_ALWAYS);
+    f.DepthMask(GL_FALSE);
+    DrawFloorQuad(s.floor_shadowed, s.empty_vao, *frame.decal);
+    f.DepthMask(GL_TRUE);
+    f.DepthFunc(GL_LESS);
+}
+
+// Pass 2d: the capsules, solid then ghosts, ray-traced in actor.frag on the actor mesh.
+void Renderer::DrawActors(const Frame& frame, const scene::FrameScene& scene) {
+    if (frame.count == 0) return;
+    State& s = *state_;
+    const gl::Functions& f = gl::fn();
+    // The y flip mirrors the image, so front faces wind clockwise on screen.
+    f.FrontFace(GL_CW);
+    f.Enable(GL_CULL_FACE);
+    f.CullFace(GL_BACK);
+    f.UseProgram(s.actor.id());
+    f.BindVertexArray(s.actor_vao.id());
+    // Without multisampling actor.frag keeps the pixels the exact capsule covers; analytic
+    // edges also widen the mesh by a pixel and ramp the coverage over one pixel.
+    const bool analytic = settings_.antialiasing == Antialiasing::kAnalytic;
+    const double pixel_per_m =
+        analytic ? 2.0 * std::tan(scene.camera.fov_y_deg * math::kPi / 360.0) / settings_.height
+                 : 0.0;
+    Set(s.actor, "u_pixel_per_m", static_cast<float>(pixel_per_m));
+    Set(s.actor, "u_view_forward",
+        Vector3f((scene.camera.target - scene.camera.eye).normalized().cast<float>()));
+    if (frame.solid_count > 0) DrawSolidActors(frame, analytic);
+    if (frame.count > frame.solid_count) DrawGhosts(frame);
+}
+
+// The solid capsules: their fully covered pixels (all samples with multisampling), then with
+// analytic antialiasing the partly covered ones blended over what is there, depth tested (an
+// interior drawn above has the same depth and fails) but not written, so every edge that
+// reaches a pixel blends into it.
+void Renderer::DrawSolidActors(const Frame& frame, bool analytic) {
+    const State& s = *state_;
+    SetCoveragePass(s.actor, frame.msaa ? 0 : 1);
+    DrawCapsules(s.actor_mesh, 0, frame.solid_count);
+    if (!analytic) return;
+    SetCoveragePass(s.actor, 2);
+    SetBlending(true, GL_LESS);
+    DrawCapsules(s.actor_mesh, 0, frame.solid_count);
+    SetBlending(false, GL_LESS);
+}
+
+// Ghosts (the translucent capsules): their depth first, then their colour blended where they
+// are nearest, so a ghost is one translucent layer (its own bones do not show through each
+// other).
+void Renderer::DrawGhosts(const Frame& frame) {
+    const State& s = *state_;
+    const gl::Functions& f = gl::fn();
+    const GLsizei ghosts = frame.count - frame.solid_count;
+    SetCoveragePass(s.actor, frame.msaa ? 0 : 1);
+    f.ColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+    DrawCapsules(s.actor_mesh, frame.solid_count, ghosts);
+    f.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    SetCoveragePass(s.actor, frame.msaa ? 0 : 3);
+    SetBlending(true, GL_LEQUAL);
+    DrawCapsules(s.actor_mesh, frame.solid_count, ghosts);
+    SetBlending(false, GL_LESS);
+}
+
+// Pass 3: ends the main pass (scissor off, counter-clockwise front faces again) and, with
+// multisampling, resolves the dirty rectangle into the resolved target (readback follows in
+// Render / RenderLinear).
+void Renderer::Resolve(const Frame& frame) {
+    State& s = *state_;
+    const gl::Functions& f = gl::fn();
     f.Disable(GL_SCISSOR_TEST);
     f.FrontFace(GL_CCW);
-
-    // 3. Resolve what changed (readback follows in Render / RenderLinear).
-    if (msaa && !dirty.empty()) {
-        f.BlitNamedFramebuffer(s.msaa_fbo.id(), s.resolved_fbo.id(), dirty.x0, dirty.y0, dirty.x1,
-                               dirty.y1, dirty.x0, dirty.y0, dirty.x1, dirty.y1,
-                               GL_COLOR_BUFFER_BIT, GL_NEAREST);
-    }
-    return gl::CheckError("while rendering a frame");
+    const PixelRect& dirty = frame.dirty;
+    if (!frame.msaa || dirty.empty()) return;
+    f.BlitNamedFramebuffer(s.msaa_fbo.id(), s.resolved_fbo.id(), dirty.x0, dirty.y0, dirty.x1,
+                           dirty.y1, dirty.x0, dirty.y0, dirty.x1, dirty.y1, GL_COLOR_BUFFER_BIT,
+                           GL_NEAREST);
 }
 
 }  // namespace mocap::render

@@ -2,21 +2,22 @@
 //
 // Renderer: draws a scene::FrameScene with OpenGL 4.5 core into an offscreen framebuffer and
 // reads it back into a core::Image (RGBA8, sRGB, rows top-down). Passes, per frame:
-//  1. shadow: the casters' depth from the sun into a shadow map fitted to their bounds;
+//  1. shadow (DrawShadowPass): the casters' depth from the sun into a shadow map fitted to
+//     their bounds;
 //  2. main, into an sRGB framebuffer (multisampled only with the kMsaa modes): the cached
-//     background (the analytic sky and the filtered procedural floor), the floor again where a
-//     caster can shadow it, then the instanced capsules (bones, joints, ball), ray-traced on
-//     a coarse mesh's fragments; with analytic antialiasing, the fully covered pixels first,
-//     then the partly covered ones blended by their coverage;
-//  3. resolve (multisampling only), then readback through a pixel buffer object. The projection
-//     is flipped in y, so GL's bottom-up rows arrive top-down with no CPU flip.
+//     background (UpdateBackground: the analytic sky and the filtered procedural floor), the
+//     floor again where a caster can shadow it (DrawShadowedFloor), then the instanced capsules
+//     (DrawActors: bones, joints, ball), ray-traced on a coarse mesh's fragments; with analytic
+//     antialiasing, the fully covered pixels first, then the partly covered ones blended by
+//     their coverage; ghosts last (DrawGhosts);
+//  3. resolve (Resolve, multisampling only), then readback through a pixel buffer object. The
+//     projection is flipped in y, so GL's bottom-up rows arrive top-down with no CPU flip.
 // Lighting is linear; the sRGB framebuffer encodes on write. Requires a current Context; owns
 // its GL objects; reuses every buffer across frames (no per-frame allocation at steady state).
 #pragma once
 
 #include <memory>
 #include <optional>
-#include <string_view>
 #include <vector>
 
 #include "core/image.h"
@@ -32,17 +33,22 @@ namespace mocap::render {
 //  kMsaa2/4/8: hardware multisampling of a finer mesh.
 //  kNone: the exact capsule, one sample per pixel.
 enum class Antialiasing { kAnalytic, kMsaa2, kMsaa4, kMsaa8, kNone };
-// "analytic", "msaa2", "msaa4", "msaa8", "none"; nullopt for anything else.
-std::optional<Antialiasing> ParseAntialiasing(std::string_view name);
 // Samples per pixel of the framebuffer: 1 except for the kMsaa modes.
 int SampleCount(Antialiasing aa);
 
+// The bounds RenderSettings::Validate() enforces, inclusive: the image's width and height in
+// pixels, and the shadow map's side in texels.
+inline constexpr int kMinImageSize = 16, kMaxImageSize = 8192;
+inline constexpr int kMinShadowMap = 64, kMaxShadowMap = 8192;
+
+// What a Renderer is built for, fixed for its lifetime (Renderer::Create copies it).
 struct RenderSettings {
-    int width = 1280;
-    int height = 720;
+    int width = 1280;  // pixels, kMinImageSize..kMaxImageSize
+    int height = 720;  // pixels, kMinImageSize..kMaxImageSize
     Antialiasing antialiasing = Antialiasing::kAnalytic;
-    int shadow_map_size = 512;  // texels per side; the map covers only the casters
-    std::string shader_dir;     // see ShaderLibrary
+    // Texels per side, kMinShadowMap..kMaxShadowMap; the map covers only the casters.
+    int shadow_map_size = 512;
+    std::string shader_dir;  // see ShaderLibrary
     // Render into linear half-float targets and read back floats (RenderLinear) instead of
     // sRGB bytes (Render): for OpenEXR output, which keeps the light values unquantised.
     bool linear_float = false;
@@ -53,13 +59,26 @@ struct RenderSettings {
     std::vector<core::FloatImage> sky_faces;
     // Floor texture (sRGB, rows top-down), repeated every floor_tile_m metres; else the checker.
     std::optional<core::Image> floor_texture;
-    float floor_tile_m = 2.0f;
+    float floor_tile_m = 2.0f;  // metres per texture repeat, finite and > 0
+    // The procedural floor's two checker colours (1 m squares): linear RGB, each channel in
+    // [0, 1]. Unused with a floor texture.
+    Eigen::Vector3f floor_color_a{0.50f, 0.50f, 0.49f};
+    Eigen::Vector3f floor_color_b{0.38f, 0.38f, 0.37f};
+
+    // Fails (kUsage) on the first setting out of range, in this struct's own terms:
+    //  - width or height outside kMinImageSize..kMaxImageSize;
+    //  - shadow_map_size outside kMinShadowMap..kMaxShadowMap;
+    //  - floor_tile_m not finite, or not > 0;
+    //  - a channel of floor_color_a or floor_color_b not finite, or outside [0, 1].
+    // The images (sky_panorama, sky_faces, floor_texture) are checked by Renderer::Create.
+    core::Expected<void> Validate() const;
 };
 
 class Renderer {
   public:
-    // Builds programs, meshes and framebuffers. Fails (kGl) on a shader or framebuffer error,
-    // (kUsage) on a size outside 16..8192.
+    // Builds programs, meshes, framebuffers and textures. Fails (kUsage) where
+    // settings.Validate() does, (kInput) on cubemap faces that are not square and of one size,
+    // (kGl) on a shader or framebuffer error.
     static core::Expected<std::unique_ptr<Renderer>> Create(const RenderSettings& settings);
 
     // Draws `scene` and reads the frame into `image` (resized to the settings' size). Render
@@ -72,12 +91,39 @@ class Renderer {
     ~Renderer();
 
   private:
-    struct State;
+    struct State;  // the GL objects, and what persists between frames (renderer.cpp)
+    struct Frame;  // one frame's plan: light, camera, floor quads, pixel rectangles (renderer.cpp)
     explicit Renderer(RenderSettings settings);
-    // The three passes and the resolve; leaves the frame in the resolved framebuffer.
+
+    // Create's steps, in order; each fills its part of state_.
+    core::Expected<void> BuildPrograms();
+    void CreateCapsuleMeshes();
+    void CreateMainTargets();
+    void CreateBackgroundTarget();
+    void CreateShadowMap();
+    core::Expected<void> CheckFramebuffers() const;
+    void UploadSkyPanorama();
+    core::Expected<void> UploadSkyCube();
+    void UploadFloorTexture();
+
+    // The passes above and the resolve; leaves the frame in the resolved framebuffer.
     core::Expected<void> Draw(const scene::FrameScene& scene);
+    // Draw's steps, in order.
+    core::Expected<void> StageCapsules(const scene::FrameScene& scene);
+    Frame PlanFrame(const scene::FrameScene& scene) const;
+    void DrawShadowPass(const Frame& frame);
+    void SetFrameUniforms(const Frame& frame, const scene::FrameScene& scene);
+    bool UpdateBackground(const Frame& frame, const scene::FrameScene& scene);
+    void DrawSky(const Frame& frame);
+    void BeginMainPass(bool background_changed, Frame* frame);
+    void DrawShadowedFloor(const Frame& frame);
+    void DrawActors(const Frame& frame, const scene::FrameScene& scene);
+    void DrawSolidActors(const Frame& frame, bool analytic);
+    void DrawGhosts(const Frame& frame);
+    void Resolve(const Frame& frame);
     // Reads the resolved frame through the pixel buffer object into `out` (`bytes` bytes).
     core::Expected<void> ReadBack(GLenum type, std::size_t bytes, void* out);
+
     RenderSettings settings_;
     std::unique_ptr<State> state_;
 };

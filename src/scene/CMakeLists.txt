@@ -1,3 +1,3 @@
 mocap_module(scene
-    SOURCES camera.cpp frame_scene.cpp
-    DEPS mocap_anim mocap_math mocap_core)
+    SOURCES camera.cpp frame_scene.cpp stage.cpp
+    DEPS mocap_sim mocap_anim mocap_math mocap_core)

@@ -28,8 +28,6 @@ enum class SkyPreset { kDay, kDusk, kStudio };
 std::string_view ToString(SkyPreset sky);
 
 struct Floor {
-    Eigen::Vector3f color_a{0.50f, 0.50f, 0.49f};
-    Eigen::Vector3f color_b{0.38f, 0.38f, 0.37f};
     float half_size_m = 60.0f;
 };
 

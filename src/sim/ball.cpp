@@ -96,32 +96,46 @@ Vec3 BallFlight::HeldPosition(const anim::WorldPose& pose) const {
     return mid + pose.orientations[bone_] * params_.offset;
 }
 
+core::Expected<void> BallParams::Validate() const {
+    auto usage = [](std::string message) {
+        return core::Error(core::ErrorKind::kUsage, std::move(message));
+    };
+    if (!(radius_m > 0 && radius_m <= kMaxBallRadius)) {
+        return usage(
+            fmt::format("ball radius {} m is outside 0..{:g} m (expected 0 < radius <= {:g} m)",
+                        radius_m, kMaxBallRadius, kMaxBallRadius));
+    }
+    if (!(gravity >= 0 && gravity <= kMaxGravity)) {
+        return usage(fmt::format("gravity {} m/s² is outside 0..{:g} m/s²", gravity, kMaxGravity));
+    }
+    if (!(restitution >= 0 && restitution <= kMaxRestitution)) {
+        return usage(
+            fmt::format("restitution {} is outside 0..{:g} (expected the share of the vertical "
+                        "speed kept per bounce)",
+                        restitution, kMaxRestitution));
+    }
+    if (!offset.allFinite()) {
+        return usage(
+            fmt::format("ball offset {},{},{} m is not finite (expected metres in the bone's "
+                        "frame)",
+                        offset.x(), offset.y(), offset.z()));
+    }
+    return {};
+}
+
 core::Expected<BallFlight> BallFlight::Create(const anim::Skeleton& skeleton,
                                               const anim::Clip& clip, const BallParams& params) {
+    MOCAP_TRY(params.Validate());
     BallFlight ball;
     ball.params_ = params;
     ball.bone_ = skeleton.Find(params.bone);
     if (ball.bone_ < 0) {
         return core::Error(core::ErrorKind::kUsage,
                            fmt::format("the skeleton has no bone '{}' to hold the ball (its hand "
-                                       "bones: {}; use --ball-bone NAME, or --no-ball)",
+                                       "bones: {}; hold it by one of them, or turn the ball off)",
                                        params.bone, HandBoneNames(skeleton)));
     }
     ball.parent_ = skeleton.parents()[ball.bone_];
-    if (!(params.radius_m > 0) || params.radius_m > 10) {
-        return core::Error(
-            core::ErrorKind::kUsage,
-            fmt::format("--ball-radius {} (expected 0 < metres <= 10)", params.radius_m));
-    }
-    if (!(params.gravity >= 0) || params.gravity > 1000) {
-        return core::Error(core::ErrorKind::kUsage,
-                           fmt::format("--gravity {} (expected 0..1000 m/s²)", params.gravity));
-    }
-    if (!(params.restitution >= 0 && params.restitution < 1)) {
-        return core::Error(
-            core::ErrorKind::kUsage,
-            fmt::format("--bounce {} (expected 0 <= restitution < 1)", params.restitution));
-    }
     if (params.never_release || clip.num_frames() < 3) return ball;
 
     const double fps = clip.fps();
@@ -130,7 +144,8 @@ core::Expected<BallFlight> BallFlight::Create(const anim::Skeleton& skeleton,
     if (params.release_s) {
         if (!(*params.release_s >= 0 && *params.release_s <= clip.duration())) {
             return core::Error(core::ErrorKind::kUsage,
-                               fmt::format("--release {} s is outside the clip (0 to {:.4f} s)",
+                               fmt::format("release at {} s is outside the clip (expected 0 to "
+                                           "{:.4f} s)",
                                            *params.release_s, clip.duration()));
         }
         release.source_s = *params.release_s;

@@ -28,16 +28,32 @@
 
 namespace mocap::sim {
 
+// Bounds BallParams must stay within (BallParams::Validate); settings tables reuse the numbers.
+inline constexpr double kMaxBallRadius = 10.0;   // metres
+inline constexpr double kMaxGravity = 1000.0;    // m/s²
+inline constexpr double kMaxRestitution = 0.99;  // below 1, so the bounces die out
+
+// What the ball is and how it flies: the holding bone, where on it, its size, the release and the
+// physics after it. A plain value; BallFlight::Create checks it against a skeleton and clip.
 struct BallParams {
     std::string bone = "rfingers";           // the holding bone
     math::Vec3 offset = math::Vec3::Zero();  // metres, in the bone's axis frame
-    double radius_m = 0.11;
+    double radius_m = 0.11;                  // metres, 0 < r <= kMaxBallRadius
     // Source time of the release in seconds; nullopt: found automatically (see above).
     std::optional<double> release_s;
     bool never_release = false;  // held for the whole clip
-    double gravity = 9.81;       // m/s², pulling toward -y
-    double restitution = 0.0;    // bounce: vertical speed kept per bounce, 0 (no bounce) ..< 1
+    double gravity = 9.81;       // m/s², pulling toward -y; 0..kMaxGravity
+    double restitution = 0.0;    // bounce: vertical speed kept per bounce, 0 (no bounce) ..
+                                 // kMaxRestitution
     double floor_y = 0.0;        // metres; the ball's centre rests at floor_y + radius
+
+    // Checks what can be checked without the skeleton or the clip. Fails (kUsage, no location;
+    // the message names the quantity, e.g. "ball radius 20 m is outside 0..10 m (...)") on:
+    //  - a radius that is not in (0, kMaxBallRadius] metres (NaN included);
+    //  - gravity outside 0..kMaxGravity m/s²;
+    //  - restitution outside 0..kMaxRestitution;
+    //  - an offset that is not finite.
+    core::Expected<void> Validate() const;
 };
 
 struct Release {
@@ -49,8 +65,10 @@ struct Release {
 
 class BallFlight {
   public:
-    // Resolves the bone and the release. kUsage when the bone does not exist (listing the
-    // skeleton's hand bones) or the parameters are out of range.
+    // Resolves the bone and the release. Fails (kUsage) when:
+    //  - the parameters fail BallParams::Validate();
+    //  - the bone does not exist (the message lists the skeleton's hand bones);
+    //  - the release time is outside the clip.
     static core::Expected<BallFlight> Create(const anim::Skeleton& skeleton, const anim::Clip& clip,
                                              const BallParams& params);
 

@@ -74,23 +74,20 @@ core::Expected<ConcatSummary> ConcatVideos(std::span<const std::string> parts,
     if (parts.empty()) {
         return core::Error(core::ErrorKind::kUsage, "concat needs at least one part");
     }
-    auto first = OpenPart(parts[0]);
-    if (!first) return first.error();
-    const AVStream& reference = *first->first->streams[first->second];
+    MOCAP_ASSIGN_OR_RETURN(auto first, OpenPart(parts[0]));
+    const AVStream& reference = *first.first->streams[first.second];
     AVRational frame_rate = reference.avg_frame_rate;
     if (frame_rate.num <= 0 || frame_rate.den <= 0) {
         frame_rate =
-            av_guess_frame_rate(first->first.get(), first->first->streams[first->second], nullptr);
+            av_guess_frame_rate(first.first.get(), first.first->streams[first.second], nullptr);
     }
     if (frame_rate.num <= 0 || frame_rate.den <= 0) {
         return PartError(parts[0], "has no frame rate (expected a constant-rate video)");
     }
-    auto muxer = Muxer::Open(output_path, parts);
-    if (!muxer) return muxer.error();
-    auto stream = (*muxer)->AddStream(*reference.codecpar, av_inv_q(frame_rate), frame_rate);
-    if (!stream) return stream.error();
-    if (auto ok = (*muxer)->WriteHeader(); !ok) return ok.error();
-    const AVRational out_base = (*muxer)->stream()->time_base;
+    MOCAP_ASSIGN_OR_RETURN(auto muxer, Muxer::Open(output_path, parts));
+    MOCAP_TRY(muxer->AddStream(*reference.codecpar, av_inv_q(frame_rate), frame_rate));
+    MOCAP_TRY(muxer->WriteHeader());
+    const AVRational out_base = muxer->stream()->time_base;
     const AVRational frame_base = av_inv_q(frame_rate);
 
     std::unique_ptr<AVPacket, PacketFree> packet(av_packet_alloc());
@@ -99,14 +96,13 @@ core::Expected<ConcatSummary> ConcatVideos(std::span<const std::string> parts,
     for (std::size_t i = 0; i < parts.size(); ++i) {
         // The first part stays open throughout: `reference` points into it.
         Input later;
-        AVFormatContext* input = first->first.get();
-        int index = first->second;
+        AVFormatContext* input = first.first.get();
+        int index = first.second;
         if (i > 0) {
-            auto part = OpenPart(parts[i]);
-            if (!part) return part.error();
-            later = std::move(part->first);
+            MOCAP_ASSIGN_OR_RETURN(auto part, OpenPart(parts[i]));
+            later = std::move(part.first);
             input = later.get();
-            index = part->second;
+            index = part.second;
             if (const std::string why = Mismatch(reference, *input->streams[index]); !why.empty()) {
                 return PartError(parts[i], fmt::format("cannot join: {} than {}", why, parts[0]));
             }
@@ -138,13 +134,13 @@ core::Expected<ConcatSummary> ConcatVideos(std::span<const std::string> parts,
             }
             packet->duration = av_rescale_q(1, frame_base, out_base);
             packet->pos = -1;
-            if (auto ok = (*muxer)->WritePacket(packet.get()); !ok) return ok.error();
+            MOCAP_TRY(muxer->WritePacket(packet.get()));
             ++summary.frames;
         }
         offset_frames += part_end;
     }
-    if (auto ok = (*muxer)->Finish(); !ok) return ok.error();
-    summary.bytes = (*muxer)->bytes_written();
+    MOCAP_TRY(muxer->Finish());
+    summary.bytes = muxer->bytes_written();
     return summary;
 }
 

@@ -61,7 +61,7 @@ core::Expected<std::unique_ptr<Muxer>> Muxer::Open(const std::string& path,
                                        ".mov or .webm)",
                                        path));
     }
-    if (auto ok = core::CheckOutputPath(path, inputs); !ok) return ok.error();
+    MOCAP_TRY(core::CheckOutputPath(path, inputs));
     std::unique_ptr<Muxer> muxer(new Muxer);
     muxer->path_ = path;
     muxer->container_ = *container;

@@ -25,11 +25,85 @@ namespace {
 constexpr std::array<const char*, 9> kPresets = {
     "ultrafast", "superfast", "veryfast", "faster", "fast", "medium", "slow", "slower", "veryslow"};
 
+constexpr int kMaxCrfH264 = 51;
+constexpr double kMaxFps = 1000.0;
+
+core::Error UsageError(std::string message) {
+    return core::Error(core::ErrorKind::kUsage, std::move(message));
+}
+
 core::Error UsageError(const std::string& path, const std::string& what) {
-    return core::Error(core::ErrorKind::kUsage, fmt::format("output '{}': {}", path, what));
+    return UsageError(fmt::format("output '{}': {}", path, what));
 }
 
 }  // namespace
+
+bool IsVp9Path(std::string_view path) {
+    return ContainerFor(std::string(path)) == Container::kWebm;
+}
+
+core::Expected<void> CheckCrf(int crf, bool vp9) {
+    const int max_crf = vp9 ? kMaxCrf : kMaxCrfH264;
+    if (crf < 0 || crf > max_crf) {
+        return UsageError(
+            fmt::format("crf {} is outside 0..{} for {}", crf, max_crf, vp9 ? "VP9" : "H.264"));
+    }
+    return {};
+}
+
+core::Expected<void> CheckPreset(std::string_view preset) {
+    if (std::find(kPresets.begin(), kPresets.end(), preset) != kPresets.end()) return {};
+    std::string names;
+    for (std::size_t i = 0; i < kPresets.size(); ++i) {
+        names += i == 0 ? "" : i + 1 == kPresets.size() ? " or " : ", ";
+        names += kPresets[i];
+    }
+    return UsageError(fmt::format("preset {} is unknown (expected {})", preset, names));
+}
+
+core::Expected<void> CheckLossless(bool lossless, std::string_view path) {
+    if (lossless && ContainerFor(std::string(path)) != Container::kMkv) {
+        return UsageError("lossless writes FFV1, which needs a .mkv file");
+    }
+    return {};
+}
+
+core::Expected<void> VideoSettings::Validate(std::string_view path) const {
+    if (!(fps > 0 && fps <= kMaxFps)) {
+        return UsageError(
+            fmt::format("frame rate {} fps is outside 0..{:g} (expected 0 < fps <= {:g})", fps,
+                        kMaxFps, kMaxFps));
+    }
+    MOCAP_TRY(CheckLossless(lossless, path));
+    if (width < 1 || height < 1) {
+        return UsageError(fmt::format(
+            "video size {}x{} is empty (expected at least 1 pixel per side)", width, height));
+    }
+    if (!lossless) {
+        const bool vp9 = IsVp9Path(path);
+        if (width % 2 != 0 || height % 2 != 0) {
+            return UsageError(
+                fmt::format("{}x{}: {} yuv420p needs an even width and height (or lossless "
+                            "FFV1 in .mkv)",
+                            width, height, vp9 ? "libvpx-vp9" : "libx264"));
+        }
+        MOCAP_TRY(CheckCrf(crf, vp9));
+        MOCAP_TRY(CheckPreset(preset));
+    }
+    if (gop_frames < 0 || gop_frames > kMaxGopFrames) {
+        return UsageError(
+            fmt::format("gop {} frames is outside 0..{} (expected frames per key frame; 0 = 2 s "
+                        "of video)",
+                        gop_frames, kMaxGopFrames));
+    }
+    if (threads < 0 || threads > kMaxEncoderThreads) {
+        return UsageError(
+            fmt::format("encoder threads {} is outside 0..{} (expected 0 = half the cores, or "
+                        "a count)",
+                        threads, kMaxEncoderThreads));
+    }
+    return {};
+}
 
 struct VideoSink::State {
     VideoSettings settings;
@@ -67,40 +141,17 @@ core::Expected<std::unique_ptr<VideoSink>> VideoSink::Open(const std::string& pa
     if (!container) {
         return UsageError(path, "unknown video format (expected .mp4, .mkv, .mov or .webm)");
     }
-    if (!(settings.fps > 0) || settings.fps > 1000) {
-        return UsageError(path, fmt::format("{} fps (expected 0 < fps <= 1000)", settings.fps));
+    if (auto valid = settings.Validate(path); !valid) {
+        return UsageError(path, valid.error().message());
     }
     auto state = std::make_unique<State>();
     state->settings = settings;
     state->path = path;
     if (settings.lossless) {
-        if (*container != Container::kMkv) {
-            return UsageError(path, "--lossless writes FFV1, which needs a .mkv file");
-        }
         state->codec_name = "ffv1";
         state->pixel_format = AV_PIX_FMT_0RGB32;  // BGR0 bytes on little-endian machines
     } else {
         state->codec_name = *container == Container::kWebm ? "libvpx-vp9" : "libx264";
-        if (settings.width % 2 != 0 || settings.height % 2 != 0) {
-            return UsageError(path,
-                              fmt::format("{}x{}: {} yuv420p needs an even width and "
-                                          "height (or use --lossless with .mkv)",
-                                          settings.width, settings.height, state->codec_name));
-        }
-        const int max_crf = *container == Container::kWebm ? 63 : 51;
-        if (settings.crf < 0 || settings.crf > max_crf) {
-            return UsageError(path,
-                              fmt::format("--crf {} (expected 0..{})", settings.crf, max_crf));
-        }
-        if (std::find(kPresets.begin(), kPresets.end(), settings.preset) == kPresets.end()) {
-            return UsageError(path, fmt::format("--preset {} (expected ultrafast, superfast, "
-                                                "veryfast, faster, fast, medium, slow, slower "
-                                                "or veryslow)",
-                                                settings.preset));
-        }
-    }
-    if (settings.gop_frames < 0) {
-        return UsageError(path, fmt::format("--gop {} (expected >= 0)", settings.gop_frames));
     }
     const AVCodec* codec = avcodec_find_encoder_by_name(state->codec_name.c_str());
     if (!codec) {
@@ -110,9 +161,7 @@ core::Expected<std::unique_ptr<VideoSink>> VideoSink::Open(const std::string& pa
                            0);
     }
 
-    auto muxer = Muxer::Open(path, inputs);
-    if (!muxer) return muxer.error();
-    state->muxer = std::move(*muxer);
+    MOCAP_ASSIGN_OR_RETURN(state->muxer, Muxer::Open(path, inputs));
 
     const AVRational frame_rate = av_d2q(settings.fps, 1000000);
     state->codec_time_base = av_inv_q(frame_rate);
@@ -182,7 +231,7 @@ core::Expected<std::unique_ptr<VideoSink>> VideoSink::Open(const std::string& pa
         avcodec_parameters_free(&params);
         return state->Fail("cannot read the encoder parameters", rc);
     }
-    if (auto ok = state->muxer->WriteHeader(); !ok) return ok.error();
+    MOCAP_TRY(state->muxer->WriteHeader());
 
     state->scaler = sws_getContext(settings.width, settings.height, AV_PIX_FMT_RGBA, settings.width,
                                    settings.height, state->pixel_format,
@@ -245,8 +294,8 @@ core::Expected<void> VideoSink::Finish() {
     if (s.finished) return {};
     const int rc = avcodec_send_frame(s.codec, nullptr);
     if (rc < 0) return s.Fail(fmt::format("{} encoding failed", s.codec_name), rc);
-    if (auto ok = Drain(true); !ok) return ok;
-    if (auto ok = s.muxer->Finish(); !ok) return ok;
+    MOCAP_TRY(Drain(true));
+    MOCAP_TRY(s.muxer->Finish());
     s.finished = true;
     return {};
 }

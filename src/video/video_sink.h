@@ -4,7 +4,7 @@
 // and swscale, through a Muxer (temporary file, renamed when complete).
 //  - H.264 (libx264) in .mp4/.mkv/.mov, VP9 (libvpx-vp9) in .webm: yuv420p, BT.709 primaries,
 //    transfer and matrix, limited range, all tagged in the stream; width and height must be even.
-//  - Lossless (--lossless): FFV1 in .mkv, RGB (bgr0), every frame intra: decoding gives
+//  - Lossless: FFV1 in .mkv, RGB (bgr0), every frame intra: decoding gives
 //    back the rendered bytes exactly. Any size.
 // Frame k has the presentation time k / fps exactly (time base 1/fps where the container keeps
 // it). GOPs are closed and start with a key frame, so files rendered from consecutive --frames
@@ -15,12 +15,20 @@
 #include <memory>
 #include <span>
 #include <string>
+#include <string_view>
 
 #include "core/expected.h"
 #include "io/frame_sink.h"
 
 namespace mocap::video {
 
+// Bounds VideoSettings must stay within (VideoSettings::Validate); settings tables reuse them.
+inline constexpr int kMaxCrf = 63;  // VP9's largest crf (x264's is 51: CheckCrf)
+inline constexpr int kMaxGopFrames = 100000;
+inline constexpr int kMaxEncoderThreads = 64;
+
+// The encoder settings of one video file. A plain value; VideoSink::Open validates it against
+// the output path (whose extension picks the container and codec).
 struct VideoSettings {
     int width = 1280;  // pixels
     int height = 720;
@@ -29,15 +37,37 @@ struct VideoSettings {
     std::string preset = "veryfast";  // x264 preset (ultrafast ... veryslow); mapped for VP9
     int gop_frames = 0;               // frames per GOP (key frame interval); 0 = 2 s of video
     bool lossless = false;            // FFV1 (needs .mkv)
-    int threads = 0;  // encoder threads; 0 = half the cores (at least 1). The encoded bytes
-                      // depend on it: pin it for files identical across machines.
+    int threads = 0;                  // encoder threads; 0 = half the cores (at least 1), at most
+                      // kMaxEncoderThreads. The encoded bytes depend on it: pin it for files
+                      // identical across machines.
+
+    // Checks the settings for a file at `path` (its extension picks the codec; an unknown one is
+    // left to VideoSink::Open). Fails (kUsage, no location; the message names the quantity,
+    // e.g. "crf 60 is outside 0..51 for H.264") on:
+    //  - a frame rate outside (0, 1000] fps;
+    //  - lossless outside .mkv (CheckLossless);
+    //  - a width or height < 1, or, unless lossless, an odd one (yuv420p);
+    //  - unless lossless, a crf outside the codec's range (CheckCrf) or an unknown preset
+    //    (CheckPreset);
+    //  - gop_frames outside 0..kMaxGopFrames, threads outside 0..kMaxEncoderThreads.
+    core::Expected<void> Validate(std::string_view path) const;
 };
+
+// True when `path` names a .webm file, which is encoded with VP9 (any other video: H.264).
+bool IsVp9Path(std::string_view path);
+
+// The settings' single checks, for callers that read one value at a time (kUsage, no location):
+// a crf in 0..51 for H.264 or 0..kMaxCrf for VP9; a preset that is one of x264's names
+// (ultrafast ... veryslow); lossless only in a .mkv file.
+core::Expected<void> CheckCrf(int crf, bool vp9);
+core::Expected<void> CheckPreset(std::string_view preset);
+core::Expected<void> CheckLossless(bool lossless, std::string_view path);
 
 class VideoSink final : public io::FrameSink {
   public:
-    // Validates the settings against the container (kUsage: unknown extension, odd size for
-    // yuv420p, lossless outside .mkv, bad crf/preset), opens the encoder (kOutput with FFmpeg's
-    // message when it fails) and the temporary output file.
+    // Checks the extension (kUsage when it is not a video) and the settings
+    // (VideoSettings::Validate; its message is prefixed "output 'PATH': "), opens the encoder
+    // (kOutput with FFmpeg's message when it fails) and the temporary output file.
     static core::Expected<std::unique_ptr<VideoSink>> Open(
         const std::string& path, const VideoSettings& settings,
         std::span<const std::string> inputs = {});

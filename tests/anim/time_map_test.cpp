@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
 #include <random>
 
 namespace mocap::anim {
@@ -50,25 +52,108 @@ TimeMap Build(std::vector<WarpStep> steps, double duration = 2.0, double fps = 1
     return std::move(*map);
 }
 
+// One block per way a step is wrong on its own: the message names the quantity and the value,
+// and no command-line flag (the same steps come from scene files).
+TEST(WarpStep, Validate) {
+    auto fails = [](const WarpStep& step, const std::string& fragment) {
+        const auto valid = step.Validate();
+        ASSERT_FALSE(valid) << fragment;
+        EXPECT_EQ(valid.error().kind(), core::ErrorKind::kUsage);
+        EXPECT_FALSE(valid.error().has_loc());
+        const std::string& message = valid.error().message();
+        EXPECT_NE(message.find(fragment), std::string::npos) << message;
+        EXPECT_EQ(message.find("--"), std::string::npos) << message;
+    };
+    auto frames = [](double v) { return TimeValue{v, true}; };
+    auto seconds = [](double v) { return TimeValue{v, false}; };
+    { fails(Speed(0), "speed 0 is outside 1e-6..1e6 (expected a non-zero factor"); }
+    { fails(Speed(std::nan("")), "speed nan is outside"); }
+    { fails(Speed(std::numeric_limits<double>::infinity()), "speed inf is outside"); }
+    { fails(Speed(kMaxSpeed * 2), "speed 2e+06 is outside"); }
+    { fails(Speed(-kMinSpeed / 2), "speed -5e-07 is outside"); }
+    { fails(Resample(1), "resample to 1 frames is invalid (expected at least 2 frames"); }
+    { fails(Resample(-5), "resample to -5 frames"); }
+    { fails(Keys({}), "keys: 0 keys given (expected at least 2 keys"); }
+    { fails(Keys({{0, 0}}), "keys: 1 key given"); }
+    { fails(Keys({{0, 0}, {std::nan(""), 1}}), "keys: output time nan is not a finite number"); }
+    { fails(Keys({{0, 0}, {1, HUGE_VAL}}), "keys: source time inf is not a finite number"); }
+    { fails(Keys({{-1, 0}, {1, 1}}), "keys: output time -1 is negative"); }
+    { fails(Keys({{0, 0}, {0, 1}}), "keys: output time 0 is not after the previous key"); }
+    { fails(Keys({{0, 0}, {2, 1}, {1, 2}}), "output time 1 is not after the previous key"); }
+    {
+        WarpStep step = Keys({});
+        step.keys = {{frames(0), seconds(0)}, {frames(-3), seconds(1)}};
+        fails(step, "keys: output time -3f is negative");
+    }
+    { fails(Range(Kind::kLoop, 0, 1, 0), "loop cycles 0 is outside 1..1000000"); }
+    { fails(Range(Kind::kPingPong, 0, 1, kMaxCycles + 1), "pingpong cycles 1000001 is outside"); }
+    { fails(Range(Kind::kLoop, 2, 1, 1), "loop 2:1 is empty (expected A < B)"); }
+    { fails(Range(Kind::kPingPong, 1, 1, 1), "pingpong 1:1 is empty"); }
+    { fails(Range(Kind::kLoop, 0, std::nan(""), 1), "loop 0:nan is invalid (expected finite"); }
+    {
+        WarpStep step = Range(Kind::kLoop, 0, 0, 1);
+        step.begin = frames(30);
+        step.end = frames(10);
+        fails(step, "loop 30f:10f is empty");
+    }
+    // Valid: the bounds themselves, and what only Build can judge (mixed units, the clip).
+    EXPECT_TRUE(Speed(kMinSpeed).Validate());
+    EXPECT_TRUE(Speed(-kMaxSpeed).Validate());
+    EXPECT_TRUE(Resample(2).Validate());
+    EXPECT_TRUE(Reverse().Validate());
+    EXPECT_TRUE(Range(Kind::kLoop, 0, 99, kMaxCycles).Validate());
+    {
+        WarpStep step = Keys({});
+        step.keys = {{seconds(1), seconds(0)}, {frames(10), seconds(1)}};
+        EXPECT_TRUE(step.Validate());
+        WarpStep range = Range(Kind::kLoop, 0, 0, 1);
+        range.begin = seconds(1);
+        range.end = frames(10);
+        EXPECT_TRUE(range.Validate());
+    }
+}
+
+// What needs the clip and the rates: Build's own checks, after each step's Validate().
 TEST(TimeMap, Validity) {
     auto fails = [](std::vector<WarpStep> steps, const std::string& fragment) {
         auto map = TimeMap::Build(steps, 2.0, 120.0, 30.0);
         ASSERT_FALSE(map) << fragment;
         EXPECT_EQ(map.error().kind(), core::ErrorKind::kUsage);
-        EXPECT_NE(map.error().message().find(fragment), std::string::npos) << map.error().message();
+        const std::string& message = map.error().message();
+        EXPECT_NE(message.find(fragment), std::string::npos) << message;
+        EXPECT_EQ(message.find("--"), std::string::npos) << message;
     };
-    { fails({Speed(0)}, "--speed 0 is invalid"); }
-    { fails({Speed(std::nan(""))}, "is invalid"); }
-    { fails({Speed(1e9)}, "is invalid"); }
-    { fails({Resample(0)}, "--resample 0 is invalid"); }
+    { fails({Speed(0)}, "speed 0 is outside 1e-6..1e6"); }
+    { fails({Speed(std::nan(""))}, "is outside"); }
+    { fails({Speed(1e9)}, "is outside"); }
+    { fails({Resample(0)}, "resample to 0 frames is invalid"); }
     { fails({Resample(1)}, "at least 2 frames"); }
     { fails({Keys({{0, 0}})}, "at least 2 keys"); }
     { fails({Keys({{0, 0}, {2, 1}, {1, 2}})}, "strictly increasing"); }
     { fails({Keys({{0, 0}, {0, 1}})}, "strictly increasing"); }
     { fails({Keys({{-1, 0}, {1, 1}})}, "negative"); }
-    { fails({Keys({{0, 0}, {1, 2.5}})}, "outside the clip"); }
-    { fails({Range(Kind::kLoop, 1.5, 2.5, 2)}, "outside the clip or empty"); }
-    { fails({Range(Kind::kLoop, 1.0, 1.0, 2)}, "outside the clip or empty"); }
+    {
+        fails({Keys({{0, 0}, {1, 2.5}})},
+              "keys: source time 2.5 is outside the clip (expected 0 to 2 s)");
+    }
+    {
+        // 1 s then frame 30 at 30 fps (also 1 s): only comparable once the rate is known.
+        WarpStep step = Keys({});
+        step.keys = {{TimeValue{1, false}, TimeValue{0, false}},
+                     {TimeValue{30, true}, TimeValue{1, false}}};
+        fails({step}, "keys: output time 30f is not after the previous key");
+    }
+    {
+        fails({Range(Kind::kLoop, 1.5, 2.5, 2)},
+              "loop 1.5:2.5 is outside the clip or empty (expected 0 <= A < B <= 2 s)");
+    }
+    { fails({Range(Kind::kLoop, 1.0, 1.0, 2)}, "loop 1:1 is empty"); }
+    {
+        // 1 s to source frame 60 at 120 fps (0.5 s): empty only in seconds.
+        WarpStep step = Range(Kind::kPingPong, 1.0, 0, 1);
+        step.end = TimeValue{60, true};
+        fails({step}, "pingpong 1:60f is outside the clip or empty");
+    }
     { fails({Range(Kind::kPingPong, 0.0, 1.0, 0)}, "cycles"); }
     { fails({Speed(1e-6 * 1.01), Speed(1e-6 * 1.01)}, "the output would last"); }
 }

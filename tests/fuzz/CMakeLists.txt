@@ -10,4 +10,4 @@ foreach(target asf_fuzz amc_fuzz scene_fuzz)
     target_compile_definitions(${target} PRIVATE MOCAP_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 endforeach()
 # The scene reader lives in the app module (toml++).
-target_link_libraries(scene_fuzz PRIVATE mocap_app)
+target_link_libraries(scene_fuzz PRIVATE mocap_spec)

@@ -1,12 +1,14 @@
 // Copyright (c) 2026 mocap-render authors. MIT licence.
 //
-// The renderer in process (OSMesa): what each antialiasing mode draws, measured against a 4x4
-// supersampled reference, and which surface of a capsule is seen.
+// The renderer in process (OSMesa): which settings it accepts, what each antialiasing mode
+// draws, measured against a 4x4 supersampled reference, and which surface of a capsule is seen.
 #include "render/renderer.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
+#include <string>
 #include <vector>
 
 #include "core/srgb.h"
@@ -16,6 +18,70 @@ namespace mocap::render {
 namespace {
 
 constexpr int kWidth = 320, kHeight = 180;
+
+std::string ValidateError(const RenderSettings& settings) {
+    auto ok = settings.Validate();
+    return ok ? std::string("(valid)") : ok.error().message();
+}
+
+// Each setting out of range, one at a time; the message names it in RenderSettings' terms.
+TEST(RenderSettings, ValidateRejectsEachSettingOutOfRange) {
+    const float nan = std::numeric_limits<float>::quiet_NaN();
+    const float inf = std::numeric_limits<float>::infinity();
+    {
+        RenderSettings s;
+        s.width = 9000;
+        EXPECT_EQ(ValidateError(s), "width 9000 is outside 16..8192 pixels");
+    }
+    {
+        RenderSettings s;
+        s.height = 15;
+        EXPECT_EQ(ValidateError(s), "height 15 is outside 16..8192 pixels");
+    }
+    {
+        RenderSettings s;
+        s.shadow_map_size = 20;
+        EXPECT_EQ(ValidateError(s), "shadow map size 20 is outside 64..8192 texels");
+    }
+    {
+        RenderSettings s;
+        s.shadow_map_size = kMaxShadowMap + 1;
+        EXPECT_EQ(ValidateError(s), "shadow map size 8193 is outside 64..8192 texels");
+    }
+    for (const float tile : {0.0f, -1.0f, nan, inf}) {
+        RenderSettings s;
+        s.floor_tile_m = tile;
+        EXPECT_NE(ValidateError(s).find("floor tile size"), std::string::npos) << tile;
+    }
+    {
+        RenderSettings s;
+        s.floor_color_a = {1.5f, 0.5f, 0.5f};
+        EXPECT_EQ(ValidateError(s), "floor colour a (1.5, 0.5, 0.5) is outside 0..1");
+    }
+    {
+        RenderSettings s;
+        s.floor_color_b = {0.5f, nan, 0.5f};
+        EXPECT_EQ(ValidateError(s), "floor colour b (0.5, nan, 0.5) is outside 0..1");
+    }
+    {
+        RenderSettings s;
+        s.floor_color_b = {0.5f, 0.5f, -0.01f};
+        EXPECT_EQ(ValidateError(s), "floor colour b (0.5, 0.5, -0.01) is outside 0..1");
+    }
+}
+
+TEST(RenderSettings, TheDefaultsAndTheBoundsAreValid) {
+    EXPECT_TRUE(RenderSettings().Validate());
+    RenderSettings s;
+    s.width = kMinImageSize;
+    s.height = kMaxImageSize;
+    s.shadow_map_size = kMinShadowMap;
+    s.floor_color_a = {0.0f, 0.0f, 0.0f};
+    s.floor_color_b = {1.0f, 1.0f, 1.0f};
+    EXPECT_TRUE(s.Validate());
+    s.shadow_map_size = kMaxShadowMap;
+    EXPECT_TRUE(s.Validate());
+}
 
 // Limbs at several angles and radii (the thinnest about 2 pixels across), a sphere, crossings
 // and a limb in front of another: the edges antialiasing has to get right.
@@ -57,6 +123,16 @@ class RendererTest : public ::testing::Test {
 
     std::unique_ptr<gl::Context> context_;
 };
+
+// Create reports Validate's error as a usage error, before touching the GL.
+TEST_F(RendererTest, CreateRejectsInvalidSettings) {
+    RenderSettings settings;
+    settings.width = 9000;
+    auto renderer = Renderer::Create(settings);
+    ASSERT_FALSE(renderer);
+    EXPECT_EQ(renderer.error().kind(), core::ErrorKind::kUsage);
+    EXPECT_EQ(renderer.error().message(), "width 9000 is outside 16..8192 pixels");
+}
 
 // Pixel (x, y) of an RGBA8 image, rows top-down.
 const std::uint8_t* Pixel(const core::Image& image, int x, int y) {
@@ -150,13 +226,31 @@ TEST_F(RendererTest, ACapsuleInsideASphereIsHidden) {
     }
 }
 
-TEST(Antialiasing, NamesParse) {
-    EXPECT_EQ(ParseAntialiasing("analytic"), Antialiasing::kAnalytic);
-    EXPECT_EQ(ParseAntialiasing("msaa8"), Antialiasing::kMsaa8);
-    EXPECT_EQ(ParseAntialiasing("none"), Antialiasing::kNone);
-    EXPECT_FALSE(ParseAntialiasing("msaa3"));
+// The checker's colours come from the settings: a red floor renders red.
+TEST_F(RendererTest, TheFloorTakesItsColoursFromTheSettings) {
+    scene::FrameScene scene = Limbs();
+    scene.capsules.clear();
+    RenderSettings settings;
+    settings.width = kWidth;
+    settings.height = kHeight;
+    settings.floor_color_a = settings.floor_color_b = {0.8f, 0.05f, 0.05f};
+    auto renderer = Renderer::Create(settings);
+    ASSERT_TRUE(renderer) << renderer.error().ToString();
+    core::Image red;
+    ASSERT_TRUE((*renderer)->Render(scene, &red));
+    const core::Image grey = Render(scene, Antialiasing::kAnalytic);
+    const std::uint8_t* r = Pixel(red, kWidth / 2, kHeight - 4);  // the floor near the camera
+    const std::uint8_t* g = Pixel(grey, kWidth / 2, kHeight - 4);
+    EXPECT_GT(r[0], 2 * r[1]);
+    EXPECT_LT(std::abs(int{g[0]} - int{g[1]}), 8);  // the default checker is grey
+}
+
+TEST(Antialiasing, SampleCounts) {
+    EXPECT_EQ(SampleCount(Antialiasing::kMsaa2), 2);
     EXPECT_EQ(SampleCount(Antialiasing::kMsaa4), 4);
+    EXPECT_EQ(SampleCount(Antialiasing::kMsaa8), 8);
     EXPECT_EQ(SampleCount(Antialiasing::kAnalytic), 1);
+    EXPECT_EQ(SampleCount(Antialiasing::kNone), 1);
 }
 
 }  // namespace

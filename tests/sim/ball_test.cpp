@@ -47,6 +47,95 @@ BallFlight Flight(const Loaded& c, BallParams params) {
     return std::move(*ball);
 }
 
+// One block per way the parameters are wrong on their own: the message names the quantity and
+// the value, and no command-line flag (the same values come from scene files).
+TEST(BallParams, Validate) {
+    auto fails = [](const BallParams& params, const std::string& fragment) {
+        const auto valid = params.Validate();
+        ASSERT_FALSE(valid) << fragment;
+        EXPECT_EQ(valid.error().kind(), core::ErrorKind::kUsage);
+        EXPECT_FALSE(valid.error().has_loc());
+        const std::string& message = valid.error().message();
+        EXPECT_NE(message.find(fragment), std::string::npos) << message;
+        EXPECT_EQ(message.find("--"), std::string::npos) << message;
+    };
+    auto with = [](auto change) {
+        BallParams params;
+        change(params);
+        return params;
+    };
+    const double nan = std::nan("");
+    {
+        fails(with([](BallParams& p) { p.radius_m = 20; }), "ball radius 20 m is outside 0..10 m");
+    }
+    {
+        fails(with([](BallParams& p) { p.radius_m = 0; }), "ball radius 0 m is outside");
+    }
+    {
+        fails(with([](BallParams& p) { p.radius_m = -0.1; }), "ball radius -0.1 m is outside");
+    }
+    {
+        fails(with([&](BallParams& p) { p.radius_m = nan; }), "ball radius nan m is outside");
+    }
+    {
+        fails(with([](BallParams& p) { p.gravity = -1; }), "gravity -1 m/s² is outside 0..1000");
+    }
+    {
+        fails(with([](BallParams& p) { p.gravity = 1001; }), "gravity 1001 m/s² is outside");
+    }
+    {
+        fails(with([&](BallParams& p) { p.gravity = nan; }), "gravity nan m/s² is outside");
+    }
+    {
+        fails(with([](BallParams& p) { p.restitution = 1.5; }),
+              "restitution 1.5 is outside 0..0.99");
+    }
+    {
+        fails(with([](BallParams& p) { p.restitution = 1; }), "restitution 1 is outside 0..0.99");
+    }
+    {
+        fails(with([](BallParams& p) { p.restitution = -0.5; }), "restitution -0.5 is outside");
+    }
+    {
+        fails(with([&](BallParams& p) { p.restitution = nan; }), "restitution nan is outside");
+    }
+    {
+        fails(with([&](BallParams& p) { p.offset = Vec3(0, nan, 0); }),
+              "ball offset 0,nan,0 m is not finite");
+    }
+    // The bounds themselves are valid.
+    EXPECT_TRUE(BallParams{}.Validate());
+    EXPECT_TRUE(with([](BallParams& p) {
+                    p.radius_m = kMaxBallRadius;
+                    p.gravity = kMaxGravity;
+                    p.restitution = kMaxRestitution;
+                }).Validate());
+    EXPECT_TRUE(with([](BallParams& p) { p.gravity = 0; }).Validate());
+}
+
+// Create checks the parameters first, then what needs the clip.
+TEST(Ball, CreateRejectsBadParametersAndAReleaseOutsideTheClip) {
+    const Loaded c = DemoThrow();
+    {
+        BallParams params;
+        params.restitution = 1;
+        auto ball = BallFlight::Create(c.skeleton, c.clip, params);
+        ASSERT_FALSE(ball);
+        EXPECT_EQ(ball.error().kind(), core::ErrorKind::kUsage);
+        EXPECT_NE(ball.error().message().find("restitution 1 is outside"), std::string::npos);
+    }
+    {
+        BallParams params;
+        params.release_s = 99;
+        auto ball = BallFlight::Create(c.skeleton, c.clip, params);
+        ASSERT_FALSE(ball);
+        EXPECT_EQ(ball.error().kind(), core::ErrorKind::kUsage);
+        const std::string& message = ball.error().message();
+        EXPECT_EQ(message.rfind("release at 99 s is outside the clip (expected 0 to ", 0), 0u)
+            << message;
+    }
+}
+
 TEST(Ball, AutomaticReleaseFindsTheHandMarkedFrameOfTheReferenceThrow) {
     MOCAP_REQUIRE_REFERENCE_DIR(dir);
     const Loaded c = anim::testing::LoadFiles(dir + "/skeleton.asf", dir + "/shoot.amc");
@@ -190,6 +279,7 @@ TEST(Ball, AMissingBoneNamesTheHandBones) {
     EXPECT_NE(ball.error().message().find("no bone 'rpaw'"), std::string::npos);
     EXPECT_NE(ball.error().message().find("rhand, rfingers, rthumb"), std::string::npos)
         << ball.error().message();
+    EXPECT_EQ(ball.error().message().find("--"), std::string::npos) << ball.error().message();
 }
 
 TEST(Ball, NeverReleasedStaysInTheHand) {

@@ -42,16 +42,15 @@ core::Image TestFrame(int k, int width, int height) {
 
 core::Expected<void> WriteVideo(const std::string& path, const VideoSettings& settings, int first,
                                 int count) {
-    auto sink = VideoSink::Open(path, settings);
-    if (!sink) return sink.error();
+    MOCAP_ASSIGN_OR_RETURN(auto sink, VideoSink::Open(path, settings));
     for (int k = first; k < first + count; ++k) {
         const core::Image image = TestFrame(k, settings.width, settings.height);
         io::Frame frame;
         frame.number = k;
         frame.rgba = image.view();
-        if (auto ok = (*sink)->Write(frame); !ok) return ok;
+        MOCAP_TRY(sink->Write(frame));
     }
-    return (*sink)->Finish();
+    return sink->Finish();
 }
 
 VideoSettings Small(bool lossless = false) {
@@ -61,6 +60,115 @@ VideoSettings Small(bool lossless = false) {
     s.fps = 30;
     s.lossless = lossless;
     return s;
+}
+
+void ExpectUsage(const core::Expected<void>& valid, const std::string& fragment) {
+    ASSERT_FALSE(valid) << fragment;
+    EXPECT_EQ(valid.error().kind(), core::ErrorKind::kUsage);
+    EXPECT_FALSE(valid.error().has_loc());
+    const std::string& message = valid.error().message();
+    EXPECT_NE(message.find(fragment), std::string::npos) << message;
+    EXPECT_EQ(message.find("--"), std::string::npos) << message;
+}
+
+// One block per way the settings are wrong for a path: the message names the quantity and the
+// value, and no command-line flag (the same values come from scene files).
+TEST(VideoSettings, Validate) {
+    auto with = [](auto change) {
+        VideoSettings settings = Small();
+        change(settings);
+        return settings;
+    };
+    {
+        ExpectUsage(with([](VideoSettings& v) { v.crf = 60; }).Validate("a.mp4"),
+                    "crf 60 is outside 0..51 for H.264");
+    }
+    {
+        ExpectUsage(with([](VideoSettings& v) { v.crf = 64; }).Validate("a.webm"),
+                    "crf 64 is outside 0..63 for VP9");
+    }
+    {
+        ExpectUsage(with([](VideoSettings& v) { v.crf = -1; }).Validate("a.mkv"),
+                    "crf -1 is outside 0..51");
+    }
+    {
+        ExpectUsage(with([](VideoSettings& v) { v.preset = "ludicrous"; }).Validate("a.mp4"),
+                    "preset ludicrous is unknown (expected ultrafast, superfast, veryfast, "
+                    "faster, fast, medium, slow, slower or veryslow)");
+    }
+    {
+        ExpectUsage(with([](VideoSettings& v) { v.lossless = true; }).Validate("a.mp4"),
+                    "lossless writes FFV1, which needs a .mkv file");
+    }
+    {
+        ExpectUsage(with([](VideoSettings& v) { v.width = 161; }).Validate("a.mp4"),
+                    "161x96: libx264 yuv420p needs an even width and height");
+    }
+    {
+        ExpectUsage(with([](VideoSettings& v) { v.height = 95; }).Validate("a.webm"),
+                    "160x95: libvpx-vp9 yuv420p needs an even width and height");
+    }
+    {
+        ExpectUsage(with([](VideoSettings& v) { v.width = 0; }).Validate("a.mp4"),
+                    "video size 0x96 is empty");
+    }
+    {
+        ExpectUsage(with([](VideoSettings& v) { v.fps = 0; }).Validate("a.mp4"),
+                    "frame rate 0 fps is outside 0..1000");
+    }
+    {
+        ExpectUsage(with([](VideoSettings& v) { v.fps = std::nan(""); }).Validate("a.mp4"),
+                    "frame rate nan fps is outside");
+    }
+    {
+        ExpectUsage(with([](VideoSettings& v) { v.gop_frames = -1; }).Validate("a.mp4"),
+                    "gop -1 frames is outside 0..100000");
+    }
+    {
+        ExpectUsage(
+            with([](VideoSettings& v) { v.gop_frames = kMaxGopFrames + 1; }).Validate("a.mp4"),
+            "gop 100001 frames is outside");
+    }
+    {
+        ExpectUsage(with([](VideoSettings& v) { v.threads = -1; }).Validate("a.mp4"),
+                    "encoder threads -1 is outside 0..64");
+    }
+    {
+        ExpectUsage(
+            with([](VideoSettings& v) { v.threads = kMaxEncoderThreads + 1; }).Validate("a.mp4"),
+            "encoder threads 65 is outside 0..64");
+    }
+    // Valid: the bounds; lossless ignores crf, preset and odd sizes; VP9 takes crf up to 63.
+    EXPECT_TRUE(Small().Validate("a.mp4"));
+    EXPECT_TRUE(with([](VideoSettings& v) {
+                    v.crf = kMaxCrf;
+                    v.gop_frames = kMaxGopFrames;
+                    v.threads = kMaxEncoderThreads;
+                }).Validate("a.webm"));
+    EXPECT_TRUE(with([](VideoSettings& v) {
+                    v.lossless = true;
+                    v.width = 161;
+                    v.crf = 99;
+                    v.preset = "ludicrous";
+                }).Validate("a.MKV"));
+}
+
+TEST(VideoSettings, SingleChecks) {
+    EXPECT_TRUE(CheckCrf(0, false));
+    EXPECT_TRUE(CheckCrf(51, false));
+    ExpectUsage(CheckCrf(52, false), "crf 52 is outside 0..51 for H.264");
+    EXPECT_TRUE(CheckCrf(kMaxCrf, true));
+    ExpectUsage(CheckCrf(kMaxCrf + 1, true), "crf 64 is outside 0..63 for VP9");
+    EXPECT_TRUE(CheckPreset("veryslow"));
+    ExpectUsage(CheckPreset(""), "preset  is unknown");
+    ExpectUsage(CheckPreset("Fast"), "preset Fast is unknown");
+    EXPECT_TRUE(CheckLossless(false, "a.mp4"));
+    EXPECT_TRUE(CheckLossless(true, "out/a.mkv"));
+    ExpectUsage(CheckLossless(true, "a.webm"), "needs a .mkv file");
+    EXPECT_TRUE(IsVp9Path("a.webm"));
+    EXPECT_TRUE(IsVp9Path("dir.x/A.WEBM"));
+    EXPECT_FALSE(IsVp9Path("a.mp4"));
+    EXPECT_FALSE(IsVp9Path("webm"));
 }
 
 TEST(VideoSink, H264Mp4IsTaggedTimedAndCloseToTheFrames) {
@@ -142,7 +250,9 @@ TEST(VideoSink, BadSettingsAreUsageErrors) {
     preset.preset = "ludicrous";
     r = VideoSink::Open(dir + "/x.mp4", preset);
     ASSERT_FALSE(r);
-    EXPECT_NE(r.error().message().find("--preset ludicrous"), std::string::npos);
+    EXPECT_NE(r.error().message().find("output '" + dir + "/x.mp4': preset ludicrous is unknown"),
+              std::string::npos)
+        << r.error().message();
     EXPECT_TRUE(fs::is_empty(dir));
 }
 

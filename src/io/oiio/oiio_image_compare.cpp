@@ -14,7 +14,7 @@ namespace {
 core::Expected<OIIO::ImageBuf> Load(const std::string& path) {
     const QuietStderr quiet;
     OIIO::ImageBuf buf;
-    if (auto ok = OpenImage(&buf, path, kMaxReadPixels); !ok) return ok.error();
+    MOCAP_TRY(OpenImage(&buf, path, kMaxReadPixels));
     if (!buf.read(0, 0, true, OIIO::TypeDesc::FLOAT)) {
         return core::Error(core::ErrorKind::kInput, core::FileLoc{path, 0, 0},
                            fmt::format("cannot read the image: {}", OneLine(buf.geterror())));
@@ -26,20 +26,18 @@ core::Expected<OIIO::ImageBuf> Load(const std::string& path) {
 
 core::Expected<CompareResult> CompareImageFiles(const std::string& a, const std::string& b,
                                                 const CompareThresholds& t) {
-    auto ia = Load(a);
-    if (!ia) return ia.error();
-    auto ib = Load(b);
-    if (!ib) return ib.error();
+    MOCAP_ASSIGN_OR_RETURN(const OIIO::ImageBuf ia, Load(a));
+    MOCAP_ASSIGN_OR_RETURN(const OIIO::ImageBuf ib, Load(b));
     CompareResult r;
-    r.width = ia->spec().width;
-    r.height = ia->spec().height;
-    if (ia->spec().width != ib->spec().width || ia->spec().height != ib->spec().height ||
-        ia->spec().nchannels != ib->spec().nchannels) {
+    r.width = ia.spec().width;
+    r.height = ia.spec().height;
+    if (ia.spec().width != ib.spec().width || ia.spec().height != ib.spec().height ||
+        ia.spec().nchannels != ib.spec().nchannels) {
         r.same_size = false;
         return r;
     }
-    const auto c = OIIO::ImageBufAlgo::compare(*ia, *ib, static_cast<float>(t.fail),
-                                               static_cast<float>(t.fail));
+    const auto c =
+        OIIO::ImageBufAlgo::compare(ia, ib, static_cast<float>(t.fail), static_cast<float>(t.fail));
     r.mean_error = c.meanerror;
     r.rms_error = c.rms_error;
     r.psnr = c.PSNR;
@@ -56,11 +54,9 @@ core::Expected<CompareResult> CompareImageFiles(const std::string& a, const std:
 
 core::Expected<void> WriteDiffImage(const std::string& a, const std::string& b,
                                     const std::string& out, float gain) {
-    auto ia = Load(a);
-    if (!ia) return ia.error();
-    auto ib = Load(b);
-    if (!ib) return ib.error();
-    OIIO::ImageBuf diff = OIIO::ImageBufAlgo::absdiff(*ia, *ib);
+    MOCAP_ASSIGN_OR_RETURN(const OIIO::ImageBuf ia, Load(a));
+    MOCAP_ASSIGN_OR_RETURN(const OIIO::ImageBuf ib, Load(b));
+    OIIO::ImageBuf diff = OIIO::ImageBufAlgo::absdiff(ia, ib);
     diff = OIIO::ImageBufAlgo::mul(diff, gain);
     const int w = diff.spec().width, h = diff.spec().height, n = diff.spec().nchannels;
     std::vector<float> px(static_cast<std::size_t>(w) * h * n);

@@ -169,7 +169,7 @@ core::Expected<void> WriteImage(const std::string& path, const core::FloatImageV
 core::Expected<core::FloatImage> ReadLinearImage(const std::string& path, long long max_pixels) {
     const QuietStderr quiet;
     OIIO::ImageBuf buf;
-    if (auto ok = OpenImage(&buf, path, max_pixels); !ok) return ok.error();
+    MOCAP_TRY(OpenImage(&buf, path, max_pixels));
     const OIIO::ImageSpec& spec = buf.spec();
     const bool integer = spec.format.is_floating_point() == false;
     if (!buf.read(0, 0, true, OIIO::TypeDesc::FLOAT)) {
@@ -195,7 +195,7 @@ core::Expected<core::FloatImage> ReadLinearImage(const std::string& path, long l
 core::Expected<core::Image> ReadImage(const std::string& path) {
     const QuietStderr quiet;
     OIIO::ImageBuf buf;
-    if (auto ok = OpenImage(&buf, path, kMaxReadPixels); !ok) return ok.error();
+    MOCAP_TRY(OpenImage(&buf, path, kMaxReadPixels));
     if (!buf.read(0, 0, true, OIIO::TypeDesc::UINT8)) {
         return core::Error(core::ErrorKind::kInput, core::FileLoc{path, 0, 0},
                            fmt::format("cannot read the image: {}", OneLine(buf.geterror())));

@@ -1,48 +1,70 @@
 // Copyright (c) 2026 mocap-render authors. MIT licence.
 //
-// ParseSceneText on hostile scene files (issue #7): every refusal is located, and nothing a file
+// ReadSceneText on hostile scene files (issue #7): every refusal is located, and nothing a file
 // says can overflow an integer, slip a NaN through or exhaust the stack.
-#include "app/scene_file.h"
+#include "spec/scene_reader.h"
 
 #include <gtest/gtest.h>
 
 #include <string>
 
-namespace mocap::app {
+namespace mocap::spec {
 namespace {
 
 constexpr const char* kActor = "[actor]\nskeleton = \"a.asf\"\nmotion = \"a.amc\"\n";
 
 std::string ErrorOf(const std::string& text) {
-    RenderCommandOptions options;
-    auto ok = ParseSceneText(
-        text, "s.toml", [](const char*) { return false; }, &options);
+    RenderSpec spec;
+    std::vector<Origin> given;
+    auto ok = ReadSceneText(text, "s.toml", &spec, &given);
+    if (ok) ok = CheckGiven(spec, given);
     return ok ? std::string("(parsed)") : ok.error().ToString();
 }
 
 TEST(SceneText, ParsesTheExampleKeys) {
-    RenderCommandOptions o;
-    auto ok = ParseSceneText(
-        std::string(kActor) +
-            "[output]\nwidth = 640.0\nframe = 3\n[camera]\neye = [1, 2.5, 3]\n[warp]\nsteps = "
-            "[{ speed = 0.25 }]\n",
-        "dir/s.toml", [](const char*) { return false; }, &o);
+    RenderSpec spec;
+    std::vector<Origin> given;
+    auto ok = ReadSceneText(std::string(kActor) +
+                                "[output]\nwidth = 640.0\nframe = 3\n[camera]\neye = [1, 2.5, "
+                                "3]\n[warp]\nsteps = [{ speed = 0.25 }]\n",
+                            "dir/s.toml", &spec, &given);
     ASSERT_TRUE(ok) << ok.error().ToString();
-    EXPECT_EQ(o.asf_path, "dir/a.asf");
-    EXPECT_EQ(o.width, 640);
-    EXPECT_EQ(o.still, 3);
-    ASSERT_EQ(o.warp.steps.size(), 1u);
+    ASSERT_EQ(spec.actors.size(), 1u);
+    EXPECT_EQ(spec.actors[0].skeleton_path, "dir/a.asf");
+    EXPECT_EQ(spec.output.width, 640);
+    EXPECT_EQ(spec.output.still, 3);
+    ASSERT_TRUE(spec.camera.eye.has_value());
+    EXPECT_EQ(spec.camera.eye->y(), 2.5);
+    ASSERT_EQ(spec.actors[0].warp.steps.size(), 1u);
+    EXPECT_EQ(spec.actors[0].warp.steps[0].speed, 0.25);
+    // Every value read is recorded with where it came from.
+    EXPECT_EQ(given.size(), 6u);
+}
+
+TEST(SceneText, WarpStepsApplyInFileOrderActorFirst) {
+    RenderSpec spec;
+    std::vector<Origin> given;
+    auto ok = ReadSceneText(
+        "[actor]\nskeleton = \"a.asf\"\nmotion = \"a.amc\"\nwarp = [{ reverse = true }]\n"
+        "[warp]\nsteps = [{ speed = 0.5 }, { resample = 600 }]\n",
+        "s.toml", &spec, &given);
+    ASSERT_TRUE(ok) << ok.error().ToString();
+    const auto& steps = spec.actors[0].warp.steps;
+    ASSERT_EQ(steps.size(), 3u);
+    EXPECT_EQ(steps[0].kind, anim::WarpStep::Kind::kReverse);
+    EXPECT_EQ(steps[1].kind, anim::WarpStep::Kind::kSpeed);
+    EXPECT_EQ(steps[2].kind, anim::WarpStep::Kind::kResample);
 }
 
 TEST(SceneText, IntegersThatOverflowAreLocatedErrors) {
     EXPECT_EQ(ErrorOf(std::string(kActor) + "[output]\nframe = 99999999999\n"),
-              "s.toml:5:9: [output] frame is 99999999999 (expected an integer from -2147483648 "
-              "to 2147483647)");
+              "s.toml:5:9: [output] frame is 99999999999 (expected an integer from 0 to "
+              "10368000)");
     EXPECT_EQ(ErrorOf(std::string(kActor) + "[output]\nframe = -2\n"),
               "s.toml:5:9: [output] frame is -2 (expected an integer from 0 to 10368000)");
     EXPECT_EQ(ErrorOf(std::string(kActor) + "[output]\nwidth = 9999999999999\n"),
-              "s.toml:5:9: [output] width is 9999999999999 (expected an integer from -2147483648 "
-              "to 2147483647)");
+              "s.toml:5:9: [output] width is 9999999999999 (expected an integer from 16 to "
+              "8192)");
 }
 
 TEST(SceneText, AHugeFloatWhereAnIntegerGoesIsTheWrongType) {
@@ -50,7 +72,7 @@ TEST(SceneText, AHugeFloatWhereAnIntegerGoesIsTheWrongType) {
     EXPECT_EQ(ErrorOf(std::string(kActor) + "[output]\nframe = 9.9e92\n"),
               "s.toml:5:9: [output] frame has the wrong type (expected an integer)");
     EXPECT_EQ(ErrorOf(std::string(kActor) + "[warp]\nsteps = [{ resample = 1e300 }]\n"),
-              "s.toml:5:23: warp step resample expects a frame count");
+              "s.toml:5:23: [warp] resample: resample '1e+300' is not a frame count");
 }
 
 TEST(SceneText, RangesAndNonFiniteNumbers) {
@@ -61,11 +83,10 @@ TEST(SceneText, RangesAndNonFiniteNumbers) {
     EXPECT_EQ(ErrorOf(std::string(kActor) + "[camera]\nfov = nan\n"),
               "s.toml:5:7: [camera] fov is nan (expected a number from 5 to 120)");
     EXPECT_EQ(ErrorOf(std::string(kActor) + "[camera]\neye = [0, inf, 1]\n"),
-              "s.toml:5:7: [camera] eye has the wrong type (expected an array of 3 finite "
-              "numbers)");
+              "s.toml:5:7: [camera] eye is [0, inf, 1] (expected 3 numbers from -1000000000 to "
+              "1000000000)");
     EXPECT_EQ(ErrorOf(std::string(kActor) + "[warp]\nsteps = [{ speed = nan }]\n"),
-              "s.toml:5:20: warp step speed expects a number k with 1e-6 <= |k| <= 1e6 "
-              "(negative plays backwards)");
+              "s.toml:5:20: [warp] speed: speed 'nan' is not a number");
 }
 
 TEST(SceneText, DeepNestingIsRefusedBeforeTomlParses) {
@@ -79,9 +100,9 @@ TEST(SceneText, DeepNestingIsRefusedBeforeTomlParses) {
     // Dots in strings, comments and numbers do not count.
     std::string dots(5000, '.');
     EXPECT_EQ(ErrorOf(std::string(kActor) + "# " + dots + "\n[sky]\nimage = \"" + dots +
-                      "\"\nlighting = '''\n" + dots + "'''\n[camera]\neye = [1.5, 2.5, 3.5]\n"),
+                      "\"\nlighting = 'dusk'\n[camera]\neye = [1.5, 2.5, 3.5]\n"),
               "(parsed)");
 }
 
 }  // namespace
-}  // namespace mocap::app
+}  // namespace mocap::spec

@@ -8,7 +8,7 @@
 #include <chrono>
 #include <cstdio>
 
-namespace mocap::app {
+namespace mocap::pipeline {
 
 class ProgressLine {
   public:
@@ -27,4 +27,4 @@ class ProgressLine {
     std::chrono::steady_clock::time_point start_, last_;
 };
 
-}  // namespace mocap::app
+}  // namespace mocap::pipeline

@@ -1,10 +1,10 @@
 // Copyright (c) 2026 mocap-render authors. MIT licence.
-#include "app/progress.h"
+#include "pipeline/progress.h"
 
 #include <fmt/format.h>
 #include <unistd.h>
 
-namespace mocap::app {
+namespace mocap::pipeline {
 
 ProgressLine::ProgressLine(std::FILE* out, bool enabled)
     : out_(out),
@@ -34,4 +34,4 @@ void ProgressLine::Finish() {
     printed_ = false;
 }
 
-}  // namespace mocap::app
+}  // namespace mocap::pipeline

@@ -9,7 +9,7 @@
 
 #include "core/expected.h"
 
-namespace mocap::app {
+namespace mocap::spec {
 
 struct FrameRange {
     static constexpr int kToEnd = -1;
@@ -26,4 +26,4 @@ core::Expected<FrameRange> ParseFrameRange(std::string_view text);
 // other text; the counts themselves are checked by the sheet.
 core::Expected<std::pair<int, int>> ParseSheetLayout(std::string_view text);
 
-}  // namespace mocap::app
+}  // namespace mocap::spec

@@ -1,9 +1,9 @@
 // Copyright (c) 2026 mocap-render authors. MIT licence.
-#include "app/interrupt.h"
+#include "pipeline/interrupt.h"
 
 #include <csignal>
 
-namespace mocap::app {
+namespace mocap::pipeline {
 namespace {
 
 volatile std::sig_atomic_t g_received = 0;
@@ -30,4 +30,4 @@ InterruptGuard::~InterruptGuard() {
 
 int InterruptGuard::received() { return g_received; }
 
-}  // namespace mocap::app
+}  // namespace mocap::pipeline

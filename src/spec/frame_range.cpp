@@ -1,5 +1,5 @@
 // Copyright (c) 2026 mocap-render authors. MIT licence.
-#include "app/frame_range.h"
+#include "spec/frame_range.h"
 
 #include <fmt/format.h>
 
@@ -7,7 +7,7 @@
 #include <cstdio>
 #include <string>
 
-namespace mocap::app {
+namespace mocap::spec {
 namespace {
 
 bool ParseIndex(std::string_view s, int* out) {
@@ -18,7 +18,7 @@ bool ParseIndex(std::string_view s, int* out) {
 
 core::Error RangeError(std::string_view text, std::string_view what) {
     return core::Error(core::ErrorKind::kUsage,
-                       fmt::format("--frames '{}': {} (expected A:B with 0 <= A < B, a half-open "
+                       fmt::format("frames '{}': {} (expected A:B with 0 <= A < B, a half-open "
                                    "range of 0-based output frames)",
                                    text, what));
 }
@@ -50,7 +50,7 @@ core::Expected<std::pair<int, int>> ParseSheetLayout(std::string_view text) {
     if (std::sscanf(s.c_str(), "%d%c%d%c", &columns, &x, &rows, &extra) != 3 ||
         (x != 'x' && x != 'X')) {
         return core::Error(core::ErrorKind::kUsage,
-                           fmt::format("--contact-sheet {} (expected COLSxROWS, e.g. 4x3)", s));
+                           fmt::format("contact sheet '{}' is not COLSxROWS (e.g. 4x3)", s));
     }
     return std::make_pair(columns, rows);
 }
@@ -61,10 +61,10 @@ core::Expected<FrameRange> FrameRange::Resolve(int count) const {
     if (r.begin < 0 || r.begin >= count || r.end > count) {
         return core::Error(
             core::ErrorKind::kUsage,
-            fmt::format("--frames {}:{} is outside the output's {} frames (0:{})", begin,
+            fmt::format("frames {}:{} is outside the output's {} frames (0:{})", begin,
                         end == kToEnd ? std::string() : std::to_string(end), count, count));
     }
     return r;
 }
 
-}  // namespace mocap::app
+}  // namespace mocap::spec

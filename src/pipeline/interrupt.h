@@ -6,7 +6,7 @@
 // guard is active at a time (the handler state is process-wide).
 #pragma once
 
-namespace mocap::app {
+namespace mocap::pipeline {
 
 class InterruptGuard {
   public:
@@ -19,4 +19,4 @@ class InterruptGuard {
     static int received();
 };
 
-}  // namespace mocap::app
+}  // namespace mocap::pipeline

@@ -1,9 +1,9 @@
 // Copyright (c) 2026 mocap-render authors. MIT licence.
-#include "app/frame_range.h"
+#include "spec/frame_range.h"
 
 #include <gtest/gtest.h>
 
-namespace mocap::app {
+namespace mocap::spec {
 namespace {
 
 TEST(ParseFrameRange, Validity) {
@@ -39,4 +39,4 @@ TEST(FrameRange, ResolveRejectsFramesPastTheEnd) {
 }
 
 }  // namespace
-}  // namespace mocap::app
+}  // namespace mocap::spec

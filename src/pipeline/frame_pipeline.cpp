@@ -1,5 +1,5 @@
 // Copyright (c) 2026 mocap-render authors. MIT licence.
-#include "app/frame_pipeline.h"
+#include "pipeline/frame_pipeline.h"
 
 #include <fmt/format.h>
 
@@ -12,7 +12,7 @@
 
 #include "core/bounded_queue.h"
 
-namespace mocap::app {
+namespace mocap::pipeline {
 namespace {
 
 using Clock = std::chrono::steady_clock;
@@ -104,4 +104,4 @@ core::Expected<PipelineStats> RunFramePipeline(int count, const std::function<in
     return stats;
 }
 
-}  // namespace mocap::app
+}  // namespace mocap::pipeline

@@ -13,7 +13,7 @@
 #include "core/image.h"
 #include "io/frame_sink.h"
 
-namespace mocap::app {
+namespace mocap::pipeline {
 
 // Where a frame is rendered: `rgba` for 8-bit sinks, `linear` when the sink wants linear floats.
 struct FrameSlot {
@@ -48,4 +48,4 @@ core::Expected<PipelineStats> RunFramePipeline(int count, const std::function<in
                                                const RenderFrameFn& render, io::FrameSink* sink,
                                                const PipelineOptions& options);
 
-}  // namespace mocap::app
+}  // namespace mocap::pipeline

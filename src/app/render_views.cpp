@@ -1,0 +1,151 @@
+// Copyright (c) 2026 mocap-render authors. MIT licence.
+#include "app/render_views.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cstring>
+#include <filesystem>
+
+#include "io/image_file.h"
+
+namespace mocap::app {
+namespace {
+
+// The image sky, when the spec names a file (equirectangular panorama) or a folder of six faces.
+core::Expected<void> LoadSkyImages(const std::string& sky, render::RenderSettings* settings) {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    if (fs::is_directory(sky, ec)) {
+        static const char* kFaces[] = {"px", "nx", "py", "ny", "pz", "nz"};
+        for (const char* face : kFaces) {
+            std::string found;
+            for (const char* ext : {".exr", ".hdr", ".png", ".jpg", ".tif"}) {
+                const std::string candidate = (fs::path(sky) / (face + std::string(ext))).string();
+                if (fs::exists(candidate, ec)) {
+                    found = candidate;
+                    break;
+                }
+            }
+            if (found.empty()) {
+                return core::Error(core::ErrorKind::kInput, core::FileLoc{sky, 0, 0},
+                                   fmt::format("cubemap folder lacks face {} (expected px, nx, "
+                                               "py, ny, pz, nz as .exr/.hdr/.png/.jpg)",
+                                               face));
+            }
+            auto image = io::ReadLinearImage(found);
+            if (!image) return image.error();
+            const int side =
+                settings->sky_faces.empty() ? image->width() : settings->sky_faces[0].width();
+            if (image->width() != image->height() || image->width() != side) {
+                return core::Error(core::ErrorKind::kInput, core::FileLoc{found, 0, 0},
+                                   fmt::format("cubemap face is {}x{} (expected square, {}x{} "
+                                               "like the first face)",
+                                               image->width(), image->height(), side, side));
+            }
+            settings->sky_faces.push_back(std::move(*image));
+        }
+        return {};
+    }
+    if (fs::exists(sky, ec)) {
+        auto image = io::ReadLinearImage(sky);
+        if (!image) return image.error();
+        settings->sky_panorama = std::move(*image);
+        return {};
+    }
+    return core::Error(core::ErrorKind::kUsage,
+                       fmt::format("sky '{}' is not a preset, an image or a folder of cubemap "
+                                   "faces (expected day, dusk, studio or an existing path)",
+                                   sky));
+}
+
+}  // namespace
+
+core::Expected<void> View::Render(int k, core::Image* rgba, core::FloatImage* linear) {
+    stage->Build(k, &frame);
+    const scene::StageActor& first = stage->actor(0);
+    frame.camera = scene::EvaluateRig(spec->camera, first.skeleton, first.clip, bounds,
+                                      stage->SourceTime(0, k), aspect);
+    return linear ? renderer->RenderLinear(frame, linear) : renderer->Render(frame, rgba);
+}
+
+core::Expected<View> MakeView(const spec::RenderSpec& options,
+                              const render::RenderSettings& settings, scene::Stage& stage) {
+    View view;
+    view.stage = &stage;
+    view.spec = &options;
+    MOCAP_ASSIGN_OR_RETURN(view.renderer, render::Renderer::Create(settings));
+    // The fit camera frames every actor and every ball's whole flight; the other rigs centre on
+    // the first actor.
+    const bool fit = options.camera.kind == scene::CameraRig::Kind::kFit;
+    view.bounds = fit ? stage.PlacedBounds(true)
+                      : scene::ClipBounds(stage.actor(0).skeleton, stage.actor(0).clip);
+    view.aspect = static_cast<double>(settings.width) / settings.height;
+    // An image sky is lit by its lighting preset.
+    view.frame.sky = options.sky.image.empty() ? options.sky.preset : options.sky.lighting;
+    view.frame.floor_center = view.bounds.center();
+    return view;
+}
+
+// `left` and `right` (equal heights) side by side in `out`.
+void JoinSideBySide(const core::Image& left, const core::Image& right, core::Image* out) {
+    const int w = left.width() + right.width(), h = left.height();
+    if (out->width() != w || out->height() != h) *out = core::Image(w, h);
+    for (int y = 0; y < h; ++y) {
+        std::uint8_t* row = out->data() + static_cast<std::size_t>(y) * w * 4;
+        std::memcpy(row, left.data() + static_cast<std::size_t>(y) * left.width() * 4,
+                    static_cast<std::size_t>(left.width()) * 4);
+        std::memcpy(row + static_cast<std::size_t>(left.width()) * 4,
+                    right.data() + static_cast<std::size_t>(y) * right.width() * 4,
+                    static_cast<std::size_t>(right.width()) * 4);
+    }
+}
+
+// --burn-in: a caption at the bottom left (clip, output frame and time, source time, warp);
+// with --side-by-side each half says which it is.
+core::Expected<void> BurnIn(const spec::RenderSpec& options, const scene::Stage& stage,
+                            const scene::Stage* original, int k, const io::ImageBackend& labels,
+                            core::Image* image) {
+    const int size = std::clamp(image->height() / 30, 10, 40);
+    const int margin = size / 2;
+    const int half = original ? image->width() / 2 : 0;
+    if (original) {
+        if (auto ok = labels.draw_label(image, margin, margin + size, "original", size); !ok) {
+            return ok;
+        }
+        if (auto ok = labels.draw_label(image, half + margin, margin + size,
+                                        "warped: " + stage.actor(0).warp_description, size);
+            !ok) {
+            return ok;
+        }
+    }
+    if (!options.output.burn_in) return {};
+    const std::string clip =
+        std::filesystem::path(options.actors.front().motion_path).filename().string();
+    const std::string text =
+        fmt::format("{}   frame {}   {:.3f} s   source {:.3f} s   {}", clip, k, k / stage.fps(),
+                    stage.SourceTime(0, k), stage.actor(0).warp_description);
+    return labels.draw_label(image, half + margin, image->height() - margin, text, size);
+}
+
+core::Expected<render::RenderSettings> MakeRenderSettings(const spec::RenderSpec& spec,
+                                                          bool linear_float) {
+    render::RenderSettings settings;
+    settings.width = spec.output.width;
+    settings.height = spec.output.height;
+    settings.antialiasing = spec.quality.antialiasing;
+    settings.shadow_map_size = spec.quality.shadow_map_size;
+    settings.shader_dir = spec.quality.shader_dir;
+    settings.floor_color_a = spec.floor.color_a;
+    settings.floor_color_b = spec.floor.color_b;
+    // OpenEXR keeps linear light: render into half floats and write them as they are.
+    settings.linear_float = linear_float;
+    if (!spec.sky.image.empty()) MOCAP_TRY(LoadSkyImages(spec.sky.image, &settings));
+    if (!spec.floor.image.empty()) {
+        MOCAP_ASSIGN_OR_RETURN(settings.floor_texture, io::ReadImage(spec.floor.image));
+        settings.floor_tile_m = static_cast<float>(spec.floor.tile_m);
+    }
+    return settings;
+}
+
+}  // namespace mocap::app

@@ -1,0 +1,128 @@
+// Copyright (c) 2026 mocap-render authors. MIT licence.
+#include "app/stage_loader.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "app/actor_loader.h"
+#include "spec/warp_text.h"
+
+namespace mocap::app {
+
+core::Expected<ResolvedWarp> ResolveWarp(const spec::WarpSpec& spec, const anim::Clip& clip,
+                                         double default_fps) {
+    ResolvedWarp warp;
+    warp.fps = spec.output_fps.value_or(default_fps);
+    MOCAP_ASSIGN_OR_RETURN(warp.map, anim::TimeMap::Build(spec.steps, clip.duration(), clip.fps(),
+                                                          warp.fps, spec.outside, spec.duration_s));
+    const double frames = std::floor(warp.map.output_duration() * warp.fps + 1e-9 * warp.fps) + 1;
+    if (frames > spec::kMaxOutputFrames) {
+        return core::Error(core::ErrorKind::kUsage,
+                           fmt::format("the output would have {:.0f} frames (the limit is {})",
+                                       frames, spec::kMaxOutputFrames));
+    }
+    warp.frames = warp.map.FrameCount(warp.fps);
+    for (const anim::WarpStep& step : spec.steps) {
+        if (!warp.description.empty()) warp.description += ", ";
+        warp.description += step.Describe();
+    }
+    if (warp.description.empty()) warp.description = "none";
+    return warp;
+}
+
+core::Expected<std::optional<sim::BallFlight>> MakeBallFlight(const spec::BallSpec& ball,
+                                                              const anim::Skeleton& skeleton,
+                                                              const anim::Clip& clip) {
+    if (!ball.enabled) return std::optional<sim::BallFlight>();
+    sim::BallParams params = ball.params;
+    switch (ball.release.kind) {
+        case spec::ReleaseSpec::Kind::kAuto:
+            break;
+        case spec::ReleaseSpec::Kind::kNever:
+            params.never_release = true;
+            break;
+        case spec::ReleaseSpec::Kind::kAt:
+            params.release_s = ball.release.at.Seconds(clip.fps());
+            break;
+    }
+    MOCAP_ASSIGN_OR_RETURN(sim::BallFlight flight, sim::BallFlight::Create(skeleton, clip, params));
+    return std::optional<sim::BallFlight>(std::move(flight));
+}
+
+void PrintBallRelease(const sim::BallFlight& ball, const anim::Clip& clip, std::FILE* log) {
+    if (!log) return;
+    const auto& r = ball.release();
+    if (!r) {
+        fmt::print(log, "ball: held by {} throughout\n", ball.params().bone);
+        return;
+    }
+    fmt::print(log, "ball: released at source frame {:.4g} ({:.4f} s) at {:.2f} m/s{}\n",
+               r->source_s * clip.fps(), r->source_s, r->velocity.norm(),
+               r->automatic ? ", found automatically (--release T sets it, --release never "
+                              "keeps it held)"
+                            : "");
+}
+
+namespace {
+
+// One actor from its spec, on an output clock of `fps` (or, for the first, `default_fps` unless
+// its warp names a rate).
+core::Expected<scene::StageActor> LoadStageActor(const spec::ActorSpec& spec, int index, double fps,
+                                                 bool quiet) {
+    spec::LoadSpec load = spec.load;
+    load.quiet = load.quiet || quiet;
+    MOCAP_ASSIGN_OR_RETURN(LoadedActor loaded,
+                           LoadActor(spec.skeleton_path, spec.motion_path, load));
+    spec::WarpSpec warp_spec = spec.warp;
+    if (index > 0) warp_spec.output_fps = fps;
+    MOCAP_ASSIGN_OR_RETURN(ResolvedWarp warp, ResolveWarp(warp_spec, *loaded.clip, fps));
+    scene::StageActor a(std::move(loaded.skeleton), std::move(*loaded.clip));
+    a.name = spec.look.name.empty() ? spec.motion_path : spec.look.name;
+    MOCAP_ASSIGN_OR_RETURN(a.ball, MakeBallFlight(spec.ball, a.skeleton, a.clip));
+    a.map = std::move(warp.map);
+    a.frames = warp.frames;
+    a.warp_description = warp.description;
+    if (spec.unwarped) {
+        // A ghost plays its clip in real time: source time = output time.
+        a.map = anim::TimeMap::Identity(a.clip.duration());
+        a.frames = a.map.FrameCount(warp.fps);
+        a.warp_description = "unwarped";
+    }
+    a.placement = spec.look.placement;
+    a.style.color = spec.look.color.value_or(scene::DefaultActorColor(index, spec.unwarped));
+    a.opacity = spec.look.opacity;
+    a.unwarped = spec.unwarped;
+    return a;
+}
+
+}  // namespace
+
+core::Expected<scene::Stage> LoadStage(const std::vector<spec::ActorSpec>& actors,
+                                       double default_fps) {
+    if (actors.empty()) return core::Error(core::ErrorKind::kUsage, "the scene has no actor");
+    const bool quiet = actors.front().load.quiet;
+    std::vector<scene::StageActor> loaded;
+    double fps = actors.front().warp.output_fps.value_or(default_fps);
+    for (std::size_t i = 0; i < actors.size(); ++i) {
+        MOCAP_ASSIGN_OR_RETURN(scene::StageActor a,
+                               LoadStageActor(actors[i], static_cast<int>(i), fps, quiet));
+        loaded.push_back(std::move(a));
+    }
+    return scene::Stage(std::move(loaded), fps);
+}
+
+void PrintBallReleases(const scene::Stage& stage, bool quiet, std::FILE* log) {
+    if (quiet || !log) return;
+    int warped = 0;
+    for (int i = 0; i < stage.size(); ++i) warped += stage.actor(i).unwarped ? 0 : 1;
+    for (int i = 0; i < stage.size(); ++i) {
+        const scene::StageActor& a = stage.actor(i);
+        if (!a.ball || a.unwarped) continue;
+        if (warped > 1) fmt::print(log, "{}: ", a.name);
+        PrintBallRelease(*a.ball, a.clip, log);
+    }
+}
+
+}  // namespace mocap::app

@@ -1,0 +1,179 @@
+// Copyright (c) 2026 mocap-render authors. MIT licence.
+#include "spec/flag_reader.h"
+
+#include <fmt/format.h>
+
+#include <CLI/CLI.hpp>
+#include <charconv>
+#include <cmath>
+#include <map>
+
+namespace mocap::spec {
+namespace {
+
+std::string GroupTitle(const Setting& s) {
+    static const std::map<std::string_view, std::string_view> kTitles = {
+        {"actor", "Actor (the first actor of a scene)"},
+        {"step", "Time warp (steps apply in command-line order)"},
+        {"warp", "Clock"},
+        {"output", "Output"},
+        {"camera", "Camera"},
+        {"sky", "Sky"},
+        {"floor", "Floor"},
+        {"gl", "OpenGL"},
+        {"ghost", "Ghost"},
+    };
+    const auto it = kTitles.find(s.section);
+    return std::string(it == kTitles.end() ? s.section : it->second);
+}
+
+std::string TypeName(const Setting& s) {
+    if (!s.value_name.empty()) return std::string(s.value_name);
+    switch (s.type) {
+        case ValueType::kInt:
+            return "INT";
+        case ValueType::kReal:
+            return "NUMBER";
+        case ValueType::kPath:
+            return "PATH";
+        case ValueType::kEnum:
+            return fmt::format("{{{}}}", fmt::join(s.names, ","));
+        default:
+            return "TEXT";
+    }
+}
+
+// `text` as a finite number, whole when `integer`.
+bool ParseNumber(const std::string& text, bool integer, Value* out) {
+    const char* end = text.data() + text.size();
+    if (integer) {
+        std::int64_t v = 0;
+        const auto r = std::from_chars(text.data(), end, v);
+        if (r.ec != std::errc() || r.ptr != end) return false;
+        *out = v;
+        return true;
+    }
+    std::string_view s = text;
+    if (!s.empty() && s.front() == '+') s.remove_prefix(1);
+    double v = 0;
+    const auto r = std::from_chars(s.data(), s.data() + s.size(), v);
+    if (s.empty() || r.ec != std::errc() || r.ptr != s.data() + s.size() || !std::isfinite(v)) {
+        return false;
+    }
+    *out = v;
+    return true;
+}
+
+core::Error NotA(const std::string& text, const Setting& s) {
+    return core::Error(core::ErrorKind::kUsage,
+                       fmt::format("'{}' is not valid (expected {})", text, Expectation(s)));
+}
+
+}  // namespace
+
+FlagReader::FlagReader(CLI::App* cmd, Command command) {
+    std::map<std::string, CLI::App*> groups;
+    const RenderSpec defaults;
+    for (const Setting& s : Table()) {
+        if (s.flags.empty() || !(s.commands & command)) continue;
+        const std::string title = GroupTitle(s);
+        CLI::App*& group = groups[title];
+        if (!group) group = cmd->add_option_group(title);
+        if (s.scope == Scope::kWarpStep) steps_ = group;
+        const std::string names(s.flags);
+        const std::string shown = s.show && s.type != ValueType::kBool ? s.show(defaults) : "";
+        const std::string help =
+            shown.empty() ? std::string(s.help) : fmt::format("{} (default {})", s.help, shown);
+        CLI::Option* option = nullptr;
+        if (s.type == ValueType::kBool) {
+            option = group->add_flag(names)->description(help);
+        } else {
+            option = group->add_option(names)->description(help)->type_name(TypeName(s));
+            if (s.type == ValueType::kReals || s.type == ValueType::kTexts) {
+                option->delimiter(',');
+                if (s.count > 0) {
+                    option->expected(s.count);
+                } else {
+                    option->expected(1, 1 << 20);
+                }
+            }
+        }
+        option->multi_option_policy(s.scope == Scope::kWarpStep ? CLI::MultiOptionPolicy::TakeAll
+                                                                : CLI::MultiOptionPolicy::TakeLast);
+        bound_.push_back({&s, option});
+    }
+}
+
+core::Expected<Value> FlagReader::ValueOf(const Bound& bound, std::size_t occurrence) const {
+    const Setting& s = *bound.setting;
+    const std::vector<std::string>& results = bound.option->results();
+    if (results.empty()) return core::Error(core::ErrorKind::kUsage, "no value");
+    // Lists: the last occurrence's values; scalars: the given occurrence (steps) or the last.
+    const std::size_t at = std::min(occurrence, results.size() - 1);
+    const std::string& text = results[at];
+    Value value;
+    switch (s.type) {
+        case ValueType::kBool:
+            value = !(text == "false" || text == "0" || text == "-1");
+            break;
+        case ValueType::kInt:
+        case ValueType::kReal:
+            if (!ParseNumber(text, s.type == ValueType::kInt, &value)) return NotA(text, s);
+            break;
+        case ValueType::kText:
+        case ValueType::kPath:
+            value = text;
+            break;
+        case ValueType::kEnum:
+            return EnumValue(s, text);
+        case ValueType::kReals: {
+            const std::size_t n = s.count > 0 ? static_cast<std::size_t>(s.count) : results.size();
+            std::vector<double> numbers;
+            for (std::size_t i = results.size() - std::min(n, results.size()); i < results.size();
+                 ++i) {
+                Value v;
+                if (!ParseNumber(results[i], false, &v)) return NotA(results[i], s);
+                numbers.push_back(std::get<double>(v));
+            }
+            value = std::move(numbers);
+            break;
+        }
+        case ValueType::kTexts: {
+            const std::size_t n = s.count > 0 ? static_cast<std::size_t>(s.count) : results.size();
+            value = std::vector<std::string>(results.end() - std::min(n, results.size()),
+                                             results.end());
+            break;
+        }
+    }
+    MOCAP_TRY(CheckValue(s, value));
+    return value;
+}
+
+core::Expected<void> FlagReader::Apply(Target target, std::vector<Origin>* given) const {
+    auto apply = [&](const Bound& b, std::size_t occurrence) -> core::Expected<void> {
+        const Setting& s = *b.setting;
+        Origin origin{&s, std::string(s.LongFlag().empty() ? s.flags : s.LongFlag()), {}};
+        auto value = ValueOf(b, occurrence);
+        if (!value) return Locate(origin, value.error());
+        Target t = target;
+        if (s.scope == Scope::kRender && !t.render) return {};
+        if (auto ok = s.apply(*value, t); !ok) return Locate(origin, ok.error());
+        given->push_back(std::move(origin));
+        return {};
+    };
+    for (const Bound& b : bound_) {
+        if (b.setting->scope == Scope::kWarpStep || b.option->count() == 0) continue;
+        MOCAP_TRY(apply(b, b.option->results().size() - 1));
+    }
+    if (!steps_) return {};
+    // parse_order() lists each occurrence of each option; results() holds their values in order.
+    std::map<const CLI::Option*, std::size_t> seen;
+    for (const CLI::Option* option : steps_->parse_order()) {
+        for (const Bound& b : bound_) {
+            if (b.option == option) MOCAP_TRY(apply(b, seen[option]++));
+        }
+    }
+    return {};
+}
+
+}  // namespace mocap::spec

@@ -1,0 +1,140 @@
+// Copyright (c) 2026 mocap-render authors. MIT licence.
+//
+// RenderSpec: everything one render is asked to do, as typed values: the actors, the output,
+// the camera, the sky and floor, the quality and the video encoding. It is the one input of
+// `render` and the row type of batch manifests. Front ends fill it (spec/flag_reader.h from
+// the command line, spec/scene_reader.h from a TOML scene); every setting they know is declared
+// once, in spec/settings_table.h, which also says where in this struct it lands.
+//
+// The defaults are the member initialisers below: the table prints them (help, docs/settings.md)
+// by reading a default-constructed spec, so they are written nowhere else. `std::optional` marks a
+// value whose absence means something ("derive it": the world scale from the ASF's units, the
+// camera distance from the clip's box).
+#pragma once
+
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "anim/time_map.h"
+#include "gl/context.h"
+#include "render/renderer.h"
+#include "scene/camera.h"
+#include "scene/frame_scene.h"
+#include "scene/stage.h"
+#include "sim/ball.h"
+#include "spec/frame_range.h"
+#include "video/video_sink.h"
+
+namespace mocap::spec {
+
+// How the motion files are read.
+struct LoadSpec {
+    std::optional<double> scale;                  // metres per file length unit; nullopt: 0.0254/L
+                                                  // from the ASF's `:units length L`
+    double source_fps = anim::kDefaultSourceFps;  // frames per second of the AMC (it stores none)
+    bool quiet = false;                           // no warnings, no progress line, no summary line
+};
+
+// An actor's clock: the warp steps (output side first) and the output rate and length.
+struct WarpSpec {
+    std::vector<anim::WarpStep> steps;
+    std::optional<double> output_fps;  // nullopt: the command's default (render 30, else source)
+    std::optional<double> duration_s;  // nullopt: what the steps imply
+    anim::OutsidePolicy outside = anim::OutsidePolicy::kClamp;
+};
+
+// When the ball leaves the hand.
+struct ReleaseSpec {
+    enum class Kind { kAuto, kNever, kAt };
+    Kind kind = Kind::kAuto;  // kAuto: the peak of the hand's speed (see sim/ball.h)
+    anim::TimeValue at;       // kAt: source seconds, or source frames
+};
+
+struct BallSpec {
+    bool enabled = true;  // render draws it by default; joints adds it only when asked
+    sim::BallParams params;
+    ReleaseSpec release;
+};
+
+// How an actor looks.
+struct LookSpec {
+    std::string name;                      // for messages and captions; default: the motion file
+    std::optional<Eigen::Vector3f> color;  // linear albedo; default: a colour per actor
+    float opacity = 1.0f;                  // < 1: translucent, casts no shadow
+    scene::Placement placement;
+};
+
+// One actor: a skeleton and a motion, how to read them, its clock, its ball and its look.
+struct ActorSpec {
+    std::string skeleton_path;  // .asf
+    std::string motion_path;    // .amc (info takes none)
+    LoadSpec load;
+    WarpSpec warp;
+    BallSpec ball;
+    LookSpec look;
+    bool unwarped = false;  // plays the clip at source time = output time (ghosts, originals)
+};
+
+struct OutputSpec {
+    std::string path;  // video (.mp4 .mkv .mov .webm), frame pattern, or one image
+    int width = 1280;  // pixels
+    int height = 720;
+    FrameRange frames;                                 // output frames, half-open
+    std::optional<int> still;                          // one output frame (replaces `frames`)
+    std::optional<std::pair<int, int>> contact_sheet;  // {columns, rows}
+    std::vector<double> at_s;   // contact sheet of the frames at these output times (s)
+    bool side_by_side = false;  // two viewports: the first actor unwarped | the stage
+    bool burn_in = false;       // caption every frame: clip, frame, times, warp
+    bool json = false;          // a JSON summary on standard output
+    bool verbose = false;       // report the GL renderer and the encoder settings
+};
+
+struct QualitySpec {
+    render::Antialiasing antialiasing = render::Antialiasing::kAnalytic;
+    int shadow_map_size = 512;  // texels per side, fitted to the casters
+    gl::Backend backend = gl::Backend::kOsMesa;
+    std::string shader_dir;  // load GLSL from here instead of the embedded copies
+};
+
+// The sky: a preset, or an image (an equirectangular panorama file or a folder of six cubemap
+// faces) lit by the `lighting` preset's sun and ambient.
+struct SkySpec {
+    scene::SkyPreset preset = scene::SkyPreset::kDay;
+    std::string image;  // empty: the preset's analytic sky
+    scene::SkyPreset lighting = scene::SkyPreset::kDay;
+};
+
+struct FloorSpec {
+    std::string image;    // a texture (sRGB), tiled; empty: the procedural checker
+    double tile_m = 2.0;  // metres per texture repeat
+    // The checker's two tones (linear RGB).
+    Eigen::Vector3f color_a = render::RenderSettings().floor_color_a;
+    Eigen::Vector3f color_b = render::RenderSettings().floor_color_b;
+};
+
+// The first actor's unwarped motion drawn translucent over it (or beside it, with an offset).
+struct GhostSpec {
+    bool enabled = false;
+    math::Vec3 offset_m = math::Vec3::Zero();
+    float opacity = 0.35f;
+};
+
+struct RenderSpec {
+    std::vector<ActorSpec> actors = std::vector<ActorSpec>(1);  // never empty; the first is the
+                                                                // one flags set and rigs follow
+    OutputSpec output;
+    scene::CameraRig camera;
+    SkySpec sky;
+    FloorSpec floor;
+    QualitySpec quality;
+    video::VideoSettings video;  // width, height and fps are taken from the output
+    GhostSpec ghost;
+};
+
+// Most actors in one render (each costs a clip in memory and its capsules per frame).
+inline constexpr std::size_t kMaxActors = 16;
+
+}  // namespace mocap::spec

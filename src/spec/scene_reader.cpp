@@ -1,0 +1,382 @@
+// Copyright (c) 2026 mocap-render authors. MIT licence.
+#include "spec/scene_reader.h"
+
+#include <fmt/format.h>
+#include <toml++/toml.h>
+
+#include <cmath>
+#include <filesystem>
+#include <limits>
+#include <optional>
+#include <set>
+#include <vector>
+
+#include "core/file_io.h"
+
+namespace mocap::spec {
+namespace {
+
+// An integer value: an integer node, or a float node holding an integer in int64 range (toml++'s
+// own value<int64_t>() converts out-of-range floats with undefined behaviour).
+std::optional<std::int64_t> IntegerOf(const toml::node& node) {
+    if (const auto* i = node.as_integer()) return i->get();
+    if (const auto* f = node.as_floating_point()) {
+        const double v = f->get();
+        if (std::isfinite(v) && v >= -9.2e18 && v <= 9.2e18 && v == std::floor(v)) {
+            return static_cast<std::int64_t>(v);
+        }
+    }
+    return std::nullopt;
+}
+
+// toml++ recurses once per level of nested tables, so a key of tens of thousands of dotted parts
+// ([a.a.a...]) overflows the stack. Before parsing, this counts the nesting a key or value can
+// reach (dotted parts plus open brackets and braces, outside strings and comments) and refuses
+// more than kMaxNesting; a scene needs 3 ([warp] steps = [{ ... }]).
+constexpr int kMaxNesting = 512;
+
+std::optional<core::Error> CheckNesting(std::string_view text, const std::string& path) {
+    std::vector<int> stack;  // the depth at each open bracket or brace
+    int base = 0;            // the depth of the innermost open bracket or brace
+    int dots = 0;            // dots in the current key or value
+    int line = 1;
+    std::size_t line_start = 0;
+    for (std::size_t i = 0; i < text.size(); ++i) {
+        const char c = text[i];
+        if (c == '"' || c == '\'') {
+            // A string: basic or literal, single-line or multi-line ("""...""" or '''...''').
+            const std::string_view quote = c == '"' ? "\"\"\"" : "'''";
+            const bool multi = text.substr(i, 3) == quote;
+            const std::string_view close = multi ? quote : quote.substr(0, 1);
+            for (i += close.size(); i < text.size(); ++i) {
+                if (text[i] == '\n') {
+                    if (!multi) break;  // toml++ reports the unterminated string
+                    ++line;
+                    line_start = i + 1;
+                } else if (c == '"' && text[i] == '\\') {
+                    // An escape: the next character cannot close the string.
+                    if (i + 1 < text.size() && text[i + 1] == '\n') {
+                        ++line;
+                        line_start = i + 2;
+                    }
+                    ++i;
+                } else if (text.substr(i, close.size()) == close) {
+                    i += close.size() - 1;
+                    break;
+                }
+            }
+            if (i < text.size() && text[i] == '\n') {
+                --i;  // let the newline be counted below
+            }
+            continue;
+        }
+        switch (c) {
+            case '#':
+                while (i + 1 < text.size() && text[i + 1] != '\n') ++i;
+                break;
+            case '\n':
+                ++line;
+                line_start = i + 1;
+                dots = 0;
+                break;
+            case '=':
+            case ',':
+                dots = 0;
+                break;
+            case '.':
+                ++dots;
+                break;
+            case '[':
+            case '{':
+                stack.push_back(base);
+                base += dots + 1;
+                dots = 0;
+                break;
+            case ']':
+            case '}':
+                if (!stack.empty()) {
+                    base = stack.back();
+                    stack.pop_back();
+                }
+                dots = 0;
+                break;
+            default:
+                break;
+        }
+        if (base + dots > kMaxNesting) {
+            return core::Error(
+                core::ErrorKind::kInput,
+                core::FileLoc{path, line, static_cast<int>(i - line_start) + 1},
+                fmt::format("keys, tables and arrays nested more than {} deep (expected a scene "
+                            "such as [warp] steps = [{{ speed = 0.5 }}])",
+                            kMaxNesting));
+        }
+    }
+    return std::nullopt;
+}
+
+// One scene file being read into a spec.
+class SceneReader {
+  public:
+    SceneReader(const std::string& path, RenderSpec* spec, std::vector<Origin>* given)
+        : path_(path),
+          base_(std::filesystem::path(path).parent_path()),
+          spec_(spec),
+          given_(given) {}
+
+    core::Expected<void> Read(const toml::table& root) {
+        MOCAP_TRY(CheckSections(root));
+        MOCAP_TRY(ReadActors(root));
+        for (const Section& section : Sections()) {
+            if (section.name.empty() || section.name == "actor" || section.name == "step") {
+                continue;
+            }
+            const toml::table* table = root[section.name].as_table();
+            if (!table) continue;
+            Target target{spec_, &spec_->actors.front()};
+            MOCAP_TRY(ReadTable(*table, section.name, target));
+        }
+        return {};
+    }
+
+  private:
+    core::Error At(const toml::source_region& where, std::string what) const {
+        return core::Error(core::ErrorKind::kInput,
+                           core::FileLoc{path_, static_cast<int>(where.begin.line),
+                                         static_cast<int>(where.begin.column)},
+                           std::move(what));
+    }
+
+    core::Expected<void> CheckSections(const toml::table& root) const {
+        for (const auto& [k, v] : root) {
+            const std::string name(k.str());
+            const bool known = std::any_of(Sections().begin(), Sections().end(), [&](auto& s) {
+                return !s.name.empty() && s.name != "step" && s.name == name;
+            });
+            if (!known) {
+                return At(k.source(), fmt::format("unknown section [{}] (expected actor, output, "
+                                                  "camera, sky, floor, gl, warp or ghost)",
+                                                  name));
+            }
+            if (!v.is_table() && !(name == "actor" && v.is_array())) {
+                return At(v.source(), fmt::format("{} must be a table", name));
+            }
+        }
+        return {};
+    }
+
+    // [actor] or [[actor]]: the scene's actors replace the spec's; the first keeps what was
+    // set before the file was read only where the file is silent.
+    core::Expected<void> ReadActors(const toml::table& root) {
+        std::vector<const toml::table*> tables;
+        static const toml::table kEmpty;
+        if (const toml::array* many = root["actor"].as_array()) {
+            for (const toml::node& n : *many) {
+                if (!n.is_table()) return At(n.source(), "[[actor]] must hold tables");
+                tables.push_back(n.as_table());
+            }
+        } else {
+            const toml::table* one = root["actor"].as_table();
+            tables.push_back(one ? one : &kEmpty);
+        }
+        if (tables.size() > kMaxActors) {
+            return core::Error(core::ErrorKind::kInput, core::FileLoc{path_, 0, 0},
+                               fmt::format("the scene has {} actors (expected at most {})",
+                                           tables.size(), kMaxActors));
+        }
+        spec_->actors.resize(tables.size());
+        for (std::size_t i = 0; i < tables.size(); ++i) {
+            ActorSpec& actor = spec_->actors[i];
+            const std::string name = tables.size() > 1 ? fmt::format("actor {}", i + 1) : "actor";
+            MOCAP_TRY(ReadTable(*tables[i], "actor", Target{spec_, &actor}, name));
+            if (actor.skeleton_path.empty() || actor.motion_path.empty()) {
+                return core::Error(
+                    core::ErrorKind::kInput, core::FileLoc{path_, 0, 0},
+                    fmt::format("[{}] needs skeleton = \"...asf\" and motion = \"...amc\"", name));
+            }
+        }
+        return {};
+    }
+
+    // The keys of one table, in table order; warp step lists in file order.
+    core::Expected<void> ReadTable(const toml::table& table, std::string_view section,
+                                   Target target, std::string name = "") {
+        if (name.empty()) name = std::string(section);
+        std::set<std::string> known;
+        const std::string_view steps_key = section == "actor" ? "warp" : "steps";
+        if (section == "actor" || section == "warp") {
+            known.insert(std::string(steps_key));
+            if (const toml::node* steps = table.get(steps_key)) {
+                MOCAP_TRY(ReadSteps(*steps, name, steps_key, target));
+            }
+        }
+        for (const Setting& s : Table()) {
+            if (s.section != section || s.key.empty()) continue;
+            known.insert(std::string(s.key));
+            const toml::node* node = table.get(s.key);
+            if (!node) continue;
+            MOCAP_TRY(ApplyNode(s, *node, name, target));
+        }
+        for (const auto& [k, v] : table) {
+            if (!known.count(std::string(k.str()))) {
+                return At(k.source(), fmt::format("unknown key '{}' in [{}]", k.str(), name));
+            }
+        }
+        return {};
+    }
+
+    // `steps = [{ speed = 0.5 }, { reverse = true }, ...]`: each table one step.
+    core::Expected<void> ReadSteps(const toml::node& node, const std::string& name,
+                                   std::string_view key, Target target) {
+        const toml::array* list = node.as_array();
+        if (!list) {
+            return At(node.source(),
+                      fmt::format("[{}] {} has the wrong type (expected an array of warp steps "
+                                  "such as {{ speed = 0.5 }})",
+                                  name, key));
+        }
+        for (const toml::node& item : *list) {
+            const toml::table* step = item.as_table();
+            if (!step || step->size() != 1) {
+                return At(item.source(),
+                          "a warp step must be a table with one key (expected { speed = 0.25 }, "
+                          "{ reverse = true }, { resample = 600 }, { keys = \"0:0,2:1.5\" }, "
+                          "{ loop = \"1:2x3\" } or { pingpong = \"0:1\" })");
+            }
+            // toml++'s iterator holds the key/value pair it yields: keep it alive.
+            const auto only = step->begin();
+            const toml::key& k = only->first;
+            const toml::node& v = only->second;
+            const Setting* setting = nullptr;
+            for (const Setting& s : Table()) {
+                if (s.scope == Scope::kWarpStep && s.key == k.str()) setting = &s;
+            }
+            if (!setting) {
+                return At(k.source(),
+                          fmt::format("unknown warp step '{}' (expected speed, reverse, "
+                                      "resample, keys, loop or pingpong)",
+                                      k.str()));
+            }
+            MOCAP_TRY(ApplyNode(*setting, v, name, target));
+        }
+        return {};
+    }
+
+    core::Expected<void> ApplyNode(const Setting& s, const toml::node& node,
+                                   const std::string& name, Target target) {
+        const std::string place = fmt::format("[{}] {}", name, s.key);
+        auto value = ValueOf(s, node);
+        if (!value) return At(node.source(), fmt::format("{} {}", place, value.error().message()));
+        if (auto ok = s.apply(*value, target); !ok) {
+            return At(node.source(), fmt::format("{}: {}", place, ok.error().message()));
+        }
+        given_->push_back(Origin{&s, "", At(node.source(), "").loc()});
+        return {};
+    }
+
+    // The node as the setting's type; errors read after "[section] key".
+    core::Expected<Value> ValueOf(const Setting& s, const toml::node& node) const {
+        auto wrong = [&](const std::string& expected) -> core::Error {
+            return core::Error(core::ErrorKind::kInput,
+                               fmt::format("has the wrong type (expected {})", expected));
+        };
+        Value value;
+        switch (s.type) {
+            case ValueType::kBool:
+                if (!node.is_boolean()) return wrong("true or false");
+                value = *node.value<bool>();
+                break;
+            case ValueType::kInt: {
+                auto v = IntegerOf(node);
+                if (!v) return wrong("an integer");
+                value = *v;
+                break;
+            }
+            case ValueType::kReal:
+                if (!node.is_number()) return wrong("a number");
+                value = *node.value<double>();
+                break;
+            case ValueType::kText:
+            case ValueType::kPath:
+            case ValueType::kEnum: {
+                auto text = TextOf(s, node);
+                if (!text) return wrong(s.type == ValueType::kEnum ? Expectation(s) : "a string");
+                if (s.type == ValueType::kEnum) return EnumValue(s, *text);
+                value = s.type == ValueType::kPath ? Relative(*text) : *text;
+                break;
+            }
+            case ValueType::kReals:
+            case ValueType::kTexts: {
+                auto list = ListOf(s, node);
+                if (!list) return wrong(fmt::format("an array: {}", Expectation(s)));
+                value = std::move(*list);
+                break;
+            }
+        }
+        MOCAP_TRY(CheckValue(s, value));
+        return value;
+    }
+
+    // A string node, or a number where the setting takes one as text (release = 2.1).
+    static std::optional<std::string> TextOf(const Setting& s, const toml::node& node) {
+        if (auto text = node.value<std::string>()) return *text;
+        if (!s.accepts_number) return std::nullopt;
+        if (auto i = node.as_integer()) return fmt::format("{}", i->get());
+        if (auto f = node.as_floating_point()) return fmt::format("{}", f->get());
+        return std::nullopt;
+    }
+
+    static std::optional<Value> ListOf(const Setting& s, const toml::node& node) {
+        const toml::array* array = node.as_array();
+        if (!array) return std::nullopt;
+        std::vector<double> numbers;
+        std::vector<std::string> texts;
+        for (const toml::node& item : *array) {
+            if (s.type == ValueType::kReals) {
+                if (!item.is_number()) return std::nullopt;
+                numbers.push_back(*item.value<double>());
+            } else {
+                auto text = item.value<std::string>();
+                if (!text) return std::nullopt;
+                texts.push_back(*text);
+            }
+        }
+        if (s.type == ValueType::kReals) return Value(std::move(numbers));
+        return Value(std::move(texts));
+    }
+
+    std::string Relative(const std::string& p) const {
+        return std::filesystem::path(p).is_absolute() || base_.empty() ? p : (base_ / p).string();
+    }
+
+    const std::string& path_;
+    const std::filesystem::path base_;
+    RenderSpec* spec_;
+    std::vector<Origin>* given_;
+};
+
+}  // namespace
+
+core::Expected<void> ReadSceneFile(const std::string& path, RenderSpec* spec,
+                                   std::vector<Origin>* given) {
+    MOCAP_ASSIGN_OR_RETURN(const std::string text, core::ReadTextFile(path, kMaxSceneFileBytes));
+    return ReadSceneText(text, path, spec, given);
+}
+
+core::Expected<void> ReadSceneText(std::string_view text, const std::string& path, RenderSpec* spec,
+                                   std::vector<Origin>* given) {
+    if (auto deep = CheckNesting(text, path)) return *deep;
+    // Debian's toml++ is built with exceptions; they stop here and become an Error value.
+    toml::table root;
+    try {
+        root = toml::parse(text, path);
+    } catch (const toml::parse_error& e) {
+        return core::Error(core::ErrorKind::kInput,
+                           core::FileLoc{path, static_cast<int>(e.source().begin.line),
+                                         static_cast<int>(e.source().begin.column)},
+                           std::string(e.description()));
+    }
+    return SceneReader(path, spec, given).Read(root);
+}
+
+}  // namespace mocap::spec
