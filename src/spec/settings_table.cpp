@@ -572,7 +572,7 @@ std::vector<Setting> LookSettings() {
         in("gl", "backend", "--gl", "OpenGL backend: osmesa, egl or auto"), kBackendNames,
         [](Target x) -> auto& { return x.render->quality.backend; }));
     t.push_back(Text(
-        in("", "", "--shader-dir", "Load GLSL from this folder instead of the embedded copies"),
+        in("gl", "", "--shader-dir", "Load GLSL from this folder instead of the embedded copies"),
         ValueType::kPath, [](Target x) -> auto& { return x.render->quality.shader_dir; }));
     // `offset` before `enabled`: an offset turns the ghost on unless the file says otherwise.
     Setting offset = Vec3(

@@ -115,11 +115,10 @@ TEST(Cli, JointsJsonCarriesTheSameData) {
     const RunResult r = RunCli("joints tiny.asf tiny.amc --scale 1 --format json -o out.json", dir);
     ASSERT_EQ(r.exit_code, 0) << r.err;
     const std::string json = Slurp(dir + "/out.json");
-    EXPECT_NE(json.find("\"bones\": [\"root\", \"a\", \"b\"]"), std::string::npos) << json;
-    EXPECT_NE(json.find("{\"frame\": 1, \"time\": 0.008333333333333333, \"source_time\": "
-                        "0.008333333333333333, \"positions\": "
-                        "[[1.000000, 0.000000, 0.000000], [1.000000, 0.000000, 2.000000], "
-                        "[2.000000, 0.000000, 2.000000]]}"),
+    EXPECT_NE(json.find("\"bones\": [\"root\",\"a\",\"b\"]"), std::string::npos) << json;
+    EXPECT_NE(json.find("{\"frame\":1,\"time\":0.008333333333333333,\"source_time\":"
+                        "0.008333333333333333,\"positions\":"
+                        "[[1.0,0.0,0.0],[1.0,0.0,2.0],[2.0,0.0,2.0]]}"),
               std::string::npos)
         << json;
 }
@@ -284,17 +283,17 @@ TEST(Cli, BadWarpSpecsAreUsageErrors) {
     const std::string dir = testing::ScratchDir("cli_bad_warps");
     WriteTinyClip(dir);
     const std::pair<const char*, const char*> cases[] = {
-        {"--resample 0", "--resample 0 is invalid"},
+        {"--resample 0", "--resample: resample to 0 frames is invalid"},
         {"--resample 1", "at least 2 frames"},
         {"--resample x", "not a frame count"},
-        {"--speed 0", "--speed 0 is invalid"},
+        {"--speed 0", "--speed: speed 0 is outside 1e-6..1e6"},
         {"--speed fast", "not a number"},
         {"--keys 0:0,1:0.001,0.5:0", "strictly increasing"},
         {"--keys '0:0;1:1'", "is not a time"},
         {"--keys 0:0", "at least 2 keys"},
         {"--keys 0:0,1:5", "outside the clip"},
         {"--loop 1f:9f", "outside the clip or empty"},
-        {"--pingpong 2f:1f", "outside the clip or empty"},
+        {"--pingpong 2f:1f", "--pingpong: pingpong 2f:1f is empty"},
         {"--loop 0:1fx0", "bad repeat count"},
         {"--fps 0", "--fps"},
     };

@@ -334,7 +334,7 @@ TEST(SceneFile, ErrorsNameTheLine) {
     EXPECT_EQ(WEXITSTATUS(std::system(cmd2.c_str())), 3);
     EXPECT_NE(Slurp(dir + "/err2.txt")
                   .find("negative.toml:5:12: [camera] distance is -2 "
-                        "(expected a number > 0)"),
+                        "(expected a number from 1e-06 to"),
               std::string::npos)
         << Slurp(dir + "/err2.txt");
 }

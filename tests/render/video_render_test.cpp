@@ -111,8 +111,8 @@ TEST(VideoRender, JsonSummaryReportsTheRun) {
     const std::string dir = ScratchDir("video_render_json");
     const auto r = RunCli(Throw() + " -q --frames 0:10 --json -o clip.mp4", dir);
     ASSERT_EQ(r.exit_code, 0) << r.err;
-    EXPECT_NE(r.out.find("\"frames\": 10,"), std::string::npos) << r.out;
-    EXPECT_NE(r.out.find("\"bytes\": " + std::to_string(fs::file_size(dir + "/clip.mp4")) + ","),
+    EXPECT_NE(r.out.find("\"frames\":10,"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("\"bytes\":" + std::to_string(fs::file_size(dir + "/clip.mp4")) + ","),
               std::string::npos)
         << r.out;
     EXPECT_EQ(r.err, "");  // --quiet: no progress, no summary line
@@ -124,7 +124,7 @@ TEST(VideoRender, BadRequestsAreOneLineUsageErrors) {
     EXPECT_EQ(r.exit_code, 2);
     EXPECT_EQ(r.err,
               "error: output 'clip.mp4': 321x180: libx264 yuv420p needs an even width and height "
-              "(or use --lossless with .mkv)\n");
+              "(or lossless FFV1 in .mkv)\n");
     r = RunCli(Throw() + " -o clip.avi", dir);
     EXPECT_EQ(r.exit_code, 2);
     EXPECT_NE(r.err.find("unknown format"), std::string::npos);

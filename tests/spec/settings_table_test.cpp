@@ -197,6 +197,7 @@ TEST(Settings, TheTableIsConsistent) {
     // The reference lists every setting.
     const std::string reference = SettingsReference();
     for (const Setting& s : Table()) {
+        SCOPED_TRACE(s.flags);
         if (!s.key.empty()) {
             EXPECT_NE(reference.find(fmt::format("`{}`", s.key)), std::string::npos);
         }
