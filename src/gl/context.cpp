@@ -167,16 +167,4 @@ core::Expected<std::unique_ptr<Context>> Context::Create(const ContextConfig& co
     return ContextError("unknown GL backend");
 }
 
-std::string_view ToString(Backend backend) {
-    switch (backend) {
-        case Backend::kOsMesa:
-            return "osmesa";
-        case Backend::kEgl:
-            return "egl";
-        case Backend::kAuto:
-            return "auto";
-    }
-    return "?";
-}
-
 }  // namespace mocap::gl

@@ -50,6 +50,4 @@ class Context {
     Functions functions_;
 };
 
-std::string_view ToString(Backend backend);
-
 }  // namespace mocap::gl

@@ -6,18 +6,6 @@
 
 namespace mocap::scene {
 
-std::string_view ToString(SkyPreset sky) {
-    switch (sky) {
-        case SkyPreset::kDay:
-            return "day";
-        case SkyPreset::kDusk:
-            return "dusk";
-        case SkyPreset::kStudio:
-            return "studio";
-    }
-    return "?";
-}
-
 void BuildActorGeometry(const anim::Skeleton& skeleton, const anim::WorldPose& pose,
                         const ActorStyle& style, std::vector<Capsule>* out) {
     const auto parents = skeleton.parents();

@@ -25,7 +25,6 @@ struct Capsule {
 };
 
 enum class SkyPreset { kDay, kDusk, kStudio };
-std::string_view ToString(SkyPreset sky);
 
 struct Floor {
     float half_size_m = 60.0f;

@@ -66,7 +66,7 @@ bool ParseNumber(const std::string& text, bool integer, Value* out) {
 
 core::Error NotA(const std::string& text, const Setting& s) {
     return core::Error(core::ErrorKind::kUsage,
-                       fmt::format("'{}' is not valid (expected {})", text, Expectation(s)));
+                       fmt::format("is '{}' (expected {})", text, Expectation(s)));
 }
 
 }  // namespace
@@ -152,7 +152,7 @@ core::Expected<Value> FlagReader::ValueOf(const Bound& bound, std::size_t occurr
 core::Expected<void> FlagReader::Apply(Target target, std::vector<Origin>* given) const {
     auto apply = [&](const Bound& b, std::size_t occurrence) -> core::Expected<void> {
         const Setting& s = *b.setting;
-        Origin origin{&s, std::string(s.LongFlag().empty() ? s.flags : s.LongFlag()), {}};
+        Origin origin{&s, std::string(s.LongFlag().empty() ? s.flags : s.LongFlag()), {}, {}};
         auto value = ValueOf(b, occurrence);
         if (!value) return Locate(origin, value.error());
         Target t = target;

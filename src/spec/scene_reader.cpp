@@ -264,13 +264,11 @@ class SceneReader {
 
     core::Expected<void> ApplyNode(const Setting& s, const toml::node& node,
                                    const std::string& name, Target target) {
-        const std::string place = fmt::format("[{}] {}", name, s.key);
+        const Origin origin{&s, "", At(node.source(), "").loc(), name};
         auto value = ValueOf(s, node);
-        if (!value) return At(node.source(), fmt::format("{} {}", place, value.error().message()));
-        if (auto ok = s.apply(*value, target); !ok) {
-            return At(node.source(), fmt::format("{}: {}", place, ok.error().message()));
-        }
-        given_->push_back(Origin{&s, "", At(node.source(), "").loc()});
+        if (!value) return Locate(origin, value.error());
+        if (auto ok = s.apply(*value, target); !ok) return Locate(origin, ok.error());
+        given_->push_back(origin);
         return {};
     }
 

@@ -711,12 +711,23 @@ core::Expected<Value> EnumValue(const Setting& s, std::string_view text) {
 }
 
 core::Error Locate(const Origin& origin, const core::Error& error) {
+    // A range or type complaint reads after the name ("--width is 9000 (...)"); a domain
+    // message stands on its own after a colon ("--speed: speed 0 is outside ...").
+    // In a scene file a domain message that names the key ("speed 0 is outside ...") follows
+    // the table's name alone.
+    const std::string& message = error.message();
+    const bool follows_name = message.rfind("is ", 0) == 0 || message.rfind("has ", 0) == 0;
+    const std::string glue = follows_name ? " " : ": ";
     if (!origin.flag.empty()) {
-        return core::Error(core::ErrorKind::kUsage,
-                           fmt::format("{}: {}", origin.flag, error.message()));
+        return core::Error(core::ErrorKind::kUsage, origin.flag + glue + message);
     }
-    return core::Error(core::ErrorKind::kInput, origin.loc,
-                       fmt::format("{}: {}", origin.setting->Place(), error.message()));
+    const Setting& s = *origin.setting;
+    const std::string table = origin.table.empty() ? std::string(s.section) : origin.table;
+    const std::string key(s.key);
+    const bool names_key = message.rfind(key + " ", 0) == 0 || message.rfind(key + ":", 0) == 0;
+    const std::string text = names_key ? fmt::format("[{}] {}", table, message)
+                                       : fmt::format("[{}] {}{}{}", table, key, glue, message);
+    return core::Error(core::ErrorKind::kInput, origin.loc, text);
 }
 
 core::Expected<void> CheckGiven(const RenderSpec& spec, std::span<const Origin> given) {

@@ -120,6 +120,7 @@ struct Origin {
     const Setting* setting = nullptr;
     std::string flag;   // the flag as typed, when from the command line
     core::FileLoc loc;  // the value's place, when from a scene file
+    std::string table;  // the scene table it was read from ("actor 2"); empty: its section
 };
 
 // Runs the `check` of every setting in `given`, and the spec-wide rules; the first failure is

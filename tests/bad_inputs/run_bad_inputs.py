@@ -350,7 +350,7 @@ def run_case(name, case, each, args, places_base, is_root):
                 for fragment in case.stderr:
                     fragment = substitute(fragment, places, each)
                     if fragment not in lines[0]:
-                        problems.append(f"stderr lacks {fragment!r}")
+                        problems.append(f"stderr lacks {fragment!r} (it says {lines[0]!r})")
                 for pattern in case.stderr_re:
                     if not re.search(substitute(pattern, places, each), lines[0]):
                         problems.append(f"stderr does not match /{pattern}/")

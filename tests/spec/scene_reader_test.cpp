@@ -72,7 +72,7 @@ TEST(SceneText, AHugeFloatWhereAnIntegerGoesIsTheWrongType) {
     EXPECT_EQ(ErrorOf(std::string(kActor) + "[output]\nframe = 9.9e92\n"),
               "s.toml:5:9: [output] frame has the wrong type (expected an integer)");
     EXPECT_EQ(ErrorOf(std::string(kActor) + "[warp]\nsteps = [{ resample = 1e300 }]\n"),
-              "s.toml:5:23: [warp] resample: resample '1e+300' is not a frame count");
+              "s.toml:5:23: [warp] resample '1e+300' is not a frame count");
 }
 
 TEST(SceneText, RangesAndNonFiniteNumbers) {
@@ -86,7 +86,7 @@ TEST(SceneText, RangesAndNonFiniteNumbers) {
               "s.toml:5:7: [camera] eye is [0, inf, 1] (expected 3 numbers from -1000000000 to "
               "1000000000)");
     EXPECT_EQ(ErrorOf(std::string(kActor) + "[warp]\nsteps = [{ speed = nan }]\n"),
-              "s.toml:5:20: [warp] speed: speed 'nan' is not a number");
+              "s.toml:5:20: [warp] speed 'nan' is not a number");
 }
 
 TEST(SceneText, DeepNestingIsRefusedBeforeTomlParses) {
