@@ -10,30 +10,27 @@ namespace mocap::app {
 
 core::Expected<LoadedActor> LoadActor(const std::string& asf_path, const std::string& amc_path,
                                       const spec::LoadSpec& options) {
-    auto raw = acclaim::ReadAsfFile(asf_path);
-    if (!raw) return raw.error();
-    const double scale = options.scale.value_or(raw->DefaultScale());
-    auto skeleton = anim::BuildSkeleton(*raw, scale);
-    if (!skeleton) return skeleton.error();
+    MOCAP_ASSIGN_OR_RETURN(anim::RawSkeleton raw, acclaim::ReadAsfFile(asf_path));
+    const double scale = options.scale.value_or(raw.DefaultScale());
+    MOCAP_ASSIGN_OR_RETURN(anim::Skeleton skeleton, anim::BuildSkeleton(raw, scale));
     std::optional<anim::RawMotion> raw_motion;
     std::optional<anim::Clip> clip;
     if (!amc_path.empty()) {
-        auto motion = acclaim::ReadAmcFile(amc_path, *raw);
-        if (!motion) return motion.error();
+        MOCAP_ASSIGN_OR_RETURN(anim::RawMotion motion, acclaim::ReadAmcFile(amc_path, raw));
         if (!options.quiet) {
-            for (const core::Error& w : motion->warnings) {
+            for (const core::Error& w : motion.warnings) {
                 fmt::print(stderr, "warning: {}\n", w.ToString());
             }
         }
-        auto built = anim::BuildClip(*skeleton, *motion, options.source_fps);
-        if (!built) return built.error();
-        clip.emplace(std::move(*built));
-        raw_motion.emplace(std::move(*motion));
+        MOCAP_ASSIGN_OR_RETURN(anim::Clip built,
+                               anim::BuildClip(skeleton, motion, options.source_fps));
+        clip.emplace(std::move(built));
+        raw_motion.emplace(std::move(motion));
     }
     return LoadedActor{asf_path,
                        amc_path,
-                       std::move(*raw),
-                       std::move(*skeleton),
+                       std::move(raw),
+                       std::move(skeleton),
                        std::move(raw_motion),
                        std::move(clip),
                        options.scale.has_value()};

@@ -27,27 +27,25 @@ core::Expected<int> RunCompare(const CompareCommandOptions& options, std::FILE* 
     t.fail = options.fail;
     t.fail_percent = options.fail_percent;
     t.hard_fail = options.hard_fail;
-    auto r = io::CompareImageFiles(options.a_path, options.b_path, t);
-    if (!r) return r.error();
+    MOCAP_ASSIGN_OR_RETURN(const io::CompareResult& r,
+                           io::CompareImageFiles(options.a_path, options.b_path, t));
     fmt::print(out, "Comparing \"{}\" and \"{}\"\n", options.a_path, options.b_path);
-    if (!r->same_size) {
+    if (!r.same_size) {
         fmt::print(out, "  images differ in size or channels\nFAILURE\n");
         return static_cast<int>(ExitCode::kDifferentSize);
     }
     static const char* kChannels = "RGBA";
     fmt::print(out, "  Mean error = {:.6g}\n  RMS error = {:.6g}\n  Peak SNR = {:.6g}\n",
-               r->mean_error, r->rms_error, r->psnr);
-    fmt::print(out, "  Max error  = {:.6g} @ ({}, {}, {})\n", r->max_error, r->max_x, r->max_y,
-               kChannels[std::clamp(r->max_channel, 0, 3)]);
-    fmt::print(out, "  {} pixels ({:.4g}%) over {:g}\n", r->failing_pixels, r->failing_percent,
+               r.mean_error, r.rms_error, r.psnr);
+    fmt::print(out, "  Max error  = {:.6g} @ ({}, {}, {})\n", r.max_error, r.max_x, r.max_y,
+               kChannels[std::clamp(r.max_channel, 0, 3)]);
+    fmt::print(out, "  {} pixels ({:.4g}%) over {:g}\n", r.failing_pixels, r.failing_percent,
                options.fail);
     if (!options.diff_path.empty()) {
-        if (auto ok = io::WriteDiffImage(options.a_path, options.b_path, options.diff_path); !ok) {
-            return ok.error();
-        }
+        MOCAP_TRY(io::WriteDiffImage(options.a_path, options.b_path, options.diff_path));
     }
-    fmt::print(out, "{}\n", r->passed ? "PASS" : "FAILURE");
-    return static_cast<int>(r->passed ? ExitCode::kOk : ExitCode::kDiffer);
+    fmt::print(out, "{}\n", r.passed ? "PASS" : "FAILURE");
+    return static_cast<int>(r.passed ? ExitCode::kOk : ExitCode::kDiffer);
 }
 
 }  // namespace mocap::app

@@ -12,11 +12,11 @@ namespace mocap::app {
 
 core::Expected<void> RunConcat(const ConcatCommandOptions& options, std::FILE* log) {
     video::ConfigureFfmpegLog(false);
-    auto summary = video::ConcatVideos(options.parts, options.output_path);
-    if (!summary) return summary.error();
+    MOCAP_ASSIGN_OR_RETURN(const auto summary,
+                           video::ConcatVideos(options.parts, options.output_path));
     if (!options.quiet && log) {
         fmt::print(log, "joined {} part{} ({} frames, {} bytes) into {}\n", options.parts.size(),
-                   options.parts.size() == 1 ? "" : "s", summary->frames, summary->bytes,
+                   options.parts.size() == 1 ? "" : "s", summary.frames, summary.bytes,
                    options.output_path);
     }
     return {};

@@ -24,10 +24,10 @@ std::string DofList(const std::vector<anim::Channel>& dofs) {
 }  // namespace
 
 core::Expected<void> RunInfo(const InfoOptions& options, std::FILE* out) {
-    auto loaded = LoadActor(options.asf_path, options.amc_path, options.load);
-    if (!loaded) return loaded.error();
-    const anim::RawSkeleton& raw = loaded->raw;
-    const anim::Skeleton& skeleton = loaded->skeleton;
+    MOCAP_ASSIGN_OR_RETURN(const LoadedActor& loaded,
+                           LoadActor(options.asf_path, options.amc_path, options.load));
+    const anim::RawSkeleton& raw = loaded.raw;
+    const anim::Skeleton& skeleton = loaded.skeleton;
 
     int num_dofs = 0;
     for (int b = 0; b < skeleton.num_bones(); ++b) {
@@ -41,7 +41,7 @@ core::Expected<void> RunInfo(const InfoOptions& options, std::FILE* out) {
         hi = std::max(hi, p.y());
     }
 
-    fmt::print(out, "skeleton  {}\n", loaded->asf_path);
+    fmt::print(out, "skeleton  {}\n", loaded.asf_path);
     if (!raw.name.empty() || !raw.version.empty()) {
         fmt::print(out, "  name      {}{}\n", raw.name.empty() ? "-" : raw.name,
                    raw.version.empty() ? "" : fmt::format("  (version {})", raw.version));
@@ -50,9 +50,8 @@ core::Expected<void> RunInfo(const InfoOptions& options, std::FILE* out) {
                raw.length_unit, raw.length_unit, raw.angles_in_degrees ? "deg" : "rad",
                raw.mass_unit);
     fmt::print(out, "  scale     {:.6g} m per file unit ({})\n", skeleton.scale(),
-               loaded->scale_from_user
-                   ? "from --scale"
-                   : fmt::format("0.0254 / {:g}, from :units", raw.length_unit));
+               loaded.scale_from_user ? "from --scale"
+                                      : fmt::format("0.0254 / {:g}, from :units", raw.length_unit));
     fmt::print(out, "  bones     {} (root + {}), {} dofs\n", skeleton.num_bones(),
                skeleton.num_bones() - 1, num_dofs);
     fmt::print(out, "  height    {:.3f} m standing (rest pose, lowest to highest joint)\n",
@@ -71,9 +70,9 @@ core::Expected<void> RunInfo(const InfoOptions& options, std::FILE* out) {
         fmt::print(out, "  {:<{}}  {:<{}}  {:<18} {:>10}\n", info.name, width, parent_name, width,
                    DofList(info.dofs), length);
     }
-    if (loaded->clip) {
-        const anim::Clip& clip = *loaded->clip;
-        fmt::print(out, "motion    {}\n", loaded->amc_path);
+    if (loaded.clip) {
+        const anim::Clip& clip = *loaded.clip;
+        fmt::print(out, "motion    {}\n", loaded.amc_path);
         fmt::print(out, "  frames    {}\n", clip.num_frames());
         fmt::print(out, "  duration  {:.4f} s at {:g} fps (source; the AMC stores no rate)\n",
                    clip.duration(), clip.fps());

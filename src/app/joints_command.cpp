@@ -58,28 +58,26 @@ core::Expected<void> RunJoints(const JointsOptions& options) {
         return core::Error(core::ErrorKind::kUsage,
                            "-o is empty (expected a file path, or '-' for standard output)");
     }
-    auto loaded = LoadActor(options.asf_path, options.amc_path, options.load);
-    if (!loaded) return loaded.error();
-    const anim::Skeleton& skeleton = loaded->skeleton;
-    const anim::Clip& clip = *loaded->clip;
+    MOCAP_ASSIGN_OR_RETURN(const LoadedActor& loaded,
+                           LoadActor(options.asf_path, options.amc_path, options.load));
+    const anim::Skeleton& skeleton = loaded.skeleton;
+    const anim::Clip& clip = *loaded.clip;
 
-    auto warp = ResolveWarp(options.warp, clip, clip.fps());
-    if (!warp) return warp.error();
-    auto range = options.frames.Resolve(warp->frames);
-    if (!range) return range.error();
+    MOCAP_ASSIGN_OR_RETURN(const ResolvedWarp warp, ResolveWarp(options.warp, clip, clip.fps()));
+    MOCAP_ASSIGN_OR_RETURN(const spec::FrameRange range, options.frames.Resolve(warp.frames));
 
-    auto ball = MakeBallFlight(options.ball, skeleton, clip);
-    if (!ball) return ball.error();
+    MOCAP_ASSIGN_OR_RETURN(const std::optional<sim::BallFlight> ball,
+                           MakeBallFlight(options.ball, skeleton, clip));
     const std::string inputs[] = {options.asf_path, options.amc_path};
-    auto out = core::OutputFile::Create(options.output_path, inputs);
-    if (!out) return out.error();
+    MOCAP_ASSIGN_OR_RETURN(core::OutputFile out,
+                           core::OutputFile::Create(options.output_path, inputs));
 
-    if (*ball && !options.load.quiet) PrintBallRelease(**ball, clip, stderr);
+    if (ball && !options.load.quiet) PrintBallRelease(*ball, clip, stderr);
     anim::LocalPose local(skeleton);
     anim::WorldPose world(skeleton);
     const int n = skeleton.num_bones();
     const int precision = options.precision;
-    const double output_fps = warp->fps;
+    const double output_fps = warp.fps;
     const bool json = options.format == JointsOptions::Format::kJson;
     const double half_ulp = 0.5 * std::pow(10.0, -precision);
 
@@ -94,10 +92,10 @@ core::Expected<void> RunJoints(const JointsOptions& options) {
         header["scale"] = skeleton.scale();
         header["source_fps"] = clip.fps();
         header["fps"] = output_fps;
-        header["warp"] = warp->description;
+        header["warp"] = warp.description;
         Json bones = Json::array();
         for (int i = 0; i < n; ++i) bones.push_back(skeleton.bone(skeleton.FromFileIndex(i)).name);
-        if (*ball) bones.push_back("ball");
+        if (ball) bones.push_back("ball");
         header["bones"] = std::move(bones);
         Append(buf, "{\n");
         for (const auto& [key, value] : header.items()) {
@@ -109,18 +107,18 @@ core::Expected<void> RunJoints(const JointsOptions& options) {
     }
 
     const double json_scale = std::pow(10.0, precision);
-    for (int k = range->begin; k < range->end; ++k) {
+    for (int k = range.begin; k < range.end; ++k) {
         // Without warp flags, output frame k is source frame k exactly (sampling at a frame
         // time returns the frame).
         const double t = k / output_fps;
-        const double s = warp->map.Map(t);
+        const double s = warp.map.Map(t);
         anim::SampleClip(skeleton, clip, s, &local);
         anim::ForwardKinematics(skeleton, local, &world);
         Json positions = Json::array();
-        for (int i = 0; i < n + (*ball ? 1 : 0); ++i) {
+        for (int i = 0; i < n + (ball ? 1 : 0); ++i) {
             const bool is_ball = i == n;
             const int b = is_ball ? -1 : skeleton.FromFileIndex(i);
-            const math::Vec3 w = is_ball ? (*ball)->Position(s, world) : world.positions[b];
+            const math::Vec3 w = is_ball ? ball->Position(s, world) : world.positions[b];
             if (json) {
                 positions.push_back({RoundForJson(w.x(), json_scale),
                                      RoundForJson(w.y(), json_scale),
@@ -139,17 +137,17 @@ core::Expected<void> RunJoints(const JointsOptions& options) {
             frame["time"] = t;
             frame["source_time"] = s;
             frame["positions"] = std::move(positions);
-            Append(buf, k == range->begin ? "\n    " : ",\n    ");
+            Append(buf, k == range.begin ? "\n    " : ",\n    ");
             Append(buf, Dump(frame));
         }
         if (buf.size() >= kFlushBytes) {
-            out->Write({buf.data(), buf.size()});
+            out.Write({buf.data(), buf.size()});
             buf.clear();
         }
     }
     if (json) Append(buf, "\n  ]\n}\n");
-    out->Write({buf.data(), buf.size()});
-    return out->Commit();
+    out.Write({buf.data(), buf.size()});
+    return out.Commit();
 }
 
 }  // namespace mocap::app

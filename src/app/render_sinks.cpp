@@ -36,21 +36,18 @@ core::Expected<std::unique_ptr<io::FrameSink>> OpenSink(const spec::RenderSpec& 
         settings.width = options.output.width;
         settings.height = options.output.height;
         settings.fps = fps;
-        auto sink = video::VideoSink::Open(path, settings, inputs);
-        if (!sink) return sink.error();
-        return std::unique_ptr<io::FrameSink>(std::move(*sink));
+        MOCAP_ASSIGN_OR_RETURN(auto sink, video::VideoSink::Open(path, settings, inputs));
+        return std::unique_ptr<io::FrameSink>(std::move(sink));
     }
-    auto pattern = io::FramePattern::Parse(path);
-    if (!pattern) return pattern.error();
-    auto writable = io::CanWrite(path);
-    if (!writable) return writable.error();
-    if (!*writable) {
+    MOCAP_ASSIGN_OR_RETURN(io::FramePattern pattern, io::FramePattern::Parse(path));
+    MOCAP_ASSIGN_OR_RETURN(const bool writable, io::CanWrite(path));
+    if (!writable) {
         return core::Error(core::ErrorKind::kUsage,
                            fmt::format("output '{}': unknown format (expected a video .mp4, "
                                        ".mkv, .mov, .webm or images .png, .jpg, .tif, .exr)",
                                        path));
     }
-    if (!pattern->has_pattern() && frame_count != 1) {
+    if (!pattern.has_pattern() && frame_count != 1) {
         return core::Error(core::ErrorKind::kUsage,
                            fmt::format("output '{}' names one file but {} frames would be "
                                        "rendered (use a frame pattern such as frames/%04d.png, "
@@ -58,14 +55,14 @@ core::Expected<std::unique_ptr<io::FrameSink>> OpenSink(const spec::RenderSpec& 
                                        path, frame_count));
     }
     namespace fs = std::filesystem;
-    const fs::path first(pattern->Path(0));
+    const fs::path first(pattern.Path(0));
     const fs::path dir = first.has_parent_path() ? first.parent_path() : fs::path(".");
     std::error_code ec;
     if (!fs::is_directory(dir, ec)) {
         return core::Error(core::ErrorKind::kOutput, core::FileLoc{path, 0, 0},
                            fmt::format("directory '{}' does not exist", dir.string()));
     }
-    return std::unique_ptr<io::FrameSink>(new io::ImageSequenceSink(std::move(*pattern), inputs));
+    return std::unique_ptr<io::FrameSink>(new io::ImageSequenceSink(std::move(pattern), inputs));
 }
 
 core::Expected<std::unique_ptr<io::FrameSink>> OpenContactSheet(const spec::RenderSpec& options,
@@ -117,14 +114,11 @@ core::Expected<std::unique_ptr<io::FrameSink>> OpenContactSheet(const spec::Rend
         captions.push_back(fmt::format("frame {}   {:.2f} s   source {:.3f} s", k, k / stage.fps(),
                                        stage.SourceTime(0, k)));
     }
-    if (auto ok = core::CheckOutputPath(options.output.path, RenderInputs(options)); !ok) {
-        return ok.error();
-    }
-    auto sheet =
-        io::ContactSheetSink::Create(options.output.path, columns, rows, options.output.width,
-                                     options.output.height, std::move(captions));
-    if (!sheet) return sheet.error();
-    return std::unique_ptr<io::FrameSink>(std::move(*sheet));
+    MOCAP_TRY(core::CheckOutputPath(options.output.path, RenderInputs(options)));
+    MOCAP_ASSIGN_OR_RETURN(auto sheet, io::ContactSheetSink::Create(
+                                           options.output.path, columns, rows, options.output.width,
+                                           options.output.height, std::move(captions)));
+    return std::unique_ptr<io::FrameSink>(std::move(sheet));
 }
 
 }  // namespace mocap::app

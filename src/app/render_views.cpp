@@ -33,24 +33,21 @@ core::Expected<void> LoadSkyImages(const std::string& sky, render::RenderSetting
                                                "py, ny, pz, nz as .exr/.hdr/.png/.jpg)",
                                                face));
             }
-            auto image = io::ReadLinearImage(found);
-            if (!image) return image.error();
+            MOCAP_ASSIGN_OR_RETURN(core::FloatImage image, io::ReadLinearImage(found));
             const int side =
-                settings->sky_faces.empty() ? image->width() : settings->sky_faces[0].width();
-            if (image->width() != image->height() || image->width() != side) {
+                settings->sky_faces.empty() ? image.width() : settings->sky_faces[0].width();
+            if (image.width() != image.height() || image.width() != side) {
                 return core::Error(core::ErrorKind::kInput, core::FileLoc{found, 0, 0},
                                    fmt::format("cubemap face is {}x{} (expected square, {}x{} "
                                                "like the first face)",
-                                               image->width(), image->height(), side, side));
+                                               image.width(), image.height(), side, side));
             }
-            settings->sky_faces.push_back(std::move(*image));
+            settings->sky_faces.push_back(std::move(image));
         }
         return {};
     }
     if (fs::exists(sky, ec)) {
-        auto image = io::ReadLinearImage(sky);
-        if (!image) return image.error();
-        settings->sky_panorama = std::move(*image);
+        MOCAP_ASSIGN_OR_RETURN(settings->sky_panorama, io::ReadLinearImage(sky));
         return {};
     }
     return core::Error(core::ErrorKind::kUsage,

@@ -20,17 +20,16 @@ core::Expected<void> RunWarp(const WarpCommandOptions& options, std::FILE* log) 
     if (options.output_path.empty() || options.output_path == "-") {
         return core::Error(core::ErrorKind::kUsage, "warp needs -o OUT.amc (a file path)");
     }
-    auto loaded = LoadActor(options.asf_path, options.amc_path, options.load);
-    if (!loaded) return loaded.error();
-    const anim::Skeleton& skeleton = loaded->skeleton;
-    const anim::Clip& clip = *loaded->clip;
-    const anim::RawMotion& input = *loaded->raw_motion;
-    auto warp = ResolveWarp(options.warp, clip, clip.fps());
-    if (!warp) return warp.error();
+    MOCAP_ASSIGN_OR_RETURN(const LoadedActor& loaded,
+                           LoadActor(options.asf_path, options.amc_path, options.load));
+    const anim::Skeleton& skeleton = loaded.skeleton;
+    const anim::Clip& clip = *loaded.clip;
+    const anim::RawMotion& input = *loaded.raw_motion;
+    MOCAP_ASSIGN_OR_RETURN(const ResolvedWarp warp, ResolveWarp(options.warp, clip, clip.fps()));
 
     const std::string inputs[] = {options.asf_path, options.amc_path};
-    auto out = core::OutputFile::Create(options.output_path, inputs);
-    if (!out) return out.error();
+    MOCAP_ASSIGN_OR_RETURN(core::OutputFile out,
+                           core::OutputFile::Create(options.output_path, inputs));
 
     // Streamed: each output frame is sampled, converted and written in turn, so memory stays
     // flat however long the warped motion is.
@@ -42,14 +41,14 @@ core::Expected<void> RunWarp(const WarpCommandOptions& options, std::FILE* log) 
     const std::string comments[] = {
         fmt::format("warped by mocap-render: {}; {} frames for {:g} fps (source {} frames at "
                     "{:g} fps)",
-                    warp->description, warp->frames, warp->fps, clip.num_frames(), clip.fps())};
-    acclaim::AmcWriter writer(loaded->raw, format, comments,
-                              [&](std::string_view chunk) { out->Write(chunk); });
+                    warp.description, warp.frames, warp.fps, clip.num_frames(), clip.fps())};
+    acclaim::AmcWriter writer(loaded.raw, format, comments,
+                              [&](std::string_view chunk) { out.Write(chunk); });
     anim::EulerExporter exporter(skeleton, input.layout, input.angles_in_degrees);
     anim::LocalPose pose(skeleton);
     std::vector<double> row(static_cast<std::size_t>(input.layout.channels_per_frame));
-    for (int k = 0; k < warp->frames; ++k) {
-        const double s = warp->map.Map(k / warp->fps);
+    for (int k = 0; k < warp.frames; ++k) {
+        const double s = warp.map.Map(k / warp.fps);
         anim::SampleClip(skeleton, clip, s, &pose);
         // The first frame's angles are chosen near the input's nearest frame, so an identity
         // warp writes back the input's own angles.
@@ -59,11 +58,11 @@ core::Expected<void> RunWarp(const WarpCommandOptions& options, std::FILE* log) 
         writer.WriteFrame(input.first_frame_number + k, row);
     }
     writer.Finish();
-    if (auto committed = out->Commit(); !committed) return committed;
+    MOCAP_TRY(out.Commit());
     if (!options.load.quiet && log) {
         fmt::print(log, "wrote {}: {} frames, {:.4f} s at {:g} fps (warp: {})\n",
-                   options.output_path, warp->frames, (warp->frames - 1) / warp->fps, warp->fps,
-                   warp->description);
+                   options.output_path, warp.frames, (warp.frames - 1) / warp.fps, warp.fps,
+                   warp.description);
     }
     return {};
 }
