@@ -10,6 +10,7 @@
 
 #include <chrono>
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <thread>
 
 #include "decode_video.h"
@@ -116,6 +117,20 @@ TEST(VideoRender, JsonSummaryReportsTheRun) {
               std::string::npos)
         << r.out;
     EXPECT_EQ(r.err, "");  // --quiet: no progress, no summary line
+}
+
+TEST(VideoRender, JsonSummaryOfAHostilePathIsValidJson) {
+    // A quote, a backslash, a newline, a tab and a byte that is not UTF-8 in the output's name:
+    // the summary is written by nlohmann::json, so it stays one valid JSON object.
+    const std::string dir = ScratchDir("video_render_json_hostile");
+    const std::string name = "a\"b\\c\nd\te\xff.mp4";
+    const auto r = RunCli(Throw() + " -q --frames 0:2 --json -o '" + name + "'", dir);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    ASSERT_TRUE(fs::exists(dir + "/" + name));
+    const auto summary = nlohmann::json::parse(r.out);  // throws (fails the test) if invalid
+    EXPECT_EQ(summary.at("output").get<std::string>(), "a\"b\\c\nd\te\xef\xbf\xbd.mp4");
+    EXPECT_EQ(summary.at("frames").get<int>(), 2);
+    EXPECT_EQ(summary.at("bytes").get<std::uint64_t>(), fs::file_size(dir + "/" + name));
 }
 
 TEST(VideoRender, BadRequestsAreOneLineUsageErrors) {
