@@ -16,6 +16,8 @@
 #include <string>
 #include <vector>
 
+#include "core/error.h"
+
 namespace mocap::testing {
 
 // The CMU reference clips: $MOCAP_REFERENCE_DATA if set, else the folder configured at build time
@@ -86,6 +88,18 @@ inline RunResult RunCli(const std::string& args, const std::string& dir,
     std::filesystem::remove(out);
     std::filesystem::remove(err);
     return r;
+}
+
+// A settings struct's Validate() failing in its own words: kUsage, no location, a message that
+// holds `fragment` and names no command-line flag (the same values come from scene files).
+template <typename Expected>
+void ExpectDomainError(const Expected& valid, const std::string& fragment) {
+    ASSERT_FALSE(valid) << fragment;
+    EXPECT_EQ(valid.error().kind(), core::ErrorKind::kUsage);
+    EXPECT_FALSE(valid.error().has_loc());
+    const std::string& message = valid.error().message();
+    EXPECT_NE(message.find(fragment), std::string::npos) << message;
+    EXPECT_EQ(message.find("--"), std::string::npos) << message;
 }
 
 inline ::testing::AssertionResult VecNear(const Eigen::Vector3d& a, const Eigen::Vector3d& b,

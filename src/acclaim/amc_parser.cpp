@@ -26,21 +26,10 @@ std::string DofNames(const std::vector<anim::Channel>& dofs) {
     return s.empty() ? "none" : s;
 }
 
-}  // namespace
-
-Expected<anim::RawMotion> ParseAmc(std::string_view text, const std::string& filename,
-                                   const anim::RawSkeleton& skeleton) {
-    Tokenizer tok(text, filename);
-    auto error_at = [&](const Token& t, std::string message) {
-        return Error(core::ErrorKind::kInput, tok.Loc(t), std::move(message));
-    };
-
-    anim::RawMotion motion;
-    motion.angles_in_degrees = skeleton.angles_in_degrees;
-    motion.layout = anim::ChannelLayout::Of(skeleton);
-    const int row = motion.layout.channels_per_frame;
-    // Header lines, kept verbatim: everything before the first line that is not a comment, a
-    // keyword or blank.
+// The header lines, kept verbatim: everything before the first line that is not a comment, a
+// keyword or blank. Each line loses its leading and trailing blanks (and a CR); blank lines are
+// dropped. Appends to `header`.
+void ReadHeaderLines(std::string_view text, std::vector<std::string>* header) {
     for (std::size_t pos = 0; pos < text.size();) {
         std::size_t eol = text.find('\n', pos);
         if (eol == std::string_view::npos) eol = text.size();
@@ -52,189 +41,291 @@ Expected<anim::RawMotion> ParseAmc(std::string_view text, const std::string& fil
         const std::size_t first = line.find_first_not_of(" \t");
         if (first != std::string_view::npos) {
             if (line[first] != '#' && line[first] != ':') break;
-            motion.header.emplace_back(line.substr(first));
+            header->emplace_back(line.substr(first));
         }
         pos = eol + 1;
     }
+}
 
-    // File index 0 is the root, i + 1 is skeleton.bones[i].
-    const int num_bones = static_cast<int>(skeleton.bones.size()) + 1;
-    std::unordered_map<std::string_view, int> index_of;
-    index_of.reserve(num_bones * 2);
-    index_of.emplace("root", 0);
-    for (int i = 1; i < num_bones; ++i) index_of.emplace(skeleton.bones[i - 1].name, i);
-    auto dofs_of = [&](int file_index) -> const std::vector<anim::Channel>& {
-        return file_index == 0 ? skeleton.root_order : skeleton.bones[file_index - 1].dofs;
-    };
-    auto name_of = [&](int file_index) -> const std::string& {
+// One pass over an AMC text, filling a RawMotion laid out for `skeleton`.
+//
+// Bones are named by their file index: 0 is the root, i + 1 is skeleton.bones[i]. The parser
+// borrows `text`, `filename` and `skeleton`, which must outlive it: tokens view `text` and
+// index_of_ views the skeleton's names, while the motion copies all it keeps. Run() is called
+// once; it moves the motion out.
+//
+// Invariants between lines, with F = motion_.num_frames:
+//  - motion_.values holds F rows of row_ channel values (zero where no bone line set them);
+//  - seen_in_frame_[b] is the last frame index (0-based) that listed bone b, or -1;
+//  - bones_in_frame_ counts the bone lines of frame F - 1 so far, bones_in_previous_frame_ those
+//    of frame F - 2 (-1 while F < 2);
+//  - expected_number_ is the number the next frame line must carry (the last one + 1).
+class AmcParser {
+  public:
+    AmcParser(std::string_view text, const std::string& filename, const anim::RawSkeleton& skeleton)
+        : text_(text), filename_(filename), skeleton_(skeleton), tok_(text, filename) {
+        motion_.angles_in_degrees = skeleton.angles_in_degrees;
+        motion_.layout = anim::ChannelLayout::Of(skeleton);
+        row_ = motion_.layout.channels_per_frame;
+        num_bones_ = static_cast<int>(skeleton.bones.size()) + 1;
+        seen_in_frame_.assign(num_bones_, -1);
+    }
+
+    Expected<anim::RawMotion> Run() {
+        ReadHeaderLines(text_, &motion_.header);
+        IndexBoneNames();
+        MOCAP_TRY(ParseBody());
+        const Token end = tok_.Next();
+        MOCAP_TRY(CheckEnd(end));
+        return std::move(motion_);
+    }
+
+  private:
+    Error ErrorAt(const Token& t, std::string message) const {
+        return Error(core::ErrorKind::kInput, tok_.Loc(t), std::move(message));
+    }
+
+    // The dof order and the name of the bone at `file_index` (0 = root).
+    const std::vector<anim::Channel>& DofsOf(int file_index) const {
+        return file_index == 0 ? skeleton_.root_order : skeleton_.bones[file_index - 1].dofs;
+    }
+    const std::string& NameOf(int file_index) const {
         static const std::string kRoot = "root";
-        return file_index == 0 ? kRoot : skeleton.bones[file_index - 1].name;
-    };
+        return file_index == 0 ? kRoot : skeleton_.bones[file_index - 1].name;
+    }
 
-    std::vector<int> seen_in_frame(num_bones, -1);  // last frame index that listed each bone
-    int bones_in_frame = 0;
-    int bones_in_previous_frame = -1;
-    long long expected_number = 0;
+    // Fills index_of_: bone name (viewing the skeleton's strings) -> file index. On a repeated
+    // name the first bone keeps it.
+    void IndexBoneNames() {
+        index_of_.reserve(num_bones_ * 2);
+        index_of_.emplace("root", 0);
+        for (int i = 1; i < num_bones_; ++i) index_of_.emplace(skeleton_.bones[i - 1].name, i);
+    }
 
-    for (;;) {
-        Token first = tok.Next();
-        if (first.kind == Token::Kind::kNewline) continue;
-        if (first.kind == Token::Kind::kEnd) break;
-        if (first.kind != Token::Kind::kWord) {
-            return error_at(first, fmt::format("unexpected {} (expected a frame number or a bone "
-                                               "line)",
-                                               Describe(first)));
+    // Reads lines up to the end of the text: header keywords, frame number lines and bone lines.
+    // Stops at the first error; leaves the tokenizer at the end of the text.
+    Expected<void> ParseBody() {
+        for (;;) {
+            const Token first = tok_.Next();
+            if (first.kind == Token::Kind::kNewline) continue;
+            if (first.kind == Token::Kind::kEnd) return {};
+            if (first.kind != Token::Kind::kWord) {
+                return ErrorAt(first, fmt::format("unexpected {} (expected a frame number or a "
+                                                  "bone line)",
+                                                  Describe(first)));
+            }
+            if (first.text.front() == ':') {
+                MOCAP_TRY(ParseKeyword(first));
+                continue;
+            }
+            if (IsOutOfRangeNumber(first.text, /*integer=*/true)) {
+                return ErrorAt(first, fmt::format("frame number {} is out of range (expected 0 to "
+                                                  "1000000000)",
+                                                  Quoted(first.text)));
+            }
+            long long number = 0;
+            if (ParseInteger(first.text, &number)) {
+                MOCAP_TRY(ParseFrameNumberLine(first, number));
+                continue;
+            }
+            MOCAP_TRY(ParseBoneLine(first));
         }
-        if (first.text.front() == ':') {
-            if (motion.num_frames > 0) {
-                return error_at(first, fmt::format("header keyword {} after the first frame "
-                                                   "(expected bone data)",
-                                                   Quoted(first.text)));
-            }
-            if (KeywordIs(first.text, ":degrees")) motion.angles_in_degrees = true;
-            if (KeywordIs(first.text, ":radians")) motion.angles_in_degrees = false;
-            tok.SkipLine();
-            continue;
+    }
+
+    // A `:KEYWORD` line (`keyword` is its first token). Only allowed before the first frame;
+    // :DEGREES and :RADIANS set the angle unit, the rest of the line is skipped.
+    Expected<void> ParseKeyword(const Token& keyword) {
+        if (motion_.num_frames > 0) {
+            return ErrorAt(keyword, fmt::format("header keyword {} after the first frame "
+                                                "(expected bone data)",
+                                                Quoted(keyword.text)));
         }
-        long long number = 0;
-        if (IsOutOfRangeNumber(first.text, /*integer=*/true)) {
-            return error_at(first, fmt::format("frame number {} is out of range (expected 0 to "
-                                               "1000000000)",
-                                               Quoted(first.text)));
+        if (KeywordIs(keyword.text, ":degrees")) motion_.angles_in_degrees = true;
+        if (KeywordIs(keyword.text, ":radians")) motion_.angles_in_degrees = false;
+        tok_.SkipLine();
+        return {};
+    }
+
+    // A frame number line: `first` is the number token, `number` its value. Checks the line,
+    // the numbering and the previous frame, then starts a new frame of zero channels.
+    Expected<void> ParseFrameNumberLine(const Token& first, long long number) {
+        const Token rest = tok_.Next();
+        if (!rest.ends_line()) {
+            return ErrorAt(rest, fmt::format("unexpected {} after frame number {} (expected end "
+                                             "of line)",
+                                             Describe(rest), number));
         }
-        if (ParseInteger(first.text, &number)) {
-            // A frame number line.
-            const Token rest = tok.Next();
-            if (!rest.ends_line()) {
-                return error_at(rest, fmt::format("unexpected {} after frame number {} (expected "
-                                                  "end of line)",
-                                                  Describe(rest), number));
+        if (motion_.num_frames == 0) {
+            if (number < 0 || number > 1'000'000'000) {
+                return ErrorAt(first, fmt::format("frame number {} is out of range (expected 0 "
+                                                  "to 1000000000)",
+                                                  number));
             }
-            if (motion.num_frames == 0) {
-                if (number < 0 || number > 1'000'000'000) {
-                    return error_at(first, fmt::format("frame number {} is out of range (expected "
-                                                       "0 to 1000000000)",
-                                                       number));
-                }
-                motion.first_frame_number = static_cast<int>(number);
-            } else if (number != expected_number) {
-                return error_at(first, fmt::format("frame number {} out of sequence (expected {})",
-                                                   number, expected_number));
-            }
-            if (motion.num_frames > 0 && bones_in_frame == 0) {
-                return error_at(first, fmt::format("frame {} has no bone lines (expected bone "
-                                                   "lines after each frame number)",
-                                                   expected_number - 1));
-            }
-            if (motion.num_frames >= kMaxAmcFrames) {
-                return error_at(first, fmt::format("more than {} frames (the limit: 10 hours at "
-                                                   "120 fps)",
-                                                   kMaxAmcFrames));
-            }
-            const long long frames = motion.num_frames + 1;
-            if (frames * row > kMaxAmcValues || frames * num_bones > kMaxAmcBoneFrames) {
-                return error_at(
-                    first,
-                    fmt::format("frame {}: the motion is too large: {} frames of {} bones "
-                                "and {} channels (the limits are {} channel values and "
-                                "{} bone-frames)",
-                                number, frames, num_bones, row, kMaxAmcValues, kMaxAmcBoneFrames));
-            }
-            expected_number = number + 1;
-            if (motion.num_frames > 0) bones_in_previous_frame = bones_in_frame;
-            bones_in_frame = 0;
-            ++motion.num_frames;
-            motion.values.resize(motion.values.size() + row, 0.0);
-            continue;
+            motion_.first_frame_number = static_cast<int>(number);
+        } else if (number != expected_number_) {
+            return ErrorAt(first, fmt::format("frame number {} out of sequence (expected {})",
+                                              number, expected_number_));
         }
-        // A bone line.
-        const auto it = index_of.find(first.text);
-        if (it == index_of.end()) {
-            return error_at(first, fmt::format("unknown bone {} (expected a bone of the skeleton "
-                                               "or a frame number)",
-                                               Quoted(first.text)));
+        if (motion_.num_frames > 0 && bones_in_frame_ == 0) {
+            return ErrorAt(first, fmt::format("frame {} has no bone lines (expected bone lines "
+                                              "after each frame number)",
+                                              expected_number_ - 1));
         }
-        if (motion.num_frames == 0) {
-            return error_at(first, fmt::format("bone data for {} before the first frame number "
-                                               "(expected a frame number line)",
-                                               Quoted(first.text)));
+        MOCAP_TRY(CheckRoomForFrame(first, number));
+        expected_number_ = number + 1;
+        if (motion_.num_frames > 0) bones_in_previous_frame_ = bones_in_frame_;
+        bones_in_frame_ = 0;
+        ++motion_.num_frames;
+        motion_.values.resize(motion_.values.size() + row_, 0.0);
+        return {};
+    }
+
+    // Fails (at `first`, the frame number token) when one more frame would pass kMaxAmcFrames,
+    // kMaxAmcValues channel values or kMaxAmcBoneFrames bone-frames.
+    Expected<void> CheckRoomForFrame(const Token& first, long long number) const {
+        if (motion_.num_frames >= kMaxAmcFrames) {
+            return ErrorAt(first, fmt::format("more than {} frames (the limit: 10 hours at 120 "
+                                              "fps)",
+                                              kMaxAmcFrames));
+        }
+        const long long frames = motion_.num_frames + 1;
+        if (frames * row_ > kMaxAmcValues || frames * num_bones_ > kMaxAmcBoneFrames) {
+            return ErrorAt(
+                first,
+                fmt::format("frame {}: the motion is too large: {} frames of {} bones "
+                            "and {} channels (the limits are {} channel values and "
+                            "{} bone-frames)",
+                            number, frames, num_bones_, row_, kMaxAmcValues, kMaxAmcBoneFrames));
+        }
+        return {};
+    }
+
+    // A bone line `name v1 v2 ...` of the current frame (`first` is the name token). Records the
+    // bone as seen, and its order in frame 0, then reads its values into the frame's row.
+    Expected<void> ParseBoneLine(const Token& first) {
+        const auto it = index_of_.find(first.text);
+        if (it == index_of_.end()) {
+            return ErrorAt(first, fmt::format("unknown bone {} (expected a bone of the skeleton "
+                                              "or a frame number)",
+                                              Quoted(first.text)));
+        }
+        if (motion_.num_frames == 0) {
+            return ErrorAt(first, fmt::format("bone data for {} before the first frame number "
+                                              "(expected a frame number line)",
+                                              Quoted(first.text)));
         }
         const int bone = it->second;
-        const int frame = motion.num_frames - 1;
-        if (seen_in_frame[bone] == frame) {
-            return error_at(first, fmt::format("bone {} appears twice in frame {}",
-                                               Quoted(first.text), expected_number - 1));
+        const int frame = motion_.num_frames - 1;
+        if (seen_in_frame_[bone] == frame) {
+            return ErrorAt(first, fmt::format("bone {} appears twice in frame {}",
+                                              Quoted(first.text), expected_number_ - 1));
         }
-        seen_in_frame[bone] = frame;
-        ++bones_in_frame;
-        if (frame == 0) motion.bone_order.push_back(bone);
-        const auto& dofs = dofs_of(bone);
-        double* out = motion.values.data() + static_cast<std::size_t>(frame) * row +
-                      motion.layout.offsets[bone];
-        for (std::size_t c = 0; c < dofs.size(); ++c) {
-            const Token v = tok.Next();
-            if (v.ends_line()) {
-                return error_at(
-                    v, fmt::format("bone {} has {} values, expected {} ({})", Quoted(name_of(bone)),
-                                   c, dofs.size(), DofNames(dofs)));
-            }
-            double value = 0;
-            if (v.is_word() && IsOutOfRangeNumber(v.text)) {
-                return error_at(
-                    v, fmt::format("{} {} is {}, out of range (expected a finite "
-                                   "number)",
-                                   name_of(bone), anim::ToString(dofs[c]), Quoted(v.text)));
-            }
-            if (!v.is_word() || !ParseNumber(v.text, &value)) {
-                return error_at(v,
-                                fmt::format("expected a number for {} {}, found {}", name_of(bone),
-                                            anim::ToString(dofs[c]), Describe(v)));
-            }
-            if (!std::isfinite(value)) {
-                return error_at(v,
-                                fmt::format("{} {} is {} (expected a finite number)", name_of(bone),
-                                            anim::ToString(dofs[c]), Quoted(v.text)));
-            }
-            out[c] = value;
-        }
-        const Token extra = tok.Next();
-        if (!extra.ends_line()) {
-            return error_at(extra, fmt::format("bone {} has more than {} values ({}); unexpected "
-                                               "{} (expected end of line)",
-                                               Quoted(name_of(bone)), dofs.size(), DofNames(dofs),
-                                               Describe(extra)));
-        }
+        seen_in_frame_[bone] = frame;
+        ++bones_in_frame_;
+        if (frame == 0) motion_.bone_order.push_back(bone);
+        double* out = motion_.values.data() + static_cast<std::size_t>(frame) * row_ +
+                      motion_.layout.offsets[bone];
+        return ReadBoneValues(bone, out);
     }
 
-    const Token end = tok.Next();
-    if (motion.num_frames == 0) {
-        return Error(core::ErrorKind::kInput, core::FileLoc{filename, 0, 0},
-                     "no frames (expected a frame number line followed by bone lines)");
-    }
-    if (bones_in_frame == 0 || bones_in_frame < bones_in_previous_frame) {
-        // Name the first bone the previous frame had and this one lacks.
-        std::string missing;
-        const int last = motion.num_frames - 1;
-        for (int b = 0; b < num_bones && missing.empty(); ++b) {
-            if (seen_in_frame[b] == last - 1 || (bones_in_frame == 0 && !dofs_of(b).empty())) {
-                missing = name_of(b);
+    // Reads exactly DofsOf(bone).size() finite numbers (file units: degrees or radians, file
+    // lengths) into out[0..], then expects the end of the line. `out` points into motion_.values.
+    Expected<void> ReadBoneValues(int bone, double* out) {
+        const auto& dofs = DofsOf(bone);
+        for (std::size_t c = 0; c < dofs.size(); ++c) {
+            const Token v = tok_.Next();
+            if (v.ends_line()) {
+                return ErrorAt(
+                    v, fmt::format("bone {} has {} values, expected {} ({})", Quoted(NameOf(bone)),
+                                   c, dofs.size(), DofNames(dofs)));
             }
+            MOCAP_ASSIGN_OR_RETURN(out[c], ParseValue(v, bone, dofs[c]));
         }
-        const long long frame_number = expected_number - 1;
-        if (bones_in_frame == 0) {
-            return error_at(end, fmt::format("file ends after frame number {} with no bone lines "
-                                             "(truncated file? expected bone lines such as {})",
-                                             frame_number, Quoted(missing)));
+        const Token extra = tok_.Next();
+        if (!extra.ends_line()) {
+            return ErrorAt(extra, fmt::format("bone {} has more than {} values ({}); unexpected "
+                                              "{} (expected end of line)",
+                                              Quoted(NameOf(bone)), dofs.size(), DofNames(dofs),
+                                              Describe(extra)));
+        }
+        return {};
+    }
+
+    // The value of token `v` (not a line end) for channel `channel` of `bone`: a finite number.
+    Expected<double> ParseValue(const Token& v, int bone, anim::Channel channel) const {
+        double value = 0;
+        if (v.is_word() && IsOutOfRangeNumber(v.text)) {
+            return ErrorAt(v, fmt::format("{} {} is {}, out of range (expected a finite number)",
+                                          NameOf(bone), anim::ToString(channel), Quoted(v.text)));
+        }
+        if (!v.is_word() || !ParseNumber(v.text, &value)) {
+            return ErrorAt(v, fmt::format("expected a number for {} {}, found {}", NameOf(bone),
+                                          anim::ToString(channel), Describe(v)));
+        }
+        if (!std::isfinite(value)) {
+            return ErrorAt(v, fmt::format("{} {} is {} (expected a finite number)", NameOf(bone),
+                                          anim::ToString(channel), Quoted(v.text)));
+        }
+        return value;
+    }
+
+    // After the last line (`end` is the end-of-file token): fails with no frames or when the
+    // last frame has no bone lines; warns when it lists fewer bones than the frame before it.
+    Expected<void> CheckEnd(const Token& end) {
+        if (motion_.num_frames == 0) {
+            return Error(core::ErrorKind::kInput, core::FileLoc{filename_, 0, 0},
+                         "no frames (expected a frame number line followed by bone lines)");
+        }
+        if (bones_in_frame_ != 0 && bones_in_frame_ >= bones_in_previous_frame_) return {};
+        const std::string missing = FirstMissingBone();
+        const long long frame_number = expected_number_ - 1;
+        if (bones_in_frame_ == 0) {
+            return ErrorAt(end, fmt::format("file ends after frame number {} with no bone lines "
+                                            "(truncated file? expected bone lines such as {})",
+                                            frame_number, Quoted(missing)));
         }
         // Real CMU files end like this (07_12-walk.amc lacks its last ltoes line); the missing
         // bones keep zero channels, as in any frame that omits a bone.
-        motion.warnings.emplace_back(
-            core::ErrorKind::kInput, tok.Loc(end),
+        motion_.warnings.emplace_back(
+            core::ErrorKind::kInput, tok_.Loc(end),
             fmt::format("file ends inside frame {}: bone {} and possibly others are missing; "
                         "they keep zero channels in that frame (truncated file?)",
                         frame_number, Quoted(missing)));
+        return {};
     }
-    return motion;
+
+    // The name of the first bone (in file order) that the frame before the last one listed, or,
+    // when the last frame has no bone lines, the first bone with dofs; "" when there is none.
+    std::string FirstMissingBone() const {
+        std::string missing;
+        const int last = motion_.num_frames - 1;
+        for (int b = 0; b < num_bones_ && missing.empty(); ++b) {
+            if (seen_in_frame_[b] == last - 1 || (bones_in_frame_ == 0 && !DofsOf(b).empty())) {
+                missing = NameOf(b);
+            }
+        }
+        return missing;
+    }
+
+    std::string_view text_;
+    const std::string& filename_;
+    const anim::RawSkeleton& skeleton_;
+    Tokenizer tok_;
+    anim::RawMotion motion_;
+    int row_ = 0;                                         // channel values per frame
+    int num_bones_ = 0;                                   // root included
+    std::unordered_map<std::string_view, int> index_of_;  // views skeleton_'s names
+    std::vector<int> seen_in_frame_;
+    int bones_in_frame_ = 0;
+    int bones_in_previous_frame_ = -1;
+    long long expected_number_ = 0;
+};
+
+}  // namespace
+
+Expected<anim::RawMotion> ParseAmc(std::string_view text, const std::string& filename,
+                                   const anim::RawSkeleton& skeleton) {
+    return AmcParser(text, filename, skeleton).Run();
 }
 
 Expected<anim::RawMotion> ReadAmcFile(const std::string& path, const anim::RawSkeleton& skeleton) {

@@ -96,9 +96,7 @@ Command AddInfoCommand(CLI::App* app) {
     cmd->add_option("motion", args->options.amc_path, "AMC motion file (optional)");
     args->flags.emplace(cmd, spec::kInfoCommand);
     return {cmd, [args]() -> core::Expected<int> {
-                spec::ActorSpec actor;
-                std::vector<spec::Origin> given;
-                MOCAP_TRY(args->flags->Apply({nullptr, &actor}, &given));
+                MOCAP_ASSIGN_OR_RETURN(const spec::ActorSpec actor, args->flags->ReadActor());
                 args->options.load = actor.load;
                 MOCAP_TRY(RunInfo(args->options, stdout));
                 return 0;

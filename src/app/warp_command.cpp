@@ -87,9 +87,7 @@ Command AddWarpCommand(CLI::App* app) {
         ->required();
     args->flags.emplace(cmd, spec::kWarpCommand);
     return {cmd, [args]() -> core::Expected<int> {
-                spec::ActorSpec actor;
-                std::vector<spec::Origin> given;
-                MOCAP_TRY(args->flags->Apply({nullptr, &actor}, &given));
+                MOCAP_ASSIGN_OR_RETURN(const spec::ActorSpec actor, args->flags->ReadActor());
                 args->options.load = actor.load;
                 args->options.warp = actor.warp;
                 MOCAP_TRY(RunWarp(args->options, stderr));

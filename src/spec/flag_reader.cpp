@@ -176,4 +176,11 @@ core::Expected<void> FlagReader::Apply(Target target, std::vector<Origin>* given
     return {};
 }
 
+core::Expected<ActorSpec> FlagReader::ReadActor() const {
+    ActorSpec actor;
+    std::vector<Origin> given;
+    MOCAP_TRY(Apply({nullptr, &actor}, &given));
+    return actor;
+}
+
 }  // namespace mocap::spec

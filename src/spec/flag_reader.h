@@ -28,6 +28,10 @@ class FlagReader {
     // `given`.
     core::Expected<void> Apply(Target target, std::vector<Origin>* given) const;
 
+    // The given flags applied to a default actor: for commands that read one actor and no
+    // render-wide setting (info, warp).
+    core::Expected<ActorSpec> ReadActor() const;
+
   private:
     struct Bound {
         const Setting* setting;

@@ -36,6 +36,78 @@ core::Error UsageError(const std::string& path, const std::string& what) {
     return UsageError(fmt::format("output '{}': {}", path, what));
 }
 
+// The encoder for the file: FFV1 when lossless, else VP9 in .webm and H.264 in the others.
+std::string CodecNameFor(const VideoSettings& settings, Container container) {
+    if (settings.lossless) return "ffv1";
+    return container == Container::kWebm ? "libvpx-vp9" : "libx264";
+}
+
+// The encoder's input (and the scaler's output) pixel format.
+AVPixelFormat PixelFormatFor(const VideoSettings& settings) {
+    return settings.lossless ? AV_PIX_FMT_0RGB32  // BGR0 bytes on little-endian machines
+                             : AV_PIX_FMT_YUV420P;
+}
+
+// The encoder thread count: settings.threads, or for 0 (auto) half the cores, at least 1.
+int EncoderThreads(const VideoSettings& settings) {
+    // Auto: half the cores, since the renderer (llvmpipe) works on the others at the same time.
+    // Measured on 2 cores at 720p: 1 thread gives the same end-to-end fps as x264's own choice
+    // (3 frame threads) with 30 MB less memory. x264's bytes depend on the thread count.
+    return settings.threads > 0
+               ? settings.threads
+               : std::max(1, static_cast<int>(std::thread::hardware_concurrency() / 2));
+}
+
+// Frames per GOP: 1 (all intra) when lossless, else settings.gop_frames, or 2 s of video for 0.
+int GopSize(const VideoSettings& settings) {
+    const int gop = settings.gop_frames > 0
+                        ? settings.gop_frames
+                        : std::max(1, static_cast<int>(std::lround(2.0 * settings.fps)));
+    return settings.lossless ? 1 : gop;
+}
+
+// Tags the stream's colours: BT.709 primaries with sRGB transfer, RGB, full range when lossless;
+// else BT.709 primaries, transfer and matrix, limited range (what the scaler writes).
+void TagColours(AVCodecContext* cc, bool lossless) {
+    if (lossless) {
+        cc->color_primaries = AVCOL_PRI_BT709;
+        cc->color_trc = AVCOL_TRC_IEC61966_2_1;  // sRGB
+        cc->colorspace = AVCOL_SPC_RGB;
+        cc->color_range = AVCOL_RANGE_JPEG;
+    } else {
+        cc->color_primaries = AVCOL_PRI_BT709;
+        cc->color_trc = AVCOL_TRC_BT709;
+        cc->colorspace = AVCOL_SPC_BT709;
+        cc->color_range = AVCOL_RANGE_MPEG;
+    }
+}
+
+// The private options of encoder `codec_name`, for avcodec_open2; the caller frees them
+// (av_dict_free). For VP9 it also sets cc->bit_rate to 0 (constant quality).
+AVDictionary* EncoderOptions(const std::string& codec_name, const VideoSettings& settings,
+                             AVCodecContext* cc) {
+    AVDictionary* options = nullptr;
+    if (codec_name == "libx264") {
+        av_dict_set(&options, "preset", settings.preset.c_str(), 0);
+        av_dict_set_int(&options, "crf", settings.crf, 0);
+        // Closed GOPs (x264's default, stated) so --frames parts join without re-encoding.
+        av_dict_set(&options, "x264-params", "open-gop=0", 0);
+    } else if (codec_name == "libvpx-vp9") {
+        const auto index =
+            std::find(kPresets.begin(), kPresets.end(), settings.preset) - kPresets.begin();
+        const int cpu_used = std::clamp(8 - static_cast<int>(index), 0, 8);
+        cc->bit_rate = 0;  // constant quality
+        av_dict_set_int(&options, "crf", settings.crf, 0);
+        av_dict_set_int(&options, "cpu-used", cpu_used, 0);
+        av_dict_set(&options, "deadline", cpu_used >= 5 ? "realtime" : "good", 0);
+        av_dict_set_int(&options, "row-mt", 1, 0);
+    } else {
+        av_dict_set_int(&options, "level", 3, 0);
+        av_dict_set_int(&options, "slicecrc", 1, 0);
+    }
+    return options;
+}
+
 }  // namespace
 
 bool IsVp9Path(std::string_view path) {
@@ -105,8 +177,12 @@ core::Expected<void> VideoSettings::Validate(std::string_view path) const {
     return {};
 }
 
+// Everything one open file needs. Owns the FFmpeg objects (freed in the destructor, in reverse
+// order of creation; the muxer, destroyed last, removes an unfinished temporary file). Open()
+// creates them in the order of the steps below, each step relying on the ones before it.
 struct VideoSink::State {
-    VideoSettings settings;
+    VideoSettings settings;  // as given, but threads resolved (EncoderThreads) once the encoder
+                             // context exists
     std::string path;
     std::string codec_name;
     AVPixelFormat pixel_format = AV_PIX_FMT_YUV420P;
@@ -129,11 +205,88 @@ struct VideoSink::State {
     core::Error Fail(const std::string& what, int code) const {
         return FfmpegError(core::ErrorKind::kOutput, path, what, code);
     }
+
+    // Step 1: allocates `codec` for `encoder`, sets its size, time base (1/fps, from
+    // `frame_rate` in frames per second), threads, GOP and colour tags, and opens it with the
+    // codec's options. Needs `muxer` (for its global-header flag).
+    core::Expected<void> OpenEncoder(const AVCodec* encoder, AVRational frame_rate) {
+        codec_time_base = av_inv_q(frame_rate);
+        AVCodecContext* cc = avcodec_alloc_context3(encoder);
+        if (!cc) return Fail("cannot allocate the encoder", AVERROR(ENOMEM));
+        codec = cc;
+        cc->width = settings.width;
+        cc->height = settings.height;
+        cc->time_base = codec_time_base;
+        cc->framerate = frame_rate;
+        cc->pix_fmt = pixel_format;
+        settings.threads = EncoderThreads(settings);
+        cc->thread_count = settings.threads;
+        cc->gop_size = GopSize(settings);
+        TagColours(cc, settings.lossless);
+        if (muxer->wants_global_header()) cc->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
+
+        AVDictionary* options = EncoderOptions(codec_name, settings, cc);
+        const int rc = avcodec_open2(cc, encoder, &options);
+        av_dict_free(&options);
+        if (rc < 0) return Fail(fmt::format("cannot open the {} encoder", encoder->name), rc);
+        return {};
+    }
+
+    // Step 2: adds the video stream to `muxer`, with the opened encoder's parameters.
+    core::Expected<void> AddStream(AVRational frame_rate) {
+        AVCodecParameters* params = avcodec_parameters_alloc();
+        const int rc = params ? avcodec_parameters_from_context(params, codec) : AVERROR(ENOMEM);
+        if (rc >= 0) {
+            auto stream = muxer->AddStream(*params, codec->time_base, frame_rate);
+            avcodec_parameters_free(&params);
+            if (!stream) return stream.error();
+        } else {
+            avcodec_parameters_free(&params);
+            return Fail("cannot read the encoder parameters", rc);
+        }
+        return {};
+    }
+
+    // Step 3: the scaler from the rendered sRGB RGBA8 to `pixel_format`, same size; for
+    // yuv420p the BT.709 matrix from full-range RGB to limited-range Y'CbCr.
+    core::Expected<void> CreateScaler() {
+        scaler = sws_getContext(settings.width, settings.height, AV_PIX_FMT_RGBA, settings.width,
+                                settings.height, pixel_format, SWS_BILINEAR | SWS_ACCURATE_RND,
+                                nullptr, nullptr, nullptr);
+        if (!scaler) return Fail("cannot set up the colour conversion", 0);
+        if (!settings.lossless) {
+            // sRGB RGB in (full range) to BT.709 Y'CbCr, limited range.
+            const int* bt709 = sws_getCoefficients(SWS_CS_ITU709);
+            sws_setColorspaceDetails(scaler, bt709, 1, bt709, 0, 0, 1 << 16, 1 << 16);
+        }
+        return {};
+    }
+
+    // Step 4: the reused packet, and the reused frame with its buffer, tagged with the encoder's
+    // colours. Needs `codec`.
+    core::Expected<void> AllocateFrame() {
+        frame = av_frame_alloc();
+        packet = av_packet_alloc();
+        if (!frame || !packet) return Fail("out of memory", AVERROR(ENOMEM));
+        frame->format = pixel_format;
+        frame->width = settings.width;
+        frame->height = settings.height;
+        frame->color_primaries = codec->color_primaries;
+        frame->color_trc = codec->color_trc;
+        frame->colorspace = codec->colorspace;
+        frame->color_range = codec->color_range;
+        const int rc = av_frame_get_buffer(frame, 0);
+        if (rc < 0) return Fail("cannot allocate a video frame", rc);
+        return {};
+    }
 };
 
 VideoSink::VideoSink(std::unique_ptr<State> state) : state_(std::move(state)) {}
 VideoSink::~VideoSink() = default;
 
+// Checks come first (extension, settings, encoder present); then the muxer opens its temporary
+// file and the State steps run in order. On any failure `state` is destroyed, freeing what was
+// made so far.
 core::Expected<std::unique_ptr<VideoSink>> VideoSink::Open(const std::string& path,
                                                            const VideoSettings& settings,
                                                            std::span<const std::string> inputs) {
@@ -147,14 +300,10 @@ core::Expected<std::unique_ptr<VideoSink>> VideoSink::Open(const std::string& pa
     auto state = std::make_unique<State>();
     state->settings = settings;
     state->path = path;
-    if (settings.lossless) {
-        state->codec_name = "ffv1";
-        state->pixel_format = AV_PIX_FMT_0RGB32;  // BGR0 bytes on little-endian machines
-    } else {
-        state->codec_name = *container == Container::kWebm ? "libvpx-vp9" : "libx264";
-    }
-    const AVCodec* codec = avcodec_find_encoder_by_name(state->codec_name.c_str());
-    if (!codec) {
+    state->codec_name = CodecNameFor(settings, *container);
+    state->pixel_format = PixelFormatFor(settings);
+    const AVCodec* encoder = avcodec_find_encoder_by_name(state->codec_name.c_str());
+    if (!encoder) {
         return state->Fail(fmt::format("this FFmpeg has no {} encoder (install libavcodec59 "
                                        "from Debian, which includes it)",
                                        state->codec_name),
@@ -162,98 +311,12 @@ core::Expected<std::unique_ptr<VideoSink>> VideoSink::Open(const std::string& pa
     }
 
     MOCAP_ASSIGN_OR_RETURN(state->muxer, Muxer::Open(path, inputs));
-
-    const AVRational frame_rate = av_d2q(settings.fps, 1000000);
-    state->codec_time_base = av_inv_q(frame_rate);
-    AVCodecContext* cc = avcodec_alloc_context3(codec);
-    if (!cc) return state->Fail("cannot allocate the encoder", AVERROR(ENOMEM));
-    state->codec = cc;
-    cc->width = settings.width;
-    cc->height = settings.height;
-    cc->time_base = state->codec_time_base;
-    cc->framerate = frame_rate;
-    cc->pix_fmt = state->pixel_format;
-    // Auto: half the cores, since the renderer (llvmpipe) works on the others at the same time.
-    // Measured on 2 cores at 720p: 1 thread gives the same end-to-end fps as x264's own choice
-    // (3 frame threads) with 30 MB less memory. x264's bytes depend on the thread count.
-    state->settings.threads =
-        settings.threads > 0
-            ? settings.threads
-            : std::max(1, static_cast<int>(std::thread::hardware_concurrency() / 2));
-    cc->thread_count = state->settings.threads;
-    const int gop = settings.gop_frames > 0
-                        ? settings.gop_frames
-                        : std::max(1, static_cast<int>(std::lround(2.0 * settings.fps)));
-    cc->gop_size = settings.lossless ? 1 : gop;
-    if (settings.lossless) {
-        cc->color_primaries = AVCOL_PRI_BT709;
-        cc->color_trc = AVCOL_TRC_IEC61966_2_1;  // sRGB
-        cc->colorspace = AVCOL_SPC_RGB;
-        cc->color_range = AVCOL_RANGE_JPEG;
-    } else {
-        cc->color_primaries = AVCOL_PRI_BT709;
-        cc->color_trc = AVCOL_TRC_BT709;
-        cc->colorspace = AVCOL_SPC_BT709;
-        cc->color_range = AVCOL_RANGE_MPEG;
-    }
-    if (state->muxer->wants_global_header()) cc->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
-
-    AVDictionary* options = nullptr;
-    if (state->codec_name == "libx264") {
-        av_dict_set(&options, "preset", settings.preset.c_str(), 0);
-        av_dict_set_int(&options, "crf", settings.crf, 0);
-        // Closed GOPs (x264's default, stated) so --frames parts join without re-encoding.
-        av_dict_set(&options, "x264-params", "open-gop=0", 0);
-    } else if (state->codec_name == "libvpx-vp9") {
-        const auto index =
-            std::find(kPresets.begin(), kPresets.end(), settings.preset) - kPresets.begin();
-        const int cpu_used = std::clamp(8 - static_cast<int>(index), 0, 8);
-        cc->bit_rate = 0;  // constant quality
-        av_dict_set_int(&options, "crf", settings.crf, 0);
-        av_dict_set_int(&options, "cpu-used", cpu_used, 0);
-        av_dict_set(&options, "deadline", cpu_used >= 5 ? "realtime" : "good", 0);
-        av_dict_set_int(&options, "row-mt", 1, 0);
-    } else {
-        av_dict_set_int(&options, "level", 3, 0);
-        av_dict_set_int(&options, "slicecrc", 1, 0);
-    }
-    int rc = avcodec_open2(cc, codec, &options);
-    av_dict_free(&options);
-    if (rc < 0) return state->Fail(fmt::format("cannot open the {} encoder", codec->name), rc);
-
-    AVCodecParameters* params = avcodec_parameters_alloc();
-    rc = params ? avcodec_parameters_from_context(params, cc) : AVERROR(ENOMEM);
-    if (rc >= 0) {
-        auto stream = state->muxer->AddStream(*params, cc->time_base, frame_rate);
-        avcodec_parameters_free(&params);
-        if (!stream) return stream.error();
-    } else {
-        avcodec_parameters_free(&params);
-        return state->Fail("cannot read the encoder parameters", rc);
-    }
+    const AVRational frame_rate = av_d2q(settings.fps, 1000000);  // frames per second
+    MOCAP_TRY(state->OpenEncoder(encoder, frame_rate));
+    MOCAP_TRY(state->AddStream(frame_rate));
     MOCAP_TRY(state->muxer->WriteHeader());
-
-    state->scaler = sws_getContext(settings.width, settings.height, AV_PIX_FMT_RGBA, settings.width,
-                                   settings.height, state->pixel_format,
-                                   SWS_BILINEAR | SWS_ACCURATE_RND, nullptr, nullptr, nullptr);
-    if (!state->scaler) return state->Fail("cannot set up the colour conversion", 0);
-    if (!settings.lossless) {
-        // sRGB RGB in (full range) to BT.709 Y'CbCr, limited range.
-        const int* bt709 = sws_getCoefficients(SWS_CS_ITU709);
-        sws_setColorspaceDetails(state->scaler, bt709, 1, bt709, 0, 0, 1 << 16, 1 << 16);
-    }
-    state->frame = av_frame_alloc();
-    state->packet = av_packet_alloc();
-    if (!state->frame || !state->packet) return state->Fail("out of memory", AVERROR(ENOMEM));
-    state->frame->format = state->pixel_format;
-    state->frame->width = settings.width;
-    state->frame->height = settings.height;
-    state->frame->color_primaries = cc->color_primaries;
-    state->frame->color_trc = cc->color_trc;
-    state->frame->colorspace = cc->colorspace;
-    state->frame->color_range = cc->color_range;
-    rc = av_frame_get_buffer(state->frame, 0);
-    if (rc < 0) return state->Fail("cannot allocate a video frame", rc);
+    MOCAP_TRY(state->CreateScaler());
+    MOCAP_TRY(state->AllocateFrame());
     return std::unique_ptr<VideoSink>(new VideoSink(std::move(state)));
 }
 

@@ -7,6 +7,8 @@
 #include <limits>
 #include <random>
 
+#include "test_support.h"
+
 namespace mocap::anim {
 namespace {
 
@@ -56,13 +58,7 @@ TimeMap Build(std::vector<WarpStep> steps, double duration = 2.0, double fps = 1
 // and no command-line flag (the same steps come from scene files).
 TEST(WarpStep, Validate) {
     auto fails = [](const WarpStep& step, const std::string& fragment) {
-        const auto valid = step.Validate();
-        ASSERT_FALSE(valid) << fragment;
-        EXPECT_EQ(valid.error().kind(), core::ErrorKind::kUsage);
-        EXPECT_FALSE(valid.error().has_loc());
-        const std::string& message = valid.error().message();
-        EXPECT_NE(message.find(fragment), std::string::npos) << message;
-        EXPECT_EQ(message.find("--"), std::string::npos) << message;
+        ::mocap::testing::ExpectDomainError(step.Validate(), fragment);
     };
     auto frames = [](double v) { return TimeValue{v, true}; };
     auto seconds = [](double v) { return TimeValue{v, false}; };

@@ -51,13 +51,7 @@ BallFlight Flight(const Loaded& c, BallParams params) {
 // the value, and no command-line flag (the same values come from scene files).
 TEST(BallParams, Validate) {
     auto fails = [](const BallParams& params, const std::string& fragment) {
-        const auto valid = params.Validate();
-        ASSERT_FALSE(valid) << fragment;
-        EXPECT_EQ(valid.error().kind(), core::ErrorKind::kUsage);
-        EXPECT_FALSE(valid.error().has_loc());
-        const std::string& message = valid.error().message();
-        EXPECT_NE(message.find(fragment), std::string::npos) << message;
-        EXPECT_EQ(message.find("--"), std::string::npos) << message;
+        ::mocap::testing::ExpectDomainError(params.Validate(), fragment);
     };
     auto with = [](auto change) {
         BallParams params;

@@ -63,12 +63,7 @@ VideoSettings Small(bool lossless = false) {
 }
 
 void ExpectUsage(const core::Expected<void>& valid, const std::string& fragment) {
-    ASSERT_FALSE(valid) << fragment;
-    EXPECT_EQ(valid.error().kind(), core::ErrorKind::kUsage);
-    EXPECT_FALSE(valid.error().has_loc());
-    const std::string& message = valid.error().message();
-    EXPECT_NE(message.find(fragment), std::string::npos) << message;
-    EXPECT_EQ(message.find("--"), std::string::npos) << message;
+    ::mocap::testing::ExpectDomainError(valid, fragment);
 }
 
 // One block per way the settings are wrong for a path: the message names the quantity and the
