@@ -88,20 +88,23 @@ class [[nodiscard]] Expected<void> {
 // Error propagation, as absl's RETURN_IF_ERROR / ASSIGN_OR_RETURN. Both work in any function
 // returning an Expected<U> (or an Error): the failure is returned as it is.
 //
-//   MOCAP_TRY(WriteHeader(file));                  // Expected<void> or Expected<T>, value dropped
-//   MOCAP_ASSIGN_OR_RETURN(auto clip, BuildClip(raw));  // declares (or assigns) the value
-#define MOCAP_TRY(expr)                                              \
-    do {                                                             \
-        if (auto mocap_try_result_ = (expr); !mocap_try_result_) {   \
-            return std::move(mocap_try_result_).error();             \
-        }                                                            \
+//   MOCAP_TRY(WriteHeader(file));                        // any Expected; a value is dropped
+//   MOCAP_ASSIGN_OR_RETURN(auto clip, BuildClip(raw));   // declares, or assigns to an lvalue
+//   MOCAP_ASSIGN_OR_RETURN(const Big& big, MakeBig());   // binds to the value in the hidden
+//                                                         // result, which lives to the scope's end
+// The expression may contain commas (it is the macro's last argument); the left side may not.
+#define MOCAP_TRY(...)                                                    \
+    do {                                                                  \
+        if (auto mocap_try_result_ = (__VA_ARGS__); !mocap_try_result_) { \
+            return std::move(mocap_try_result_).error();                  \
+        }                                                                 \
     } while (false)
 
-#define MOCAP_ASSIGN_OR_RETURN(lhs, expr) \
-    MOCAP_ASSIGN_OR_RETURN_IMPL_(MOCAP_CONCAT_(mocap_assign_, __LINE__), lhs, expr)
+#define MOCAP_ASSIGN_OR_RETURN(lhs, ...) \
+    MOCAP_ASSIGN_OR_RETURN_IMPL_(MOCAP_CONCAT_(mocap_assign_, __LINE__), lhs, __VA_ARGS__)
 #define MOCAP_CONCAT_INNER_(a, b) a##b
 #define MOCAP_CONCAT_(a, b) MOCAP_CONCAT_INNER_(a, b)
-#define MOCAP_ASSIGN_OR_RETURN_IMPL_(tmp, lhs, expr) \
-    auto tmp = (expr);                               \
-    if (!tmp) return std::move(tmp).error();         \
+#define MOCAP_ASSIGN_OR_RETURN_IMPL_(tmp, lhs, ...) \
+    auto tmp = (__VA_ARGS__);                       \
+    if (!tmp) return std::move(tmp).error();        \
     lhs = std::move(tmp).value()

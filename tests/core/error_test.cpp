@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <utility>
+
 #include "core/expected.h"
 
 namespace mocap::core {
@@ -29,6 +31,40 @@ TEST(Expected, HoldsValueOrError) {
     EXPECT_TRUE(done);
     Expected<void> failed = Unexpected(Error(ErrorKind::kInput, "x"));
     EXPECT_FALSE(failed);
+}
+
+Expected<std::pair<int, int>> Halves(int n) {
+    if (n % 2 != 0) return Error(ErrorKind::kUsage, "odd");
+    return std::make_pair(n / 2, n / 2);
+}
+
+// Adds the halves of a and b; the first failure stops it. Counts the steps that ran.
+Expected<int> SumOfHalves(int a, int b, int* steps) {
+    MOCAP_ASSIGN_OR_RETURN(const auto& first, Halves(a));
+    ++*steps;
+    MOCAP_ASSIGN_OR_RETURN(auto second, Halves(b));
+    ++*steps;
+    int total = 0;
+    MOCAP_ASSIGN_OR_RETURN(total, Expected<int>(first.first + second.first));
+    MOCAP_TRY(total > 100 ? Expected<void>(Error(ErrorKind::kInput, "too big")) : Expected<void>());
+    ++*steps;
+    return total;
+}
+
+TEST(Expected, MacrosReturnTheFirstErrorAndUnwrapValues) {
+    int steps = 0;
+    EXPECT_EQ(*SumOfHalves(4, 6, &steps), 5);
+    EXPECT_EQ(steps, 3);
+    steps = 0;
+    auto odd = SumOfHalves(4, 7, &steps);
+    ASSERT_FALSE(odd);
+    EXPECT_EQ(odd.error().message(), "odd");
+    EXPECT_EQ(steps, 1);
+    steps = 0;
+    auto big = SumOfHalves(400, 2, &steps);
+    ASSERT_FALSE(big);
+    EXPECT_EQ(big.error().kind(), ErrorKind::kInput);
+    EXPECT_EQ(steps, 2);
 }
 
 }  // namespace
