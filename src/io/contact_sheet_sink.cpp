@@ -15,10 +15,10 @@ namespace mocap::io {
 core::Expected<std::unique_ptr<ContactSheetSink>> ContactSheetSink::Create(
     std::string path, int columns, int rows, int tile_width, int tile_height,
     std::vector<std::string> captions) {
-    if (columns < 1 || rows < 1 || columns > 64 || rows > 64) {
-        return core::Error(
-            core::ErrorKind::kUsage,
-            fmt::format("contact sheet {}x{} is outside 1..64 columns and rows", columns, rows));
+    if (columns < 1 || rows < 1 || columns > kMaxTilesPerSide || rows > kMaxTilesPerSide) {
+        return core::Error(core::ErrorKind::kUsage,
+                           fmt::format("contact sheet {}x{} is outside 1..{} columns and rows",
+                                       columns, rows, kMaxTilesPerSide));
     }
     std::unique_ptr<ContactSheetSink> sink(new ContactSheetSink);
     sink->gap_ = std::max(2, tile_width / 160);

@@ -29,6 +29,7 @@ class ContactSheetSink final : public FrameSink {
     std::string Describe() const override;
 
     static constexpr int kMaxSheetSide = 16384;  // pixels
+    static constexpr int kMaxTilesPerSide = 64;  // columns, and rows
 
   private:
     ContactSheetSink() = default;

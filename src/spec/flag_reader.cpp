@@ -7,6 +7,7 @@
 #include <charconv>
 #include <cmath>
 #include <map>
+#include <set>
 
 namespace mocap::spec {
 namespace {
@@ -49,8 +50,16 @@ bool ParseNumber(const std::string& text, bool integer, Value* out) {
     if (integer) {
         std::int64_t v = 0;
         const auto r = std::from_chars(text.data(), end, v);
-        if (r.ec != std::errc() || r.ptr != end) return false;
-        *out = v;
+        if (r.ec == std::errc() && r.ptr == end) {
+            *out = v;
+            return true;
+        }
+        // A whole number written as a real ("640.0"), as a scene file may give it.
+        Value real;
+        if (!ParseNumber(text, false, &real)) return false;
+        const double d = std::get<double>(real);
+        if (d != std::floor(d) || !(std::abs(d) < 9.2e18)) return false;
+        *out = static_cast<std::int64_t>(d);
         return true;
     }
     std::string_view s = text;
@@ -98,7 +107,11 @@ FlagReader::FlagReader(CLI::App* cmd, Command command) {
                 }
             }
         }
+        // Steps add up; a scalar given twice keeps the last; a fixed-size list (X,Y,Z) must come
+        // once with exactly its count of values.
+        const bool fixed_list = s.count > 0;
         option->multi_option_policy(s.scope == Scope::kWarpStep ? CLI::MultiOptionPolicy::TakeAll
+                                    : fixed_list                ? CLI::MultiOptionPolicy::Throw
                                                                 : CLI::MultiOptionPolicy::TakeLast);
         bound_.push_back({&s, option});
     }
@@ -113,9 +126,15 @@ core::Expected<Value> FlagReader::ValueOf(const Bound& bound, std::size_t occurr
     const std::string& text = results[at];
     Value value;
     switch (s.type) {
-        case ValueType::kBool:
-            value = !(text == "false" || text == "0" || text == "-1");
+        case ValueType::kBool: {
+            // CLI11 gives a flag's own "true"/"false" (a negated flag's "false"), or the text
+            // of --flag=VALUE.
+            static const std::set<std::string> kTrue = {"true", "1", "on", "yes"};
+            static const std::set<std::string> kFalse = {"false", "0", "-1", "off", "no"};
+            if (!kTrue.count(text) && !kFalse.count(text)) return NotA(text, s);
+            value = kTrue.count(text) > 0;
             break;
+        }
         case ValueType::kInt:
         case ValueType::kReal:
             if (!ParseNumber(text, s.type == ValueType::kInt, &value)) return NotA(text, s);

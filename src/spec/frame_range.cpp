@@ -7,6 +7,8 @@
 #include <cstdio>
 #include <string>
 
+#include "io/contact_sheet_sink.h"
+
 namespace mocap::spec {
 namespace {
 
@@ -44,13 +46,23 @@ core::Expected<FrameRange> ParseFrameRange(std::string_view text) {
 }
 
 core::Expected<std::pair<int, int>> ParseSheetLayout(std::string_view text) {
-    const std::string s(text);
+    const std::size_t x = text.find_first_of("xX");
     int columns = 0, rows = 0;
-    char x = 0, extra = 0;
-    if (std::sscanf(s.c_str(), "%d%c%d%c", &columns, &x, &rows, &extra) != 3 ||
-        (x != 'x' && x != 'X')) {
+    // Whole numbers only (no sign, no wrap-around): "4x3".
+    auto whole = [](std::string_view part, int* out) {
+        const auto r = std::from_chars(part.data(), part.data() + part.size(), *out);
+        return !part.empty() && r.ec == std::errc() && r.ptr == part.data() + part.size();
+    };
+    if (x == std::string_view::npos || !whole(text.substr(0, x), &columns) ||
+        !whole(text.substr(x + 1), &rows)) {
         return core::Error(core::ErrorKind::kUsage,
-                           fmt::format("contact sheet '{}' is not COLSxROWS (e.g. 4x3)", s));
+                           fmt::format("contact sheet '{}' is not COLSxROWS (e.g. 4x3)", text));
+    }
+    constexpr int kMax = io::ContactSheetSink::kMaxTilesPerSide;
+    if (columns < 1 || rows < 1 || columns > kMax || rows > kMax) {
+        return core::Error(core::ErrorKind::kUsage,
+                           fmt::format("contact sheet {}x{} is outside 1..{} columns and rows",
+                                       columns, rows, kMax));
     }
     return std::make_pair(columns, rows);
 }

@@ -299,6 +299,11 @@ class SceneReader {
             case ValueType::kEnum: {
                 auto text = TextOf(s, node);
                 if (!text) return wrong(s.type == ValueType::kEnum ? Expectation(s) : "a string");
+                // A NUL would cut the name short where the system reads it ("s.toml\0.png").
+                if (text->find('\0') != std::string::npos) {
+                    return core::Error(core::ErrorKind::kInput,
+                                       "has a NUL byte (expected text without \\u0000)");
+                }
                 if (s.type == ValueType::kEnum) return EnumValue(s, *text);
                 value = s.type == ValueType::kPath ? Relative(*text) : *text;
                 break;
@@ -335,7 +340,7 @@ class SceneReader {
                 numbers.push_back(*item.value<double>());
             } else {
                 auto text = item.value<std::string>();
-                if (!text) return std::nullopt;
+                if (!text || text->find('\0') != std::string::npos) return std::nullopt;
                 texts.push_back(*text);
             }
         }
