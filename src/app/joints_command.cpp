@@ -157,6 +157,7 @@ core::Expected<void> RunJoints(const JointsOptions& options) {
 Command AddJointsCommand(CLI::App* app) {
     struct Args {
         JointsOptions options;
+        std::string format = "csv";
         std::optional<spec::FlagReader> flags;
     };
     auto args = std::make_shared<Args>();
@@ -165,10 +166,8 @@ Command AddJointsCommand(CLI::App* app) {
         "joints", "Write world joint positions (metres) per output frame as CSV or JSON");
     cmd->add_option("skeleton", o.asf_path, "ASF skeleton file")->required();
     cmd->add_option("motion", o.amc_path, "AMC motion file")->required();
-    const std::map<std::string, JointsOptions::Format> formats = {
-        {"csv", JointsOptions::Format::kCsv}, {"json", JointsOptions::Format::kJson}};
-    cmd->add_option("--format", o.format, "Output format: csv or json (default csv)")
-        ->transform(CLI::CheckedTransformer(formats, CLI::ignore_case));
+    cmd->add_option("--format", args->format, "Output format: csv or json (default csv)")
+        ->type_name("csv|json");
     cmd->add_option("--precision", o.precision, "Digits after the decimal point")
         ->capture_default_str();
     cmd->add_option("-o,--output", o.output_path,
@@ -177,6 +176,15 @@ Command AddJointsCommand(CLI::App* app) {
         ->capture_default_str();
     args->flags.emplace(cmd, spec::kJointsCommand);
     return {cmd, [args]() -> core::Expected<int> {
+                static const std::map<std::string, JointsOptions::Format> kFormats = {
+                    {"csv", JointsOptions::Format::kCsv}, {"json", JointsOptions::Format::kJson}};
+                const auto format = kFormats.find(args->format);
+                if (format == kFormats.end()) {
+                    return core::Error(
+                        core::ErrorKind::kUsage,
+                        fmt::format("--format is '{}' (expected csv or json)", args->format));
+                }
+                args->options.format = format->second;
                 spec::RenderSpec spec;
                 spec.actors.front().ball.enabled = false;  // joints adds the ball when asked
                 std::vector<spec::Origin> given;

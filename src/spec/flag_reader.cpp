@@ -14,7 +14,7 @@ namespace {
 
 std::string GroupTitle(const Setting& s) {
     static const std::map<std::string_view, std::string_view> kTitles = {
-        {"actor", "Actor (the first actor of a scene)"},
+        {"actor", "Actor (with a scene file: its first actor)"},
         {"step", "Time warp (steps apply in command-line order)"},
         {"warp", "Clock"},
         {"output", "Output"},
