@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <functional>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -16,6 +17,7 @@
 #include "app/stage_loader.h"
 #include "spec/frame_range.h"
 #include "spec/render_spec.h"
+#include "spec/settings_table.h"
 
 namespace mocap::app {
 
@@ -61,7 +63,10 @@ struct WarpCommandOptions {
 // RunConcat. Prints a progress line on `log` when it is a terminal (unless quiet), a summary
 // line on `log` unless quiet, and with output.json a JSON summary on `out`. SIGINT/SIGTERM stop
 // it (kInterrupted) with no output left under the requested name.
-core::Expected<void> RunRender(const spec::RenderSpec& spec, std::FILE* log, std::FILE* out);
+// `given` says where the spec's values came from, so that a value found wrong only once the
+// clips are loaded (a frame past the end, a loop past the clip) is located like any other.
+core::Expected<void> RunRender(const spec::RenderSpec& spec, std::span<const spec::Origin> given,
+                               std::FILE* log, std::FILE* out);
 
 struct ConcatCommandOptions {
     std::vector<std::string> parts;

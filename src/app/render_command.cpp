@@ -102,10 +102,11 @@ struct RenderJob {
     int frame_at(int i) const { return picks.empty() ? range.begin + i : picks[i]; }
 };
 
-// The stage, the side-by-side original, the frames and the sink.
-core::Expected<void> PrepareJob(const spec::RenderSpec& spec, RenderJob* job) {
+// The stage, the side-by-side original, the frames and the sink. On a failure a setting is to
+// blame for, `blame` names it.
+core::Expected<void> PrepareJob(const spec::RenderSpec& spec, RenderJob* job, spec::Blame* blame) {
     job->spec = &spec;
-    MOCAP_ASSIGN_OR_RETURN(job->stage, LoadStage(StageActors(spec), 30.0));
+    MOCAP_ASSIGN_OR_RETURN(job->stage, LoadStage(StageActors(spec), 30.0, blame));
     if (spec.output.side_by_side) {
         if (spec.output.width % 2 != 0) {
             return core::Error(
@@ -114,17 +115,20 @@ core::Expected<void> PrepareJob(const spec::RenderSpec& spec, RenderJob* job) {
         }
         spec::ActorSpec first = spec.actors.front();
         first.unwarped = true;
-        MOCAP_ASSIGN_OR_RETURN(job->original, LoadStage({first}, job->stage->fps()));
+        MOCAP_ASSIGN_OR_RETURN(job->original, LoadStage({first}, job->stage->fps(), blame));
     }
     const int total = std::max(job->stage->frames(), job->original ? job->original->frames() : 0);
     spec::FrameRange wanted = spec.output.frames;
     if (spec.output.still) wanted = spec::FrameRange{*spec.output.still, *spec.output.still + 1};
+    *blame = spec::Blame{spec.output.still ? "frame" : "frames"};
     MOCAP_ASSIGN_OR_RETURN(job->range, wanted.Resolve(total));
     if (spec.output.contact_sheet || !spec.output.at_s.empty()) {
+        *blame = spec::Blame{spec.output.at_s.empty() ? "contact_sheet" : "at"};
         MOCAP_ASSIGN_OR_RETURN(job->sink,
                                OpenContactSheet(spec, *job->stage, job->range, &job->picks));
         return {};
     }
+    *blame = spec::Blame{};
     video::ConfigureFfmpegLog(spec.output.verbose);
     MOCAP_ASSIGN_OR_RETURN(job->sink, OpenSink(spec, job->stage->fps(), job->count()));
     return {};
@@ -176,10 +180,12 @@ bool IsSceneFile(const std::string& path) {
     return path.size() > 5 && path.compare(path.size() - 5, 5, ".toml") == 0;
 }
 
-// The spec: the scene file's settings (if one is named), then the flags over them.
-core::Expected<spec::RenderSpec> BuildSpec(const RenderArgs& args) {
+// The spec: the scene file's settings (if one is named), then the flags over them; `given`
+// receives where each value came from.
+core::Expected<spec::RenderSpec> BuildSpec(const RenderArgs& args,
+                                           std::vector<spec::Origin>* given_out) {
     spec::RenderSpec spec;
-    std::vector<spec::Origin> given;
+    std::vector<spec::Origin>& given = *given_out;
     if (IsSceneFile(args.first)) {
         if (!args.motion.empty()) {
             return core::Error(core::ErrorKind::kUsage,
@@ -204,9 +210,16 @@ core::Expected<spec::RenderSpec> BuildSpec(const RenderArgs& args) {
 
 }  // namespace
 
-core::Expected<void> RunRender(const spec::RenderSpec& spec, std::FILE* log, std::FILE* out) {
+core::Expected<void> RunRender(const spec::RenderSpec& spec, std::span<const spec::Origin> given,
+                               std::FILE* log, std::FILE* out) {
     RenderJob job;
-    MOCAP_TRY(PrepareJob(spec, &job));
+    spec::Blame blame;
+    if (auto ok = PrepareJob(spec, &job, &blame); !ok) {
+        const bool blamed = !blame.key.empty() || blame.step >= 0;
+        return blamed && ok.error().kind() == core::ErrorKind::kUsage
+                   ? spec::LocateBlame(ok.error(), blame, given)
+                   : ok.error();
+    }
     MOCAP_ASSIGN_OR_RETURN(job.context, gl::Context::Create({spec.quality.backend, 4, 5}));
     if (spec.output.verbose && log) {
         fmt::print(log, "gl: {} backend, {} ({})\n", spec::Name(job.context->backend()),
@@ -243,8 +256,9 @@ Command AddRenderCommand(CLI::App* app) {
     cmd->add_option("motion", args->motion, "AMC motion file (not with a scene file)");
     args->flags.emplace(cmd, spec::kRenderCommand);
     return {cmd, [args]() -> core::Expected<int> {
-                MOCAP_ASSIGN_OR_RETURN(const spec::RenderSpec spec, BuildSpec(*args));
-                MOCAP_TRY(RunRender(spec, stderr, stdout));
+                std::vector<spec::Origin> given;
+                MOCAP_ASSIGN_OR_RETURN(const spec::RenderSpec spec, BuildSpec(*args, &given));
+                MOCAP_TRY(RunRender(spec, given, stderr, stdout));
                 return 0;
             }};
 }

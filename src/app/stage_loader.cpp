@@ -65,22 +65,47 @@ void PrintBallRelease(const sim::BallFlight& ball, const anim::Clip& clip, std::
                             : "");
 }
 
+int FailingStep(const spec::WarpSpec& warp, const anim::Clip& clip, double fps) {
+    // Build resolves from the clip outward, so the culprit is the outermost step whose suffix
+    // (it and the steps inside it) fails while the suffix inside it does not.
+    const std::span<const anim::WarpStep> steps(warp.steps);
+    for (int k = static_cast<int>(steps.size()) - 1; k >= 0; --k) {
+        if (!anim::TimeMap::Build(steps.subspan(static_cast<std::size_t>(k)), clip.duration(),
+                                  clip.fps(), fps, warp.outside)) {
+            return k;
+        }
+    }
+    return -1;
+}
+
 namespace {
 
 // One actor from its spec, on an output clock of `fps` (or, for the first, `default_fps` unless
 // its warp names a rate).
 core::Expected<scene::StageActor> LoadStageActor(const spec::ActorSpec& spec, int index, double fps,
-                                                 bool quiet) {
+                                                 bool quiet, spec::Blame* blame) {
     spec::LoadSpec load = spec.load;
     load.quiet = load.quiet || quiet;
     MOCAP_ASSIGN_OR_RETURN(LoadedActor loaded,
                            LoadActor(spec.skeleton_path, spec.motion_path, load));
     spec::WarpSpec warp_spec = spec.warp;
     if (index > 0) warp_spec.output_fps = fps;
-    MOCAP_ASSIGN_OR_RETURN(ResolvedWarp warp, ResolveWarp(warp_spec, *loaded.clip, fps));
+    auto resolved = ResolveWarp(warp_spec, *loaded.clip, fps);
+    if (!resolved) {
+        const int step = FailingStep(warp_spec, *loaded.clip, warp_spec.output_fps.value_or(fps));
+        if (step >= 0) *blame = spec::Blame{"", index, step};
+        return resolved.error();
+    }
+    ResolvedWarp warp = std::move(*resolved);
     scene::StageActor a(std::move(loaded.skeleton), std::move(*loaded.clip));
     a.name = spec.look.name.empty() ? spec.motion_path : spec.look.name;
-    MOCAP_ASSIGN_OR_RETURN(a.ball, MakeBallFlight(spec.ball, a.skeleton, a.clip));
+    auto ball = MakeBallFlight(spec.ball, a.skeleton, a.clip);
+    if (!ball) {
+        const bool bone_known = a.skeleton.Find(spec.ball.params.bone) >= 0;
+        *blame = spec::Blame{bone_known ? "release" : "ball_bone", index, -1};
+        return ball.error();
+    }
+    a.ball = std::move(*ball);
     a.map = std::move(warp.map);
     a.frames = warp.frames;
     a.warp_description = warp.description;
@@ -100,14 +125,16 @@ core::Expected<scene::StageActor> LoadStageActor(const spec::ActorSpec& spec, in
 }  // namespace
 
 core::Expected<scene::Stage> LoadStage(const std::vector<spec::ActorSpec>& actors,
-                                       double default_fps) {
+                                       double default_fps, spec::Blame* blame) {
+    spec::Blame ignored;
+    if (!blame) blame = &ignored;
     if (actors.empty()) return core::Error(core::ErrorKind::kUsage, "the scene has no actor");
     const bool quiet = actors.front().load.quiet;
     std::vector<scene::StageActor> loaded;
     double fps = actors.front().warp.output_fps.value_or(default_fps);
     for (std::size_t i = 0; i < actors.size(); ++i) {
         MOCAP_ASSIGN_OR_RETURN(scene::StageActor a,
-                               LoadStageActor(actors[i], static_cast<int>(i), fps, quiet));
+                               LoadStageActor(actors[i], static_cast<int>(i), fps, quiet, blame));
         loaded.push_back(std::move(a));
     }
     return scene::Stage(std::move(loaded), fps);

@@ -14,6 +14,7 @@
 #include "scene/stage.h"
 #include "sim/ball.h"
 #include "spec/render_spec.h"
+#include "spec/settings_table.h"
 
 namespace mocap::app {
 
@@ -42,8 +43,14 @@ void PrintBallRelease(const sim::BallFlight& ball, const anim::Clip& clip, std::
 // Loads every actor and resolves its warp and ball. The output rate is the first actor's
 // (`default_fps` unless it asks for one); every actor runs on it. `-q` on the first actor
 // silences every actor.
+// On a failure that a setting of an actor is to blame for (a warp step that does not fit the
+// clip, the ball's bone or release), `blame` (when not null) says which.
 core::Expected<scene::Stage> LoadStage(const std::vector<spec::ActorSpec>& actors,
-                                       double default_fps);
+                                       double default_fps, spec::Blame* blame = nullptr);
+
+// The index of the first step, counting from the clip outward, that makes `warp` fail against
+// `clip` (the one TimeMap::Build reports), or -1 when the steps alone all fit.
+int FailingStep(const spec::WarpSpec& warp, const anim::Clip& clip, double fps);
 
 // "ball: released at ..." for each warped actor with a ball, unless `quiet`; prefixed with the
 // actor's name when several actors are warped.

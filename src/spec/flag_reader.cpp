@@ -171,7 +171,7 @@ core::Expected<Value> FlagReader::ValueOf(const Bound& bound, std::size_t occurr
 core::Expected<void> FlagReader::Apply(Target target, std::vector<Origin>* given) const {
     auto apply = [&](const Bound& b, std::size_t occurrence) -> core::Expected<void> {
         const Setting& s = *b.setting;
-        Origin origin{&s, std::string(s.LongFlag().empty() ? s.flags : s.LongFlag()), {}, {}};
+        Origin origin{&s, std::string(s.LongFlag().empty() ? s.flags : s.LongFlag()), {}, {}, 0};
         auto value = ValueOf(b, occurrence);
         if (!value) return Locate(origin, value.error());
         Target t = target;

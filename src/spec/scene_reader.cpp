@@ -264,7 +264,8 @@ class SceneReader {
 
     core::Expected<void> ApplyNode(const Setting& s, const toml::node& node,
                                    const std::string& name, Target target) {
-        const Origin origin{&s, "", At(node.source(), "").loc(), name};
+        const int actor = static_cast<int>(target.actor - spec_->actors.data());
+        const Origin origin{&s, "", At(node.source(), "").loc(), name, actor};
         auto value = ValueOf(s, node);
         if (!value) return Locate(origin, value.error());
         if (auto ok = s.apply(*value, target); !ok) return Locate(origin, ok.error());

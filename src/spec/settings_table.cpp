@@ -730,6 +730,23 @@ core::Error Locate(const Origin& origin, const core::Error& error) {
     return core::Error(core::ErrorKind::kInput, origin.loc, text);
 }
 
+core::Error LocateBlame(const core::Error& error, const Blame& blame,
+                        std::span<const Origin> given) {
+    int steps = 0;  // warp steps of blame.actor seen so far, in the order they were applied
+    const Origin* found = nullptr;
+    for (const Origin& origin : given) {
+        const Setting& s = *origin.setting;
+        const bool actor_setting = s.scope != Scope::kRender;
+        if (actor_setting && origin.actor != blame.actor) continue;
+        if (blame.key.empty()) {
+            if (s.scope == Scope::kWarpStep && steps++ == blame.step) found = &origin;
+        } else if (s.key == blame.key) {
+            found = &origin;  // the last source wins, as when it was applied
+        }
+    }
+    return found ? Locate(*found, error) : error;
+}
+
 core::Expected<void> CheckGiven(const RenderSpec& spec, std::span<const Origin> given) {
     for (const Origin& origin : given) {
         if (!origin.setting->check) continue;

@@ -121,7 +121,21 @@ struct Origin {
     std::string flag;   // the flag as typed, when from the command line
     core::FileLoc loc;  // the value's place, when from a scene file
     std::string table;  // the scene table it was read from ("actor 2"); empty: its section
+    int actor = 0;      // the actor an actor setting or warp step landed in
 };
+
+// What a failure found only once the clips are loaded is about (a loop range past the clip's
+// end, an unknown ball bone, a frame past the output's end), so it can be located at the value.
+struct Blame {
+    std::string_view key;  // the setting's scene key ("frames", "release"); empty: a warp step
+    int actor = 0;
+    int step = -1;  // with an empty key: the index in that actor's warp steps
+};
+
+// `error` located at the origin of what `blame` names, or unchanged when no source gave that
+// value (a default, or a setting the command line does not name).
+core::Error LocateBlame(const core::Error& error, const Blame& blame,
+                        std::span<const Origin> given);
 
 // Runs the `check` of every setting in `given`, and the spec-wide rules; the first failure is
 // located at its origin (a flag: kUsage; a scene value: kInput at FILE:LINE:COL).

@@ -173,6 +173,26 @@ TEST(Settings, TheCheckerColoursReachTheSpecFromBothFrontEnds) {
     EXPECT_EQ(from_scene.floor.color_b, from_flags.floor.color_b);
 }
 
+TEST(Settings, ABlamedValueIsLocatedAtItsLastSourceForItsActor) {
+    RenderSpec spec;
+    std::vector<Origin> given;
+    ASSERT_TRUE(ReadSceneText(
+        "[[actor]]\nskeleton = \"a.asf\"\nmotion = \"a.amc\"\nwarp = [{ speed = 0.5 }]\n"
+        "[[actor]]\nskeleton = \"b.asf\"\nmotion = \"b.amc\"\n"
+        "warp = [{ reverse = true }, { loop = \"0:9\" }]\nrelease = 9\n",
+        "s.toml", &spec, &given));
+    const core::Error outside(core::ErrorKind::kUsage, "loop 0:9 is outside the clip");
+    EXPECT_EQ(LocateBlame(outside, Blame{"", 1, 1}, given).ToString(),
+              "s.toml:8:38: [actor 2] loop 0:9 is outside the clip");
+    EXPECT_EQ(LocateBlame(outside, Blame{"", 1, 1}, given).kind(), core::ErrorKind::kInput);
+    const core::Error late(core::ErrorKind::kUsage, "release at 9 s is outside the clip");
+    EXPECT_EQ(LocateBlame(late, Blame{"release", 1}, given).ToString(),
+              "s.toml:9:11: [actor 2] release at 9 s is outside the clip");
+    // Not given (a default) or another actor's: left as it was.
+    EXPECT_EQ(LocateBlame(late, Blame{"release", 0}, given).ToString(), late.ToString());
+    EXPECT_EQ(LocateBlame(outside, Blame{"", 0, 3}, given).ToString(), outside.ToString());
+}
+
 TEST(Settings, TheTableIsConsistent) {
     std::set<std::string> places, flags;
     for (const Setting& s : Table()) {
