@@ -7,6 +7,7 @@
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <cctype>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -176,8 +177,12 @@ struct RenderArgs {
     std::optional<spec::FlagReader> flags;
 };
 
+// "scene.toml" or "SCENE.TOML".
 bool IsSceneFile(const std::string& path) {
-    return path.size() > 5 && path.compare(path.size() - 5, 5, ".toml") == 0;
+    if (path.size() <= 5) return false;
+    std::string ext = path.substr(path.size() - 5);
+    for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return ext == ".toml";
 }
 
 // The spec: the scene file's settings (if one is named), then the flags over them; `given`
