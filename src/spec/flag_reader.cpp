@@ -4,10 +4,11 @@
 #include <fmt/format.h>
 
 #include <CLI/CLI.hpp>
-#include <charconv>
 #include <cmath>
 #include <map>
 #include <set>
+
+#include "spec/number_text.h"
 
 namespace mocap::spec {
 namespace {
@@ -44,32 +45,22 @@ std::string TypeName(const Setting& s) {
     }
 }
 
-// `text` as a finite number, whole when `integer`.
+// `text` as a finite number, whole when `integer` (a whole real such as "640.0" included, as a
+// scene file may give it).
 bool ParseNumber(const std::string& text, bool integer, Value* out) {
-    const char* end = text.data() + text.size();
-    if (integer) {
-        std::int64_t v = 0;
-        const auto r = std::from_chars(text.data(), end, v);
-        if (r.ec == std::errc() && r.ptr == end) {
-            *out = v;
-            return true;
-        }
-        // A whole number written as a real ("640.0"), as a scene file may give it.
-        Value real;
-        if (!ParseNumber(text, false, &real)) return false;
-        const double d = std::get<double>(real);
-        if (d != std::floor(d) || !(std::abs(d) < 9.2e18)) return false;
-        *out = static_cast<std::int64_t>(d);
+    std::int64_t whole = 0;
+    if (integer && ParseInteger(text, &whole)) {
+        *out = whole;
         return true;
     }
-    std::string_view s = text;
-    if (!s.empty() && s.front() == '+') s.remove_prefix(1);
-    double v = 0;
-    const auto r = std::from_chars(s.data(), s.data() + s.size(), v);
-    if (s.empty() || r.ec != std::errc() || r.ptr != s.data() + s.size() || !std::isfinite(v)) {
-        return false;
+    double real = 0;
+    if (!ParseFiniteNumber(text, &real)) return false;
+    if (!integer) {
+        *out = real;
+        return true;
     }
-    *out = v;
+    if (real != std::floor(real) || !(std::abs(real) < 9.2e18)) return false;
+    *out = static_cast<std::int64_t>(real);
     return true;
 }
 
@@ -121,7 +112,7 @@ core::Expected<Value> FlagReader::ValueOf(const Bound& bound, std::size_t occurr
     const Setting& s = *bound.setting;
     const std::vector<std::string>& results = bound.option->results();
     if (results.empty()) return core::Error(core::ErrorKind::kUsage, "no value");
-    // Lists: the last occurrence's values; scalars: the given occurrence (steps) or the last.
+    // Scalars: the given occurrence (steps) or the last.
     const std::size_t at = std::min(occurrence, results.size() - 1);
     const std::string& text = results[at];
     Value value;
@@ -145,24 +136,20 @@ core::Expected<Value> FlagReader::ValueOf(const Bound& bound, std::size_t occurr
             break;
         case ValueType::kEnum:
             return EnumValue(s, text);
+        // Lists come once (fixed counts) or add up (--at): all the values given.
         case ValueType::kReals: {
-            const std::size_t n = s.count > 0 ? static_cast<std::size_t>(s.count) : results.size();
             std::vector<double> numbers;
-            for (std::size_t i = results.size() - std::min(n, results.size()); i < results.size();
-                 ++i) {
-                Value v;
-                if (!ParseNumber(results[i], false, &v)) return NotA(results[i], s);
-                numbers.push_back(std::get<double>(v));
+            for (const std::string& item : results) {
+                double v = 0;
+                if (!ParseFiniteNumber(item, &v)) return NotA(item, s);
+                numbers.push_back(v);
             }
             value = std::move(numbers);
             break;
         }
-        case ValueType::kTexts: {
-            const std::size_t n = s.count > 0 ? static_cast<std::size_t>(s.count) : results.size();
-            value = std::vector<std::string>(results.end() - std::min(n, results.size()),
-                                             results.end());
+        case ValueType::kTexts:
+            value = results;
             break;
-        }
     }
     MOCAP_TRY(CheckValue(s, value));
     return value;
@@ -171,12 +158,11 @@ core::Expected<Value> FlagReader::ValueOf(const Bound& bound, std::size_t occurr
 core::Expected<void> FlagReader::Apply(Target target, std::vector<Origin>* given) const {
     auto apply = [&](const Bound& b, std::size_t occurrence) -> core::Expected<void> {
         const Setting& s = *b.setting;
-        Origin origin{&s, std::string(s.LongFlag().empty() ? s.flags : s.LongFlag()), {}, {}, 0};
+        CHECK(s.scope != Scope::kRender || target.render != nullptr);
+        Origin origin{&s, std::string(s.LongFlag()), {}, {}, 0};
         auto value = ValueOf(b, occurrence);
         if (!value) return Locate(origin, value.error());
-        Target t = target;
-        if (s.scope == Scope::kRender && !t.render) return {};
-        if (auto ok = s.apply(*value, t); !ok) return Locate(origin, ok.error());
+        if (auto ok = s.apply(*value, target); !ok) return Locate(origin, ok.error());
         given->push_back(std::move(origin));
         return {};
     };

@@ -3,20 +3,15 @@
 
 #include <fmt/format.h>
 
-#include <charconv>
-#include <cstdio>
 #include <string>
 
 #include "io/contact_sheet_sink.h"
+#include "spec/number_text.h"
 
 namespace mocap::spec {
 namespace {
 
-bool ParseIndex(std::string_view s, int* out) {
-    if (s.empty()) return false;
-    const auto r = std::from_chars(s.data(), s.data() + s.size(), *out);
-    return r.ec == std::errc() && r.ptr == s.data() + s.size() && *out >= 0;
-}
+bool ParseIndex(std::string_view s, int* out) { return ParseInteger(s, out) && *out >= 0; }
 
 core::Error RangeError(std::string_view text, std::string_view what) {
     return core::Error(core::ErrorKind::kUsage,
@@ -48,13 +43,9 @@ core::Expected<FrameRange> ParseFrameRange(std::string_view text) {
 core::Expected<std::pair<int, int>> ParseSheetLayout(std::string_view text) {
     const std::size_t x = text.find_first_of("xX");
     int columns = 0, rows = 0;
-    // Whole numbers only (no sign, no wrap-around): "4x3".
-    auto whole = [](std::string_view part, int* out) {
-        const auto r = std::from_chars(part.data(), part.data() + part.size(), *out);
-        return !part.empty() && r.ec == std::errc() && r.ptr == part.data() + part.size();
-    };
-    if (x == std::string_view::npos || !whole(text.substr(0, x), &columns) ||
-        !whole(text.substr(x + 1), &rows)) {
+    // Integers only (no wrap-around): "4x3"; the bounds below refuse signs.
+    if (x == std::string_view::npos || !ParseInteger(text.substr(0, x), &columns) ||
+        !ParseInteger(text.substr(x + 1), &rows)) {
         return core::Error(core::ErrorKind::kUsage,
                            fmt::format("contact sheet '{}' is not COLSxROWS (e.g. 4x3)", text));
     }

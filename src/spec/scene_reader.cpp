@@ -2,8 +2,10 @@
 #include "spec/scene_reader.h"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <toml++/toml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <limits>
@@ -128,9 +130,7 @@ class SceneReader {
         MOCAP_TRY(CheckSections(root));
         MOCAP_TRY(ReadActors(root));
         for (const Section& section : Sections()) {
-            if (section.name.empty() || section.name == "actor" || section.name == "step") {
-                continue;
-            }
+            if (section.name == "actor" || section.name == "step") continue;
             const toml::table* table = root[section.name].as_table();
             if (!table) continue;
             Target target{spec_, &spec_->actors.front()};
@@ -147,16 +147,18 @@ class SceneReader {
                            std::move(what));
     }
 
+    // Every top-level key is a table of Sections() ("step" is the reference's name for the
+    // warp step lists, not a table).
     core::Expected<void> CheckSections(const toml::table& root) const {
+        std::vector<std::string_view> tables;
+        for (const Section& s : Sections()) {
+            if (s.name != "step") tables.push_back(s.name);
+        }
         for (const auto& [k, v] : root) {
             const std::string name(k.str());
-            const bool known = std::any_of(Sections().begin(), Sections().end(), [&](auto& s) {
-                return !s.name.empty() && s.name != "step" && s.name == name;
-            });
-            if (!known) {
-                return At(k.source(), fmt::format("unknown section [{}] (expected actor, output, "
-                                                  "camera, sky, floor, gl, warp or ghost)",
-                                                  name));
+            if (std::find(tables.begin(), tables.end(), name) == tables.end()) {
+                return At(k.source(), fmt::format("unknown section [{}] (expected {})", name,
+                                                  fmt::join(tables, ", ")));
             }
             if (!v.is_table() && !(name == "actor" && v.is_array())) {
                 return At(v.source(), fmt::format("{} must be a table", name));
@@ -165,8 +167,8 @@ class SceneReader {
         return {};
     }
 
-    // [actor] or [[actor]]: the scene's actors replace the spec's; the first keeps what was
-    // set before the file was read only where the file is silent.
+    // [actor] or [[actor]]: the scene's actors replace the spec's (flags are applied after the
+    // file, so they land on its first actor).
     core::Expected<void> ReadActors(const toml::table& root) {
         std::vector<const toml::table*> tables;
         static const toml::table kEmpty;

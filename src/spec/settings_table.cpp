@@ -494,10 +494,9 @@ std::vector<Setting> CameraSettings() {
             "Degrees from +z (where the actor faces) toward +x; fit picks "
             "a side view of long clips unless given"),
         -1e6, 1e6, [](Target x) -> auto& { return x.render->camera.azimuth_deg; });
-    azimuth.apply = [](const Value& v, Target x) -> core::Expected<void> {
-        x.render->camera.azimuth_deg = std::get<double>(v);
+    azimuth.apply = [set = azimuth.apply](const Value& v, Target x) {
         x.render->camera.auto_azimuth = false;
-        return {};
+        return set(v, x);
     };
     t.push_back(std::move(azimuth));
     t.push_back(Number(
@@ -579,11 +578,9 @@ std::vector<Setting> LookSettings() {
         in("ghost", "offset", "--ghost-offset",
            "Move the ghost by X,Y,Z metres (e.g. 1.5,0,0: beside the actor)"),
         [](Target x) -> auto& { return x.render->ghost.offset_m; });
-    offset.apply = [](const Value& v, Target x) -> core::Expected<void> {
-        const auto& xyz = std::get<std::vector<double>>(v);
-        x.render->ghost.offset_m = math::Vec3(xyz[0], xyz[1], xyz[2]);
+    offset.apply = [set = offset.apply](const Value& v, Target x) {
         x.render->ghost.enabled = true;
-        return {};
+        return set(v, x);
     };
     t.push_back(std::move(offset));
     t.push_back(Bool(
@@ -605,12 +602,6 @@ std::vector<Setting> BuildTable() {
 }
 
 }  // namespace
-
-std::string Setting::Place() const {
-    if (key.empty()) return std::string(LongFlag());
-    if (section == "step") return fmt::format("warp step {}", key);
-    return fmt::format("[{}] {}", section, key);
-}
 
 std::string_view Setting::LongFlag() const {
     std::string_view rest = flags;
@@ -653,7 +644,7 @@ std::string Expectation(const Setting& s) {
         case ValueType::kReal:
             return fmt::format("a number from {} to {}", s.lo, s.hi);
         case ValueType::kText:
-            return s.value_name.empty() ? "a string" : fmt::format("{}", s.value_name);
+            return s.value_name.empty() ? "a string" : std::string(s.value_name);
         case ValueType::kPath:
             return "a file name";
         case ValueType::kEnum:
@@ -755,10 +746,7 @@ core::Expected<void> CheckGiven(const RenderSpec& spec, std::span<const Origin> 
     return {};
 }
 
-std::string_view Name(render::Antialiasing value) { return NameIn(kAntialiasingNames, value); }
 std::string_view Name(gl::Backend value) { return NameIn(kBackendNames, value); }
-std::string_view Name(scene::SkyPreset value) { return NameIn(kSkyNames, value); }
-std::string_view Name(scene::CameraRig::Kind value) { return NameIn(kRigNames, value); }
 
 std::optional<render::Antialiasing> AntialiasingNamed(std::string_view name) {
     for (const auto& n : kAntialiasingNames) {

@@ -88,8 +88,6 @@ struct Setting {
     // is applied, only when this setting was given. May be empty.
     std::function<core::Expected<void>(const RenderSpec& spec)> check;
 
-    // "[output] width", or the flag when the setting has no scene key.
-    std::string Place() const;
     // The setting's long flag ("--width"), or "" when it has none.
     std::string_view LongFlag() const;
 };
@@ -144,11 +142,8 @@ core::Expected<void> CheckGiven(const RenderSpec& spec, std::span<const Origin> 
 // `error`'s message, located at `origin` (see CheckGiven).
 core::Error Locate(const Origin& origin, const core::Error& error);
 
-// Names of enum values, for messages (the table owns them): "analytic", "osmesa", "day", ...
-std::string_view Name(render::Antialiasing value);
+// The name of a GL backend as --gl spells it, for messages (the table owns the names).
 std::string_view Name(gl::Backend value);
-std::string_view Name(scene::SkyPreset value);
-std::string_view Name(scene::CameraRig::Kind value);
 // The antialiasing mode named `name` (as --aa spells it), for tools outside the front ends.
 std::optional<render::Antialiasing> AntialiasingNamed(std::string_view name);
 

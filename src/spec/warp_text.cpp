@@ -3,26 +3,13 @@
 
 #include <fmt/format.h>
 
-#include <charconv>
-#include <cmath>
+#include "spec/number_text.h"
 
 namespace mocap::spec {
 namespace {
 
 core::Error UsageError(std::string message) {
     return core::Error(core::ErrorKind::kUsage, std::move(message));
-}
-
-bool ParseDouble(std::string_view s, double* out) {
-    if (s.empty()) return false;
-    if (s.front() == '+') s.remove_prefix(1);
-    const auto r = std::from_chars(s.data(), s.data() + s.size(), *out);
-    return r.ec == std::errc() && r.ptr == s.data() + s.size() && std::isfinite(*out);
-}
-
-bool ParseInt(std::string_view s, int* out) {
-    const auto r = std::from_chars(s.data(), s.data() + s.size(), *out);
-    return !s.empty() && r.ec == std::errc() && r.ptr == s.data() + s.size();
 }
 
 core::Expected<anim::WarpStep> ParseKeys(std::string_view text) {
@@ -54,7 +41,7 @@ core::Expected<anim::WarpStep> ParseRange(std::string_view text, anim::WarpStep:
     step.cycles = loop ? 2 : 1;
     std::string_view range = text;
     if (const std::size_t x = range.rfind('x'); x != std::string_view::npos) {
-        if (!ParseInt(range.substr(x + 1), &step.cycles) || step.cycles < 1) {
+        if (!ParseInteger(range.substr(x + 1), &step.cycles) || step.cycles < 1) {
             return UsageError(
                 fmt::format("{} {}: bad repeat count (expected A:BxN with N >= 1)", what, text));
         }
@@ -80,7 +67,7 @@ core::Expected<anim::TimeValue> ParseTimeValue(std::string_view text, std::strin
         v.in_frames = true;
         number.remove_suffix(1);
     }
-    if (!ParseDouble(number, &v.value)) {
+    if (!ParseFiniteNumber(number, &v.value)) {
         return UsageError(fmt::format(
             "{} '{}' is not a time (expected seconds such as 1.5, or frames such as 180f)", what,
             text));
@@ -94,14 +81,14 @@ core::Expected<anim::WarpStep> ParseStep(anim::WarpStep::Kind kind, std::string_
     step.kind = kind;
     switch (kind) {
         case Kind::kSpeed:
-            if (!ParseDouble(text, &step.speed)) {
+            if (!ParseFiniteNumber(text, &step.speed)) {
                 return UsageError(fmt::format("speed '{}' is not a number", text));
             }
             return step;
         case Kind::kReverse:
             return step;
         case Kind::kResample:
-            if (!ParseInt(text, &step.frames)) {
+            if (!ParseInteger(text, &step.frames)) {
                 return UsageError(fmt::format("resample '{}' is not a frame count", text));
             }
             return step;

@@ -196,7 +196,7 @@ TEST(Settings, ABlamedValueIsLocatedAtItsLastSourceForItsActor) {
 TEST(Settings, TheTableIsConsistent) {
     std::set<std::string> places, flags;
     for (const Setting& s : Table()) {
-        SCOPED_TRACE(s.Place());
+        SCOPED_TRACE(fmt::format("[{}] {} {}", s.section, s.key, s.flags));
         EXPECT_FALSE(s.help.empty());
         EXPECT_TRUE(s.apply);
         EXPECT_FALSE(s.key.empty() && s.flags.empty());
