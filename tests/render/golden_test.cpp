@@ -1,14 +1,21 @@
 // Copyright (c) 2026 mocap-render authors. MIT licence.
 //
-// Golden frames: the real binary renders small frames of the demo data (OSMesa) and each is
-// compared with golden_images/<case>.png. Thresholds (per channel, values in 0..1):
-//   a pixel fails above kFail = 0.02 (5/255); at most kFailPercent = 0.2% of pixels may fail, and
-//   no pixel may differ by more than kHardFail = 0.5.
-// llvmpipe is deterministic for one Mesa build, so here frames match exactly; the tolerance
-// absorbs antialiased edges moving by a sample under another Mesa/LLVM or CPU vector width,
-// while a missing shadow, bone, sky or a moved camera changes thousands of pixels by far more.
+// Golden frames: the real binary renders frames of the demo data (OSMesa), framed so that the
+// figure fills most of the frame height, and each is compared with golden_images/<case>.png.
+//
+// Thresholds (per channel, values in 0..1), set from measurement (scripts/golden-spread): across
+// the llvmpipe variants this Mesa build can be made to run, OSMesa and EGL, 0 to 7 raster
+// threads, 128- and 256-bit vectors and the JIT limited to AVX give byte-identical frames; limited
+// to SSE4.1 or SSE2 (a CPU without AVX) up to 25 pixels of a golden move, isolated antialiased
+// edge pixels, the largest by 0.28; with SSE disabled altogether (no x86-64 CPU lacks it) 65
+// pixels and 0.37. So a pixel fails above kFail = 0.004 (one 8-bit step passes), at most
+// kFailPercent = 0.08% of the pixels may fail (46 of 320x180: about twice the measured 25), and
+// no pixel may differ by more than kHardFail = 0.5. The Perturbed test below proves that these
+// still catch what a user would notice, with every golden framed so that the figure is large.
+//
 // On failure the actual frame and a diff (|a - b| x 4) go to <build>/test_output/. Run
-// scripts/update-goldens (MOCAP_UPDATE_GOLDENS=1) to accept new frames.
+// scripts/update-goldens (MOCAP_UPDATE_GOLDENS=1) to accept new frames, after looking at them.
+// MOCAP_GOLDEN_FLAGS (e.g. "--gl egl") is appended to every render, for measuring the spread.
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
 #include <gtest/gtest.h>
@@ -19,6 +26,8 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
+#include <regex>
 #include <sstream>
 #include <string>
 
@@ -32,12 +41,13 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr double kFail = 0.02;
-constexpr double kFailPercent = 0.2;
+constexpr double kFail = 0.004;
+constexpr double kFailPercent = 0.08;
 constexpr double kHardFail = 0.5;
 
 int RunCli(const std::string& args) {
-    const std::string cmd = std::string("'") + MOCAP_BINARY + "' " + args + " -q";
+    std::string cmd = std::string("'") + MOCAP_BINARY + "' " + args + " -q";
+    if (const char* extra = std::getenv("MOCAP_GOLDEN_FLAGS")) cmd += std::string(" ") + extra;
     const int status = std::system(cmd.c_str());
     return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
@@ -56,18 +66,90 @@ std::string Demo(const char* clip) {
     return s;
 }
 
+// The image inputs of the panorama case, made here with OpenImageIO so that the golden needs no
+// files outside the repository: an equirectangular EXR sky (blue above, warm below) and a tiled
+// floor texture. Returns their folder.
+std::string ImageInputs() {
+    static const std::string dir = [] {
+        const std::string d = testing::ScratchDir("golden_images_inputs");
+        OIIO::ImageBuf pano(OIIO::ImageSpec(256, 128, 3, OIIO::TypeDesc::HALF));
+        const float top[3] = {0.08f, 0.22f, 0.70f}, bottom[3] = {0.60f, 0.45f, 0.30f};
+        OIIO::ImageBufAlgo::fill(pano, top, top, bottom, bottom);
+        EXPECT_TRUE(pano.write(d + "/sky.exr"));
+        OIIO::ImageBuf floor(OIIO::ImageSpec(128, 128, 3, OIIO::TypeDesc::UINT8));
+        const float a[3] = {0.62f, 0.45f, 0.30f}, b[3] = {0.50f, 0.34f, 0.20f};
+        OIIO::ImageBufAlgo::checker(floor, 16, 16, 1, a, b);
+        EXPECT_TRUE(floor.write(d + "/floor.png"));
+        return d;
+    }();
+    return dir;
+}
+
 struct GoldenCase {
     const char* name;
-    const char* clip;
+    // "throw" or "run" (the demo clip with data/skeleton.asf), or a scene file under data/.
+    const char* input;
+    // The render's flags; {inputs} is ImageInputs().
     const char* flags;
+    bool ball_in_view = true;  // the Perturbed test recolours it
 };
 
-class Golden : public ::testing::TestWithParam<GoldenCase> {};
+bool IsScene(const GoldenCase& c) {
+    return std::string(c.input).find(".toml") != std::string::npos;
+}
 
-// Compares `actual` with golden_images/<name>.png (or, with MOCAP_UPDATE_GOLDENS=1, replaces it).
-void CheckGolden(const std::string& name, const std::string& actual) {
-    const std::string out_dir = std::string(MOCAP_TEST_OUTPUT);
-    const std::string golden = std::string(MOCAP_GOLDEN_DIR) + "/" + name + ".png";
+std::string Flags(const GoldenCase& c) {
+    return std::regex_replace(c.flags, std::regex("\\{inputs\\}"), ImageInputs());
+}
+
+// The case's input: the demo clip's two files or the scene file, shell-quoted.
+std::string Input(const GoldenCase& c) {
+    if (!IsScene(c)) return Demo(c.input);
+    std::string s = "'";  // built by appending (GCC 12 -Wrestrict false positive)
+    s += testing::DataDir();
+    s += "/";
+    s += c.input;
+    s += "'";
+    return s;
+}
+
+// The arguments of `render` for the case from `input` (default: its own), writing to `out`.
+std::string RenderArgs(const GoldenCase& c, const std::string& out, const std::string& extra = "",
+                       const std::string& input = "") {
+    std::string s = "render ";
+    s += input.empty() ? Input(c) : input;
+    s += " ";
+    s += Flags(c);
+    s += " ";
+    s += extra;
+    s += " -o '";
+    s += out;
+    s += "'";
+    return s;
+}
+
+std::string OutputDir() {
+    const std::string dir = std::string(MOCAP_TEST_OUTPUT);
+    fs::create_directories(dir);
+    return dir;
+}
+
+std::string GoldenPath(const GoldenCase& c) {
+    return std::string(MOCAP_GOLDEN_DIR) + "/" + c.name + ".png";
+}
+
+io::CompareThresholds GoldenThresholds() {
+    io::CompareThresholds t;
+    t.fail = kFail;
+    t.fail_percent = kFailPercent;
+    t.hard_fail = kHardFail;
+    return t;
+}
+
+// Compares `actual` with the case's golden (or, with MOCAP_UPDATE_GOLDENS=1, replaces it).
+// Prints one "spread NAME: ..." line either way (scripts/golden-spread reads them).
+void CheckGolden(const GoldenCase& c, const std::string& actual) {
+    const std::string golden = GoldenPath(c);
     const char* update = std::getenv("MOCAP_UPDATE_GOLDENS");
     if (update && std::string(update) == "1") {
         const bool changed = !fs::exists(golden) || Slurp(golden) != Slurp(actual);
@@ -76,120 +158,245 @@ void CheckGolden(const std::string& name, const std::string& actual) {
         return;
     }
     ASSERT_TRUE(fs::exists(golden)) << golden << " is missing: run scripts/update-goldens";
-    io::CompareThresholds t;
-    t.fail = kFail;
-    t.fail_percent = kFailPercent;
-    t.hard_fail = kHardFail;
-    auto r = io::CompareImageFiles(golden, actual, t);
+    auto r = io::CompareImageFiles(golden, actual, GoldenThresholds());
     ASSERT_TRUE(r) << r.error().ToString();
     ASSERT_TRUE(r->same_size);
+    std::printf("spread %s: %lld pixels over %g, max error %g\n", c.name, r->failing_pixels, kFail,
+                r->max_error);
     if (!r->passed) {
-        const std::string diff = out_dir + "/" + name + ".diff.png";
+        const std::string diff = OutputDir() + "/" + c.name + ".diff.png";
         (void)io::WriteDiffImage(golden, actual, diff);
-        ADD_FAILURE() << name << ": " << r->failing_pixels << " pixels (" << r->failing_percent
+        ADD_FAILURE() << c.name << ": " << r->failing_pixels << " pixels (" << r->failing_percent
                       << "%) over " << kFail << ", max error " << r->max_error << " at ("
                       << r->max_x << ", " << r->max_y << "); see " << actual << " and " << diff;
     }
 }
 
-std::string ActualPath(const std::string& name) {
-    const std::string out_dir = std::string(MOCAP_TEST_OUTPUT);
-    fs::create_directories(out_dir);
-    const std::string actual = out_dir + "/" + name + ".actual.png";
-    fs::remove(actual);
-    return actual;
+// A fresh path under <build>/test_output for one of the case's images.
+std::string FreshPath(const GoldenCase& c, const std::string& what) {
+    const std::string path = OutputDir() + "/" + c.name + "." + what + ".png";
+    fs::remove(path);
+    return path;
 }
+
+const GoldenCase kGoldenCases[] = {
+    // The throw at release under the follow rig, day sky: shadow, ball, floor, sky.
+    {"throw_release_day", "throw",
+     "--width 320 --height 180 --frame 55 --camera follow --distance 4.4 --elevation 14 "
+     "--azimuth 60"},
+    // The run at dusk (low sun, long shadow), the ball carried.
+    {"run_follow_dusk", "run",
+     "--width 320 --height 180 --frame 30 --camera follow --distance 4.6 --elevation 8 --sky dusk "
+     "--release never"},
+    // The ball in flight under 4x slow motion, seen from the side: released at source frame 221
+    // (found automatically, output frame 221), 0.11 s into its flight at output frame 234.
+    {"throw_slowmo_flight", "throw",
+     "--width 320 --height 180 --speed 0.25 --frame 234 --camera follow --azimuth 90 "
+     "--distance 5.5 --elevation 2"},
+    // Original against warped: half speed, with the unwarped motion as a translucent ghost
+    // beside it (its ball already thrown; the warped thrower's still in the hand).
+    {"throw_ghost", "throw",
+     "--width 320 --height 180 --speed 0.5 --frame 110 --ghost --ghost-offset 1.2,0,0 "
+     "--camera orbit --azimuth 60 --distance 4.5"},
+    // The studio sky with an orbit camera from the side.
+    {"throw_orbit_studio", "throw",
+     "--width 320 --height 180 --frame 40 --camera orbit --azimuth 80 --distance 5 --sky studio"},
+    // A warped frame: four times slower, the release moment at output frame 221.
+    {"throw_slowmo_release", "throw",
+     "--width 320 --height 180 --speed 0.25 --frame 221 --camera follow --distance 3.6 "
+     "--azimuth 20"},
+    // Hardware 4x multisampling (the fine mesh) instead of analytic edges.
+    {"throw_follow_msaa4", "throw",
+     "--width 320 --height 180 --frame 40 --camera follow --azimuth 200 --distance 4.2 "
+     "--aa msaa4"},
+    // A fixed look-at camera, no antialiasing.
+    {"run_lookat_noaa", "run",
+     "--width 320 --height 180 --frame 12 --camera lookat --eye 3.5,1.4,4.5 --target 0,0.9,1.6 "
+     "--aa none"},
+    // Image inputs: the panorama sky and the textured floor of ImageInputs().
+    {"panorama_sky_textured_floor", "throw",
+     "--width 320 --height 180 --frame 55 --camera follow --distance 4.4 --elevation 14 "
+     "--azimuth 60 --sky '{inputs}/sky.exr' --floor '{inputs}/floor.png' --floor-tile 1.5"},
+    // The built-in demo scene (several actors, each with its own warp and colour) at output
+    // frame 75, closer than its own fit camera: the 4x slow thrower with the ball still in hand
+    // beside the 2x one, finished.
+    {"demo_scene", "scenes/demo.toml",
+     "--width 320 --height 180 --frame 75 --camera orbit --target -3,0.8,-2.8 --distance 6.5 "
+     "--azimuth -20 --elevation 10"},
+    // A report still: a 3x2 contact sheet of the throw in 2x slow motion, evenly spaced frames
+    // captioned with their output frame, output time and source time (DejaVu Sans via OIIO).
+    {"contact_sheet", "throw",
+     "--width 192 --height 108 --speed 0.5 --contact-sheet 3x2 --camera follow --distance 4.4 "
+     "--elevation 14 --azimuth 60"},
+    // Original against warped in two viewports, with the burn-in caption: 4x slow motion, output
+    // frame 240 (source 2.0 s: the warped thrower just released, the ball above the view; the
+    // original already finished).
+    {"side_by_side_burn_in", "throw",
+     "--width 640 --height 180 --speed 0.25 --side-by-side --burn-in --frame 240 --camera follow "
+     "--distance 4.4 --elevation 14 --azimuth 60",
+     /*ball_in_view=*/false},
+};
+
+std::string CaseName(const ::testing::TestParamInfo<GoldenCase>& p) { return p.param.name; }
+
+class Golden : public ::testing::TestWithParam<GoldenCase> {};
 
 TEST_P(Golden, MatchesTheGoldenFrame) {
     const GoldenCase& c = GetParam();
-    const std::string actual = ActualPath(c.name);
-    ASSERT_EQ(RunCli("render " + Demo(c.clip) + " --width 320 --height 180 " + c.flags + " -o '" +
-                     actual + "'"),
-              0);
-    CheckGolden(c.name, actual);
+    const std::string actual = FreshPath(c, "actual");
+    ASSERT_EQ(RunCli(RenderArgs(c, actual)), 0);
+    CheckGolden(c, actual);
 }
 
-// Image inputs: an equirectangular EXR sky (blue above, warm below) and a tiled floor texture,
-// both made here with OpenImageIO, so the golden needs no files outside the repository.
-TEST(GoldenImages, PanoramaSkyAndTexturedFloor) {
-    const std::string dir = testing::ScratchDir("golden_images_inputs");
-    OIIO::ImageBuf pano(OIIO::ImageSpec(256, 128, 3, OIIO::TypeDesc::HALF));
-    const float top[3] = {0.08f, 0.22f, 0.70f}, bottom[3] = {0.60f, 0.45f, 0.30f};
-    OIIO::ImageBufAlgo::fill(pano, top, top, bottom, bottom);
-    ASSERT_TRUE(pano.write(dir + "/sky.exr"));
-    OIIO::ImageBuf floor(OIIO::ImageSpec(128, 128, 3, OIIO::TypeDesc::UINT8));
-    const float a[3] = {0.62f, 0.45f, 0.30f}, b[3] = {0.50f, 0.34f, 0.20f};
-    OIIO::ImageBufAlgo::checker(floor, 16, 16, 1, a, b);
-    ASSERT_TRUE(floor.write(dir + "/floor.png"));
-    const std::string actual = ActualPath("panorama_sky_textured_floor");
-    ASSERT_EQ(
-        RunCli("render " + Demo("throw") + " --width 320 --height 180 --frame 55 --sky '" + dir +
-               "/sky.exr' --floor '" + dir + "/floor.png' --floor-tile 1.5 -o '" + actual + "'"),
-        0);
-    CheckGolden("panorama_sky_textured_floor", actual);
+INSTANTIATE_TEST_SUITE_P(Demo, Golden, ::testing::ValuesIn(kGoldenCases), CaseName);
+
+// Every example scene shipped in data/scenes, as shipped (its camera, sky, warp and layout), at
+// a quarter of its size: a scene file that stops meaning what it did is caught here. Their
+// figures are small (the frames are what the scenes make), so the Perturbed test covers the
+// cases above instead.
+const GoldenCase kShippedScenes[] = {
+    {"scene_demo", "scenes/demo.toml", "--width 320 --height 180 --frame 75"},
+    {"scene_contact_sheet", "scenes/contact_sheet.toml", "--width 192 --height 108"},
+    {"scene_ghost_side_by_side", "scenes/ghost_side_by_side.toml",
+     "--width 640 --height 180 --frame 240"},
+    {"scene_throw_slowmo", "scenes/throw_slowmo.toml", "--width 320 --height 180 --frame 221"},
+};
+
+INSTANTIATE_TEST_SUITE_P(Shipped, Golden, ::testing::ValuesIn(kShippedScenes), CaseName);
+
+TEST(SceneFile, EveryShippedSceneHasAGolden) {
+    int scenes = 0;
+    for (const auto& entry : fs::directory_iterator(testing::DataDir() + "/scenes")) {
+        if (entry.path().extension() != ".toml") continue;
+        ++scenes;
+        const std::string input = "scenes/" + entry.path().filename().string();
+        EXPECT_TRUE(std::any_of(std::begin(kShippedScenes), std::end(kShippedScenes),
+                                [&](const GoldenCase& c) { return input == c.input; }))
+            << input << " has no golden in kShippedScenes";
+    }
+    EXPECT_EQ(scenes, static_cast<int>(std::size(kShippedScenes)));
 }
 
-// The built-in demo scene (several actors, each with its own warp and colour, balls in
-// flight): data/scenes/demo.toml at output frame 75.
-TEST(GoldenImages, DemoScene) {
-    const std::string actual = ActualPath("demo_scene");
-    ASSERT_EQ(RunCli("render '" + testing::DataDir() +
-                     "/scenes/demo.toml' --width 320 --height 180 --frame 75 -o '" + actual + "'"),
-              0);
-    CheckGolden("demo_scene", actual);
+// --- Perturbed goldens: the thresholds catch what a user would notice ---------------------------
+
+// The image at `path` changed by `edit` (on RGBA8 pixels), written to `out`.
+void EditImage(const std::string& path, const std::string& out,
+               const std::function<void(core::Image*)>& edit) {
+    auto image = io::ReadImage(path);
+    ASSERT_TRUE(image) << image.error().ToString();
+    edit(&*image);
+    ASSERT_TRUE(io::WriteImage(out, image->view()));
 }
 
-// A report still: a 3x2 contact sheet of the throw in 2x slow motion, evenly spaced frames
-// captioned with their output frame, output time and source time (DejaVu Sans via OIIO).
-TEST(GoldenImages, ContactSheet) {
-    const std::string actual = ActualPath("contact_sheet");
-    ASSERT_EQ(
-        RunCli("render " + Demo("throw") +
-               " --speed 0.5 --width 192 --height 108 --contact-sheet 3x2 -o '" + actual + "'"),
-        0);
-    CheckGolden("contact_sheet", actual);
+std::uint8_t* At(core::Image* image, int x, int y) {
+    return image->data() + (static_cast<std::size_t>(y) * image->width() + x) * 4;
 }
 
-// Original against warped in two viewports, with the burn-in caption: 4x slow motion, output
-// frame 240 (source 2.0 s: the warped ball just thrown; the original already finished).
-TEST(GoldenImages, SideBySideWithBurnIn) {
-    const std::string actual = ActualPath("side_by_side_burn_in");
-    ASSERT_EQ(RunCli("render " + Demo("throw") +
-                     " --speed 0.25 --side-by-side --burn-in --frame 240 --width 640 --height 180 "
-                     "-o '" +
-                     actual + "'"),
-              0);
-    CheckGolden("side_by_side_burn_in", actual);
+// A copy of the case's input as a scene file whose actors are drawn at opacity 0.999: visually
+// the same figure, but translucent actors cast no shadow. Returns the arguments before the flags.
+std::string ShadowlessInput(const GoldenCase& c, const std::string& dir) {
+    std::string scene;
+    if (IsScene(c)) {
+        scene = Slurp(testing::DataDir() + "/" + c.input);
+        scene = std::regex_replace(scene, std::regex("\"\\.\\./"), "\"" + testing::DataDir() + "/");
+        scene = std::regex_replace(scene, std::regex("(^|\n)(\\[\\[?actor\\]\\]?)"),
+                                   "$1$2\nopacity = 0.999");
+    } else {
+        scene = "[actor]\nskeleton = \"" + testing::DataDir() + "/skeleton.asf\"\nmotion = \"" +
+                testing::DataDir() + "/" + c.input + ".amc\"\nopacity = 0.999\n";
+    }
+    const std::string path = dir + "/" + c.name + ".shadowless.toml";
+    std::ofstream(path) << scene;
+    return "'" + path + "'";
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Demo, Golden,
-    ::testing::Values(
-        // The throw at release, default fit camera and day sky: shadow, ball, floor, sky.
-        GoldenCase{"throw_release_day", "throw", "--frame 55"},
-        // The run under the follow rig at dusk (low sun, long shadow).
-        GoldenCase{"run_follow_dusk", "run",
-                   "--frame 30 --camera follow --sky dusk --release never"},
-        // The ball in flight under 4x slow motion, seen from the side: released at source
-        // frame 221 (found automatically), 0.24 s into its flight at output frame 250.
-        GoldenCase{"throw_slowmo_flight", "throw", "--speed 0.25 --frame 250 --azimuth 90"},
-        // Original against warped: half speed, with the unwarped motion as a translucent ghost
-        // beside it (its ball already thrown; the warped thrower's still in the hand).
-        GoldenCase{"throw_ghost", "throw",
-                   "--speed 0.5 --frame 110 --ghost --ghost-offset 1.2,0,0 --camera orbit "
-                   "--azimuth 60 --distance 4.5"},
-        // The studio sky with an orbit camera from the side.
-        GoldenCase{"throw_orbit_studio", "throw",
-                   "--frame 40 --camera orbit --azimuth 80 --distance 4 --sky studio"},
-        // A warped frame: four times slower, the same release moment at output frame 221.
-        GoldenCase{"throw_slowmo_release", "throw", "--speed 0.25 --frame 221"},
-        // Hardware 4x multisampling (the fine mesh) instead of analytic edges.
-        GoldenCase{"throw_orbit_msaa4", "throw",
-                   "--frame 40 --camera orbit --azimuth 200 --distance 3.5 --aa msaa4"},
-        // A fixed look-at camera, no antialiasing.
-        GoldenCase{"run_lookat_noaa", "run",
-                   "--frame 12 --camera lookat --eye 3.5,1.4,4.5 --target 0,0.9,1.6 --aa none"}),
-    [](const ::testing::TestParamInfo<GoldenCase>& p) { return std::string(p.param.name); });
+struct Outcome {
+    std::string what;
+    io::CompareResult result;
+};
+
+class Perturbed : public ::testing::TestWithParam<GoldenCase> {
+  protected:
+    // Compares the perturbed image with the golden; it must fail the golden thresholds.
+    void ExpectCaught(const std::string& what, const std::string& perturbed) {
+        auto r = io::CompareImageFiles(GoldenPath(GetParam()), perturbed, GoldenThresholds());
+        ASSERT_TRUE(r) << r.error().ToString();
+        std::printf("%-28s %-22s %6lld pixels over %g, max error %.3f\n", GetParam().name,
+                    what.c_str(), r->failing_pixels, kFail, r->max_error);
+        EXPECT_FALSE(r->passed) << what << " passes the golden thresholds: " << r->failing_pixels
+                                << " pixels, max error " << r->max_error;
+    }
+
+    // Renders the case with `extra` flags (and `input` instead of its own, when given).
+    std::string RenderVariant(const std::string& what, const std::string& extra,
+                              const std::string& input = "") {
+        const GoldenCase& c = GetParam();
+        const std::string out = FreshPath(c, what);
+        const std::string args = RenderArgs(c, out, extra, input);
+        EXPECT_EQ(RunCli(args), 0) << args;
+        return out;
+    }
+};
+
+TEST_P(Perturbed, EveryPerturbationFails) {
+    const GoldenCase& c = GetParam();
+    const std::string golden = GoldenPath(c);
+    ASSERT_TRUE(fs::exists(golden));
+
+    // Every pixel brighter by 0.015 (4/255).
+    const std::string brighter = FreshPath(c, "brighter");
+    EditImage(golden, brighter, [](core::Image* image) {
+        for (std::size_t i = 0; i < image->size_bytes(); ++i) {
+            if (i % 4 != 3)
+                image->data()[i] = static_cast<std::uint8_t>(std::min(255, image->data()[i] + 4));
+        }
+    });
+    ExpectCaught("brightness +0.015", brighter);
+
+    // The whole frame one pixel to the right.
+    const std::string shifted = FreshPath(c, "shifted");
+    EditImage(golden, shifted, [](core::Image* image) {
+        for (int y = 0; y < image->height(); ++y) {
+            for (int x = image->width() - 1; x > 0; --x)
+                std::copy_n(At(image, x - 1, y), 4, At(image, x, y));
+        }
+    });
+    ExpectCaught("shifted 1 pixel", shifted);
+
+    // The ball recoloured from yellow to orange: its pixels are those that the render without
+    // a ball lacks and that are yellow (red and green high, blue low); green drops by a quarter.
+    const std::string no_ball = RenderVariant("no_ball", "--no-ball");
+    auto without = io::ReadImage(no_ball);
+    ASSERT_TRUE(without);
+    int ball_pixels = 0;
+    const std::string orange = FreshPath(c, "orange_ball");
+    EditImage(golden, orange, [&](core::Image* image) {
+        ASSERT_EQ(image->size_bytes(), without->size_bytes());
+        for (std::size_t i = 0; i < image->size_bytes(); i += 4) {
+            std::uint8_t* p = image->data() + i;
+            const bool changed = !std::equal(p, p + 3, without->data() + i);
+            if (changed && p[2] < 0.6 * p[1] && p[1] > 0.5 * p[0]) {
+                p[1] = static_cast<std::uint8_t>(p[1] * 3 / 4);
+                ++ball_pixels;
+            }
+        }
+    });
+    if (c.ball_in_view) {
+        EXPECT_GT(ball_pixels, 40) << "the ball is not in view";
+        ExpectCaught("ball yellow -> orange", orange);
+    }
+
+    // The actors' ground shadows removed.
+    ExpectCaught("no actor shadow",
+                 RenderVariant("shadowless", "", ShadowlessInput(c, OutputDir())));
+    // The shadow map at 128 texels instead of 512.
+    ExpectCaught("shadow map 128", RenderVariant("shadow_map_128", "--shadow-map 128"));
+    // Antialiasing off.
+    if (std::string(c.flags).find("--aa none") == std::string::npos)
+        ExpectCaught("aa none", RenderVariant("aa_none", "--aa none"));
+}
+
+INSTANTIATE_TEST_SUITE_P(Demo, Perturbed, ::testing::ValuesIn(kGoldenCases), CaseName);
 
 // Frames are pure functions of the scene and the frame index.
 TEST(Determinism, SameFrameTwiceIsByteIdentical) {
@@ -281,38 +488,30 @@ TEST(SceneFile, EqualsTheFlagsAndFlagsOverrideIt) {
              << "[sky]\npreset = \"dusk\"\n[warp]\nsteps = [{ speed = 0.5 }]\n";
     }
     ASSERT_EQ(RunCli("render '" + dir + "/scene.toml'"), 0);
-    // The scene's settings as flags, for frame `frame` into `file`.
-    auto with_flags = [&](int frame, const std::string& file) {
+    // The scene's settings as flags, with `sky`, `azimuth` and `speed` as given, into `file`.
+    auto with_flags = [&](const char* sky, const char* azimuth, const char* speed,
+                          const std::string& file) {
         return RunCli("render " + Demo("throw") +
-                      " --width 160 --height 90 --camera orbit --azimuth 70 --distance 3.2 "
-                      "--sky dusk --speed 0.5 --frame " +
-                      std::to_string(frame) + " -o '" + dir + "/" + file + "'");
+                      " --width 160 --height 90 --frame 60 --camera orbit --distance 3.2 --sky " +
+                      sky + " --azimuth " + azimuth + " --speed " + speed + " -o '" + dir + "/" +
+                      file + "'");
     };
-    ASSERT_EQ(with_flags(60, "from_flags.png"), 0);
+    ASSERT_EQ(with_flags("dusk", "70", "0.5", "from_flags.png"), 0);
     EXPECT_EQ(Slurp(dir + "/from_file.png"), Slurp(dir + "/from_flags.png"));
-    ASSERT_EQ(RunCli("render '" + dir + "/scene.toml' --sky dusk --frame 61 -o '" + dir +
-                     "/overridden.png'"),
-              0);
+    // Flags override an enum, a number and the warp, each to a value the file does not have.
+    ASSERT_EQ(
+        RunCli("render '" + dir + "/scene.toml' --sky studio --azimuth 100 --speed 0.25 -o '" +
+               dir + "/overridden.png'"),
+        0);
     EXPECT_NE(Slurp(dir + "/overridden.png"), Slurp(dir + "/from_file.png"));
-    ASSERT_EQ(with_flags(61, "frame61.png"), 0);
-    EXPECT_EQ(Slurp(dir + "/overridden.png"), Slurp(dir + "/frame61.png"));
-}
-
-// Every example scene shipped in data/scenes renders (flags override its output).
-TEST(SceneFile, ShippedExamplesRender) {
-    const std::string dir = testing::ScratchDir("scene_file_examples");
-    int scenes = 0;
-    for (const auto& entry : fs::directory_iterator(testing::DataDir() + "/scenes")) {
-        if (entry.path().extension() != ".toml") continue;
-        ++scenes;
-        const std::string out = dir + "/" + entry.path().stem().string() + ".png";
-        EXPECT_EQ(RunCli("render '" + entry.path().string() +
-                         "' --width 160 --height 90 --frame 0 -o '" + out + "'"),
-                  0)
-            << entry.path();
-        EXPECT_TRUE(fs::exists(out)) << entry.path();
+    ASSERT_EQ(with_flags("studio", "100", "0.25", "overrides_as_flags.png"), 0);
+    EXPECT_EQ(Slurp(dir + "/overridden.png"), Slurp(dir + "/overrides_as_flags.png"));
+    // Each override on its own changes the frame (so none of them is ignored above).
+    for (const char* flag : {"--sky studio", "--azimuth 100", "--speed 0.25"}) {
+        ASSERT_EQ(RunCli("render '" + dir + "/scene.toml' " + flag + " -o '" + dir + "/one.png'"),
+                  0);
+        EXPECT_NE(Slurp(dir + "/one.png"), Slurp(dir + "/from_file.png")) << flag;
     }
-    EXPECT_GE(scenes, 4);
 }
 
 TEST(SceneFile, ErrorsNameTheLine) {
