@@ -32,6 +32,7 @@ mocap_test(acclaim_test
 mocap_test(anim_test
     SOURCES anim/skeleton_test.cpp anim/forward_kinematics_test.cpp anim/sampling_test.cpp
             anim/time_map_test.cpp anim/warp_reference_test.cpp anim/euler_export_test.cpp
+            anim/reference_fk_test.cpp
     DEPS mocap_acclaim mocap_anim)
 mocap_test(sim_test SOURCES sim/ball_test.cpp DEPS mocap_sim mocap_acclaim mocap_anim)
 add_library(mocap_test_decode STATIC video/decode_video.cpp)
