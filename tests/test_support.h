@@ -29,11 +29,22 @@ inline std::optional<std::string> ReferenceDir() {
     return dir;
 }
 
-#define MOCAP_REQUIRE_REFERENCE_DIR(var)                                                  \
-    const auto var##_opt = ::mocap::testing::ReferenceDir();                              \
-    if (!var##_opt)                                                                       \
-        GTEST_SKIP() << "reference clips not found at " MOCAP_REFERENCE_DIR               \
-                        " (set MOCAP_REFERENCE_DATA to the folder holding skeleton.asf)"; \
+// True when MOCAP_REQUIRE_REFERENCE_DATA=1: the run expects the clips (CI sets it when the
+// shared folder is provisioned), so a test that cannot find them fails instead of skipping.
+inline bool ReferenceDataRequired() {
+    const char* env = std::getenv("MOCAP_REQUIRE_REFERENCE_DATA");
+    return env && std::string(env) == "1";
+}
+
+#define MOCAP_REQUIRE_REFERENCE_DIR(var)                                                         \
+    const auto var##_opt = ::mocap::testing::ReferenceDir();                                     \
+    if (!var##_opt && ::mocap::testing::ReferenceDataRequired())                                 \
+        GTEST_FAIL() << "reference clips not found at " MOCAP_REFERENCE_DIR                      \
+                        " or $MOCAP_REFERENCE_DATA, and MOCAP_REQUIRE_REFERENCE_DATA=1 expects " \
+                        "them";                                                                  \
+    if (!var##_opt)                                                                              \
+        GTEST_SKIP() << "reference clips not found at " MOCAP_REFERENCE_DIR                      \
+                        " (set MOCAP_REFERENCE_DATA to the folder holding skeleton.asf)";        \
     const std::string var = *var##_opt
 
 inline std::string DataDir() { return MOCAP_DATA_DIR; }

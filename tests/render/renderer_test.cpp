@@ -1,13 +1,18 @@
 // Copyright (c) 2026 mocap-render authors. MIT licence.
 //
 // The renderer in process (OSMesa): which settings it accepts, what each antialiasing mode
-// draws, measured against a 4x4 supersampled reference, and which surface of a capsule is seen.
+// draws, measured against exact coverage ray cast on the CPU and against the renderer's own 4x4
+// supersampling, and which surface of a capsule is seen.
 #include "render/renderer.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
+#include <map>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -191,8 +196,11 @@ double PsnrOverActors(const core::Image& image, const std::vector<double>& refer
     return 10 * std::log10(1.0 / (sum / n));
 }
 
-// Analytic coverage is at least as close to the supersampled truth as 4x multisampling, and
-// far closer than one sample per pixel.
+// Analytic coverage is at least as close to the renderer's own 4x4 supersampling as 4x
+// multisampling, and far closer than one sample per pixel: shaded capsules, their shadows and
+// the floor. A bug the supersampled render shares (projection, coverage, edge width) does not
+// show here; AnalyticCoverageMatchesRayCastingBetterThanMsaa4 below measures coverage against
+// a reference independent of the renderer.
 TEST_F(RendererTest, AnalyticEdgesMatchSupersamplingAsWellAsMsaa4) {
     const scene::FrameScene scene = Limbs();
     const std::vector<double> reference =
@@ -208,6 +216,260 @@ TEST_F(RendererTest, AnalyticEdgesMatchSupersamplingAsWellAsMsaa4) {
                 analytic, msaa4, none);
     EXPECT_GE(analytic, msaa4 - 0.5);
     EXPECT_GE(analytic, none + 6.0);
+}
+
+// An antialiasing reference independent of the renderer: each pixel's exact coverage of the
+// capsules by ray casting on the CPU, against the coverage a render shows of black capsules
+// over the sky.
+
+// The pinhole of scene::Camera (camera.h: eye, target, up, vertical field of view; aspect =
+// width / height), re-derived here rather than taken from Camera::View or Projection. Image
+// points are in pixels: x from the left edge, y down from the top edge (row 0 is the top row,
+// as Render returns it); pixel (x, y) spans [x, x + 1] x [y, y + 1], its centre at + 0.5.
+// AnalyticCoverageMatchesRayCastingBetterThanMsaa4 checks these against the renders: a tenth
+// of a pixel off, or the rows flipped, fails it.
+struct ReferenceCamera {
+    ReferenceCamera(const scene::Camera& camera, int w, int h)
+        : eye(camera.eye), width(w), height(h) {
+        forward = (camera.target - camera.eye).normalized();
+        const double tan_y = std::tan(math::DegToRad(camera.fov_y_deg / 2));
+        const Eigen::Vector3d side = forward.cross(camera.up).normalized();
+        right = side * tan_y * width / height;
+        up = side.cross(forward) * tan_y;
+        pixel_angle = 2 * tan_y / height;
+    }
+    // The unit ray from the eye through image point (px, py).
+    Eigen::Vector3d Ray(double px, double py) const {
+        return (forward + (2 * px / width - 1) * right + (1 - 2 * py / height) * up).normalized();
+    }
+
+    Eigen::Vector3d eye, forward, right, up;  // right and up: the image's half-extents at depth 1
+    int width, height;
+    double pixel_angle;  // a pixel's side at depth 1 on the axis: no pixel subtends more (radians)
+};
+
+// The least distance between the ray origin + t * dir (t >= 0, dir unit) and the segment
+// a + s (b - a), 0 <= s <= 1: the minimum of a convex quadratic in (t, s) over that domain,
+// either inside it (the common perpendicular) or on its boundary (an end against the ray, or
+// the origin against the segment).
+double RaySegmentDistance(const Eigen::Vector3d& origin, const Eigen::Vector3d& dir,
+                          const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+    const Eigen::Vector3d axis = b - a, w = origin - a;
+    const double along = dir.dot(axis), len2 = axis.squaredNorm();
+    const double denom = len2 - along * along;  // len2 sin^2(angle between ray and axis)
+    if (denom > 1e-12 * len2) {
+        const double s = (axis.dot(w) - along * dir.dot(w)) / denom;
+        const double t = s * along - dir.dot(w);
+        if (s >= 0 && s <= 1 && t >= 0) return (w + t * dir - s * axis).norm();
+    }
+    const auto point_to_ray = [&](const Eigen::Vector3d& p) {
+        const Eigen::Vector3d from = origin - p;
+        return (from + std::max(0.0, -dir.dot(from)) * dir).norm();
+    };
+    const double s0 = len2 > 0 ? std::clamp(axis.dot(w) / len2, 0.0, 1.0) : 0.0;
+    return std::min({point_to_ray(a), point_to_ray(b), (w - s0 * axis).norm()});
+}
+
+// Per pixel coverage in 0..1, rows top-down.
+struct CoverageMap {
+    int width = 0, height = 0;
+    std::vector<double> c;
+    double at(int x, int y) const { return c[static_cast<std::size_t>(y) * width + x]; }
+};
+
+// The reference: coverage by the union of the capsules, and where one capsule alone covers a
+// pixel whole (analytic coverage combines two partial ones as if independent,
+// 1 - (1 - a)(1 - b), so a pixel only their union covers whole is not held to 1).
+struct ReferenceCoverage {
+    CoverageMap coverage;
+    std::vector<bool> whole;  // one capsule covers the pixel
+    bool WholeAt(int x, int y) const {
+        return whole[static_cast<std::size_t>(y) * coverage.width + x];
+    }
+};
+
+// Ray casts `n` x `n` stratified subsamples per pixel (each jittered in its cell, fixed seed).
+// A pixel whose centre ray passes farther than `margin` from a capsule's surface is wholly in
+// or out of it without sampling: another ray through the pixel is within pixel_angle of the
+// centre ray, which moves its distance to the segment by at most that times the segment's
+// farthest end from the eye (the margin allows 1.5 times that).
+ReferenceCoverage CastCoverage(const scene::FrameScene& scene, int width, int height, int n) {
+    const ReferenceCamera camera(scene.camera, width, height);
+    struct Limb {
+        Eigen::Vector3d a, b;
+        double radius, margin;
+    };
+    std::vector<Limb> limbs;
+    for (const scene::Capsule& c : scene.capsules) {
+        const Eigen::Vector3d a = c.start.cast<double>(), b = c.end.cast<double>();
+        const double far = std::max((a - camera.eye).norm(), (b - camera.eye).norm());
+        limbs.push_back({a, b, c.radius, 1.5 * camera.pixel_angle * far});
+    }
+    std::mt19937 rng(19);
+    const auto jitter = [&rng] { return (rng() >> 8) * (1.0 / (1 << 24)); };
+    const std::size_t pixels = static_cast<std::size_t>(width) * height;
+    ReferenceCoverage ref{{width, height, std::vector<double>(pixels)}, std::vector<bool>(pixels)};
+    std::vector<const Limb*> near;
+    std::vector<int> hits;
+    for (int y = 0; y < height; ++y) {
+        for (int x = 0; x < width; ++x) {
+            const std::size_t pixel = static_cast<std::size_t>(y) * width + x;
+            const Eigen::Vector3d centre = camera.Ray(x + 0.5, y + 0.5);
+            bool inside = false;
+            near.clear();
+            for (const Limb& limb : limbs) {
+                const double gap = RaySegmentDistance(camera.eye, centre, limb.a, limb.b);
+                inside = inside || gap < limb.radius - limb.margin;
+                if (std::abs(gap - limb.radius) <= limb.margin) near.push_back(&limb);
+            }
+            if (inside || near.empty()) {
+                ref.coverage.c[pixel] = ref.whole[pixel] = inside;
+                continue;
+            }
+            hits.assign(near.size(), 0);
+            int union_hits = 0;
+            for (int j = 0; j < n; ++j) {
+                for (int i = 0; i < n; ++i) {
+                    const Eigen::Vector3d ray =
+                        camera.Ray(x + (i + jitter()) / n, y + (j + jitter()) / n);
+                    bool hit = false;
+                    for (std::size_t k = 0; k < near.size(); ++k) {
+                        // The eye is outside every capsule: the ray meets it where it passes
+                        // within the radius of the segment.
+                        if (RaySegmentDistance(camera.eye, ray, near[k]->a, near[k]->b) <=
+                            near[k]->radius) {
+                            ++hits[k];
+                            hit = true;
+                        }
+                    }
+                    union_hits += hit;
+                }
+            }
+            ref.coverage.c[pixel] = static_cast<double>(union_hits) / (n * n);
+            ref.whole[pixel] = *std::max_element(hits.begin(), hits.end()) == n * n;
+        }
+    }
+    return ref;
+}
+
+// The coverage a render shows of black capsules over `background` (the same scene without
+// them): in linear light a pixel is (1 - c) B, so c = 1 - I / B, in B's brightest channel.
+CoverageMap MeasuredCoverage(const core::Image& image, const core::Image& background) {
+    CoverageMap map{image.width(), image.height(),
+                    std::vector<double>(static_cast<std::size_t>(image.width()) * image.height())};
+    for (int y = 0; y < image.height(); ++y) {
+        for (int x = 0; x < image.width(); ++x) {
+            const std::uint8_t* b = Pixel(background, x, y);
+            const int channel = static_cast<int>(std::max_element(b, b + 3) - b);
+            const double lb = core::SrgbToLinear(b[channel] / 255.0);
+            const double li = core::SrgbToLinear(Pixel(image, x, y)[channel] / 255.0);
+            map.c[static_cast<std::size_t>(y) * map.width + x] = lb > 0 ? 1 - li / lb : 0;
+        }
+    }
+    return map;
+}
+
+// Limbs() raised by a metre and painted black (albedo 0 and specular 0: Shade in common.glsl
+// is then exactly 0, as it has no term besides albedo x light and specular x light), with a
+// limb 1.3 pixels across added in front of the sphere (Limbs()' thinnest is 2.3 here); seen
+// from below the lowest of them, looking up, so that only sky is behind them.
+scene::FrameScene BlackLimbsAgainstSky() {
+    scene::FrameScene s = Limbs();
+    s.capsules.push_back({{0.05f, 0.25f, 0.9f}, {0.75f, 1.0f, 0.6f}, 0.006f, {}, 0.0f});
+    for (scene::Capsule& c : s.capsules) {
+        c.start.y() += 1.0f;
+        c.end.y() += 1.0f;
+        c.color.setZero();
+        c.specular = 0.0f;
+    }
+    s.camera.eye = {0.4, 1.0, 3.2};
+    s.camera.target = {0.0, 1.85, 0.0};
+    return s;
+}
+
+// How a mode's coverage differs from the reference, over the pixels that see only sky behind
+// the capsules (rays above the horizon; the floor and the shadows on it are below).
+struct CoverageError {
+    int edges = 0;                       // pixels partly covered in the reference, or next to one
+    double edge_mean = 0, edge_p95 = 0;  // |error| over them
+    double area = 0;         // sum of the signed errors / sum of the reference's coverage
+    double outside_max = 0;  // most coverage where the reference has none
+    double inside_max = 0;   // most coverage missing where one capsule covers the pixel whole
+};
+
+CoverageError CompareCoverage(const CoverageMap& measured, const ReferenceCoverage& reference,
+                              const scene::Camera& camera) {
+    const CoverageMap& ref = reference.coverage;
+    const ReferenceCamera ref_camera(camera, ref.width, ref.height);
+    const auto partial = [&](int x, int y) { return ref.at(x, y) > 0 && ref.at(x, y) < 1; };
+    CoverageError e;
+    std::vector<double> edge_errors;
+    double signed_sum = 0, covered = 0;
+    for (int y = 1; y + 1 < ref.height; ++y) {
+        for (int x = 1; x + 1 < ref.width; ++x) {
+            if (ref_camera.Ray(x + 0.5, y + 1).y() < 0.01) continue;  // near or below the horizon
+            const double c = ref.at(x, y), d = measured.at(x, y) - c;
+            signed_sum += d;
+            covered += c;
+            bool edge = false;
+            for (int dy = -1; dy <= 1; ++dy) {
+                for (int dx = -1; dx <= 1; ++dx) edge = edge || partial(x + dx, y + dy);
+            }
+            if (edge) edge_errors.push_back(std::abs(d));
+            if (c == 0) e.outside_max = std::max(e.outside_max, d);
+            if (reference.WholeAt(x, y)) e.inside_max = std::max(e.inside_max, -d);
+        }
+    }
+    e.edges = static_cast<int>(edge_errors.size());
+    if (edge_errors.empty()) return e;
+    for (double d : edge_errors) e.edge_mean += d / e.edges;
+    std::sort(edge_errors.begin(), edge_errors.end());
+    e.edge_p95 = edge_errors[edge_errors.size() * 95 / 100];
+    e.area = signed_sum / covered;
+    return e;
+}
+
+// Each mode's coverage of black capsules against CastCoverage's (16 x 16 subsamples per
+// pixel), in 8-bit sRGB renders, where one step of this sky is about 0.012 of coverage.
+// Measured here (llvmpipe, 320 x 180, 3540 edge pixels), |error| over the edge pixels:
+//   analytic: mean 0.0072, p95 0.039; area +0.07%; outside and inside 0 exactly
+//   msaa4:    mean 0.031,  p95 0.166; area -1.0%; outside 0, inside up to 0.25 (one sample:
+//             its mesh is inscribed in the capsule, so up to 2% of the radius thin)
+//   none:     mean 0.072,  p95 0.406; area +0.00%; outside and inside 0
+// The analytic bounds fail with every capsule drawn 1% thicker (mean 0.017, p95 0.082, area
+// +1.2%, outside 0.058) or thinner (area -1.0%, inside 0.060), or the reference camera moved
+// by a tenth of a pixel across or down (mean 0.020, p95 0.10, outside 0.03..0.10).
+TEST_F(RendererTest, AnalyticCoverageMatchesRayCastingBetterThanMsaa4) {
+    const scene::FrameScene scene = BlackLimbsAgainstSky();
+    const ReferenceCoverage reference = CastCoverage(scene, kWidth, kHeight, 16);
+    scene::FrameScene empty = scene;
+    empty.capsules.clear();
+    const core::Image background = Render(empty, Antialiasing::kNone);
+    std::map<Antialiasing, CoverageError> errors;
+    for (Antialiasing aa : {Antialiasing::kAnalytic, Antialiasing::kMsaa4, Antialiasing::kNone}) {
+        const CoverageError& e = errors[aa] = CompareCoverage(
+            MeasuredCoverage(Render(scene, aa), background), reference, scene.camera);
+        std::printf(
+            "coverage error of mode %d over %d edge pixels: mean %.4f, p95 %.4f; area %+.4f; "
+            "outside %.4f, inside %.4f\n",
+            static_cast<int>(aa), e.edges, e.edge_mean, e.edge_p95, e.area, e.outside_max,
+            e.inside_max);
+        EXPECT_GT(e.edges, 3000);  // the capsules are on screen, in front of the sky
+        // No mode covers a pixel the capsules miss (one 8-bit step allowed).
+        EXPECT_LE(e.outside_max, 0.015) << "mode " << static_cast<int>(aa);
+    }
+    const CoverageError& analytic = errors[Antialiasing::kAnalytic];
+    const CoverageError& msaa4 = errors[Antialiasing::kMsaa4];
+    const CoverageError& none = errors[Antialiasing::kNone];
+    EXPECT_LE(analytic.edge_mean, 0.011);               // 0.0072
+    EXPECT_LE(analytic.edge_p95, 0.06);                 // 0.039
+    EXPECT_LE(std::abs(analytic.area), 0.004);          // 0.0007
+    EXPECT_LE(analytic.inside_max, 0.015);              // 0
+    EXPECT_LE(none.inside_max, 0.015);                  // 0
+    EXPECT_LE(analytic.edge_mean, msaa4.edge_mean);     // 4.3 times lower
+    EXPECT_LE(analytic.edge_p95, msaa4.edge_p95);       // 4.2 times
+    EXPECT_LE(analytic.edge_mean, none.edge_mean / 4);  // 10 times
+    EXPECT_LE(analytic.edge_p95, none.edge_p95 / 4);    // 10 times
 }
 
 // A capsule inside a larger sphere is hidden by it: the renderer draws each capsule's near
