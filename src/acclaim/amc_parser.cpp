@@ -64,6 +64,12 @@ class AmcParser {
   public:
     AmcParser(std::string_view text, const std::string& filename, const anim::RawSkeleton& skeleton)
         : text_(text), filename_(filename), skeleton_(skeleton), tok_(text, filename) {
+        // Where the last line starts, when the text does not end with a line break (see
+        // CutShortError); npos otherwise.
+        if (!text.empty() && text.back() != '\n') {
+            const std::size_t last_break = text.rfind('\n');
+            last_line_start_ = last_break == std::string_view::npos ? 0 : last_break + 1;
+        }
         motion_.angles_in_degrees = skeleton.angles_in_degrees;
         motion_.layout = anim::ChannelLayout::Of(skeleton);
         row_ = motion_.layout.channels_per_frame;
@@ -107,6 +113,7 @@ class AmcParser {
     Expected<void> ParseBody() {
         for (;;) {
             const Token first = tok_.Next();
+            if (OnUnterminatedLastLine(first)) return CutShortError(first);
             if (first.kind == Token::Kind::kNewline) continue;
             if (first.kind == Token::Kind::kEnd) return {};
             if (first.kind != Token::Kind::kWord) {
@@ -130,6 +137,30 @@ class AmcParser {
             }
             MOCAP_TRY(ParseBoneLine(first));
         }
+    }
+
+    // True when `first`, the first token of a line, is on a last line that has no line break:
+    // the end-of-file token when the text ends with blanks or a comment after its last line
+    // break, or a token of the last line itself.
+    bool OnUnterminatedLastLine(const Token& first) const {
+        if (last_line_start_ == std::string_view::npos) return false;
+        if (first.kind == Token::Kind::kEnd) return true;
+        return first.kind != Token::Kind::kNewline &&
+               static_cast<std::size_t>(first.text.data() - text_.data()) >= last_line_start_;
+    }
+
+    // The error for a text whose last line has no line break, located at the end of the text
+    // (`first` is a token of that line). AMC writers end every line (ours does: amc_writer.cpp),
+    // so the file was cut short, and a cut inside a line cannot be told from a whole line: "0.55"
+    // cut to "0.5" still reads as a number, a different one. This holds even when only the final
+    // line break is missing: that file is byte for byte one cut just after its last value, which
+    // may have lost digits. Refusing it costs the writer of such a file one line break; accepting
+    // it would read any cut inside the last number as a wrong value, without a word.
+    Error CutShortError(const Token& first) const {
+        const int column = static_cast<int>(text_.size() - last_line_start_) + 1;
+        return Error(core::ErrorKind::kInput, core::FileLoc{filename_, first.line, column},
+                     "the file ends inside a line (cut short? expected a line break at the end "
+                     "of every line)");
     }
 
     // A `:KEYWORD` line (`keyword` is its first token). Only allowed before the first frame;
@@ -319,6 +350,7 @@ class AmcParser {
     int bones_in_frame_ = 0;
     int bones_in_previous_frame_ = -1;
     long long expected_number_ = 0;
+    std::size_t last_line_start_ = std::string_view::npos;  // see OnUnterminatedLastLine
 };
 
 }  // namespace

@@ -11,9 +11,10 @@
 // Errors (kInput, located FILE:LINE:COL): an unknown bone, a bone twice in one frame, too few or
 // too many values, a value that is not a finite number, a frame number out of sequence, bone data
 // before the first frame number, no frames at all, a frame number with no bone lines after it,
-// and a motion over the limits below. A last frame that lists fewer bones than the frame before it
-// (a file cut at a line end, as real CMU files are) is accepted with a warning in
-// RawMotion::warnings.
+// a motion over the limits below, and a text whose last line has no line break (a file cut inside
+// a line: "0.55" cut to "0.5" would read as a wrong value; located at the end of the text). A
+// last frame that lists fewer bones than the frame before it (a file cut at a line end, as real
+// CMU files are) is accepted with a warning in RawMotion::warnings.
 #pragma once
 
 #include <string>

@@ -1,7 +1,11 @@
 // Copyright (c) 2026 mocap-render authors. MIT licence.
 #include "acclaim/amc_parser.h"
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
+
+#include <algorithm>
+#include <string>
 
 #include "acclaim/asf_parser.h"
 
@@ -61,6 +65,74 @@ TEST(ParseAmc, ShortLastFrameIsAWarningNotAnError) {
     ASSERT_EQ(m->warnings.size(), 1u);
     EXPECT_EQ(m->warnings[0].loc().line, 8);
     EXPECT_NE(m->warnings[0].message().find("bone 'c'"), std::string::npos);
+}
+
+TEST(ParseAmc, ACutInsideALineIsALocatedError) {
+    // Cut at every byte that is not just after a line break (the last one: only the final line
+    // break is missing): the file ends inside a line, located at the end of the text. Otherwise
+    // "c 4.5" cut to "c 4." would read as a different number.
+    const std::string text =
+        ":DEGREES\n1\nroot 0 0 0 0 0 0\na 1 2 3\nc 4\n2\r\nroot 0 0 0 0 0 0\na 1 2 3\nc 4.5\n";
+    for (std::size_t size = 1; size < text.size(); ++size) {
+        if (text[size - 1] == '\n') continue;
+        const std::string cut = text.substr(0, size);
+        const std::size_t last_line =
+            cut.rfind('\n') == std::string::npos ? 0 : cut.rfind('\n') + 1;
+        const int line = 1 + static_cast<int>(std::count(cut.begin(), cut.end(), '\n'));
+        auto m = ParseAmc(cut, "cut.amc", Skeleton());
+        ASSERT_FALSE(m) << "cut at " << size << " was accepted";
+        EXPECT_EQ(m.error().kind(), core::ErrorKind::kInput);
+        EXPECT_EQ(m.error().ToString(),
+                  fmt::format("cut.amc:{}:{}: the file ends inside a line (cut short? expected a "
+                              "line break at the end of every line)",
+                              line, size - last_line + 1))
+            << "cut at " << size;
+    }
+}
+
+TEST(ParseAmc, ACutAtALineEndKeepsItsMeaning) {
+    const std::string frame1 = "1\nroot 0 0 0 0 0 0\na 1 2 3\nc 4\n";
+    // After a whole frame: a shorter clip, nothing to report.
+    auto whole = ParseAmc(frame1, "cut.amc", Skeleton());
+    ASSERT_TRUE(whole) << whole.error().ToString();
+    EXPECT_TRUE(whole->warnings.empty());
+    // Inside the last frame: a warning, the missing bones keep zero channels.
+    auto short_frame = ParseAmc(frame1 + "2\nroot 0 0 0 0 0 0\n", "cut.amc", Skeleton());
+    ASSERT_TRUE(short_frame) << short_frame.error().ToString();
+    ASSERT_EQ(short_frame->warnings.size(), 1u);
+    EXPECT_EQ(short_frame->warnings[0].loc().line, 7);
+    EXPECT_EQ(short_frame->warnings[0].loc().column, 1);
+    // After a frame number: an error, as before.
+    auto no_bones = ParseAmc(frame1 + "2\n", "cut.amc", Skeleton());
+    ASSERT_FALSE(no_bones);
+    EXPECT_NE(no_bones.error().message().find("no bone lines"), std::string::npos);
+    // CRLF line ends are line ends.
+    auto crlf = ParseAmc("1\r\nroot 0 0 0 0 0 0\r\n", "crlf.amc", Skeleton());
+    ASSERT_TRUE(crlf) << crlf.error().ToString();
+}
+
+TEST(ParseAmc, AnUnterminatedLastLineIsAnErrorWhateverItHolds) {
+    const std::string frame1 = "1\nroot 0 0 0 0 0 0\na 1 2 3\nc 4\n";
+    const struct {
+        std::string text;
+        std::string loc;
+    } cases[] = {
+        {frame1 + "# the end", "m.amc:5:10"},  // a comment
+        {frame1 + "  \t", "m.amc:5:4"},        // blanks
+        {frame1 + "c 4\r", "m.amc:5:5"},       // CRLF cut before its LF
+        {":FULLY-SPECIFIED", "m.amc:1:17"},    // a header-only file: cut, not "no frames"
+    };
+    for (const auto& c : cases) {
+        auto m = ParseAmc(c.text, "m.amc", Skeleton());
+        ASSERT_FALSE(m) << c.loc;
+        EXPECT_EQ(m.error().ToString().substr(0, c.loc.size() + 2), c.loc + ": ");
+        EXPECT_NE(m.error().message().find("the file ends inside a line"), std::string::npos);
+    }
+    // An error on an earlier line is reported first.
+    auto earlier = ParseAmc("1\nzz 1\nroot 0 0 0 0 0 0", "m.amc", Skeleton());
+    ASSERT_FALSE(earlier);
+    EXPECT_EQ(earlier.error().loc().line, 2);
+    EXPECT_NE(earlier.error().message().find("unknown bone 'zz'"), std::string::npos);
 }
 
 struct BadCase {

@@ -5,11 +5,15 @@
 Each case runs in a fresh temporary folder ({tmp}) and must:
   - exit with the expected code (never a signal: a crash fails; so does running past --timeout);
   - for a failure, print exactly one line on stderr, "error: ...", containing the expected
-    fragment (and nothing on stderr but "warning: ..." lines for a success);
-  - leave no file named by `absent`, keep every `keep` file byte-identical, and leave no
-    temporary output (".NAME.tmp-*") in {tmp} or beside any output named by the case.
+    fragments (`stderr`, `stderr~`), and leave no file named by `absent`;
+  - for a success, print nothing on stderr, or, where the case expects warnings (`warning`), only
+    "warning: ..." lines, each expected fragment in one of them;
+  - keep every `keep` file byte-identical, and leave no temporary output (".NAME.tmp-*") anywhere
+    under {tmp} or beside any output it names (`absent`, `keep`, -o/--output/--diff).
 
-The case format is described at the top of cases.txt. Usage:
+The case format is described at the top of cases.txt; a key that could never be checked (stderr
+for a case that must succeed, warning for one that must fail) is a manifest error. As root,
+`needs: nonroot` cases run under the throwaway uid 65534 (see Unprivileged). Usage:
   run_bad_inputs.py --binary BIN [--cases FILE] [--data DIR] [--timeout S] [--memory-mb MB]
                     [--filter SUBSTRING] [-v]
 --memory-mb caps each case's address space (RLIMIT_AS; 0 = off, as under AddressSanitizer, which
@@ -187,6 +191,7 @@ class Case:
         self.exit = None  # a set of allowed codes
         self.stderr = []  # fragments the error line must contain
         self.stderr_re = []
+        self.warning = []  # fragments the warnings of a success must contain
         self.absent = []
         self.keep = []
         self.setup = []
@@ -221,6 +226,8 @@ def parse_manifest(path):
                 current.stderr.append(value)
             elif key == "stderr~":
                 current.stderr_re.append(value)
+            elif key == "warning":
+                current.warning.append(value)
             elif key == "absent":
                 current.absent.extend(value.split())
             elif key == "keep":
@@ -242,23 +249,63 @@ def parse_manifest(path):
         if c.name in names:
             sys.exit(f"{path}:{c.line}: duplicate case [{c.name}]")
         names.add(c.name)
+        # Keys checked only on a failure, or only on a success, must be able to apply.
+        if c.exit == {0} and (c.stderr or c.stderr_re or c.absent):
+            sys.exit(f"{path}:{c.line}: case [{c.name}] must succeed: its stderr, stderr~ and "
+                     f"absent would never be checked")
+        if c.warning and 0 not in c.exit:
+            sys.exit(f"{path}:{c.line}: case [{c.name}] must fail: its warning would never be "
+                     f"checked")
+        for need in c.needs:
+            if need != "nonroot" and not need.startswith("file:"):
+                sys.exit(f"{path}:{c.line}: case [{c.name}]: unknown need {need!r}")
     return cases
 
 
+def cut_offsets(words, places):
+    """The values of `offsets FILE N [mid-line|line-end] [keeps REGEX] [drops REGEX]`: the byte
+    counts 0 < V < size(FILE) to cut FILE at, those that pass every filter (mid-line: the cut
+    file's last byte is not a line break; line-end: it is; keeps: the kept part holds the first
+    match of REGEX in FILE; drops: the part cut off begins with a match of REGEX); N of them
+    spread evenly (never the first), plus those of 1, 2, 7, 16, 33 that pass and the last two."""
+    with open(substitute(words[1], places), "rb") as f:
+        data = f.read().decode("latin-1")
+    n = int(words[2])
+    tests = []
+    rest = words[3:]
+    while rest:
+        word = rest.pop(0)
+        if word == "mid-line":
+            tests.append(lambda v: data[v - 1] != "\n")
+        elif word == "line-end":
+            tests.append(lambda v: data[v - 1] == "\n")
+        elif word in ("keeps", "drops") and rest:
+            pattern = re.compile(rest.pop(0))
+            if word == "keeps":
+                found = pattern.search(data)
+                end = found.end() if found else len(data) + 1
+                tests.append(lambda v, end=end: v >= end)
+            else:
+                tests.append(lambda v, pattern=pattern: pattern.match(data, v) is not None)
+        else:
+            raise ValueError(f"offsets: unexpected {word!r} (expected mid-line, line-end, "
+                             f"keeps REGEX or drops REGEX)")
+    cuts = [v for v in range(1, len(data)) if all(test(v) for test in tests)]
+    if not cuts:
+        raise ValueError("offsets: no offset passes the filters")
+    passing = set(cuts)
+    values = {cuts[len(cuts) * (i + 1) // (n + 1)] for i in range(n)}
+    values |= {v for v in (1, 2, 7, 16, 33) if v in passing} | set(cuts[-2:])
+    return sorted(values)
+
+
 def expand_each(case, places):
-    """`each: offsets FILE N` (N offsets spread over FILE's size, plus a few small ones) or
-    `each: V1 V2 ...`; {each} in the case's fields is replaced by each value."""
+    """`each: offsets FILE N ...` (see cut_offsets) or `each: V1 V2 ...`; {each} in the case's
+    fields is replaced by each value."""
     if case.each is None:
         return [(case.name, None)]
     words = case.each.split()
-    if words[0] == "offsets":
-        size = os.path.getsize(substitute(words[1], places))
-        n = int(words[2])
-        values = sorted({1, 2, 7, 16, 33, size - 1, size - 2} |
-                        {size * (i + 1) // (n + 1) for i in range(n)})
-        values = [v for v in values if 0 < v < size]
-    else:
-        values = words
+    values = cut_offsets(words, places) if words[0] == "offsets" else words
     return [(f"{case.name}@{v}", str(v)) for v in values]
 
 
@@ -276,27 +323,137 @@ def digest(path):
         return hashlib.sha256(f.read()).hexdigest()
 
 
-def temp_leftovers(folders):
-    found = []
-    for folder in sorted(set(folders)):
-        if not os.path.isdir(folder):
+def output_folders(argv, cwd):
+    """The folders of the outputs named on a command line (-o, --output, --diff)."""
+    folders = []
+    for i, arg in enumerate(argv):
+        value = None
+        if arg in ("-o", "--output", "--diff") and i + 1 < len(argv):
+            value = argv[i + 1]
+        elif arg.startswith(("--output=", "--diff=")):
+            value = arg.split("=", 1)[1]
+        if value and value != "-":
+            folders.append(os.path.dirname(os.path.join(cwd, value)) or ".")
+    return folders
+
+
+def temp_leftovers(tmp, folders):
+    """The temporary outputs (".NAME.tmp-*") anywhere under `tmp` and in `folders`."""
+    found = set()
+    for root, dirs, files in os.walk(tmp):
+        found.update(os.path.join(root, name) for name in dirs + files
+                     if name.startswith(".") and ".tmp-" in name)
+    for folder in set(folders):
+        try:
+            names = os.listdir(folder)
+        except OSError:  # absent, or closed to a runner that is not root
             continue
+        found.update(os.path.join(folder, name) for name in names
+                     if name.startswith(".") and ".tmp-" in name)
+    return sorted(found)
+
+
+class Unprivileged:
+    """Runs the `needs: nonroot` cases when the runner is root, who may read and write anything:
+    the binary runs under the throwaway uid and gid 65534 (nobody), with no supplementary groups
+    (subprocess's user, group and extra_groups: setgroups, setregid, setreuid before exec), in a
+    per-case folder given to that uid after the setup steps (so a `chmod 555` folder is one it may
+    not write). That uid must reach the binary, the data and the case files: where it cannot (a
+    checkout under /root, say) they are copied, once, to a world-readable temporary folder, and
+    the per-case folders made there too."""
+
+    UID = GID = 65534
+
+    def __init__(self, args, places):
+        self.args = args
+        self.places = places
+        self.stage = None  # the copies, when made
+        self.checked = False
+        self.binary = args.binary
+        self.work = args.work
+        self.problem = None  # why these cases cannot run, if they cannot
+
+    def run_as(self, argv, **kwargs):
+        return subprocess.run(argv, user=self.UID, group=self.GID, extra_groups=[], **kwargs)
+
+    def reaches(self, binary, folders):
+        """True when the uid may run `binary` and read and enter every folder."""
+        script = 'test -x "$0" || exit 1; for d; do test -r "$d" -a -x "$d" || exit 1; done'
+        try:
+            proc = self.run_as(["/bin/sh", "-c", script, binary] + folders,
+                               stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL,
+                               stderr=subprocess.DEVNULL, timeout=30)
+        except (OSError, subprocess.SubprocessError) as e:
+            self.problem = f"cannot start a process as uid {self.UID}: {e}"
+            return False
+        return proc.returncode == 0
+
+    def prepare(self):
+        """Finds (or makes) a place the uid reaches; sets self.problem when there is none."""
+        if self.checked:
+            return
+        self.checked = True
+        work = self.args.work or tempfile.gettempdir()
+        folders = [self.places["data"], self.places["cases"], work]
+        if self.reaches(self.binary, folders) or self.problem:
+            return
+        base = tempfile.gettempdir()
+        self.stage = tempfile.mkdtemp(prefix="bad_inputs_unprivileged_", dir=base)
+        os.chmod(self.stage, 0o755)
+        # The binary with the modules it loads from its own folder (libmocap_oiio.so).
+        binary_dir = os.path.join(self.stage, "bin")
+        os.makedirs(binary_dir)
+        folder = os.path.dirname(self.args.binary)
         for name in os.listdir(folder):
-            if name.startswith(".") and ".tmp-" in name:
-                found.append(os.path.join(folder, name))
-    return found
+            if name.startswith("lib") and ".so" in name:
+                shutil.copy(os.path.join(folder, name), binary_dir)
+        self.binary = shutil.copy(self.args.binary, binary_dir)
+        self.places = dict(self.places,
+                           data=shutil.copytree(self.places["data"],
+                                                os.path.join(self.stage, "data")),
+                           cases=shutil.copytree(self.places["cases"],
+                                                 os.path.join(self.stage, "cases")))
+        self.work = os.path.join(self.stage, "work")
+        os.makedirs(self.work)
+        for root, dirs, files in os.walk(self.stage):
+            for d in dirs:
+                os.chmod(os.path.join(root, d), 0o755)
+            for f in files:
+                path = os.path.join(root, f)
+                os.chmod(path, os.stat(path).st_mode | 0o444)
+        if not self.reaches(self.binary, [self.places["data"], self.places["cases"],
+                                          self.work]):
+            self.problem = (f"uid {self.UID} cannot reach {self.binary} or the data even when "
+                            f"copied to {self.stage} (is {base} closed to it?)")
+
+    def give(self, tmp):
+        """Gives the per-case folder and all in it to the uid, keeping every mode."""
+        for root, dirs, files in os.walk(tmp):
+            for name in dirs + files:
+                os.lchown(os.path.join(root, name), self.UID, self.GID)
+        os.lchown(tmp, self.UID, self.GID)
+
+    def close(self):
+        if self.stage:
+            shutil.rmtree(self.stage, ignore_errors=True)
 
 
-def run_case(name, case, each, args, places_base, is_root):
-    """Returns (status, message): status 'pass', 'fail' or 'skip'."""
+def run_case(name, case, each, args, places_base, unprivileged):
+    """Returns (status, message): status 'pass', 'fail' or 'skip'. `unprivileged` is an
+    Unprivileged when the runner is root, else None."""
+    binary, work = args.binary, args.work
+    drop = unprivileged is not None and "nonroot" in case.needs
+    if drop:
+        unprivileged.prepare()
+        if unprivileged.problem:
+            return "skip", f"runs as root, and {unprivileged.problem}"
+        binary, work, places_base = unprivileged.binary, unprivileged.work, unprivileged.places
     for need in case.needs:
-        if need == "nonroot" and is_root:
-            return "skip", "runs as root, who can write anywhere"
         if need.startswith("file:"):
             path = substitute(need[5:], places_base, each)
             if not os.path.exists(path):
                 return "skip", f"{path} is absent"
-    tmp = tempfile.mkdtemp(prefix="bad_input_", dir=args.work)
+    tmp = tempfile.mkdtemp(prefix="bad_input_", dir=work)
     places = dict(places_base, tmp=tmp)
     try:
         for step in case.setup:
@@ -311,7 +468,11 @@ def run_case(name, case, each, args, places_base, is_root):
         keep = [substitute(p, places, each) for p in case.keep]
         absent = [substitute(p, places, each) for p in case.absent]
         before = {p: digest(p) for p in keep}
-        argv = [args.binary] + shlex.split(substitute(case.run, places, each))
+        argv = [binary] + shlex.split(substitute(case.run, places, each))
+        as_user = {}
+        if drop:
+            unprivileged.give(tmp)
+            as_user = dict(user=unprivileged.UID, group=unprivileged.GID, extra_groups=[])
 
         def limit():
             if args.memory_mb > 0:
@@ -327,7 +488,7 @@ def run_case(name, case, each, args, places_base, is_root):
         try:
             proc = subprocess.run(argv, cwd=tmp, stdin=subprocess.DEVNULL, stdout=subprocess.PIPE,
                                   stderr=subprocess.PIPE, timeout=args.timeout, preexec_fn=limit,
-                                  env=env)
+                                  env=env, **as_user)
         except subprocess.TimeoutExpired as e:
             return "fail", f"timed out after {args.timeout} s (stderr: {e.stderr!r:.300})"
         seconds = time.monotonic() - started
@@ -358,16 +519,24 @@ def run_case(name, case, each, args, places_base, is_root):
                 if os.path.lexists(path):
                     problems.append(f"{path} exists after a failed run")
         else:
-            bad = [line for line in lines if not line.startswith("warning: ")]
-            if bad and 0 not in case.exit:
-                problems.append(f"unexpected stderr {err!r:.600}")
+            warnings = [line for line in lines if line.startswith("warning: ")]
+            if len(warnings) != len(lines):
+                problems.append(f"a success printed more than 'warning: ...' lines on stderr: "
+                                f"{err!r:.600}")
+            elif warnings and not case.warning:
+                problems.append(f"unexpected warnings (a `warning:` key expects them): "
+                                f"{err!r:.600}")
+            for fragment in case.warning:
+                fragment = substitute(fragment, places, each)
+                if not any(fragment in line for line in warnings):
+                    problems.append(f"no warning contains {fragment!r} (stderr: {err!r:.600})")
         for path in keep:
             if not os.path.exists(path):
                 problems.append(f"{path} was removed")
             elif digest(path) != before[path]:
                 problems.append(f"{path} was changed")
-        folders = [tmp] + [os.path.dirname(p) or "." for p in absent + keep]
-        leftovers = temp_leftovers(folders)
+        folders = [os.path.dirname(p) or "." for p in absent + keep] + output_folders(argv, tmp)
+        leftovers = temp_leftovers(tmp, folders)
         if leftovers:
             problems.append(f"temporary files left: {leftovers}")
         summary = f"exit {proc.returncode} in {seconds:.2f} s: {lines[0] if lines else ''}"
@@ -376,12 +545,12 @@ def run_case(name, case, each, args, places_base, is_root):
             return "fail", "; ".join(problems) + f"\n    command: {cmd}\n    {summary}"
         return "pass", summary
     finally:
-        # Restore write permission so a read-only folder can be removed.
+        # Restore the owner's permissions so a read-only or closed folder can be removed.
         for root, dirs, _ in os.walk(tmp):
             for d in dirs:
                 path = os.path.join(root, d)
                 try:
-                    os.chmod(path, os.stat(path).st_mode | stat.S_IWUSR | stat.S_IXUSR)
+                    os.chmod(path, os.stat(path).st_mode | stat.S_IRWXU)
                 except OSError:
                     pass
         shutil.rmtree(tmp, ignore_errors=True)
@@ -401,20 +570,27 @@ def main():
     args = parser.parse_args()
     args.binary = os.path.abspath(args.binary)
     if args.work:
+        args.work = os.path.abspath(args.work)  # {tmp} is also the cases' working directory
         os.makedirs(args.work, exist_ok=True)
     places = {
         "data": os.path.abspath(args.data),
         "cases": os.path.join(os.path.dirname(os.path.abspath(args.cases)), "files"),
     }
     cases = parse_manifest(args.cases)
-    is_root = os.geteuid() == 0
+    expanded = []
+    for case in cases:
+        try:
+            expanded.extend((case, name, each) for name, each in expand_each(case, places))
+        except (ValueError, IndexError, OSError, re.error) as e:
+            sys.exit(f"{args.cases}:{case.line}: case [{case.name}]: bad each: {e}")
+    unprivileged = Unprivileged(args, places) if os.geteuid() == 0 else None
     counts = {"pass": 0, "fail": 0, "skip": 0, "known": 0}
     failures = []
-    for case in cases:
-        for name, each in expand_each(case, places):
+    try:
+        for case, name, each in expanded:
             if args.filter and args.filter not in name:
                 continue
-            status, message = run_case(name, case, each, args, places, is_root)
+            status, message = run_case(name, case, each, args, places, unprivileged)
             if case.known and status == "fail":
                 status, message = "known", f"known bug ({case.known}): {message}"
             elif case.known and status == "pass":
@@ -427,6 +603,9 @@ def main():
                 print(f"{status} {name}: {message}", flush=True)
             elif args.verbose:
                 print(f"ok   {name}: {message}", flush=True)
+    finally:
+        if unprivileged:
+            unprivileged.close()
     total = sum(counts.values())
     print(f"bad inputs: {total} cases from {len(cases)} entries: {counts['pass']} passed, "
           f"{counts['fail']} failed, {counts['skip']} skipped, {counts['known']} known bugs")

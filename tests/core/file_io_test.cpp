@@ -1,11 +1,21 @@
 // Copyright (c) 2026 mocap-render authors. MIT licence.
 #include "core/file_io.h"
 
+#include <grp.h>
 #include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
+#include <cerrno>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "test_support.h"
 
@@ -87,6 +97,151 @@ TEST(OutputFile, MissingDirectoryIsAnError) {
     auto out = OutputFile::Create(dir + "/no/such/dir/out.csv");
     ASSERT_FALSE(out);
     EXPECT_NE(out.error().message().find("does not exist"), std::string::npos);
+}
+
+// --- Permission denied (EACCES) ------------------------------------------------------------
+//
+// Root may read and write anything, so as root (as in CI) the checks run in a forked child that
+// has dropped to this throwaway uid and gid (nobody), with no supplementary groups.
+constexpr uid_t kUnprivilegedId = 65534;
+
+// A folder for the permission checks, reachable by every uid (the build tree may sit under a
+// folder the unprivileged uid cannot enter, such as /root): DIR/readable.txt (0644),
+// DIR/secret.txt (0000), DIR/closed/ (0000, holding inside.txt), DIR/ro/ (0555) and DIR/rw/ (owned
+// by the user who runs the checks). `ready` is false when it could not be made. Removed by the
+// destructor.
+struct PermissionFolder {
+    std::string dir;
+    bool ready = false;
+
+    explicit PermissionFolder(uid_t runner) {
+        std::string pattern = (fs::temp_directory_path() / "mocap_eacces_XXXXXX").string();
+        if (!mkdtemp(pattern.data())) return;
+        dir = pattern;
+        chmod(dir.c_str(), 0755);
+        std::ofstream(dir + "/readable.txt") << "hello\n";
+        std::ofstream(dir + "/secret.txt") << "secret\n";
+        chmod((dir + "/secret.txt").c_str(), 0);
+        fs::create_directory(dir + "/closed");
+        std::ofstream(dir + "/closed/inside.txt") << "inside\n";
+        chmod((dir + "/closed").c_str(), 0);
+        fs::create_directory(dir + "/ro");
+        chmod((dir + "/ro").c_str(), 0555);
+        fs::create_directory(dir + "/rw");
+        ready = runner == geteuid() || chown((dir + "/rw").c_str(), runner, runner) == 0;
+    }
+    ~PermissionFolder() {
+        if (dir.empty()) return;
+        chmod((dir + "/closed").c_str(), 0755);
+        chmod((dir + "/ro").c_str(), 0755);
+        std::error_code ec;
+        fs::remove_all(dir, ec);
+    }
+};
+
+// The checks, as plain code (no gtest: they may run in a forked child): each failure described,
+// none when our file I/O reports every EACCES as "Permission denied", naming the file and the
+// folder, and still reads and writes where it may.
+std::vector<std::string> CheckPermissionDenied(const std::string& dir) {
+    std::vector<std::string> failures;
+    const auto expect_error = [&](const std::string& what, const Expected<void>& result,
+                                  ErrorKind kind, const std::string& text) {
+        if (result) {
+            failures.push_back(what + ": succeeded (expected '" + text + "')");
+        } else if (result.error().kind() != kind || result.error().ToString() != text) {
+            failures.push_back(what + ": '" + result.error().ToString() + "' (expected '" + text +
+                               "')");
+        }
+    };
+    const auto read_file = [](const std::string& path) -> Expected<void> {
+        MOCAP_TRY(ReadTextFile(path));
+        return {};
+    };
+    const auto write_file = [](const std::string& path) -> Expected<void> {
+        MOCAP_ASSIGN_OR_RETURN(OutputFile out, OutputFile::Create(path));
+        out.Write("data\n");
+        return out.Commit();
+    };
+    // The controls: the folder is reachable, so what follows is about each file's own mode.
+    if (auto ok = read_file(dir + "/readable.txt"); !ok) {
+        failures.push_back("readable.txt: " + ok.error().ToString());
+    }
+    if (auto ok = write_file(dir + "/rw/out.csv"); !ok) {
+        failures.push_back("rw/out.csv: " + ok.error().ToString());
+    }
+    expect_error("an unreadable file", read_file(dir + "/secret.txt"), ErrorKind::kInput,
+                 dir + "/secret.txt: cannot open: Permission denied");
+    expect_error("a file in a closed folder", read_file(dir + "/closed/inside.txt"),
+                 ErrorKind::kInput, dir + "/closed/inside.txt: cannot open: Permission denied");
+    expect_error("an output in a read-only folder", write_file(dir + "/ro/out.csv"),
+                 ErrorKind::kOutput,
+                 dir + "/ro/out.csv: cannot create a file in '" + dir + "/ro': Permission denied");
+    expect_error(
+        "an output in a closed folder", write_file(dir + "/closed/out.csv"), ErrorKind::kOutput,
+        dir + "/closed/out.csv: cannot create a file in '" + dir + "/closed': Permission denied");
+    struct stat st {};
+    if (stat((dir + "/ro/out.csv").c_str(), &st) == 0) failures.push_back("ro/out.csv exists");
+    return failures;
+}
+
+// Runs CheckPermissionDenied(dir) in a child that drops to kUnprivilegedId; its exit status says
+// how it went (0 passed, 1 failed, 2 could not drop), the failures come back through a pipe.
+struct ChildResult {
+    int status = -1;
+    std::string failures;
+};
+
+ChildResult CheckInUnprivilegedChild(const std::string& dir) {
+    int fds[2];
+    if (pipe(fds) != 0) return {};
+    std::fflush(nullptr);
+    const pid_t pid = fork();
+    if (pid < 0) return {};
+    if (pid == 0) {
+        close(fds[0]);
+        const bool dropped = setgroups(0, nullptr) == 0 &&
+                             setresgid(kUnprivilegedId, kUnprivilegedId, kUnprivilegedId) == 0 &&
+                             setresuid(kUnprivilegedId, kUnprivilegedId, kUnprivilegedId) == 0 &&
+                             setresuid(0, 0, 0) != 0;  // and no way back
+        if (!dropped) _exit(2);
+        std::string text;
+        for (const std::string& f : CheckPermissionDenied(dir)) text += f + "\n";
+        for (std::size_t done = 0; done < text.size();) {
+            const ssize_t n = write(fds[1], text.data() + done, text.size() - done);
+            if (n <= 0) break;
+            done += static_cast<std::size_t>(n);
+        }
+        _exit(text.empty() ? 0 : 1);
+    }
+    close(fds[1]);
+    ChildResult result;
+    char buffer[4096];
+    for (ssize_t n; (n = read(fds[0], buffer, sizeof buffer)) > 0;) {
+        result.failures.append(buffer, static_cast<std::size_t>(n));
+    }
+    close(fds[0]);
+    int status = 0;
+    if (waitpid(pid, &status, 0) == pid && WIFEXITED(status)) result.status = WEXITSTATUS(status);
+    return result;
+}
+
+TEST(FileIo, PermissionDeniedIsAClearError) {
+    const bool root = geteuid() == 0;
+    const PermissionFolder folder(root ? kUnprivilegedId : geteuid());
+    ASSERT_TRUE(folder.ready) << "cannot make the permission folder under "
+                              << fs::temp_directory_path();
+    if (!root) {
+        const std::vector<std::string> failures = CheckPermissionDenied(folder.dir);
+        for (const std::string& f : failures) ADD_FAILURE() << f;
+        return;
+    }
+    const ChildResult child = CheckInUnprivilegedChild(folder.dir);
+    if (child.status == 2) {
+        GTEST_SKIP() << "running as root, and cannot drop to uid " << kUnprivilegedId
+                     << " (setgroups/setresgid/setresuid refused)";
+    }
+    EXPECT_EQ(child.status, 0) << "the unprivileged child (uid " << kUnprivilegedId << ") failed:\n"
+                               << child.failures;
 }
 
 }  // namespace
