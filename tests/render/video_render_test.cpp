@@ -3,18 +3,24 @@
 // `render -o VIDEO` end to end: the real binary renders the demo throw (OSMesa) and encodes it;
 // the file is decoded independently and checked against stills of the same frames, against
 // itself rendered in parts, and under failure (interrupt, full disk, bad requests).
+#include <fcntl.h>
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <nlohmann/json.hpp>
+#include <regex>
 #include <thread>
 
 #include "decode_video.h"
 #include "io/image_file.h"
+#include "pipeline/frame_pipeline.h"
 #include "test_support.h"
 
 extern char** environ;
@@ -49,21 +55,54 @@ core::Image Still(const std::string& dir, int frame) {
     return image ? std::move(*image) : core::Image();
 }
 
+// Stills `begin` to `end` - 1 of `flags` rendered as one image sequence (one process, through the
+// same pipeline as a video); element i is frame begin + i.
+std::vector<core::Image> Stills(const std::string& dir, const std::string& flags, int begin,
+                                int end) {
+    const std::string range = std::to_string(begin) + ":" + std::to_string(end);
+    const auto r = RunCli(Throw() + flags + " -q --frames " + range + " -o 'seq_%04d.png'", dir);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    std::vector<core::Image> stills;
+    for (int k = begin; k < end; ++k) {
+        char name[32];
+        std::snprintf(name, sizeof name, "/seq_%04d.png", k);
+        auto image = io::ReadImage(dir + name);
+        EXPECT_TRUE(image) << name;
+        stills.push_back(image ? std::move(*image) : core::Image());
+    }
+    return stills;
+}
+
+// The demo throw moves from frame 16 to 96 (30 fps); frames 0-15 are identical and 97-134 all but
+// still. Measured PSNR between neighbouring 320x180 stills: 36.5-38 dB at frames 50-62, the
+// fastest part of the throw, 38-42 dB over the rest of 20-95.
 TEST(VideoRender, LosslessFramesAreTheRenderedStills) {
     const std::string dir = ScratchDir("video_render_lossless");
-    const auto r = RunCli(Throw() + " -q --frames 0:12 --lossless -o clip.mkv", dir);
+    const int begin = 46, end = 58;  // every frame differs from both neighbours
+    const auto r = RunCli(Throw() + " -q --frames 46:58 --lossless -o clip.mkv", dir);
     ASSERT_EQ(r.exit_code, 0) << r.err;
     const auto v = DecodeVideo(dir + "/clip.mkv");
     ASSERT_EQ(v.error, "");
-    ASSERT_EQ(v.frames.size(), 12u);
-    for (int k : {0, 5, 11})
-        EXPECT_TRUE(testing::SameRgb(v.frames[k], Still(dir, k))) << "frame " << k;
+    ASSERT_EQ(v.frames.size(), std::size_t(end - begin));
+    const auto s = Stills(dir, "", begin - 1, end + 1);  // s[k - begin + 1] is still k
+    ASSERT_EQ(s.size(), std::size_t(end - begin + 2));
+    ASSERT_TRUE(testing::SameRgb(s[52 - begin + 1], Still(dir, 52)));  // sequence == --frame
+    for (int i = 0; i < end - begin; ++i) {
+        const int k = begin + i;
+        EXPECT_TRUE(testing::SameRgb(v.frames[i], s[i + 1])) << "frame " << k;
+        EXPECT_FALSE(testing::SameRgb(v.frames[i], s[i])) << "frame " << k << " is still " << k - 1;
+        EXPECT_FALSE(testing::SameRgb(v.frames[i], s[i + 2]))
+            << "frame " << k << " is still " << k + 1;
+    }
 }
 
 TEST(VideoRender, H264MatchesTheRequestAndTheStills) {
     const std::string dir = ScratchDir("video_render_h264");
-    // 0.5x speed at 30 fps: the 135-frame demo becomes 269 frames; render the first 60.
-    const auto r = RunCli(Throw() + " -q --speed 0.5 --frames 0:60 --fps 30 -o clip.mp4", dir);
+    // 0.5x speed at 30 fps: the 135-frame demo becomes 269 frames. Render 24 of them from the
+    // fastest part of the throw (output 104-127 is source 52-63.5).
+    const std::string warped = " --speed 0.5 --fps 30";
+    const int begin = 104, end = 128;
+    const auto r = RunCli(Throw() + warped + " -q --frames 104:128 -o clip.mp4", dir);
     ASSERT_EQ(r.exit_code, 0) << r.err;
     const auto v = DecodeVideo(dir + "/clip.mp4");
     ASSERT_EQ(v.error, "");
@@ -71,20 +110,25 @@ TEST(VideoRender, H264MatchesTheRequestAndTheStills) {
     EXPECT_EQ(v.width, 320);
     EXPECT_EQ(v.height, 180);
     EXPECT_TRUE(testing::IsBt709Yuv420pLimited(v));
-    ASSERT_EQ(v.frames.size(), 60u);
-    EXPECT_NEAR(v.duration_s, 2.0, 1e-6);
-    for (int k = 0; k < 60; ++k) ASSERT_NEAR(v.pts_s[k], k / 30.0, 1e-9) << "frame " << k;
-    // Measured 38.9-41.9 dB on these frames at CRF 20 (320x180, 4:2:0 chroma on thin limbs).
-    const std::string warped = " --speed 0.5";
-    for (int k : {0, 30, 59}) {
-        const std::string png = dir + "/still.png";
-        ASSERT_EQ(
-            RunCli(Throw() + warped + " -q --frame " + std::to_string(k) + " -o still.png", dir)
-                .exit_code,
-            0);
-        auto still = io::ReadImage(png);
-        ASSERT_TRUE(still);
-        EXPECT_GT(testing::Psnr(v.frames[k], *still), 35.0) << "frame " << k;
+    ASSERT_EQ(v.frames.size(), std::size_t(end - begin));
+    EXPECT_NEAR(v.duration_s, 0.8, 1e-6);
+    for (int i = 0; i < end - begin; ++i) ASSERT_NEAR(v.pts_s[i], i / 30.0, 1e-9) << "frame " << i;
+    const auto s = Stills(dir, warped, begin - 1, end + 1);  // s[k - begin + 1] is still k
+    ASSERT_EQ(s.size(), std::size_t(end - begin + 2));
+    // At 0.5x, output frame 2j shows source frame j.
+    EXPECT_TRUE(testing::SameRgb(s[104 - begin + 1], Still(dir, 52)));
+    // Decoded frame k against stills k-1, k, k+1, measured at CRF 20 (4:2:0 chroma on thin limbs):
+    // 41.2-41.9 dB to still k, 37.5-39.0 dB to its neighbours, still k ahead by 2.5-4.0 dB.
+    // A video one frame out fails both the floor and the margin.
+    for (int i = 0; i < end - begin; ++i) {
+        const int k = begin + i;
+        const double own = testing::Psnr(v.frames[i], s[i + 1]);
+        const double prev = testing::Psnr(v.frames[i], s[i]);
+        const double next = testing::Psnr(v.frames[i], s[i + 2]);
+        EXPECT_GT(own, 39.5) << "frame " << k;
+        EXPECT_GT(own - std::max(prev, next), 1.5)
+            << "frame " << k << ": " << own << " dB to still " << k << ", " << prev << " to "
+            << k - 1 << ", " << next << " to " << k + 1;
     }
 }
 
@@ -161,38 +205,152 @@ TEST(VideoRender, FullDiskFailsCleanlyAndKeepsThePriorFile) {
     EXPECT_TRUE(testing::TempFilesIn(dir).empty());
 }
 
-TEST(VideoRender, InterruptStopsQuicklyLeavesNothingAndKeepsThePriorFile) {
-    const std::string dir = ScratchDir("video_render_sigint");
-    const std::string out = dir + "/clip.mp4";
-    { std::ofstream(out) << "previous"; }
-    const std::string asf = testing::DataDir() + "/skeleton.asf";
-    const std::string amc = testing::DataDir() + "/throw.amc";
-    // 100x slow motion: 13 000 frames, far more than it renders before the signal.
-    std::vector<std::string> args = {MOCAP_BINARY, "render",  asf,   amc,        "--speed",
-                                     "0.01",       "--width", "320", "--height", "180",
-                                     "-q",         "-o",      out};
-    std::vector<char*> argv;
-    for (auto& a : args) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    pid_t pid = 0;
-    ASSERT_EQ(posix_spawn(&pid, MOCAP_BINARY, nullptr, nullptr, argv.data(), environ), 0);
-    // Wait until it is encoding (its temporary file exists), then a little more.
-    const auto start = std::chrono::steady_clock::now();
-    while (testing::TempFilesIn(dir).empty() &&
-           std::chrono::steady_clock::now() - start < std::chrono::seconds(20)) {
-        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+// `mocap-render render SKELETON MOTION args...`, standard error to `err`, run as a child
+// process; killed and reaped if the test ends (or fails) before waiting for it.
+class RenderProcess {
+  public:
+    RenderProcess(const std::vector<std::string>& args, const std::string& err) {
+        std::vector<std::string> all = {MOCAP_BINARY, "render",
+                                        testing::DataDir() + "/skeleton.asf",
+                                        testing::DataDir() + "/throw.amc"};
+        all.insert(all.end(), args.begin(), args.end());
+        std::vector<char*> argv;
+        for (auto& a : all) argv.push_back(a.data());
+        argv.push_back(nullptr);
+        posix_spawn_file_actions_t files;
+        posix_spawn_file_actions_init(&files);
+        posix_spawn_file_actions_addopen(&files, 0, "/dev/null", O_RDONLY, 0);
+        posix_spawn_file_actions_addopen(&files, 1, "/dev/null", O_WRONLY, 0);
+        posix_spawn_file_actions_addopen(&files, 2, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC,
+                                         0644);
+        if (posix_spawn(&pid_, MOCAP_BINARY, &files, nullptr, argv.data(), environ) != 0) pid_ = 0;
+        posix_spawn_file_actions_destroy(&files);
     }
-    ASSERT_FALSE(testing::TempFilesIn(dir).empty());
-    std::this_thread::sleep_for(std::chrono::milliseconds(500));
-    const auto signalled = std::chrono::steady_clock::now();
-    ASSERT_EQ(kill(pid, SIGINT), 0);
-    int status = 0;
-    ASSERT_EQ(waitpid(pid, &status, 0), pid);
-    const double stop_s =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - signalled).count();
-    ASSERT_TRUE(WIFEXITED(status));
-    EXPECT_EQ(WEXITSTATUS(status), 130);
-    EXPECT_LT(stop_s, 2.0);  // a frame or two, plus tearing down the encoder
+    ~RenderProcess() {
+        if (pid_ > 0 && !reaped_) {
+            kill(pid_, SIGKILL);
+            waitpid(pid_, nullptr, 0);
+        }
+    }
+    RenderProcess(const RenderProcess&) = delete;
+    RenderProcess& operator=(const RenderProcess&) = delete;
+
+    bool started() const { return pid_ > 0; }
+    bool Signal(int signal) const { return kill(pid_, signal) == 0; }
+
+    // Polls every 10 ms until `ready` holds, with no deadline of its own (the CTest timeout
+    // bounds it); false if the process exits first.
+    bool WaitFor(const std::function<bool()>& ready) {
+        while (!ready()) {
+            if (waitpid(pid_, nullptr, WNOHANG) != 0) {
+                reaped_ = true;
+                return false;
+            }
+            std::this_thread::sleep_for(std::chrono::milliseconds(10));
+        }
+        return true;
+    }
+
+    // After Signal(SIGSTOP): waits until every thread of it has stopped.
+    bool WaitStopped() {
+        int status = 0;
+        if (waitpid(pid_, &status, WUNTRACED) != pid_) return false;
+        reaped_ = !WIFSTOPPED(status);
+        return !reaped_;
+    }
+
+    // Waits for the exit; the exit status, or -1 when a signal killed it.
+    int Wait() {
+        int status = 0;
+        const bool exited = waitpid(pid_, &status, 0) == pid_;
+        reaped_ = exited;
+        return exited && WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    }
+
+  private:
+    pid_t pid_ = 0;
+    bool reaped_ = false;
+};
+
+// The frames of `dir`/f_NNNNN.png under their final names (temporary files start with '.').
+std::vector<int> FramesIn(const std::string& dir) {
+    std::vector<int> frames;
+    for (const auto& e : fs::directory_iterator(dir)) {
+        const std::string name = e.path().filename().string();
+        if (name.size() == 11 && name.starts_with("f_") && name.ends_with(".png")) {
+            frames.push_back(std::stoi(name.substr(2, 5)));
+        }
+    }
+    std::sort(frames.begin(), frames.end());
+    return frames;
+}
+
+// The frame an interrupted run stopped before ("... at frame K ..."), or -1.
+int StoppedAtFrame(const std::string& err) {
+    std::smatch m;
+    const std::regex at("interrupted by SIGINT at frame ([0-9]+)");
+    return std::regex_search(err, m, at) ? std::stoi(m[1]) : -1;
+}
+
+// Bounded by events, not seconds: the child is frozen (SIGSTOP) once a few frames are on disk,
+// the N frames there are counted, and SIGINT arrives while it is frozen. The pipeline checks for
+// the signal before each frame and then drains what it holds, so after the signal it renders at
+// most `slots` + 1 more frames: those in its slots (rendering, queued, being written) and one the
+// renderer may already be waiting a slot for. The stopping frame K comes from the error message,
+// so the bound holds whether the binary keeps the frames of an interrupted sequence (today: all
+// K) or removes them.
+TEST(VideoRender, InterruptedSequenceStopsWithinTheFramesInFlight) {
+    const std::string dir = ScratchDir("video_render_sigint_sequence");
+    const std::string err = dir + "/stderr.txt";
+    // 100x slow motion: 13 400 frames, far more than it renders before the signal.
+    RenderProcess render(
+        {"--speed", "0.01", "--width", "320", "--height", "180", "-q", "-o", dir + "/f_%05d.png"},
+        err);
+    ASSERT_TRUE(render.started());
+    ASSERT_TRUE(render.WaitFor([&] { return FramesIn(dir).size() >= 3; })) << Slurp(err);
+    ASSERT_TRUE(render.Signal(SIGSTOP));
+    ASSERT_TRUE(render.WaitStopped());
+    const int on_disk = static_cast<int>(FramesIn(dir).size());  // frames 0 .. N-1, whole
+    ASSERT_TRUE(render.Signal(SIGINT));
+    ASSERT_TRUE(render.Signal(SIGCONT));
+    EXPECT_EQ(render.Wait(), 130);
+    const int stopped_at = StoppedAtFrame(Slurp(err));
+    ASSERT_GE(stopped_at, on_disk) << Slurp(err);
+    const int slots = pipeline::PipelineOptions().slots;
+    EXPECT_LE(stopped_at - on_disk, slots + 1) << on_disk << " frames on disk at the signal";
+    // What is left is whole frames rendered before it stopped, and no temporary file.
+    const auto left = FramesIn(dir);
+    EXPECT_LE(left.size(), std::size_t(stopped_at));
+    if (!left.empty()) {
+        EXPECT_LT(left.back(), stopped_at);
+    }
+    EXPECT_TRUE(testing::TempFilesIn(dir).empty());
+}
+
+TEST(VideoRender, InterruptedVideoLeavesNothingAndKeepsThePriorFile) {
+    const std::string dir = ScratchDir("video_render_sigint_video");
+    const std::string out = dir + "/clip.mp4";
+    const std::string err = dir + "/stderr.txt";
+    { std::ofstream(out) << "previous"; }
+    // A 10-minute loop of the throw. CRF 0 and all key frames make each packet tens of KiB, so the
+    // muxer's buffer reaches the temporary file within about 40 frames: once it holds 64 KiB
+    // (its header alone is 48 bytes) frames have gone through the encoder and the muxer, so the
+    // signal lands mid-stream.
+    RenderProcess render({"--outside", "loop", "--duration", "600", "--width", "320", "--height",
+                          "180", "--crf", "0", "--gop", "1", "-q", "-o", out},
+                         err);
+    ASSERT_TRUE(render.started());
+    const bool encoding = render.WaitFor([&] {
+        for (const auto& temp : testing::TempFilesIn(dir)) {
+            std::error_code ec;
+            const auto size = fs::file_size(temp, ec);
+            if (!ec && size >= 64 * 1024) return true;
+        }
+        return false;
+    });
+    ASSERT_TRUE(encoding) << Slurp(err);
+    ASSERT_TRUE(render.Signal(SIGINT));
+    EXPECT_EQ(render.Wait(), 130);
     EXPECT_EQ(Slurp(out), "previous");
     EXPECT_TRUE(testing::TempFilesIn(dir).empty());
 }
