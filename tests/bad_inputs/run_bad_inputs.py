@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 # Copyright (c) 2026 mocap-render authors. MIT licence.
-"""Runs the malformed and hostile inputs of tests/bad_inputs/cases.txt through the real binary.
+"""Runs the malformed and hostile inputs of tests/bad_inputs/cases.txt and cases.d/*.txt through the real binary.
 
 Each case runs in a fresh temporary folder ({tmp}) and must:
   - exit with the expected code (never a signal: a crash fails; so does running past --timeout);
@@ -14,7 +14,7 @@ Each case runs in a fresh temporary folder ({tmp}) and must:
 The case format is described at the top of cases.txt; a key that could never be checked (stderr
 for a case that must succeed, warning for one that must fail) is a manifest error. As root,
 `needs: nonroot` cases run under the throwaway uid 65534 (see Unprivileged). Usage:
-  run_bad_inputs.py --binary BIN [--cases FILE] [--data DIR] [--timeout S] [--memory-mb MB]
+  run_bad_inputs.py --binary BIN [--cases FILE]... [--data DIR] [--timeout S] [--memory-mb MB]
                     [--filter SUBSTRING] [-v]
 --memory-mb caps each case's address space (RLIMIT_AS; 0 = off, as under AddressSanitizer, which
 reserves terabytes of address space), so input that makes memory grow without bound fails.
@@ -560,7 +560,8 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--binary", required=True)
-    parser.add_argument("--cases", default=os.path.join(HERE, "cases.txt"))
+    parser.add_argument("--cases", action="append",
+                        help="a case file (repeatable; default: cases.txt and cases.d/*.txt)")
     parser.add_argument("--data", default=os.path.join(HERE, "..", "..", "data"))
     parser.add_argument("--work", default=None, help="folder for the per-case temp folders")
     parser.add_argument("--timeout", type=float, default=20.0)
@@ -572,17 +573,26 @@ def main():
     if args.work:
         args.work = os.path.abspath(args.work)  # {tmp} is also the cases' working directory
         os.makedirs(args.work, exist_ok=True)
+    if not args.cases:
+        extra = os.path.join(HERE, "cases.d")
+        args.cases = [os.path.join(HERE, "cases.txt")] + sorted(
+            os.path.join(extra, n) for n in (os.listdir(extra) if os.path.isdir(extra) else [])
+            if n.endswith(".txt"))
     places = {
         "data": os.path.abspath(args.data),
-        "cases": os.path.join(os.path.dirname(os.path.abspath(args.cases)), "files"),
+        "cases": os.path.join(HERE, "files"),
     }
-    cases = parse_manifest(args.cases)
     expanded = []
-    for case in cases:
-        try:
-            expanded.extend((case, name, each) for name, each in expand_each(case, places))
-        except (ValueError, IndexError, OSError, re.error) as e:
-            sys.exit(f"{args.cases}:{case.line}: case [{case.name}]: bad each: {e}")
+    names = {}
+    for path in args.cases:
+        for case in parse_manifest(path):
+            if case.name in names:
+                sys.exit(f"{path}:{case.line}: case [{case.name}] is also in {names[case.name]}")
+            names[case.name] = path
+            try:
+                expanded.extend((case, name, each) for name, each in expand_each(case, places))
+            except (ValueError, IndexError, OSError, re.error) as e:
+                sys.exit(f"{path}:{case.line}: case [{case.name}]: bad each: {e}")
     unprivileged = Unprivileged(args, places) if os.geteuid() == 0 else None
     counts = {"pass": 0, "fail": 0, "skip": 0, "known": 0}
     failures = []
@@ -607,7 +617,7 @@ def main():
         if unprivileged:
             unprivileged.close()
     total = sum(counts.values())
-    print(f"bad inputs: {total} cases from {len(cases)} entries: {counts['pass']} passed, "
+    print(f"bad inputs: {total} cases from {len(names)} entries: {counts['pass']} passed, "
           f"{counts['fail']} failed, {counts['skip']} skipped, {counts['known']} known bugs")
     return 1 if failures or total == 0 else 0
 
