@@ -24,13 +24,48 @@ Error OutputError(const std::string& path, const std::string& what) {
 
 }  // namespace
 
-Expected<std::string> ReadTextFile(const std::string& path, std::uint64_t max_bytes) {
-    std::FILE* f = std::fopen(path.c_str(), "rb");
-    if (!f) return InputError(path, fmt::format("cannot open: {}", std::strerror(errno)));
+namespace {
+
+std::string_view FileKindName(unsigned mode) {
+    if (S_ISDIR(mode)) return "a directory";
+    if (S_ISFIFO(mode)) return "a FIFO";
+    if (S_ISCHR(mode)) return "a character device";
+    if (S_ISBLK(mode)) return "a block device";
+    if (S_ISSOCK(mode)) return "a socket";
+    return "not a regular file";
+}
+
+// Opens `path` for reading without blocking on a FIFO (O_NONBLOCK, cleared again once fstat has
+// shown a regular file). On success the caller owns the descriptor.
+Expected<int> OpenRegularFile(const std::string& path, std::string_view expected, struct stat* st) {
+    const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY);
+    if (fd < 0) return InputError(path, fmt::format("cannot open: {}", std::strerror(errno)));
+    if (fstat(fd, st) != 0 || !S_ISREG(st->st_mode)) {
+        const std::string kind(fstat(fd, st) == 0 ? FileKindName(st->st_mode) : "unreadable");
+        ::close(fd);
+        return InputError(path, fmt::format("is {} (expected {})", kind, expected));
+    }
+    const int flags = fcntl(fd, F_GETFL);
+    if (flags >= 0) (void)fcntl(fd, F_SETFL, flags & ~O_NONBLOCK);
+    return fd;
+}
+
+}  // namespace
+
+Expected<std::uint64_t> CheckInputFile(const std::string& path, std::string_view expected) {
     struct stat st {};
-    if (fstat(fileno(f), &st) != 0 || !S_ISREG(st.st_mode)) {
-        std::fclose(f);
-        return InputError(path, "not a regular file (expected a text file)");
+    MOCAP_ASSIGN_OR_RETURN(const int fd, OpenRegularFile(path, expected, &st));
+    ::close(fd);
+    return static_cast<std::uint64_t>(st.st_size);
+}
+
+Expected<std::string> ReadTextFile(const std::string& path, std::uint64_t max_bytes) {
+    struct stat st {};
+    MOCAP_ASSIGN_OR_RETURN(const int fd, OpenRegularFile(path, "a text file", &st));
+    std::FILE* f = fdopen(fd, "rb");
+    if (!f) {
+        ::close(fd);
+        return InputError(path, fmt::format("cannot open: {}", std::strerror(errno)));
     }
     if (static_cast<std::uint64_t>(st.st_size) > max_bytes) {
         std::fclose(f);

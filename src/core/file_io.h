@@ -27,6 +27,13 @@ inline constexpr std::uint64_t kMaxTextFileBytes = std::uint64_t{1} << 30;
 Expected<std::string> ReadTextFile(const std::string& path,
                                    std::uint64_t max_bytes = kMaxTextFileBytes);
 
+// Checks, without blocking on a FIFO or reading a device, that `path` is a regular file that can
+// be opened for reading, and returns its size in bytes. Fails (ErrorKind::kInput, naming the path
+// and its kind: "is a FIFO (expected <expected>)") otherwise. Every input a library opens by
+// name (images, videos) goes through this first; symlinks are followed, so a link to /dev/zero
+// is a character device.
+Expected<std::uint64_t> CheckInputFile(const std::string& path, std::string_view expected);
+
 // Checks that `path` may be written as an output: it is not one of `inputs` (the same file on
 // disk), not a directory, and its directory exists. Fails with ErrorKind::kOutput naming `path`.
 Expected<void> CheckOutputPath(const std::string& path, std::span<const std::string> inputs = {});

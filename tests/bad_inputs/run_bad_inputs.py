@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 # Copyright (c) 2026 mocap-render authors. MIT licence.
-"""Runs the malformed and hostile inputs of tests/bad_inputs/cases.txt and cases.d/*.txt through the real binary.
+"""Runs the malformed and hostile inputs of tests/bad_inputs/cases.txt and cases.d/*.txt
+through the real binary.
 
 Each case runs in a fresh temporary folder ({tmp}) and must:
   - exit with the expected code (never a signal: a crash fails; so does running past --timeout);

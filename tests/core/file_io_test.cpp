@@ -43,7 +43,21 @@ TEST(ReadTextFile, Failures) {
     {
         auto r = ReadTextFile(dir);
         ASSERT_FALSE(r);
-        EXPECT_NE(r.error().message().find("not a regular file"), std::string::npos);
+        EXPECT_EQ(r.error().message(), "is a directory (expected a text file)");
+    }
+    {
+        // A FIFO is refused at once, not waited on (no writer ever opens it).
+        const std::string fifo = dir + "/fifo";
+        ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+        auto r = ReadTextFile(fifo);
+        ASSERT_FALSE(r);
+        EXPECT_EQ(r.error().message(), "is a FIFO (expected a text file)");
+        auto c = CheckInputFile(fifo, "an image");
+        ASSERT_FALSE(c);
+        EXPECT_EQ(c.error().message(), "is a FIFO (expected an image)");
+        auto z = CheckInputFile("/dev/zero", "an image");
+        ASSERT_FALSE(z);
+        EXPECT_EQ(z.error().message(), "is a character device (expected an image)");
     }
     {
         std::ofstream(dir + "/big.txt") << std::string(100, 'x');
