@@ -73,13 +73,26 @@ inline Loaded LoadFiles(const std::string& asf, const std::string& amc) {
     return {amc, std::move(*raw), std::move(*motion), std::move(*skeleton), std::move(*clip)};
 }
 
-// Every reference clip in `dir` (see ../shared/mocap/MANIFEST.md).
+// Every reference clip (see ../shared/mocap/MANIFEST.md): skeleton and motion, relative to the
+// reference folder.
+struct ReferenceClipFiles {
+    const char* asf;
+    const char* amc;
+};
+inline constexpr ReferenceClipFiles kReferenceClips[] = {
+    {"skeleton.asf", "running.amc"},
+    {"skeleton.asf", "shoot.amc"},
+    {"skeleton.asf", "walk.amc"},
+    {"skeleton.asf", "punch_kick.amc"},
+    {"cmu_07/07-walk.asf", "cmu_07/07_12-walk.amc"},
+};
+
+// Every reference clip in `dir`, loaded.
 inline std::vector<Loaded> LoadReferenceClips(const std::string& dir) {
     std::vector<Loaded> clips;
-    for (const char* amc : {"running.amc", "shoot.amc", "walk.amc", "punch_kick.amc"}) {
-        clips.push_back(LoadFiles(dir + "/skeleton.asf", dir + "/" + amc));
+    for (const auto& [asf, amc] : kReferenceClips) {
+        clips.push_back(LoadFiles(dir + "/" + asf, dir + "/" + amc));
     }
-    clips.push_back(LoadFiles(dir + "/cmu_07/07-walk.asf", dir + "/cmu_07/07_12-walk.amc"));
     return clips;
 }
 

@@ -108,14 +108,7 @@ TEST(ForwardKinematics, TranslationAndLengthChannels) {
 // On every frame of every reference clip, FK keeps each bone's length (1e-9 relative).
 TEST(ForwardKinematics, PreservesBoneLengthsOnReferenceClips) {
     MOCAP_REQUIRE_REFERENCE_DIR(dir);
-    const std::pair<const char*, const char*> clips[] = {
-        {"skeleton.asf", "running.amc"},
-        {"skeleton.asf", "shoot.amc"},
-        {"skeleton.asf", "walk.amc"},
-        {"skeleton.asf", "punch_kick.amc"},
-        {"cmu_07/07-walk.asf", "cmu_07/07_12-walk.amc"},
-    };
-    for (const auto& [asf, amc] : clips) {
+    for (const auto& [asf, amc] : testing::kReferenceClips) {
         auto raw = acclaim::ReadAsfFile(dir + "/" + asf);
         ASSERT_TRUE(raw);
         auto skeleton = BuildSkeleton(*raw, raw->DefaultScale());

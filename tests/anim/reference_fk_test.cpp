@@ -374,15 +374,8 @@ void Compare(const Skeleton& skeleton, const RefSkeleton& ref, const WorldPose& 
 // through SampleClip at source time f / fps.
 TEST(ReferenceFk, JointPositionsMatchTheAcclaimDefinition) {
     MOCAP_REQUIRE_REFERENCE_DIR(dir);
-    const std::pair<const char*, const char*> clips[] = {
-        {"skeleton.asf", "running.amc"},
-        {"skeleton.asf", "shoot.amc"},
-        {"skeleton.asf", "walk.amc"},
-        {"skeleton.asf", "punch_kick.amc"},
-        {"cmu_07/07-walk.asf", "cmu_07/07_12-walk.amc"},
-    };
     const auto start = std::chrono::steady_clock::now();
-    for (const auto& [asf, amc] : clips) {
+    for (const auto& [asf, amc] : testing::kReferenceClips) {
         SCOPED_TRACE(amc);
         const std::string asf_path = dir + "/" + asf;
         const std::string amc_path = dir + "/" + amc;
