@@ -83,6 +83,11 @@ class AmcParser {
         MOCAP_TRY(ParseBody());
         const Token end = tok_.Next();
         MOCAP_TRY(CheckEnd(end));
+        if (largest_.size > 0) {
+            motion_.largest_length = {
+                largest_.size, tok_.Loc(largest_.token),
+                fmt::format("{} {}", NameOf(largest_.bone), anim::ToString(largest_.channel))};
+        }
         return std::move(motion_);
     }
 
@@ -283,7 +288,7 @@ class AmcParser {
     }
 
     // The value of token `v` (not a line end) for channel `channel` of `bone`: a finite number.
-    Expected<double> ParseValue(const Token& v, int bone, anim::Channel channel) const {
+    Expected<double> ParseValue(const Token& v, int bone, anim::Channel channel) {
         double value = 0;
         if (v.is_word() && IsOutOfRangeNumber(v.text)) {
             return ErrorAt(v, fmt::format("{} {} is {}, out of range (expected a finite number)",
@@ -296,6 +301,9 @@ class AmcParser {
         if (!std::isfinite(value)) {
             return ErrorAt(v, fmt::format("{} {} is {} (expected a finite number)", NameOf(bone),
                                           anim::ToString(channel), Quoted(v.text)));
+        }
+        if (!anim::IsRotation(channel) && std::abs(value) > largest_.size) {
+            largest_ = {std::abs(value), v, bone, channel};
         }
         return value;
     }
@@ -351,6 +359,13 @@ class AmcParser {
     int bones_in_previous_frame_ = -1;
     long long expected_number_ = 0;
     std::size_t last_line_start_ = std::string_view::npos;  // see OnUnterminatedLastLine
+    // The translation or length value largest in size so far (RawMotion::largest_length).
+    struct Largest {
+        double size = 0;
+        Token token;
+        int bone = 0;
+        anim::Channel channel = anim::Channel::kTx;
+    } largest_;
 };
 
 }  // namespace

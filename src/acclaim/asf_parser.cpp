@@ -163,6 +163,15 @@ Expected<void> AsfParser::ParseUnits() {
             if (value <= 0) {
                 return ErrorAt(key, fmt::format("{} unit {} must be > 0", key.text, value));
             }
+            // The length unit L implies a scale of 0.0254 / L metres per unit (see
+            // RawSkeleton::DefaultScale), which must be a scale BuildSkeleton accepts.
+            const double lo = 0.0254 / anim::kMaxScale, hi = 0.0254 / anim::kMinScale;
+            if (is_length && !(value >= lo && value <= hi)) {
+                return ErrorAt(
+                    key, fmt::format("{} unit {} is out of range (expected {:g} to {:g}, "
+                                     "a scale of {:g} to {:g} metres per unit)",
+                                     key.text, value, lo, hi, anim::kMinScale, anim::kMaxScale));
+            }
             (is_length ? raw_.length_unit : raw_.mass_unit) = value;
         } else if (KeywordIs(key.text, "angle")) {
             MOCAP_ASSIGN_OR_RETURN(const Token unit, ExpectWord("'deg' or 'rad'"));

@@ -28,6 +28,14 @@ core::Expected<Clip> BuildClip(const Skeleton& skeleton, const RawMotion& motion
     if (motion.num_frames <= 0) {
         return core::Error(core::ErrorKind::kInput, "motion has no frames");
     }
+    const RawMotion::LengthValue& largest = motion.largest_length;
+    if (!(largest.size * skeleton.scale() <= kMaxBoneLengthM)) {
+        return core::Error(
+            core::ErrorKind::kInput, largest.loc,
+            fmt::format("{} is {:g} m once scaled, which is too large (expected "
+                        "at most {:g} m; check :units length or the scale)",
+                        largest.what, largest.size * skeleton.scale(), kMaxBoneLengthM));
+    }
     const int n = skeleton.num_bones();
     if (static_cast<int>(motion.layout.offsets.size()) != n ||
         motion.values.size() !=

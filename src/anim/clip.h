@@ -61,7 +61,9 @@ class Clip {
 
 // Converts `motion` (laid out for the RawSkeleton `skeleton` was built from) into a Clip at `fps`
 // source frames per second. Fails if fps is not finite and > 0, the motion has no frames, or its
-// layout does not match the skeleton.
+// layout does not match the skeleton; and (kInput, at the value) when its largest translation or
+// length value (RawMotion::largest_length) is over kMaxBoneLengthM once scaled by the skeleton's
+// scale, so every position FK sums stays finite.
 core::Expected<Clip> BuildClip(const Skeleton& skeleton, const RawMotion& motion,
                                double fps = kDefaultSourceFps);
 

@@ -40,6 +40,15 @@ struct RawMotion {
     // Non-fatal findings worth telling the user (e.g. a last frame that lists fewer bones than
     // the one before it, as in files cut short at a line end), located in the file.
     std::vector<core::Error> warnings;
+    // The translation or length value (tx ty tz l, any bone) largest in size, in file length
+    // units, and where the file gives it: BuildClip refuses a motion whose largest one is over
+    // kMaxBoneLengthM once scaled. Parsers fill it; a motion made by hand may leave it empty.
+    struct LengthValue {
+        double size = 0;    // |value|
+        core::FileLoc loc;  // the value's place
+        std::string what;   // "root tx"
+    };
+    LengthValue largest_length;
 
     std::span<const double> frame(int f) const {
         return {values.data() + static_cast<std::size_t>(f) * layout.channels_per_frame,

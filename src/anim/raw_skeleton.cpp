@@ -49,7 +49,7 @@ core::Expected<void> RawSkeleton::Validate() const {
                       fmt::format("bone '{}' has length {} (expected a finite length >= 0)", b.name,
                                   b.length));
         }
-        if (!b.direction.allFinite() || (b.length > 0 && b.direction.norm() < 1e-12)) {
+        if (!b.direction.allFinite() || (b.length > 0 && b.direction.stableNorm() < 1e-12)) {
             return At(b.decl_loc,
                       fmt::format("bone '{}' has a zero or invalid direction (expected a non-zero "
                                   "vector)",

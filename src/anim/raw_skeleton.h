@@ -23,6 +23,11 @@ namespace mocap::anim {
 // Largest skeleton accepted (bones, root excluded); the CMU skeleton has 30.
 inline constexpr int kMaxBones = 1024;
 
+// Scales (metres per file length unit) accepted, given (--scale) or implied by `:units length L`
+// (0.0254 / L): beyond them a length unit is a mistake, and lengths times it may overflow.
+inline constexpr double kMinScale = 1e-9;
+inline constexpr double kMaxScale = 1e9;
+
 // A dof's limit in file units; either end may be infinite.
 struct DofLimit {
     double lo = 0.0;
@@ -67,7 +72,8 @@ struct RawSkeleton {
     // offending declaration:
     //  - at least one bone; at most kMaxBones bones;
     //  - names non-empty, unique and not "root";
-    //  - length finite and >= 0; direction finite and non-zero when length > 0;
+    //  - length finite and >= 0; direction finite and non-zero when length > 0 (its size may
+    //    overflow a double: only its direction counts);
     //  - limits empty or one per dof; no channel twice in one dof list;
     //  - every bone has a parent, and following parents reaches the root (no cycles);
     //  - root_order has no channel twice and no length channel.

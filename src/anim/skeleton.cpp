@@ -117,8 +117,12 @@ core::Expected<BoneInfo> BoneInfoOf(const RawBone& rb, int raw_index, bool degre
                                        "at most {:g} m; check :units length or the scale)",
                                        rb.name, info.length, kMaxBoneLengthM));
     }
-    info.direction = rb.length > 0 || rb.direction.norm() > 1e-12 ? rb.direction.normalized()
-                                                                  : math::Vec3::Zero();
+    // Divided by its largest coordinate first: a direction such as (1e200, 1e200, 0) has a
+    // size that overflows, which would make it (and the bone) zero.
+    const double largest = rb.direction.cwiseAbs().maxCoeff();
+    info.direction = largest > 0 && (rb.length > 0 || rb.direction.stableNorm() > 1e-12)
+                         ? math::Vec3(rb.direction / largest).normalized()
+                         : math::Vec3::Zero();
     info.file_index = raw_index + 1;
     return info;
 }
@@ -149,10 +153,11 @@ int Skeleton::Find(std::string_view name) const {
 // children's offsets are computed from it. Checks run in this order: scale, Validate(), root
 // position, then each bone's length in depth-first order.
 core::Expected<Skeleton> BuildSkeleton(const RawSkeleton& raw, double scale) {
-    if (!std::isfinite(scale) || scale <= 0) {
-        return core::Error(
-            core::ErrorKind::kUsage,
-            fmt::format("scale {} is invalid (expected a finite number > 0)", scale));
+    if (!(scale >= kMinScale && scale <= kMaxScale)) {
+        return core::Error(core::ErrorKind::kUsage,
+                           fmt::format("scale {} is invalid (expected {:g} to {:g} metres per file "
+                                       "length unit)",
+                                       scale, kMinScale, kMaxScale));
     }
     MOCAP_TRY(raw.Validate());
 

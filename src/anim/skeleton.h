@@ -85,8 +85,9 @@ class Skeleton {
 inline constexpr double kMaxBoneLengthM = 1e6;
 
 // Validates `raw` (RawSkeleton::Validate) and builds the runtime skeleton. `scale` is metres (world
-// units) per file length unit, usually raw.DefaultScale(); it must be finite and > 0. Fails
-// (kInput, at the bone) for a bone longer than kMaxBoneLengthM once scaled.
+// units) per file length unit, usually raw.DefaultScale(); it must be in kMinScale..kMaxScale
+// (kUsage). Fails (kInput, at the bone or the root) for a bone longer than kMaxBoneLengthM, or a
+// root position coordinate larger than it, once scaled.
 core::Expected<Skeleton> BuildSkeleton(const RawSkeleton& raw, double scale);
 
 }  // namespace mocap::anim

@@ -3,6 +3,7 @@
 
 #include <CLI/CLI.hpp>
 #include <cmath>
+#include <csignal>
 #include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -14,6 +15,7 @@
 #include "anim/sampling.h"
 #include "app/commands.h"
 #include "core/file_io.h"
+#include "pipeline/interrupt.h"
 #include "spec/flag_reader.h"
 
 namespace mocap::app {
@@ -48,6 +50,16 @@ double RoundForJson(double v, double scale) {
     return rounded == 0.0 ? 0.0 : rounded;  // -0 == 0: both become +0
 }
 
+// kInterrupted once SIGINT or SIGTERM has arrived (see pipeline::InterruptGuard), at frame k.
+core::Expected<void> CheckInterrupt(int k) {
+    if (const int signal = pipeline::InterruptGuard::received()) {
+        return core::Error(core::ErrorKind::kInterrupted,
+                           fmt::format("interrupted by {} at frame {}; no output was kept",
+                                       signal == SIGTERM ? "SIGTERM" : "SIGINT", k));
+    }
+    return {};
+}
+
 void Append(fmt::memory_buffer& buf, std::string_view text) {
     buf.append(text.data(), text.data() + text.size());
 }
@@ -72,6 +84,8 @@ core::Expected<void> RunJoints(const JointsOptions& options) {
 
     MOCAP_ASSIGN_OR_RETURN(const std::optional<sim::BallFlight> ball,
                            MakeBallFlight(options.ball, skeleton, clip));
+    // SIGINT/SIGTERM stop between frames: the temporary file is removed, exit 130.
+    const pipeline::InterruptGuard interrupt_guard;
     const std::string inputs[] = {options.asf_path, options.amc_path};
     MOCAP_ASSIGN_OR_RETURN(core::OutputFile out,
                            core::OutputFile::Create(options.output_path, inputs));
@@ -112,6 +126,7 @@ core::Expected<void> RunJoints(const JointsOptions& options) {
 
     const double json_scale = std::pow(10.0, precision);
     for (int k = range.begin; k < range.end; ++k) {
+        MOCAP_TRY(CheckInterrupt(k));
         // Without warp flags, output frame k is source frame k exactly (sampling at a frame
         // time returns the frame).
         const double t = k / output_fps;

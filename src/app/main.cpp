@@ -5,11 +5,15 @@
 // failure is printed as one line, "error: FILE:LINE:COL: what is wrong (what was expected)",
 // with an exit code from ExitCode.
 #include <fmt/format.h>
+#include <malloc.h>
+#include <sys/resource.h>
 
 #include <CLI/CLI.hpp>
 #include <csignal>
 #include <cstdio>
+#include <new>
 #include <string>
+#include <system_error>
 #include <vector>
 
 #include "app/commands.h"
@@ -61,15 +65,35 @@ int Run(int argc, char** argv) {
     return static_cast<int>(ExitCode::kUsage);
 }
 
+// Under an address-space cap (ulimit -v), glibc's per-thread malloc arenas, each reserving 64 MiB
+// of address space, would use up the cap long before memory itself (a 720p render's renderer,
+// encoder and sink threads made 8 of them): two arenas are shared by all threads instead.
+void LimitMallocArenas() {
+    struct rlimit limit {};
+    if (getrlimit(RLIMIT_AS, &limit) == 0 && limit.rlim_cur != RLIM_INFINITY) {
+        mallopt(M_ARENA_MAX, 2);
+    }
+}
+
 }  // namespace
 
 // Anything thrown past the subcommands (out of memory, a library's exception) is still one line
-// and a documented exit code, never an abort.
+// and a documented exit code, never an abort. Running out of memory is an output error (exit 4):
+// the exception unwinds through the command first, so its temporary output file is removed.
 int main(int argc, char** argv) {
+    LimitMallocArenas();
     try {
         return Run(argc, argv);
     } catch (const std::bad_alloc&) {
-        return Fail(ExitCode::kInternal, "out of memory");
+        return Fail(ExitCode::kOutput, "out of memory (no output was kept; see README, Limits)");
+    } catch (const std::system_error& e) {
+        // std::thread cannot start a thread (EAGAIN) when memory or the process limit runs out.
+        if (e.code() == std::errc::resource_unavailable_try_again ||
+            e.code() == std::errc::not_enough_memory) {
+            return Fail(ExitCode::kOutput,
+                        fmt::format("out of memory or threads: {} (no output was kept)", e.what()));
+        }
+        return Fail(ExitCode::kInternal, fmt::format("unexpected failure: {}", e.what()));
     } catch (const std::exception& e) {
         return Fail(ExitCode::kInternal, fmt::format("unexpected failure: {}", e.what()));
     }

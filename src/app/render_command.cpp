@@ -8,6 +8,7 @@
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cctype>
+#include <filesystem>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -170,6 +171,21 @@ core::Expected<void> RenderFrame(RenderJob& job, int k, pipeline::FrameSlot* slo
                   &slot->rgba);
 }
 
+// The output may not be the scene file (under any name: a link, `./s.toml`): a failed write
+// would leave it intact, but a finished one would replace it. The sinks check the other inputs.
+core::Expected<void> CheckNotScene(const spec::RenderSpec& spec) {
+    for (const std::string& scene : spec.scene_files) {
+        std::error_code ec;
+        if (std::filesystem::equivalent(spec.output.path, scene, ec)) {
+            return core::Error(core::ErrorKind::kOutput, core::FileLoc{spec.output.path, 0, 0},
+                               fmt::format("output is the same file as the input '{}' (expected "
+                                           "a different output path)",
+                                           scene));
+        }
+    }
+    return {};
+}
+
 // `render` on the command line: SKELETON MOTION or SCENE.toml, then the table's flags.
 struct RenderArgs {
     std::string first;   // a skeleton, or a scene file
@@ -217,13 +233,21 @@ core::Expected<spec::RenderSpec> BuildSpec(const RenderArgs& args,
 
 core::Expected<void> RunRender(const spec::RenderSpec& spec, std::span<const spec::Origin> given,
                                std::FILE* log, std::FILE* out) {
+    MOCAP_TRY(CheckNotScene(spec));
     RenderJob job;
     spec::Blame blame;
-    if (auto ok = PrepareJob(spec, &job, &blame); !ok) {
+    auto prepared = PrepareJob(spec, &job, &blame);
+    if (prepared && spec.camera.kind == scene::CameraRig::Kind::kLookAt) {
+        // A lookat eye or target left to its default, the clip's centre, may meet the other.
+        blame = spec::Blame{spec.camera.eye ? "eye" : "target"};
+        prepared = scene::CheckRig(
+            spec.camera, scene::ClipBounds(job.stage->actor(0).skeleton, job.stage->actor(0).clip));
+    }
+    if (!prepared) {
         const bool blamed = !blame.key.empty() || blame.step >= 0;
-        return blamed && ok.error().kind() == core::ErrorKind::kUsage
-                   ? spec::LocateBlame(ok.error(), blame, given)
-                   : ok.error();
+        return blamed && prepared.error().kind() == core::ErrorKind::kUsage
+                   ? spec::LocateBlame(prepared.error(), blame, given)
+                   : prepared.error();
     }
     MOCAP_ASSIGN_OR_RETURN(job.context, gl::Context::Create({spec.quality.backend, 4, 5}));
     if (spec.output.verbose && log) {

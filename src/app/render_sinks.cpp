@@ -24,6 +24,7 @@ std::vector<std::string> RenderInputs(const spec::RenderSpec& spec) {
     }
     if (!spec.sky.image.empty()) inputs.push_back(spec.sky.image);
     if (!spec.floor.image.empty()) inputs.push_back(spec.floor.image);
+    inputs.insert(inputs.end(), spec.scene_files.begin(), spec.scene_files.end());
     return inputs;
 }
 

@@ -12,17 +12,44 @@
 namespace mocap::app {
 namespace {
 
+// Image inputs are box-filtered down (by an integer factor, io::ReadLinearImage) to what the
+// output can show: a panorama's longer side to 2x the output's longer side, a cubemap face (90
+// degrees of view) to 1x, a floor texture to 2x; never below these floors nor above these caps.
+// A sky is held as 32-bit floats, twice on the CPU while the GL texture is made: the caps bound
+// that to 2 x 128 MiB for a panorama and 2 x 384 MiB for six faces.
+constexpr int kMinPanoramaSide = 2048, kMaxPanoramaSide = 4096;
+constexpr int kMinFaceSide = 512, kMaxFaceSide = 2048;
+constexpr int kMinFloorSide = 1024, kMaxFloorSide = 4096;
+
+int SideFor(const render::RenderSettings& settings, int times, int floor, int cap) {
+    return std::clamp(times * std::max(settings.width, settings.height), floor, cap);
+}
+
+// Whether `path` exists; an error other than "not there" (EACCES in a closed folder, ELOOP, ...)
+// is an input error naming the path, not an absent file.
+core::Expected<bool> Exists(const std::string& path) {
+    std::error_code ec;
+    const auto status = std::filesystem::status(path, ec);
+    if (ec && ec != std::errc::no_such_file_or_directory && ec != std::errc::not_a_directory) {
+        return core::Error(core::ErrorKind::kInput, core::FileLoc{path, 0, 0},
+                           fmt::format("cannot open: {}", ec.message()));
+    }
+    return std::filesystem::exists(status);
+}
+
 // The image sky, when the spec names a file (equirectangular panorama) or a folder of six faces.
 core::Expected<void> LoadSkyImages(const std::string& sky, render::RenderSettings* settings) {
     namespace fs = std::filesystem;
     std::error_code ec;
     if (fs::is_directory(sky, ec)) {
         static const char* kFaces[] = {"px", "nx", "py", "ny", "pz", "nz"};
+        const int max_side = SideFor(*settings, 1, kMinFaceSide, kMaxFaceSide);
         for (const char* face : kFaces) {
             std::string found;
             for (const char* ext : {".exr", ".hdr", ".png", ".jpg", ".tif"}) {
                 const std::string candidate = (fs::path(sky) / (face + std::string(ext))).string();
-                if (fs::exists(candidate, ec)) {
+                MOCAP_ASSIGN_OR_RETURN(const bool exists, Exists(candidate));
+                if (exists) {
                     found = candidate;
                     break;
                 }
@@ -33,7 +60,7 @@ core::Expected<void> LoadSkyImages(const std::string& sky, render::RenderSetting
                                                "py, ny, pz, nz as .exr/.hdr/.png/.jpg)",
                                                face));
             }
-            MOCAP_ASSIGN_OR_RETURN(core::FloatImage image, io::ReadLinearImage(found));
+            MOCAP_ASSIGN_OR_RETURN(core::FloatImage image, io::ReadLinearImage(found, max_side));
             const int side =
                 settings->sky_faces.empty() ? image.width() : settings->sky_faces[0].width();
             if (image.width() != image.height() || image.width() != side) {
@@ -46,8 +73,11 @@ core::Expected<void> LoadSkyImages(const std::string& sky, render::RenderSetting
         }
         return {};
     }
-    if (fs::exists(sky, ec)) {
-        MOCAP_ASSIGN_OR_RETURN(settings->sky_panorama, io::ReadLinearImage(sky));
+    MOCAP_ASSIGN_OR_RETURN(const bool exists, Exists(sky));
+    if (exists) {
+        MOCAP_ASSIGN_OR_RETURN(
+            settings->sky_panorama,
+            io::ReadLinearImage(sky, SideFor(*settings, 2, kMinPanoramaSide, kMaxPanoramaSide)));
         return {};
     }
     return core::Error(core::ErrorKind::kUsage,
@@ -139,7 +169,9 @@ core::Expected<render::RenderSettings> MakeRenderSettings(const spec::RenderSpec
     settings.linear_float = linear_float;
     if (!spec.sky.image.empty()) MOCAP_TRY(LoadSkyImages(spec.sky.image, &settings));
     if (!spec.floor.image.empty()) {
-        MOCAP_ASSIGN_OR_RETURN(settings.floor_texture, io::ReadImage(spec.floor.image));
+        MOCAP_ASSIGN_OR_RETURN(
+            settings.floor_texture,
+            io::ReadImage(spec.floor.image, SideFor(settings, 2, kMinFloorSide, kMaxFloorSide)));
         settings.floor_tile_m = static_cast<float>(spec.floor.tile_m);
     }
     return settings;

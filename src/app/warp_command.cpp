@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cmath>
+#include <csignal>
 #include <memory>
 #include <vector>
 
@@ -12,13 +13,15 @@
 #include "anim/sampling.h"
 #include "app/commands.h"
 #include "core/file_io.h"
+#include "pipeline/interrupt.h"
 #include "spec/flag_reader.h"
 
 namespace mocap::app {
 
 core::Expected<void> RunWarp(const WarpCommandOptions& options, std::FILE* log) {
-    if (options.output_path.empty() || options.output_path == "-") {
-        return core::Error(core::ErrorKind::kUsage, "warp needs -o OUT.amc (a file path)");
+    if (options.output_path.empty()) {
+        return core::Error(core::ErrorKind::kUsage,
+                           "-o is empty (expected OUT.amc, or '-' for standard output)");
     }
     MOCAP_ASSIGN_OR_RETURN(const LoadedActor& loaded,
                            LoadActor(options.asf_path, options.amc_path, options.load));
@@ -27,6 +30,8 @@ core::Expected<void> RunWarp(const WarpCommandOptions& options, std::FILE* log) 
     const anim::RawMotion& input = *loaded.raw_motion;
     MOCAP_ASSIGN_OR_RETURN(const ResolvedWarp warp, ResolveWarp(options.warp, clip, clip.fps()));
 
+    // SIGINT/SIGTERM stop between frames: the temporary file is removed, exit 130.
+    const pipeline::InterruptGuard interrupt_guard;
     const std::string inputs[] = {options.asf_path, options.amc_path};
     MOCAP_ASSIGN_OR_RETURN(core::OutputFile out,
                            core::OutputFile::Create(options.output_path, inputs));
@@ -48,6 +53,11 @@ core::Expected<void> RunWarp(const WarpCommandOptions& options, std::FILE* log) 
     anim::LocalPose pose(skeleton);
     std::vector<double> row(static_cast<std::size_t>(input.layout.channels_per_frame));
     for (int k = 0; k < warp.frames; ++k) {
+        if (const int signal = pipeline::InterruptGuard::received()) {
+            return core::Error(core::ErrorKind::kInterrupted,
+                               fmt::format("interrupted by {} at frame {}; no output was kept",
+                                           signal == SIGTERM ? "SIGTERM" : "SIGINT", k));
+        }
         const double s = warp.map.Map(k / warp.fps);
         anim::SampleClip(skeleton, clip, s, &pose);
         // The first frame's angles are chosen near the input's nearest frame, so an identity
@@ -82,8 +92,8 @@ Command AddWarpCommand(CLI::App* app) {
     cmd->add_option("skeleton", args->options.asf_path, "ASF skeleton file")->required();
     cmd->add_option("motion", args->options.amc_path, "AMC motion file")->required();
     cmd->add_option("-o,--output", args->options.output_path,
-                    "Output AMC (never the input; written to a temporary name and renamed when "
-                    "complete)")
+                    "Output AMC ('-' = standard output; never the input; written to a temporary "
+                    "name and renamed when complete)")
         ->required();
     args->flags.emplace(cmd, spec::kWarpCommand);
     return {cmd, [args]() -> core::Expected<int> {

@@ -2,10 +2,19 @@
 //
 // Whole-file text input with a size limit, and safe output files.
 //
-// OutputFile writes to a temporary file beside the target ("DIR/.NAME.tmp-PID-N") and renames it
-// over the target only in Commit(), so a failed or interrupted run never leaves a half-written file
-// under the requested name and never damages an existing one. If the object is destroyed without a
-// successful Commit(), the temporary file is removed.
+// An output path is resolved first (ResolveOutput) to one of three kinds of target:
+//  - a new or existing regular file (a symbolic link is followed to the file it names, which is
+//    replaced; the link stays): written to a temporary file beside it ("DIR/.NAME.tmp-PID-N") and
+//    renamed onto it only when complete, so a failed or interrupted run never leaves a
+//    half-written file under the requested name and never damages an existing one. An existing
+//    file this user may not write (mode 444) is refused and kept, as cp refuses it;
+//  - an existing character device or FIFO (/dev/null, /dev/full, a named pipe, a link to
+//    /proc/self/fd/1): written straight into it, never replaced; its write errors (ENOSPC on
+//    /dev/full, EPIPE when a reader goes away) are output errors;
+//  - "-", standard output.
+// Directories, block devices, sockets and dangling links are refused. OutputFile (text) writes
+// through this; libraries that write by name (images, video) write a temporary file from
+// StagingPath() and put it in place with CommitStaged().
 #pragma once
 
 #include <cstdint>
@@ -40,14 +49,51 @@ Expected<void> CheckOutputPath(const std::string& path, std::span<const std::str
 
 // A fresh name for a temporary file beside `path`: "DIR/.NAME.tmp-PID-N" followed by `suffix`
 // (e.g. the extension, for libraries that choose a format by name); unique within the process.
+// The name part is shortened (bytes cut from the end of NAME) so the whole fits NAME_MAX (255
+// bytes): a legal 255-byte output name gets a legal temporary name.
 std::string TempPathBeside(const std::string& path, std::string_view suffix = {});
+
+// What an output path names now, and so how it is written (see the top of this file).
+struct OutputTarget {
+    enum class Kind {
+        kFile,    // a regular file, new or existing: a temporary file renamed onto `file`
+        kStream,  // an existing character device or FIFO: written straight into it
+        kStdout,  // "-"
+    };
+    Kind kind = Kind::kFile;
+    std::string path;       // as given (for messages)
+    std::string file;       // kFile: the name renamed onto (a link's target); else `path`
+    bool replaces = false;  // kFile: an existing file is replaced
+    unsigned mode = 0644;   // kFile: the permission bits the new file gets (the replaced file's)
+};
+
+// Resolves `path` (see the top of this file) and checks it as CheckOutputPath does. Fails with
+// ErrorKind::kOutput naming `path`: one of `inputs`, a directory, a missing directory, a dangling
+// link, a block device or socket, or an existing file this user may not write.
+Expected<OutputTarget> ResolveOutput(const std::string& path,
+                                     std::span<const std::string> inputs = {});
+
+// A fresh temporary name to write `target` through: beside `target.file` for a regular file (so
+// the rename stays on one file system), in $TMPDIR (or /tmp) for a device, FIFO or stdout.
+std::string StagingPath(const OutputTarget& target, std::string_view suffix = {});
+
+// Puts the finished temporary file `temp` in place: a regular file is synced, given
+// `target.mode` and renamed onto `target.file`; for a device, FIFO or stdout its bytes are copied
+// in (waiting for a FIFO's reader, see SetInterruptCheck). `temp` is gone afterwards either way.
+Expected<void> CommitStaged(const std::string& temp, const OutputTarget& target);
+
+// While set, waiting for a FIFO's reader to open it stops once `check` returns a signal number
+// (ErrorKind::kInterrupted); pipeline::InterruptGuard sets it. Without it the wait is an open(2)
+// that blocks, as a shell's redirection does, and SIGINT ends the process.
+void SetInterruptCheck(int (*check)());
 
 class OutputFile {
   public:
-    // Opens a temporary file beside `path`. Fails with ErrorKind::kOutput if the directory does
-    // not exist or is not writable, or if `path` names one of `inputs` (the same file on disk):
-    // an output must never overwrite an input. The path "-" means standard output (written
-    // directly; Commit() only flushes).
+    // Resolves `path` (ResolveOutput) and opens a temporary file beside it, or opens the device
+    // or FIFO itself. Fails with ErrorKind::kOutput if the directory does not exist or is not
+    // writable, if `path` names one of `inputs` (the same file on disk: an output must never
+    // overwrite an input), or as ResolveOutput fails. The path "-" means standard output
+    // (written directly; Commit() only flushes).
     static Expected<OutputFile> Create(const std::string& path,
                                        std::span<const std::string> inputs = {});
 
@@ -60,8 +106,9 @@ class OutputFile {
     // Buffered write; errors are remembered and reported by Commit().
     void Write(std::string_view bytes);
 
-    // Flushes, syncs and renames the temporary file onto the target. After a failure the
-    // temporary file is removed and the target is untouched.
+    // Flushes, syncs and renames the temporary file onto the target (a device, FIFO or stdout:
+    // flushes, and reports any write error). After a failure the temporary file is removed and
+    // the target is untouched.
     Expected<void> Commit();
 
     const std::string& path() const { return path_; }
@@ -71,7 +118,8 @@ class OutputFile {
     void Discard();
 
     std::string path_;       // the requested name
-    std::string temp_path_;  // the file being written; empty for stdout
+    OutputTarget target_;    // what it names
+    std::string temp_path_;  // the file being written; empty for a device, FIFO or stdout
     std::FILE* file_ = nullptr;
     bool write_failed_ = false;
     int write_errno_ = 0;

@@ -106,6 +106,12 @@ core::Expected<Program> BuildProgram(std::string_view name, std::string_view ver
 core::Expected<void> CheckError(std::string_view what) {
     const GLenum e = fn().GetError();
     if (e == GL_NO_ERROR) return {};
+    if (e == GL_OUT_OF_MEMORY) {
+        // Mesa reports a failed allocation (a texture, a framebuffer) so: a resource error like
+        // std::bad_alloc (exit 4), not a GL failure.
+        return core::Error(core::ErrorKind::kOutput,
+                           fmt::format("out of memory (OpenGL) {} (no output was kept)", what));
+    }
     return core::Error(core::ErrorKind::kGl, fmt::format("OpenGL error 0x{:04x} {}", e, what));
 }
 

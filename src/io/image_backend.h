@@ -24,8 +24,8 @@ struct ImageBackend {
     core::Expected<void> (*write_rgba8)(const std::string& path, const core::ImageView& image);
     core::Expected<void> (*write_linear)(const std::string& path,
                                          const core::FloatImageView& image);
-    core::Expected<core::Image> (*read_rgba8)(const std::string& path);
-    core::Expected<core::FloatImage> (*read_linear)(const std::string& path, long long max_pixels);
+    core::Expected<core::Image> (*read_rgba8)(const std::string& path, int max_side);
+    core::Expected<core::FloatImage> (*read_linear)(const std::string& path, int max_side);
     core::Expected<CompareResult> (*compare)(const std::string& a, const std::string& b,
                                              const CompareThresholds& thresholds);
     core::Expected<void> (*write_diff)(const std::string& a, const std::string& b,

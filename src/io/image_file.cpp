@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "core/file_io.h"
 #include "io/image_backend.h"
 
 namespace mocap::io {
@@ -52,28 +53,67 @@ std::string FramePattern::Path(int frame) const {
 }
 
 core::Expected<bool> CanWrite(const std::string& path) {
+    if (path == "-") {
+        return core::Error(core::ErrorKind::kUsage,
+                           "output '-': images and videos are not written to standard output "
+                           "(expected a file name with an extension, e.g. out.png or out.mkv)");
+    }
     MOCAP_ASSIGN_OR_RETURN(const ImageBackend* backend, GetImageBackend());
     return backend->can_write(path);
 }
 
-core::Expected<void> WriteImage(const std::string& path, const core::ImageView& image) {
+namespace {
+
+// The image library writes by name, choosing the format by the extension, so the staged file
+// carries the target's extension; its errors are reported under the name the user gave.
+template <typename View, typename Write>
+core::Expected<std::string> Stage(const core::OutputTarget& target, const View& image,
+                                  Write write) {
     MOCAP_ASSIGN_OR_RETURN(const ImageBackend* backend, GetImageBackend());
-    return backend->write_rgba8(path, image);
+    const std::string temp =
+        core::StagingPath(target, std::filesystem::path(target.path).extension().string());
+    auto written = (backend->*write)(temp, image);
+    if (!written) {
+        std::error_code ec;
+        std::filesystem::remove(temp, ec);
+        return core::Error(core::ErrorKind::kOutput, core::FileLoc{target.path, 0, 0},
+                           written.error().message());
+    }
+    return temp;
+}
+
+}  // namespace
+
+core::Expected<std::string> StageImage(const core::OutputTarget& target,
+                                       const core::ImageView& image) {
+    return Stage(target, image, &ImageBackend::write_rgba8);
+}
+
+core::Expected<std::string> StageImage(const core::OutputTarget& target,
+                                       const core::FloatImageView& image) {
+    return Stage(target, image, &ImageBackend::write_linear);
+}
+
+core::Expected<void> WriteImage(const std::string& path, const core::ImageView& image) {
+    MOCAP_ASSIGN_OR_RETURN(const core::OutputTarget target, core::ResolveOutput(path));
+    MOCAP_ASSIGN_OR_RETURN(const std::string temp, StageImage(target, image));
+    return core::CommitStaged(temp, target);
 }
 
 core::Expected<void> WriteImage(const std::string& path, const core::FloatImageView& image) {
-    MOCAP_ASSIGN_OR_RETURN(const ImageBackend* backend, GetImageBackend());
-    return backend->write_linear(path, image);
+    MOCAP_ASSIGN_OR_RETURN(const core::OutputTarget target, core::ResolveOutput(path));
+    MOCAP_ASSIGN_OR_RETURN(const std::string temp, StageImage(target, image));
+    return core::CommitStaged(temp, target);
 }
 
-core::Expected<core::Image> ReadImage(const std::string& path) {
+core::Expected<core::Image> ReadImage(const std::string& path, int max_side) {
     MOCAP_ASSIGN_OR_RETURN(const ImageBackend* backend, GetImageBackend());
-    return backend->read_rgba8(path);
+    return backend->read_rgba8(path, max_side);
 }
 
-core::Expected<core::FloatImage> ReadLinearImage(const std::string& path, long long max_pixels) {
+core::Expected<core::FloatImage> ReadLinearImage(const std::string& path, int max_side) {
     MOCAP_ASSIGN_OR_RETURN(const ImageBackend* backend, GetImageBackend());
-    return backend->read_linear(path, max_pixels);
+    return backend->read_linear(path, max_side);
 }
 
 }  // namespace mocap::io

@@ -6,6 +6,7 @@
 #include <atomic>
 #include <chrono>
 #include <csignal>
+#include <new>
 #include <optional>
 #include <thread>
 #include <vector>
@@ -39,7 +40,9 @@ core::Expected<PipelineStats> RunFramePipeline(int count, const std::function<in
     double sink_seconds = 0;                // read after join
     const bool linear = sink->wants_linear();
 
-    std::thread sink_thread([&] {
+    // The sink thread's body; an exception (std::bad_alloc from an encoder or a library) must
+    // not escape a thread function (std::terminate): it becomes the sink's error.
+    auto sink_loop = [&] {
         while (auto index = full_slots.Pop()) {
             const FrameSlot& slot = slots[static_cast<std::size_t>(*index)];
             io::Frame frame;
@@ -61,7 +64,34 @@ core::Expected<PipelineStats> RunFramePipeline(int count, const std::function<in
             sunk.fetch_add(1, std::memory_order_relaxed);
             free_slots.Push(*index);
         }
+    };
+    std::thread sink_thread([&] {
+        try {
+            sink_loop();
+        } catch (const std::bad_alloc&) {
+            sink_error = core::Error(core::ErrorKind::kOutput,
+                                     "out of memory while encoding (no output was kept)");
+        } catch (const std::exception& e) {
+            sink_error =
+                core::Error(core::ErrorKind::kInternal,
+                            fmt::format("unexpected failure while encoding: {}", e.what()));
+        }
+        if (sink_error) {
+            sink_failed.store(true, std::memory_order_release);
+            free_slots.Close();
+        }
     });
+    // Whatever leaves this function (a return, or an exception from `render` such as
+    // std::bad_alloc, which unwinds to the command), the sink thread is stopped and joined
+    // first: destroying a joinable std::thread calls std::terminate.
+    struct Joiner {
+        std::thread* thread;
+        core::BoundedQueue<int>* full;
+        ~Joiner() {
+            full->Close();
+            if (thread->joinable()) thread->join();
+        }
+    } joiner{&sink_thread, &full_slots};
 
     std::optional<core::Error> render_error;
     const int total = count;
@@ -91,7 +121,7 @@ core::Expected<PipelineStats> RunFramePipeline(int count, const std::function<in
         if (options.progress) options.progress(sunk.load(std::memory_order_relaxed), total);
     }
     full_slots.Close();
-    sink_thread.join();
+    sink_thread.join();  // (Joiner then has nothing to do)
     stats.sink_s = sink_seconds;
     stats.frames = sunk.load();
     if (sink_failed.load(std::memory_order_acquire)) return *sink_error;

@@ -3,6 +3,8 @@
 
 #include <csignal>
 
+#include "core/file_io.h"
+
 namespace mocap::pipeline {
 namespace {
 
@@ -21,9 +23,11 @@ InterruptGuard::InterruptGuard() {
     action.sa_flags = SA_RESTART;  // blocking I/O resumes; the loop checks received()
     sigaction(SIGINT, &action, &g_previous_int);
     sigaction(SIGTERM, &action, &g_previous_term);
+    core::SetInterruptCheck(&InterruptGuard::received);  // a wait for a FIFO's reader stops too
 }
 
 InterruptGuard::~InterruptGuard() {
+    core::SetInterruptCheck(nullptr);
     sigaction(SIGINT, &g_previous_int, nullptr);
     sigaction(SIGTERM, &g_previous_term, nullptr);
 }

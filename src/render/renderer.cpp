@@ -523,6 +523,11 @@ core::Expected<std::unique_ptr<Renderer>> Renderer::Create(const RenderSettings&
         MOCAP_TRY(r->UploadSkyCube());
     }
     if (settings.floor_texture) r->UploadFloorTexture();
+    // The GL textures hold the images now: the renderer's copies are emptied (kept present, as
+    // they say which sky and floor to draw), since an image sky can be hundreds of MB.
+    if (r->settings_.sky_panorama) *r->settings_.sky_panorama = core::FloatImage();
+    for (core::FloatImage& face : r->settings_.sky_faces) face = core::FloatImage();
+    if (r->settings_.floor_texture) *r->settings_.floor_texture = core::Image();
     const std::size_t bytes_per_pixel = settings.linear_float ? 16 : 4;
     s.readback = gl::CreateBuffer(
         static_cast<std::size_t>(settings.width) * settings.height * bytes_per_pixel, nullptr,
@@ -691,6 +696,13 @@ core::Expected<void> Renderer::CheckFramebuffers() const {
         if (!*fb) continue;
         const GLenum status = f.CheckNamedFramebufferStatus(fb->id(), GL_FRAMEBUFFER);
         if (status != GL_FRAMEBUFFER_COMPLETE) {
+            // An attachment Mesa could not allocate leaves the framebuffer incomplete.
+            if (f.GetError() == GL_OUT_OF_MEMORY) {
+                return core::Error(core::ErrorKind::kOutput,
+                                   fmt::format("out of memory (OpenGL) for the {}x{} framebuffers "
+                                               "(no output was kept)",
+                                               settings_.width, settings_.height));
+            }
             return core::Error(core::ErrorKind::kGl,
                                fmt::format("framebuffer incomplete (status 0x{:04x}) at {}x{} "
                                            "with {} samples",

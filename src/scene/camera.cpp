@@ -1,6 +1,8 @@
 // Copyright (c) 2026 mocap-render authors. MIT licence.
 #include "scene/camera.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 
@@ -11,7 +13,13 @@ namespace mocap::scene {
 
 Eigen::Matrix4d Camera::View() const {
     const math::Vec3 f = (target - eye).normalized();
-    const math::Vec3 s = f.cross(up).normalized();
+    math::Vec3 s = f.cross(up);
+    if (!(s.norm() > 1e-9 * up.norm())) {
+        // Looking along `up` (straight down or up): any up across the view is as good; this
+        // one is what an elevation just short of vertical gives at azimuth 0.
+        s = f.cross(math::Vec3(0, 0, f.y() < 0 ? -1 : 1));
+    }
+    s.normalize();
     const math::Vec3 u = s.cross(f);
     Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
     m.row(0) << s.x(), s.y(), s.z(), -s.dot(eye);
@@ -60,6 +68,16 @@ math::Vec3 Direction(double azimuth_deg, double elevation_deg) {
     return {std::cos(el) * std::sin(az), std::sin(el), std::cos(el) * std::cos(az)};
 }
 
+// The image's up for a rig looking along -dir from `azimuth_deg`: +y, or where `dir` is vertical
+// (to rounding: elevation +-90) the azimuth's horizontal direction, away from it looking down
+// and toward it looking up, as at an elevation just short of vertical.
+math::Vec3 RigUp(const math::Vec3& dir, double azimuth_deg) {
+    if (dir.cross(math::Vec3::UnitY()).norm() >= 1e-6) return math::Vec3::UnitY();
+    const double az = math::DegToRad(azimuth_deg);
+    const math::Vec3 side(std::sin(az), 0, std::cos(az));
+    return dir.y() > 0 ? math::Vec3(-side) : side;
+}
+
 // The distance at which a sphere of `radius` fills the smaller field of view.
 double FitDistance(double radius, double fov_y_deg, double aspect) {
     const double half_y = math::DegToRad(fov_y_deg) / 2;
@@ -71,10 +89,9 @@ double FitDistance(double radius, double fov_y_deg, double aspect) {
 // view (with a 6% margin on each side): tighter than a bounding sphere, so a long box seen end
 // on (a throw's flight along the view) does not push the camera far away.
 double FitBoxDistance(const Bounds& bounds, const math::Vec3& target, const math::Vec3& dir,
-                      double fov_y_deg, double aspect) {
+                      const math::Vec3& rig_up, double fov_y_deg, double aspect) {
     const math::Vec3 forward = -dir;
-    math::Vec3 right = forward.cross(math::Vec3::UnitY());
-    right = right.norm() > 1e-9 ? right.normalized() : math::Vec3::UnitX();
+    const math::Vec3 right = forward.cross(rig_up).normalized();
     const math::Vec3 up = right.cross(forward);
     const double tan_v = std::tan(math::DegToRad(fov_y_deg) / 2) / 1.06;
     const double tan_h = tan_v * aspect;
@@ -109,7 +126,7 @@ Camera EvaluateRig(const CameraRig& rig, const anim::Skeleton& skeleton, const a
                    const Bounds& bounds, double source_time_s, double aspect) {
     Camera camera;
     camera.fov_y_deg = rig.fov_y_deg;
-    math::Vec3 dir = Direction(rig.azimuth_deg, rig.elevation_deg);
+    double azimuth_deg = rig.azimuth_deg;
     if (rig.kind == CameraRig::Kind::kFit && rig.auto_azimuth) {
         // A box over twice as long as it is wide (on the floor) is seen from its side: the
         // side view nearest the asked-for azimuth.
@@ -117,10 +134,11 @@ Camera EvaluateRig(const CameraRig& rig, const anim::Skeleton& skeleton, const a
         if (std::max(along_x, along_z) > 2 * std::max(std::min(along_x, along_z), 0.5)) {
             const double side = along_z > along_x ? 90.0 : 0.0;
             const double wanted = std::remainder(rig.azimuth_deg - side, 360.0);
-            const double az = std::abs(wanted) <= 90 ? side : side + 180.0;
-            dir = Direction(az, rig.elevation_deg);
+            azimuth_deg = std::abs(wanted) <= 90 ? side : side + 180.0;
         }
     }
+    const math::Vec3 dir = Direction(azimuth_deg, rig.elevation_deg);
+    if (rig.kind != CameraRig::Kind::kLookAt) camera.up = RigUp(dir, azimuth_deg);
     switch (rig.kind) {
         case CameraRig::Kind::kFit:
         case CameraRig::Kind::kOrbit: {
@@ -129,7 +147,7 @@ Camera EvaluateRig(const CameraRig& rig, const anim::Skeleton& skeleton, const a
             const double distance =
                 rig.kind == CameraRig::Kind::kOrbit && rig.distance_m
                     ? *rig.distance_m
-                    : FitBoxDistance(bounds, camera.target, dir, rig.fov_y_deg, aspect);
+                    : FitBoxDistance(bounds, camera.target, dir, camera.up, rig.fov_y_deg, aspect);
             camera.eye = camera.target + dir * distance;
             break;
         }
@@ -150,6 +168,24 @@ Camera EvaluateRig(const CameraRig& rig, const anim::Skeleton& skeleton, const a
     }
     camera.far_m = std::max(400.0, (camera.eye - camera.target).norm() * 20);
     return camera;
+}
+
+core::Expected<void> CheckRig(const CameraRig& rig, const Bounds& bounds) {
+    if (rig.kind != CameraRig::Kind::kLookAt) return {};
+    // As EvaluateRig places them.
+    const math::Vec3 eye =
+        rig.eye.value_or(bounds.center() + Direction(rig.azimuth_deg, rig.elevation_deg) * 5.0);
+    const math::Vec3 target = rig.target.value_or(bounds.center());
+    if ((eye - target).norm() >= kMinEyeDistanceM) return {};
+    auto show = [](const math::Vec3& p) {
+        return fmt::format("[{}, {}, {}]", p.x(), p.y(), p.z());
+    };
+    return core::Error(
+        core::ErrorKind::kUsage,
+        fmt::format("eye {} and target {}{} are the same point (expected an eye at least {:g} m "
+                    "from the target)",
+                    show(eye), show(target), rig.target ? "" : " (the clip's centre)",
+                    kMinEyeDistanceM));
 }
 
 }  // namespace mocap::scene

@@ -17,10 +17,20 @@
 #include <optional>
 
 #include "anim/clip.h"
+#include "anim/skeleton.h"
 #include "anim/time_map.h"
+#include "core/expected.h"
 #include "math/rotation.h"
 
 namespace mocap::scene {
+
+// Largest coordinate, in metres, of a point or an offset a render is given (camera eye and
+// target, actor and ghost offsets, the ball's offset) and largest camera distance: the README's
+// position limit, as for bones and the root (anim::kMaxBoneLengthM), so that every sum of them
+// stays finite and far from float's range.
+inline constexpr double kMaxCoordinateM = anim::kMaxBoneLengthM;
+// Nearest an eye may be to its target, in metres (also the smallest camera distance).
+inline constexpr double kMinEyeDistanceM = 1e-6;
 
 struct Camera {
     math::Vec3 eye{0, 1.5, 5};
@@ -30,6 +40,10 @@ struct Camera {
     double near_m = 0.05;
     double far_m = 400.0;
 
+    // The world-to-eye matrix. `up` need not be orthogonal to the view direction; where it is
+    // parallel to it (a camera looking straight down or up), the image's up is -z looking down
+    // and +z looking up (the side of the floor away from, or toward, an eye at +z). The eye
+    // must be at least kMinEyeDistanceM from the target.
     Eigen::Matrix4d View() const;
     // OpenGL clip space; flip_y renders rows top-down for readback without a CPU flip.
     Eigen::Matrix4d Projection(double aspect, bool flip_y) const;
@@ -66,8 +80,15 @@ struct CameraRig {
 Bounds ClipBounds(const anim::Skeleton& skeleton, const anim::Clip& clip);
 
 // The camera for source time `source_time_s` (only kFollow depends on it). `aspect` is width /
-// height of the image; `bounds` the whole clip's box (ClipBounds).
+// height of the image; `bounds` the whole clip's box (ClipBounds). A rig looking straight down
+// or up (elevation +-90) keeps its azimuth: the image's up points away from (down) or toward
+// (up) the azimuth's side, as at an elevation just short of it.
 Camera EvaluateRig(const CameraRig& rig, const anim::Skeleton& skeleton, const anim::Clip& clip,
                    const Bounds& bounds, double source_time_s, double aspect);
+
+// Checks what only the clip can tell: a kLookAt rig whose eye would be (within
+// kMinEyeDistanceM of) its target, one of them being the default, the clip's box centre.
+// Fails with kUsage; the message reads after "eye" ("is [0, 1, 0], the clip's centre ...").
+core::Expected<void> CheckRig(const CameraRig& rig, const Bounds& bounds);
 
 }  // namespace mocap::scene

@@ -132,6 +132,9 @@ struct RenderSpec {
     QualitySpec quality;
     video::VideoSettings video;  // width, height and fps are taken from the output
     GhostSpec ghost;
+    // The scene file(s) the spec was read from (ReadSceneFile), protected from being written
+    // over like the other inputs.
+    std::vector<std::string> scene_files;
 };
 
 // Most actors in one render (each costs a clip in memory and its capsules per frame).

@@ -31,6 +31,14 @@ std::optional<std::int64_t> IntegerOf(const toml::node& node) {
     return std::nullopt;
 }
 
+// A number node as a double. (toml++'s value<double>() of an integer beyond 2^53 in size is
+// empty: dereferenced, it read as an arbitrary number; -9223372036854775808 passed a range check.)
+std::optional<double> RealOf(const toml::node& node) {
+    if (const auto* i = node.as_integer()) return static_cast<double>(i->get());
+    if (const auto* f = node.as_floating_point()) return f->get();
+    return std::nullopt;
+}
+
 // toml++ recurses once per level of nested tables, so a key of tens of thousands of dotted parts
 // ([a.a.a...]) overflows the stack. Before parsing, this counts the nesting a key or value can
 // reach (dotted parts plus open brackets and braces, outside strings and comments) and refuses
@@ -293,20 +301,18 @@ class SceneReader {
                 value = *v;
                 break;
             }
-            case ValueType::kReal:
-                if (!node.is_number()) return wrong("a number");
-                value = *node.value<double>();
+            case ValueType::kReal: {
+                auto v = RealOf(node);
+                if (!v) return wrong("a number");
+                value = *v;
                 break;
+            }
             case ValueType::kText:
             case ValueType::kPath:
             case ValueType::kEnum: {
                 auto text = TextOf(s, node);
                 if (!text) return wrong(s.type == ValueType::kEnum ? Expectation(s) : "a string");
-                // A NUL would cut the name short where the system reads it ("s.toml\0.png").
-                if (text->find('\0') != std::string::npos) {
-                    return core::Error(core::ErrorKind::kInput,
-                                       "has a NUL byte (expected text without \\u0000)");
-                }
+                // NULs and control characters: CheckValue, below, for both front ends.
                 if (s.type == ValueType::kEnum) return EnumValue(s, *text);
                 value = s.type == ValueType::kPath ? Relative(*text) : *text;
                 break;
@@ -339,11 +345,12 @@ class SceneReader {
         std::vector<std::string> texts;
         for (const toml::node& item : *array) {
             if (s.type == ValueType::kReals) {
-                if (!item.is_number()) return std::nullopt;
-                numbers.push_back(*item.value<double>());
+                auto v = RealOf(item);
+                if (!v) return std::nullopt;
+                numbers.push_back(*v);
             } else {
                 auto text = item.value<std::string>();
-                if (!text || text->find('\0') != std::string::npos) return std::nullopt;
+                if (!text) return std::nullopt;
                 texts.push_back(*text);
             }
         }
@@ -366,6 +373,7 @@ class SceneReader {
 core::Expected<void> ReadSceneFile(const std::string& path, RenderSpec* spec,
                                    std::vector<Origin>* given) {
     MOCAP_ASSIGN_OR_RETURN(const std::string text, core::ReadTextFile(path, kMaxSceneFileBytes));
+    spec->scene_files.push_back(path);
     return ReadSceneText(text, path, spec, given);
 }
 

@@ -22,7 +22,7 @@ namespace mocap::spec {
 inline constexpr std::uint64_t kMaxSceneFileBytes = std::uint64_t{1} << 20;
 
 // Reads the scene at `path` into `spec` (its actors replaced by the scene's), appending the
-// origin of every value read to `given`.
+// origin of every value read to `given`, and `path` to spec->scene_files.
 core::Expected<void> ReadSceneFile(const std::string& path, RenderSpec* spec,
                                    std::vector<Origin>* given);
 

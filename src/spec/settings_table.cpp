@@ -168,8 +168,8 @@ template <typename F>
 Setting Vec3(const Place& p, F ref) {
     Setting s = Base(p, ValueType::kReals);
     s.count = 3;
-    s.lo = -1e9;
-    s.hi = 1e9;
+    s.lo = -scene::kMaxCoordinateM;
+    s.hi = scene::kMaxCoordinateM;
     s.value_name = "X,Y,Z";
     s.apply = [ref](const Value& v, Target t) -> core::Expected<void> {
         const auto& xyz = std::get<std::vector<double>>(v);
@@ -270,7 +270,7 @@ std::vector<Setting> ActorSettings() {
               "World metres per file length unit (default 0.0254/L from the ASF's "
               "':units length L'; 1 keeps raw file units)",
               kAllCommands),
-        1e-9, 1e9, [](Target x) -> auto& { return x.actor->load.scale; }));
+        anim::kMinScale, anim::kMaxScale, [](Target x) -> auto& { return x.actor->load.scale; }));
     t.push_back(Number(
         actor("source_fps", "--source-fps",
               "Frame rate of the AMC (the format stores none; CMU captures at 120)", kAllCommands),
@@ -508,14 +508,25 @@ std::vector<Setting> CameraSettings() {
     t.push_back(Number(
         cam("distance", "--distance",
             "Metres from the target (orbit, follow; default: fits the clip)"),
-        1e-6, 1e9, [](Target x) -> auto& { return x.render->camera.distance_m; }));
-    t.push_back(Vec3(
+        scene::kMinEyeDistanceM, scene::kMaxCoordinateM,
+        [](Target x) -> auto& { return x.render->camera.distance_m; }));
+    // A lookat eye on its target is looking nowhere (both given; a default one is checked once
+    // the clip's centre is known).
+    auto apart = [](const RenderSpec& s) -> core::Expected<void> {
+        if (!s.camera.eye || !s.camera.target) return {};
+        return scene::CheckRig(s.camera, scene::Bounds{});
+    };
+    Setting eye = Vec3(
         cam("eye", "--eye", "Camera position in metres (lookat)"),
-        [](Target x) -> auto& { return x.render->camera.eye; }));
-    t.push_back(Vec3(
+        [](Target x) -> auto& { return x.render->camera.eye; });
+    eye.check = apart;
+    t.push_back(std::move(eye));
+    Setting target = Vec3(
         cam("target", "--target",
             "Point looked at in metres (orbit, lookat; default: the clip's centre)"),
-        [](Target x) -> auto& { return x.render->camera.target; }));
+        [](Target x) -> auto& { return x.render->camera.target; });
+    target.check = apart;
+    t.push_back(std::move(target));
     return t;
 }
 
@@ -658,6 +669,29 @@ std::string Expectation(const Setting& s) {
     return "";
 }
 
+namespace {
+
+// No NUL in any text: it would cut a name short where the system reads it ("s.toml\0.png"); no
+// control character in a file name (a line break, an escape sequence in a terminal).
+core::Expected<void> CheckText(const Setting& s, std::string_view text) {
+    if (text.find('\0') != std::string_view::npos) {
+        return DomainError("has a NUL byte (expected text without \\u0000)");
+    }
+    if (s.type != ValueType::kPath) return {};
+    for (const char c : text) {
+        const auto byte = static_cast<unsigned char>(c);
+        if (byte < 0x20 || byte == 0x7f) {
+            return DomainError(
+                fmt::format("has the control character \\x{:02x} (expected a file "
+                            "name without control characters)",
+                            byte));
+        }
+    }
+    return {};
+}
+
+}  // namespace
+
 core::Expected<void> CheckValue(const Setting& s, const Value& value) {
     auto outside = [&](const std::string& shown) {
         return DomainError(fmt::format("is {} (expected {})", shown, Expectation(s)));
@@ -682,11 +716,15 @@ core::Expected<void> CheckValue(const Setting& s, const Value& value) {
             }
             return {};
         }
+        case ValueType::kText:
+        case ValueType::kPath:
+            return CheckText(s, std::get<std::string>(value));
         case ValueType::kTexts: {
             const auto& v = std::get<std::vector<std::string>>(value);
             if (s.count != 0 && static_cast<int>(v.size()) != s.count) {
                 return outside(fmt::format("{} strings", v.size()));
             }
+            for (const std::string& text : v) MOCAP_TRY(CheckText(s, text));
             return {};
         }
         default:
@@ -705,8 +743,17 @@ core::Error Locate(const Origin& origin, const core::Error& error) {
     // A range or type complaint reads after the name ("--width is 9000 (...)"); a domain
     // message stands on its own after a colon ("--speed: speed 0 is outside ...").
     // In a scene file a domain message that names the key ("speed 0 is outside ...") follows
-    // the table's name alone.
-    const std::string& message = error.message();
+    // the table's name alone. A value quoted in the message may hold control characters (a
+    // line break, a NUL): they are shown as \xNN, so the error stays one line.
+    std::string message;
+    for (const char c : error.message()) {
+        const auto byte = static_cast<unsigned char>(c);
+        if (byte < 0x20 || byte == 0x7f) {
+            message += fmt::format("\\x{:02x}", byte);
+        } else {
+            message += c;
+        }
+    }
     const bool follows_name = message.rfind("is ", 0) == 0 || message.rfind("has ", 0) == 0;
     const std::string glue = follows_name ? " " : ": ";
     if (!origin.flag.empty()) {

@@ -61,22 +61,23 @@ core::Expected<std::unique_ptr<Muxer>> Muxer::Open(const std::string& path,
                                        ".mov or .webm)",
                                        path));
     }
-    MOCAP_TRY(core::CheckOutputPath(path, inputs));
+    // A regular file is written beside itself and renamed; a device or FIFO (a link to
+    // /dev/null, a named pipe) gets the finished file's bytes, so every container works there
+    // (MP4's +faststart rewrites the file's start; nothing is streamed while encoding).
+    MOCAP_ASSIGN_OR_RETURN(const core::OutputTarget target, core::ResolveOutput(path, inputs));
     std::unique_ptr<Muxer> muxer(new Muxer);
     muxer->path_ = path;
+    muxer->target_ = target;
     muxer->container_ = *container;
-    const std::string temp = core::TempPathBeside(path);
+    const std::string temp = core::StagingPath(target);
     int rc = avformat_alloc_output_context2(&muxer->format_, nullptr, ContainerName(*container),
                                             temp.c_str());
     if (rc < 0 || !muxer->format_) return muxer->Fail("cannot set up the container", rc);
     muxer->format_->flags |= AVFMT_FLAG_BITEXACT;
     rc = avio_open(&muxer->format_->pb, temp.c_str(), AVIO_FLAG_WRITE);
     if (rc < 0) {
-        const std::filesystem::path target(path);
-        return muxer->Fail(
-            fmt::format("cannot create a file in '{}'",
-                        target.has_parent_path() ? target.parent_path().string() : "."),
-            rc);
+        const std::filesystem::path dir = std::filesystem::path(temp).parent_path();
+        return muxer->Fail(fmt::format("cannot create a file in '{}'", dir.string()), rc);
     }
     muxer->temp_path_ = temp;
     return muxer;
@@ -138,19 +139,13 @@ core::Expected<void> Muxer::Finish() {
     final_bytes_ = static_cast<std::uint64_t>(avio_tell(format_->pb));
     rc = avio_closep(&format_->pb);
     if (rc < 0) return Fail("cannot close the video file", rc);
-    // Sync before the rename, so a crash never leaves a renamed but empty file.
-    const int fd = open(temp_path_.c_str(), O_RDONLY | O_CLOEXEC);
-    if (fd < 0 || fsync(fd) != 0) {
-        if (fd >= 0) close(fd);
-        return Fail("cannot sync the video file", AVERROR(errno));
-    }
-    close(fd);
     std::error_code ec;
     final_bytes_ = std::filesystem::file_size(temp_path_, ec);
-    if (std::rename(temp_path_.c_str(), path_.c_str()) != 0) {
-        return Fail("cannot rename the finished video into place", AVERROR(errno));
-    }
+    // Synced before the rename (so a crash never leaves a renamed but empty file), or copied into
+    // a device or FIFO; the temporary file is gone either way.
+    const std::string temp = std::move(temp_path_);
     temp_path_.clear();
+    MOCAP_TRY(core::CommitStaged(temp, target_));
     avformat_free_context(format_);
     format_ = nullptr;
     stream_ = nullptr;

@@ -2,7 +2,8 @@
 //
 // Muxer: one video file being written through libavformat, safely. The container comes from the
 // target's extension (.mp4 .mkv .mov .webm); the bytes go to a temporary file beside the target
-// and are renamed onto it only by Finish(), after the trailer is written and the file synced. A
+// and are renamed onto it only by Finish(), after the trailer is written and the file synced (a
+// character device or FIFO, such as a link to /dev/null, receives the finished file's bytes). A
 // Muxer destroyed without a successful Finish() removes its temporary file, so a failed or
 // interrupted run leaves nothing under the requested name and never touches an existing file.
 // Output is bit-exact (AVFMT_FLAG_BITEXACT): the same packets give the same file bytes.
@@ -15,6 +16,7 @@
 #include <string>
 
 #include "core/expected.h"
+#include "core/file_io.h"
 
 struct AVCodecParameters;
 struct AVFormatContext;
@@ -71,7 +73,8 @@ class Muxer {
     void Discard();
 
     std::string path_;
-    std::string temp_path_;  // empty once renamed or removed
+    core::OutputTarget target_;  // what path_ names
+    std::string temp_path_;      // empty once renamed or removed
     Container container_ = Container::kMp4;
     AVFormatContext* format_ = nullptr;  // owned
     AVStream* stream_ = nullptr;         // owned by format_

@@ -142,6 +142,17 @@ struct BadCase {
     std::string fragment;
 };
 
+TEST(ParseAmc, RecordsTheLargestTranslationForTheScaleCheck) {
+    // BuildClip refuses it once scaled (issue #18); the parser says where it is.
+    auto r = ParseAmc("1\nroot 5 -7 0 1e300 0 0\na 1e300 2 3\n2\nroot -0 4.9e-324 0 0 0 0\n",
+                      "m.amc", Skeleton());
+    ASSERT_TRUE(r) << r.error().ToString();
+    EXPECT_EQ(r->largest_length.size, 7);
+    EXPECT_EQ(r->largest_length.what, "root ty");
+    EXPECT_EQ(r->largest_length.loc.line, 2);
+    EXPECT_EQ(r->largest_length.loc.column, 8);
+}
+
 TEST(ParseAmc, ErrorsNameLineColumnAndExpectation) {
     const std::string ok_frame = "root 0 0 0 0 0 0\na 1 2 3\nc 4\n";
     const BadCase cases[] = {
@@ -151,6 +162,9 @@ TEST(ParseAmc, ErrorsNameLineColumnAndExpectation) {
         {"1\nroot 0 0 0 0 0 0\na 1 x 3\n", 3, 5, "expected a number for a ry, found 'x'"},
         {"1\nroot 0 0 0 0 0 0\na 1 nan 3\n", 3, 5, "expected a finite number"},
         {"1\nroot 0 0 0 0 0 0\na 1 -inf 3\n", 3, 5, "expected a finite number"},
+        {"1\nroot 0 0 0 0 0 0\na 1 1e400 3\n", 3, 5, "'1e400', out of range"},
+        {"1\nroot 0 NaN 0 0 0 0\n", 2, 8, "root ty is 'NaN' (expected a finite number)"},
+        {"1\nroot 0 0 0 0 0 infinity\n", 2, 16, "expected a finite number"},
         {"1\nroot 0 0 0 0 0 0\nroot 0 0 0 0 0 0\n", 3, 1, "appears twice in frame 1"},
         {"1\n" + ok_frame + "3\n" + ok_frame, 5, 1, "frame number 3 out of sequence (expected 2)"},
         {"root 0 0 0 0 0 0\n", 1, 1, "before the first frame number"},

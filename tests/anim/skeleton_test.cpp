@@ -98,3 +98,54 @@ TEST(BuildSkeleton, ScalesLengthsAndConvertsLimits) {
 
 }  // namespace
 }  // namespace mocap::anim
+
+namespace mocap::anim {
+namespace {
+
+// Issue #18: numbers at the edges of a double, as a file can write them.
+TEST(BuildSkeleton, ADirectionWhoseSizeOverflowsKeepsItsBoneLength) {
+    const testing::Built b = testing::Build(
+        testing::Asf(testing::Bone("a", "0 1e200 1e200", 2, "0 0 0 XYZ", ""), "  root a\n"));
+    const BoneInfo& a = b.skeleton.bone(1);
+    EXPECT_DOUBLE_EQ(a.length, 2.0);
+    EXPECT_NEAR(a.direction.y(), std::sqrt(0.5), 1e-12);
+    EXPECT_NEAR(a.direction.z(), std::sqrt(0.5), 1e-12);
+    EXPECT_NEAR(b.skeleton.local_offsets()[1].norm(), 2.0, 1e-12);
+}
+
+TEST(BuildSkeleton, TheScaleMustBeWithinItsRange) {
+    auto raw = acclaim::ParseAsf(
+        testing::Asf(testing::Bone("a", "0 1 0", 1, "0 0 0 XYZ", ""), "  root a\n"), "t.asf");
+    ASSERT_TRUE(raw);
+    for (double scale : {-0.0, 1e-310, 1e-10, 1e10, 1e308, std::nan("")}) {
+        auto s = BuildSkeleton(*raw, scale);
+        ASSERT_FALSE(s) << scale;
+        EXPECT_EQ(s.error().kind(), core::ErrorKind::kUsage);
+    }
+    EXPECT_TRUE(BuildSkeleton(*raw, kMinScale));
+    EXPECT_TRUE(BuildSkeleton(*raw, kMaxScale / 1e6));
+}
+
+TEST(BuildClip, ATranslationTooLargeOnceScaledIsLocatedAtTheValue) {
+    const testing::Built b = testing::Build(
+        testing::Asf(testing::Bone("a", "0 1 0", 1, "0 0 0 XYZ", "tx l"), "  root a\n"), 0.5);
+    for (const auto& [amc, where] : std::vector<std::pair<std::string, std::string>>{
+             {"1\nroot 0 1e300 0 0 0 0\na 0 0\n", "test.amc:2:8: root ty is 5e+299 m"},
+             {"1\nroot 0 0 0 0 0 0\na 3e6 0\n", "test.amc:3:3: a tx is 1.5e+06 m"},
+             {"1\nroot 0 0 0 0 0 0\na 0 0\n2\nroot 0 0 0 0 0 0\na 0 -1e307\n",
+              "test.amc:6:5: a l is 5e+306 m"}}) {
+        auto motion = acclaim::ParseAmc(amc, "test.amc", b.raw);
+        ASSERT_TRUE(motion) << motion.error().ToString();
+        auto clip = BuildClip(b.skeleton, *motion);
+        ASSERT_FALSE(clip) << amc;
+        EXPECT_EQ(clip.error().kind(), core::ErrorKind::kInput);
+        EXPECT_EQ(clip.error().ToString().rfind(where, 0), 0u) << clip.error().ToString();
+    }
+    // 2e6 file units are 1e6 m: the limit itself passes.
+    auto motion = acclaim::ParseAmc("1\nroot 2e6 -2e6 0 0 0 0\na 2e6 -2e6\n", "test.amc", b.raw);
+    ASSERT_TRUE(motion);
+    EXPECT_TRUE(BuildClip(b.skeleton, *motion));
+}
+
+}  // namespace
+}  // namespace mocap::anim

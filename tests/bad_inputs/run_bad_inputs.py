@@ -166,7 +166,52 @@ def gen_png(width, height, dst):
                 chunk(b"IEND", b""))
 
 
+def gen_mkfifo(path):
+    os.mkfifo(path)
+
+
+def gen_symlink(target, path):
+    os.symlink(target, path)
+
+
+# Devices the mknod step may stand in for, when it is not root (who alone may make devices): a
+# link to the system's own device. (An unprivileged run cannot replace /dev's files.)
+SYSTEM_DEVICES = {("c", 1, 3): "/dev/null", ("c", 1, 5): "/dev/zero", ("c", 1, 7): "/dev/full",
+                  ("c", 1, 9): "/dev/urandom"}
+
+
+def gen_mknod(path, kind, major, minor):
+    """A character (c) or block (b) device node: mknod DIR/null c 1 3 is a copy of /dev/null."""
+    major, minor = int(major), int(minor)
+    mode = (stat.S_IFCHR if kind == "c" else stat.S_IFBLK) | 0o666
+    try:
+        os.mknod(path, mode, os.makedev(major, minor))
+    except PermissionError:
+        os.symlink(SYSTEM_DEVICES[(kind, major, minor)], path)
+
+
+def gen_fifo_reader(path, limit=None):
+    """A FIFO with a reader (a thread) that reads it to its end and discards it, or, given LIMIT,
+    closes it after LIMIT bytes (its writer then gets EPIPE)."""
+    import threading
+    os.mkfifo(path)
+
+    def read():
+        with open(path, "rb") as f:
+            if limit is not None:
+                f.read(int(limit))
+                return
+            while f.read(1 << 16):
+                pass
+
+    threading.Thread(target=read, daemon=True).start()
+
+
 GENERATORS = {
+    "mkfifo": gen_mkfifo,
+    "symlink": gen_symlink,
+    "mknod": gen_mknod,
+    "fifo_reader": gen_fifo_reader,
     "truncate": gen_truncate,
     "write": gen_write,
     "copy": gen_copy,

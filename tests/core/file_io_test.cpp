@@ -1,6 +1,7 @@
 // Copyright (c) 2026 mocap-render authors. MIT licence.
 #include "core/file_io.h"
 
+#include <fcntl.h>
 #include <grp.h>
 #include <gtest/gtest.h>
 #include <sys/stat.h>
@@ -15,6 +16,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "test_support.h"
@@ -111,6 +113,160 @@ TEST(OutputFile, MissingDirectoryIsAnError) {
     auto out = OutputFile::Create(dir + "/no/such/dir/out.csv");
     ASSERT_FALSE(out);
     EXPECT_NE(out.error().message().find("does not exist"), std::string::npos);
+}
+
+// --- Special outputs, long names (issue #18) ----------------------------------------------
+
+TEST(TempPathBeside, FitsNameMaxForALegalLongName) {
+    const std::string dir = testing::ScratchDir("temp_long_name");
+    for (const std::size_t length :
+         {std::size_t{1}, std::size_t{200}, std::size_t{250}, std::size_t{255}}) {
+        const std::string name(length, 'n');
+        const std::string a = TempPathBeside(dir + "/" + name, ".png");
+        const std::string b = TempPathBeside(dir + "/" + name, ".png");
+        EXPECT_NE(a, b);  // unique: the pid and counter are kept whole
+        const std::string file = fs::path(a).filename().string();
+        EXPECT_LE(file.size(), 255u) << length;
+        EXPECT_TRUE(file.starts_with(".n")) << file;
+        EXPECT_TRUE(file.ends_with(".png")) << file;
+        EXPECT_NE(file.find(".tmp-"), std::string::npos);
+        EXPECT_EQ(fs::path(a).parent_path(), fs::path(dir));
+    }
+    // A 255-byte output name is written and committed.
+    const std::string target = dir + "/" + std::string(251, 'x') + ".csv";
+    auto out = OutputFile::Create(target);
+    ASSERT_TRUE(out) << out.error().ToString();
+    out->Write("long\n");
+    ASSERT_TRUE(out->Commit());
+    EXPECT_EQ(Slurp(target), "long\n");
+    // 256 bytes is refused up front.
+    auto too_long = OutputFile::Create(dir + "/" + std::string(252, 'x') + ".csv");
+    ASSERT_FALSE(too_long);
+    EXPECT_NE(too_long.error().message().find("File name too long"), std::string::npos);
+}
+
+TEST(ResolveOutput, KindsOfTarget) {
+    const std::string dir = testing::ScratchDir("resolve_output");
+    {
+        auto t = ResolveOutput("-");
+        ASSERT_TRUE(t);
+        EXPECT_EQ(t->kind, OutputTarget::Kind::kStdout);
+    }
+    {
+        auto t = ResolveOutput(dir + "/new.csv");
+        ASSERT_TRUE(t);
+        EXPECT_EQ(t->kind, OutputTarget::Kind::kFile);
+        EXPECT_FALSE(t->replaces);
+    }
+    {
+        // Stat only: nothing is written to /dev/null here.
+        auto t = ResolveOutput("/dev/null");
+        ASSERT_TRUE(t);
+        EXPECT_EQ(t->kind, OutputTarget::Kind::kStream);
+        ASSERT_EQ(mkfifo((dir + "/fifo").c_str(), 0600), 0);
+        auto f = ResolveOutput(dir + "/fifo");
+        ASSERT_TRUE(f);
+        EXPECT_EQ(f->kind, OutputTarget::Kind::kStream);
+    }
+    {
+        std::ofstream(dir + "/real.csv") << "old\n";
+        chmod((dir + "/real.csv").c_str(), 0640);
+        fs::create_symlink("real.csv", dir + "/link.csv");
+        auto t = ResolveOutput(dir + "/link.csv");
+        ASSERT_TRUE(t);
+        EXPECT_EQ(t->kind, OutputTarget::Kind::kFile);
+        EXPECT_TRUE(t->replaces);
+        EXPECT_EQ(t->mode, 0640u);
+        EXPECT_EQ(fs::path(t->file), fs::canonical(dir + "/real.csv"));
+    }
+    {
+        fs::create_symlink("nowhere.csv", dir + "/dangling.csv");
+        auto t = ResolveOutput(dir + "/dangling.csv");
+        ASSERT_FALSE(t);
+        EXPECT_EQ(t.error().kind(), ErrorKind::kOutput);
+        EXPECT_NE(t.error().message().find("dangling symbolic link"), std::string::npos);
+    }
+}
+
+TEST(OutputFile, SymlinkToAFileReplacesTheFileAndKeepsTheLink) {
+    const std::string dir = testing::ScratchDir("output_symlink");
+    std::ofstream(dir + "/real.csv") << "old\n";
+    chmod((dir + "/real.csv").c_str(), 0600);
+    fs::create_symlink("real.csv", dir + "/link.csv");
+    auto out = OutputFile::Create(dir + "/link.csv");
+    ASSERT_TRUE(out);
+    out->Write("new\n");
+    ASSERT_TRUE(out->Commit());
+    EXPECT_TRUE(fs::is_symlink(dir + "/link.csv"));
+    EXPECT_EQ(Slurp(dir + "/real.csv"), "new\n");
+    EXPECT_EQ(fs::status(dir + "/real.csv").permissions(),
+              fs::perms::owner_read | fs::perms::owner_write);  // the replaced file's mode
+    EXPECT_EQ(CountEntries(dir), 2);
+}
+
+TEST(OutputFile, WritesIntoAFifoAndReportsAFullDevice) {
+    const std::string dir = testing::ScratchDir("output_fifo");
+    const std::string fifo = dir + "/pipe";
+    ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+    std::string received;
+    std::thread reader([&] { received = Slurp(fifo); });
+    {
+        auto out = OutputFile::Create(fifo);
+        ASSERT_TRUE(out) << out.error().ToString();
+        out->Write("through the pipe\n");
+        ASSERT_TRUE(out->Commit());
+    }
+    reader.join();
+    EXPECT_EQ(received, "through the pipe\n");
+    struct stat st {};
+    ASSERT_EQ(stat(fifo.c_str(), &st), 0);
+    EXPECT_TRUE(S_ISFIFO(st.st_mode));  // still a FIFO, never replaced
+    EXPECT_EQ(CountEntries(dir), 1);
+
+    // /dev/full is written straight into (never replaced); ENOSPC is an output error.
+    auto full = OutputFile::Create("/dev/full");
+    ASSERT_TRUE(full);
+    full->Write(std::string(1 << 16, 'x'));
+    auto committed = full->Commit();
+    ASSERT_FALSE(committed);
+    EXPECT_EQ(committed.error().kind(), ErrorKind::kOutput);
+    EXPECT_NE(committed.error().message().find("No space left on device"), std::string::npos);
+}
+
+TEST(OutputFile, ReaderGoingAwayIsAnErrorNotSigpipe) {
+    const std::string dir = testing::ScratchDir("output_epipe");
+    const std::string fifo = dir + "/pipe";
+    ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+    std::thread reader([&] {
+        const int fd = open(fifo.c_str(), O_RDONLY);
+        char byte;
+        (void)read(fd, &byte, 1);
+        close(fd);
+    });
+    auto out = OutputFile::Create(fifo);
+    ASSERT_TRUE(out);
+    for (int i = 0; i < 64; ++i) out->Write(std::string(1 << 16, 'x'));  // more than a pipe holds
+    auto committed = out->Commit();
+    reader.join();
+    ASSERT_FALSE(committed);  // and the test process is still alive
+    EXPECT_NE(committed.error().message().find("Broken pipe"), std::string::npos);
+}
+
+TEST(CommitStaged, CopiesIntoAFifoAndRemovesTheTemporary) {
+    const std::string dir = testing::ScratchDir("commit_staged_fifo");
+    const std::string fifo = dir + "/pipe.png";
+    ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+    auto target = ResolveOutput(fifo);
+    ASSERT_TRUE(target);
+    const std::string temp = StagingPath(*target, ".png");
+    EXPECT_NE(fs::path(temp).parent_path(), fs::path(dir));  // not beside a FIFO: in $TMPDIR
+    std::ofstream(temp) << "image bytes";
+    std::string received;
+    std::thread reader([&] { received = Slurp(fifo); });
+    ASSERT_TRUE(CommitStaged(temp, *target));
+    reader.join();
+    EXPECT_EQ(received, "image bytes");
+    EXPECT_FALSE(fs::exists(temp));
 }
 
 // --- Permission denied (EACCES) ------------------------------------------------------------

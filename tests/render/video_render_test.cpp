@@ -164,17 +164,29 @@ TEST(VideoRender, JsonSummaryReportsTheRun) {
 }
 
 TEST(VideoRender, JsonSummaryOfAHostilePathIsValidJson) {
-    // A quote, a backslash, a newline, a tab and a byte that is not UTF-8 in the output's name:
-    // the summary is written by nlohmann::json, so it stays one valid JSON object.
+    // A quote, a backslash, a space and a byte that is not UTF-8 in the output's name: the
+    // summary is written by nlohmann::json, so it stays one valid JSON object. (Control
+    // characters are refused in every path: see the next test.)
     const std::string dir = ScratchDir("video_render_json_hostile");
-    const std::string name = "a\"b\\c\nd\te\xff.mp4";
+    const std::string name = "a\"b\\c d\xff.mp4";
     const auto r = RunCli(Throw() + " -q --frames 0:2 --json -o '" + name + "'", dir);
     ASSERT_EQ(r.exit_code, 0) << r.err;
     ASSERT_TRUE(fs::exists(dir + "/" + name));
     const auto summary = nlohmann::json::parse(r.out);  // throws (fails the test) if invalid
-    EXPECT_EQ(summary.at("output").get<std::string>(), "a\"b\\c\nd\te\xef\xbf\xbd.mp4");
+    EXPECT_EQ(summary.at("output").get<std::string>(), "a\"b\\c d\xef\xbf\xbd.mp4");
     EXPECT_EQ(summary.at("frames").get<int>(), 2);
     EXPECT_EQ(summary.at("bytes").get<std::uint64_t>(), fs::file_size(dir + "/" + name));
+}
+
+TEST(VideoRender, ControlCharactersInTheOutputNameAreRefused) {
+    const std::string dir = ScratchDir("video_render_control_name");
+    const auto r = RunCli(Throw() + " -q --frames 0:2 --json -o 'a\nb\tc.mp4'", dir);
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_EQ(r.err,
+              "error: --output has the control character \\x0a (expected a file name without "
+              "control characters)\n");
+    EXPECT_EQ(r.out, "");
+    EXPECT_TRUE(fs::is_empty(dir));
 }
 
 TEST(VideoRender, BadRequestsAreOneLineUsageErrors) {
@@ -297,33 +309,41 @@ int StoppedAtFrame(const std::string& err) {
 // the signal before each frame and then drains what it holds, so after the signal it renders at
 // most `slots` + 1 more frames: those in its slots (rendering, queued, being written) and one the
 // renderer may already be waiting a slot for. The stopping frame K comes from the error message,
-// so the bound holds whether the binary keeps the frames of an interrupted sequence (today: all
-// K) or removes them.
+// so the bound holds whatever the binary leaves; it leaves nothing (a sequence is all or nothing),
+// so the frames counted are the staged temporary files.
 TEST(VideoRender, InterruptedSequenceStopsWithinTheFramesInFlight) {
     const std::string dir = ScratchDir("video_render_sigint_sequence");
     const std::string err = dir + "/stderr.txt";
+    // A sequence is all or nothing (io/image_sequence_sink.h): while it renders, each finished
+    // frame waits under a temporary name (".f_NNNNN.png.tmp-PID-N.png"); the image library's own
+    // temporary file for the frame being written starts with "..", and is not counted.
+    const auto staged = [&] {
+        int n = 0;
+        for (const auto& e : fs::directory_iterator(dir)) {
+            const std::string name = e.path().filename().string();
+            if (name.starts_with(".f_") && name.find(".tmp-") != std::string::npos) ++n;
+        }
+        return n;
+    };
     // 100x slow motion: 13 400 frames, far more than it renders before the signal.
     RenderProcess render(
         {"--speed", "0.01", "--width", "320", "--height", "180", "-q", "-o", dir + "/f_%05d.png"},
         err);
     ASSERT_TRUE(render.started());
-    ASSERT_TRUE(render.WaitFor([&] { return FramesIn(dir).size() >= 3; })) << Slurp(err);
+    ASSERT_TRUE(render.WaitFor([&] { return staged() >= 3; })) << Slurp(err);
     ASSERT_TRUE(render.Signal(SIGSTOP));
     ASSERT_TRUE(render.WaitStopped());
-    const int on_disk = static_cast<int>(FramesIn(dir).size());  // frames 0 .. N-1, whole
+    const int written = staged();  // frames 0 .. N-1, whole, not yet in place
+    EXPECT_TRUE(FramesIn(dir).empty());
     ASSERT_TRUE(render.Signal(SIGINT));
     ASSERT_TRUE(render.Signal(SIGCONT));
     EXPECT_EQ(render.Wait(), 130);
     const int stopped_at = StoppedAtFrame(Slurp(err));
-    ASSERT_GE(stopped_at, on_disk) << Slurp(err);
+    ASSERT_GE(stopped_at, written) << Slurp(err);
     const int slots = pipeline::PipelineOptions().slots;
-    EXPECT_LE(stopped_at - on_disk, slots + 1) << on_disk << " frames on disk at the signal";
-    // What is left is whole frames rendered before it stopped, and no temporary file.
-    const auto left = FramesIn(dir);
-    EXPECT_LE(left.size(), std::size_t(stopped_at));
-    if (!left.empty()) {
-        EXPECT_LT(left.back(), stopped_at);
-    }
+    EXPECT_LE(stopped_at - written, slots + 1) << written << " frames written at the signal";
+    // Nothing is left: no frame under its name, no temporary file.
+    EXPECT_TRUE(FramesIn(dir).empty());
     EXPECT_TRUE(testing::TempFilesIn(dir).empty());
 }
 

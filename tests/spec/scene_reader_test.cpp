@@ -83,8 +83,8 @@ TEST(SceneText, RangesAndNonFiniteNumbers) {
     EXPECT_EQ(ErrorOf(std::string(kActor) + "[camera]\nfov = nan\n"),
               "s.toml:5:7: [camera] fov is nan (expected a number from 5 to 120)");
     EXPECT_EQ(ErrorOf(std::string(kActor) + "[camera]\neye = [0, inf, 1]\n"),
-              "s.toml:5:7: [camera] eye is [0, inf, 1] (expected 3 numbers from -1000000000 to "
-              "1000000000)");
+              "s.toml:5:7: [camera] eye is [0, inf, 1] (expected 3 numbers from -1000000 to "
+              "1000000)");
     EXPECT_EQ(ErrorOf(std::string(kActor) + "[warp]\nsteps = [{ speed = nan }]\n"),
               "s.toml:5:20: [warp] speed 'nan' is not a number");
 }

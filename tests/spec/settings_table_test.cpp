@@ -229,3 +229,257 @@ TEST(Settings, TheTableIsConsistent) {
 
 }  // namespace
 }  // namespace mocap::spec
+
+// ---- Issue #18: numbers at the edges, NULs and control characters, the camera's directions.
+
+namespace mocap::spec {
+namespace {
+
+TEST(Settings, EdgeNumbersAreRefusedWhereTheyEnterFromBothFrontEnds) {
+    struct Edge {
+        const char* scene;  // the tables after [actor]; the bad value on line 5
+        const char* scene_text;
+        std::vector<std::string> flags;
+        const char* flag_text;
+    };
+    const std::vector<Edge> edges = {
+        {"[output]\nfps = nan\n",
+         "s.toml:5:7: [output] fps is nan (expected a number from",
+         {"--fps", "nan"},
+         "--fps is 'nan' (expected a number from 0.001"},
+        {"[output]\nfps = -inf\n",
+         "s.toml:5:7: [output] fps is -inf",
+         {"--fps", "-inf"},
+         "--fps is '-inf'"},
+        {"[output]\nfps = 1e308\n",
+         "s.toml:5:7: [output] fps is 1e+308",
+         {"--fps", "1e308"},
+         "--fps is 1e+308"},
+        {"[output]\nfps = 4.9e-324\n",
+         "s.toml:5:7: [output] fps is 5e-324",
+         {"--fps", "4.9e-324"},
+         "--fps is 5e-324"},
+        {"[camera]\neye = [0, 1e308, 3]\n",
+         "s.toml:5:7: [camera] eye is [0, 1e+308, 3] (expected 3 "
+         "numbers from -1000000 to 1000000)",
+         {"--eye", "0,1e308,3"},
+         "--eye is [0, 1e+308, 3] (expected 3 numbers from -1000000"},
+        {"[camera]\ntarget = [inf, 0, 0]\n",
+         "s.toml:5:10: [camera] target is [inf, 0, 0]",
+         {"--target", "inf,0,0"},
+         "--target is 'inf'"},
+        {"[camera]\ndistance = 1e7\n",
+         "s.toml:5:12: [camera] distance is 10000000 (expected a "
+         "number from 1e-06 to 1000000)",
+         {"--distance", "1e7"},
+         "--distance is 10000000"},
+        {"[camera]\ndistance = -0.0\n",
+         "s.toml:5:12: [camera] distance is -0",
+         {"--distance", "-0"},
+         "--distance is -0"},
+        {"[ghost]\noffset = [1e7, 0, 0]\n",
+         "s.toml:5:10: [ghost] offset is [10000000, 0, 0]",
+         {"--ghost-offset", "1e7,0,0"},
+         "--ghost-offset is [10000000, 0, 0]"},
+        {"[floor]\ntile = 1e-320\n",
+         "s.toml:5:8: [floor] tile is 1e-320",
+         {"--floor-tile", "1e-320"},
+         "--floor-tile is 1e-320"},
+        {"[camera]\nelevation = nan\n",
+         "s.toml:5:13: [camera] elevation is nan",
+         {"--elevation", "nan"},
+         "--elevation is 'nan'"},
+    };
+    for (const Edge& e : edges) {
+        SCOPED_TRACE(e.scene);
+        const auto [scene_kind, scene_text] = SceneError(e.scene);
+        EXPECT_EQ(scene_kind, core::ErrorKind::kInput);
+        EXPECT_EQ(scene_text.rfind(e.scene_text, 0), 0u) << scene_text;
+        const auto [flag_kind, flag_text] = FlagError(e.flags);
+        EXPECT_EQ(flag_kind, core::ErrorKind::kUsage);
+        EXPECT_EQ(flag_text.rfind(e.flag_text, 0), 0u) << flag_text;
+    }
+    // An actor's offset and the ball's are positions too.
+    const std::string actor = "[actor]\nskeleton = \"a.asf\"\nmotion = \"a.amc\"\n";
+    for (const char* key : {"offset = [0, 0, 1e308]\n", "ball_offset = [0, 0, 1e308]\n"}) {
+        RenderSpec spec;
+        std::vector<Origin> given;
+        auto ok = ReadSceneText(actor + key, "s.toml", &spec, &given);
+        ASSERT_FALSE(ok) << key;
+        EXPECT_NE(ok.error().ToString().find("s.toml:4:"), std::string::npos);
+        EXPECT_NE(ok.error().ToString().find("is [0, 0, 1e+308]"), std::string::npos);
+    }
+    // An integer too large for a double's 53 bits is still a number, checked like one (found by
+    // settings_fuzz: toml++ gives no double for it, and the reader read an arbitrary one).
+    for (const char* big : {"-9223372036854775808", "9223372036854775807", "9007199254740993"}) {
+        RenderSpec spec;
+        std::vector<Origin> given;
+        auto ok = ReadSceneText(actor + "gravity = " + big + "\n", "s.toml", &spec, &given);
+        ASSERT_FALSE(ok) << big;
+        EXPECT_EQ(ok.error().ToString().rfind("s.toml:4:11: [actor] gravity is ", 0), 0u)
+            << ok.error().ToString();
+    }
+    EXPECT_EQ(SceneError("[camera]\neye = [9007199254740993, 0, 0]\n")
+                  .second.rfind("s.toml:5:7: [camera] eye is [9007199254740992, 0, 0]", 0),
+              0u);
+    // -0 where 0 is in range is 0.
+    EXPECT_EQ(SceneError("[actor.ball_offset]\n").second.find("(ok)"), std::string::npos);
+    EXPECT_EQ(FlagError({"--gravity", "-0", "--frame", "-0"}).second, "(ok)");
+}
+
+TEST(Settings, ALookatEyeOnItsTargetIsAUsageErrorLocatedAtTheEye) {
+    const auto [scene_kind, scene_text] =
+        SceneError("[camera]\neye = [0, 1, 0]\ntarget = [0, 1, 0]\nrig = \"lookat\"\n");
+    EXPECT_EQ(scene_kind, core::ErrorKind::kInput);
+    EXPECT_EQ(scene_text.rfind("s.toml:5:7: [camera] eye [0, 1, 0] and target [0, 1, 0] are the "
+                               "same point (expected an eye at least 1e-06 m from the target)",
+                               0),
+              0u)
+        << scene_text;
+    const auto [flag_kind, flag_text] =
+        FlagError({"--camera", "lookat", "--eye", "0,1,0", "--target", "0,1.0000000001,0"});
+    EXPECT_EQ(flag_kind, core::ErrorKind::kUsage);
+    EXPECT_EQ(flag_text.rfind("--eye: eye [0, 1, 0] and target", 0), 0u) << flag_text;
+    // Only lookat uses the eye; apart by a micrometre is apart.
+    EXPECT_EQ(FlagError({"--camera", "orbit", "--eye", "0,1,0", "--target", "0,1,0"}).second,
+              "(ok)");
+    EXPECT_EQ(
+        FlagError({"--camera", "lookat", "--eye", "0,1,0", "--target", "0,1.000002,0"}).second,
+        "(ok)");
+    // With a default (the clip's centre) it is found once the clip is known.
+    scene::CameraRig rig;
+    rig.kind = scene::CameraRig::Kind::kLookAt;
+    rig.eye = math::Vec3(1, 2, 3);
+    scene::Bounds box;
+    box.min = box.max = math::Vec3(1, 2, 3);
+    auto ok = scene::CheckRig(rig, box);
+    ASSERT_FALSE(ok);
+    EXPECT_NE(ok.error().message().find("(the clip's centre) are the same point"),
+              std::string::npos);
+}
+
+TEST(Settings, StringsRefuseNulAndPathsControlCharactersAtTheValue) {
+    EXPECT_EQ(SceneError("[output]\npath = \"s.toml\\u0000.png\"\n").second,
+              "s.toml:5:8: [output] path has a NUL byte (expected text without \\u0000)");
+    EXPECT_EQ(SceneError("[floor]\ncheckier = 1\n").second.find("s.toml:5:1:"), 0u);
+    EXPECT_EQ(SceneError("[floor]\nchecker_colors = [\"#000000\", \"#ffffff\\u0000\"]\n").second,
+              "s.toml:5:18: [floor] checker_colors has a NUL byte (expected text without \\u0000)");
+    EXPECT_EQ(SceneError("[output]\npath = \"a\\nb.png\"\n").second,
+              "s.toml:5:8: [output] path has the control character \\x0a (expected a file name "
+              "without control characters)");
+    EXPECT_EQ(SceneError("[sky]\nimage = \"sky\\u001b[2J.png\"\n")
+                  .second.find("s.toml:5:9: [sky] image has the control character \\x1b"),
+              0u);
+    EXPECT_EQ(FlagError({"-o", "a\tb.png"}).second.find("--output has the control character \\x09"),
+              0u);
+    // A name shown in a message keeps the error on one line.
+    const std::string enum_error = SceneError("[output]\naa = \"ms\\naa\\u0000\"\n").second;
+    EXPECT_EQ(enum_error.find('\n'), std::string::npos) << enum_error;
+    EXPECT_EQ(enum_error.find('\0'), std::string::npos);
+    EXPECT_NE(enum_error.find("is \"ms\\x0aaa\\x00\""), std::string::npos) << enum_error;
+    // A caption's name may hold a line break; only a NUL is refused.
+    EXPECT_EQ(SceneError("[actor.name]\n").second.find("(ok)"), std::string::npos);
+}
+
+// ---- The camera: every direction gives a valid view (the views straight down rendered blank).
+
+// A one-bone skeleton and a one-frame clip, for EvaluateRig (only follow reads them).
+struct TinyClip {
+    anim::Skeleton skeleton;
+    anim::Clip clip;
+};
+TinyClip MakeTinyClip() {
+    anim::RawSkeleton raw;
+    raw.root_order = {anim::Channel::kTx, anim::Channel::kTy, anim::Channel::kTz};
+    anim::RawBone bone;
+    bone.name = "a";
+    bone.direction = math::Vec3(0, 1, 0);
+    bone.length = 1;
+    bone.parent = anim::RawBone::kRootParent;
+    raw.bones.push_back(bone);
+    auto skeleton = anim::BuildSkeleton(raw, 1.0);
+    EXPECT_TRUE(skeleton) << skeleton.error().ToString();
+    anim::RawMotion motion;
+    motion.layout = anim::ChannelLayout::Of(raw);
+    motion.num_frames = 1;
+    motion.values.assign(motion.layout.channels_per_frame, 0.0);
+    auto clip = anim::BuildClip(*skeleton, motion);
+    EXPECT_TRUE(clip) << clip.error().ToString();
+    return {std::move(*skeleton), std::move(*clip)};
+}
+
+// The view is finite and a rotation plus a translation, and the target lands at the centre of
+// the image, in front of the eye.
+void ExpectValidView(const scene::Camera& camera, const std::string& what) {
+    SCOPED_TRACE(what);
+    const Eigen::Matrix4d view = camera.View();
+    ASSERT_TRUE(view.allFinite()) << view;
+    const Eigen::Matrix3d r = view.topLeftCorner<3, 3>();
+    EXPECT_TRUE((r * r.transpose()).isApprox(Eigen::Matrix3d::Identity(), 1e-9)) << r;
+    EXPECT_NEAR(r.determinant(), 1.0, 1e-9);
+    const Eigen::Vector4d clip =
+        camera.Projection(16.0 / 9, false) * view * camera.target.homogeneous();
+    ASSERT_GT(clip.w(), 0);
+    EXPECT_NEAR(clip.x() / clip.w(), 0, 1e-6);
+    EXPECT_NEAR(clip.y() / clip.w(), 0, 1e-6);
+}
+
+TEST(Camera, EveryDirectionGivesAnOrthonormalViewWithTheTargetAtTheCentre) {
+    const TinyClip tiny = MakeTinyClip();
+    scene::Bounds box;
+    box.min = math::Vec3(-0.5, 0, -0.5);
+    box.max = math::Vec3(0.5, 1.8, 0.5);
+    const double elevations[] = {-90, -89.9999999, -89,        -45, -12, -0.0, 0,    12,
+                                 45,  89,          89.9999999, 90,  135, 270,  -270, 1e6};
+    for (auto kind : {scene::CameraRig::Kind::kFit, scene::CameraRig::Kind::kOrbit,
+                      scene::CameraRig::Kind::kFollow}) {
+        for (double az = -180; az <= 180; az += 22.5) {
+            for (double el : elevations) {
+                scene::CameraRig rig;
+                rig.kind = kind;
+                rig.azimuth_deg = az;
+                rig.auto_azimuth = false;
+                rig.elevation_deg = el;
+                if (kind == scene::CameraRig::Kind::kOrbit) rig.distance_m = 4.0;
+                const scene::Camera camera =
+                    scene::EvaluateRig(rig, tiny.skeleton, tiny.clip, box, 0.0, 16.0 / 9);
+                ExpectValidView(camera,
+                                fmt::format("rig {} az {} el {}", static_cast<int>(kind), az, el));
+            }
+        }
+    }
+    // Straight down, the image's up keeps the azimuth: away from its side, as just short of 90.
+    for (double az : {0.0, 35.0, 90.0, -120.0}) {
+        scene::CameraRig rig;
+        rig.kind = scene::CameraRig::Kind::kOrbit;
+        rig.azimuth_deg = az;
+        auto up_at = [&](double el) -> math::Vec3 {
+            rig.elevation_deg = el;
+            return scene::EvaluateRig(rig, tiny.skeleton, tiny.clip, box, 0.0, 1.0)
+                .View()
+                .block<1, 3>(1, 0)
+                .transpose();
+        };
+        EXPECT_GT(up_at(90).dot(up_at(89.9)), 0.999) << az;
+        EXPECT_GT(up_at(-90).dot(up_at(-89.9)), 0.999) << az;
+    }
+    // Lookat pairs straight down and up, near the position limit and a micrometre apart.
+    const std::pair<math::Vec3, math::Vec3> pairs[] = {
+        {{0, 10, 0}, {0, 0, 0}},         {{0, -10, 0}, {0, 0, 0}},
+        {{3, 5, -2}, {3, -1, -2}},       {{0, 1e6, 0}, {0, -1e6, 0}},
+        {{1e6, 1e6, 1e6}, {-1e6, 0, 0}}, {{0, 1, 0}, {0, 1 + 2e-6, 0}},
+        {{1, 1, 1}, {1 + 2e-6, 1, 1}},   {{0, 0, 5}, {0, 0, -5}}};
+    for (const auto& [eye, target] : pairs) {
+        scene::CameraRig rig;
+        rig.kind = scene::CameraRig::Kind::kLookAt;
+        rig.eye = eye;
+        rig.target = target;
+        ASSERT_TRUE(scene::CheckRig(rig, box));
+        ExpectValidView(scene::EvaluateRig(rig, tiny.skeleton, tiny.clip, box, 0.0, 16.0 / 9),
+                        fmt::format("eye [{} {} {}] target [{} {} {}]", eye.x(), eye.y(), eye.z(),
+                                    target.x(), target.y(), target.z()));
+    }
+}
+
+}  // namespace
+}  // namespace mocap::spec

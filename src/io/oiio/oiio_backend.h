@@ -4,7 +4,9 @@
 #pragma once
 
 #include <OpenImageIO/imagebuf.h>
+#include <OpenImageIO/imageio.h>
 
+#include <memory>
 #include <string>
 
 #include "io/image_backend.h"
@@ -12,17 +14,39 @@
 
 namespace mocap::io::oiio {
 
-// Largest image read (ReadImage, the compare inputs; ReadLinearImage takes its own bound): 64 M
-// pixels, so memory is bounded by this, not by what a file's header claims.
+// Largest image read (any input image, whatever it is for): 64 M pixels and 16384 per side (the
+// smallest GL_MAX_TEXTURE_SIZE that OpenGL 4.5 allows), checked from the header before any pixel
+// is read. Pixels are then read in strips (RowReader), so memory is bounded by what is kept, not
+// by what the file holds.
 inline constexpr long long kMaxReadPixels = 64ll << 20;
-// Largest side of an image read: the smallest GL_MAX_TEXTURE_SIZE that OpenGL 4.5 allows.
 inline constexpr int kMaxReadSide = 16384;
 
-// Reads `path`'s header into `buf` (pixels not yet read) and checks its size: 1 to `max_pixels`
-// pixels, at most kMaxReadSide per side. Errors are kInput, one line. While it lives, a QuietStderr
-// keeps libraries from writing to stderr themselves (libpng prints "libpng error: ..." before
-// OpenImageIO reports the same message): the CLI prints exactly one line per failure.
-core::Expected<void> OpenImage(OIIO::ImageBuf* buf, const std::string& path, long long max_pixels);
+// An image file opened for reading in strips of rows: the path checked first to be a regular
+// file (core::CheckInputFile: never a FIFO or a device), the header checked against
+// kMaxReadPixels and kMaxReadSide. Errors are kInput naming the path, one line.
+class RowReader {
+  public:
+    static core::Expected<std::unique_ptr<RowReader>> Open(const std::string& path);
+
+    const OIIO::ImageSpec& spec() const { return input_->spec(); }
+    int width() const { return spec().width; }
+    int height() const { return spec().height; }
+    int channels() const { return spec().nchannels; }
+    // The rows a Read should start at multiples of (a tiled file's tile height; else 32).
+    int strip_rows() const;
+    // Reads rows [y0, y1) (y0 a multiple of strip_rows(), y1 at most y0 + strip_rows() or the
+    // height), all channels, as floats into `out` (width * channels per row).
+    core::Expected<void> Read(int y0, int y1, float* out);
+
+  private:
+    RowReader() = default;
+    std::string path_;
+    std::unique_ptr<OIIO::ImageInput> input_;
+};
+
+// While it lives, a QuietStderr keeps libraries from writing to stderr themselves (libpng prints
+// "libpng error: ..." before OpenImageIO reports the same message): the CLI prints exactly one
+// line per failure.
 class QuietStderr {
   public:
     QuietStderr();
@@ -39,8 +63,8 @@ std::string OneLine(std::string message);
 bool CanWrite(const std::string& path);
 core::Expected<void> WriteImage(const std::string& path, const core::ImageView& image);
 core::Expected<void> WriteImage(const std::string& path, const core::FloatImageView& image);
-core::Expected<core::Image> ReadImage(const std::string& path);
-core::Expected<core::FloatImage> ReadLinearImage(const std::string& path, long long max_pixels);
+core::Expected<core::Image> ReadImage(const std::string& path, int max_side);
+core::Expected<core::FloatImage> ReadLinearImage(const std::string& path, int max_side);
 core::Expected<CompareResult> CompareImageFiles(const std::string& a, const std::string& b,
                                                 const CompareThresholds& thresholds);
 core::Expected<void> WriteDiffImage(const std::string& a, const std::string& b,

@@ -1,9 +1,17 @@
 // Copyright (c) 2026 mocap-render authors. MIT licence.
+//
+// compare and --diff, read in strips of rows (RowReader): memory is a few rows of each image
+// (and, for --diff, the 8-bit difference image), whatever the images' size.
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
+#include <functional>
+#include <limits>
+#include <numeric>
+#include <vector>
 
 #include "core/image.h"
 #include "io/oiio/oiio_backend.h"
@@ -11,41 +19,89 @@
 namespace mocap::io::oiio {
 namespace {
 
-core::Expected<OIIO::ImageBuf> Load(const std::string& path) {
-    const QuietStderr quiet;
-    OIIO::ImageBuf buf;
-    MOCAP_TRY(OpenImage(&buf, path, kMaxReadPixels));
-    if (!buf.read(0, 0, true, OIIO::TypeDesc::FLOAT)) {
-        return core::Error(core::ErrorKind::kInput, core::FileLoc{path, 0, 0},
-                           fmt::format("cannot read the image: {}", OneLine(buf.geterror())));
+// The two inputs, opened; `same` is false when their sizes or channel counts differ.
+struct Pair {
+    std::unique_ptr<RowReader> a, b;
+    bool same = true;
+};
+
+core::Expected<Pair> OpenPair(const std::string& a, const std::string& b) {
+    Pair p;
+    MOCAP_ASSIGN_OR_RETURN(p.a, RowReader::Open(a));
+    MOCAP_ASSIGN_OR_RETURN(p.b, RowReader::Open(b));
+    p.same = p.a->width() == p.b->width() && p.a->height() == p.b->height() &&
+             p.a->channels() == p.b->channels();
+    return p;
+}
+
+// Calls `strip` with each strip of rows of both images, wrapped as ImageBufs whose y origin is
+// the strip's first row (so ImageBufAlgo reports image coordinates).
+core::Expected<void> ForEachStrip(
+    Pair& p,
+    const std::function<void(int y0, const OIIO::ImageBuf&, const OIIO::ImageBuf&)>& strip) {
+    const int w = p.a->width(), h = p.a->height(), n = p.a->channels();
+    // Strips that start on both files' strip boundaries (tile heights, or 32 rows).
+    const int ra = p.a->strip_rows(), rb = p.b->strip_rows();
+    const int rows = std::lcm(ra, rb) > 1024 ? 0 : std::lcm(ra, rb);
+    if (rows == 0) {
+        return core::Error(core::ErrorKind::kInput, "the images' tiles do not line up");
     }
-    return buf;
+    std::vector<float> fa(static_cast<std::size_t>(rows) * w * n);
+    std::vector<float> fb(fa.size());
+    for (int y0 = 0; y0 < h; y0 += rows) {
+        const int y1 = std::min(h, y0 + rows);
+        for (int y = y0; y < y1; y += ra) {
+            MOCAP_TRY(p.a->Read(y, std::min(y1, y + ra),
+                                fa.data() + static_cast<std::size_t>(y - y0) * w * n));
+        }
+        for (int y = y0; y < y1; y += rb) {
+            MOCAP_TRY(p.b->Read(y, std::min(y1, y + rb),
+                                fb.data() + static_cast<std::size_t>(y - y0) * w * n));
+        }
+        OIIO::ImageSpec spec(w, y1 - y0, n, OIIO::TypeDesc::FLOAT);
+        spec.y = y0;
+        const OIIO::ImageBuf ia(spec, fa.data()), ib(spec, fb.data());
+        strip(y0, ia, ib);
+    }
+    return {};
 }
 
 }  // namespace
 
 core::Expected<CompareResult> CompareImageFiles(const std::string& a, const std::string& b,
                                                 const CompareThresholds& t) {
-    MOCAP_ASSIGN_OR_RETURN(const OIIO::ImageBuf ia, Load(a));
-    MOCAP_ASSIGN_OR_RETURN(const OIIO::ImageBuf ib, Load(b));
+    const QuietStderr quiet;
+    MOCAP_ASSIGN_OR_RETURN(Pair p, OpenPair(a, b));
     CompareResult r;
-    r.width = ia.spec().width;
-    r.height = ia.spec().height;
-    if (ia.spec().width != ib.spec().width || ia.spec().height != ib.spec().height ||
-        ia.spec().nchannels != ib.spec().nchannels) {
+    r.width = p.a->width();
+    r.height = p.a->height();
+    if (!p.same) {
         r.same_size = false;
         return r;
     }
-    const auto c =
-        OIIO::ImageBufAlgo::compare(ia, ib, static_cast<float>(t.fail), static_cast<float>(t.fail));
-    r.mean_error = c.meanerror;
-    r.rms_error = c.rms_error;
-    r.psnr = c.PSNR;
-    r.max_error = c.maxerror;
-    r.max_x = c.maxx;
-    r.max_y = c.maxy;
-    r.max_channel = c.maxc;
-    r.failing_pixels = static_cast<long long>(c.nfail);
+    const double values = static_cast<double>(r.width) * r.height * p.a->channels();
+    double total = 0, total_sq = 0;
+    bool first = true;
+    MOCAP_TRY(ForEachStrip(p, [&](int, const OIIO::ImageBuf& ia, const OIIO::ImageBuf& ib) {
+        const auto c = OIIO::ImageBufAlgo::compare(ia, ib, static_cast<float>(t.fail),
+                                                   static_cast<float>(t.fail));
+        const double strip_values =
+            static_cast<double>(ia.spec().image_pixels()) * ia.spec().nchannels;
+        total += c.meanerror * strip_values;
+        total_sq += c.rms_error * c.rms_error * strip_values;
+        if (first || c.maxerror > r.max_error) {
+            r.max_error = c.maxerror;
+            r.max_x = c.maxx;
+            r.max_y = c.maxy;
+            r.max_channel = c.maxc;
+        }
+        first = false;
+        r.failing_pixels += static_cast<long long>(c.nfail);
+    }));
+    r.mean_error = total / values;
+    r.rms_error = std::sqrt(total_sq / values);
+    r.psnr = r.rms_error > 0 ? 20.0 * std::log10(1.0 / r.rms_error)
+                             : std::numeric_limits<double>::infinity();
     const double pixels = static_cast<double>(r.width) * r.height;
     r.failing_percent = pixels > 0 ? 100.0 * r.failing_pixels / pixels : 0.0;
     r.passed = r.failing_percent <= t.fail_percent && r.max_error <= t.hard_fail;
@@ -54,21 +110,34 @@ core::Expected<CompareResult> CompareImageFiles(const std::string& a, const std:
 
 core::Expected<void> WriteDiffImage(const std::string& a, const std::string& b,
                                     const std::string& out, float gain) {
-    MOCAP_ASSIGN_OR_RETURN(const OIIO::ImageBuf ia, Load(a));
-    MOCAP_ASSIGN_OR_RETURN(const OIIO::ImageBuf ib, Load(b));
-    OIIO::ImageBuf diff = OIIO::ImageBufAlgo::absdiff(ia, ib);
-    diff = OIIO::ImageBufAlgo::mul(diff, gain);
-    const int w = diff.spec().width, h = diff.spec().height, n = diff.spec().nchannels;
-    std::vector<float> px(static_cast<std::size_t>(w) * h * n);
-    diff.get_pixels(diff.roi(), OIIO::TypeDesc::FLOAT, px.data());
-    core::Image image(w, h);
-    for (std::size_t i = 0; i < static_cast<std::size_t>(w) * h; ++i) {
-        for (int ch = 0; ch < 3; ++ch) {
-            const float v = px[i * n + std::min(ch, n - 1)];
-            image.data()[i * 4 + ch] =
-                static_cast<std::uint8_t>(std::lround(std::clamp(v, 0.0f, 1.0f) * 255));
+    core::Image image;
+    {
+        const QuietStderr quiet;
+        MOCAP_ASSIGN_OR_RETURN(Pair p, OpenPair(a, b));
+        if (!p.same) {
+            return core::Error(core::ErrorKind::kInput, core::FileLoc{b, 0, 0},
+                               fmt::format("differs in size or channels from '{}' (expected the "
+                                           "same size for --diff)",
+                                           a));
         }
-        image.data()[i * 4 + 3] = 255;
+        const int w = p.a->width(), n = p.a->channels();
+        image = core::Image(w, p.a->height());
+        MOCAP_TRY(ForEachStrip(p, [&](int y0, const OIIO::ImageBuf& ia, const OIIO::ImageBuf& ib) {
+            const int rows = ia.spec().height;
+            const std::size_t count = static_cast<std::size_t>(w) * rows;
+            for (std::size_t i = 0; i < count; ++i) {
+                std::uint8_t* px = image.data() + (static_cast<std::size_t>(y0) * w + i) * 4;
+                const float* pa = static_cast<const float*>(ia.localpixels()) + i * n;
+                const float* pb = static_cast<const float*>(ib.localpixels()) + i * n;
+                for (int ch = 0; ch < 3; ++ch) {
+                    const int c = std::min(ch, n - 1);
+                    const float v = std::abs(pa[c] - pb[c]) * gain;
+                    px[ch] = static_cast<std::uint8_t>(
+                        std::lround(std::clamp(std::isnan(v) ? 1.0f : v, 0.0f, 1.0f) * 255));
+                }
+                px[3] = 255;
+            }
+        }));
     }
     return WriteImage(out, image.view());
 }

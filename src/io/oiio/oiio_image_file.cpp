@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -53,23 +54,139 @@ std::string OneLine(std::string message) {
     return message;
 }
 
-core::Expected<void> OpenImage(OIIO::ImageBuf* buf, const std::string& path, long long max_pixels) {
-    *buf = OIIO::ImageBuf(path);
-    if (!buf->init_spec(path, 0, 0)) {
+core::Expected<std::unique_ptr<RowReader>> RowReader::Open(const std::string& path) {
+    if (auto checked = core::CheckInputFile(path, "an image file"); !checked) {
+        // "cannot open: Permission denied" reads "cannot read the image: Permission denied", as
+        // the image library's own failures do; "is a FIFO (expected an image file)" stays.
+        const std::string& message = checked.error().message();
+        constexpr std::string_view kOpen = "cannot open: ";
+        if (message.compare(0, kOpen.size(), kOpen) != 0) return checked.error();
         return core::Error(core::ErrorKind::kInput, core::FileLoc{path, 0, 0},
-                           fmt::format("cannot read the image: {}", OneLine(buf->geterror())));
+                           "cannot read the image: " + message.substr(kOpen.size()));
     }
-    const OIIO::ImageSpec& spec = buf->spec();
+    std::unique_ptr<RowReader> reader(new RowReader);
+    reader->path_ = path;
+    reader->input_ = OIIO::ImageInput::open(path);
+    if (!reader->input_) {
+        return core::Error(core::ErrorKind::kInput, core::FileLoc{path, 0, 0},
+                           fmt::format("cannot read the image: {}", OneLine(OIIO::geterror())));
+    }
+    const OIIO::ImageSpec& spec = reader->spec();
     if (spec.width <= 0 || spec.height <= 0 || spec.width > kMaxReadSide ||
         spec.height > kMaxReadSide ||
-        static_cast<long long>(spec.width) * spec.height > max_pixels) {
+        static_cast<long long>(spec.width) * spec.height > kMaxReadPixels) {
         return core::Error(core::ErrorKind::kInput, core::FileLoc{path, 0, 0},
                            fmt::format("image is {}x{} (expected at most {} pixels per side and {} "
                                        "in all)",
-                                       spec.width, spec.height, kMaxReadSide, max_pixels));
+                                       spec.width, spec.height, kMaxReadSide, kMaxReadPixels));
+    }
+    if (spec.deep || spec.depth > 1 || spec.nchannels < 1 || spec.nchannels > 64) {
+        return core::Error(core::ErrorKind::kInput, core::FileLoc{path, 0, 0},
+                           "is a deep, volume or many-channel image (expected a 2D image with 1 "
+                           "to 4 colour channels)");
+    }
+    return reader;
+}
+
+int RowReader::strip_rows() const { return spec().tile_width > 0 ? spec().tile_height : 32; }
+
+core::Expected<void> RowReader::Read(int y0, int y1, float* out) {
+    const OIIO::ImageSpec& s = spec();
+    const bool ok = s.tile_width > 0
+                        ? input_->read_tiles(0, 0, s.x, s.x + s.width, s.y + y0, s.y + y1, s.z,
+                                             s.z + 1, 0, s.nchannels, OIIO::TypeDesc::FLOAT, out)
+                        : input_->read_scanlines(0, 0, s.y + y0, s.y + y1, s.z, 0, s.nchannels,
+                                                 OIIO::TypeDesc::FLOAT, out);
+    if (!ok) {
+        return core::Error(core::ErrorKind::kInput, core::FileLoc{path_, 0, 0},
+                           fmt::format("cannot read the image: {}", OneLine(input_->geterror())));
     }
     return {};
 }
+
+namespace {
+
+// Reads `path` into RGBA floats (grey to RGB, alpha 1 where the file has none), box-filtered down
+// by the smallest integer factor that brings both sides within `max_side` (0: kept as read).
+// `linear`: colour channels of integer formats get the sRGB curve undone before filtering. A
+// float format's values must be finite (a NaN or infinity is an input error naming its pixel).
+// Memory: one strip of rows of the file, one output row of sums, and the output.
+core::Expected<core::FloatImage> ReadScaled(const std::string& path, int max_side, bool linear) {
+    const QuietStderr quiet;
+    MOCAP_ASSIGN_OR_RETURN(std::unique_ptr<RowReader> reader, RowReader::Open(path));
+    const OIIO::ImageSpec& spec = reader->spec();
+    const int w = reader->width(), h = reader->height(), n = reader->channels();
+    const bool integer = !spec.format.is_floating_point();
+    const int alpha = spec.alpha_channel >= 0 && spec.alpha_channel < n ? spec.alpha_channel
+                      : n == 4 || n == 2                                ? n - 1
+                                                                        : -1;
+    const int colour = n >= 3 ? 3 : 1;  // colour channels before any others
+    int factor = 1;
+    if (max_side > 0) {
+        factor = std::max({1, (w + max_side - 1) / max_side, (h + max_side - 1) / max_side});
+    }
+    const int ow = (w + factor - 1) / factor, oh = (h + factor - 1) / factor;
+    core::FloatImage image(ow, oh);
+    const int strip = reader->strip_rows();
+    std::vector<float> rows(static_cast<std::size_t>(strip) * w * n);
+    std::vector<double> sums(static_cast<std::size_t>(ow) * 4, 0.0);
+    // The sRGB curve as a table on 16-bit steps: exact for 8- and 16-bit files (a value k/255
+    // is step 257k), and a pow per channel would be most of the time of a large image.
+    std::vector<float> to_linear;
+    if (integer && linear) {
+        to_linear.resize(65536);
+        for (int i = 0; i < 65536; ++i) to_linear[i] = core::SrgbToLinear(i / 65535.0f);
+    }
+    for (int y0 = 0; y0 < h; y0 += strip) {
+        const int y1 = std::min(h, y0 + strip);
+        MOCAP_TRY(reader->Read(y0, y1, rows.data()));
+        for (int y = y0; y < y1; ++y) {
+            const float* row = rows.data() + static_cast<std::size_t>(y - y0) * w * n;
+            for (int x = 0; x < w; ++x) {
+                const float* px = row + static_cast<std::size_t>(x) * n;
+                float rgba[4];
+                for (int c = 0; c < 3; ++c) rgba[c] = px[colour == 3 ? c : 0];
+                rgba[3] = alpha >= 0 ? px[alpha] : 1.0f;
+                if (!integer) {
+                    for (int c = 0; c < n; ++c) {
+                        if (std::isfinite(px[c])) continue;
+                        const std::string name = c < static_cast<int>(spec.channelnames.size())
+                                                     ? spec.channelnames[c]
+                                                     : fmt::format("{}", c);
+                        return core::Error(
+                            core::ErrorKind::kInput, core::FileLoc{path, 0, 0},
+                            fmt::format("pixel ({}, {}) channel {} is {} (expected finite "
+                                        "values)",
+                                        x, y, name, px[c]));
+                    }
+                }
+                if (integer && linear) {
+                    for (int c = 0; c < 3; ++c) {
+                        rgba[c] = to_linear[static_cast<std::size_t>(
+                            std::lround(std::clamp(rgba[c], 0.0f, 1.0f) * 65535.0f))];
+                    }
+                }
+                double* sum = sums.data() + static_cast<std::size_t>(x / factor) * 4;
+                for (int c = 0; c < 4; ++c) sum[c] += rgba[c];
+            }
+            if ((y + 1) % factor != 0 && y + 1 != h) continue;
+            const int oy = y / factor;
+            const int block_rows = y - oy * factor + 1;
+            float* out = image.data() + static_cast<std::size_t>(oy) * ow * 4;
+            for (int ox = 0; ox < ow; ++ox) {
+                const int block_cols = std::min(factor, w - ox * factor);
+                const double count = static_cast<double>(block_rows) * block_cols;
+                for (int c = 0; c < 4; ++c) {
+                    out[ox * 4 + c] = static_cast<float>(sums[ox * 4 + c] / count);
+                    sums[ox * 4 + c] = 0.0;
+                }
+            }
+        }
+    }
+    return image;
+}
+
+}  // namespace
 
 bool CanWrite(const std::string& path) {
     auto out = OIIO::ImageOutput::create(path);
@@ -166,56 +283,17 @@ core::Expected<void> WriteImage(const std::string& path, const core::FloatImageV
     });
 }
 
-core::Expected<core::FloatImage> ReadLinearImage(const std::string& path, long long max_pixels) {
-    const QuietStderr quiet;
-    OIIO::ImageBuf buf;
-    MOCAP_TRY(OpenImage(&buf, path, max_pixels));
-    const OIIO::ImageSpec& spec = buf.spec();
-    const bool integer = spec.format.is_floating_point() == false;
-    if (!buf.read(0, 0, true, OIIO::TypeDesc::FLOAT)) {
-        return core::Error(core::ErrorKind::kInput, core::FileLoc{path, 0, 0},
-                           fmt::format("cannot read the image: {}", OneLine(buf.geterror())));
-    }
-    const int n = spec.nchannels;
-    std::vector<float> px(static_cast<std::size_t>(spec.width) * spec.height * n);
-    buf.get_pixels(buf.roi(), OIIO::TypeDesc::FLOAT, px.data());
-    core::FloatImage image(spec.width, spec.height);
-    for (std::size_t i = 0; i < static_cast<std::size_t>(spec.width) * spec.height; ++i) {
-        for (int c = 0; c < 4; ++c) {
-            float v = c == 3 ? (n >= 4 ? px[i * n + 3] : 1.0f) : px[i * n + std::min(c, n - 1)];
-            if (integer && c < 3) {
-                v = core::SrgbToLinear(v);
-            }
-            image.data()[i * 4 + c] = v;
-        }
-    }
-    return image;
+core::Expected<core::FloatImage> ReadLinearImage(const std::string& path, int max_side) {
+    return ReadScaled(path, max_side, true);
 }
 
-core::Expected<core::Image> ReadImage(const std::string& path) {
-    const QuietStderr quiet;
-    OIIO::ImageBuf buf;
-    MOCAP_TRY(OpenImage(&buf, path, kMaxReadPixels));
-    if (!buf.read(0, 0, true, OIIO::TypeDesc::UINT8)) {
-        return core::Error(core::ErrorKind::kInput, core::FileLoc{path, 0, 0},
-                           fmt::format("cannot read the image: {}", OneLine(buf.geterror())));
-    }
-    const OIIO::ImageSpec& spec = buf.spec();
-    core::Image image(spec.width, spec.height);
-    std::vector<std::uint8_t> pixels(static_cast<std::size_t>(spec.width) * spec.height *
-                                     spec.nchannels);
-    buf.get_pixels(buf.roi(), OIIO::TypeDesc::UINT8, pixels.data());
-    for (std::size_t i = 0; i < static_cast<std::size_t>(spec.width) * spec.height; ++i) {
-        for (int c = 0; c < 4; ++c) {
-            std::uint8_t v = 255;
-            if (spec.nchannels >= 3 && c < 3)
-                v = pixels[i * spec.nchannels + c];
-            else if (spec.nchannels < 3 && c < 3)
-                v = pixels[i * spec.nchannels];
-            else if (c == 3 && spec.nchannels == 4)
-                v = pixels[i * 4 + 3];
-            image.data()[i * 4 + c] = v;
-        }
+core::Expected<core::Image> ReadImage(const std::string& path, int max_side) {
+    MOCAP_ASSIGN_OR_RETURN(const core::FloatImage stored, ReadScaled(path, max_side, false));
+    core::Image image(stored.width(), stored.height());
+    const std::size_t count = static_cast<std::size_t>(stored.width()) * stored.height() * 4;
+    for (std::size_t i = 0; i < count; ++i) {
+        image.data()[i] = static_cast<std::uint8_t>(
+            std::lround(std::clamp(stored.data()[i], 0.0f, 1.0f) * 255.0f));
     }
     return image;
 }
