@@ -18,12 +18,11 @@
 #include <regex>
 #include <thread>
 
+#include "child_process.h"
 #include "decode_video.h"
 #include "io/image_file.h"
 #include "pipeline/frame_pipeline.h"
 #include "test_support.h"
-
-extern char** environ;
 
 namespace mocap {
 namespace {
@@ -217,71 +216,20 @@ TEST(VideoRender, FullDiskFailsCleanlyAndKeepsThePriorFile) {
     EXPECT_TRUE(testing::TempFilesIn(dir).empty());
 }
 
-// `mocap-render render SKELETON MOTION args...`, standard error to `err`, run as a child
-// process; killed and reaped if the test ends (or fails) before waiting for it.
-class RenderProcess {
+// `render SKELETON MOTION args...` on the demo throw, as a child process (standard error to
+// `err`).
+class RenderProcess : public testing::ChildProcess {
   public:
-    RenderProcess(const std::vector<std::string>& args, const std::string& err) {
-        std::vector<std::string> all = {MOCAP_BINARY, "render",
-                                        testing::DataDir() + "/skeleton.asf",
-                                        testing::DataDir() + "/throw.amc"};
-        all.insert(all.end(), args.begin(), args.end());
-        std::vector<char*> argv;
-        for (auto& a : all) argv.push_back(a.data());
-        argv.push_back(nullptr);
-        posix_spawn_file_actions_t files;
-        posix_spawn_file_actions_init(&files);
-        posix_spawn_file_actions_addopen(&files, 0, "/dev/null", O_RDONLY, 0);
-        posix_spawn_file_actions_addopen(&files, 1, "/dev/null", O_WRONLY, 0);
-        posix_spawn_file_actions_addopen(&files, 2, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC,
-                                         0644);
-        if (posix_spawn(&pid_, MOCAP_BINARY, &files, nullptr, argv.data(), environ) != 0) pid_ = 0;
-        posix_spawn_file_actions_destroy(&files);
-    }
-    ~RenderProcess() {
-        if (pid_ > 0 && !reaped_) {
-            kill(pid_, SIGKILL);
-            waitpid(pid_, nullptr, 0);
-        }
-    }
-    RenderProcess(const RenderProcess&) = delete;
-    RenderProcess& operator=(const RenderProcess&) = delete;
-
-    bool started() const { return pid_ > 0; }
-    bool Signal(int signal) const { return kill(pid_, signal) == 0; }
-
-    // Polls every 10 ms until `ready` holds, with no deadline of its own (the CTest timeout
-    // bounds it); false if the process exits first.
-    bool WaitFor(const std::function<bool()>& ready) {
-        while (!ready()) {
-            if (waitpid(pid_, nullptr, WNOHANG) != 0) {
-                reaped_ = true;
-                return false;
-            }
-            std::this_thread::sleep_for(std::chrono::milliseconds(10));
-        }
-        return true;
-    }
-
-    // After Signal(SIGSTOP): waits until every thread of it has stopped.
-    bool WaitStopped() {
-        int status = 0;
-        if (waitpid(pid_, &status, WUNTRACED) != pid_) return false;
-        reaped_ = !WIFSTOPPED(status);
-        return !reaped_;
-    }
-
-    // Waits for the exit; the exit status, or -1 when a signal killed it.
-    int Wait() {
-        int status = 0;
-        const bool exited = waitpid(pid_, &status, 0) == pid_;
-        reaped_ = exited;
-        return exited && WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    }
+    RenderProcess(const std::vector<std::string>& args, const std::string& err)
+        : ChildProcess(WithClip(args), err) {}
 
   private:
-    pid_t pid_ = 0;
-    bool reaped_ = false;
+    static std::vector<std::string> WithClip(const std::vector<std::string>& args) {
+        std::vector<std::string> all = {"render", testing::DataDir() + "/skeleton.asf",
+                                        testing::DataDir() + "/throw.amc"};
+        all.insert(all.end(), args.begin(), args.end());
+        return all;
+    }
 };
 
 // The frames of `dir`/f_NNNNN.png under their final names (temporary files start with '.').
