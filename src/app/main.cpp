@@ -18,6 +18,7 @@
 
 #include "app/commands.h"
 #include "app/exit_code.h"
+#include "core/crash_cleanup.h"
 
 namespace {
 
@@ -81,6 +82,7 @@ void LimitMallocArenas() {
 // and a documented exit code, never an abort. Running out of memory is an output error (exit 4):
 // the exception unwinds through the command first, so its temporary output file is removed.
 int main(int argc, char** argv) {
+    mocap::core::InstallCrashCleanup();
     LimitMallocArenas();
     try {
         return Run(argc, argv);

@@ -17,6 +17,8 @@
 #include <filesystem>
 #include <vector>
 
+#include "core/crash_cleanup.h"
+
 namespace mocap::core {
 namespace {
 
@@ -257,6 +259,7 @@ std::string TempPathBeside(const std::string& path, std::string_view suffix) {
     static std::atomic<unsigned> counter{0};
     const std::string tail =
         fmt::format(".tmp-{}-{}{}", static_cast<long>(getpid()), counter++, suffix);
+    NoteTempDirectory(dir.string());
     std::string name = target.filename().string();
     constexpr std::size_t kNameMax = NAME_MAX;  // bytes in one path component
     const std::size_t room = kNameMax > tail.size() + 1 ? kNameMax - tail.size() - 1 : 1;

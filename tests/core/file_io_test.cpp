@@ -4,6 +4,7 @@
 #include <fcntl.h>
 #include <grp.h>
 #include <gtest/gtest.h>
+#include <signal.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -19,6 +20,7 @@
 #include <thread>
 #include <vector>
 
+#include "core/crash_cleanup.h"
 #include "test_support.h"
 
 namespace mocap::core {
@@ -82,6 +84,36 @@ TEST(OutputFile, CommitWritesTheTargetAndLeavesNoTemporary) {
     ASSERT_TRUE(out->Commit());
     EXPECT_EQ(Slurp(dir + "/result.csv"), "hello\n");
     EXPECT_EQ(CountEntries(dir), 1);
+}
+
+// A crash (here SIGSEGV and SIGABRT, raised in a child) removes the temporary files of outputs
+// still being written, and the process still dies by the signal.
+TEST(CrashCleanup, ACrashLeavesNoTemporaryFile) {
+#if defined(__SANITIZE_ADDRESS__)
+    GTEST_SKIP() << "not installed under AddressSanitizer, which reports the crash itself";
+#endif
+    for (int signal : {SIGSEGV, SIGABRT}) {
+        const std::string dir = testing::ScratchDir("crash_cleanup_" + std::to_string(signal));
+        { std::ofstream(dir + "/out.txt") << "previous"; }
+        const pid_t pid = fork();
+        ASSERT_GE(pid, 0);
+        if (pid == 0) {
+            InstallCrashCleanup();
+            auto out = OutputFile::Create(dir + "/out.txt");
+            auto other = OutputFile::Create(dir + "/other.txt");
+            if (!out || !other || testing::TempFilesIn(dir).size() != 2) _exit(2);
+            out->Write("half written");
+            raise(signal);
+            _exit(3);
+        }
+        int status = 0;
+        ASSERT_EQ(waitpid(pid, &status, 0), pid);
+        ASSERT_TRUE(WIFSIGNALED(status)) << "exit status " << WEXITSTATUS(status);
+        EXPECT_EQ(WTERMSIG(status), signal);
+        EXPECT_TRUE(testing::TempFilesIn(dir).empty()) << testing::TempFilesIn(dir).front();
+        EXPECT_EQ(Slurp(dir + "/out.txt"), "previous");
+        EXPECT_FALSE(fs::exists(dir + "/other.txt"));
+    }
 }
 
 TEST(OutputFile, AbandonedOutputKeepsThePreviousFile) {
