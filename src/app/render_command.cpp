@@ -8,7 +8,6 @@
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cctype>
-#include <filesystem>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -16,6 +15,7 @@
 #include "app/commands.h"
 #include "app/render_sinks.h"
 #include "app/render_views.h"
+#include "core/file_io.h"
 #include "gl/context.h"
 #include "io/image_backend.h"
 #include "pipeline/frame_pipeline.h"
@@ -174,16 +174,7 @@ core::Expected<void> RenderFrame(RenderJob& job, int k, pipeline::FrameSlot* slo
 // The output may not be the scene file (under any name: a link, `./s.toml`): a failed write
 // would leave it intact, but a finished one would replace it. The sinks check the other inputs.
 core::Expected<void> CheckNotScene(const spec::RenderSpec& spec) {
-    for (const std::string& scene : spec.scene_files) {
-        std::error_code ec;
-        if (std::filesystem::equivalent(spec.output.path, scene, ec)) {
-            return core::Error(core::ErrorKind::kOutput, core::FileLoc{spec.output.path, 0, 0},
-                               fmt::format("output is the same file as the input '{}' (expected "
-                                           "a different output path)",
-                                           scene));
-        }
-    }
-    return {};
+    return core::CheckNotAnInput(spec.output.path, spec.scene_files);
 }
 
 // `render` on the command line: SKELETON MOTION or SCENE.toml, then the table's flags.

@@ -48,8 +48,9 @@ std::string_view FileKindName(unsigned mode) {
 Expected<int> OpenRegularFile(const std::string& path, std::string_view expected, struct stat* st) {
     const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY);
     if (fd < 0) return InputError(path, fmt::format("cannot open: {}", std::strerror(errno)));
-    if (fstat(fd, st) != 0 || !S_ISREG(st->st_mode)) {
-        const std::string kind(fstat(fd, st) == 0 ? FileKindName(st->st_mode) : "unreadable");
+    const bool stat_ok = fstat(fd, st) == 0;
+    if (!stat_ok || !S_ISREG(st->st_mode)) {
+        const std::string kind(stat_ok ? FileKindName(st->st_mode) : "unreadable");
         ::close(fd);
         return InputError(path, fmt::format("is {} (expected {})", kind, expected));
     }
@@ -177,6 +178,18 @@ std::string TempDirectory() {
 
 void SetInterruptCheck(int (*check)()) { g_interrupt_check.store(check); }
 
+Expected<void> CheckNotAnInput(const std::string& path, std::span<const std::string> inputs) {
+    std::error_code ec;
+    for (const std::string& input : inputs) {
+        if (std::filesystem::equivalent(path, input, ec)) {
+            return OutputError(path, fmt::format("output is the same file as the input '{}' "
+                                                 "(expected a different output path)",
+                                                 input));
+        }
+    }
+    return {};
+}
+
 Expected<OutputTarget> ResolveOutput(const std::string& path, std::span<const std::string> inputs) {
     namespace fs = std::filesystem;
     OutputTarget target;
@@ -186,14 +199,8 @@ Expected<OutputTarget> ResolveOutput(const std::string& path, std::span<const st
         target.kind = OutputTarget::Kind::kStdout;
         return target;
     }
+    MOCAP_TRY(CheckNotAnInput(path, inputs));
     std::error_code ec;
-    for (const std::string& input : inputs) {
-        if (fs::equivalent(path, input, ec)) {
-            return OutputError(path, fmt::format("output is the same file as the input '{}' "
-                                                 "(expected a different output path)",
-                                                 input));
-        }
-    }
     struct stat link {};
     if (lstat(path.c_str(), &link) != 0) {
         const int err = errno;

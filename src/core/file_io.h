@@ -45,6 +45,10 @@ Expected<std::uint64_t> CheckInputFile(const std::string& path, std::string_view
 
 // Checks that `path` may be written as an output: it is not one of `inputs` (the same file on
 // disk), not a directory, and its directory exists. Fails with ErrorKind::kOutput naming `path`.
+// Fails (ErrorKind::kOutput, naming `path`) if `path` is the same file on disk as one of `inputs`
+// (under any name: a link, "./x"). Part of CheckOutputPath; callable on its own.
+Expected<void> CheckNotAnInput(const std::string& path, std::span<const std::string> inputs);
+
 Expected<void> CheckOutputPath(const std::string& path, std::span<const std::string> inputs = {});
 
 // A fresh name for a temporary file beside `path`: "DIR/.NAME.tmp-PID-N" followed by `suffix`
