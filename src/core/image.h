@@ -4,11 +4,28 @@
 // straight alpha. ImageView: a non-owning window on one (what renderers fill and sinks read).
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <span>
 #include <vector>
 
 namespace mocap::core {
+
+// A rectangle of pixels, [x0, x1) x [y0, y1), in an image's coordinates (rows top-down).
+struct PixelRect {
+    int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+    bool empty() const { return x1 <= x0 || y1 <= y0; }
+    int width() const { return x1 - x0; }
+    int height() const { return y1 - y0; }
+    bool operator==(const PixelRect&) const = default;
+};
+
+// The smallest rectangle holding both (an empty one adds nothing).
+inline PixelRect Union(const PixelRect& a, const PixelRect& b) {
+    if (a.empty()) return b;
+    if (b.empty()) return a;
+    return {std::min(a.x0, b.x0), std::min(a.y0, b.y0), std::max(a.x1, b.x1), std::max(a.y1, b.y1)};
+}
 
 struct ImageView {
     const std::uint8_t* pixels = nullptr;  // top-down rows

@@ -83,17 +83,9 @@ struct BackgroundKey {
     bool operator==(const BackgroundKey&) const = default;
 };
 
-// A rectangle of pixels in GL window coordinates, [x0, x1) x [y0, y1).
-struct PixelRect {
-    int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
-    bool empty() const { return x1 <= x0 || y1 <= y0; }
-};
-
-PixelRect Union(const PixelRect& a, const PixelRect& b) {
-    if (a.empty()) return b;
-    if (b.empty()) return a;
-    return {std::min(a.x0, b.x0), std::min(a.y0, b.y0), std::max(a.x1, b.x1), std::max(a.y1, b.y1)};
-}
+// Pixel rectangles in GL window coordinates, which are the image's: the projection is flipped
+// in y, so GL row y is the image's row y.
+using core::PixelRect;
 
 // The pixels a world box can cover, with a margin for antialiasing; the whole frame when part
 // of the box is behind the eye.
@@ -315,10 +307,27 @@ PixelRect DrawnRect(const scene::FrameScene& scene, const std::optional<FloorQua
 
 }  // namespace
 
+namespace {
+
+// The programs actor.frag is compiled into, by ACTOR_PASS (see actor.frag): which of a
+// capsule's fragments each keeps, and what it writes.
+enum ActorPass {
+    kAllSamples,      // multisampling: every fragment, shaded
+    kCoveredDepth,    // the fully covered pixels' depth
+    kCoveredShading,  // their shading, where their depth won
+    kEdges,           // analytic antialiasing: the partly covered pixels, blended
+    kGhostColour,     // a ghost's colour over its own depth
+    kActorPassCount
+};
+
+}  // namespace
+
 // Owned by the Renderer; every GL object is created in Create and lives as long as it.
 struct Renderer::State {
     ShaderLibrary shaders;
-    gl::Program actor, sky, shadow;
+    // actor[pass]: actor.frag compiled for each ACTOR_PASS (see ActorPass).
+    std::array<gl::Program, kActorPassCount> actor;
+    gl::Program sky, shadow;
     gl::Program floor_lit;       // the background's floor: no shadow lookups
     gl::Program floor_shadowed;  // the floor where shadows can fall, drawn every frame
     gl::VertexArray actor_vao;
@@ -338,7 +347,6 @@ struct Renderer::State {
     // What the previous frame drew over the background (valid while the key is unchanged).
     std::optional<PixelRect> previous_drawn;
     gl::Framebuffer msaa_fbo, resolved_fbo, shadow_fbo;  // msaa_fbo only with multisampling
-    gl::Buffer readback;            // PBO, width * height * 4 bytes (16 with linear_float)
     std::vector<Instance> staging;  // this frame's instances; capacity kMaxCapsules
     GLsizei solid_count = 0;        // staging[0, solid_count) are solid, the rest translucent
 };
@@ -476,10 +484,11 @@ void DrawFloorQuad(const gl::Program& program, const gl::VertexArray& empty_vao,
     f.DrawArrays(GL_TRIANGLE_STRIP, 0, 4);
 }
 
-// Which fragments actor.frag keeps: 0 all (multisampling), 1 the fully covered, 2 the partly
-// covered, 3 a ghost's colour.
-void SetCoveragePass(const gl::Program& actor, int pass) {
-    gl::fn().ProgramUniform1i(actor.id(), Loc(actor, "u_coverage_pass"), pass);
+// Makes `program` current and draws `n` capsule instances from `first` with `mesh`.
+void DrawCapsulesWith(const gl::Program& program, const CapsuleMesh& mesh, GLsizei first,
+                      GLsizei n) {
+    gl::fn().UseProgram(program.id());
+    DrawCapsules(mesh, first, n);
 }
 
 // Blending by source alpha (colour only; destination alpha kept) with depth writes off, or no
@@ -528,10 +537,6 @@ core::Expected<std::unique_ptr<Renderer>> Renderer::Create(const RenderSettings&
     if (r->settings_.sky_panorama) *r->settings_.sky_panorama = core::FloatImage();
     for (core::FloatImage& face : r->settings_.sky_faces) face = core::FloatImage();
     if (r->settings_.floor_texture) *r->settings_.floor_texture = core::Image();
-    const std::size_t bytes_per_pixel = settings.linear_float ? 16 : 4;
-    s.readback = gl::CreateBuffer(
-        static_cast<std::size_t>(settings.width) * settings.height * bytes_per_pixel, nullptr,
-        GL_MAP_READ_BIT);
     s.staging.reserve(kMaxCapsules);
     MOCAP_TRY(gl::CheckError("while creating the renderer"));
     return r;
@@ -545,12 +550,7 @@ core::Expected<void> Renderer::BuildPrograms() {
     const int sky_mode = settings.sky_panorama ? 1 : settings.sky_faces.size() == 6 ? 2 : 0;
     const std::string floor_defines =
         fmt::format("#define FLOOR_TEXTURED {}\n", settings.floor_texture ? 1 : 0);
-    const ProgramSpec programs[] = {
-        {&s.actor,
-         "actor",
-         "",
-         {"capsule.glsl", "actor.vert"},
-         {"capsule.glsl", "common.glsl", "actor.frag"}},
+    std::vector<ProgramSpec> programs = {
         {&s.floor_lit,
          "floor",
          floor_defines + "#define FLOOR_SHADOWED 0\n",
@@ -567,6 +567,13 @@ core::Expected<void> Renderer::BuildPrograms() {
          "",
          {"capsule.glsl", "shadow.vert"},
          {"capsule.glsl", "shadow.frag"}}};
+    for (int pass = 0; pass < kActorPassCount; ++pass) {
+        programs.push_back({&s.actor[pass],
+                            "actor",
+                            fmt::format("#define ACTOR_PASS {}\n", pass),
+                            {"capsule.glsl", "actor.vert"},
+                            {"capsule.glsl", "common.glsl", "actor.frag"}});
+    }
     for (const ProgramSpec& p : programs) {
         MOCAP_ASSIGN_OR_RETURN(*p.out, Build(s.shaders, p.name, p.defines, p.vs, p.fs));
     }
@@ -594,7 +601,7 @@ void Renderer::CreateCapsuleMeshes() {
         s.actor_mesh.inflate = 1.0f;
     }
     Set(s.shadow, "u_mesh_inflate", s.shadow_mesh.inflate);
-    Set(s.actor, "u_mesh_inflate", s.actor_mesh.inflate);
+    for (const gl::Program& p : s.actor) Set(p, "u_mesh_inflate", s.actor_mesh.inflate);
     s.mesh_vertices = gl::CreateBuffer(vertices.size() * sizeof(MeshVertex), vertices.data(), 0);
     s.mesh_indices = gl::CreateBuffer(indices.size() * 2, indices.data(), 0);
     s.instances =
@@ -788,7 +795,17 @@ core::Expected<void> Renderer::Render(const scene::FrameScene& scene, core::Imag
     MOCAP_TRY(Draw(scene));
     const int w = settings_.width, h = settings_.height;
     if (image->width() != w || image->height() != h) *image = core::Image(w, h);
-    return ReadBack(GL_UNSIGNED_BYTE, image->size_bytes(), image->data());
+    return ReadBack({0, 0, w, h}, GL_UNSIGNED_BYTE, image->data());
+}
+
+core::Expected<core::PixelRect> Renderer::RenderChanged(const scene::FrameScene& scene,
+                                                        core::Image* image) {
+    CHECK(!settings_.linear_float);
+    MOCAP_ASSIGN_OR_RETURN(const PixelRect changed, Draw(scene));
+    const int w = settings_.width, h = settings_.height;
+    if (image->width() != w || image->height() != h) *image = core::Image(w, h);
+    MOCAP_TRY(ReadBack(changed, GL_UNSIGNED_BYTE, image->data()));
+    return changed;
 }
 
 core::Expected<void> Renderer::RenderLinear(const scene::FrameScene& scene,
@@ -797,23 +814,25 @@ core::Expected<void> Renderer::RenderLinear(const scene::FrameScene& scene,
     MOCAP_TRY(Draw(scene));
     const int w = settings_.width, h = settings_.height;
     if (image->width() != w || image->height() != h) *image = core::FloatImage(w, h);
-    return ReadBack(GL_FLOAT, image->size_bytes(), image->data());
+    return ReadBack({0, 0, w, h}, GL_FLOAT, image->data());
 }
 
-core::Expected<void> Renderer::ReadBack(GLenum type, std::size_t bytes, void* out) {
+// Straight into the caller's memory: on llvmpipe a pixel buffer object would only add a copy
+// (mapping it waits for the same rendering), and the rows land in place with the pack row
+// length set to the frame's width.
+core::Expected<void> Renderer::ReadBack(const PixelRect& rect, GLenum type, void* out) {
     State& s = *state_;
     const gl::Functions& f = gl::fn();
-    const int w = settings_.width, h = settings_.height;
+    if (rect.empty()) return {};
+    const int w = settings_.width;
+    const std::size_t pixel_bytes = type == GL_FLOAT ? 16 : 4;
+    auto* first = static_cast<std::uint8_t*>(out) +
+                  (static_cast<std::size_t>(rect.y0) * w + rect.x0) * pixel_bytes;
     f.BindFramebuffer(GL_READ_FRAMEBUFFER, s.resolved_fbo.id());
-    f.BindBuffer(GL_PIXEL_PACK_BUFFER, s.readback.id());
     f.PixelStorei(GL_PACK_ALIGNMENT, 4);
-    f.ReadPixels(0, 0, w, h, GL_RGBA, type, nullptr);
-    const void* mapped =
-        f.MapNamedBufferRange(s.readback.id(), 0, static_cast<GLsizeiptr>(bytes), GL_MAP_READ_BIT);
-    if (!mapped) return core::Error(core::ErrorKind::kGl, "could not map the readback buffer");
-    std::memcpy(out, mapped, bytes);
-    f.UnmapNamedBuffer(s.readback.id());
-    f.BindBuffer(GL_PIXEL_PACK_BUFFER, 0);
+    f.PixelStorei(GL_PACK_ROW_LENGTH, w);
+    f.ReadPixels(rect.x0, rect.y0, rect.width(), rect.height(), GL_RGBA, type, first);
+    f.PixelStorei(GL_PACK_ROW_LENGTH, 0);
     f.BindFramebuffer(GL_FRAMEBUFFER, 0);
     return gl::CheckError("while reading a frame back");
 }
@@ -824,7 +843,7 @@ core::Expected<void> Renderer::ReadBack(GLenum type, std::size_t bytes, void* ou
 // shadow map's footprint (with shadows) and the actors, in the pixels that can differ from the
 // background. Every frame takes this same path, so a frame is identical whether or not its
 // background was cached.
-core::Expected<void> Renderer::Draw(const scene::FrameScene& scene) {
+core::Expected<PixelRect> Renderer::Draw(const scene::FrameScene& scene) {
     MOCAP_TRY(StageCapsules(scene));
     Frame frame = PlanFrame(scene);
     DrawShadowPass(frame);
@@ -834,7 +853,8 @@ core::Expected<void> Renderer::Draw(const scene::FrameScene& scene) {
     DrawShadowedFloor(frame);
     DrawActors(frame, scene);
     Resolve(frame);
-    return gl::CheckError("while rendering a frame");
+    MOCAP_TRY(gl::CheckError("while rendering a frame"));
+    return frame.dirty;
 }
 
 // Fills the instance buffer: solid capsules first, then the translucent ones (ghosts), each
@@ -901,8 +921,12 @@ void Renderer::DrawShadowPass(const Frame& frame) {
     f.Viewport(0, 0, sm, sm);
     f.ClearDepth(1.0);
     f.Clear(GL_DEPTH_BUFFER_BIT);
-    f.Disable(GL_CULL_FACE);
     if (frame.solid_count == 0) return;
+    // Front faces only: the mesh is convex, so every sun ray through it enters by a front face,
+    // and the fragment finds the capsule's entry depth from there (half the fragments).
+    f.FrontFace(GL_CCW);
+    f.Enable(GL_CULL_FACE);
+    f.CullFace(GL_BACK);
     f.UseProgram(s.shadow.id());
     Set(s.shadow, "u_view_proj", frame.light.view_proj);
     Set(s.shadow, "u_light_dir", Vector3f(-frame.look.sun_dir));
@@ -919,7 +943,9 @@ void Renderer::SetFrameUniforms(const Frame& frame, const scene::FrameScene& sce
     const int sm = settings_.shadow_map_size;
     f.Enable(GL_FRAMEBUFFER_SRGB);
     f.BindTextureUnit(0, s.shadow_depth.id());
-    for (const gl::Program* p : {&s.actor, &s.floor_lit, &s.floor_shadowed}) {
+    std::vector<const gl::Program*> lit = {&s.floor_lit, &s.floor_shadowed};
+    for (const gl::Program& p : s.actor) lit.push_back(&p);
+    for (const gl::Program* p : lit) {
         Set(*p, "u_view_proj", frame.view_proj);
         Set(*p, "u_light_vp", frame.light.view_proj);
         Set(*p, "u_sun_dir", look.sun_dir);
@@ -1039,7 +1065,6 @@ void Renderer::DrawActors(const Frame& frame, const scene::FrameScene& scene) {
     f.FrontFace(GL_CW);
     f.Enable(GL_CULL_FACE);
     f.CullFace(GL_BACK);
-    f.UseProgram(s.actor.id());
     f.BindVertexArray(s.actor_vao.id());
     // Without multisampling actor.frag keeps the pixels the exact capsule covers; analytic
     // edges also widen the mesh by a pixel and ramp the coverage over one pixel.
@@ -1047,25 +1072,36 @@ void Renderer::DrawActors(const Frame& frame, const scene::FrameScene& scene) {
     const double pixel_per_m =
         analytic ? 2.0 * std::tan(scene.camera.fov_y_deg * math::kPi / 360.0) / settings_.height
                  : 0.0;
-    Set(s.actor, "u_pixel_per_m", static_cast<float>(pixel_per_m));
-    Set(s.actor, "u_view_forward",
-        Vector3f((scene.camera.target - scene.camera.eye).normalized().cast<float>()));
+    const Vector3f forward = (scene.camera.target - scene.camera.eye).normalized().cast<float>();
+    for (const gl::Program& p : s.actor) {
+        Set(p, "u_pixel_per_m", static_cast<float>(pixel_per_m));
+        Set(p, "u_view_forward", forward);
+    }
     if (frame.solid_count > 0) DrawSolidActors(frame, analytic);
     if (frame.count > frame.solid_count) DrawGhosts(frame);
 }
 
-// The solid capsules: their fully covered pixels (all samples with multisampling), then with
-// analytic antialiasing the partly covered ones blended over what is there, depth tested (an
-// interior drawn above has the same depth and fails) but not written, so every edge that
-// reaches a pixel blends into it.
+// The solid capsules. With multisampling, every sample in one shaded pass. Otherwise the
+// fully covered pixels' depth, then their shading where that depth won (each visible pixel
+// shaded once), then with analytic antialiasing the partly covered ones blended over what is
+// there, depth tested (an interior drawn above has the same depth and fails) but not written,
+// so every edge that reaches a pixel blends into it.
 void Renderer::DrawSolidActors(const Frame& frame, bool analytic) {
     const State& s = *state_;
-    SetCoveragePass(s.actor, frame.msaa ? 0 : 1);
-    DrawCapsules(s.actor_mesh, 0, frame.solid_count);
+    const gl::Functions& f = gl::fn();
+    const GLsizei n = frame.solid_count;
+    if (frame.msaa) return DrawCapsulesWith(s.actor[kAllSamples], s.actor_mesh, 0, n);
+    f.ColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+    DrawCapsulesWith(s.actor[kCoveredDepth], s.actor_mesh, 0, n);
+    f.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    f.DepthFunc(GL_EQUAL);
+    f.DepthMask(GL_FALSE);
+    DrawCapsulesWith(s.actor[kCoveredShading], s.actor_mesh, 0, n);
+    f.DepthMask(GL_TRUE);
+    f.DepthFunc(GL_LESS);
     if (!analytic) return;
-    SetCoveragePass(s.actor, 2);
     SetBlending(true, GL_LESS);
-    DrawCapsules(s.actor_mesh, 0, frame.solid_count);
+    DrawCapsulesWith(s.actor[kEdges], s.actor_mesh, 0, n);
     SetBlending(false, GL_LESS);
 }
 
@@ -1076,13 +1112,13 @@ void Renderer::DrawGhosts(const Frame& frame) {
     const State& s = *state_;
     const gl::Functions& f = gl::fn();
     const GLsizei ghosts = frame.count - frame.solid_count;
-    SetCoveragePass(s.actor, frame.msaa ? 0 : 1);
+    const gl::Program& depth = s.actor[frame.msaa ? kAllSamples : kCoveredDepth];
+    const gl::Program& colour = s.actor[frame.msaa ? kAllSamples : kGhostColour];
     f.ColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
-    DrawCapsules(s.actor_mesh, frame.solid_count, ghosts);
+    DrawCapsulesWith(depth, s.actor_mesh, frame.solid_count, ghosts);
     f.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-    SetCoveragePass(s.actor, frame.msaa ? 0 : 3);
     SetBlending(true, GL_LEQUAL);
-    DrawCapsules(s.actor_mesh, frame.solid_count, ghosts);
+    DrawCapsulesWith(colour, s.actor_mesh, frame.solid_count, ghosts);
     SetBlending(false, GL_LESS);
 }
 

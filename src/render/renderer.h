@@ -10,8 +10,9 @@
 //     (DrawActors: bones, joints, ball), ray-traced on a coarse mesh's fragments; with analytic
 //     antialiasing, the fully covered pixels first, then the partly covered ones blended by
 //     their coverage; ghosts last (DrawGhosts);
-//  3. resolve (Resolve, multisampling only), then readback through a pixel buffer object. The
-//     projection is flipped in y, so GL's bottom-up rows arrive top-down with no CPU flip.
+//  3. resolve (Resolve, multisampling only), then readback (of the whole frame, or with
+//     RenderChanged only of what changed). The projection is flipped in y, so GL's bottom-up
+//     rows arrive top-down with no CPU flip.
 // Lighting is linear; the sRGB framebuffer encodes on write. Requires a current Context; owns
 // its GL objects; reuses every buffer across frames (no per-frame allocation at steady state).
 #pragma once
@@ -85,6 +86,12 @@ class Renderer {
     // needs linear_float off; RenderLinear needs it on.
     core::Expected<void> Render(const scene::FrameScene& scene, core::Image* image);
     core::Expected<void> RenderLinear(const scene::FrameScene& scene, core::FloatImage* image);
+    // Render, but reads back only the pixels that can differ from the frame this renderer drew
+    // before (all of them for its first frame, and when the camera, sky or floor moved), and
+    // returns that rectangle: `image` is written inside it only. For a consumer that keeps the
+    // previous frame (the video sink); the rest of the frame equals the previous one.
+    core::Expected<core::PixelRect> RenderChanged(const scene::FrameScene& scene,
+                                                  core::Image* image);
 
     const RenderSettings& settings() const { return settings_; }
 
@@ -106,8 +113,9 @@ class Renderer {
     core::Expected<void> UploadSkyCube();
     void UploadFloorTexture();
 
-    // The passes above and the resolve; leaves the frame in the resolved framebuffer.
-    core::Expected<void> Draw(const scene::FrameScene& scene);
+    // The passes above and the resolve; leaves the frame in the resolved framebuffer and
+    // returns the rectangle that can differ from the previous frame drawn.
+    core::Expected<core::PixelRect> Draw(const scene::FrameScene& scene);
     // Draw's steps, in order.
     core::Expected<void> StageCapsules(const scene::FrameScene& scene);
     Frame PlanFrame(const scene::FrameScene& scene) const;
@@ -121,8 +129,9 @@ class Renderer {
     void DrawSolidActors(const Frame& frame, bool analytic);
     void DrawGhosts(const Frame& frame);
     void Resolve(const Frame& frame);
-    // Reads the resolved frame through the pixel buffer object into `out` (`bytes` bytes).
-    core::Expected<void> ReadBack(GLenum type, std::size_t bytes, void* out);
+    // Reads `rect` of the resolved frame into the same pixels of `out`, a whole frame of RGBA
+    // bytes (type GL_UNSIGNED_BYTE) or floats (GL_FLOAT), rows top-down, no padding.
+    core::Expected<void> ReadBack(const core::PixelRect& rect, GLenum type, void* out);
 
     RenderSettings settings_;
     std::unique_ptr<State> state_;
