@@ -160,6 +160,12 @@ core::Expected<void> MakeViews(RenderJob* job, std::FILE* log) {
 
 core::Expected<void> RenderFrame(RenderJob& job, int k, pipeline::FrameSlot* slot) {
     if (job.sink->wants_linear()) return job.views[0].Render(k, nullptr, &slot->linear);
+    // A sink that keeps the previous frame gets only what changed, where the frame is the
+    // renderer's alone (no second view, no caption drawn over it).
+    if (job.views.size() == 1 && !job.labels && job.sink->accepts_changes()) {
+        MOCAP_ASSIGN_OR_RETURN(slot->changed, job.views[0].RenderChanged(k, &slot->rgba));
+        return {};
+    }
     if (job.views.size() == 1) {
         MOCAP_TRY(job.views[0].Render(k, &slot->rgba, nullptr));
     } else {

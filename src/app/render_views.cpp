@@ -88,12 +88,21 @@ core::Expected<void> LoadSkyImages(const std::string& sky, render::RenderSetting
 
 }  // namespace
 
-core::Expected<void> View::Render(int k, core::Image* rgba, core::FloatImage* linear) {
+void View::Prepare(int k) {
     stage->Build(k, &frame);
     const scene::StageActor& first = stage->actor(0);
     frame.camera = scene::EvaluateRig(spec->camera, first.skeleton, first.clip, bounds,
                                       stage->SourceTime(0, k), aspect);
+}
+
+core::Expected<void> View::Render(int k, core::Image* rgba, core::FloatImage* linear) {
+    Prepare(k);
     return linear ? renderer->RenderLinear(frame, linear) : renderer->Render(frame, rgba);
+}
+
+core::Expected<core::PixelRect> View::RenderChanged(int k, core::Image* rgba) {
+    Prepare(k);
+    return renderer->RenderChanged(frame, rgba);
 }
 
 core::Expected<View> MakeView(const spec::RenderSpec& options,

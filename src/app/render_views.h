@@ -32,6 +32,11 @@ struct View {
 
     // Output frame k into `rgba` (8-bit sinks) or `linear` (when not null).
     core::Expected<void> Render(int k, core::Image* rgba, core::FloatImage* linear);
+    // Output frame k into `rgba`, only where it can differ from the frame this view rendered
+    // before (render::Renderer::RenderChanged): returns that rectangle.
+    core::Expected<core::PixelRect> RenderChanged(int k, core::Image* rgba);
+    // Builds frame k's scene and camera into `frame` (Render and RenderChanged start so).
+    void Prepare(int k);
 };
 
 // A view of `stage` with its own renderer (its background cache and dirty rectangles are its

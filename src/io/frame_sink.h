@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 
 #include "core/expected.h"
@@ -16,10 +17,13 @@ namespace mocap::io {
 
 // One rendered frame. Exactly one of the views is set: `rgba` (sRGB bytes) for 8-bit outputs,
 // `linear` (linear floats) for float formats. `number` is the absolute output frame number.
+// `changed`, only for a sink that accepts_changes(): the frame differs from the one written
+// before it only inside this rectangle, and only these pixels of `rgba` are valid.
 struct Frame {
     int number = 0;
     core::ImageView rgba;
     core::FloatImageView linear;
+    std::optional<core::PixelRect> changed;
 };
 
 class FrameSink {
@@ -27,6 +31,9 @@ class FrameSink {
     virtual ~FrameSink() = default;
     // True when the sink wants linear float frames (OpenEXR) rather than sRGB bytes.
     virtual bool wants_linear() const { return false; }
+    // True when the sink keeps the previous frame, so that a Frame may bring only what
+    // changed (Frame::changed).
+    virtual bool accepts_changes() const { return false; }
     virtual core::Expected<void> Write(const Frame& frame) = 0;
     virtual core::Expected<void> Finish() = 0;
     // Bytes written so far (for the summary).

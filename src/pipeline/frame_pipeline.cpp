@@ -51,6 +51,7 @@ core::Expected<PipelineStats> RunFramePipeline(int count, const std::function<in
                 frame.linear = slot.linear.view();
             } else {
                 frame.rgba = slot.rgba.view();
+                frame.changed = slot.changed;
             }
             const auto t0 = Clock::now();
             auto written = sink->Write(frame);
@@ -110,6 +111,7 @@ core::Expected<PipelineStats> RunFramePipeline(int count, const std::function<in
         if (!index) break;  // the sink failed
         FrameSlot& slot = slots[static_cast<std::size_t>(*index)];
         slot.number = k;
+        slot.changed.reset();
         const auto t0 = Clock::now();
         auto rendered = render(k, &slot);
         stats.render_s += SecondsSince(t0);

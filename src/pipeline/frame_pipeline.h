@@ -8,6 +8,7 @@
 #pragma once
 
 #include <functional>
+#include <optional>
 
 #include "core/expected.h"
 #include "core/image.h"
@@ -16,10 +17,13 @@
 namespace mocap::pipeline {
 
 // Where a frame is rendered: `rgba` for 8-bit sinks, `linear` when the sink wants linear floats.
+// `changed` (set by the render function, for a sink that accepts_changes()): only these pixels
+// of `rgba` were rendered, and the frame differs from the previous one only there.
 struct FrameSlot {
     int number = 0;
     core::Image rgba;
     core::FloatImage linear;
+    std::optional<core::PixelRect> changed;
 };
 
 struct PipelineOptions {

@@ -288,21 +288,49 @@ std::optional<FloorQuad> ShadowDecal(const LightFit& light, const SkyLook& look,
     return decal;
 }
 
-// The pixels of a `w` x `h` image that the capsules and the decal can cover.
-PixelRect DrawnRect(const scene::FrameScene& scene, const std::optional<FloorQuad>& decal,
-                    const Matrix4f& view_proj, int w, int h) {
-    Eigen::AlignedBox3f box;
+// The shadow filter's reach beyond a caster's edge in the map, texels (SunVisibility's taps
+// reach 1.6 texels, and each is bilinear), and in metres the normal offset and a margin.
+constexpr float kShadowFilterTexels = 3.0f;
+constexpr float kShadowFilterM = 0.02f;
+
+// The pixels of a `w` x `h` image that the capsules and their shadows can cover: the union of
+// each capsule's projected box and, with a decal, of its shadow's. A sphere carried along the
+// sun's rays to the floor lies within (radius + the filter's reach) / sin(sun elevation) of
+// where its centre lands. The decal and the actors are drawn scissored to this rectangle, so
+// no pixel outside it ever differs from the background. With the sun too low for that bound
+// (or no casters' light box), the decal's own bounds stand for the shadows.
+PixelRect DrawnRect(const scene::FrameScene& scene, const SkyLook& look, const LightFit& light,
+                    const std::optional<FloorQuad>& decal, const Matrix4f& view_proj,
+                    int shadow_map_size, int w, int h) {
+    const Vector3f sun = look.sun_dir;
+    const bool carry = decal && sun.y() > 0.05f;
+    const Vector3f light_extent = light.hi - light.lo;
+    const float texel_m =
+        (std::max(light_extent.x(), light_extent.y()) + 2 * kLightMarginM) / shadow_map_size;
+    const float reach_m = kShadowFilterTexels * texel_m + kShadowFilterM;
+    PixelRect drawn;
     for (const scene::Capsule& c : scene.capsules) {
-        box.extend(c.start - Vector3f::Constant(c.radius));
-        box.extend(c.start + Vector3f::Constant(c.radius));
-        box.extend(c.end - Vector3f::Constant(c.radius));
-        box.extend(c.end + Vector3f::Constant(c.radius));
+        Eigen::AlignedBox3f body;
+        Eigen::AlignedBox3f shadow;
+        for (const Vector3f& p : {c.start, c.end}) {
+            body.extend(p - Vector3f::Constant(c.radius));
+            body.extend(p + Vector3f::Constant(c.radius));
+            if (!carry || c.opacity < 1.0f) continue;
+            const Vector3f q = p - sun * (p.y() / sun.y());
+            const float r = (c.radius + reach_m) / sun.y();
+            shadow.extend(Vector3f(q.x() - r, 0.f, q.z() - r));
+            shadow.extend(Vector3f(q.x() + r, 0.f, q.z() + r));
+        }
+        drawn = core::Union(drawn, ProjectBox(body, view_proj, w, h));
+        if (!shadow.isEmpty()) drawn = core::Union(drawn, ProjectBox(shadow, view_proj, w, h));
     }
-    if (decal) {
+    if (decal && !carry) {
+        Eigen::AlignedBox3f box;
         for (const Eigen::Vector2f& corner : *decal)
             box.extend(Vector3f(corner.x(), 0.f, corner.y()));
+        drawn = core::Union(drawn, ProjectBox(box, view_proj, w, h));
     }
-    return ProjectBox(box, view_proj, w, h);
+    return drawn;
 }
 
 }  // namespace
@@ -903,7 +931,10 @@ Renderer::Frame Renderer::PlanFrame(const scene::FrameScene& scene) const {
     frame.floor_box = Eigen::AlignedBox2f(floor_center.array() - scene.floor.half_size_m,
                                           floor_center.array() + scene.floor.half_size_m);
     if (frame.solid_count > 0) frame.decal = ShadowDecal(frame.light, frame.look, frame.floor_box);
-    if (frame.count > 0) frame.drawn = DrawnRect(scene, frame.decal, frame.view_proj, w, h);
+    if (frame.count > 0) {
+        frame.drawn = DrawnRect(scene, frame.look, frame.light, frame.decal, frame.view_proj,
+                                settings_.shadow_map_size, w, h);
+    }
     return frame;
 }
 
@@ -1018,9 +1049,10 @@ void Renderer::DrawSky(const Frame& frame) {
 
 // Pass 2b: only the pixels this frame draws over, plus those the previous frame drew over,
 // differ from the background: sets frame->dirty to that rectangle (the whole frame after a
-// background change), copies the background there and scissors the main target to it. Outside
-// it the targets already hold the background (the previous frame left it there), so the frame
-// is the same as one drawn in full.
+// background change) and copies the background there; outside it the targets already hold
+// the background (the previous frame left it there). Then scissors the main target to this
+// frame's drawn rectangle, so that whatever frames came before, every pixel outside it is the
+// background's and the frame is the same as one drawn alone.
 void Renderer::BeginMainPass(bool background_changed, Frame* frame) {
     State& s = *state_;
     const gl::Functions& f = gl::fn();
@@ -1040,7 +1072,8 @@ void Renderer::BeginMainPass(bool background_changed, Frame* frame) {
     f.BindFramebuffer(GL_FRAMEBUFFER, frame->target);
     f.Viewport(0, 0, w, h);
     f.Enable(GL_SCISSOR_TEST);
-    f.Scissor(dirty.x0, dirty.y0, dirty.x1 - dirty.x0, dirty.y1 - dirty.y0);
+    const PixelRect& drawn = frame->drawn;
+    f.Scissor(drawn.x0, drawn.y0, drawn.width(), drawn.height());
 }
 
 // Pass 2c: the floor under the shadow map, with shadows, over the floor's own depth from the

@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "video/ffmpeg_log.h"
+#include "video/frame_converter.h"
 #include "video/muxer.h"
 
 extern "C" {
@@ -16,7 +17,6 @@ extern "C" {
 #include <libavformat/avformat.h>
 #include <libavutil/opt.h>
 #include <libavutil/pixdesc.h>
-#include <libswscale/swscale.h>
 }
 
 namespace mocap::video {
@@ -188,8 +188,12 @@ struct VideoSink::State {
     AVPixelFormat pixel_format = AV_PIX_FMT_YUV420P;
     std::unique_ptr<Muxer> muxer;
     AVCodecContext* codec = nullptr;
-    SwsContext* scaler = nullptr;
-    AVFrame* frame = nullptr;
+    std::unique_ptr<FrameConverter> converter;
+    AVFrame* frame = nullptr;  // holds the last frame's conversion between frames
+    // The last frame written, whole, when it came as a change (Frame::changed): changes are
+    // applied to it, and the conversion's margins read it.
+    core::Image previous;
+    bool previous_valid = false;
     AVPacket* packet = nullptr;
     std::int64_t next_pts = 0;  // in 1/fps: frame k at k / fps
     AVRational codec_time_base{1, 30};
@@ -198,7 +202,6 @@ struct VideoSink::State {
     ~State() {
         av_packet_free(&packet);
         av_frame_free(&frame);
-        sws_freeContext(scaler);
         avcodec_free_context(&codec);
     }
 
@@ -247,19 +250,44 @@ struct VideoSink::State {
         return {};
     }
 
-    // Step 3: the scaler from the rendered sRGB RGBA8 to `pixel_format`, same size; for
-    // yuv420p the BT.709 matrix from full-range RGB to limited-range Y'CbCr.
-    core::Expected<void> CreateScaler() {
-        scaler = sws_getContext(settings.width, settings.height, AV_PIX_FMT_RGBA, settings.width,
-                                settings.height, pixel_format, SWS_BILINEAR | SWS_ACCURATE_RND,
-                                nullptr, nullptr, nullptr);
-        if (!scaler) return Fail("cannot set up the colour conversion", 0);
-        if (!settings.lossless) {
-            // sRGB RGB in (full range) to BT.709 Y'CbCr, limited range.
-            const int* bt709 = sws_getCoefficients(SWS_CS_ITU709);
-            sws_setColorspaceDetails(scaler, bt709, 1, bt709, 0, 0, 1 << 16, 1 << 16);
-        }
+    // Step 3: the conversion from the rendered sRGB RGBA8 to `pixel_format` (FrameConverter).
+    core::Expected<void> CreateConverter() {
+        const PlaneFormat format =
+            settings.lossless ? PlaneFormat::kBgr0 : PlaneFormat::kYuv420Bt709;
+        auto made = FrameConverter::Create(settings.width, settings.height, format);
+        if (!made) return Fail(made.error().message(), 0);
+        converter = std::move(*made);
         return {};
+    }
+
+    // Converts `image` into `frame`: all of it, or with `changed` only what the change reaches,
+    // applied to `previous` first (`image` is valid only inside `changed` then).
+    core::Expected<void> Convert(const core::ImageView& image,
+                                 const std::optional<core::PixelRect>& changed) {
+        Planes planes;
+        for (int i = 0; i < 3; ++i) {
+            planes.data[i] = frame->data[i];
+            planes.stride[i] = frame->linesize[i];
+        }
+        const core::PixelRect whole{0, 0, settings.width, settings.height};
+        if (!changed) {
+            previous_valid = false;
+            return converter->Convert(image, planes);
+        }
+        if (!previous_valid && *changed != whole) {
+            return core::Error(core::ErrorKind::kInternal,
+                               "a changed region came with no whole frame before it");
+        }
+        if (previous.width() != settings.width)
+            previous = core::Image(settings.width, settings.height);
+        const core::PixelRect r = *changed;
+        for (int y = r.y0; y < r.y1; ++y) {
+            std::copy_n(
+                image.row(y) + static_cast<std::size_t>(r.x0) * 4, r.width() * 4,
+                previous.data() + (static_cast<std::size_t>(y) * settings.width + r.x0) * 4);
+        }
+        previous_valid = true;
+        return converter->ConvertChanged(previous.view(), r, planes);
     }
 
     // Step 4: the reused packet, and the reused frame with its buffer, tagged with the encoder's
@@ -315,7 +343,7 @@ core::Expected<std::unique_ptr<VideoSink>> VideoSink::Open(const std::string& pa
     MOCAP_TRY(state->OpenEncoder(encoder, frame_rate));
     MOCAP_TRY(state->AddStream(frame_rate));
     MOCAP_TRY(state->muxer->WriteHeader());
-    MOCAP_TRY(state->CreateScaler());
+    MOCAP_TRY(state->CreateConverter());
     MOCAP_TRY(state->AllocateFrame());
     return std::unique_ptr<VideoSink>(new VideoSink(std::move(state)));
 }
@@ -341,11 +369,10 @@ core::Expected<void> VideoSink::Write(const io::Frame& frame) {
                            fmt::format("video frame is {}x{}, the stream {}x{}", image.width,
                                        image.height, s.settings.width, s.settings.height));
     }
+    // Keeps the last frame's conversion (copied if the encoder still holds the buffer).
     int rc = av_frame_make_writable(s.frame);
     if (rc < 0) return s.Fail("cannot reuse the video frame", rc);
-    const std::uint8_t* planes[1] = {image.pixels};
-    const int strides[1] = {image.stride};
-    sws_scale(s.scaler, planes, strides, 0, image.height, s.frame->data, s.frame->linesize);
+    MOCAP_TRY(s.Convert(image, frame.changed));
     s.frame->pts = s.next_pts++;
     rc = avcodec_send_frame(s.codec, s.frame);
     if (rc < 0) return s.Fail(fmt::format("{} encoding failed", s.codec_name), rc);

@@ -76,6 +76,8 @@ class VideoSink final : public io::FrameSink {
     // Converts and encodes one frame (its size must be the settings' size). Frames are numbered
     // in the order written; `frame.number` is not used for timing.
     core::Expected<void> Write(const io::Frame& frame) override;
+    // Frames may bring only what changed (io::Frame::changed); the sink keeps the last one.
+    bool accepts_changes() const override { return true; }
     // Flushes the encoder, writes the trailer and renames the file into place.
     core::Expected<void> Finish() override;
     std::uint64_t bytes_written() const override;
