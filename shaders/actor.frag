@@ -10,11 +10,11 @@
 //    shaded once, whatever the overdraw (a fragment of another capsule whose mesh has the same
 //    depth there, as meshes sharing a vertex do, is discarded unless it covers the pixel too);
 //  3 the partly covered pixels, alpha = coverage, blended over passes 1-2 and tested LESS
-//    before the shader runs (the interiors pass 1 wrote have the same depth and are skipped);
+//    before the shader runs (the interiors pass 1 wrote have the same depth and fail);
 //  4 a ghost's colour over its pass-1 depth, alpha = coverage x opacity, tested LEQUAL first.
-// Passes 2-4 write no depth, so testing before the shader gives what testing after would;
-// llvmpipe then skips the shader for the pixels that fail (it cannot when a shader that may
-// discard also writes depth, as 0 and 1 do).
+// Passes 2-4 write no depth, so testing before the shader gives what testing after would.
+// Passes 3 and 4 discard nothing: an uncovered fragment has alpha 0 and blends to exactly what
+// was there, and a shader with no discard is one llvmpipe can depth test before it runs.
 #if ACTOR_PASS >= 2
 layout(early_fragment_tests) in;
 #endif
@@ -39,10 +39,6 @@ void main() {
                                : float(gap < v_start.w);
 #if ACTOR_PASS <= 2
     if (coverage < 1.0) discard;
-#elif ACTOR_PASS == 3
-    if (coverage <= 0.0 || coverage >= 1.0) discard;
-#else
-    if (coverage <= 0.0) discard;
 #endif
 #endif
 #if ACTOR_PASS == 1
