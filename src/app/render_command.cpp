@@ -63,8 +63,28 @@ void PrintSummary(std::FILE* log, const spec::RenderSpec& spec,
 
 // One JSON object on one line. The output path is bytes, not necessarily UTF-8: an invalid
 // byte becomes U+FFFD rather than an exception.
+// CPU milliseconds per frame by stage: the process's CPU during the run less the sink
+// thread's and the readback is "render" (FK, scene, and the GL passes, llvmpipe's threads
+// included); the sink's stages as it reports them, and what else its thread did.
+nlohmann::ordered_json CpuPerFrame(const pipeline::PipelineStats& stats, double readback_s,
+                                   const std::vector<io::StageCpu>& sink_stages) {
+    const double per_frame = 1000.0 / std::max(stats.frames, 1);
+    nlohmann::ordered_json ms = {
+        {"render", (stats.cpu_s - stats.sink_cpu_s - readback_s) * per_frame},
+        {"readback", readback_s * per_frame}};
+    double staged = 0;
+    for (const io::StageCpu& stage : sink_stages) {
+        ms[stage.name] = stage.seconds * per_frame;
+        staged += stage.seconds;
+    }
+    ms[sink_stages.empty() ? "sink" : "sink_other"] = (stats.sink_cpu_s - staged) * per_frame;
+    ms["total"] = stats.cpu_s * per_frame;
+    return ms;
+}
+
 void PrintJsonSummary(std::FILE* out, const spec::RenderSpec& spec, double fps,
-                      const pipeline::PipelineStats& stats, std::uint64_t bytes) {
+                      const pipeline::PipelineStats& stats, std::uint64_t bytes,
+                      const nlohmann::ordered_json& cpu_ms_per_frame) {
     auto rate = [](int frames, double seconds) { return seconds > 0 ? frames / seconds : 0.0; };
     nlohmann::ordered_json summary = {
         {"output", spec.output.path},
@@ -80,6 +100,7 @@ void PrintJsonSummary(std::FILE* out, const spec::RenderSpec& spec, double fps,
         {"encode_fps", rate(stats.frames, stats.sink_s)},
         {"bytes", bytes},
         {"peak_rss_mb", PeakRssMb()},
+        {"cpu_ms_per_frame", cpu_ms_per_frame},
     };
     const std::string text =
         summary.dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace);
@@ -267,7 +288,10 @@ core::Expected<void> RunRender(const spec::RenderSpec& spec, std::span<const spe
     if (!stats) return stats.error();
     if (!quiet && log) PrintSummary(log, spec, *stats);
     if (spec.output.json && out) {
-        PrintJsonSummary(out, spec, job.stage->fps(), *stats, job.sink->bytes_written());
+        double readback_s = 0;
+        for (const View& v : job.views) readback_s += v.renderer->readback_cpu_seconds();
+        PrintJsonSummary(out, spec, job.stage->fps(), *stats, job.sink->bytes_written(),
+                         CpuPerFrame(*stats, readback_s, job.sink->StageCpuSeconds()));
     }
     return {};
 }

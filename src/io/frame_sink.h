@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "core/expected.h"
 #include "core/image.h"
@@ -26,6 +27,12 @@ struct Frame {
     std::optional<core::PixelRect> changed;
 };
 
+// CPU seconds a sink spent in one of its stages, on the thread that feeds it.
+struct StageCpu {
+    const char* name;  // "convert", "encode", "mux"
+    double seconds = 0;
+};
+
 class FrameSink {
   public:
     virtual ~FrameSink() = default;
@@ -40,6 +47,8 @@ class FrameSink {
     virtual std::uint64_t bytes_written() const = 0;
     // One line describing the output (format, codec, options), for --verbose.
     virtual std::string Describe() const = 0;
+    // Its stages' CPU time so far, for the summary; empty where it does not break it down.
+    virtual std::vector<StageCpu> StageCpuSeconds() const { return {}; }
 };
 
 }  // namespace mocap::io

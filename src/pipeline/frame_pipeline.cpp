@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "core/bounded_queue.h"
+#include "core/cpu_time.h"
 
 namespace mocap::pipeline {
 namespace {
@@ -28,6 +29,7 @@ core::Expected<PipelineStats> RunFramePipeline(int count, const std::function<in
                                                const RenderFrameFn& render, io::FrameSink* sink,
                                                const PipelineOptions& options) {
     const auto start = Clock::now();
+    const double cpu_start = core::ProcessCpuSeconds();
     const int slot_count = std::max(2, options.slots);
     std::vector<FrameSlot> slots(static_cast<std::size_t>(slot_count));
     core::BoundedQueue<int> free_slots(slots.size()), full_slots(slots.size());
@@ -36,8 +38,8 @@ core::Expected<PipelineStats> RunFramePipeline(int count, const std::function<in
     PipelineStats stats;
     std::atomic<int> sunk{0};
     std::atomic<bool> sink_failed{false};
-    std::optional<core::Error> sink_error;  // written by the sink thread before sink_failed
-    double sink_seconds = 0;                // read after join
+    std::optional<core::Error> sink_error;          // written by the sink thread before sink_failed
+    double sink_seconds = 0, sink_cpu_seconds = 0;  // read after join
     const bool linear = sink->wants_linear();
 
     // The sink thread's body; an exception (std::bad_alloc from an encoder or a library) must
@@ -54,8 +56,10 @@ core::Expected<PipelineStats> RunFramePipeline(int count, const std::function<in
                 frame.changed = slot.changed;
             }
             const auto t0 = Clock::now();
+            const double cpu0 = core::ThreadCpuSeconds();
             auto written = sink->Write(frame);
             sink_seconds += SecondsSince(t0);
+            sink_cpu_seconds += core::ThreadCpuSeconds() - cpu0;
             if (!written) {
                 sink_error = written.error();
                 sink_failed.store(true, std::memory_order_release);
@@ -125,14 +129,18 @@ core::Expected<PipelineStats> RunFramePipeline(int count, const std::function<in
     full_slots.Close();
     sink_thread.join();  // (Joiner then has nothing to do)
     stats.sink_s = sink_seconds;
+    stats.sink_cpu_s = sink_cpu_seconds;
     stats.frames = sunk.load();
     if (sink_failed.load(std::memory_order_acquire)) return *sink_error;
     if (render_error) return *render_error;
     const auto t0 = Clock::now();
+    const double cpu0 = core::ThreadCpuSeconds();
     if (auto finished = sink->Finish(); !finished) return finished.error();
     stats.sink_s += SecondsSince(t0);
+    stats.sink_cpu_s += core::ThreadCpuSeconds() - cpu0;
     if (options.progress) options.progress(stats.frames, total);
     stats.seconds = SecondsSince(start);
+    stats.cpu_s = core::ProcessCpuSeconds() - cpu_start;
     return stats;
 }
 

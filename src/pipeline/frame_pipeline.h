@@ -37,10 +37,12 @@ struct PipelineOptions {
 };
 
 struct PipelineStats {
-    int frames = 0;       // frames the sink received
-    double seconds = 0;   // wall time of the whole run
-    double render_s = 0;  // time the calling thread spent rendering (incl. readback)
-    double sink_s = 0;    // time the sink thread spent writing (conversion + encoding)
+    int frames = 0;         // frames the sink received
+    double seconds = 0;     // wall time of the whole run
+    double render_s = 0;    // time the calling thread spent rendering (incl. readback)
+    double sink_s = 0;      // time the sink thread spent writing (conversion + encoding)
+    double cpu_s = 0;       // CPU time of the whole process (every thread) during the run
+    double sink_cpu_s = 0;  // of which the sink thread's, writing and finishing
 };
 
 using RenderFrameFn = std::function<core::Expected<void>(int frame, FrameSlot* slot)>;

@@ -11,6 +11,8 @@
 #include <utility>
 #include <vector>
 
+#include "core/cpu_time.h"
+
 namespace mocap::render {
 namespace {
 
@@ -851,6 +853,8 @@ core::Expected<void> Renderer::RenderLinear(const scene::FrameScene& scene,
 core::Expected<void> Renderer::ReadBack(const PixelRect& rect, GLenum type, void* out) {
     State& s = *state_;
     const gl::Functions& f = gl::fn();
+    f.Finish();  // the drawing done first, so that the time below is the copy's
+    core::ThreadCpuTimer timer(&readback_cpu_s_);
     if (rect.empty()) return {};
     const int w = settings_.width;
     const std::size_t pixel_bytes = type == GL_FLOAT ? 16 : 4;

@@ -94,6 +94,9 @@ class Renderer {
                                                   core::Image* image);
 
     const RenderSettings& settings() const { return settings_; }
+    // CPU seconds this thread spent reading frames back so far (the drawing is finished
+    // before, so this is the copy alone).
+    double readback_cpu_seconds() const { return readback_cpu_s_; }
 
     ~Renderer();
 
@@ -135,6 +138,7 @@ class Renderer {
 
     RenderSettings settings_;
     std::unique_ptr<State> state_;
+    double readback_cpu_s_ = 0;
 };
 
 }  // namespace mocap::render

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <thread>
 
+#include "core/cpu_time.h"
 #include "video/ffmpeg_log.h"
 #include "video/frame_converter.h"
 #include "video/muxer.h"
@@ -196,6 +197,8 @@ struct VideoSink::State {
     bool previous_valid = false;
     AVPacket* packet = nullptr;
     std::int64_t next_pts = 0;  // in 1/fps: frame k at k / fps
+    // CPU seconds of the feeding thread in each stage (the encoder's own threads not counted).
+    double convert_s = 0, encode_s = 0, mux_s = 0;
     AVRational codec_time_base{1, 30};
     bool finished = false;
 
@@ -351,10 +354,15 @@ core::Expected<std::unique_ptr<VideoSink>> VideoSink::Open(const std::string& pa
 core::Expected<void> VideoSink::Drain(bool flushing) {
     State& s = *state_;
     for (;;) {
-        const int rc = avcodec_receive_packet(s.codec, s.packet);
+        int rc = 0;
+        {
+            core::ThreadCpuTimer timer(&s.encode_s);
+            rc = avcodec_receive_packet(s.codec, s.packet);
+        }
         if (rc == AVERROR(EAGAIN) || (flushing && rc == AVERROR_EOF)) return {};
         if (rc < 0) return s.Fail(fmt::format("{} encoding failed", s.codec_name), rc);
         av_packet_rescale_ts(s.packet, s.codec->time_base, s.muxer->stream()->time_base);
+        core::ThreadCpuTimer timer(&s.mux_s);
         auto written = s.muxer->WritePacket(s.packet);
         av_packet_unref(s.packet);
         if (!written) return written;
@@ -369,12 +377,19 @@ core::Expected<void> VideoSink::Write(const io::Frame& frame) {
                            fmt::format("video frame is {}x{}, the stream {}x{}", image.width,
                                        image.height, s.settings.width, s.settings.height));
     }
-    // Keeps the last frame's conversion (copied if the encoder still holds the buffer).
-    int rc = av_frame_make_writable(s.frame);
-    if (rc < 0) return s.Fail("cannot reuse the video frame", rc);
-    MOCAP_TRY(s.Convert(image, frame.changed));
+    {
+        core::ThreadCpuTimer timer(&s.convert_s);
+        // Keeps the last frame's conversion (copied if the encoder still holds the buffer).
+        const int rc = av_frame_make_writable(s.frame);
+        if (rc < 0) return s.Fail("cannot reuse the video frame", rc);
+        MOCAP_TRY(s.Convert(image, frame.changed));
+    }
     s.frame->pts = s.next_pts++;
-    rc = avcodec_send_frame(s.codec, s.frame);
+    int rc = 0;
+    {
+        core::ThreadCpuTimer timer(&s.encode_s);
+        rc = avcodec_send_frame(s.codec, s.frame);
+    }
     if (rc < 0) return s.Fail(fmt::format("{} encoding failed", s.codec_name), rc);
     return Drain(false);
 }
@@ -382,15 +397,27 @@ core::Expected<void> VideoSink::Write(const io::Frame& frame) {
 core::Expected<void> VideoSink::Finish() {
     State& s = *state_;
     if (s.finished) return {};
-    const int rc = avcodec_send_frame(s.codec, nullptr);
+    int rc = 0;
+    {
+        core::ThreadCpuTimer timer(&s.encode_s);
+        rc = avcodec_send_frame(s.codec, nullptr);
+    }
     if (rc < 0) return s.Fail(fmt::format("{} encoding failed", s.codec_name), rc);
     MOCAP_TRY(Drain(true));
-    MOCAP_TRY(s.muxer->Finish());
+    {
+        core::ThreadCpuTimer timer(&s.mux_s);
+        MOCAP_TRY(s.muxer->Finish());
+    }
     s.finished = true;
     return {};
 }
 
 std::uint64_t VideoSink::bytes_written() const { return state_->muxer->bytes_written(); }
+
+std::vector<io::StageCpu> VideoSink::StageCpuSeconds() const {
+    const State& s = *state_;
+    return {{"convert", s.convert_s}, {"encode", s.encode_s}, {"mux", s.mux_s}};
+}
 
 std::string VideoSink::Describe() const {
     const State& s = *state_;

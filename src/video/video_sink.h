@@ -82,6 +82,9 @@ class VideoSink final : public io::FrameSink {
     core::Expected<void> Finish() override;
     std::uint64_t bytes_written() const override;
     std::string Describe() const override;
+    // "convert" (RGBA to the encoder's planes), "encode" (libavcodec, on the feeding thread;
+    // with more than one encoder thread the others' time is not in it), "mux" (writing).
+    std::vector<io::StageCpu> StageCpuSeconds() const override;
 
   private:
     struct State;
