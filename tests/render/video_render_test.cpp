@@ -131,6 +131,35 @@ TEST(VideoRender, H264MatchesTheRequestAndTheStills) {
     }
 }
 
+// The default MP4 (H.264 CRF 20 veryfast, 4:2:0) of the whole demo throw at 640x360, every
+// frame against the same frame of the lossless render (the rendered bytes). Each frame's
+// changed rectangle alone is read back and converted (FrameConverter), so a change lost or
+// late would leave the previous frame showing. Measured: 42.9 dB lowest, mean 44.6; in the moving
+// part (frames 20-95) 40.6 dB at most to the previous lossless frame, 2.9 dB or more below the
+// own frame.
+TEST(VideoRender, DefaultMp4IsWithinItsPsnrOfTheLosslessRender) {
+    const std::string dir = ScratchDir("video_render_quality");
+    ASSERT_EQ(RunCli(Throw(640) + " --height 360 -q -o clip.mp4", dir).exit_code, 0);
+    ASSERT_EQ(RunCli(Throw(640) + " --height 360 -q --lossless -o clip.mkv", dir).exit_code, 0);
+    const auto mp4 = DecodeVideo(dir + "/clip.mp4");
+    const auto mkv = DecodeVideo(dir + "/clip.mkv");
+    ASSERT_EQ(mp4.error, "");
+    ASSERT_EQ(mkv.error, "");
+    ASSERT_EQ(mp4.frames.size(), 135u);
+    ASSERT_EQ(mkv.frames.size(), 135u);
+    double sum = 0;
+    for (std::size_t i = 0; i < mp4.frames.size(); ++i) {
+        const double own = testing::Psnr(mp4.frames[i], mkv.frames[i]);
+        sum += own;
+        EXPECT_GT(own, 41.5) << "frame " << i;
+        if (i < 20 || i >= 96) continue;
+        const double previous = testing::Psnr(mp4.frames[i], mkv.frames[i - 1]);
+        EXPECT_GT(own - previous, 1.5) << "frame " << i << ": " << own << " dB to its own frame, "
+                                       << previous << " to the one before";
+    }
+    EXPECT_GT(sum / 135, 43.5);
+}
+
 TEST(VideoRender, PartsJoinedWithConcatEqualTheFullRender) {
     const std::string dir = ScratchDir("video_render_concat");
     for (const char* part : {"0:17", "17:40", "40:"}) {
