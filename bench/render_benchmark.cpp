@@ -10,6 +10,7 @@
 // (it moves every frame, so the sky and floor are redrawn in full) instead of the fixed fit.
 //
 //   render_benchmark WIDTH HEIGHT AA [FRAMES] [REPETITIONS] [encode] [follow]
+// $MOCAP_BENCH_ASF and $MOCAP_BENCH_AMC replace the demo throw with another clip.
 // AA: analytic, msaa2, msaa4, msaa8 or none (as render --aa).
 #include <time.h>
 
@@ -61,9 +62,11 @@ int main(int argc, char** argv) {
     }
     const int frames = argc > 4 ? std::atoi(argv[4]) : 30;
     const int repetitions = argc > 5 ? std::atoi(argv[5]) : 5;
-    auto raw = acclaim::ReadAsfFile(MOCAP_DATA_DIR "/skeleton.asf");
+    const char* asf = std::getenv("MOCAP_BENCH_ASF");
+    const char* amc = std::getenv("MOCAP_BENCH_AMC");
+    auto raw = acclaim::ReadAsfFile(asf ? asf : MOCAP_DATA_DIR "/skeleton.asf");
     auto skeleton = anim::BuildSkeleton(*raw, raw->DefaultScale());
-    auto motion = acclaim::ReadAmcFile(MOCAP_DATA_DIR "/throw.amc", *raw);
+    auto motion = acclaim::ReadAmcFile(amc ? amc : MOCAP_DATA_DIR "/throw.amc", *raw);
     auto clip = anim::BuildClip(*skeleton, *motion);
     auto context = gl::Context::Create({gl::Backend::kOsMesa, 4, 5});
     if (!context) {
