@@ -123,7 +123,9 @@ core::Expected<void> FrameConverter::Convert(const core::ImageView& frame, const
     State& s = *state_;
     const std::uint8_t* in[1] = {frame.pixels};
     const int in_stride[1] = {frame.stride};
-    sws_scale(s.whole.get(), in, in_stride, 0, s.height, out.data, out.stride);
+    if (sws_scale(s.whole.get(), in, in_stride, 0, s.height, out.data, out.stride) < 0) {
+        return core::Error(core::ErrorKind::kOutput, "the colour conversion failed");
+    }
     return {};
 }
 
@@ -132,14 +134,16 @@ core::Expected<void> FrameConverter::ConvertChanged(const core::ImageView& frame
                                                     const Planes& out) {
     State& s = *state_;
     const int w = s.width, h = s.height;
-    if (changed.empty()) return {};
-    if (changed == core::PixelRect{0, 0, w, h}) return Convert(frame, out);
+    const core::PixelRect c{std::max(changed.x0, 0), std::max(changed.y0, 0),
+                            std::min(changed.x1, w), std::min(changed.y1, h)};
+    if (c.empty()) return {};
+    if (c == core::PixelRect{0, 0, w, h}) return Convert(frame, out);
     // The output pixels the change reaches: whole chroma pairs (even columns and rows), and
     // for 4:2:0 the chroma rows the vertical filter reaches.
     const int reach = s.yuv() ? kChromaReach : 0;
-    const int x0 = std::max(0, changed.x0 & ~1), x1 = std::min(w, (changed.x1 + 1) & ~1);
-    const int y0 = std::max(0, (changed.y0 - reach) & ~1);
-    const int y1 = std::min(h, (changed.y1 + reach + 1) & ~1);
+    const int x0 = c.x0 & ~1, x1 = std::min(w, (c.x1 + 1) & ~1);
+    const int y0 = std::max(0, (c.y0 - reach) & ~1);
+    const int y1 = std::min(h, (c.y1 + reach + 1) & ~1);
     // The band converted: those pixels with kFilterMargin rows of context each side, grown to
     // the size steps; its start column aligned.
     const int margin = s.yuv() ? kFilterMargin : 0;
@@ -152,7 +156,9 @@ core::Expected<void> FrameConverter::ConvertChanged(const core::ImageView& frame
     const std::uint8_t* in[1] = {frame.row(by0) + static_cast<std::size_t>(bx0) * 4};
     const int in_stride[1] = {frame.stride};
     const Planes& band = s.scratch_planes;
-    sws_scale(s.band.get(), in, in_stride, 0, s.band_height, band.data, band.stride);
+    if (sws_scale(s.band.get(), in, in_stride, 0, s.band_height, band.data, band.stride) < 0) {
+        return core::Error(core::ErrorKind::kOutput, "the colour conversion failed");
+    }
 
     // Keep rows y0..y1, columns x0..x1 of it (all exact: inside the margins, or at the
     // frame's own edges).

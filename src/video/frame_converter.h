@@ -43,8 +43,8 @@ class FrameConverter {
 
     // Converts all of `frame` (width x height) into `out`.
     core::Expected<void> Convert(const core::ImageView& frame, const Planes& out);
-    // `frame` differs from the frame last converted into `out` only inside `changed` (within
-    // the frame): converts just the pixels of `out` that this can change. `frame` must be
+    // `frame` differs from the frame last converted into `out` only inside `changed` (clipped
+    // to the frame): converts just the pixels of `out` that this can change. `frame` must be
     // complete (the whole frame valid), since the margins read its unchanged pixels.
     core::Expected<void> ConvertChanged(const core::ImageView& frame,
                                         const core::PixelRect& changed, const Planes& out);

@@ -106,6 +106,24 @@ TEST(FrameConverter, ChangedRectangleEqualsWholeFrameBgr0) {
     ExpectChangedEqualsWhole(321, 181, PlaneFormat::kBgr0, 4);
 }
 
+// A rectangle reaching past the frame is clipped to it; one wholly outside changes nothing.
+TEST(FrameConverter, ChangedRectangleIsClippedToTheFrame) {
+    const int w = 96, h = 64;
+    std::mt19937 random(5);
+    auto partial = FrameConverter::Create(w, h, PlaneFormat::kYuv420Bt709);
+    auto whole = FrameConverter::Create(w, h, PlaneFormat::kYuv420Bt709);
+    ASSERT_TRUE(partial && whole);
+    core::Image frame(w, h);
+    Scribble({0, 0, w, h}, &random, &frame);
+    OwnedPlanes kept(w, h, PlaneFormat::kYuv420Bt709), fresh(w, h, PlaneFormat::kYuv420Bt709);
+    ASSERT_TRUE((*partial)->Convert(frame.view(), kept.planes));
+    Scribble({70, 0, w, 20}, &random, &frame);
+    ASSERT_TRUE((*partial)->ConvertChanged(frame.view(), {70, -8, w + 40, 20}, kept.planes));
+    ASSERT_TRUE((*partial)->ConvertChanged(frame.view(), {w + 1, 0, w + 9, h}, kept.planes));
+    ASSERT_TRUE((*whole)->Convert(frame.view(), fresh.planes));
+    EXPECT_TRUE(kept == fresh);
+}
+
 // The standard's own numbers (ITU-R BT.709, 8-bit limited range): Kr 0.2126, Kb 0.0722;
 // Y' 16..235, Cb and Cr 16..240 around 128. On flat colours, where chroma subsampling and its
 // filter have nothing to mix.
