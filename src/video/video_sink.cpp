@@ -283,7 +283,8 @@ struct VideoSink::State {
         }
         if (previous.width() != settings.width)
             previous = core::Image(settings.width, settings.height);
-        const core::PixelRect r = *changed;
+        const core::PixelRect r{std::max(changed->x0, 0), std::max(changed->y0, 0),
+                                std::min(changed->x1, whole.x1), std::min(changed->y1, whole.y1)};
         for (int y = r.y0; y < r.y1; ++y) {
             std::copy_n(
                 image.row(y) + static_cast<std::size_t>(r.x0) * 4, r.width() * 4,

@@ -227,6 +227,72 @@ TEST(VideoSink, SameFramesGiveTheSameBytes) {
     EXPECT_EQ(testing::Slurp(dir + "/a.mp4"), testing::Slurp(dir + "/b.mp4"));
 }
 
+// Frame k of a still background with a square moving right: `changed_only` keeps just the
+// pixels that differ from frame k - 1 (the union of the square's two places) and fills the rest
+// with garbage, as a renderer's partial readback leaves a reused buffer.
+core::Image MovingSquare(int k, int width, int height, bool changed_only,
+                         core::PixelRect* changed) {
+    core::Image image(width, height);
+    *changed = core::Union({4 * k, 20, 4 * k + 24, 44}, {4 * k - 4, 20, 4 * k + 20, 44});
+    if (k == 0) *changed = {0, 0, width, height};
+    for (int y = 0; y < height; ++y) {
+        for (int x = 0; x < width; ++x) {
+            std::uint8_t* p = image.data() + (static_cast<std::size_t>(y) * width + x) * 4;
+            const bool inside =
+                x >= changed->x0 && x < changed->x1 && y >= changed->y0 && y < changed->y1;
+            const bool square = x >= 4 * k && x < 4 * k + 24 && y >= 20 && y < 44;
+            p[0] = square ? 240 : static_cast<std::uint8_t>(40 + 150 * x / width);
+            p[1] = square ? 200 : static_cast<std::uint8_t>(60 + 120 * y / height);
+            p[2] = square ? 40 : 120;
+            p[3] = 255;
+            if (changed_only && !inside) p[0] = p[1] = p[2] = 0x55;
+        }
+    }
+    return image;
+}
+
+core::Expected<void> WriteMovingSquare(const std::string& path, const VideoSettings& settings,
+                                       bool changes) {
+    MOCAP_ASSIGN_OR_RETURN(auto sink, VideoSink::Open(path, settings));
+    for (int k = 0; k < 24; ++k) {
+        core::PixelRect changed;
+        const core::Image image =
+            MovingSquare(k, settings.width, settings.height, changes, &changed);
+        io::Frame frame;
+        frame.number = k;
+        frame.rgba = image.view();
+        if (changes) frame.changed = changed;
+        MOCAP_TRY(sink->Write(frame));
+    }
+    return sink->Finish();
+}
+
+// Frames that bring only what changed give the file that whole frames give, byte for byte.
+TEST(VideoSink, ChangedRegionsGiveTheSameFileAsWholeFrames) {
+    const std::string dir = ScratchDir("video_changes");
+    for (const bool lossless : {false, true}) {
+        const std::string ext = lossless ? ".mkv" : ".mp4";
+        ASSERT_TRUE(WriteMovingSquare(dir + "/whole" + ext, Small(lossless), false));
+        ASSERT_TRUE(WriteMovingSquare(dir + "/changes" + ext, Small(lossless), true));
+        EXPECT_EQ(testing::Slurp(dir + "/whole" + ext), testing::Slurp(dir + "/changes" + ext))
+            << ext;
+    }
+}
+
+// A change with no whole frame before it has nothing to apply to.
+TEST(VideoSink, AChangeWithNoWholeFrameBeforeItIsRefused) {
+    const std::string dir = ScratchDir("video_change_first");
+    auto sink = VideoSink::Open(dir + "/clip.mp4", Small());
+    ASSERT_TRUE(sink);
+    const core::Image image(160, 96);
+    io::Frame frame;
+    frame.rgba = image.view();
+    frame.changed = core::PixelRect{0, 0, 8, 8};
+    const auto written = (*sink)->Write(frame);
+    ASSERT_FALSE(written);
+    EXPECT_EQ(written.error().kind(), core::ErrorKind::kInternal);
+}
+
 TEST(VideoSink, BadSettingsAreUsageErrors) {
     const std::string dir = ScratchDir("video_bad");
     VideoSettings odd = Small();
