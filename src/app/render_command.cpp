@@ -61,8 +61,6 @@ void PrintSummary(std::FILE* log, const spec::RenderSpec& spec,
                n / std::max(stats.sink_s, 1e-9));
 }
 
-// One JSON object on one line. The output path is bytes, not necessarily UTF-8: an invalid
-// byte becomes U+FFFD rather than an exception.
 // CPU milliseconds per frame by stage: the process's CPU during the run less the sink
 // thread's and the readback is "render" (FK, scene, and the GL passes, llvmpipe's threads
 // included); the sink's stages as it reports them, and what else its thread did.
@@ -82,6 +80,8 @@ nlohmann::ordered_json CpuPerFrame(const pipeline::PipelineStats& stats, double 
     return ms;
 }
 
+// One JSON object on one line. The output path is bytes, not necessarily UTF-8: an invalid
+// byte becomes U+FFFD rather than an exception.
 void PrintJsonSummary(std::FILE* out, const spec::RenderSpec& spec, double fps,
                       const pipeline::PipelineStats& stats, std::uint64_t bytes,
                       const nlohmann::ordered_json& cpu_ms_per_frame) {

@@ -34,8 +34,6 @@ namespace mocap::gl {
     X(PFNGLNAMEDBUFFERSTORAGEPROC, NamedBufferStorage)                               \
     X(PFNGLNAMEDBUFFERSUBDATAPROC, NamedBufferSubData)                               \
     X(PFNGLBINDBUFFERPROC, BindBuffer)                                               \
-    X(PFNGLMAPNAMEDBUFFERRANGEPROC, MapNamedBufferRange)                             \
-    X(PFNGLUNMAPNAMEDBUFFERPROC, UnmapNamedBuffer)                                   \
     X(PFNGLCREATEVERTEXARRAYSPROC, CreateVertexArrays)                               \
     X(PFNGLDELETEVERTEXARRAYSPROC, DeleteVertexArrays)                               \
     X(PFNGLBINDVERTEXARRAYPROC, BindVertexArray)                                     \

@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstring>
 #include <optional>
 #include <utility>
 #include <vector>
@@ -334,10 +333,6 @@ PixelRect DrawnRect(const scene::FrameScene& scene, const SkyLook& look, const L
     }
     return drawn;
 }
-
-}  // namespace
-
-namespace {
 
 // The programs actor.frag is compiled into, by ACTOR_PASS (see actor.frag): which of a
 // capsule's fragments each keeps, and what it writes.
@@ -978,8 +973,8 @@ void Renderer::SetFrameUniforms(const Frame& frame, const scene::FrameScene& sce
     const int sm = settings_.shadow_map_size;
     f.Enable(GL_FRAMEBUFFER_SRGB);
     f.BindTextureUnit(0, s.shadow_depth.id());
-    std::vector<const gl::Program*> lit = {&s.floor_lit, &s.floor_shadowed};
-    for (const gl::Program& p : s.actor) lit.push_back(&p);
+    std::array<const gl::Program*, 2 + kActorPassCount> lit = {&s.floor_lit, &s.floor_shadowed};
+    for (int pass = 0; pass < kActorPassCount; ++pass) lit[2 + pass] = &s.actor[pass];
     for (const gl::Program* p : lit) {
         Set(*p, "u_view_proj", frame.view_proj);
         Set(*p, "u_light_vp", frame.light.view_proj);
