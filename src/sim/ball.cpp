@@ -54,6 +54,7 @@ std::optional<double> FindRelease(const std::vector<Vec3>& held, double fps, dou
             push = f;
         }
     }
+    if (push < 0) return std::nullopt;  // every range was NaN (a subnormal g): no push found
     // 2. From there, the first sustained separation: the hand decelerates along its motion by
     //    more than g/2 beyond free fall, for 40 ms.
     const Vec3 gravity(0, -g, 0);
@@ -175,6 +176,9 @@ core::Expected<BallFlight> BallFlight::Create(const anim::Skeleton& skeleton,
         const double t = TimeToLand(arc.p0.y(), arc.v0.y(), contact_y, g);
         Vec3 land = arc.p0 + arc.v0 * t;
         land.y() = contact_y;
+        // A gravity so weak (a subnormal, say) that the landing time or place overflows: the ball
+        // never lands in any representable time, so it flies on along this arc.
+        if (!(std::isfinite(arc.t0 + t) && land.allFinite())) return ball;
         const double vy_in = arc.v0.y() - g * t;
         const double vy_out = -params.restitution * vy_in;
         // Stop when the next hop would rise less than a millimetre.

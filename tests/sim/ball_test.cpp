@@ -263,6 +263,23 @@ TEST(Ball, LandsAndRestsOnTheFloorAndBouncesLower) {
     for (std::size_t i = 1; i < apexes.size(); ++i) EXPECT_LT(apexes[i], apexes[i - 1]);
 }
 
+// Found by settings_fuzz: a subnormal gravity makes the landing time overflow. The ball then
+// flies on, at a finite place in every frame, automatic release or not.
+TEST(Ball, AGravityTooWeakToLandInAnyTimeStaysFinite) {
+    const Loaded c = DemoThrow();
+    for (const double g : {4.9e-324, 1e-300, 1e-30}) {
+        for (const bool automatic : {true, false}) {
+            BallParams params;
+            params.gravity = g;
+            if (!automatic) params.release_s = 221 / c.clip.fps();
+            const BallFlight ball = Flight(c, params);
+            for (double s = 0; s <= c.clip.duration(); s += 0.05) {
+                EXPECT_TRUE(BallAt(c, ball, s).allFinite()) << "g " << g << " at " << s << " s";
+            }
+        }
+    }
+}
+
 TEST(Ball, AMissingBoneNamesTheHandBones) {
     const Loaded c = DemoThrow();
     BallParams params;
