@@ -10,7 +10,8 @@
 // (it moves every frame, so the sky and floor are redrawn in full) instead of the fixed fit.
 //
 //   render_benchmark WIDTH HEIGHT AA [FRAMES] [REPETITIONS] [encode] [follow]
-// $MOCAP_BENCH_ASF and $MOCAP_BENCH_AMC replace the demo throw with another clip.
+// $MOCAP_BENCH_ASF and $MOCAP_BENCH_AMC replace the demo throw with another clip;
+// $MOCAP_BENCH_SHADER_DIR loads the GLSL from a folder (as render --shader-dir), to time a change.
 // AA: analytic, msaa2, msaa4, msaa8 or none (as render --aa).
 #include <time.h>
 
@@ -77,6 +78,7 @@ int main(int argc, char** argv) {
     settings.width = width;
     settings.height = height;
     settings.antialiasing = *aa;
+    if (const char* dir = std::getenv("MOCAP_BENCH_SHADER_DIR")) settings.shader_dir = dir;
     auto renderer = render::Renderer::Create(settings);
     if (!renderer) {
         std::fprintf(stderr, "%s\n", renderer.error().ToString().c_str());

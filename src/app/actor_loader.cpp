@@ -3,13 +3,74 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
 #include "acclaim/amc_parser.h"
 #include "acclaim/asf_parser.h"
+#include "anim/forward_kinematics.h"
+#include "bvh/bvh_parser.h"
 
 namespace mocap::app {
 
+namespace {
+
+void PrintWarnings(const anim::RawMotion& motion, const spec::LoadSpec& options) {
+    if (options.quiet) return;
+    for (const core::Error& w : motion.warnings) fmt::print(stderr, "warning: {}\n", w.ToString());
+}
+
+// The lowest joint height over every frame of the clip (metres).
+double LowestJointHeight(const anim::Skeleton& skeleton, const anim::Clip& clip) {
+    anim::LocalPose local(skeleton);
+    anim::WorldPose world(skeleton);
+    double lowest = std::numeric_limits<double>::infinity();
+    for (int f = 0; f < clip.num_frames(); ++f) {
+        clip.GetFrame(skeleton, f, &local);
+        anim::ForwardKinematics(skeleton, local, &world);
+        for (const math::Vec3& p : world.positions) lowest = std::min(lowest, p.y());
+    }
+    return std::isfinite(lowest) ? lowest : 0.0;
+}
+
+core::Expected<LoadedActor> LoadBvh(const std::string& path, const std::string& motion_path,
+                                    const spec::LoadSpec& options) {
+    if (!motion_path.empty()) {
+        return core::Error(core::ErrorKind::kUsage,
+                           fmt::format("{} is a BVH, which holds its own motion (expected no "
+                                       "motion file after it, found {})",
+                                       path, motion_path));
+    }
+    MOCAP_ASSIGN_OR_RETURN(bvh::BvhClip file, bvh::ReadBvhFile(path, options.up));
+    const double scale = options.scale.value_or(file.skeleton.DefaultScale());
+    const double fps = options.source_fps.value_or(1.0 / file.frame_time_s);
+    MOCAP_ASSIGN_OR_RETURN(anim::Skeleton first, anim::BuildSkeleton(file.skeleton, scale));
+    MOCAP_ASSIGN_OR_RETURN(const anim::Clip unplaced, anim::BuildClip(first, file.motion, fps));
+    // A BVH states no floor: the clip is moved up or down so that its lowest joint over the
+    // whole clip touches y = 0, where the floor is drawn.
+    const double lowest_m = LowestJointHeight(first, unplaced);
+    file.skeleton.root_position.y() -= lowest_m / scale;
+    MOCAP_ASSIGN_OR_RETURN(anim::Skeleton skeleton, anim::BuildSkeleton(file.skeleton, scale));
+    MOCAP_ASSIGN_OR_RETURN(anim::Clip clip, anim::BuildClip(skeleton, file.motion, fps));
+    PrintWarnings(file.motion, options);
+    const BvhFacts facts{file.unit_name,    file.rest_height, file.z_up,          file.up_guessed,
+                         file.frame_time_s, file.num_joints,  file.num_end_sites, -lowest_m};
+    return LoadedActor{path,
+                       path,
+                       std::move(file.skeleton),
+                       std::move(skeleton),
+                       std::move(file.motion),
+                       std::move(clip),
+                       options.scale.has_value(),
+                       facts};
+}
+
+}  // namespace
+
 core::Expected<LoadedActor> LoadActor(const std::string& asf_path, const std::string& amc_path,
                                       const spec::LoadSpec& options) {
+    if (bvh::IsBvhPath(asf_path)) return LoadBvh(asf_path, amc_path, options);
     MOCAP_ASSIGN_OR_RETURN(anim::RawSkeleton raw, acclaim::ReadAsfFile(asf_path));
     const double scale = options.scale.value_or(raw.DefaultScale());
     MOCAP_ASSIGN_OR_RETURN(anim::Skeleton skeleton, anim::BuildSkeleton(raw, scale));
@@ -17,13 +78,11 @@ core::Expected<LoadedActor> LoadActor(const std::string& asf_path, const std::st
     std::optional<anim::Clip> clip;
     if (!amc_path.empty()) {
         MOCAP_ASSIGN_OR_RETURN(anim::RawMotion motion, acclaim::ReadAmcFile(amc_path, raw));
-        if (!options.quiet) {
-            for (const core::Error& w : motion.warnings) {
-                fmt::print(stderr, "warning: {}\n", w.ToString());
-            }
-        }
-        MOCAP_ASSIGN_OR_RETURN(anim::Clip built,
-                               anim::BuildClip(skeleton, motion, options.source_fps));
+        PrintWarnings(motion, options);
+        MOCAP_ASSIGN_OR_RETURN(
+            anim::Clip built,
+            anim::BuildClip(skeleton, motion,
+                            options.source_fps.value_or(anim::kDefaultSourceFps)));
         clip.emplace(std::move(built));
         raw_motion.emplace(std::move(motion));
     }
@@ -33,7 +92,8 @@ core::Expected<LoadedActor> LoadActor(const std::string& asf_path, const std::st
                        std::move(skeleton),
                        std::move(raw_motion),
                        std::move(clip),
-                       options.scale.has_value()};
+                       options.scale.has_value(),
+                       std::nullopt};
 }
 
 }  // namespace mocap::app

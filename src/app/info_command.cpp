@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <memory>
 
+#include "anim/body_parts.h"
 #include "anim/forward_kinematics.h"
 #include "app/commands.h"
 #include "spec/flag_reader.h"
@@ -19,6 +20,33 @@ std::string DofList(const std::vector<anim::Channel>& dofs) {
         s += anim::ToString(c);
     }
     return s.empty() ? "-" : s;
+}
+
+// The hands, feet and head found by name (anim/body_parts.h).
+void PrintBodyParts(std::FILE* out, const anim::Skeleton& skeleton) {
+    std::string found;
+    for (const anim::BodyPart part : anim::kBodyParts) {
+        const int b = anim::FindBodyPart(skeleton, part);
+        found += fmt::format("{}{} {}", found.empty() ? "" : ", ", anim::ToString(part),
+                             b < 0 ? "-" : skeleton.bone(b).name);
+    }
+    fmt::print(out, "  parts     {}\n", found);
+}
+
+// A BVH's layout, assumed unit and up axis, and the scale they give.
+void PrintBvhUnits(std::FILE* out, const BvhFacts& bvh, double scale, bool scale_from_user) {
+    fmt::print(out, "  bvh       {} joints, {} End Sites, Frame Time {:g} s\n", bvh.num_joints,
+               bvh.num_end_sites, bvh.frame_time_s);
+    fmt::print(out, "  up        {} ({})\n", bvh.z_up ? "z (turned to y up)" : "y",
+               bvh.up_guessed ? "guessed from the rest pose; --up y|z overrides" : "from --up");
+    fmt::print(out,
+               "  units     {} (guessed: the rest pose is {:.4g} file units tall), angle deg\n",
+               bvh.unit_name, bvh.rest_height);
+    fmt::print(out, "  scale     {:.6g} m per file unit ({})\n", scale,
+               scale_from_user ? "from --scale" : "from the guessed unit; --scale overrides");
+    fmt::print(out,
+               "  floor     moved {:+.4f} m so that the lowest joint over the clip is at y = 0\n",
+               bvh.floor_shift_m);
 }
 
 }  // namespace
@@ -46,16 +74,22 @@ core::Expected<void> RunInfo(const InfoOptions& options, std::FILE* out) {
         fmt::print(out, "  name      {}{}\n", raw.name.empty() ? "-" : raw.name,
                    raw.version.empty() ? "" : fmt::format("  (version {})", raw.version));
     }
-    fmt::print(out, "  units     length {:g} (1 unit = 1/{:g} inch), angle {}, mass {:g}\n",
-               raw.length_unit, raw.length_unit, raw.angles_in_degrees ? "deg" : "rad",
-               raw.mass_unit);
-    fmt::print(out, "  scale     {:.6g} m per file unit ({})\n", skeleton.scale(),
-               loaded.scale_from_user ? "from --scale"
-                                      : fmt::format("0.0254 / {:g}, from :units", raw.length_unit));
+    if (loaded.bvh) {
+        PrintBvhUnits(out, *loaded.bvh, skeleton.scale(), loaded.scale_from_user);
+    } else {
+        fmt::print(out, "  units     length {:g} (1 unit = 1/{:g} inch), angle {}, mass {:g}\n",
+                   raw.length_unit, raw.length_unit, raw.angles_in_degrees ? "deg" : "rad",
+                   raw.mass_unit);
+        fmt::print(out, "  scale     {:.6g} m per file unit ({})\n", skeleton.scale(),
+                   loaded.scale_from_user
+                       ? "from --scale"
+                       : fmt::format("0.0254 / {:g}, from :units", raw.length_unit));
+    }
     fmt::print(out, "  bones     {} (root + {}), {} dofs\n", skeleton.num_bones(),
                skeleton.num_bones() - 1, num_dofs);
     fmt::print(out, "  height    {:.3f} m standing (rest pose, lowest to highest joint)\n",
                hi - lo);
+    PrintBodyParts(out, skeleton);
     std::size_t width = 4;
     for (int b = 0; b < skeleton.num_bones(); ++b)
         width = std::max(width, skeleton.bone(b).name.size());
@@ -74,8 +108,12 @@ core::Expected<void> RunInfo(const InfoOptions& options, std::FILE* out) {
         const anim::Clip& clip = *loaded.clip;
         fmt::print(out, "motion    {}\n", loaded.amc_path);
         fmt::print(out, "  frames    {}\n", clip.num_frames());
-        fmt::print(out, "  duration  {:.4f} s at {:g} fps (source; the AMC stores no rate)\n",
-                   clip.duration(), clip.fps());
+        const bool rate_from_file = loaded.bvh && !options.load.source_fps;
+        fmt::print(out, "  duration  {:.4f} s at {:g} fps (source; {})\n", clip.duration(),
+                   clip.fps(),
+                   options.load.source_fps ? "from --source-fps"
+                   : rate_from_file        ? "from the BVH's Frame Time"
+                                           : "the AMC stores no rate");
     }
     return {};
 }
@@ -92,8 +130,9 @@ Command AddInfoCommand(CLI::App* app) {
     auto args = std::make_shared<Args>();
     CLI::App* cmd = app->add_subcommand(
         "info", "Describe a skeleton (bones, dofs, units, height) and a motion");
-    cmd->add_option("skeleton", args->options.asf_path, "ASF skeleton file")->required();
-    cmd->add_option("motion", args->options.amc_path, "AMC motion file (optional)");
+    cmd->add_option("skeleton", args->options.asf_path, "ASF skeleton file, or a BVH clip")
+        ->required();
+    cmd->add_option("motion", args->options.amc_path, "AMC motion file (optional; not with a BVH)");
     args->flags.emplace(cmd, spec::kInfoCommand);
     return {cmd, [args]() -> core::Expected<int> {
                 MOCAP_ASSIGN_OR_RETURN(const spec::ActorSpec actor, args->flags->ReadActor());

@@ -76,6 +76,12 @@ core::Expected<void> RunJoints(const JointsOptions& options) {
     }
     MOCAP_ASSIGN_OR_RETURN(const LoadedActor& loaded,
                            LoadActor(options.asf_path, options.amc_path, options.load));
+    if (!loaded.clip) {
+        return core::Error(core::ErrorKind::kUsage,
+                           fmt::format("joints needs a motion: SKELETON.asf MOTION.amc, or a BVH "
+                                       "(found {} alone)",
+                                       options.asf_path));
+    }
     const anim::Skeleton& skeleton = loaded.skeleton;
     const anim::Clip& clip = *loaded.clip;
 
@@ -105,7 +111,7 @@ core::Expected<void> RunJoints(const JointsOptions& options) {
     if (json) {
         Json header;
         header["skeleton"] = options.asf_path;
-        header["motion"] = options.amc_path;
+        header["motion"] = loaded.amc_path;
         header["units"] = "m";
         header["scale"] = skeleton.scale();
         header["source_fps"] = clip.fps();
@@ -179,8 +185,8 @@ Command AddJointsCommand(CLI::App* app) {
     JointsOptions& o = args->options;
     CLI::App* cmd = app->add_subcommand(
         "joints", "Write world joint positions (metres) per output frame as CSV or JSON");
-    cmd->add_option("skeleton", o.asf_path, "ASF skeleton file")->required();
-    cmd->add_option("motion", o.amc_path, "AMC motion file")->required();
+    cmd->add_option("skeleton", o.asf_path, "ASF skeleton file, or a BVH clip")->required();
+    cmd->add_option("motion", o.amc_path, "AMC motion file (not with a BVH)");
     cmd->add_option("--format", args->format, "Output format: csv or json (default csv)")
         ->type_name("csv|json");
     cmd->add_option("--precision", o.precision, "Digits after the decimal point")

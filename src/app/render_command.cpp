@@ -15,6 +15,7 @@
 #include "app/commands.h"
 #include "app/render_sinks.h"
 #include "app/render_views.h"
+#include "bvh/bvh_parser.h"
 #include "core/file_io.h"
 #include "gl/context.h"
 #include "io/image_backend.h"
@@ -231,9 +232,9 @@ core::Expected<spec::RenderSpec> BuildSpec(const RenderArgs& args,
                                "render SCENE.toml takes no motion file (the scene names it)");
         }
         MOCAP_TRY(spec::ReadSceneFile(args.first, &spec, &given));
-    } else if (args.motion.empty()) {
+    } else if (args.motion.empty() && !bvh::IsBvhPath(args.first)) {
         return core::Error(core::ErrorKind::kUsage,
-                           "render needs SKELETON.asf MOTION.amc (or SCENE.toml)");
+                           "render needs SKELETON.asf MOTION.amc, CLIP.bvh or SCENE.toml");
     } else {
         spec.actors.front().skeleton_path = args.first;
         spec.actors.front().motion_path = args.motion;
@@ -302,8 +303,9 @@ Command AddRenderCommand(CLI::App* app) {
         "render",
         "Render the motion offscreen (OpenGL 4.5 core on OSMesa) to a video or image files; "
         "`render SCENE.toml [flags]` reads the settings from a scene file, flags overriding it");
-    cmd->add_option("skeleton", args->first, "ASF skeleton file, or a SCENE.toml")->required();
-    cmd->add_option("motion", args->motion, "AMC motion file (not with a scene file)");
+    cmd->add_option("skeleton", args->first, "ASF skeleton file, a BVH clip, or a SCENE.toml")
+        ->required();
+    cmd->add_option("motion", args->motion, "AMC motion file (not with a BVH or a scene file)");
     args->flags.emplace(cmd, spec::kRenderCommand);
     return {cmd, [args]() -> core::Expected<int> {
                 std::vector<spec::Origin> given;

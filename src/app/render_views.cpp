@@ -157,7 +157,7 @@ core::Expected<void> BurnIn(const spec::RenderSpec& options, const scene::Stage&
     }
     if (!options.output.burn_in) return {};
     const std::string clip =
-        std::filesystem::path(options.actors.front().motion_path).filename().string();
+        std::filesystem::path(options.actors.front().MotionFile()).filename().string();
     const std::string text =
         fmt::format("{}   frame {}   {:.3f} s   source {:.3f} s   {}", clip, k, k / stage.fps(),
                     stage.SourceTime(0, k), stage.actor(0).warp_description);

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "anim/body_parts.h"
 #include "app/actor_loader.h"
 #include "spec/warp_text.h"
 
@@ -37,6 +38,11 @@ core::Expected<std::optional<sim::BallFlight>> MakeBallFlight(const spec::BallSp
                                                               const anim::Clip& clip) {
     if (!ball.enabled) return std::optional<sim::BallFlight>();
     sim::BallParams params = ball.params;
+    // The default holding bone is CMU's; another naming scheme's right hand stands in for it.
+    if (params.bone == sim::BallParams{}.bone && skeleton.Find(params.bone) < 0) {
+        const int hand = anim::FindBodyPart(skeleton, anim::BodyPart::kRightHand);
+        if (hand >= 0) params.bone = skeleton.bone(hand).name;
+    }
     switch (ball.release.kind) {
         case spec::ReleaseSpec::Kind::kAuto:
             break;
@@ -98,7 +104,7 @@ core::Expected<scene::StageActor> LoadStageActor(const spec::ActorSpec& spec, in
     }
     ResolvedWarp warp = std::move(*resolved);
     scene::StageActor a(std::move(loaded.skeleton), std::move(*loaded.clip));
-    a.name = spec.look.name.empty() ? spec.motion_path : spec.look.name;
+    a.name = spec.look.name.empty() ? spec.MotionFile() : spec.look.name;
     auto ball = MakeBallFlight(spec.ball, a.skeleton, a.clip);
     if (!ball) {
         const bool bone_known = a.skeleton.Find(spec.ball.params.bone) >= 0;

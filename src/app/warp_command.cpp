@@ -12,6 +12,7 @@
 #include "anim/euler_export.h"
 #include "anim/sampling.h"
 #include "app/commands.h"
+#include "bvh/bvh_parser.h"
 #include "core/file_io.h"
 #include "pipeline/interrupt.h"
 #include "spec/flag_reader.h"
@@ -22,6 +23,16 @@ core::Expected<void> RunWarp(const WarpCommandOptions& options, std::FILE* log) 
     if (options.output_path.empty()) {
         return core::Error(core::ErrorKind::kUsage,
                            "-o is empty (expected OUT.amc, or '-' for standard output)");
+    }
+    if (bvh::IsBvhPath(options.asf_path)) {
+        return core::Error(core::ErrorKind::kUsage,
+                           fmt::format("warp writes AMC, which needs an ASF skeleton; {} is a BVH "
+                                       "(writing BVH is not supported yet)",
+                                       options.asf_path));
+    }
+    if (options.amc_path.empty()) {
+        return core::Error(core::ErrorKind::kUsage,
+                           "warp needs SKELETON.asf MOTION.amc (found no motion file)");
     }
     MOCAP_ASSIGN_OR_RETURN(const LoadedActor& loaded,
                            LoadActor(options.asf_path, options.amc_path, options.load));
@@ -90,7 +101,7 @@ Command AddWarpCommand(CLI::App* app) {
     CLI::App* cmd = app->add_subcommand(
         "warp", "Time-warp a motion and write it as AMC (Euler angles in each bone's order)");
     cmd->add_option("skeleton", args->options.asf_path, "ASF skeleton file")->required();
-    cmd->add_option("motion", args->options.amc_path, "AMC motion file")->required();
+    cmd->add_option("motion", args->options.amc_path, "AMC motion file");
     cmd->add_option("-o,--output", args->options.output_path,
                     "Output AMC ('-' = standard output; never the input; written to a temporary "
                     "name and renamed when complete)")

@@ -1,5 +1,5 @@
 mocap_module(spec
     SOURCES flag_reader.cpp frame_range.cpp scene_reader.cpp settings_reference.cpp
             settings_table.cpp warp_text.cpp
-    DEPS mocap_io mocap_render mocap_video mocap_gl mocap_scene mocap_sim mocap_anim mocap_core fmt::fmt
+    DEPS mocap_io mocap_render mocap_video mocap_gl mocap_scene mocap_sim mocap_bvh mocap_anim mocap_core fmt::fmt
          CLI11::CLI11 tomlplusplus::tomlplusplus)

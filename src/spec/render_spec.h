@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "anim/time_map.h"
+#include "bvh/bvh_parser.h"
 #include "gl/context.h"
 #include "render/renderer.h"
 #include "scene/camera.h"
@@ -32,10 +33,14 @@ namespace mocap::spec {
 
 // How the motion files are read.
 struct LoadSpec {
-    std::optional<double> scale;                  // metres per file length unit; nullopt: 0.0254/L
-                                                  // from the ASF's `:units length L`
-    double source_fps = anim::kDefaultSourceFps;  // frames per second of the AMC (it stores none)
-    bool quiet = false;                           // no warnings, no progress line, no summary line
+    std::optional<double> scale;  // metres per file length unit; nullopt: 0.0254/L
+                                  // from the ASF's `:units length L`
+    // Frames per second of the motion; nullopt: a BVH's `Frame Time`, else kDefaultSourceFps
+    // (an AMC stores no rate; CMU captures at 120).
+    std::optional<double> source_fps;
+    // Which axis of a BVH file is up (ASF/AMC are always Y up); kAuto: guessed from the rest pose.
+    bvh::UpAxis up = bvh::UpAxis::kAuto;
+    bool quiet = false;  // no warnings, no progress line, no summary line
 };
 
 // An actor's clock: the warp steps (output side first) and the output rate and length.
@@ -69,8 +74,12 @@ struct LookSpec {
 
 // One actor: a skeleton and a motion, how to read them, its clock, its ball and its look.
 struct ActorSpec {
-    std::string skeleton_path;  // .asf
-    std::string motion_path;    // .amc (info takes none)
+    std::string skeleton_path;  // .asf, or a .bvh (skeleton and motion in one)
+    std::string motion_path;    // .amc (info takes none; empty with a BVH)
+    // The file the motion is read from: the AMC, or the BVH.
+    const std::string& MotionFile() const {
+        return motion_path.empty() ? skeleton_path : motion_path;
+    }
     LoadSpec load;
     WarpSpec warp;
     BallSpec ball;

@@ -13,6 +13,7 @@
 #include <set>
 #include <vector>
 
+#include "bvh/bvh_parser.h"
 #include "core/file_io.h"
 
 namespace mocap::spec {
@@ -199,10 +200,12 @@ class SceneReader {
             ActorSpec& actor = spec_->actors[i];
             const std::string name = tables.size() > 1 ? fmt::format("actor {}", i + 1) : "actor";
             MOCAP_TRY(ReadTable(*tables[i], "actor", Target{spec_, &actor}, name));
-            if (actor.skeleton_path.empty() || actor.motion_path.empty()) {
-                return core::Error(
-                    core::ErrorKind::kInput, core::FileLoc{path_, 0, 0},
-                    fmt::format("[{}] needs skeleton = \"...asf\" and motion = \"...amc\"", name));
+            const bool bvh = bvh::IsBvhPath(actor.skeleton_path);
+            if (actor.skeleton_path.empty() || (actor.motion_path.empty() && !bvh)) {
+                return core::Error(core::ErrorKind::kInput, core::FileLoc{path_, 0, 0},
+                                   fmt::format("[{}] needs skeleton = \"...asf\" and motion = "
+                                               "\"...amc\", or skeleton = \"...bvh\"",
+                                               name));
             }
         }
         return {};

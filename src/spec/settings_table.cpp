@@ -37,6 +37,8 @@ constexpr EnumName<RigKind> kRigNames[] = {{"fit", RigKind::kFit},
                                            {"orbit", RigKind::kOrbit},
                                            {"follow", RigKind::kFollow},
                                            {"lookat", RigKind::kLookAt}};
+constexpr EnumName<bvh::UpAxis> kUpAxisNames[] = {
+    {"auto", bvh::UpAxis::kAuto}, {"y", bvh::UpAxis::kY}, {"z", bvh::UpAxis::kZ}};
 constexpr EnumName<anim::OutsidePolicy> kOutsideNames[] = {{"clamp", anim::OutsidePolicy::kClamp},
                                                            {"loop", anim::OutsidePolicy::kLoop}};
 
@@ -273,8 +275,16 @@ std::vector<Setting> ActorSettings() {
         anim::kMinScale, anim::kMaxScale, [](Target x) -> auto& { return x.actor->load.scale; }));
     t.push_back(Number(
         actor("source_fps", "--source-fps",
-              "Frame rate of the AMC (the format stores none; CMU captures at 120)", kAllCommands),
+              "Frame rate of the motion (default: a BVH's Frame Time; 120 for an AMC, which "
+              "stores none: CMU captures at 120)",
+              kAllCommands),
         1e-3, 1e5, [](Target x) -> auto& { return x.actor->load.source_fps; }));
+    t.push_back(Enum(
+        actor("up", "--up",
+              "Which axis of a BVH file is up: auto (guessed from the rest pose), y "
+              "or z (turned to Y up as it is read)",
+              kAllCommands),
+        kUpAxisNames, [](Target x) -> auto& { return x.actor->load.up; }));
     t.push_back(Bool(
         actor("", "-q,--quiet", "No warnings, progress or summary line", kAllCommands),
         [](Target x) -> auto& { return x.actor->load.quiet; }));

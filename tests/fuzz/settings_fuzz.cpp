@@ -200,7 +200,7 @@ void CheckSpec(const mocap::spec::RenderSpec& spec) {
         if (a.load.scale) {
             ExpectFinite(*a.load.scale, mocap::anim::kMinScale, mocap::anim::kMaxScale, "scale");
         }
-        ExpectFinite(a.load.source_fps, 1e-3, 1e5, "source_fps");
+        if (a.load.source_fps) ExpectFinite(*a.load.source_fps, 1e-3, 1e5, "source_fps");
         if (a.warp.output_fps) ExpectFinite(*a.warp.output_fps, 1e-3, 1e5, "fps");
         if (a.warp.duration_s) ExpectFinite(*a.warp.duration_s, 0, 86400, "duration");
         ExpectPoint(a.ball.params.offset, limit, "ball_offset");

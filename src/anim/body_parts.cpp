@@ -1,0 +1,88 @@
+// Copyright (c) 2026 mocap-render authors. MIT licence.
+#include "anim/body_parts.h"
+
+#include <cctype>
+#include <span>
+
+namespace mocap::anim {
+namespace {
+
+// Normalized names per part, most specific first.
+std::span<const std::string_view> PatternsOf(BodyPart part) {
+    switch (part) {
+        case BodyPart::kRightHand: {
+            static constexpr std::string_view kPatterns[] = {
+                "rfingers",        "rightfingersjoint", "rightfingerbase", "righthandindex1",
+                "rhand",           "righthand",         "handr",           "rwrist",
+                "rightwristjoint", "rightwrist",        "wristr"};
+            return kPatterns;
+        }
+        case BodyPart::kLeftHand: {
+            static constexpr std::string_view kPatterns[] = {
+                "lfingers",       "leftfingersjoint", "leftfingerbase", "lefthandindex1",
+                "lhand",          "lefthand",         "handl",          "lwrist",
+                "leftwristjoint", "leftwrist",        "wristl"};
+            return kPatterns;
+        }
+        case BodyPart::kRightFoot: {
+            static constexpr std::string_view kPatterns[] = {
+                "rtoes",  "righttoebase", "righttoe",   "righttoesjoint",  "toer",
+                "rfoot",  "rightfoot",    "rightankle", "rightanklejoint", "footr",
+                "rankle", "ankler"};
+            return kPatterns;
+        }
+        case BodyPart::kLeftFoot: {
+            static constexpr std::string_view kPatterns[] = {
+                "ltoes",    "lefttoebase", "lefttoe",        "lefttoesjoint", "toel",   "lfoot",
+                "leftfoot", "leftankle",   "leftanklejoint", "footl",         "lankle", "anklel"};
+            return kPatterns;
+        }
+        case BodyPart::kHead: {
+            static constexpr std::string_view kPatterns[] = {"head", "headjoint", "headtop",
+                                                             "headend", "skull"};
+            return kPatterns;
+        }
+    }
+    return {};
+}
+
+}  // namespace
+
+std::string_view ToString(BodyPart part) {
+    switch (part) {
+        case BodyPart::kRightHand:
+            return "right hand";
+        case BodyPart::kLeftHand:
+            return "left hand";
+        case BodyPart::kRightFoot:
+            return "right foot";
+        case BodyPart::kLeftFoot:
+            return "left foot";
+        case BodyPart::kHead:
+            return "head";
+    }
+    return "?";
+}
+
+std::string NormalizedBoneName(std::string_view name) {
+    if (const auto colon = name.rfind(':'); colon != std::string_view::npos) {
+        name.remove_prefix(colon + 1);
+    }
+    std::string out;
+    for (const char c : name) {
+        if (c == '_' || c == '-' || c == '.' || c == ' ') continue;
+        out.push_back(static_cast<char>(std::tolower(static_cast<unsigned char>(c))));
+    }
+    return out;
+}
+
+int FindBodyPart(const Skeleton& skeleton, BodyPart part) {
+    for (const std::string_view pattern : PatternsOf(part)) {
+        for (int b = 1; b < skeleton.num_bones(); ++b) {
+            if (NormalizedBoneName(skeleton.bone(b).name) == pattern) return b;
+        }
+    }
+    return -1;
+}
+
+}  // namespace mocap::anim

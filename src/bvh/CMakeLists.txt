@@ -1,0 +1,3 @@
+mocap_module(bvh
+    SOURCES bvh_parser.cpp
+    DEPS mocap_acclaim mocap_anim mocap_math mocap_core fmt::fmt)
