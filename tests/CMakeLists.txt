@@ -34,6 +34,7 @@ mocap_test(anim_test
             anim/time_map_test.cpp anim/warp_reference_test.cpp anim/euler_export_test.cpp
             anim/reference_fk_test.cpp
     DEPS mocap_acclaim mocap_anim)
+mocap_test(bvh_test SOURCES bvh/bvh_parser_test.cpp DEPS mocap_bvh mocap_anim)
 mocap_test(sim_test SOURCES sim/ball_test.cpp DEPS mocap_sim mocap_acclaim mocap_anim)
 add_library(mocap_test_decode STATIC video/decode_video.cpp)
 target_link_libraries(mocap_test_decode PUBLIC mocap_core PkgConfig::FFmpeg PRIVATE mocap_warnings)
@@ -41,7 +42,8 @@ target_include_directories(mocap_test_decode PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/
 mocap_test(video_test SOURCES video/video_sink_test.cpp DEPS mocap_video mocap_test_decode)
 mocap_test(frame_converter_test SOURCES video/frame_converter_test.cpp DEPS mocap_video)
 mocap_test(spec_test SOURCES spec/frame_range_test.cpp spec/settings_table_test.cpp DEPS mocap_spec)
-mocap_test(app_test SOURCES app/cli_test.cpp app/joints_json_test.cpp app/signals_test.cpp
+mocap_test(app_test SOURCES app/cli_test.cpp app/bvh_cli_test.cpp app/joints_json_test.cpp
+                            app/signals_test.cpp
            DEPS mocap_app nlohmann_json::nlohmann_json)
 add_dependencies(app_test mocap-render)
 # docs/settings.md is generated from the option table: it must be what the binary prints

@@ -3,6 +3,7 @@
 
 #include <fmt/format.h>
 
+#include <cctype>
 #include <cmath>
 #include <optional>
 #include <unordered_map>
@@ -20,6 +21,42 @@ using core::Error;
 using core::Expected;
 
 bool IsSectionStart(const Token& t) { return t.is_word() && t.text.front() == ':'; }
+
+// A unit given as a word (`length m`, `mass kg`) rather than a number: it starts with a letter.
+bool IsUnitWord(const Token& t) {
+    return t.is_word() && std::isalpha(static_cast<unsigned char>(t.text.front())) &&
+           !KeywordIs(t.text, "inf") && !KeywordIs(t.text, "nan") && !KeywordIs(t.text, "infinity");
+}
+
+// Metres in one `length` unit named by a word, as other exporters write them.
+std::optional<double> MetresPerLengthWord(std::string_view word) {
+    static constexpr struct {
+        std::string_view name;
+        double metres;
+    } kWords[] = {{"m", 1},
+                  {"meter", 1},
+                  {"meters", 1},
+                  {"metre", 1},
+                  {"metres", 1},
+                  {"cm", 0.01},
+                  {"centimeter", 0.01},
+                  {"centimeters", 0.01},
+                  {"centimetre", 0.01},
+                  {"centimetres", 0.01},
+                  {"mm", 0.001},
+                  {"millimeter", 0.001},
+                  {"millimeters", 0.001},
+                  {"in", 0.0254},
+                  {"inch", 0.0254},
+                  {"inches", 0.0254},
+                  {"ft", 0.3048},
+                  {"foot", 0.3048},
+                  {"feet", 0.3048}};
+    for (const auto& w : kWords) {
+        if (KeywordIs(word, w.name)) return w.metres;
+    }
+    return std::nullopt;
+}
 
 class AsfParser {
   public:
@@ -156,8 +193,19 @@ Expected<void> AsfParser::ParseUnits() {
         if (key.kind == Token::Kind::kEnd || IsSectionStart(key)) return {};
         tok_.Next();
         if (!key.is_word()) return Unexpected(key, "a unit such as 'length 0.45'");
-        if (KeywordIs(key.text, "mass") || KeywordIs(key.text, "length")) {
-            const bool is_length = KeywordIs(key.text, "length");
+        const bool is_length = KeywordIs(key.text, "length");
+        if ((is_length || KeywordIs(key.text, "mass")) && IsUnitWord(tok_.Peek())) {
+            const Token word = tok_.Next();
+            if (is_length) {
+                const std::optional<double> metres = MetresPerLengthWord(word.text);
+                if (!metres) {
+                    return ErrorAt(word, fmt::format("unknown length unit {} (expected a number, "
+                                                     "or m, cm, mm, in or ft)",
+                                                     Quoted(word.text)));
+                }
+                raw_.length_unit = 0.0254 / *metres;  // one unit is 1/L inch
+            }  // a mass word (kg, lb) leaves mass_unit 1: mass does not affect geometry
+        } else if (is_length || KeywordIs(key.text, "mass")) {
             MOCAP_ASSIGN_OR_RETURN(const double value,
                                    ExpectNumber(is_length ? "the length unit" : "the mass unit"));
             if (value <= 0) {

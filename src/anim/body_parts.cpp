@@ -79,7 +79,9 @@ std::string NormalizedBoneName(std::string_view name) {
 int FindBodyPart(const Skeleton& skeleton, BodyPart part) {
     for (const std::string_view pattern : PatternsOf(part)) {
         for (int b = 1; b < skeleton.num_bones(); ++b) {
-            if (NormalizedBoneName(skeleton.bone(b).name) == pattern) return b;
+            const std::string& name = skeleton.bone(b).name;
+            if (name.find('>') != std::string::npos) continue;  // a BVH connector, not a joint
+            if (NormalizedBoneName(name) == pattern) return b;
         }
     }
     return -1;

@@ -6,7 +6,8 @@
 // (`RightHand`, `RightFingerBase`, `RightWrist`, `RightToeBase`) and suffix styles (`hand_r`,
 // `Hand.R`). Matching is case-insensitive on the name with any `prefix:` dropped and `_`, `-`,
 // `.` and spaces removed; within a part, the first pattern that names a bone wins (the patterns
-// go from the fingers' end of the hand, where a ball is held, to the wrist).
+// go from the fingers' end of the hand, where a ball is held, to the wrist). Connector bones of
+// BVH files (`PARENT>CHILD`, see bvh/bvh_parser.h) are never a part.
 #pragma once
 
 #include <string>

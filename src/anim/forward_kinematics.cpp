@@ -1,6 +1,8 @@
 // Copyright (c) 2026 mocap-render authors. MIT licence.
 #include "anim/forward_kinematics.h"
 
+#include <algorithm>
+
 namespace mocap::anim {
 
 void ForwardKinematics(const Skeleton& skeleton, const LocalPose& local, WorldPose* world) {
@@ -65,6 +67,17 @@ WorldPose RestPose(const Skeleton& skeleton) {
     WorldPose world(skeleton);
     ForwardKinematics(skeleton, local, &world);
     return world;
+}
+
+double RestHeight(const Skeleton& skeleton) {
+    const WorldPose rest = RestPose(skeleton);
+    double lo = rest.positions[0].y();
+    double hi = lo;
+    for (const math::Vec3& p : rest.positions) {
+        lo = std::min(lo, p.y());
+        hi = std::max(hi, p.y());
+    }
+    return hi - lo;
 }
 
 }  // namespace mocap::anim

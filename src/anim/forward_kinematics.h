@@ -18,4 +18,7 @@ void ForwardKinematics(const Skeleton& skeleton, const LocalPose& local, WorldPo
 // The rest pose (all channels zero) in the world.
 WorldPose RestPose(const Skeleton& skeleton);
 
+// The rest pose's standing height: its extent along y, lowest to highest joint (metres).
+double RestHeight(const Skeleton& skeleton);
+
 }  // namespace mocap::anim

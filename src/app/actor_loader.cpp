@@ -34,6 +34,32 @@ double LowestJointHeight(const anim::Skeleton& skeleton, const anim::Clip& clip)
     return std::isfinite(lowest) ? lowest : 0.0;
 }
 
+// Metres per file unit: --height scales the rest pose to stand that tall; else --scale, else
+// the file's unit. A standing height outside 0.3 to 3 m (a unit mistake, most likely) gets one
+// warning that says what would make it 1.75 m.
+core::Expected<double> ResolveScale(const anim::RawSkeleton& raw, const std::string& path,
+                                    const spec::LoadSpec& options) {
+    const double base = options.scale.value_or(raw.DefaultScale());
+    MOCAP_ASSIGN_OR_RETURN(const anim::Skeleton probe, anim::BuildSkeleton(raw, base));
+    const double height = anim::RestHeight(probe);  // linear in the scale
+    if (options.height) {
+        if (!(height > 0)) {
+            return core::Error(core::ErrorKind::kInput, core::FileLoc{path, 0, 0},
+                               "the rest pose has no height to scale to --height (every joint "
+                               "at the same y)");
+        }
+        return base * *options.height / height;
+    }
+    if (!options.quiet && (height < 0.3 || height > 3.0)) {
+        fmt::print(stderr,
+                   "warning: {}: the skeleton stands {:.3g} m tall (rest pose) at {:.6g} m per "
+                   "file unit, outside 0.3 to 3 m (check its units): --scale {:.6g} or "
+                   "--height 1.75 makes it 1.75 m\n",
+                   path, height, base, height > 0 ? base * 1.75 / height : base);
+    }
+    return base;
+}
+
 core::Expected<LoadedActor> LoadBvh(const std::string& path, const std::string& motion_path,
                                     const spec::LoadSpec& options) {
     if (!motion_path.empty()) {
@@ -43,7 +69,7 @@ core::Expected<LoadedActor> LoadBvh(const std::string& path, const std::string& 
                                        path, motion_path));
     }
     MOCAP_ASSIGN_OR_RETURN(bvh::BvhClip file, bvh::ReadBvhFile(path, options.up));
-    const double scale = options.scale.value_or(file.skeleton.DefaultScale());
+    MOCAP_ASSIGN_OR_RETURN(const double scale, ResolveScale(file.skeleton, path, options));
     const double fps = options.source_fps.value_or(1.0 / file.frame_time_s);
     MOCAP_ASSIGN_OR_RETURN(anim::Skeleton first, anim::BuildSkeleton(file.skeleton, scale));
     MOCAP_ASSIGN_OR_RETURN(const anim::Clip unplaced, anim::BuildClip(first, file.motion, fps));
@@ -62,7 +88,7 @@ core::Expected<LoadedActor> LoadBvh(const std::string& path, const std::string& 
                        std::move(skeleton),
                        std::move(file.motion),
                        std::move(clip),
-                       options.scale.has_value(),
+                       options.scale.has_value() || options.height.has_value(),
                        facts};
 }
 
@@ -72,7 +98,7 @@ core::Expected<LoadedActor> LoadActor(const std::string& asf_path, const std::st
                                       const spec::LoadSpec& options) {
     if (bvh::IsBvhPath(asf_path)) return LoadBvh(asf_path, amc_path, options);
     MOCAP_ASSIGN_OR_RETURN(anim::RawSkeleton raw, acclaim::ReadAsfFile(asf_path));
-    const double scale = options.scale.value_or(raw.DefaultScale());
+    MOCAP_ASSIGN_OR_RETURN(const double scale, ResolveScale(raw, asf_path, options));
     MOCAP_ASSIGN_OR_RETURN(anim::Skeleton skeleton, anim::BuildSkeleton(raw, scale));
     std::optional<anim::RawMotion> raw_motion;
     std::optional<anim::Clip> clip;
@@ -92,7 +118,7 @@ core::Expected<LoadedActor> LoadActor(const std::string& asf_path, const std::st
                        std::move(skeleton),
                        std::move(raw_motion),
                        std::move(clip),
-                       options.scale.has_value(),
+                       options.scale.has_value() || options.height.has_value(),
                        std::nullopt};
 }
 

@@ -36,8 +36,8 @@ struct LoadedActor {
     anim::Skeleton skeleton;
     std::optional<anim::RawMotion> raw_motion;  // the file's values; set with amc_path
     std::optional<anim::Clip> clip;             // set when amc_path is not empty
-    bool scale_from_user = false;               // true when --scale overrode the file's units
-    std::optional<BvhFacts> bvh;                // set when the skeleton is a BVH
+    bool scale_from_user = false;  // true when --scale or --height overrode the file's units
+    std::optional<BvhFacts> bvh;   // set when the skeleton is a BVH
 };
 
 // A BVH (`.bvh`, any case) is both skeleton and motion: `motion_path` must then be empty.

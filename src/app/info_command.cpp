@@ -43,7 +43,8 @@ void PrintBvhUnits(std::FILE* out, const BvhFacts& bvh, double scale, bool scale
                "  units     {} (guessed: the rest pose is {:.4g} file units tall), angle deg\n",
                bvh.unit_name, bvh.rest_height);
     fmt::print(out, "  scale     {:.6g} m per file unit ({})\n", scale,
-               scale_from_user ? "from --scale" : "from the guessed unit; --scale overrides");
+               scale_from_user ? "from --scale or --height"
+                               : "from the guessed unit; --scale or --height overrides");
     fmt::print(out,
                "  floor     moved {:+.4f} m so that the lowest joint over the clip is at y = 0\n",
                bvh.floor_shift_m);
@@ -61,13 +62,6 @@ core::Expected<void> RunInfo(const InfoOptions& options, std::FILE* out) {
     for (int b = 0; b < skeleton.num_bones(); ++b) {
         num_dofs += static_cast<int>(skeleton.bone(b).dofs.size());
     }
-    const anim::WorldPose rest = anim::RestPose(skeleton);
-    double lo = rest.positions[0].y();
-    double hi = lo;
-    for (const math::Vec3& p : rest.positions) {
-        lo = std::min(lo, p.y());
-        hi = std::max(hi, p.y());
-    }
 
     fmt::print(out, "skeleton  {}\n", loaded.asf_path);
     if (!raw.name.empty() || !raw.version.empty()) {
@@ -82,13 +76,13 @@ core::Expected<void> RunInfo(const InfoOptions& options, std::FILE* out) {
                    raw.mass_unit);
         fmt::print(out, "  scale     {:.6g} m per file unit ({})\n", skeleton.scale(),
                    loaded.scale_from_user
-                       ? "from --scale"
+                       ? "from --scale or --height"
                        : fmt::format("0.0254 / {:g}, from :units", raw.length_unit));
     }
     fmt::print(out, "  bones     {} (root + {}), {} dofs\n", skeleton.num_bones(),
                skeleton.num_bones() - 1, num_dofs);
     fmt::print(out, "  height    {:.3f} m standing (rest pose, lowest to highest joint)\n",
-               hi - lo);
+               anim::RestHeight(skeleton));
     PrintBodyParts(out, skeleton);
     std::size_t width = 4;
     for (int b = 0; b < skeleton.num_bones(); ++b)

@@ -37,8 +37,9 @@ struct Joint {
     bool end_site = false;
     math::Vec3 offset{0, 0, 0};
     std::vector<BvhChannel> channels;
-    std::vector<int> children;  // indices into the joint list, in file order
-    core::FileLoc loc;          // the ROOT / JOINT / End keyword
+    std::size_t first_column = 0;  // where its channels begin in a frame line
+    std::vector<int> children;     // indices into the joint list, in file order
+    core::FileLoc loc;             // the ROOT / JOINT / End keyword
 };
 
 // The deepest nesting accepted: no skeleton has more joints than bones.
@@ -202,6 +203,7 @@ class BvhParser {
             return Unexpected(n, "the channel count, 0 to 6");
         }
         Joint& joint = joints_[index];
+        joint.first_column = static_cast<std::size_t>(total_channels_);
         for (long long i = 0; i < count; ++i) {
             const Token c = NextInHierarchy();
             MOCAP_ASSIGN_OR_RETURN(const BvhChannel channel, ChannelOf(c));
@@ -284,32 +286,70 @@ class BvhParser {
             if (!c.rotation) s.root_position[map_.to[c.axis]] = 0;  // the channel replaces it
         }
         s.root_axis_order = OrderOf(root.channels, map_);
+        row_index_.assign(static_cast<std::size_t>(total_channels_), 0);
+        for (std::size_t k = 0; k < root.channels.size(); ++k) row_index_[k] = static_cast<int>(k);
+        next_row_index_ = static_cast<int>(root.channels.size());
         AttachChildren(0, RawBone::kRootParent, &s);
+        if (s.bones.empty()) {  // (Validate's own message speaks of an ASF's :bonedata)
+            return Error(core::ErrorKind::kInput, s.root_loc,
+                         fmt::format("ROOT {} has no JOINT and no End Site away from it (expected "
+                                     "a skeleton of at least one bone)",
+                                     Quoted(root.name)));
+        }
         return s.Validate();
     }
 
+    // A connector's name: `J>CHILD`, or, where a joint or an earlier connector has that name
+    // (two End Sites of one joint would both give `J>End`), the first free of `J>CHILD2`,
+    // `J>CHILD3`, ... (joints keep their own names: the user names them).
+    std::string ConnectorName(const std::string& base) {
+        std::string name = base;
+        for (int k = 2; names_.count(name) != 0 || connector_names_.count(name) != 0; ++k) {
+            name = base + std::to_string(k);
+        }
+        connector_names_.insert(name);
+        return name;
+    }
+
+    static bool HasPosition(const Joint& joint) {
+        for (const BvhChannel& c : joint.channels) {
+            if (!c.rotation) return true;
+        }
+        return false;
+    }
+    // True when joint `j`'s own bone reaches its one child: a non-root joint with one child
+    // that does not move on its own (a moving child hangs from a connector that stretches).
+    bool ReachesOnlyChild(int j) const {
+        const Joint& joint = joints_[j];
+        return j != 0 && joint.children.size() == 1 && !HasPosition(joints_[joint.children[0]]);
+    }
+
     // Adds the bones of joint `j`'s children (and their subtrees), hanging from bone `parent`.
+    // A child with position channels hangs from a connector that carries them, so that it moves
+    // with its subtree and the connector stretches from the parent joint to it.
     void AttachChildren(int j, int parent, anim::RawSkeleton* s) {
         const Joint& joint = joints_[j];
-        const bool through_own_bone = j != 0 && joint.children.size() == 1;
         for (int c : joint.children) {
             const Joint& child = joints_[c];
             int hang_from = parent;
-            if (!through_own_bone && !child.offset.isZero(0.0)) {
+            if (!ReachesOnlyChild(j) && (HasPosition(child) || !child.offset.isZero(0.0))) {
                 hang_from =
-                    AddBone(joint.name + ">" + child.name, child.loc, parent, {}, child.offset, s);
+                    AddBone(ConnectorName(joint.name + ">" + child.name), child.loc, parent, c,
+                            /*positions=*/true, child.offset, s);
             }
             if (child.end_site) continue;
             const math::Vec3 reach =
-                child.children.size() == 1 ? joints_[child.children[0]].offset : math::Vec3::Zero();
-            const int bone = AddBone(child.name, child.loc, hang_from, child.channels, reach, s);
+                ReachesOnlyChild(c) ? joints_[child.children[0]].offset : math::Vec3::Zero();
+            const int bone =
+                AddBone(child.name, child.loc, hang_from, c, /*positions=*/false, reach, s);
             AttachChildren(c, bone, s);
         }
     }
 
-    int AddBone(std::string name, const core::FileLoc& loc, int parent,
-                const std::vector<BvhChannel>& channels, const math::Vec3& reach,
-                anim::RawSkeleton* s) const {
+    // Adds a bone carrying joint `j`'s position channels (`positions`) or its rotations, and
+    // records where each lands in a RawMotion row (bones are added in row order).
+    int AddBone(std::string name, const core::FileLoc& loc, int parent, int j, bool positions,
+                const math::Vec3& reach, anim::RawSkeleton* s) {
         RawBone b;
         b.id = static_cast<int>(s->bones.size()) + 1;
         b.name = std::move(name);
@@ -319,8 +359,13 @@ class BvhParser {
         if (b.length > 0 && !std::isfinite(b.length)) {  // huge offsets: keep the direction
             b.direction = v / v.cwiseAbs().maxCoeff();
         }
-        for (const BvhChannel& c : channels) b.dofs.push_back(ToChannel(c, map_));
-        b.axis_order = OrderOf(channels, map_);
+        const Joint& joint = joints_[j];
+        for (std::size_t k = 0; k < joint.channels.size(); ++k) {
+            if (joint.channels[k].rotation == positions) continue;
+            b.dofs.push_back(ToChannel(joint.channels[k], map_));
+            row_index_[joint.first_column + k] = next_row_index_++;
+        }
+        b.axis_order = OrderOf(joint.channels, map_);
         b.parent = parent;
         b.decl_loc = loc;
         b.parent_loc = loc;
@@ -333,6 +378,7 @@ class BvhParser {
         double sign = 1;
         double rest = 0;  // subtracted: a non-root position channel replaces the OFFSET
         bool length = false;
+        int row_index = 0;  // where it goes in the RawMotion row
         std::string what;
     };
     std::vector<Column> Columns() const {
@@ -343,6 +389,7 @@ class BvhParser {
                 col.sign = map_.sign[c.axis];
                 col.length = !c.rotation;
                 if (!c.rotation && j != 0) col.rest = joints_[j].offset[c.axis];
+                col.row_index = row_index_[columns.size()];
                 col.what = fmt::format("{} {}{}", joints_[j].name, "XYZ"[c.axis],
                                        c.rotation ? "rotation" : "position");
                 columns.push_back(std::move(col));
@@ -363,12 +410,15 @@ class BvhParser {
             return Unexpected(count_token,
                               fmt::format("the frame count, 1 to {}", acclaim::kMaxAmcFrames));
         }
+        // The token that is wrong is pointed at: `Frame` when it is not there (a frame line
+        // right after `Frames: N`), else `Time:`.
         const Token frame_word = NextInHierarchy();
+        if (!frame_word.is_word() || !KeywordIs(frame_word.text, "frame")) {
+            return Unexpected(frame_word, "'Frame Time:' and the seconds per frame");
+        }
         const Token time_word = tok_.Next();
-        if (!frame_word.is_word() || !KeywordIs(frame_word.text, "frame") || !time_word.is_word() ||
-            !KeywordIs(time_word.text, "time:")) {
-            return Unexpected(frame_word.is_word() ? time_word : frame_word,
-                              "'Frame Time:' and the seconds per frame");
+        if (!time_word.is_word() || !KeywordIs(time_word.text, "time:")) {
+            return Unexpected(time_word, "'Frame Time:' and the seconds per frame");
         }
         const Token time_token = tok_.Next();
         MOCAP_ASSIGN_OR_RETURN(clip->frame_time_s, ExpectNumber(time_token, "Frame Time"));
@@ -398,6 +448,7 @@ class BvhParser {
     Expected<void> ParseFrames(long long frames, anim::RawMotion& m) {
         const std::vector<Column> columns = Columns();
         MOCAP_TRY(EndOfLine("after the header"));
+        std::vector<double> row(columns.size());
         for (long long f = 0; f < frames; ++f) {
             if (columns.empty()) break;
             while (tok_.Peek().kind == Token::Kind::kNewline) tok_.Next();
@@ -413,8 +464,9 @@ class BvhParser {
                 if (columns[i].length && std::abs(v) > m.largest_length.size) {
                     m.largest_length = {std::abs(v), tok_.Loc(t), columns[i].what};
                 }
-                m.values.push_back(v);
+                row[columns[i].row_index] = v;
             }
+            m.values.insert(m.values.end(), row.begin(), row.end());
             const Token end = tok_.Next();
             if (end.kind == Token::Kind::kEnd) {
                 return ErrorAt(end,
@@ -449,9 +501,12 @@ class BvhParser {
     UpAxis up_;
     AxisMap map_;
     std::vector<Joint> joints_;
-    std::unordered_set<std::string> names_;
+    std::unordered_set<std::string> names_;            // the joints' (ROOT and JOINT)
+    std::unordered_set<std::string> connector_names_;  // the connector bones' given so far
     int num_joints_ = 0;
     int total_channels_ = 0;
+    std::vector<int> row_index_;  // per frame-line column: its index in a RawMotion row
+    int next_row_index_ = 0;
 };
 
 }  // namespace

@@ -10,9 +10,11 @@
 // words, case-sensitive, and may hold colons (`mixamorig:RightHand`).
 //
 // How a BVH becomes a skeleton of bones (a bone is a segment that carries one rotation):
-//  - a joint J carries its channels; its bone runs to its child's OFFSET when it has exactly one
-//    child (a joint or an End Site), else it has length 0 and each child with a non-zero OFFSET
-//    hangs from a connector bone `J>CHILD` (`J>End` for an End Site) with no channels;
+//  - a joint J's bone carries its rotations; it runs to its child's OFFSET when it has exactly
+//    one child (a joint or an End Site) that has no position channels, else it has length 0
+//    and each child with a non-zero OFFSET or position channels hangs from a connector bone
+//    `J>CHILD` (`J>End` for an End Site), which carries the child's position channels (so the
+//    child moves with its subtree, and the connector stretches from J to it);
 //  - the root is not a bone (as in ASF): each child of the root with a non-zero OFFSET hangs from
 //    a connector `ROOT>CHILD`;
 //  - channels are applied in the order listed (`Zrotation Xrotation Yrotation` is
@@ -20,7 +22,8 @@
 //  - a position channel replaces its axis of the joint's OFFSET (as Blender and three.js read
 //    BVH): for the root the OFFSET is then ignored on that axis; for another joint the motion
 //    keeps value - OFFSET, since a bone translation is added to where the joint rests.
-// So a frame line is exactly a RawMotion row: root channels, then the joints' in file order.
+// A frame line's values land in RawMotion order (root, then bones; a joint's position channels
+// on its connector, before its rotations on its own bone).
 //
 // Up axis: BVH is Y up by convention; a Z-up file (a rest pose much taller along Z than along Y,
 // or `up = kZ`) is turned to Y up as it is read, by relabelling channels (Z -> Y, Y -> -Z; the

@@ -33,8 +33,9 @@ namespace mocap::spec {
 
 // How the motion files are read.
 struct LoadSpec {
-    std::optional<double> scale;  // metres per file length unit; nullopt: 0.0254/L
-                                  // from the ASF's `:units length L`
+    std::optional<double> scale;   // metres per file length unit; nullopt: 0.0254/L
+                                   // from the ASF's `:units length L`
+    std::optional<double> height;  // standing height (m) the rest pose is scaled to; over scale
     // Frames per second of the motion; nullopt: a BVH's `Frame Time`, else kDefaultSourceFps
     // (an AMC stores no rate; CMU captures at 120).
     std::optional<double> source_fps;

@@ -260,9 +260,12 @@ std::vector<Setting> ActorSettings() {
         return Place{"actor", key, flags, help, Scope::kActor, commands};
     };
     std::vector<Setting> t;
-    t.push_back(Text(actor("skeleton", "", "The skeleton (.asf); required"), ValueType::kPath,
-                     [](Target x) -> std::string& { return x.actor->skeleton_path; }));
-    t.push_back(Text(actor("motion", "", "The motion (.amc); required"), ValueType::kPath,
+    t.push_back(
+        Text(actor("skeleton", "",
+                   "The skeleton (.asf), or a BVH (.bvh: skeleton and motion in one); required"),
+             ValueType::kPath, [](Target x) -> std::string& { return x.actor->skeleton_path; }));
+    t.push_back(Text(actor("motion", "", "The motion (.amc); required with an .asf skeleton"),
+                     ValueType::kPath,
                      [](Target x) -> std::string& { return x.actor->motion_path; }));
     t.push_back(Text(actor("name", "", "Name in messages and captions (default: the motion file)"),
                      ValueType::kText,
@@ -273,6 +276,12 @@ std::vector<Setting> ActorSettings() {
               "':units length L'; 1 keeps raw file units)",
               kAllCommands),
         anim::kMinScale, anim::kMaxScale, [](Target x) -> auto& { return x.actor->load.scale; }));
+    t.push_back(Number(
+        actor("height", "--height",
+              "Scale the skeleton so that its rest pose stands this tall, in metres (instead of "
+              "--scale or the file's units)",
+              kAllCommands),
+        0.01, 100.0, [](Target x) -> auto& { return x.actor->load.height; }));
     t.push_back(Number(
         actor("source_fps", "--source-fps",
               "Frame rate of the motion (default: a BVH's Frame Time; 120 for an AMC, which "

@@ -32,10 +32,11 @@ std::vector<std::string> Lines(const std::string& text) {
     return lines;
 }
 
-// A tiny skeleton and motion written into the scratch folder.
+// A tiny skeleton (2 m tall: one unit is 1/0.0254 inch, a metre) and motion written into the
+// scratch folder.
 void WriteTinyClip(const std::string& dir) {
     std::ofstream(dir + "/tiny.asf")
-        << ":units\n length 1\n angle deg\n:root\n order TX TY TZ RX RY RZ\n axis XYZ\n"
+        << ":units\n length 0.0254\n angle deg\n:root\n order TX TY TZ RX RY RZ\n axis XYZ\n"
            ":bonedata\n begin\n  name a\n  direction 0 1 0\n  length 2\n  axis 0 0 0 XYZ\n"
            "  dof rx\n end\n begin\n  name b\n  direction 1 0 0\n  length 1\n  axis 0 0 0 XYZ\n"
            " end\n:hierarchy\n begin\n  root a\n  a b\n end\n";
@@ -128,11 +129,11 @@ TEST(Cli, InfoDescribesSkeletonAndMotion) {
     WriteTinyClip(dir);
     const RunResult r = RunCli("info tiny.asf tiny.amc", dir);
     ASSERT_EQ(r.exit_code, 0) << r.err;
-    EXPECT_NE(r.out.find("scale     0.0254 m per file unit (0.0254 / 1, from :units)"),
+    EXPECT_NE(r.out.find("scale     1 m per file unit (0.0254 / 0.0254, from :units)"),
               std::string::npos)
         << r.out;
     EXPECT_NE(r.out.find("bones     3 (root + 2), 7 dofs"), std::string::npos) << r.out;
-    EXPECT_NE(r.out.find("height    0.051 m standing"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("height    2.000 m standing"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("frames    3"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("duration  0.0167 s at 120 fps"), std::string::npos) << r.out;
 }

@@ -1,0 +1,177 @@
+// Copyright (c) 2026 mocap-render authors. MIT licence.
+//
+// Motion files from outside the CMU set, through the binary: BVH in every command that reads a
+// clip, ASF unit words, the height warning and --height.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <fstream>
+#include <limits>
+#include <sstream>
+#include <string>
+
+#include "test_support.h"
+
+namespace mocap::app {
+namespace {
+
+using ::mocap::testing::RunCli;
+using ::mocap::testing::RunResult;
+
+// A 1.75 m figure in centimetres, Y up, standing with its feet 80 cm below y = 0 (as exported
+// from a tool whose origin is at the hips), with Mixamo-style names; 30 fps, 3 frames.
+void WriteCentimetreBvh(const std::string& path) {
+    std::ofstream(path)
+        << "HIERARCHY\nROOT mixamorig:Hips\n{\n\tOFFSET 0 0 0\n\tCHANNELS 6 Xposition Yposition "
+           "Zposition Zrotation Xrotation Yrotation\n"
+           "\tJOINT mixamorig:Spine\n\t{\n\t\tOFFSET 0 20 0\n\t\tCHANNELS 3 Zrotation Xrotation "
+           "Yrotation\n"
+           "\t\tJOINT mixamorig:Head\n\t\t{\n\t\t\tOFFSET 0 55 0\n\t\t\tCHANNELS 3 Zrotation "
+           "Xrotation Yrotation\n\t\t\tEnd Site\n\t\t\t{\n\t\t\t\tOFFSET 0 20 0\n\t\t\t}\n\t\t}\n"
+           "\t\tJOINT mixamorig:RightArm\n\t\t{\n\t\t\tOFFSET -15 45 0\n\t\t\tCHANNELS 3 "
+           "Zrotation Xrotation Yrotation\n"
+           "\t\t\tJOINT mixamorig:RightHand\n\t\t\t{\n\t\t\t\tOFFSET -55 0 0\n\t\t\t\tCHANNELS 3 "
+           "Zrotation Xrotation Yrotation\n\t\t\t\tEnd Site\n\t\t\t\t{\n\t\t\t\t\tOFFSET -10 0 0"
+           "\n\t\t\t\t}\n\t\t\t}\n\t\t}\n\t}\n"
+           "\tJOINT mixamorig:RightUpLeg\n\t{\n\t\tOFFSET -10 0 0\n\t\tCHANNELS 3 Zrotation "
+           "Xrotation Yrotation\n\t\tEnd Site\n\t\t{\n\t\t\tOFFSET 0 -80 0\n\t\t}\n\t}\n"
+           "}\nMOTION\nFrames: 3\nFrame Time: 0.0333333\n"
+           "0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0\n"
+           "1 0 0 0 0 0 0 0 0 0 0 0 90 0 0 0 0 0 0 0 0\n"
+           "2 0 0 0 0 0 0 0 0 0 0 0 90 0 0 30 0 0 0 0 0\n";
+}
+
+// The lowest y of any bone end over a `joints` CSV.
+double LowestY(const std::string& csv) {
+    std::istringstream in(csv);
+    std::string line;
+    std::getline(in, line);  // header
+    double lowest = std::numeric_limits<double>::infinity();
+    while (std::getline(in, line)) {
+        std::istringstream row(line);
+        std::string field;
+        for (int i = 0; i < 4; ++i) std::getline(row, field, ',');
+        lowest = std::min(lowest, std::stod(field));
+    }
+    return lowest;
+}
+
+TEST(BvhCli, InfoSaysWhatWasReadAndAssumed) {
+    const std::string dir = testing::ScratchDir("bvh_cli_info");
+    WriteCentimetreBvh(dir + "/fig.bvh");
+    const RunResult r = RunCli("info fig.bvh", dir);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(r.err, "");
+    for (const char* line :
+         {"  bvh       6 joints, 3 End Sites, Frame Time 0.0333333 s",
+          "  up        y (guessed from the rest pose; --up y|z overrides)",
+          "  units     cm (guessed: the rest pose is 175 file units tall), angle deg",
+          "  scale     0.01 m per file unit (from the guessed unit; --scale or --height overrides)",
+          "  floor     moved +0.8000 m so that the lowest joint over the clip is at y = 0",
+          "  height    1.750 m standing",
+          "  parts     right hand mixamorig:RightHand, left hand -, right foot -, left foot -, "
+          "head mixamorig:Head",
+          "motion    fig.bvh", "  frames    3",
+          "  duration  0.0667 s at 30 fps (source; from the BVH's Frame Time)"}) {
+        EXPECT_NE(r.out.find(line), std::string::npos) << line << "\n" << r.out;
+    }
+    const RunResult fps = RunCli("info fig.bvh --source-fps 60", dir);
+    EXPECT_NE(fps.out.find("at 60 fps (source; from --source-fps)"), std::string::npos) << fps.out;
+}
+
+TEST(BvhCli, JointsStandOnTheFloorAndTheDefaultBallFindsTheHand) {
+    const std::string dir = testing::ScratchDir("bvh_cli_joints");
+    WriteCentimetreBvh(dir + "/fig.bvh");
+    const RunResult r = RunCli("joints fig.bvh -o -", dir);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_NEAR(LowestY(r.out), 0.0, 1e-9);
+    // Frame 1 turns the arm down (Zrotation 90 on RightArm): the hand's bone end goes from
+    // (-0.80, 1.45, 0) at rest to (-0.15, 0.80, 0), shifted 1 cm in x by the root's Xposition
+    // (the clip is lifted 0.8 m onto the floor).
+    EXPECT_NE(r.out.find("0,mixamorig:RightHand,-0.800000,1.450000,0.000000"), std::string::npos)
+        << r.out;
+    EXPECT_NE(r.out.find("1,mixamorig:RightHand,-0.140000,0.800000,0.000000"), std::string::npos)
+        << r.out;
+    const RunResult ball = RunCli("joints fig.bvh -o - --ball --release never", dir);
+    ASSERT_EQ(ball.exit_code, 0) << ball.err;
+    EXPECT_NE(ball.out.find(",ball,"), std::string::npos) << ball.out;
+}
+
+TEST(BvhCli, RenderTakesABvhAlone) {
+    const std::string dir = testing::ScratchDir("bvh_cli_render");
+    WriteCentimetreBvh(dir + "/fig.bvh");
+    const RunResult r =
+        RunCli("render fig.bvh -o still.png --frame 1 --width 64 --height 36 -q", dir);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_TRUE(std::filesystem::exists(dir + "/still.png"));
+}
+
+TEST(BvhCli, MisuseIsAUsageError) {
+    const std::string dir = testing::ScratchDir("bvh_cli_misuse");
+    WriteCentimetreBvh(dir + "/fig.bvh");
+    const RunResult two = RunCli("info fig.bvh other.amc", dir);
+    EXPECT_EQ(two.exit_code, 2);
+    EXPECT_EQ(two.err,
+              "error: fig.bvh is a BVH, which holds its own motion (expected no motion file "
+              "after it, found other.amc)\n");
+    const RunResult warp = RunCli("warp fig.bvh -o out.amc", dir);
+    EXPECT_EQ(warp.exit_code, 2);
+    EXPECT_NE(warp.err.find("fig.bvh is a BVH"), std::string::npos) << warp.err;
+    EXPECT_FALSE(std::filesystem::exists(dir + "/out.amc"));
+    const RunResult up = RunCli("info fig.bvh --up x", dir);
+    EXPECT_EQ(up.exit_code, 2) << up.err;
+}
+
+// A one-bone ASF whose `:units length` is the given text, `length 100` file units tall.
+std::string AsfWithLengthUnit(const std::string& unit) {
+    return ":units\n mass kg\n length " + unit +
+           "\n angle deg\n:root\n order TX TY TZ RX RY RZ\n axis XYZ\n:bonedata\n begin\n"
+           "  name a\n  direction 0 1 0\n  length 100\n  axis 0 0 0 XYZ\n end\n"
+           ":hierarchy\n begin\n  root a\n end\n";
+}
+
+TEST(AsfUnits, LengthAndMassWordsAreRead) {
+    const std::string dir = testing::ScratchDir("asf_unit_words");
+    const struct {
+        const char* word;
+        const char* scale;
+    } cases[] = {{"cm", "0.01 m per file unit"},
+                 {"mm", "0.001 m per file unit"},
+                 {"m", "1 m per file unit"},
+                 {"inch", "0.0254 m per file unit"}};
+    for (const auto& c : cases) {
+        std::ofstream(dir + "/s.asf") << AsfWithLengthUnit(c.word);
+        const RunResult r = RunCli("info s.asf", dir);
+        ASSERT_EQ(r.exit_code, 0) << c.word << ": " << r.err;
+        EXPECT_NE(r.out.find(c.scale), std::string::npos) << c.word << "\n" << r.out;
+    }
+    std::ofstream(dir + "/s.asf") << AsfWithLengthUnit("furlong");
+    const RunResult bad = RunCli("info s.asf", dir);
+    EXPECT_EQ(bad.exit_code, 3);
+    EXPECT_EQ(bad.err,
+              "error: s.asf:3:9: unknown length unit 'furlong' (expected a number, or m, cm, mm, "
+              "in or ft)\n");
+}
+
+TEST(AsfUnits, AnImplausibleHeightWarnsOnceAndHeightScalesToIt) {
+    const std::string dir = testing::ScratchDir("asf_height");
+    std::ofstream(dir + "/s.asf") << AsfWithLengthUnit("m");  // 100 m tall
+    const RunResult r = RunCli("info s.asf", dir);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(r.err,
+              "warning: s.asf: the skeleton stands 100 m tall (rest pose) at 1 m per file unit, "
+              "outside 0.3 to 3 m (check its units): --scale 0.0175 or --height 1.75 makes it "
+              "1.75 m\n");
+    const RunResult fixed = RunCli("info s.asf --height 1.75", dir);
+    ASSERT_EQ(fixed.exit_code, 0) << fixed.err;
+    EXPECT_EQ(fixed.err, "");
+    EXPECT_NE(fixed.out.find("height    1.750 m standing"), std::string::npos) << fixed.out;
+    EXPECT_NE(fixed.out.find("0.0175 m per file unit (from --scale or --height)"),
+              std::string::npos)
+        << fixed.out;
+    EXPECT_EQ(RunCli("info s.asf --scale 0.0175", dir).err, "");
+    EXPECT_EQ(RunCli("info s.asf -q", dir).err, "");
+}
+
+}  // namespace
+}  // namespace mocap::app
