@@ -34,7 +34,7 @@ double LowestJointHeight(const anim::Skeleton& skeleton, const anim::Clip& clip)
     return std::isfinite(lowest) ? lowest : 0.0;
 }
 
-// Metres per file unit: --height scales the rest pose to stand that tall; else --scale, else
+// Metres per file unit: --body-height scales the rest pose to stand that tall; else --scale, else
 // the file's unit. A standing height outside 0.3 to 3 m (a unit mistake, most likely) gets one
 // warning that says what would make it 1.75 m.
 core::Expected<double> ResolveScale(const anim::RawSkeleton& raw, const std::string& path,
@@ -45,7 +45,7 @@ core::Expected<double> ResolveScale(const anim::RawSkeleton& raw, const std::str
     if (options.height) {
         if (!(height > 0)) {
             return core::Error(core::ErrorKind::kInput, core::FileLoc{path, 0, 0},
-                               "the rest pose has no height to scale to --height (every joint "
+                               "the rest pose has no height to scale to --body-height (every joint "
                                "at the same y)");
         }
         return base * *options.height / height;
@@ -54,7 +54,7 @@ core::Expected<double> ResolveScale(const anim::RawSkeleton& raw, const std::str
         fmt::print(stderr,
                    "warning: {}: the skeleton stands {:.3g} m tall (rest pose) at {:.6g} m per "
                    "file unit, outside 0.3 to 3 m (check its units): --scale {:.6g} or "
-                   "--height 1.75 makes it 1.75 m\n",
+                   "--body-height 1.75 makes it 1.75 m\n",
                    path, height, base, height > 0 ? base * 1.75 / height : base);
     }
     return base;

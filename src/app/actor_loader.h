@@ -36,7 +36,7 @@ struct LoadedActor {
     anim::Skeleton skeleton;
     std::optional<anim::RawMotion> raw_motion;  // the file's values; set with amc_path
     std::optional<anim::Clip> clip;             // set when amc_path is not empty
-    bool scale_from_user = false;  // true when --scale or --height overrode the file's units
+    bool scale_from_user = false;  // true when --scale or --body-height overrode the file's units
     std::optional<BvhFacts> bvh;   // set when the skeleton is a BVH
 };
 

@@ -43,8 +43,8 @@ void PrintBvhUnits(std::FILE* out, const BvhFacts& bvh, double scale, bool scale
                "  units     {} (guessed: the rest pose is {:.4g} file units tall), angle deg\n",
                bvh.unit_name, bvh.rest_height);
     fmt::print(out, "  scale     {:.6g} m per file unit ({})\n", scale,
-               scale_from_user ? "from --scale or --height"
-                               : "from the guessed unit; --scale or --height overrides");
+               scale_from_user ? "from --scale or --body-height"
+                               : "from the guessed unit; --scale or --body-height overrides");
     fmt::print(out,
                "  floor     moved {:+.4f} m so that the lowest joint over the clip is at y = 0\n",
                bvh.floor_shift_m);
@@ -76,7 +76,7 @@ core::Expected<void> RunInfo(const InfoOptions& options, std::FILE* out) {
                    raw.mass_unit);
         fmt::print(out, "  scale     {:.6g} m per file unit ({})\n", skeleton.scale(),
                    loaded.scale_from_user
-                       ? "from --scale or --height"
+                       ? "from --scale or --body-height"
                        : fmt::format("0.0254 / {:g}, from :units", raw.length_unit));
     }
     fmt::print(out, "  bones     {} (root + {}), {} dofs\n", skeleton.num_bones(),

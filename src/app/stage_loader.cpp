@@ -69,6 +69,15 @@ void PrintBallRelease(const sim::BallFlight& ball, const anim::Clip& clip, std::
                r->automatic ? ", found automatically (--release T sets it, --release never "
                               "keeps it held)"
                             : "");
+    // A throw is faster than this: a slow automatic release means the clip is not a throw, or
+    // its rate or scale is off.
+    constexpr double kPlausibleReleaseMps = 1.0;
+    if (r->automatic && r->velocity.norm() < kPlausibleReleaseMps) {
+        fmt::print(log,
+                   "warning: the release found is slow ({:.2f} m/s, under {:g} m/s): check "
+                   "--source-fps and --scale, or set --release T or --no-ball\n",
+                   r->velocity.norm(), kPlausibleReleaseMps);
+    }
 }
 
 int FailingStep(const spec::WarpSpec& warp, const anim::Clip& clip, double fps) {

@@ -277,7 +277,7 @@ std::vector<Setting> ActorSettings() {
               kAllCommands),
         anim::kMinScale, anim::kMaxScale, [](Target x) -> auto& { return x.actor->load.scale; }));
     t.push_back(Number(
-        actor("height", "--height",
+        actor("body_height", "--body-height",
               "Scale the skeleton so that its rest pose stands this tall, in metres (instead of "
               "--scale or the file's units)",
               kAllCommands),

@@ -1,7 +1,7 @@
 // Copyright (c) 2026 mocap-render authors. MIT licence.
 //
 // Motion files from outside the CMU set, through the binary: BVH in every command that reads a
-// clip, ASF unit words, the height warning and --height.
+// clip, ASF unit words, the height warning and --body-height.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -66,7 +66,8 @@ TEST(BvhCli, InfoSaysWhatWasReadAndAssumed) {
          {"  bvh       6 joints, 3 End Sites, Frame Time 0.0333333 s",
           "  up        y (guessed from the rest pose; --up y|z overrides)",
           "  units     cm (guessed: the rest pose is 175 file units tall), angle deg",
-          "  scale     0.01 m per file unit (from the guessed unit; --scale or --height overrides)",
+          "  scale     0.01 m per file unit (from the guessed unit; --scale or --body-height "
+          "overrides)",
           "  floor     moved +0.8000 m so that the lowest joint over the clip is at y = 0",
           "  height    1.750 m standing",
           "  parts     right hand mixamorig:RightHand, left hand -, right foot -, left foot -, "
@@ -153,20 +154,20 @@ TEST(AsfUnits, LengthAndMassWordsAreRead) {
               "in or ft)\n");
 }
 
-TEST(AsfUnits, AnImplausibleHeightWarnsOnceAndHeightScalesToIt) {
+TEST(AsfUnits, AnImplausibleHeightWarnsOnceAndBodyHeightScalesToIt) {
     const std::string dir = testing::ScratchDir("asf_height");
     std::ofstream(dir + "/s.asf") << AsfWithLengthUnit("m");  // 100 m tall
     const RunResult r = RunCli("info s.asf", dir);
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_EQ(r.err,
               "warning: s.asf: the skeleton stands 100 m tall (rest pose) at 1 m per file unit, "
-              "outside 0.3 to 3 m (check its units): --scale 0.0175 or --height 1.75 makes it "
+              "outside 0.3 to 3 m (check its units): --scale 0.0175 or --body-height 1.75 makes it "
               "1.75 m\n");
-    const RunResult fixed = RunCli("info s.asf --height 1.75", dir);
+    const RunResult fixed = RunCli("info s.asf --body-height 1.75", dir);
     ASSERT_EQ(fixed.exit_code, 0) << fixed.err;
     EXPECT_EQ(fixed.err, "");
     EXPECT_NE(fixed.out.find("height    1.750 m standing"), std::string::npos) << fixed.out;
-    EXPECT_NE(fixed.out.find("0.0175 m per file unit (from --scale or --height)"),
+    EXPECT_NE(fixed.out.find("0.0175 m per file unit (from --scale or --body-height)"),
               std::string::npos)
         << fixed.out;
     EXPECT_EQ(RunCli("info s.asf --scale 0.0175", dir).err, "");
