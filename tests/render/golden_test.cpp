@@ -250,6 +250,27 @@ TEST_P(Golden, MatchesTheGoldenFrame) {
 
 INSTANTIATE_TEST_SUITE_P(Demo, Golden, ::testing::ValuesIn(kGoldenCases), CaseName);
 
+// Each shared BVH file (tests read them from the reference folder and skip without it) at a
+// moment where the figure is clearly posed, with no ball: the figure stands on the floor, the
+// right way up (walk_normal.bvh is Z up), at its guessed unit's size.
+const GoldenCase kBvhClips[] = {
+    {"bvh_01_01", "bvh/01_01.bvh", "--width 320 --height 180 --frame 120 --no-ball"},
+    {"bvh_walk_normal", "bvh/walk_normal.bvh", "--width 320 --height 180 --frame 100 --no-ball"},
+    {"bvh_example", "bvh/example.bvh", "--width 320 --height 180 --frame 200 --no-ball"},
+};
+
+class BvhGolden : public ::testing::TestWithParam<GoldenCase> {};
+
+TEST_P(BvhGolden, MatchesTheGoldenFrame) {
+    MOCAP_REQUIRE_REFERENCE_DIR(dir);
+    const GoldenCase& c = GetParam();
+    const std::string actual = FreshPath(c, "actual");
+    ASSERT_EQ(RunCli(RenderArgs(c, actual, "", "'" + dir + "/" + c.input + "'")), 0);
+    CheckGolden(c, actual);
+}
+
+INSTANTIATE_TEST_SUITE_P(Shared, BvhGolden, ::testing::ValuesIn(kBvhClips), CaseName);
+
 // Every example scene shipped in data/scenes, as shipped (its camera, sky, warp and layout), at
 // a quarter of its size: a scene file that stops meaning what it did is caught here. Their
 // figures are small (the frames are what the scenes make), so the Perturbed test covers the
