@@ -21,6 +21,10 @@ void PrintWarnings(const anim::RawMotion& motion, const spec::LoadSpec& options)
     for (const core::Error& w : motion.warnings) fmt::print(stderr, "warning: {}\n", w.ToString());
 }
 
+// How far off the floor (a fraction of the rest height) a BVH clip's lowest joint may be and
+// still be kept where the file puts it.
+constexpr double kFloorTolerance = 0.1;
+
 // The lowest joint height over every frame of the clip (metres).
 double LowestJointHeight(const anim::Skeleton& skeleton, const anim::Clip& clip) {
     anim::LocalPose local(skeleton);
@@ -34,30 +38,36 @@ double LowestJointHeight(const anim::Skeleton& skeleton, const anim::Clip& clip)
     return std::isfinite(lowest) ? lowest : 0.0;
 }
 
-// Metres per file unit: --body-height scales the rest pose to stand that tall; else --scale, else
-// the file's unit. A standing height outside 0.3 to 3 m (a unit mistake, most likely) gets one
-// warning that says what would make it 1.75 m.
+// Metres per file unit: --body-height scales the rest pose to stand that tall; else --scale,
+// else the file's unit.
 core::Expected<double> ResolveScale(const anim::RawSkeleton& raw, const std::string& path,
                                     const spec::LoadSpec& options) {
     const double base = options.scale.value_or(raw.DefaultScale());
+    if (!options.height) return base;
     MOCAP_ASSIGN_OR_RETURN(const anim::Skeleton probe, anim::BuildSkeleton(raw, base));
     const double height = anim::RestHeight(probe);  // linear in the scale
-    if (options.height) {
-        if (!(height > 0)) {
-            return core::Error(core::ErrorKind::kInput, core::FileLoc{path, 0, 0},
-                               "the rest pose has no height to scale to --body-height (every joint "
-                               "at the same y)");
-        }
-        return base * *options.height / height;
+    if (!(height > 0)) {
+        return core::Error(core::ErrorKind::kInput, core::FileLoc{path, 0, 0},
+                           "the rest pose has no height to scale to --body-height (every joint "
+                           "at the same y)");
     }
-    if (!options.quiet && (height < 0.3 || height > 3.0)) {
-        fmt::print(stderr,
-                   "warning: {}: the skeleton stands {:.3g} m tall (rest pose) at {:.6g} m per "
-                   "file unit, outside 0.3 to 3 m (check its units): --scale {:.6g} or "
-                   "--body-height 1.75 makes it 1.75 m\n",
-                   path, height, base, height > 0 ? base * 1.75 / height : base);
-    }
-    return base;
+    return base * *options.height / height;
+}
+
+// One warning for a standing height outside 0.3 to 3 m (a unit mistake, most likely), saying
+// what would make it 1.75 m. Called once the actor has loaded, so a failing load prints only its
+// error.
+void WarnIfImplausibleHeight(const anim::Skeleton& skeleton, const std::string& path,
+                             const spec::LoadSpec& options) {
+    if (options.quiet || options.height) return;
+    const double height = anim::RestHeight(skeleton);
+    if (height >= 0.3 && height <= 3.0) return;
+    const double scale = skeleton.scale();
+    fmt::print(stderr,
+               "warning: {}: the skeleton stands {:.3g} m tall (rest pose) at {:.6g} m per file "
+               "unit, outside 0.3 to 3 m (check its units): --scale {:.6g} or --body-height 1.75 "
+               "makes it 1.75 m\n",
+               path, height, scale, height > 0 ? scale * 1.75 / height : scale);
 }
 
 core::Expected<LoadedActor> LoadBvh(const std::string& path, const std::string& motion_path,
@@ -73,15 +83,20 @@ core::Expected<LoadedActor> LoadBvh(const std::string& path, const std::string& 
     const double fps = options.source_fps.value_or(1.0 / file.frame_time_s);
     MOCAP_ASSIGN_OR_RETURN(anim::Skeleton first, anim::BuildSkeleton(file.skeleton, scale));
     MOCAP_ASSIGN_OR_RETURN(const anim::Clip unplaced, anim::BuildClip(first, file.motion, fps));
-    // A BVH states no floor: the clip is moved up or down so that its lowest joint over the
-    // whole clip touches y = 0, where the floor is drawn.
+    // A BVH states no floor: a clip whose lowest joint over the whole clip is more than a tenth
+    // of the body's height off y = 0 (an origin at the hips, say) is moved to touch it; one
+    // that already stands near it (as ours, written from ASF/AMC) is kept as it is.
     const double lowest_m = LowestJointHeight(first, unplaced);
-    file.skeleton.root_position.y() -= lowest_m / scale;
+    const double shift_m =
+        std::abs(lowest_m) > kFloorTolerance * anim::RestHeight(first) ? -lowest_m : 0.0;
+    file.skeleton.root_position.y() += shift_m / scale;
     MOCAP_ASSIGN_OR_RETURN(anim::Skeleton skeleton, anim::BuildSkeleton(file.skeleton, scale));
     MOCAP_ASSIGN_OR_RETURN(anim::Clip clip, anim::BuildClip(skeleton, file.motion, fps));
     PrintWarnings(file.motion, options);
-    const BvhFacts facts{file.unit_name,    file.rest_height, file.z_up,          file.up_guessed,
-                         file.frame_time_s, file.num_joints,  file.num_end_sites, -lowest_m};
+    WarnIfImplausibleHeight(skeleton, path, options);
+    const BvhFacts facts{file.unit_name,     file.rest_height,  file.z_up,
+                         file.up_guessed,    file.frame_time_s, file.num_joints,
+                         file.num_end_sites, lowest_m,          shift_m};
     return LoadedActor{path,
                        path,
                        std::move(file.skeleton),
@@ -112,6 +127,7 @@ core::Expected<LoadedActor> LoadActor(const std::string& asf_path, const std::st
         clip.emplace(std::move(built));
         raw_motion.emplace(std::move(motion));
     }
+    WarnIfImplausibleHeight(skeleton, asf_path, options);
     return LoadedActor{asf_path,
                        amc_path,
                        std::move(raw),

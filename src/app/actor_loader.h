@@ -26,6 +26,7 @@ struct BvhFacts {
     double frame_time_s = 0;
     int num_joints = 0;
     int num_end_sites = 0;
+    double lowest_m = 0;       // the lowest joint over the clip, as the file puts it (metres)
     double floor_shift_m = 0;  // how far the clip was moved up to stand on the floor (metres)
 };
 

@@ -112,6 +112,7 @@ struct Command {
 Command AddInfoCommand(CLI::App* app);
 Command AddJointsCommand(CLI::App* app);
 Command AddWarpCommand(CLI::App* app);
+Command AddConvertCommand(CLI::App* app);
 Command AddRenderCommand(CLI::App* app);
 Command AddConcatCommand(CLI::App* app);
 Command AddCompareCommand(CLI::App* app);

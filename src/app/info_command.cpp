@@ -45,9 +45,15 @@ void PrintBvhUnits(std::FILE* out, const BvhFacts& bvh, double scale, bool scale
     fmt::print(out, "  scale     {:.6g} m per file unit ({})\n", scale,
                scale_from_user ? "from --scale or --body-height"
                                : "from the guessed unit; --scale or --body-height overrides");
-    fmt::print(out,
-               "  floor     moved {:+.4f} m so that the lowest joint over the clip is at y = 0\n",
-               bvh.floor_shift_m);
+    if (bvh.floor_shift_m != 0) {
+        fmt::print(out,
+                   "  floor     moved {:+.4f} m so that the lowest joint over the clip is at "
+                   "y = 0\n",
+                   bvh.floor_shift_m);
+    } else {
+        fmt::print(out, "  floor     kept: the lowest joint over the clip is at y = {:.4f} m\n",
+                   bvh.lowest_m);
+    }
 }
 
 }  // namespace

@@ -36,10 +36,10 @@ int Run(int argc, char** argv) {
     app.require_subcommand(1);
     app.get_formatter()->column_width(34);
     const std::vector<mocap::app::Command> commands = {
-        mocap::app::AddInfoCommand(&app),     mocap::app::AddJointsCommand(&app),
-        mocap::app::AddWarpCommand(&app),     mocap::app::AddRenderCommand(&app),
-        mocap::app::AddConcatCommand(&app),   mocap::app::AddCompareCommand(&app),
-        mocap::app::AddSettingsCommand(&app),
+        mocap::app::AddInfoCommand(&app),    mocap::app::AddJointsCommand(&app),
+        mocap::app::AddWarpCommand(&app),    mocap::app::AddConvertCommand(&app),
+        mocap::app::AddRenderCommand(&app),  mocap::app::AddConcatCommand(&app),
+        mocap::app::AddCompareCommand(&app), mocap::app::AddSettingsCommand(&app),
     };
     try {
         app.parse(argc, argv);

@@ -13,40 +13,31 @@
 #include "anim/sampling.h"
 #include "app/commands.h"
 #include "bvh/bvh_parser.h"
+#include "bvh/bvh_writer.h"
 #include "core/file_io.h"
 #include "pipeline/interrupt.h"
 #include "spec/flag_reader.h"
 
 namespace mocap::app {
 
-core::Expected<void> RunWarp(const WarpCommandOptions& options, std::FILE* log) {
-    if (options.output_path.empty()) {
-        return core::Error(core::ErrorKind::kUsage,
-                           "-o is empty (expected OUT.amc, or '-' for standard output)");
+namespace {
+
+// SIGINT/SIGTERM stop between frames: the caller's temporary file is removed, exit 130.
+core::Expected<void> CheckInterrupt(int k) {
+    if (const int signal = pipeline::InterruptGuard::received()) {
+        return core::Error(core::ErrorKind::kInterrupted,
+                           fmt::format("interrupted by {} at frame {}; no output was kept",
+                                       signal == SIGTERM ? "SIGTERM" : "SIGINT", k));
     }
-    if (bvh::IsBvhPath(options.asf_path)) {
-        return core::Error(core::ErrorKind::kUsage,
-                           fmt::format("warp writes AMC, which needs an ASF skeleton; {} is a BVH "
-                                       "(writing BVH is not supported yet)",
-                                       options.asf_path));
-    }
-    if (options.amc_path.empty()) {
-        return core::Error(core::ErrorKind::kUsage,
-                           "warp needs SKELETON.asf MOTION.amc (found no motion file)");
-    }
-    MOCAP_ASSIGN_OR_RETURN(const LoadedActor& loaded,
-                           LoadActor(options.asf_path, options.amc_path, options.load));
+    return {};
+}
+
+// The warped motion as AMC for the input's ASF, in the input's layout and angle unit.
+core::Expected<void> WriteAmc(const LoadedActor& loaded, const ResolvedWarp& warp,
+                              core::OutputFile& out) {
     const anim::Skeleton& skeleton = loaded.skeleton;
     const anim::Clip& clip = *loaded.clip;
     const anim::RawMotion& input = *loaded.raw_motion;
-    MOCAP_ASSIGN_OR_RETURN(const ResolvedWarp warp, ResolveWarp(options.warp, clip, clip.fps()));
-
-    // SIGINT/SIGTERM stop between frames: the temporary file is removed, exit 130.
-    const pipeline::InterruptGuard interrupt_guard;
-    const std::string inputs[] = {options.asf_path, options.amc_path};
-    MOCAP_ASSIGN_OR_RETURN(core::OutputFile out,
-                           core::OutputFile::Create(options.output_path, inputs));
-
     // Streamed: each output frame is sampled, converted and written in turn, so memory stays
     // flat however long the warped motion is.
     anim::RawMotion format;  // the input's header, angle unit, layout and bone order
@@ -64,11 +55,7 @@ core::Expected<void> RunWarp(const WarpCommandOptions& options, std::FILE* log) 
     anim::LocalPose pose(skeleton);
     std::vector<double> row(static_cast<std::size_t>(input.layout.channels_per_frame));
     for (int k = 0; k < warp.frames; ++k) {
-        if (const int signal = pipeline::InterruptGuard::received()) {
-            return core::Error(core::ErrorKind::kInterrupted,
-                               fmt::format("interrupted by {} at frame {}; no output was kept",
-                                           signal == SIGTERM ? "SIGTERM" : "SIGINT", k));
-        }
+        MOCAP_TRY(CheckInterrupt(k));
         const double s = warp.map.Map(k / warp.fps);
         anim::SampleClip(skeleton, clip, s, &pose);
         // The first frame's angles are chosen near the input's nearest frame, so an identity
@@ -79,6 +66,58 @@ core::Expected<void> RunWarp(const WarpCommandOptions& options, std::FILE* log) 
         writer.WriteFrame(input.first_frame_number + k, row);
     }
     writer.Finish();
+    return {};
+}
+
+// The warped motion as BVH (bvh/bvh_writer.h): metres, one joint per bone.
+core::Expected<void> WriteBvh(const anim::Skeleton& skeleton, const anim::Clip& clip,
+                              const ResolvedWarp& warp, core::OutputFile& out) {
+    bvh::BvhWriter writer(skeleton, warp.frames, 1.0 / warp.fps,
+                          [&](std::string_view chunk) { out.Write(chunk); });
+    anim::LocalPose pose(skeleton);
+    for (int k = 0; k < warp.frames; ++k) {
+        MOCAP_TRY(CheckInterrupt(k));
+        anim::SampleClip(skeleton, clip, warp.map.Map(k / warp.fps), &pose);
+        writer.WriteFrame(pose);
+    }
+    return {};
+}
+
+}  // namespace
+
+core::Expected<void> RunWarp(const WarpCommandOptions& options, std::FILE* log) {
+    if (options.output_path.empty()) {
+        return core::Error(core::ErrorKind::kUsage,
+                           "-o is empty (expected OUT.amc, or '-' for standard output)");
+    }
+    const bool to_bvh = bvh::IsBvhPath(options.output_path);
+    if (bvh::IsBvhPath(options.asf_path) && !to_bvh) {
+        return core::Error(core::ErrorKind::kUsage,
+                           fmt::format("{} is a BVH: it can be written as BVH (-o OUT.bvh), not "
+                                       "as AMC, which needs an ASF skeleton",
+                                       options.asf_path));
+    }
+    if (options.amc_path.empty() && !bvh::IsBvhPath(options.asf_path)) {
+        return core::Error(core::ErrorKind::kUsage,
+                           "warp needs SKELETON.asf MOTION.amc (found no motion file)");
+    }
+    MOCAP_ASSIGN_OR_RETURN(const LoadedActor& loaded,
+                           LoadActor(options.asf_path, options.amc_path, options.load));
+    const anim::Skeleton& skeleton = loaded.skeleton;
+    const anim::Clip& clip = *loaded.clip;
+    MOCAP_ASSIGN_OR_RETURN(const ResolvedWarp warp, ResolveWarp(options.warp, clip, clip.fps()));
+
+    // SIGINT/SIGTERM stop between frames: the temporary file is removed, exit 130.
+    const pipeline::InterruptGuard interrupt_guard;
+    const std::string inputs[] = {options.asf_path, options.amc_path};
+    MOCAP_ASSIGN_OR_RETURN(core::OutputFile out,
+                           core::OutputFile::Create(options.output_path, inputs));
+
+    if (to_bvh) {
+        MOCAP_TRY(WriteBvh(skeleton, clip, warp, out));
+    } else {
+        MOCAP_TRY(WriteAmc(loaded, warp, out));
+    }
     MOCAP_TRY(out.Commit());
     if (!options.load.quiet && log) {
         fmt::print(log, "wrote {}: {} frames, {:.4f} s at {:g} fps (warp: {})\n",
@@ -92,6 +131,40 @@ core::Expected<void> RunWarp(const WarpCommandOptions& options, std::FILE* log) 
 
 namespace mocap::app {
 
+namespace {
+
+// The input clip and the output, as warp and convert take them.
+void AddClipArguments(CLI::App* cmd, WarpCommandOptions* options) {
+    cmd->add_option("skeleton", options->asf_path, "ASF skeleton file, or a BVH clip")->required();
+    cmd->add_option("motion", options->amc_path, "AMC motion file (not with a BVH)");
+    cmd->add_option("-o,--output", options->output_path,
+                    "Output .amc (for an ASF skeleton) or .bvh ('-' = AMC on standard output; "
+                    "never the input; written to a temporary name and renamed when complete)")
+        ->required();
+}
+
+}  // namespace
+
+Command AddConvertCommand(CLI::App* app) {
+    struct Args {
+        WarpCommandOptions options;
+        std::optional<spec::FlagReader> flags;
+    };
+    auto args = std::make_shared<Args>();
+    CLI::App* cmd = app->add_subcommand(
+        "convert",
+        "Write a clip in another format: ASF/AMC or BVH to BVH (metres, one joint per bone), as "
+        "`warp` with no warp");
+    AddClipArguments(cmd, &args->options);
+    args->flags.emplace(cmd, spec::kInfoCommand);  // the load flags: --scale, --source-fps, ...
+    return {cmd, [args]() -> core::Expected<int> {
+                MOCAP_ASSIGN_OR_RETURN(const spec::ActorSpec actor, args->flags->ReadActor());
+                args->options.load = actor.load;
+                MOCAP_TRY(RunWarp(args->options, stderr));
+                return 0;
+            }};
+}
+
 Command AddWarpCommand(CLI::App* app) {
     struct Args {
         WarpCommandOptions options;
@@ -99,13 +172,9 @@ Command AddWarpCommand(CLI::App* app) {
     };
     auto args = std::make_shared<Args>();
     CLI::App* cmd = app->add_subcommand(
-        "warp", "Time-warp a motion and write it as AMC (Euler angles in each bone's order)");
-    cmd->add_option("skeleton", args->options.asf_path, "ASF skeleton file")->required();
-    cmd->add_option("motion", args->options.amc_path, "AMC motion file");
-    cmd->add_option("-o,--output", args->options.output_path,
-                    "Output AMC ('-' = standard output; never the input; written to a temporary "
-                    "name and renamed when complete)")
-        ->required();
+        "warp",
+        "Time-warp a motion and write it as AMC (Euler angles in each bone's order) or BVH");
+    AddClipArguments(cmd, &args->options);
     args->flags.emplace(cmd, spec::kWarpCommand);
     return {cmd, [args]() -> core::Expected<int> {
                 MOCAP_ASSIGN_OR_RETURN(const spec::ActorSpec actor, args->flags->ReadActor());

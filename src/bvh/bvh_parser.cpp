@@ -454,6 +454,11 @@ class BvhParser {
             while (tok_.Peek().kind == Token::Kind::kNewline) tok_.Next();
             for (std::size_t i = 0; i < columns.size(); ++i) {
                 const Token t = tok_.Next();
+                if (t.kind == Token::Kind::kEnd && i == 0) {
+                    return ErrorAt(t, fmt::format("the file ends after {} of the {} frames that "
+                                                  "Frames: says (a file cut short?)",
+                                                  f, frames));
+                }
                 if (!t.is_word()) {
                     return ErrorAt(t, fmt::format("frame {} has {} values, found {} (expected {} "
                                                   "values: one per channel)",

@@ -13,8 +13,9 @@
 //  - a joint J's bone carries its rotations; it runs to its child's OFFSET when it has exactly
 //    one child (a joint or an End Site) that has no position channels, else it has length 0
 //    and each child with a non-zero OFFSET or position channels hangs from a connector bone
-//    `J>CHILD` (`J>End` for an End Site), which carries the child's position channels (so the
-//    child moves with its subtree, and the connector stretches from J to it);
+//    `J>CHILD` (`J>End` for an End Site; `J>End2`, ... where a name is taken), which carries
+//    the child's position channels (so the child moves with its subtree, and the connector
+//    stretches from J to it);
 //  - the root is not a bone (as in ASF): each child of the root with a non-zero OFFSET hangs from
 //    a connector `ROOT>CHILD`;
 //  - channels are applied in the order listed (`Zrotation Xrotation Yrotation` is

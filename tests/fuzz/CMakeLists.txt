@@ -2,7 +2,7 @@
 if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "MOCAP_BUILD_FUZZERS needs clang (CXX=clang++; Debian package clang)")
 endif()
-foreach(target asf_fuzz amc_fuzz scene_fuzz settings_fuzz)
+foreach(target asf_fuzz amc_fuzz bvh_fuzz scene_fuzz settings_fuzz)
     add_executable(${target} ${target}.cpp)
     target_link_libraries(${target} PRIVATE mocap_acclaim mocap_anim mocap_warnings)
     target_compile_options(${target} PRIVATE -fsanitize=fuzzer)
@@ -13,3 +13,5 @@ endforeach()
 target_link_libraries(scene_fuzz PRIVATE mocap_spec)
 # Flags and scene texts of edge numbers through both front ends, the stage and the camera.
 target_link_libraries(settings_fuzz PRIVATE mocap_spec)
+# The BVH reader is a module of its own.
+target_link_libraries(bvh_fuzz PRIVATE mocap_bvh)

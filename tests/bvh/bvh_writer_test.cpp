@@ -1,0 +1,169 @@
+// Copyright (c) 2026 mocap-render authors. MIT licence.
+//
+// Round trips through the BVH writer: every shared ASF/AMC clip written as BVH and read back,
+// and every shared BVH written again and read back, puts every joint where it was, to 1e-6 of
+// the body's height, in every frame.
+#include "bvh/bvh_writer.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <string>
+
+#include "acclaim/amc_parser.h"
+#include "acclaim/asf_parser.h"
+#include "anim/clip.h"
+#include "anim/forward_kinematics.h"
+#include "anim/skeleton.h"
+#include "bvh/bvh_parser.h"
+#include "test_support.h"
+
+namespace mocap::bvh {
+namespace {
+
+struct Loaded {
+    anim::Skeleton skeleton;
+    anim::Clip clip;
+};
+
+Loaded LoadAsfAmc(const std::string& asf, const std::string& amc) {
+    auto raw = acclaim::ReadAsfFile(asf);
+    EXPECT_TRUE(raw) << raw.error().ToString();
+    auto skeleton = anim::BuildSkeleton(*raw, raw->DefaultScale());
+    EXPECT_TRUE(skeleton) << skeleton.error().ToString();
+    auto motion = acclaim::ReadAmcFile(amc, *raw);
+    EXPECT_TRUE(motion) << motion.error().ToString();
+    auto clip = anim::BuildClip(*skeleton, *motion, 120.0);
+    EXPECT_TRUE(clip) << clip.error().ToString();
+    return {std::move(*skeleton), std::move(*clip)};
+}
+
+// Reads a BVH text at `scale` metres per unit, Y up, as the file places it (no floor placing:
+// that is the loader's, not the reader's).
+Loaded LoadBvhText(const std::string& text, double scale) {
+    auto file = ParseBvh(text, "written.bvh", UpAxis::kY);
+    EXPECT_TRUE(file) << file.error().ToString();
+    auto skeleton = anim::BuildSkeleton(file->skeleton, scale);
+    EXPECT_TRUE(skeleton) << skeleton.error().ToString();
+    auto clip = anim::BuildClip(*skeleton, file->motion, 1.0 / file->frame_time_s);
+    EXPECT_TRUE(clip) << clip.error().ToString();
+    return {std::move(*skeleton), std::move(*clip)};
+}
+
+std::string WriteBvh(const Loaded& in) {
+    std::string text;
+    BvhWriter writer(in.skeleton, in.clip.num_frames(), 1.0 / in.clip.fps(),
+                     [&](std::string_view chunk) { text += chunk; });
+    anim::LocalPose pose(in.skeleton);
+    for (int f = 0; f < in.clip.num_frames(); ++f) {
+        in.clip.GetFrame(in.skeleton, f, &pose);
+        writer.WriteFrame(pose);
+    }
+    return text;
+}
+
+// Where bone `b` starts and, for a bone with no children, where it ends: the joints a BVH holds.
+struct Joints {
+    std::vector<math::Vec3> starts;
+    std::vector<math::Vec3> leaf_ends;
+};
+
+// Every frame of `out` against `in`, matching bones by name: bone starts (joint positions) and
+// the ends of `in`'s leaf bones (End Sites).
+void ExpectSameJoints(const Loaded& in, const Loaded& out, double tolerance_m) {
+    ASSERT_EQ(in.clip.num_frames(), out.clip.num_frames());
+    EXPECT_NEAR(in.clip.fps(), out.clip.fps(), 1e-6);
+    std::vector<bool> leaf(in.skeleton.num_bones(), true);
+    for (int b = 1; b < in.skeleton.num_bones(); ++b) leaf[in.skeleton.parents()[b]] = false;
+    std::vector<int> match(in.skeleton.num_bones(), 0);
+    for (int b = 1; b < in.skeleton.num_bones(); ++b) {
+        match[b] = out.skeleton.Find(in.skeleton.bone(b).name);
+        ASSERT_GE(match[b], 0) << in.skeleton.bone(b).name;
+    }
+    anim::LocalPose pin(in.skeleton), pout(out.skeleton);
+    anim::WorldPose win(in.skeleton), wout(out.skeleton);
+    double worst = 0;
+    for (int f = 0; f < in.clip.num_frames(); ++f) {
+        in.clip.GetFrame(in.skeleton, f, &pin);
+        out.clip.GetFrame(out.skeleton, f, &pout);
+        anim::ForwardKinematics(in.skeleton, pin, &win);
+        anim::ForwardKinematics(out.skeleton, pout, &wout);
+        worst = std::max(worst, (win.positions[0] - wout.positions[0]).norm());
+        for (int b = 1; b < in.skeleton.num_bones(); ++b) {
+            const int o = match[b];
+            const math::Vec3 start_in = win.positions[in.skeleton.parents()[b]];
+            const math::Vec3 start_out = wout.positions[out.skeleton.parents()[o]];
+            worst = std::max(worst, (start_in - start_out).norm());
+            if (leaf[b]) worst = std::max(worst, (win.positions[b] - wout.positions[o]).norm());
+        }
+    }
+    EXPECT_LT(worst, tolerance_m);
+}
+
+TEST(BvhWriter, AsfAmcClipsReadBackWithTheSameJoints) {
+    MOCAP_REQUIRE_REFERENCE_DIR(dir);
+    const std::pair<const char*, const char*> clips[] = {
+        {"skeleton.asf", "shoot.amc"},
+        {"skeleton.asf", "running.amc"},
+        {"skeleton.asf", "walk.amc"},
+        {"skeleton.asf", "punch_kick.amc"},
+        {"cmu_07/07-walk.asf", "cmu_07/07_12-walk.amc"},
+    };
+    for (const auto& [asf, amc] : clips) {
+        SCOPED_TRACE(amc);
+        const Loaded in = LoadAsfAmc(dir + "/" + asf, dir + "/" + amc);
+        const std::string text = WriteBvh(in);
+        const Loaded out = LoadBvhText(text, 1.0);  // the writer writes metres
+        ExpectSameJoints(in, out, 1e-6 * anim::RestHeight(in.skeleton));
+    }
+}
+
+TEST(BvhWriter, SharedBvhFilesReadBackWithTheSameJoints) {
+    MOCAP_REQUIRE_REFERENCE_DIR(dir);
+    for (const char* name : {"bvh/01_01.bvh", "bvh/walk_normal.bvh", "bvh/example.bvh"}) {
+        SCOPED_TRACE(name);
+        auto file = ReadBvhFile(dir + "/" + name);
+        ASSERT_TRUE(file) << file.error().ToString();
+        auto skeleton = anim::BuildSkeleton(file->skeleton, file->skeleton.DefaultScale());
+        ASSERT_TRUE(skeleton) << skeleton.error().ToString();
+        auto clip = anim::BuildClip(*skeleton, file->motion, 1.0 / file->frame_time_s);
+        ASSERT_TRUE(clip) << clip.error().ToString();
+        const Loaded in{std::move(*skeleton), std::move(*clip)};
+        const Loaded out = LoadBvhText(WriteBvh(in), 1.0);
+        ExpectSameJoints(in, out, 1e-6 * anim::RestHeight(in.skeleton));
+    }
+}
+
+TEST(BvhWriter, TranslatingBonesWritePositionChannels) {
+    // A bone with tx ty tz dofs moves its child joint: the child gets six channels.
+    const std::string asf =
+        ":units\n length 0.0254\n angle deg\n:root\n order TX TY TZ RX RY RZ\n axis XYZ\n"
+        ":bonedata\n begin\n  name a\n  direction 0 1 0\n  length 1\n  axis 0 0 30 XYZ\n"
+        "  dof rx rz tx ty\n end\n begin\n  name b\n  direction 1 0 0\n  length 0.5\n"
+        "  axis 10 0 0 ZYX\n  dof rx ry rz l\n end\n begin\n  name c\n  direction 0 0 1\n"
+        "  length 0.3\n  axis 0 0 0 XYZ\n  dof ry\n end\n"
+        ":hierarchy\n begin\n  root a\n  a b\n  b c\n end\n";
+    const std::string amc =
+        ":FULLY-SPECIFIED\n:DEGREES\n1\nroot 0 1 0 0 0 0\na 10 20 0.1 0.2\nb 5 6 7 0.1\nc 40\n"
+        "2\nroot 1 1 0 30 -20 10\na -30 45 -0.2 0.3\nb -50 60 70 -0.2\nc -80\n";
+    auto raw = acclaim::ParseAsf(asf, "t.asf");
+    ASSERT_TRUE(raw) << raw.error().ToString();
+    auto skeleton = anim::BuildSkeleton(*raw, raw->DefaultScale());
+    ASSERT_TRUE(skeleton) << skeleton.error().ToString();
+    auto motion = acclaim::ParseAmc(amc, "t.amc", *raw);
+    ASSERT_TRUE(motion) << motion.error().ToString();
+    auto clip = anim::BuildClip(*skeleton, *motion, 30.0);
+    ASSERT_TRUE(clip) << clip.error().ToString();
+    const Loaded in{std::move(*skeleton), std::move(*clip)};
+    const std::string text = WriteBvh(in);
+    EXPECT_NE(text.find("JOINT b\n\t\t{\n\t\t\tOFFSET 0 1 0\n\t\t\tCHANNELS 6 Xposition"),
+              std::string::npos)
+        << text;
+    EXPECT_NE(text.find("JOINT c\n\t\t\t{\n\t\t\t\tOFFSET 0.5 0 0\n\t\t\t\tCHANNELS 6 Xposition"),
+              std::string::npos)
+        << text;
+    ExpectSameJoints(in, LoadBvhText(text, 1.0), 1e-9);
+}
+
+}  // namespace
+}  // namespace mocap::bvh
