@@ -13,14 +13,16 @@ std::span<const std::string_view> PatternsOf(BodyPart part) {
         case BodyPart::kRightHand: {
             static constexpr std::string_view kPatterns[] = {
                 "rfingers",        "rightfingersjoint", "rightfingerbase", "righthandindex1",
-                "rhand",           "righthand",         "handr",           "rwrist",
+                "rhand",           "righthand",         "handr",           "bip01rhand",
+                "bip001rhand",     "ccbaserhand",       "jhandr",          "rwrist",
                 "rightwristjoint", "rightwrist",        "wristr"};
             return kPatterns;
         }
         case BodyPart::kLeftHand: {
             static constexpr std::string_view kPatterns[] = {
                 "lfingers",       "leftfingersjoint", "leftfingerbase", "lefthandindex1",
-                "lhand",          "lefthand",         "handl",          "lwrist",
+                "lhand",          "lefthand",         "handl",          "bip01lhand",
+                "bip001lhand",    "ccbaselhand",      "jhandl",         "lwrist",
                 "leftwristjoint", "leftwrist",        "wristl"};
             return kPatterns;
         }

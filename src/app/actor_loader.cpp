@@ -21,7 +21,7 @@ void PrintWarnings(const anim::RawMotion& motion, const spec::LoadSpec& options)
     for (const core::Error& w : motion.warnings) fmt::print(stderr, "warning: {}\n", w.ToString());
 }
 
-// How far off the floor (a fraction of the rest height) a BVH clip's lowest joint may be and
+// How far above the floor (a fraction of the rest height) a BVH clip's lowest joint may be and
 // still be kept where the file puts it.
 constexpr double kFloorTolerance = 0.1;
 
@@ -82,16 +82,16 @@ core::Expected<LoadedActor> LoadBvh(const std::string& path, const std::string& 
     MOCAP_ASSIGN_OR_RETURN(const double scale, ResolveScale(file.skeleton, path, options));
     const double fps = options.source_fps.value_or(1.0 / file.frame_time_s);
     MOCAP_ASSIGN_OR_RETURN(anim::Skeleton first, anim::BuildSkeleton(file.skeleton, scale));
-    MOCAP_ASSIGN_OR_RETURN(const anim::Clip unplaced, anim::BuildClip(first, file.motion, fps));
-    // A BVH states no floor: a clip whose lowest joint over the whole clip is more than a tenth
-    // of the body's height off y = 0 (an origin at the hips, say) is moved to touch it; one
-    // that already stands near it (as ours, written from ASF/AMC) is kept as it is.
-    const double lowest_m = LowestJointHeight(first, unplaced);
-    const double shift_m =
-        std::abs(lowest_m) > kFloorTolerance * anim::RestHeight(first) ? -lowest_m : 0.0;
+    MOCAP_ASSIGN_OR_RETURN(anim::Clip clip, anim::BuildClip(first, file.motion, fps));
+    // A BVH states no floor: a clip whose lowest joint over the whole clip is below y = 0, or
+    // more than a tenth of the body's height above it (an origin at the hips, say), is moved to
+    // touch it; one that stands a little above it (as ours, written from ASF/AMC) is kept.
+    const double lowest_m = LowestJointHeight(first, clip);
+    const bool floating = lowest_m > kFloorTolerance * anim::RestHeight(first);
+    const double shift_m = lowest_m < 0 || floating ? -lowest_m : 0.0;
     file.skeleton.root_position.y() += shift_m / scale;
     MOCAP_ASSIGN_OR_RETURN(anim::Skeleton skeleton, anim::BuildSkeleton(file.skeleton, scale));
-    MOCAP_ASSIGN_OR_RETURN(anim::Clip clip, anim::BuildClip(skeleton, file.motion, fps));
+    // (The clip does not hold the root's rest position: it stays valid for the moved skeleton.)
     PrintWarnings(file.motion, options);
     WarnIfImplausibleHeight(skeleton, path, options);
     const BvhFacts facts{file.unit_name,     file.rest_height,  file.z_up,

@@ -55,6 +55,7 @@ struct WarpCommandOptions {
     spec::WarpSpec warp;  // without --fps the output rate is the source rate, so the AMC stays
                           // at the rate its readers assume
     std::string output_path;
+    bool bvh_output = false;  // write BVH (convert: unless -o ends in .amc; warp: if in .bvh)
 };
 
 // Renders the spec's output frames to a video file (libavcodec) or image files (OpenImageIO),

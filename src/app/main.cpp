@@ -30,8 +30,9 @@ int Fail(ExitCode code, const std::string& message) {
 }
 
 int Run(int argc, char** argv) {
-    CLI::App app{"mocap-render: headless renderer and toolkit for Acclaim ASF/AMC motion capture",
-                 "mocap-render"};
+    CLI::App app{
+        "mocap-render: headless renderer and toolkit for motion capture (Acclaim ASF/AMC, BVH)",
+        "mocap-render"};
     app.set_version_flag("--version", "mocap-render 0.1.0");
     app.require_subcommand(1);
     app.get_formatter()->column_width(34);

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "acclaim/amc_writer.h"
+#include "acclaim/tokenizer.h"
 #include "anim/euler_export.h"
 #include "anim/sampling.h"
 #include "app/commands.h"
@@ -90,7 +91,7 @@ core::Expected<void> RunWarp(const WarpCommandOptions& options, std::FILE* log) 
         return core::Error(core::ErrorKind::kUsage,
                            "-o is empty (expected OUT.amc, or '-' for standard output)");
     }
-    const bool to_bvh = bvh::IsBvhPath(options.output_path);
+    const bool to_bvh = options.bvh_output;
     if (bvh::IsBvhPath(options.asf_path) && !to_bvh) {
         return core::Error(core::ErrorKind::kUsage,
                            fmt::format("{} is a BVH: it can be written as BVH (-o OUT.bvh), not "
@@ -138,8 +139,8 @@ void AddClipArguments(CLI::App* cmd, WarpCommandOptions* options) {
     cmd->add_option("skeleton", options->asf_path, "ASF skeleton file, or a BVH clip")->required();
     cmd->add_option("motion", options->amc_path, "AMC motion file (not with a BVH)");
     cmd->add_option("-o,--output", options->output_path,
-                    "Output .amc (for an ASF skeleton) or .bvh ('-' = AMC on standard output; "
-                    "never the input; written to a temporary name and renamed when complete)")
+                    "Output .amc (for an ASF skeleton) or .bvh ('-' = standard output; never the "
+                    "input; written to a temporary name and renamed when complete)")
         ->required();
 }
 
@@ -153,13 +154,16 @@ Command AddConvertCommand(CLI::App* app) {
     auto args = std::make_shared<Args>();
     CLI::App* cmd = app->add_subcommand(
         "convert",
-        "Write a clip in another format: ASF/AMC or BVH to BVH (metres, one joint per bone), as "
-        "`warp` with no warp");
+        "Write a clip as BVH (metres, one joint per bone; '-o -' for standard output), or as AMC "
+        "when -o ends in .amc; warp with no warp flags");
     AddClipArguments(cmd, &args->options);
     args->flags.emplace(cmd, spec::kInfoCommand);  // the load flags: --scale, --source-fps, ...
     return {cmd, [args]() -> core::Expected<int> {
                 MOCAP_ASSIGN_OR_RETURN(const spec::ActorSpec actor, args->flags->ReadActor());
                 args->options.load = actor.load;
+                const std::string& out = args->options.output_path;
+                args->options.bvh_output =
+                    !(out.size() >= 4 && acclaim::KeywordIs(out.substr(out.size() - 4), ".amc"));
                 MOCAP_TRY(RunWarp(args->options, stderr));
                 return 0;
             }};
@@ -180,6 +184,7 @@ Command AddWarpCommand(CLI::App* app) {
                 MOCAP_ASSIGN_OR_RETURN(const spec::ActorSpec actor, args->flags->ReadActor());
                 args->options.load = actor.load;
                 args->options.warp = actor.warp;
+                args->options.bvh_output = bvh::IsBvhPath(args->options.output_path);
                 MOCAP_TRY(RunWarp(args->options, stderr));
                 return 0;
             }};

@@ -42,6 +42,11 @@ struct Joint {
     core::FileLoc loc;             // the ROOT / JOINT / End keyword
 };
 
+// Bone-frames (frames x bones, root included) allowed per byte of the file, and at least: a
+// real BVH holds a few bytes per channel and three channels per joint, far under this.
+constexpr long long kBoneFramesPerByte = 4;
+constexpr long long kMinBoneFrameBudget = 1 << 20;
+
 // The deepest nesting accepted: no skeleton has more joints than bones.
 constexpr int kMaxDepth = anim::kMaxBones;
 
@@ -78,10 +83,15 @@ math::RotationOrder OrderOf(const std::vector<BvhChannel>& channels, const AxisM
     return *math::ParseRotationOrder(axes);
 }
 
+// The text after a UTF-8 byte order mark, which some Windows tools write.
+std::string_view WithoutBom(std::string_view text) {
+    return text.substr(0, 3) == "\xEF\xBB\xBF" ? text.substr(3) : text;
+}
+
 class BvhParser {
   public:
     BvhParser(std::string_view text, const std::string& filename, UpAxis up)
-        : text_size_(text.size()), tok_(text, filename), up_(up) {}
+        : text_size_(text.size()), tok_(WithoutBom(text), filename), up_(up) {}
 
     Expected<BvhClip> Parse() {
         MOCAP_TRY(ExpectKeyword("hierarchy", "HIERARCHY at the start of a BVH file"));
@@ -400,10 +410,16 @@ class BvhParser {
 
     Expected<void> ParseMotion(BvhClip* clip) {
         const Token frames_word = NextInHierarchy();
-        if (!frames_word.is_word() || !KeywordIs(frames_word.text, "frames:")) {
+        const bool glued = frames_word.is_word() && frames_word.text.size() > 7 &&
+                           KeywordIs(frames_word.text.substr(0, 7), "frames:");
+        if (!frames_word.is_word() || (!glued && !KeywordIs(frames_word.text, "frames:"))) {
             return Unexpected(frames_word, "'Frames:' and the frame count");
         }
-        const Token count_token = tok_.Next();
+        Token count_token = glued ? frames_word : tok_.Next();
+        if (glued) {  // `Frames:375`
+            count_token.text.remove_prefix(7);
+            count_token.column += 7;
+        }
         long long frames = 0;
         if (!count_token.is_word() || !acclaim::ParseInteger(count_token.text, &frames) ||
             frames < 1 || frames > acclaim::kMaxAmcFrames) {
@@ -435,6 +451,18 @@ class BvhParser {
                                        "({} values, {} bone-frames)",
                                        frames, total_channels_, bones, acclaim::kMaxAmcValues,
                                        acclaim::kMaxAmcBoneFrames));
+        }
+        // Joints with no channels cost no text but a rotation per frame each in the clip: the
+        // bone-frames are bounded by the file's size too, so memory follows what the file holds.
+        const long long max_bone_frames = std::max<long long>(
+            kMinBoneFrameBudget, kBoneFramesPerByte * static_cast<long long>(text_size_));
+        if (frames * bones > max_bone_frames) {
+            return ErrorAt(count_token,
+                           fmt::format("{} frames of {} bones is {} bone-frames, more than this "
+                                       "{}-byte file can describe (expected at most {} per byte, "
+                                       "{} in all)",
+                                       frames, bones, frames * bones, text_size_,
+                                       kBoneFramesPerByte, max_bone_frames));
         }
         anim::RawMotion& m = clip->motion;
         m.angles_in_degrees = true;

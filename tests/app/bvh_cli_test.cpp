@@ -107,6 +107,25 @@ TEST(BvhCli, RenderTakesABvhAlone) {
     EXPECT_TRUE(std::filesystem::exists(dir + "/still.png"));
 }
 
+TEST(BvhCli, ConvertWritesBvhToStandardOutputAndTheDefaultBallNeedsNoHand) {
+    const std::string dir = testing::ScratchDir("bvh_cli_convert");
+    WriteCentimetreBvh(dir + "/fig.bvh");
+    const RunResult out = RunCli("convert fig.bvh -o - -q", dir);
+    ASSERT_EQ(out.exit_code, 0) << out.err;
+    EXPECT_EQ(out.out.rfind("HIERARCHY\nROOT root\n", 0), 0u) << out.out;
+    // No bone is a right hand: render's default ball is left out, an asked-for one is an error.
+    std::ofstream(dir + "/handless.bvh") << [&] {
+        std::string text = testing::Slurp(dir + "/fig.bvh");
+        text.replace(text.find("mixamorig:RightHand"), 19, "mixamorig:Paw");
+        return text;
+    }();
+    const RunResult render =
+        RunCli("render handless.bvh -o still.png --frame 0 --width 64 --height 36 -q", dir);
+    EXPECT_EQ(render.exit_code, 0) << render.err;
+    const RunResult asked = RunCli("joints handless.bvh --ball -o j.csv -q", dir);
+    EXPECT_EQ(asked.exit_code, 2) << asked.err;
+}
+
 TEST(BvhCli, MisuseIsAUsageError) {
     const std::string dir = testing::ScratchDir("bvh_cli_misuse");
     WriteCentimetreBvh(dir + "/fig.bvh");

@@ -314,6 +314,29 @@ TEST(BvhParser, ErrorsNameTheFileLineAndColumn) {
     }
 }
 
+TEST(BvhParser, ABomAndAGluedFrameCountAreRead) {
+    std::string text = kFigure;
+    text.replace(text.find("Frames: 3"), 9, "Frames:3");
+    const Built plain = Build(MustParse(kFigure));
+    const Built varied = Build(MustParse("\xEF\xBB\xBF" + text));
+    EXPECT_EQ(plain.file.motion.values, varied.file.motion.values);
+}
+
+TEST(BvhParser, JointsWithoutChannelsCannotClaimMoreBoneFramesThanTheFileHolds) {
+    // 300 channel-less joints and 4000 one-value frames: 1.2 M bone-frames from a file of
+    // about 15 KB, whose clip would take 40 MB; refused before any frame is stored.
+    std::string text = "HIERARCHY\nROOT r\n{\nOFFSET 0 0 0\nCHANNELS 1 Xrotation\n";
+    for (int i = 0; i < 300; ++i) text += "JOINT j" + std::to_string(i) + "\n{\nOFFSET 0 1 0\n";
+    text += "End Site\n{\nOFFSET 0 1 0\n}\n";
+    for (int i = 0; i <= 300; ++i) text += "}\n";
+    text += "MOTION\nFrames: 4000\nFrame Time: 0.01\n";
+    for (int i = 0; i < 4000; ++i) text += "0\n";
+    auto clip = ParseBvh(text, "wide.bvh");
+    ASSERT_FALSE(clip);
+    EXPECT_NE(clip.error().ToString().find("more than this"), std::string::npos)
+        << clip.error().ToString();
+}
+
 TEST(BvhParser, DeepNestingIsRefusedNotRecursedInto) {
     std::string text = "HIERARCHY\nROOT j0\n{\nOFFSET 0 0 0\n";
     for (int i = 1; i <= 5000; ++i) text += "JOINT j" + std::to_string(i) + "\n{\nOFFSET 0 1 0\n";
