@@ -28,20 +28,21 @@ std::span<const std::string_view> PatternsOf(BodyPart part) {
         }
         case BodyPart::kRightFoot: {
             static constexpr std::string_view kPatterns[] = {
-                "rtoes",  "righttoebase", "righttoe",   "righttoesjoint",  "toer",
-                "rfoot",  "rightfoot",    "rightankle", "rightanklejoint", "footr",
-                "rankle", "ankler"};
+                "rtoes", "righttoebase", "righttoe",  "righttoesjoint", "toer",
+                "rfoot", "bip01rfoot",   "rightfoot", "rightankle",     "rightanklejoint",
+                "footr", "rankle",       "ankler"};
             return kPatterns;
         }
         case BodyPart::kLeftFoot: {
             static constexpr std::string_view kPatterns[] = {
-                "ltoes",    "lefttoebase", "lefttoe",        "lefttoesjoint", "toel",   "lfoot",
-                "leftfoot", "leftankle",   "leftanklejoint", "footl",         "lankle", "anklel"};
+                "ltoes", "lefttoebase", "lefttoe",  "lefttoesjoint", "toel",
+                "lfoot", "bip01lfoot",  "leftfoot", "leftankle",     "leftanklejoint",
+                "footl", "lankle",      "anklel"};
             return kPatterns;
         }
         case BodyPart::kHead: {
-            static constexpr std::string_view kPatterns[] = {"head", "headjoint", "headtop",
-                                                             "headend", "skull"};
+            static constexpr std::string_view kPatterns[] = {
+                "head", "bip01head", "ccbasehead", "headjoint", "headtop", "headend", "skull"};
             return kPatterns;
         }
     }
@@ -76,6 +77,15 @@ std::string NormalizedBoneName(std::string_view name) {
         out.push_back(static_cast<char>(std::tolower(static_cast<unsigned char>(c))));
     }
     return out;
+}
+
+bool IsBodyPartName(std::string_view name, BodyPart part) {
+    if (name.find('>') != std::string_view::npos) return false;  // a BVH connector
+    const std::string normalized = NormalizedBoneName(name);
+    for (const std::string_view pattern : PatternsOf(part)) {
+        if (normalized == pattern) return true;
+    }
+    return false;
 }
 
 int FindBodyPart(const Skeleton& skeleton, BodyPart part) {

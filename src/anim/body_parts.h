@@ -28,6 +28,9 @@ std::string_view ToString(BodyPart part);
 // The bone index of `part` in `skeleton`, or -1 when no bone's name matches.
 int FindBodyPart(const Skeleton& skeleton, BodyPart part);
 
+// True when `name` matches one of `part`'s patterns (whatever other bones are called).
+bool IsBodyPartName(std::string_view name, BodyPart part);
+
 // `name` as matched: lower case, any `prefix:` dropped, `_ - .` and spaces removed.
 std::string NormalizedBoneName(std::string_view name);
 

@@ -71,10 +71,14 @@ core::Expected<void> WriteAmc(const LoadedActor& loaded, const ResolvedWarp& war
 }
 
 // The warped motion as BVH (bvh/bvh_writer.h): metres, one joint per bone.
-core::Expected<void> WriteBvh(const anim::Skeleton& skeleton, const anim::Clip& clip,
-                              const ResolvedWarp& warp, core::OutputFile& out) {
-    bvh::BvhWriter writer(skeleton, warp.frames, 1.0 / warp.fps,
-                          [&](std::string_view chunk) { out.Write(chunk); });
+core::Expected<void> WriteBvh(const LoadedActor& loaded, const ResolvedWarp& warp,
+                              core::OutputFile& out) {
+    const anim::Skeleton& skeleton = loaded.skeleton;
+    const anim::Clip& clip = *loaded.clip;
+    // A BVH read in keeps its root's name; an ASF's root is `root`.
+    bvh::BvhWriter writer(
+        skeleton, warp.frames, 1.0 / warp.fps, [&](std::string_view chunk) { out.Write(chunk); },
+        loaded.bvh && !loaded.raw.name.empty() ? loaded.raw.name : "root");
     anim::LocalPose pose(skeleton);
     for (int k = 0; k < warp.frames; ++k) {
         MOCAP_TRY(CheckInterrupt(k));
@@ -104,7 +108,6 @@ core::Expected<void> RunWarp(const WarpCommandOptions& options, std::FILE* log) 
     }
     MOCAP_ASSIGN_OR_RETURN(const LoadedActor& loaded,
                            LoadActor(options.asf_path, options.amc_path, options.load));
-    const anim::Skeleton& skeleton = loaded.skeleton;
     const anim::Clip& clip = *loaded.clip;
     MOCAP_ASSIGN_OR_RETURN(const ResolvedWarp warp, ResolveWarp(options.warp, clip, clip.fps()));
 
@@ -115,7 +118,7 @@ core::Expected<void> RunWarp(const WarpCommandOptions& options, std::FILE* log) 
                            core::OutputFile::Create(options.output_path, inputs));
 
     if (to_bvh) {
-        MOCAP_TRY(WriteBvh(skeleton, clip, warp, out));
+        MOCAP_TRY(WriteBvh(loaded, warp, out));
     } else {
         MOCAP_TRY(WriteAmc(loaded, warp, out));
     }

@@ -9,8 +9,9 @@
 #include <limits>
 #include <unordered_set>
 
-#include "acclaim/amc_parser.h"  // the motion size limits, shared with AMC
+#include "acclaim/amc_parser.h"
 #include "acclaim/tokenizer.h"
+#include "anim/body_parts.h"  // the motion size limits, shared with AMC
 #include "core/file_io.h"
 
 namespace mocap::bvh {
@@ -167,6 +168,12 @@ class BvhParser {
                 return Unexpected(name, "the joint's name");
             }
             joint.name = std::string(name.text);
+            // 3ds Max writes names with spaces (`Bip01 R Hand`): the words up to the line's end
+            // or its `{` are one name, single-spaced.
+            while (tok_.Peek().is_word() && tok_.Peek().text != "{") {
+                joint.name += " ";
+                joint.name += tok_.Next().text;
+            }
             if (!names_.insert(joint.name).second) {
                 return ErrorAt(name, fmt::format("joint {} is declared twice (expected unique "
                                                  "joint names)",
@@ -241,24 +248,49 @@ class BvhParser {
                           "or Zrotation");
     }
 
-    // Rest-pose extent of every joint and End Site along each file axis (file units).
-    math::Vec3 RestExtent() const {
+    // Rest-pose position of every joint and End Site (file units, file axes, the root at 0).
+    std::vector<math::Vec3> RestPositions() const {
         std::vector<math::Vec3> at(joints_.size(), math::Vec3::Zero());
-        math::Vec3 lo = math::Vec3::Zero(), hi = math::Vec3::Zero();
         for (std::size_t j = 0; j < joints_.size(); ++j) {
-            for (int c : joints_[j].children) {
-                at[c] = at[j] + joints_[c].offset;
-                lo = lo.cwiseMin(at[c]);
-                hi = hi.cwiseMax(at[c]);
+            for (int c : joints_[j].children) at[c] = at[j] + joints_[c].offset;
+        }
+        return at;
+    }
+
+    // True when the file is Z up. From the head and the feet when their names say which they are
+    // (the axis from the feet to the head); else from the rest pose's extent (Z up when it is
+    // much taller along Z than along Y: a T-pose's arms may span as much as its height).
+    bool GuessZUp(const std::vector<math::Vec3>& at, const math::Vec3& extent) const {
+        int head = -1;
+        math::Vec3 feet = math::Vec3::Zero();
+        int num_feet = 0;
+        for (std::size_t j = 0; j < joints_.size(); ++j) {
+            if (joints_[j].end_site) continue;
+            const std::string& name = joints_[j].name;
+            if (head < 0 && anim::IsBodyPartName(name, anim::BodyPart::kHead)) {
+                head = static_cast<int>(j);
+            }
+            if (anim::IsBodyPartName(name, anim::BodyPart::kLeftFoot) ||
+                anim::IsBodyPartName(name, anim::BodyPart::kRightFoot)) {
+                feet += at[j];
+                ++num_feet;
             }
         }
-        return hi - lo;
+        if (head >= 0 && num_feet > 0) {
+            const math::Vec3 up = at[head] - feet / num_feet;
+            if (up.z() > std::abs(up.y()) && up.z() > std::abs(up.x())) return true;
+            if (up.y() > std::abs(up.z()) && up.y() > std::abs(up.x())) return false;
+        }
+        return extent.z() > 1.5 * extent.y();
     }
 
     void ChooseAxesAndUnits(BvhClip* clip) {
-        const math::Vec3 extent = RestExtent();
+        const std::vector<math::Vec3> at = RestPositions();
+        math::Vec3 lo = math::Vec3::Zero(), hi = math::Vec3::Zero();
+        for (const math::Vec3& p : at) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+        const math::Vec3 extent = hi - lo;
         clip->up_guessed = up_ == UpAxis::kAuto;
-        clip->z_up = up_ == UpAxis::kZ || (up_ == UpAxis::kAuto && extent.z() > 1.5 * extent.y());
+        clip->z_up = up_ == UpAxis::kZ || (up_ == UpAxis::kAuto && GuessZUp(at, extent));
         map_ = clip->z_up ? AxisMap::ZUpToYUp() : AxisMap::Identity();
         clip->rest_height = clip->z_up ? extent.z() : extent.y();
         struct Unit {
@@ -289,6 +321,7 @@ class BvhParser {
         anim::RawSkeleton& s = clip->skeleton;
         s.angles_in_degrees = true;
         s.root_loc = joints_[0].loc;
+        s.name = joints_[0].name;  // the root joint's (the root itself is no bone)
         const Joint& root = joints_[0];
         s.root_position = map_.Apply(root.offset);
         for (const BvhChannel& c : root.channels) {

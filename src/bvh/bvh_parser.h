@@ -6,8 +6,9 @@
 // Reads `HIERARCHY` (`ROOT`, `JOINT`, `End Site`, `OFFSET`, `CHANNELS` with 0 to 6 of
 // X/Y/Z position and rotation in any order, on any joint) in any layout (braces and keywords on
 // lines of their own or not, tabs or spaces, CRLF), then `MOTION`, `Frames: N`,
-// `Frame Time: T` and N lines of values. Keywords are case-insensitive; joint names are single
-// words, case-sensitive, and may hold colons (`mixamorig:RightHand`).
+// `Frame Time: T` and N lines of values. Keywords are case-insensitive; joint names are
+// case-sensitive, may hold colons (`mixamorig:RightHand`) and spaces (`Bip01 R Hand`: the words
+// up to the line's end or `{`, single-spaced).
 //
 // How a BVH becomes a skeleton of bones (a bone is a segment that carries one rotation):
 //  - a joint J's bone carries its rotations; it runs to its child's OFFSET when it has exactly
@@ -26,8 +27,9 @@
 // A frame line's values land in RawMotion order (root, then bones; a joint's position channels
 // on its connector, before its rotations on its own bone).
 //
-// Up axis: BVH is Y up by convention; a Z-up file (a rest pose much taller along Z than along Y,
-// or `up = kZ`) is turned to Y up as it is read, by relabelling channels (Z -> Y, Y -> -Z; the
+// Up axis: BVH is Y up by convention; a Z-up file (its head above its feet along Z, where their
+// names say which joints they are; else a rest pose much taller along Z than along Y; or
+// `up = kZ`) is turned to Y up as it is read, by relabelling channels (Z -> Y, Y -> -Z; the
 // negated ones have their values negated), so the skeleton stands on the floor.
 // Units: BVH states none. The unit guessed is the one of metres, centimetres, millimetres,
 // inches and CMU's 1/0.45 inch that makes the rest pose's height nearest 1.7 m (log scale); it
@@ -48,7 +50,7 @@ namespace mocap::bvh {
 enum class UpAxis { kAuto, kY, kZ };
 
 struct BvhClip {
-    anim::RawSkeleton skeleton;  // length_unit: the guessed unit; angles in degrees
+    anim::RawSkeleton skeleton;  // name: the ROOT's; length_unit: the guessed unit; degrees
     anim::RawMotion motion;
     double frame_time_s = 0;  // `Frame Time`, > 0
     bool z_up = false;        // the file was Z up (turned to Y up)

@@ -322,6 +322,25 @@ TEST(BvhParser, ABomAndAGluedFrameCountAreRead) {
     EXPECT_EQ(plain.file.motion.values, varied.file.motion.values);
 }
 
+TEST(BvhParser, NamesWithSpacesAndZUpByTheHeadAndFeet) {
+    // A Z-up T-pose whose arms span its height along Y: the extents cannot tell, the names can.
+    const std::string text =
+        "HIERARCHY\nROOT Bip01 Pelvis\n{\nOFFSET 0 0 0\nCHANNELS 3 Zrotation Xrotation "
+        "Yrotation\nJOINT Bip01 Head {\nOFFSET 0 0 0.7\nEnd Site\n{\nOFFSET 0 0 0.2\n}\n}\n"
+        "JOINT Bip01 L Hand\n{\nOFFSET 0 0.85 0.5\nEnd Site\n{\nOFFSET 0 0.1 0\n}\n}\n"
+        "JOINT Bip01 R Hand\n{\nOFFSET 0 -0.85 0.5\nEnd Site\n{\nOFFSET 0 -0.1 0\n}\n}\n"
+        "JOINT Bip01 L Foot\n{\nOFFSET 0 0.1 -0.9\nEnd Site\n{\nOFFSET 0.1 0 0\n}\n}\n}\n"
+        "MOTION\nFrames: 1\nFrame Time: 0.1\n0 0 0\n";
+    const Built b = Build(MustParse(text));
+    EXPECT_TRUE(b.file.z_up);
+    EXPECT_EQ(b.file.skeleton.name, "Bip01 Pelvis");
+    EXPECT_GE(b.skeleton.Find("Bip01 R Hand"), 0);
+    EXPECT_EQ(b.skeleton.bone(anim::FindBodyPart(b.skeleton, anim::BodyPart::kRightHand)).name,
+              "Bip01 R Hand");
+    const anim::WorldPose rest = anim::RestPose(b.skeleton);
+    EXPECT_GT(rest.positions[b.skeleton.Find("Bip01 Head")].y(), 0.8);  // its End Site
+}
+
 TEST(BvhParser, JointsWithoutChannelsCannotClaimMoreBoneFramesThanTheFileHolds) {
     // 300 channel-less joints and 4000 one-value frames: 1.2 M bone-frames from a file of
     // about 15 KB, whose clip would take 40 MB; refused before any frame is stored.

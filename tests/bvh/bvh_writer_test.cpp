@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <sstream>
 #include <string>
 
 #include "acclaim/amc_parser.h"
@@ -16,6 +17,7 @@
 #include "anim/forward_kinematics.h"
 #include "anim/skeleton.h"
 #include "bvh/bvh_parser.h"
+#include "core/file_io.h"
 #include "test_support.h"
 
 namespace mocap::bvh {
@@ -50,10 +52,11 @@ Loaded LoadBvhText(const std::string& text, double scale) {
     return {std::move(*skeleton), std::move(*clip)};
 }
 
-std::string WriteBvh(const Loaded& in) {
+std::string WriteBvh(const Loaded& in, const std::string& root_name = "root") {
     std::string text;
-    BvhWriter writer(in.skeleton, in.clip.num_frames(), 1.0 / in.clip.fps(),
-                     [&](std::string_view chunk) { text += chunk; });
+    BvhWriter writer(
+        in.skeleton, in.clip.num_frames(), 1.0 / in.clip.fps(),
+        [&](std::string_view chunk) { text += chunk; }, root_name);
     anim::LocalPose pose(in.skeleton);
     for (int f = 0; f < in.clip.num_frames(); ++f) {
         in.clip.GetFrame(in.skeleton, f, &pose);
@@ -129,8 +132,58 @@ TEST(BvhWriter, SharedBvhFilesReadBackWithTheSameJoints) {
         auto clip = anim::BuildClip(*skeleton, file->motion, 1.0 / file->frame_time_s);
         ASSERT_TRUE(clip) << clip.error().ToString();
         const Loaded in{std::move(*skeleton), std::move(*clip)};
-        const Loaded out = LoadBvhText(WriteBvh(in), 1.0);
+        const Loaded out = LoadBvhText(WriteBvh(in, file->skeleton.name), 1.0);
         ExpectSameJoints(in, out, 1e-6 * anim::RestHeight(in.skeleton));
+    }
+}
+
+// The number of times `word` starts a line (after indentation) in `text`.
+int CountLines(const std::string& text, const std::string& word) {
+    int n = 0;
+    std::istringstream in(text);
+    for (std::string line; std::getline(in, line);) {
+        const std::size_t first = line.find_first_not_of(" \t");
+        if (first != std::string::npos && line.compare(first, word.size(), word) == 0) ++n;
+    }
+    return n;
+}
+
+// The name after `ROOT`, to the end of its line.
+std::string RootName(const std::string& text) {
+    const std::size_t at = text.find("ROOT ") + 5;
+    const std::size_t end = text.find_first_of("\r\n", at);
+    return text.substr(at, end - at);
+}
+
+TEST(BvhWriter, ABvhWrittenAgainKeepsItsJointsAndRoot) {
+    MOCAP_REQUIRE_REFERENCE_DIR(dir);
+    for (const char* name : {"bvh/01_01.bvh", "bvh/walk_normal.bvh", "bvh/example.bvh"}) {
+        SCOPED_TRACE(name);
+        auto original = core::ReadTextFile(dir + "/" + name);
+        ASSERT_TRUE(original);
+        auto write_again = [](const std::string& text) {
+            auto file = ParseBvh(text, "in.bvh", UpAxis::kY);
+            EXPECT_TRUE(file) << file.error().ToString();
+            auto skeleton = anim::BuildSkeleton(file->skeleton, 1.0);
+            auto clip = anim::BuildClip(*skeleton, file->motion, 1.0 / file->frame_time_s);
+            std::string out;
+            BvhWriter writer(
+                *skeleton, clip->num_frames(), 1.0 / clip->fps(),
+                [&](std::string_view chunk) { out += chunk; }, file->skeleton.name);
+            anim::LocalPose pose(*skeleton);
+            for (int f = 0; f < clip->num_frames(); ++f) {
+                clip->GetFrame(*skeleton, f, &pose);
+                writer.WriteFrame(pose);
+            }
+            return out;
+        };
+        const std::string once = write_again(*original);
+        EXPECT_EQ(CountLines(once, "JOINT "), CountLines(*original, "JOINT "));
+        EXPECT_EQ(CountLines(once, "End Site"), CountLines(*original, "End Site"));
+        EXPECT_EQ(RootName(once), RootName(*original));
+        // Written again, it is the same file.
+        EXPECT_EQ(write_again(once).substr(0, once.find("MOTION")),
+                  once.substr(0, once.find("MOTION")));
     }
 }
 
