@@ -112,7 +112,7 @@ TEST(BvhCli, ConvertWritesBvhToStandardOutputAndTheDefaultBallNeedsNoHand) {
     WriteCentimetreBvh(dir + "/fig.bvh");
     const RunResult out = RunCli("convert fig.bvh -o - -q", dir);
     ASSERT_EQ(out.exit_code, 0) << out.err;
-    EXPECT_EQ(out.out.rfind("HIERARCHY\nROOT root\n", 0), 0u) << out.out;
+    EXPECT_EQ(out.out.rfind("HIERARCHY\nROOT mixamorig:Hips\n", 0), 0u) << out.out;
     // No bone is a right hand: render's default ball is left out, an asked-for one is an error.
     std::ofstream(dir + "/handless.bvh") << [&] {
         std::string text = testing::Slurp(dir + "/fig.bvh");
