@@ -112,6 +112,12 @@ core::Expected<LoadedActor> LoadBvh(const std::string& path, const std::string& 
 core::Expected<LoadedActor> LoadActor(const std::string& asf_path, const std::string& amc_path,
                                       const spec::LoadSpec& options) {
     if (bvh::IsBvhPath(asf_path)) return LoadBvh(asf_path, amc_path, options);
+    if (bvh::IsBvhPath(amc_path)) {
+        return core::Error(core::ErrorKind::kUsage,
+                           fmt::format("{} is a BVH, which holds its own skeleton (expected it "
+                                       "alone, without {})",
+                                       amc_path, asf_path));
+    }
     MOCAP_ASSIGN_OR_RETURN(anim::RawSkeleton raw, acclaim::ReadAsfFile(asf_path));
     MOCAP_ASSIGN_OR_RETURN(const double scale, ResolveScale(raw, asf_path, options));
     MOCAP_ASSIGN_OR_RETURN(anim::Skeleton skeleton, anim::BuildSkeleton(raw, scale));

@@ -134,6 +134,11 @@ TEST(BvhCli, MisuseIsAUsageError) {
     EXPECT_EQ(two.err,
               "error: fig.bvh is a BVH, which holds its own motion (expected no motion file "
               "after it, found other.amc)\n");
+    const RunResult as_motion = RunCli("joints other.asf fig.bvh -o j.csv", dir);
+    EXPECT_EQ(as_motion.exit_code, 2);
+    EXPECT_EQ(as_motion.err,
+              "error: fig.bvh is a BVH, which holds its own skeleton (expected it alone, without "
+              "other.asf)\n");
     const RunResult warp = RunCli("warp fig.bvh -o out.amc", dir);
     EXPECT_EQ(warp.exit_code, 2);
     EXPECT_NE(warp.err.find("fig.bvh is a BVH"), std::string::npos) << warp.err;
