@@ -90,20 +90,7 @@ class AsfParser {
         return t;
     }
     Expected<double> ExpectNumber(std::string_view what, bool allow_infinite = false) {
-        const Token t = tok_.Next();
-        double value = 0;
-        if (t.is_word() && IsOutOfRangeNumber(t.text)) {
-            return ErrorAt(t, fmt::format("{} is {}, out of range (expected a finite number)", what,
-                                          Quoted(t.text)));
-        }
-        if (!t.is_word() || !ParseNumber(t.text, &value)) {
-            return ErrorAt(t, fmt::format("expected a number for {}, found {}", what, Describe(t)));
-        }
-        if (std::isnan(value) || (!allow_infinite && !std::isfinite(value))) {
-            return ErrorAt(
-                t, fmt::format("{} is {} (expected a finite number)", what, Quoted(t.text)));
-        }
-        return value;
+        return NumberAt(tok_, tok_.Next(), what, allow_infinite);
     }
     Expected<math::Vec3> ExpectVec3(std::string_view what) {
         math::Vec3 v;

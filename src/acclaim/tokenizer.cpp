@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include <charconv>
+#include <cmath>
 
 namespace mocap::acclaim {
 namespace {
@@ -156,6 +157,25 @@ std::string Describe(const Token& token) {
         default:
             return Quoted(token.text);
     }
+}
+
+core::Expected<double> NumberAt(const Tokenizer& tokenizer, const Token& token,
+                                std::string_view what, bool allow_infinite) {
+    auto error = [&](std::string message) {
+        return core::Error(core::ErrorKind::kInput, tokenizer.Loc(token), std::move(message));
+    };
+    double value = 0;
+    if (token.is_word() && IsOutOfRangeNumber(token.text)) {
+        return error(fmt::format("{} is {}, out of range (expected a finite number)", what,
+                                 Quoted(token.text)));
+    }
+    if (!token.is_word() || !ParseNumber(token.text, &value)) {
+        return error(fmt::format("expected a number for {}, found {}", what, Describe(token)));
+    }
+    if (std::isnan(value) || (!allow_infinite && !std::isfinite(value))) {
+        return error(fmt::format("{} is {} (expected a finite number)", what, Quoted(token.text)));
+    }
+    return value;
 }
 
 }  // namespace mocap::acclaim

@@ -10,6 +10,7 @@
 #include <string_view>
 
 #include "core/error.h"
+#include "core/expected.h"
 
 namespace mocap::acclaim {
 
@@ -66,5 +67,11 @@ std::string Quoted(std::string_view text);
 
 // What a token looks like in "found ..." messages: 'word', '(', end of line, end of file.
 std::string Describe(const Token& token);
+
+// The number `token` holds, as the value of `what`; else an Error (kInput) located at it:
+// "WHAT is '1e400', out of range", "expected a number for WHAT, found ...", or "WHAT is 'nan'
+// (expected a finite number)". Infinities are accepted only with `allow_infinite`.
+core::Expected<double> NumberAt(const Tokenizer& tokenizer, const Token& token,
+                                std::string_view what, bool allow_infinite = false);
 
 }  // namespace mocap::acclaim

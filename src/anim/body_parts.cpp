@@ -3,6 +3,7 @@
 
 #include <cctype>
 #include <span>
+#include <vector>
 
 namespace mocap::anim {
 namespace {
@@ -67,6 +68,15 @@ std::string_view ToString(BodyPart part) {
     return "?";
 }
 
+namespace {
+
+// The name as patterns see it; empty (matching none) for a BVH connector, which is no joint.
+std::string MatchedName(std::string_view name) {
+    return name.find('>') != std::string_view::npos ? std::string() : NormalizedBoneName(name);
+}
+
+}  // namespace
+
 std::string NormalizedBoneName(std::string_view name) {
     if (const auto colon = name.rfind(':'); colon != std::string_view::npos) {
         name.remove_prefix(colon + 1);
@@ -80,8 +90,7 @@ std::string NormalizedBoneName(std::string_view name) {
 }
 
 bool IsBodyPartName(std::string_view name, BodyPart part) {
-    if (name.find('>') != std::string_view::npos) return false;  // a BVH connector
-    const std::string normalized = NormalizedBoneName(name);
+    const std::string normalized = MatchedName(name);
     for (const std::string_view pattern : PatternsOf(part)) {
         if (normalized == pattern) return true;
     }
@@ -89,11 +98,11 @@ bool IsBodyPartName(std::string_view name, BodyPart part) {
 }
 
 int FindBodyPart(const Skeleton& skeleton, BodyPart part) {
-    for (const std::string_view pattern : PatternsOf(part)) {
+    std::vector<std::string> names(static_cast<std::size_t>(skeleton.num_bones()));
+    for (int b = 1; b < skeleton.num_bones(); ++b) names[b] = MatchedName(skeleton.bone(b).name);
+    for (const std::string_view pattern : PatternsOf(part)) {  // the first pattern found wins
         for (int b = 1; b < skeleton.num_bones(); ++b) {
-            const std::string& name = skeleton.bone(b).name;
-            if (name.find('>') != std::string::npos) continue;  // a BVH connector, not a joint
-            if (NormalizedBoneName(name) == pattern) return b;
+            if (names[b] == pattern) return b;
         }
     }
     return -1;

@@ -3,7 +3,6 @@
 
 #include <CLI/CLI.hpp>
 #include <cmath>
-#include <csignal>
 #include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -48,16 +47,6 @@ double RoundForJson(double v, double scale) {
     if (!(std::abs(scaled) < 0x1p53)) return v;
     const double rounded = std::round(scaled) / scale;
     return rounded == 0.0 ? 0.0 : rounded;  // -0 == 0: both become +0
-}
-
-// kInterrupted once SIGINT or SIGTERM has arrived (see pipeline::InterruptGuard), at frame k.
-core::Expected<void> CheckInterrupt(int k) {
-    if (const int signal = pipeline::InterruptGuard::received()) {
-        return core::Error(core::ErrorKind::kInterrupted,
-                           fmt::format("interrupted by {} at frame {}; no output was kept",
-                                       signal == SIGTERM ? "SIGTERM" : "SIGINT", k));
-    }
-    return {};
 }
 
 void Append(fmt::memory_buffer& buf, std::string_view text) {
@@ -132,7 +121,7 @@ core::Expected<void> RunJoints(const JointsOptions& options) {
 
     const double json_scale = std::pow(10.0, precision);
     for (int k = range.begin; k < range.end; ++k) {
-        MOCAP_TRY(CheckInterrupt(k));
+        MOCAP_TRY(pipeline::CheckInterrupted(k));
         // Without warp flags, output frame k is source frame k exactly (sampling at a frame
         // time returns the frame).
         const double t = k / output_fps;

@@ -4,7 +4,6 @@
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cmath>
-#include <csignal>
 #include <memory>
 #include <vector>
 
@@ -22,16 +21,6 @@
 namespace mocap::app {
 
 namespace {
-
-// SIGINT/SIGTERM stop between frames: the caller's temporary file is removed, exit 130.
-core::Expected<void> CheckInterrupt(int k) {
-    if (const int signal = pipeline::InterruptGuard::received()) {
-        return core::Error(core::ErrorKind::kInterrupted,
-                           fmt::format("interrupted by {} at frame {}; no output was kept",
-                                       signal == SIGTERM ? "SIGTERM" : "SIGINT", k));
-    }
-    return {};
-}
 
 // The warped motion as AMC for the input's ASF, in the input's layout and angle unit.
 core::Expected<void> WriteAmc(const LoadedActor& loaded, const ResolvedWarp& warp,
@@ -56,7 +45,7 @@ core::Expected<void> WriteAmc(const LoadedActor& loaded, const ResolvedWarp& war
     anim::LocalPose pose(skeleton);
     std::vector<double> row(static_cast<std::size_t>(input.layout.channels_per_frame));
     for (int k = 0; k < warp.frames; ++k) {
-        MOCAP_TRY(CheckInterrupt(k));
+        MOCAP_TRY(pipeline::CheckInterrupted(k));
         const double s = warp.map.Map(k / warp.fps);
         anim::SampleClip(skeleton, clip, s, &pose);
         // The first frame's angles are chosen near the input's nearest frame, so an identity
@@ -81,7 +70,7 @@ core::Expected<void> WriteBvh(const LoadedActor& loaded, const ResolvedWarp& war
         loaded.bvh && !loaded.raw.name.empty() ? loaded.raw.name : "root");
     anim::LocalPose pose(skeleton);
     for (int k = 0; k < warp.frames; ++k) {
-        MOCAP_TRY(CheckInterrupt(k));
+        MOCAP_TRY(pipeline::CheckInterrupted(k));
         anim::SampleClip(skeleton, clip, warp.map.Map(k / warp.fps), &pose);
         writer.WriteFrame(pose);
     }
@@ -147,50 +136,46 @@ void AddClipArguments(CLI::App* cmd, WarpCommandOptions* options) {
         ->required();
 }
 
-}  // namespace
-
-Command AddConvertCommand(CLI::App* app) {
+// `warp` and `convert`: the clip and -o, `flags`' settings, and BVH output where
+// `writes_bvh(-o)` says so.
+Command AddClipWriterCommand(CLI::App* app, const char* name, const char* help, spec::Command flags,
+                             bool (*writes_bvh)(const std::string& path)) {
     struct Args {
         WarpCommandOptions options;
         std::optional<spec::FlagReader> flags;
     };
     auto args = std::make_shared<Args>();
-    CLI::App* cmd = app->add_subcommand(
-        "convert",
-        "Write a clip as BVH (metres, one joint per bone; '-o -' for standard output), or as AMC "
-        "when -o ends in .amc; warp with no warp flags");
+    CLI::App* cmd = app->add_subcommand(name, help);
     AddClipArguments(cmd, &args->options);
-    args->flags.emplace(cmd, spec::kInfoCommand);  // the load flags: --scale, --source-fps, ...
-    return {cmd, [args]() -> core::Expected<int> {
+    args->flags.emplace(cmd, flags);
+    return {cmd, [args, writes_bvh]() -> core::Expected<int> {
                 MOCAP_ASSIGN_OR_RETURN(const spec::ActorSpec actor, args->flags->ReadActor());
                 args->options.load = actor.load;
-                const std::string& out = args->options.output_path;
-                args->options.bvh_output =
-                    !(out.size() >= 4 && acclaim::KeywordIs(out.substr(out.size() - 4), ".amc"));
+                args->options.warp = actor.warp;  // none for convert, which has no warp flags
+                args->options.bvh_output = writes_bvh(args->options.output_path);
                 MOCAP_TRY(RunWarp(args->options, stderr));
                 return 0;
             }};
 }
 
+}  // namespace
+
+Command AddConvertCommand(CLI::App* app) {
+    return AddClipWriterCommand(
+        app, "convert",
+        "Write a clip as BVH (metres, one joint per bone; '-o -' for standard output), or as AMC "
+        "when -o ends in .amc; warp with no warp flags",
+        spec::kInfoCommand,  // the load flags: --scale, --source-fps, ...
+        [](const std::string& out) {
+            return !(out.size() >= 4 && acclaim::KeywordIs(out.substr(out.size() - 4), ".amc"));
+        });
+}
+
 Command AddWarpCommand(CLI::App* app) {
-    struct Args {
-        WarpCommandOptions options;
-        std::optional<spec::FlagReader> flags;
-    };
-    auto args = std::make_shared<Args>();
-    CLI::App* cmd = app->add_subcommand(
-        "warp",
-        "Time-warp a motion and write it as AMC (Euler angles in each bone's order) or BVH");
-    AddClipArguments(cmd, &args->options);
-    args->flags.emplace(cmd, spec::kWarpCommand);
-    return {cmd, [args]() -> core::Expected<int> {
-                MOCAP_ASSIGN_OR_RETURN(const spec::ActorSpec actor, args->flags->ReadActor());
-                args->options.load = actor.load;
-                args->options.warp = actor.warp;
-                args->options.bvh_output = bvh::IsBvhPath(args->options.output_path);
-                MOCAP_TRY(RunWarp(args->options, stderr));
-                return 0;
-            }};
+    return AddClipWriterCommand(
+        app, "warp",
+        "Time-warp a motion and write it as AMC (Euler angles in each bone's order) or BVH",
+        spec::kWarpCommand, [](const std::string& out) { return bvh::IsBvhPath(out); });
 }
 
 }  // namespace mocap::app

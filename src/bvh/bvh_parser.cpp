@@ -127,20 +127,8 @@ class BvhParser {
         if (!t.is_word() || !KeywordIs(t.text, keyword)) return Unexpected(t, expected);
         return {};
     }
-    Expected<double> ExpectNumber(const Token& t, std::string_view what) {
-        double value = 0;
-        if (t.is_word() && acclaim::IsOutOfRangeNumber(t.text)) {
-            return ErrorAt(t, fmt::format("{} is {}, out of range (expected a finite number)", what,
-                                          Quoted(t.text)));
-        }
-        if (!t.is_word() || !acclaim::ParseNumber(t.text, &value)) {
-            return ErrorAt(t, fmt::format("expected a number for {}, found {}", what, Describe(t)));
-        }
-        if (!std::isfinite(value)) {
-            return ErrorAt(
-                t, fmt::format("{} is {} (expected a finite number)", what, Quoted(t.text)));
-        }
-        return value;
+    Expected<double> ExpectNumber(const Token& t, std::string_view what) const {
+        return acclaim::NumberAt(tok_, t, what);
     }
 
     // After ROOT/JOINT/End (`keyword`): the name (or `Site`), `{`, OFFSET, CHANNELS (not for an

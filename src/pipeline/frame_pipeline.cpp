@@ -5,7 +5,6 @@
 
 #include <atomic>
 #include <chrono>
-#include <csignal>
 #include <new>
 #include <optional>
 #include <thread>
@@ -13,6 +12,7 @@
 
 #include "core/bounded_queue.h"
 #include "core/cpu_time.h"
+#include "pipeline/interrupt.h"
 
 namespace mocap::pipeline {
 namespace {
@@ -104,10 +104,7 @@ core::Expected<PipelineStats> RunFramePipeline(int count, const std::function<in
         const int k = frame_at(i);
         if (options.interrupted) {
             if (const int signal = options.interrupted()) {
-                render_error =
-                    core::Error(core::ErrorKind::kInterrupted,
-                                fmt::format("interrupted by {} at frame {}; no output was kept",
-                                            signal == SIGTERM ? "SIGTERM" : "SIGINT", k));
+                render_error = InterruptedError(signal, k);
                 break;
             }
         }

@@ -1,6 +1,8 @@
 // Copyright (c) 2026 mocap-render authors. MIT licence.
 #include "pipeline/interrupt.h"
 
+#include <fmt/format.h>
+
 #include <csignal>
 
 #include "core/file_io.h"
@@ -33,5 +35,16 @@ InterruptGuard::~InterruptGuard() {
 }
 
 int InterruptGuard::received() { return g_received; }
+
+core::Error InterruptedError(int signal, int frame) {
+    return core::Error(core::ErrorKind::kInterrupted,
+                       fmt::format("interrupted by {} at frame {}; no output was kept",
+                                   signal == SIGTERM ? "SIGTERM" : "SIGINT", frame));
+}
+
+core::Expected<void> CheckInterrupted(int frame) {
+    if (const int signal = InterruptGuard::received()) return InterruptedError(signal, frame);
+    return {};
+}
 
 }  // namespace mocap::pipeline

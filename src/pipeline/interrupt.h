@@ -8,6 +8,9 @@
 // Used by render, joints and warp.
 #pragma once
 
+#include "core/error.h"
+#include "core/expected.h"
+
 namespace mocap::pipeline {
 
 class InterruptGuard {
@@ -20,5 +23,12 @@ class InterruptGuard {
     // The signal received since the guard was made (SIGINT or SIGTERM), or 0.
     static int received();
 };
+
+// The kInterrupted error for `signal` (SIGINT or SIGTERM) arriving at frame `frame`: "interrupted
+// by SIGINT at frame K; no output was kept".
+core::Error InterruptedError(int signal, int frame);
+
+// That error once the active guard has received a signal; nothing otherwise.
+core::Expected<void> CheckInterrupted(int frame);
 
 }  // namespace mocap::pipeline
