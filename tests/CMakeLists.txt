@@ -42,7 +42,8 @@ target_link_libraries(mocap_test_decode PUBLIC mocap_core PkgConfig::FFmpeg PRIV
 target_include_directories(mocap_test_decode PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/video)
 mocap_test(video_test SOURCES video/video_sink_test.cpp DEPS mocap_video mocap_test_decode)
 mocap_test(frame_converter_test SOURCES video/frame_converter_test.cpp DEPS mocap_video)
-mocap_test(spec_test SOURCES spec/frame_range_test.cpp spec/settings_table_test.cpp DEPS mocap_spec)
+mocap_test(spec_test SOURCES spec/frame_range_test.cpp spec/manifest_reader_test.cpp
+                             spec/settings_table_test.cpp DEPS mocap_spec)
 mocap_test(app_test SOURCES app/cli_test.cpp app/bvh_cli_test.cpp app/joints_json_test.cpp
                             app/signals_test.cpp
            DEPS mocap_app nlohmann_json::nlohmann_json)
@@ -68,6 +69,9 @@ if(MOCAP_BUILD_GL_TESTS)
     mocap_test(video_render_test SOURCES render/video_render_test.cpp
                DEPS mocap_io mocap_test_decode nlohmann_json::nlohmann_json LABEL gl)
     add_dependencies(video_render_test mocap-render)
+    mocap_test(batch_test SOURCES app/batch_test.cpp
+               DEPS mocap_core mocap_test_decode nlohmann_json::nlohmann_json LABEL gl)
+    add_dependencies(batch_test mocap-render)
 endif()
 
 find_package(Python3 COMPONENTS Interpreter)

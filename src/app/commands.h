@@ -6,8 +6,10 @@
 // and maps an Error to one printed line and an exit code.
 #pragma once
 
+#include <cstdint>
 #include <cstdio>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <span>
 #include <string>
@@ -69,6 +71,31 @@ struct WarpCommandOptions {
 core::Expected<void> RunRender(const spec::RenderSpec& spec, std::span<const spec::Origin> given,
                                std::FILE* log, std::FILE* out);
 
+// What a render keeps from one spec to the next in one process (batch): the GL context, made
+// by the first render that needs one (and again when a render asks for another backend).
+struct RenderResources {
+    std::unique_ptr<gl::Context> context;
+    gl::Backend asked_backend = gl::Backend::kOsMesa;
+    core::Expected<gl::Context*> ContextFor(gl::Backend backend);
+};
+
+// What a render did.
+struct RenderOutcome {
+    int frames = 0;             // frames written (0: an empty part, see empty_chunk_ok)
+    int first_frame = 0;        // the first of them, an output frame number
+    int output_frames = 0;      // frames in the whole output (the stage's), before --frames
+    double fps = 0;             // output rate
+    double seconds = 0;         // wall time of the frames
+    std::uint64_t bytes = 0;    // bytes written
+    double source_seconds = 0;  // the first actor's clip
+    std::string warp;           // the first actor's warp ("speed 0.5", "none")
+};
+
+// RunRender on `resources`' context.
+core::Expected<RenderOutcome> RenderWith(RenderResources* resources, const spec::RenderSpec& spec,
+                                         std::span<const spec::Origin> given, std::FILE* log,
+                                         std::FILE* out);
+
 struct ConcatCommandOptions {
     std::vector<std::string> parts;
     std::string output_path;
@@ -118,5 +145,6 @@ Command AddRenderCommand(CLI::App* app);
 Command AddConcatCommand(CLI::App* app);
 Command AddCompareCommand(CLI::App* app);
 Command AddSettingsCommand(CLI::App* app);
+Command AddBatchCommand(CLI::App* app);
 
 }  // namespace mocap::app

@@ -15,6 +15,7 @@ enum class ExitCode : int {
     kOutput = 4,         // an output could not be written (nothing is left under its name)
     kGl = 5,             // no OpenGL context could be made, or rendering failed
     kDifferentSize = 6,  // compare: the images differ in size or channel count
+    kBatchFailed = 7,    // batch: one or more clips failed (the others are done)
     kInternal = 70,      // a bug: please report it
     kInterrupted = 130,  // stopped by SIGINT/SIGTERM (128 + SIGINT, as shells report it)
 };

@@ -41,6 +41,7 @@ int Run(int argc, char** argv) {
         mocap::app::AddWarpCommand(&app),    mocap::app::AddConvertCommand(&app),
         mocap::app::AddRenderCommand(&app),  mocap::app::AddConcatCommand(&app),
         mocap::app::AddCompareCommand(&app), mocap::app::AddSettingsCommand(&app),
+        mocap::app::AddBatchCommand(&app),
     };
     try {
         app.parse(argc, argv);

@@ -25,6 +25,8 @@
 #include "spec/flag_reader.h"
 #include "spec/scene_reader.h"
 #include "video/ffmpeg_log.h"
+#include "video/muxer.h"
+#include "video/video_sink.h"
 
 namespace mocap::app {
 namespace {
@@ -126,6 +128,34 @@ struct RenderJob {
     int frame_at(int i) const { return picks.empty() ? range.begin + i : picks[i]; }
 };
 
+// The frames of `spec`'s chunk of `range` (see spec::ChunkFrames): whole GOPs of a video, or
+// frames of an image sequence.
+core::Expected<spec::FrameRange> ChunkRange(const spec::RenderSpec& spec, double fps,
+                                            const spec::FrameRange& range) {
+    const spec::Chunk chunk = *spec.output.chunk;
+    if (spec.output.still || spec.output.contact_sheet || !spec.output.at_s.empty()) {
+        return core::Error(core::ErrorKind::kUsage,
+                           "chunk splits a video or an image sequence (not a still or a contact "
+                           "sheet)");
+    }
+    int gop = 1;
+    if (video::IsVideoPath(spec.output.path)) {
+        video::VideoSettings settings = spec.video;
+        settings.fps = fps;
+        gop = video::GopFrames(settings);
+    }
+    const spec::FrameRange part = spec::ChunkFrames(range, gop, chunk);
+    if (part.begin == part.end && !spec.output.empty_chunk_ok) {
+        const int groups = (range.end - range.begin + gop - 1) / gop;
+        return core::Error(core::ErrorKind::kUsage,
+                           fmt::format("chunk {}/{} has no frames: the {} frames make {} "
+                                       "whole GOP{} of {} frames (expected N at most the GOPs)",
+                                       chunk.index, chunk.count, range.end - range.begin, groups,
+                                       groups == 1 ? "" : "s", gop));
+    }
+    return part;
+}
+
 // The stage, the side-by-side original, the frames and the sink. On a failure a setting is to
 // blame for, `blame` names it.
 core::Expected<void> PrepareJob(const spec::RenderSpec& spec, RenderJob* job, spec::Blame* blame) {
@@ -146,6 +176,11 @@ core::Expected<void> PrepareJob(const spec::RenderSpec& spec, RenderJob* job, sp
     if (spec.output.still) wanted = spec::FrameRange{*spec.output.still, *spec.output.still + 1};
     *blame = spec::Blame{spec.output.still ? "frame" : "frames"};
     MOCAP_ASSIGN_OR_RETURN(job->range, wanted.Resolve(total));
+    if (spec.output.chunk) {
+        *blame = spec::Blame{"chunk"};
+        MOCAP_ASSIGN_OR_RETURN(job->range, ChunkRange(spec, job->stage->fps(), job->range));
+        if (job->range.begin == job->range.end) return {};  // an empty part: no sink
+    }
     if (spec.output.contact_sheet || !spec.output.at_s.empty()) {
         *blame = spec::Blame{spec.output.at_s.empty() ? "contact_sheet" : "at"};
         MOCAP_ASSIGN_OR_RETURN(job->sink,
@@ -250,8 +285,18 @@ core::Expected<spec::RenderSpec> BuildSpec(const RenderArgs& args,
 
 }  // namespace
 
-core::Expected<void> RunRender(const spec::RenderSpec& spec, std::span<const spec::Origin> given,
-                               std::FILE* log, std::FILE* out) {
+core::Expected<gl::Context*> RenderResources::ContextFor(gl::Backend backend) {
+    if (!context || backend != asked_backend) {
+        context.reset();
+        MOCAP_ASSIGN_OR_RETURN(context, gl::Context::Create({backend, 4, 5}));
+        asked_backend = backend;
+    }
+    return context.get();
+}
+
+core::Expected<RenderOutcome> RenderWith(RenderResources* resources, const spec::RenderSpec& spec,
+                                         std::span<const spec::Origin> given, std::FILE* log,
+                                         std::FILE* out) {
     MOCAP_TRY(CheckNotScene(spec));
     RenderJob job;
     spec::Blame blame;
@@ -268,10 +313,14 @@ core::Expected<void> RunRender(const spec::RenderSpec& spec, std::span<const spe
                    ? spec::LocateBlame(prepared.error(), blame, given)
                    : prepared.error();
     }
-    MOCAP_ASSIGN_OR_RETURN(job.context, gl::Context::Create({spec.quality.backend, 4, 5}));
+    const scene::StageActor& first = job.stage->actor(0);
+    RenderOutcome outcome{0, job.range.begin,       job.stage->frames(),   job.stage->fps(), 0,
+                          0, first.clip.duration(), first.warp_description};
+    if (!job.sink) return outcome;  // an empty chunk (empty_chunk_ok)
+    MOCAP_ASSIGN_OR_RETURN(gl::Context * context, resources->ContextFor(spec.quality.backend));
     if (spec.output.verbose && log) {
-        fmt::print(log, "gl: {} backend, {} ({})\n", spec::Name(job.context->backend()),
-                   job.context->renderer(), job.context->version());
+        fmt::print(log, "gl: {} backend, {} ({})\n", spec::Name(context->backend()),
+                   context->renderer(), context->version());
     }
     MOCAP_TRY(MakeViews(&job, log));
     const bool quiet = spec.actors.front().load.quiet;
@@ -294,6 +343,16 @@ core::Expected<void> RunRender(const spec::RenderSpec& spec, std::span<const spe
         PrintJsonSummary(out, spec, job.stage->fps(), *stats, job.sink->bytes_written(),
                          CpuPerFrame(*stats, readback_s, job.sink->StageCpuSeconds()));
     }
+    outcome.frames = stats->frames;
+    outcome.seconds = stats->seconds;
+    outcome.bytes = job.sink->bytes_written();
+    return outcome;
+}
+
+core::Expected<void> RunRender(const spec::RenderSpec& spec, std::span<const spec::Origin> given,
+                               std::FILE* log, std::FILE* out) {
+    RenderResources resources;
+    MOCAP_TRY(RenderWith(&resources, spec, given, log, out));
     return {};
 }
 

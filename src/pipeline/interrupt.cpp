@@ -12,12 +12,14 @@ namespace {
 
 volatile std::sig_atomic_t g_received = 0;
 struct sigaction g_previous_int, g_previous_term;
+int g_depth = 0;  // guards alive: only the outermost installs and restores the handlers
 
 extern "C" void RecordSignal(int signal) { g_received = signal; }
 
 }  // namespace
 
 InterruptGuard::InterruptGuard() {
+    if (g_depth++ > 0) return;  // inside another guard (a batch's renders): keep its state
     g_received = 0;
     struct sigaction action = {};
     action.sa_handler = RecordSignal;
@@ -29,6 +31,7 @@ InterruptGuard::InterruptGuard() {
 }
 
 InterruptGuard::~InterruptGuard() {
+    if (--g_depth > 0) return;
     core::SetInterruptCheck(nullptr);
     sigaction(SIGINT, &g_previous_int, nullptr);
     sigaction(SIGTERM, &g_previous_term, nullptr);

@@ -2,10 +2,11 @@
 //
 // InterruptGuard: while alive, SIGINT and SIGTERM do not kill the process; they are recorded so
 // long-running work (render, encode) can stop between frames, discard its temporary output and
-// exit with ExitCode::kInterrupted. The previous handlers come back on destruction. Only one
-// guard is active at a time (the handler state is process-wide). While alive it is also the
-// interrupt check of core::SetInterruptCheck: an output waiting for a FIFO's reader stops.
-// Used by render, joints and warp.
+// exit with ExitCode::kInterrupted. The previous handlers come back on destruction. Guards nest
+// (a batch's guard around each render's): the outermost one installs the handlers and keeps the
+// signal received until it goes, so a signal between two renders is not lost. While alive it is
+// also the interrupt check of core::SetInterruptCheck: an output waiting for a FIFO's reader stops.
+// Used by render, joints, warp and batch.
 #pragma once
 
 #include "core/error.h"

@@ -2,8 +2,10 @@
 #include "spec/flag_reader.h"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <set>
@@ -71,11 +73,13 @@ core::Error NotA(const std::string& text, const Setting& s) {
 
 }  // namespace
 
-FlagReader::FlagReader(CLI::App* cmd, Command command) {
+FlagReader::FlagReader(CLI::App* cmd, Command command, std::span<const std::string_view> except) {
     std::map<std::string, CLI::App*> groups;
     const RenderSpec defaults;
     for (const Setting& s : Table()) {
         if (s.flags.empty() || !(s.commands & command)) continue;
+        auto named = [&](std::string_view name) { return name == s.key || name == s.LongFlag(); };
+        if (std::any_of(except.begin(), except.end(), named)) continue;
         const std::string title = GroupTitle(s);
         CLI::App*& group = groups[title];
         if (!group) group = cmd->add_option_group(title);
@@ -179,6 +183,30 @@ core::Expected<void> FlagReader::Apply(Target target, std::vector<Origin>* given
         }
     }
     return {};
+}
+
+std::string FlagReader::GivenText() const {
+    std::string text;
+    auto add = [&](const Bound& b, const std::vector<std::string>& values) {
+        text += fmt::format("{}{}={}", text.empty() ? "" : " ", b.setting->LongFlag(),
+                            fmt::join(values, ","));
+    };
+    for (const Bound& b : bound_) {
+        if (b.setting->scope == Scope::kWarpStep || b.option->count() == 0) continue;
+        if (b.setting->key.empty()) continue;  // -q, -v, --json: how it reports, not what
+        const std::vector<std::string>& results = b.option->results();
+        const bool list =
+            b.setting->type == ValueType::kReals || b.setting->type == ValueType::kTexts;
+        add(b, list ? results : std::vector<std::string>{results.back()});
+    }
+    if (!steps_) return text;
+    std::map<const CLI::Option*, std::size_t> seen;
+    for (const CLI::Option* option : steps_->parse_order()) {
+        for (const Bound& b : bound_) {
+            if (b.option == option) add(b, {b.option->results()[seen[option]++]});
+        }
+    }
+    return text;
 }
 
 core::Expected<ActorSpec> FlagReader::ReadActor() const {

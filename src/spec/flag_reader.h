@@ -6,6 +6,9 @@
 // it; warp steps are applied in command-line order. Errors name the flag (kUsage).
 #pragma once
 
+#include <span>
+#include <string>
+#include <string_view>
 #include <vector>
 
 #include "spec/settings_table.h"
@@ -19,14 +22,20 @@ namespace mocap::spec {
 
 class FlagReader {
   public:
-    // Registers the flags of the settings whose `commands` include `command`. `cmd` must
-    // outlive the reader.
-    FlagReader(CLI::App* cmd, Command command);
+    // Registers the flags of the settings whose `commands` include `command`, but for the
+    // settings whose scene keys or long flags are in `except` (a command that gives those flags its
+    // own meaning). `cmd` must outlive the reader.
+    FlagReader(CLI::App* cmd, Command command, std::span<const std::string_view> except = {});
 
     // Applies the given flags: render-wide settings to `target.render` (which may be null when
     // the command takes none), actor settings to `target.actor`. Appends each flag's origin to
     // `given`.
     core::Expected<void> Apply(Target target, std::vector<Origin>* given) const;
+
+    // The given flags of settings (those with a scene key: not -q, -v or --json, which change
+    // how a command reports, not what it makes) as text, in the order Apply applies them
+    // ("--width=640 --speed=0.5"): equal for command lines that ask for equal outputs.
+    std::string GivenText() const;
 
     // The given flags applied to a default actor: for commands that read one actor and no
     // render-wide setting (info, warp).

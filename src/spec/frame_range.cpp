@@ -3,6 +3,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cstdint>
 #include <string>
 
 #include "io/contact_sheet_sink.h"
@@ -56,6 +58,29 @@ core::Expected<std::pair<int, int>> ParseSheetLayout(std::string_view text) {
                                        columns, rows, kMax));
     }
     return std::make_pair(columns, rows);
+}
+
+core::Expected<Chunk> ParseChunk(std::string_view text) {
+    const std::size_t slash = text.find('/');
+    Chunk chunk;
+    if (slash == std::string_view::npos || !ParseInteger(text.substr(0, slash), &chunk.index) ||
+        !ParseInteger(text.substr(slash + 1), &chunk.count) || chunk.index < 1 || chunk.count < 1 ||
+        chunk.index > chunk.count || chunk.count > kMaxChunks) {
+        return core::Error(core::ErrorKind::kUsage,
+                           fmt::format("'{}' is not K/N (expected part K of N, 1 <= K <= N <= {})",
+                                       text, kMaxChunks));
+    }
+    return chunk;
+}
+
+FrameRange ChunkFrames(const FrameRange& range, int gop, const Chunk& chunk) {
+    const std::int64_t frames = range.end - range.begin;
+    const std::int64_t groups = (frames + gop - 1) / gop;
+    auto start = [&](int k) {  // the first frame of part k (1-based; k = N + 1: the end)
+        const std::int64_t group = (k - 1) * groups / chunk.count;
+        return static_cast<int>(range.begin + std::min(frames, group * gop));
+    };
+    return FrameRange{start(chunk.index), start(chunk.index + 1)};
 }
 
 core::Expected<FrameRange> FrameRange::Resolve(int count) const {

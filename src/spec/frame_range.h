@@ -26,4 +26,23 @@ core::Expected<FrameRange> ParseFrameRange(std::string_view text);
 // other text; the counts themselves are checked by the sheet.
 core::Expected<std::pair<int, int>> ParseSheetLayout(std::string_view text);
 
+// Part K of N of a render (`--chunk K/N`), 1-based: 1 <= index <= count.
+struct Chunk {
+    int index = 1;
+    int count = 1;
+};
+
+// Most parts a render is split into.
+inline constexpr int kMaxChunks = 100000;
+
+// "K/N" with 1 <= K <= N <= kMaxChunks; fails (kUsage) on any other text.
+core::Expected<Chunk> ParseChunk(std::string_view text);
+
+// The frames of part `chunk` of `range` (resolved), cut on GOP boundaries: `range` is split into
+// whole groups of `gop` frames counted from range.begin (the last may be shorter), and the part
+// gets groups [floor((K-1) G / N), floor(K G / N)) of the G groups, so the N parts are disjoint,
+// in order, cover `range` and start with key frames where a single render has them. A part may
+// be empty (begin == end) when N > G.
+FrameRange ChunkFrames(const FrameRange& range, int gop, const Chunk& chunk);
+
 }  // namespace mocap::spec

@@ -92,8 +92,10 @@ struct OutputSpec {
     std::string path;  // video (.mp4 .mkv .mov .webm), frame pattern, or one image
     int width = 1280;  // pixels
     int height = 720;
-    FrameRange frames;                                 // output frames, half-open
-    std::optional<int> still;                          // one output frame (replaces `frames`)
+    FrameRange frames;            // output frames, half-open
+    std::optional<int> still;     // one output frame (replaces `frames`)
+    std::optional<Chunk> chunk;   // only part K of N of `frames`, cut on GOP boundaries
+    bool empty_chunk_ok = false;  // (batch) a chunk with no frames writes nothing, not an error
     std::optional<std::pair<int, int>> contact_sheet;  // {columns, rows}
     std::vector<double> at_s;   // contact sheet of the frames at these output times (s)
     bool side_by_side = false;  // two viewports: the first actor unwarped | the stage

@@ -419,6 +419,13 @@ std::vector<Setting> OutputSettings() {
             x.render->output.still.reset();
             return {};
         }));
+    t.push_back(Parsed(Out("chunk", "--chunk",
+                           "Only part K of N of the frames, cut on key frames (GOPs), 1-based; "
+                           "concat joins the parts"),
+                       "K/N", [](const std::string& text, Target x) -> core::Expected<void> {
+                           MOCAP_ASSIGN_OR_RETURN(x.render->output.chunk, ParseChunk(text));
+                           return {};
+                       }));
     t.push_back(Number(
         Out("frame", "--frame", "Render only output frame K (0-based)"), 0, kMaxOutputFrames,
         [](Target x) -> auto& { return x.render->output.still; }));

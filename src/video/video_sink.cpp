@@ -59,14 +59,6 @@ int EncoderThreads(const VideoSettings& settings) {
                : std::max(1, static_cast<int>(std::thread::hardware_concurrency() / 2));
 }
 
-// Frames per GOP: 1 (all intra) when lossless, else settings.gop_frames, or 2 s of video for 0.
-int GopSize(const VideoSettings& settings) {
-    const int gop = settings.gop_frames > 0
-                        ? settings.gop_frames
-                        : std::max(1, static_cast<int>(std::lround(2.0 * settings.fps)));
-    return settings.lossless ? 1 : gop;
-}
-
 // Tags the stream's colours: BT.709 primaries with sRGB transfer, RGB, full range when lossless;
 // else BT.709 primaries, transfer and matrix, limited range (what the scaler writes).
 void TagColours(AVCodecContext* cc, bool lossless) {
@@ -110,6 +102,13 @@ AVDictionary* EncoderOptions(const std::string& codec_name, const VideoSettings&
 }
 
 }  // namespace
+
+int GopFrames(const VideoSettings& settings) {
+    const int gop = settings.gop_frames > 0
+                        ? settings.gop_frames
+                        : std::max(1, static_cast<int>(std::lround(2.0 * settings.fps)));
+    return settings.lossless ? 1 : gop;
+}
 
 bool IsVp9Path(std::string_view path) {
     return ContainerFor(std::string(path)) == Container::kWebm;
@@ -227,7 +226,7 @@ struct VideoSink::State {
         cc->pix_fmt = pixel_format;
         settings.threads = EncoderThreads(settings);
         cc->thread_count = settings.threads;
-        cc->gop_size = GopSize(settings);
+        cc->gop_size = GopFrames(settings);
         TagColours(cc, settings.lossless);
         if (muxer->wants_global_header()) cc->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
 

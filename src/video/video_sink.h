@@ -53,6 +53,10 @@ struct VideoSettings {
     core::Expected<void> Validate(std::string_view path) const;
 };
 
+// Frames per GOP (from one key frame to the next): 1 (all intra) when lossless, else
+// settings.gop_frames, or 2 s of video (at least 1 frame) when that is 0.
+int GopFrames(const VideoSettings& settings);
+
 // True when `path` names a .webm file, which is encoded with VP9 (any other video: H.264).
 bool IsVp9Path(std::string_view path);
 

@@ -1,0 +1,533 @@
+// Copyright (c) 2026 mocap-render authors. MIT licence.
+//
+// `batch`: many clips in one process, on one GL context. Each clip is a render spec (a manifest
+// row, or a clip found in a folder tree); each video clip also gets a poster still and a contact
+// sheet beside it. Every clip is resumable (batch/clip_record.h): a re-run skips what is complete
+// and redoes what is not. A clip that fails is reported and the batch goes on; the exit code
+// says whether all succeeded. --shard takes a slice of the clips, --chunk a part of each clip's
+// frames (a Slurm array's task), --join joins the parts.
+#include <fmt/format.h>
+
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <csignal>
+#include <filesystem>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <system_error>
+
+#include "app/commands.h"
+#include "app/exit_code.h"
+#include "batch/clip_list.h"
+#include "batch/clip_record.h"
+#include "batch/gallery.h"
+#include "io/image_file.h"
+#include "pipeline/interrupt.h"
+#include "spec/flag_reader.h"
+#include "spec/manifest_reader.h"
+#include "video/concat.h"
+#include "video/muxer.h"
+
+namespace mocap::app {
+namespace {
+namespace fs = std::filesystem;
+
+// The render flags batch gives another meaning, or that make no sense for many clips.
+constexpr std::string_view kNotBatchFlags[] = {"path",  "--json",        "chunk",
+                                               "frame", "contact_sheet", "at"};
+
+// A contact sheet's layout beside each video, and its tiles' size against the video's.
+constexpr std::pair<int, int> kSheetLayout = {4, 3};
+constexpr int kSheetTileDivisor = 4;
+
+struct BatchArgs {
+    std::string source;      // a manifest (.toml) or a folder of clips
+    std::string output_dir;  // required with a folder
+    std::string shard_text, chunk_text;
+    std::string container;  // a folder's videos: mp4, mkv, mov or webm ("": mkv when lossless)
+    int join = 0;           // --join N: the number of parts
+    bool list = false, json = false, gallery = false;
+    std::optional<spec::FlagReader> flags;
+};
+
+// How a clip ended.
+struct ClipResult {
+    enum class Status { kRendered, kSkipped, kFailed, kPart };
+    Status status = Status::kFailed;
+    std::optional<batch::ClipFacts> facts;
+    std::vector<std::string> outputs;  // the files it has (rendered or skipped)
+    std::uint64_t bytes = 0;
+    double seconds = 0;  // wall time spent on it in this run
+    std::string error;
+};
+
+std::string_view StatusName(ClipResult::Status status) {
+    switch (status) {
+        case ClipResult::Status::kRendered:
+            return "rendered";
+        case ClipResult::Status::kSkipped:
+            return "skipped";
+        case ClipResult::Status::kPart:
+            return "empty part";
+        case ClipResult::Status::kFailed:
+            break;
+    }
+    return "failed";
+}
+
+// The poster still and contact sheet beside a video: NAME.poster.png, NAME.sheet.png.
+std::string Beside(const std::string& video, std::string_view suffix) {
+    fs::path path(video);
+    return (path.parent_path() / path.stem()).string() + std::string(suffix);
+}
+
+std::string PartPath(const std::string& output, const spec::Chunk& part) {
+    return fmt::format("{}.parts/{}-of-{}{}", output, part.index, part.count,
+                       fs::path(output).extension().string());
+}
+
+std::string SourceName(const spec::ActorSpec& actor) {
+    const std::string skeleton = fs::path(actor.skeleton_path).filename().string();
+    if (actor.motion_path.empty()) return skeleton;
+    return fmt::format("{} + {}", skeleton, fs::path(actor.motion_path).filename().string());
+}
+
+std::uint64_t SizeOf(const std::vector<std::string>& files) {
+    std::uint64_t bytes = 0;
+    for (const std::string& f : files) {
+        std::error_code ec;
+        const auto size = fs::file_size(f, ec);
+        if (!ec) bytes += size;
+    }
+    return bytes;
+}
+
+// One batch run: the clips, the GL context they share, and what each came to.
+class BatchRun {
+  public:
+    BatchRun(const BatchArgs& args, std::optional<spec::Chunk> chunk)
+        : args_(args), chunk_(chunk) {}
+
+    ClipResult Process(batch::BatchClip& clip) {
+        const auto start = std::chrono::steady_clock::now();
+        ClipResult result;
+        auto done = clip.error ? core::Expected<void>(*clip.error) : Dispatch(clip, &result);
+        if (!done) {
+            result.status = ClipResult::Status::kFailed;
+            result.error = done.error().ToString();
+        }
+        result.bytes = SizeOf(result.outputs);
+        result.seconds =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        return result;
+    }
+
+  private:
+    core::Expected<void> Dispatch(batch::BatchClip& clip, ClipResult* result) {
+        spec::RenderSpec& spec = clip.spec;
+        spec.actors.front().load.quiet = true;  // one line per clip, from the batch
+        std::error_code ec;
+        const fs::path folder = fs::path(spec.output.path).parent_path();
+        if (!folder.empty() && !fs::is_directory(folder, ec) &&
+            !fs::create_directories(folder, ec)) {
+            return core::Error(core::ErrorKind::kOutput, core::FileLoc{folder.string(), 0, 0},
+                               fmt::format("cannot make the folder: {}", ec.message()));
+        }
+        MOCAP_ASSIGN_OR_RETURN(const std::string fingerprint, batch::Fingerprint(spec, clip.asked));
+        const bool video = video::IsVideoPath(spec.output.path);
+        if (chunk_ && video) return RenderPart(clip, fingerprint, result);
+        if (chunk_ && chunk_->index != 1) {
+            result->status = ClipResult::Status::kPart;  // part 1 renders it whole
+            return {};
+        }
+        if (auto record = batch::CompleteRecord(spec.output.path, fingerprint)) {
+            result->status = ClipResult::Status::kSkipped;
+            result->facts = record->facts;
+            result->outputs = record->outputs;
+            return {};
+        }
+        if (args_.join > 0 && video) return JoinParts(clip, fingerprint, result);
+        if (args_.join > 0) {
+            return core::Error(core::ErrorKind::kInput, core::FileLoc{spec.output.path, 0, 0},
+                               "not rendered: part 1 of a chunked batch renders it whole "
+                               "(run batch --chunk 1/N first)");
+        }
+        return RenderWhole(clip, fingerprint, result);
+    }
+
+    // The clip's outputs: the video (or images), and beside a video its poster and sheet.
+    static std::vector<std::string> OutputsOf(const spec::RenderSpec& spec) {
+        if (!video::IsVideoPath(spec.output.path)) return {spec.output.path};
+        return {spec.output.path, Beside(spec.output.path, ".poster.png"),
+                Beside(spec.output.path, ".sheet.png")};
+    }
+
+    core::Expected<void> RenderWhole(batch::BatchClip& clip, const std::string& fingerprint,
+                                     ClipResult* result) {
+        const spec::RenderSpec& spec = clip.spec;
+        batch::ForgetClip(spec.output.path, OutputsOf(spec));
+        const auto start = std::chrono::steady_clock::now();
+        MOCAP_ASSIGN_OR_RETURN(const RenderOutcome outcome,
+                               RenderWith(&resources_, spec, clip.given, nullptr, nullptr));
+        batch::ClipFacts facts = FactsOf(spec, outcome);
+        std::vector<std::string> outputs = {spec.output.path};
+        if (video::IsVideoPath(spec.output.path)) {
+            MOCAP_TRY(RenderPosterAndSheet(clip, facts, &outputs));
+        } else {
+            outputs = WrittenImages(spec, outcome);
+        }
+        facts.render_seconds =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        return Finish(spec.output.path, fingerprint, facts, outputs, result);
+    }
+
+    // The frame files an image-sequence render wrote (one file for a still).
+    static std::vector<std::string> WrittenImages(const spec::RenderSpec& spec,
+                                                  const RenderOutcome& outcome) {
+        auto pattern = io::FramePattern::Parse(spec.output.path);
+        if (!pattern || !pattern->has_pattern()) return {spec.output.path};
+        std::vector<std::string> files;
+        for (int k = outcome.first_frame; k < outcome.first_frame + outcome.frames; ++k) {
+            files.push_back(pattern->Path(k));
+        }
+        return files;
+    }
+
+    core::Expected<void> Finish(const std::string& output, const std::string& fingerprint,
+                                const batch::ClipFacts& facts, std::vector<std::string> outputs,
+                                ClipResult* result) {
+        MOCAP_TRY(batch::WriteRecord(output, {fingerprint, outputs, facts}));
+        result->status = ClipResult::Status::kRendered;
+        result->facts = facts;
+        result->outputs = std::move(outputs);
+        return {};
+    }
+
+    static batch::ClipFacts FactsOf(const spec::RenderSpec& spec, const RenderOutcome& outcome) {
+        batch::ClipFacts facts;
+        facts.frames = outcome.frames;
+        facts.first_frame = outcome.first_frame;
+        facts.fps = outcome.fps;
+        facts.width = spec.output.width;
+        facts.height = spec.output.height;
+        facts.duration_s = outcome.frames / outcome.fps;
+        facts.source_seconds = outcome.source_seconds;
+        facts.source = SourceName(spec.actors.front());
+        facts.warp = outcome.warp;
+        return facts;
+    }
+
+    // The poster (the middle frame) and the contact sheet of the frames the video holds.
+    core::Expected<void> RenderPosterAndSheet(const batch::BatchClip& clip,
+                                              const batch::ClipFacts& facts,
+                                              std::vector<std::string>* outputs) {
+        spec::RenderSpec poster = clip.spec;
+        poster.output.path = Beside(clip.spec.output.path, ".poster.png");
+        poster.output.chunk.reset();
+        poster.output.still = facts.first_frame + facts.frames / 2;
+        MOCAP_TRY(RenderWith(&resources_, poster, clip.given, nullptr, nullptr));
+        outputs->push_back(poster.output.path);
+        spec::RenderSpec sheet = clip.spec;
+        sheet.output.path = Beside(clip.spec.output.path, ".sheet.png");
+        sheet.output.chunk.reset();
+        sheet.output.frames = spec::FrameRange{facts.first_frame, facts.first_frame + facts.frames};
+        sheet.output.contact_sheet = kSheetLayout;
+        auto tile = [](int size) { return std::max(16, size / kSheetTileDivisor / 2 * 2); };
+        sheet.output.width = tile(clip.spec.output.width);
+        sheet.output.height = tile(clip.spec.output.height);
+        MOCAP_TRY(RenderWith(&resources_, sheet, clip.given, nullptr, nullptr));
+        outputs->push_back(sheet.output.path);
+        return {};
+    }
+
+    // --chunk K/N: part K of the video, under OUTPUT.parts/, with its own record.
+    core::Expected<void> RenderPart(batch::BatchClip& clip, const std::string& fingerprint,
+                                    ClipResult* result) {
+        const spec::Chunk part = *chunk_;
+        spec::RenderSpec spec = clip.spec;
+        spec.output.path = PartPath(clip.spec.output.path, part);
+        const std::string part_fingerprint = PartFingerprint(fingerprint, part);
+        if (auto record = batch::CompleteRecord(spec.output.path, part_fingerprint)) {
+            result->status = ClipResult::Status::kSkipped;
+            result->facts = record->facts;
+            result->outputs = record->outputs;
+            return {};
+        }
+        std::error_code ec;
+        fs::create_directories(fs::path(spec.output.path).parent_path(), ec);
+        batch::ForgetClip(spec.output.path, {spec.output.path});
+        spec.output.chunk = part;
+        spec.output.empty_chunk_ok = true;
+        const auto start = std::chrono::steady_clock::now();
+        MOCAP_ASSIGN_OR_RETURN(const RenderOutcome outcome,
+                               RenderWith(&resources_, spec, clip.given, nullptr, nullptr));
+        batch::ClipFacts facts = FactsOf(spec, outcome);
+        facts.render_seconds =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        std::vector<std::string> outputs;
+        if (outcome.frames > 0) outputs.push_back(spec.output.path);
+        MOCAP_TRY(Finish(spec.output.path, part_fingerprint, facts, outputs, result));
+        if (outcome.frames == 0) result->status = ClipResult::Status::kPart;
+        return {};
+    }
+
+    static std::string PartFingerprint(const std::string& fingerprint, const spec::Chunk& part) {
+        return fmt::format("{} part {}/{}", fingerprint, part.index, part.count);
+    }
+
+    // --join N: the N parts' videos joined into the clip's, then its poster and sheet.
+    core::Expected<void> JoinParts(batch::BatchClip& clip, const std::string& fingerprint,
+                                   ClipResult* result) {
+        const spec::RenderSpec& spec = clip.spec;
+        const auto start = std::chrono::steady_clock::now();
+        std::vector<std::string> videos;
+        std::optional<batch::ClipFacts> facts;
+        for (int k = 1; k <= args_.join; ++k) {
+            const spec::Chunk part{k, args_.join};
+            const std::string path = PartPath(spec.output.path, part);
+            auto record = batch::CompleteRecord(path, PartFingerprint(fingerprint, part));
+            if (!record) {
+                return core::Error(core::ErrorKind::kInput, core::FileLoc{path, 0, 0},
+                                   fmt::format("part {} of {} is missing or incomplete (expected "
+                                               "batch --chunk {}/{} to have rendered it)",
+                                               k, args_.join, k, args_.join));
+            }
+            if (record->facts.frames == 0) continue;
+            videos.push_back(path);
+            if (!facts) {
+                facts = record->facts;
+            } else {
+                facts->frames += record->facts.frames;
+                facts->render_seconds += record->facts.render_seconds;
+            }
+        }
+        if (!facts) {
+            return core::Error(core::ErrorKind::kInput, core::FileLoc{spec.output.path, 0, 0},
+                               "every part is empty");
+        }
+        facts->duration_s = facts->frames / facts->fps;
+        batch::ForgetClip(spec.output.path, OutputsOf(spec));
+        MOCAP_TRY(video::ConcatVideos(videos, spec.output.path));
+        std::vector<std::string> outputs = {spec.output.path};
+        MOCAP_TRY(RenderPosterAndSheet(clip, *facts, &outputs));
+        facts->render_seconds +=
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        MOCAP_TRY(Finish(spec.output.path, fingerprint, *facts, outputs, result));
+        std::error_code ec;
+        fs::remove_all(spec.output.path + ".parts", ec);  // joined: the parts are done with
+        return {};
+    }
+
+    const BatchArgs& args_;
+    std::optional<spec::Chunk> chunk_;
+    RenderResources resources_;  // one GL context for every clip
+};
+
+// The clips the arguments name, with the flags applied over each, outputs checked for clashes,
+// and the shard taken.
+core::Expected<batch::ClipList> ListClips(const BatchArgs& args, bool lossless) {
+    const std::optional<std::string> out_dir =
+        args.output_dir.empty() ? std::nullopt : std::optional<std::string>(args.output_dir);
+    batch::ClipList list;
+    if (spec::IsTomlPath(args.source)) {
+        MOCAP_ASSIGN_OR_RETURN(list, batch::ClipsFromManifest(args.source, out_dir));
+    } else {
+        std::error_code ec;
+        if (!fs::is_directory(args.source, ec)) {
+            return core::Error(core::ErrorKind::kUsage,
+                               fmt::format("batch needs a manifest (.toml) or a folder of clips "
+                                           "(got '{}')",
+                                           args.source));
+        }
+        if (!out_dir) {
+            return core::Error(core::ErrorKind::kUsage,
+                               "batch DIR needs -o OUTDIR (the tree of videos it writes)");
+        }
+        const std::string container =
+            args.container.empty() ? (lossless ? "mkv" : "mp4") : args.container;
+        MOCAP_ASSIGN_OR_RETURN(list,
+                               batch::ClipsFromDirectory(args.source, *out_dir, "." + container));
+    }
+    const std::string flags = args.flags->GivenText();
+    for (batch::BatchClip& clip : list.clips) {
+        clip.asked += "\nflags " + flags;
+        if (clip.error) continue;
+        auto applied = args.flags->Apply({&clip.spec, &clip.spec.actors.front()}, &clip.given);
+        if (applied) applied = spec::CheckGiven(clip.spec, clip.given);
+        if (!applied) clip.error = applied.error();
+    }
+    batch::RefuseSharedOutputs(&list.clips);
+    if (!args.shard_text.empty()) {
+        auto shard = spec::ParseChunk(args.shard_text);
+        if (!shard)
+            return core::Error(core::ErrorKind::kUsage, "--shard " + shard.error().message());
+        list.clips = batch::ShardOf(std::move(list.clips), *shard);
+    }
+    return list;
+}
+
+void PrintClipLine(std::FILE* log, int i, int n, const batch::BatchClip& clip,
+                   const ClipResult& r) {
+    const std::string what =
+        r.status == ClipResult::Status::kFailed    ? fmt::format("FAILED: {}", r.error)
+        : r.status == ClipResult::Status::kSkipped ? std::string("up to date, skipped")
+        : r.status == ClipResult::Status::kPart
+            ? std::string("nothing in this part")
+            : fmt::format("rendered {} frames in {:.2f} s", r.facts ? r.facts->frames : 0,
+                          r.seconds);
+    fmt::print(log, "[{}/{}] {}: {}\n", i + 1, n, clip.name, what);
+    std::fflush(log);
+}
+
+nlohmann::ordered_json JsonSummary(const std::vector<batch::BatchClip>& clips,
+                                   const std::vector<ClipResult>& results, double seconds) {
+    nlohmann::ordered_json rows = nlohmann::ordered_json::array();
+    int counts[4] = {0, 0, 0, 0};
+    for (std::size_t i = 0; i < results.size(); ++i) {
+        const ClipResult& r = results[i];
+        ++counts[static_cast<int>(r.status)];
+        nlohmann::ordered_json row = {
+            {"name", clips[i].name},          {"output", clips[i].spec.output.path},
+            {"status", StatusName(r.status)}, {"frames", r.facts ? r.facts->frames : 0},
+            {"seconds", r.seconds},           {"bytes", r.bytes}};
+        row["error"] = r.error.empty() ? nlohmann::ordered_json() : nlohmann::ordered_json(r.error);
+        rows.push_back(std::move(row));
+    }
+    return {{"clips", rows},
+            {"rendered", counts[0]},
+            {"skipped", counts[1]},
+            {"failed", counts[2]},
+            {"seconds", seconds}};
+}
+
+std::vector<batch::GalleryEntry> GalleryEntries(const std::vector<batch::BatchClip>& clips,
+                                                const std::vector<ClipResult>& results,
+                                                const std::string& out_dir) {
+    std::vector<batch::GalleryEntry> entries;
+    for (std::size_t i = 0; i < clips.size(); ++i) {
+        batch::GalleryEntry e;
+        e.name = clips[i].name;
+        e.failed = results[i].status == ClipResult::Status::kFailed;
+        e.error = results[i].error;
+        e.facts = results[i].facts;
+        const std::string& output = clips[i].spec.output.path;
+        if (!e.failed && video::IsVideoPath(output)) {
+            e.video = output;
+            e.poster = Beside(output, ".poster.png");
+            e.sheet = Beside(output, ".sheet.png");
+        }
+        entries.push_back(std::move(e));
+    }
+    (void)out_dir;
+    return entries;
+}
+
+// The run's kInterrupted error once a signal came, at clip `i` of `n`.
+core::Expected<void> CheckInterrupted(const batch::BatchClip& clip, int i, int n) {
+    const int signal = pipeline::InterruptGuard::received();
+    if (!signal) return {};
+    return core::Error(core::ErrorKind::kInterrupted,
+                       fmt::format("interrupted by {} at {} (clip {} of {}); finished clips are "
+                                   "kept: run the same batch again to resume",
+                                   signal == SIGTERM ? "SIGTERM" : "SIGINT", clip.name, i + 1, n));
+}
+
+core::Expected<int> RunBatch(const BatchArgs& args) {
+    std::optional<spec::Chunk> chunk;
+    if (!args.chunk_text.empty()) {
+        auto parsed = spec::ParseChunk(args.chunk_text);
+        if (!parsed)
+            return core::Error(core::ErrorKind::kUsage, "--chunk " + parsed.error().message());
+        chunk = *parsed;
+    }
+    if (chunk && args.join > 0) {
+        return core::Error(core::ErrorKind::kUsage, "--chunk and --join are separate steps");
+    }
+    if (args.gallery && args.output_dir.empty()) {
+        return core::Error(core::ErrorKind::kUsage,
+                           "--gallery needs -o OUTDIR (it writes "
+                           "OUTDIR/index.html)");
+    }
+    // The flags over a default spec: a bad one fails the batch, not each clip.
+    spec::RenderSpec probe;
+    std::vector<spec::Origin> probe_given;
+    MOCAP_TRY(args.flags->Apply({&probe, &probe.actors.front()}, &probe_given));
+    const bool quiet = probe.actors.front().load.quiet;
+    MOCAP_ASSIGN_OR_RETURN(batch::ClipList list, ListClips(args, probe.video.lossless));
+    if (args.list) {
+        for (const batch::BatchClip& clip : list.clips) fmt::print("{}\n", clip.name);
+        return 0;
+    }
+    pipeline::InterruptGuard interrupt_guard;
+    BatchRun run(args, chunk);
+    std::vector<ClipResult> results;
+    const auto start = std::chrono::steady_clock::now();
+    const int n = static_cast<int>(list.clips.size());
+    bool failed = false;
+    for (int i = 0; i < n; ++i) {
+        MOCAP_TRY(CheckInterrupted(list.clips[i], i, n));
+        results.push_back(run.Process(list.clips[i]));
+        const bool clip_failed = results.back().status == ClipResult::Status::kFailed;
+        // Stopped by a signal: the clip is not at fault, the run is.
+        if (clip_failed) MOCAP_TRY(CheckInterrupted(list.clips[i], i, n));
+        failed = failed || clip_failed;
+        if (!quiet || clip_failed) PrintClipLine(stderr, i, n, list.clips[i], results.back());
+    }
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (args.gallery) {
+        MOCAP_TRY(batch::WriteGallery(args.output_dir, list.title,
+                                      GalleryEntries(list.clips, results, args.output_dir)));
+    }
+    if (args.json) {
+        fmt::print("{}\n",
+                   JsonSummary(list.clips, results, seconds)
+                       .dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace));
+    }
+    return static_cast<int>(failed ? ExitCode::kBatchFailed : ExitCode::kOk);
+}
+
+}  // namespace
+
+Command AddBatchCommand(CLI::App* app) {
+    auto args = std::make_shared<BatchArgs>();
+    CLI::App* cmd = app->add_subcommand(
+        "batch",
+        "Render many clips in one process: a manifest (.toml) of clips, or every clip in a folder "
+        "tree (-o OUTDIR mirrors it); resumable, --shard/--chunk for cluster arrays; exit 7 when "
+        "a clip failed");
+    cmd->add_option("source", args->source, "A batch manifest (.toml), or a folder of clips")
+        ->required();
+    CLI::App* batch = cmd->add_option_group("Batch");
+    batch->add_option("-o,--output", args->output_dir,
+                      "Folder of the outputs (a folder's clips mirror its tree here; a "
+                      "manifest's relative outputs land here)");
+    batch
+        ->add_option("--container", args->container,
+                     "A folder's videos: mp4 (default), mkv (default with --lossless), mov or "
+                     "webm")
+        ->check(CLI::IsMember({"mp4", "mkv", "mov", "webm"}));
+    batch
+        ->add_option("--shard", args->shard_text,
+                     "Only shard K of N of the clips (1-based; clips K, K+N, K+2N, ...)")
+        ->type_name("K/N");
+    batch
+        ->add_option("--chunk", args->chunk_text,
+                     "Only part K of N of each video (cut on key frames), under OUTPUT.parts/")
+        ->type_name("K/N");
+    batch
+        ->add_option("--join", args->join,
+                     "Join each video's N parts (rendered with --chunk K/N) into it")
+        ->type_name("N")
+        ->check(CLI::Range(1, spec::kMaxChunks));
+    batch->add_flag("--list", args->list, "Print the clips (the shard's) and render nothing");
+    batch->add_flag("--json", args->json,
+                    "Print a JSON summary: per clip status, frames, seconds, bytes, error");
+    batch->add_flag("--gallery", args->gallery,
+                    "Write OUTDIR/index.html: a poster per clip, its facts and links");
+    args->flags.emplace(cmd, spec::kRenderCommand, kNotBatchFlags);
+    return {cmd, [args]() -> core::Expected<int> { return RunBatch(*args); }};
+}
+
+}  // namespace mocap::app
