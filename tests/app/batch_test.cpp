@@ -111,9 +111,8 @@ TEST(Batch, FolderRendersEveryClipAndReportsTheBrokenOnes) {
     EXPECT_EQ(r.exit_code, 7) << r.err;  // some clips failed, the others are done
     const auto status = StatusByName(Summary(r));
     const std::map<std::string, std::string> expected = {
-        {"throw.mkv", "rendered"},         {"s01/01_01.mkv", "rendered"},
-        {"s01/02_05.mkv", "rendered"},     {"s02/z.mkv", "failed"},
-        {"s03/broken.mkv", "failed"},      {"s03/run.mkv", "rendered"}};
+        {"throw.mkv", "rendered"}, {"s01/01_01.mkv", "rendered"}, {"s01/02_05.mkv", "rendered"},
+        {"s02/z.mkv", "failed"},   {"s03/broken.mkv", "failed"},  {"s03/run.mkv", "rendered"}};
     EXPECT_EQ(status, expected);
     // The errors name the folder, and the file, line and column.
     EXPECT_NE(r.err.find("s02: the folder has 2 skeletons (x.asf, y.asf) and none is named as "
@@ -233,7 +232,8 @@ TEST(Batch, ShardsAreDisjointAndCoverTheList) {
     for (std::string line; std::getline(lines, line);) whole.insert(line);
     EXPECT_EQ(whole.size(), 6u);
     for (int k = 1; k <= 4; ++k) {
-        const RunResult r = RunCli("batch in -o out --list --shard " + std::to_string(k) + "/4", dir);
+        const RunResult r =
+            RunCli("batch in -o out --list --shard " + std::to_string(k) + "/4", dir);
         ASSERT_EQ(r.exit_code, 0) << r.err;
         std::istringstream shard(r.out);
         for (std::string line; std::getline(shard, line);) union_of_shards.insert(line);
@@ -250,12 +250,10 @@ TEST(Batch, ChunksJoinedEqualOneRender) {
     MakeTree(dir);
     fs::remove_all(dir + "/in/s02");
     fs::remove_all(dir + "/in/s03");
-    ASSERT_EQ(RunCli(std::string("batch in -o whole -q ") + kSmall + " --gop 7", dir).exit_code,
-              0);
+    ASSERT_EQ(RunCli(std::string("batch in -o whole -q ") + kSmall + " --gop 7", dir).exit_code, 0);
     for (int k = 1; k <= 3; ++k) {
-        const RunResult r = RunCli("batch in -o parts -q --chunk " + std::to_string(k) + "/3 " +
-                                       kSmall + " --gop 7",
-                                   dir);
+        const RunResult r = RunCli(
+            "batch in -o parts -q --chunk " + std::to_string(k) + "/3 " + kSmall + " --gop 7", dir);
         ASSERT_EQ(r.exit_code, 0) << r.err;
     }
     RunResult r = RunCli(std::string("batch in -o parts -q --join 3 ") + kSmall + " --gop 7", dir);

@@ -49,8 +49,8 @@ TEST(Chunk, ParsesKOfN) {
     ASSERT_TRUE(c);
     EXPECT_EQ(c->index, 2);
     EXPECT_EQ(c->count, 5);
-    for (const char* bad : {"0/3", "4/3", "1/0", "-1/3", "1/", "/3", "1", "a/b", "1/3/4",
-                            "1/100001"}) {
+    for (const char* bad :
+         {"0/3", "4/3", "1/0", "-1/3", "1/", "/3", "1", "a/b", "1/3/4", "1/100001"}) {
         EXPECT_FALSE(ParseChunk(bad)) << bad;
     }
 }

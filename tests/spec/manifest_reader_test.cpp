@@ -127,8 +127,9 @@ fov = 500
 }
 
 TEST(Manifest, WhatIsNotAManifestIsOneLocatedError) {
-    EXPECT_EQ(ErrorOf("[clips]\n"), "m.toml:1:2: 'clips' is not a manifest's (expected title = "
-                                    "\"...\", [defaults] and [[clip]] tables)");
+    EXPECT_EQ(ErrorOf("[clips]\n"),
+              "m.toml:1:2: 'clips' is not a manifest's (expected title = "
+              "\"...\", [defaults] and [[clip]] tables)");
     EXPECT_EQ(ErrorOf("title = \"x\"\n"),
               "m.toml: the manifest has no [[clip]] tables (expected one per clip, with "
               "skeleton, motion and output)");
