@@ -72,6 +72,13 @@ if(MOCAP_BUILD_GL_TESTS)
     mocap_test(batch_test SOURCES app/batch_test.cpp
                DEPS mocap_core mocap_test_decode nlohmann_json::nlohmann_json LABEL gl)
     add_dependencies(batch_test mocap-render)
+    # A batch's gallery in a real browser (headless Chromium); the screenshot is left to look at.
+    add_test(NAME Gallery.RendersInChromium
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/browser/gallery_test.sh
+                     $<TARGET_FILE:mocap-render> ${PROJECT_SOURCE_DIR}/data
+                     ${CMAKE_CURRENT_BINARY_DIR}/tmp/gallery ${PROJECT_BINARY_DIR}/test_output/gallery.png)
+    set_tests_properties(Gallery.RendersInChromium PROPERTIES LABELS "gl;browser" SKIP_RETURN_CODE 77
+                         TIMEOUT 120)
 endif()
 
 find_package(Python3 COMPONENTS Interpreter)

@@ -89,7 +89,15 @@ function applyFilter() {
   }
   count.textContent = shown;
 }
-box.addEventListener('input', applyFilter);
+// The filter is in the address (index.html#q=walk), so a filtered view can be linked to.
+box.addEventListener('input', () => {
+  history.replaceState(null, '', box.value ? '#q=' + encodeURIComponent(box.value) : '#');
+  applyFilter();
+});
+if (location.hash.startsWith('#q=')) {
+  box.value = decodeURIComponent(location.hash.slice(3));
+  applyFilter();
+}
 window.addEventListener('load', () => {
   const images = [...document.images];
   const broken = images.filter(i => i.complete && i.naturalWidth === 0);

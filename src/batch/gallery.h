@@ -2,7 +2,9 @@
 //
 // A batch's gallery: OUTDIR/index.html, one static page (no framework, no network: it works from
 // file://) with a poster per clip, its facts (frames, duration, source, warp) and links to its
-// video and contact sheet, grouped by folder, with a filter box. A failed clip shows its error.
+// video and contact sheet, grouped by folder, with a filter box (its words must all be in a
+// clip's name, source or warp; kept in the address as index.html#q=WORDS so a filtered view can
+// be linked to). A failed clip shows its error.
 // Once loaded, the page counts its images on <body> (data-images, data-broken), so a browser
 // test can ask it whether any is broken.
 #pragma once

@@ -163,6 +163,14 @@ start_cluster() {
     fi
     # slurmstepd listens on a unix socket SlurmdSpoolDir/NODE_JOB.STEP (108-byte limit).
     [ "${#dir}" -le 64 ] || die "DIR path too long for unix sockets (${#dir} > 64 chars): $dir"
+    # munged also wants every directory above its socket searchable by all: DIR itself (mktemp -d
+    # makes it 0700) and its ancestors, which are not ours to change.
+    chmod go+x "$dir"
+    local up="$dir"
+    while up="$(dirname "$up")" && [ "$up" != / ]; do
+        [ "$(($(stat -c '%#a' "$up") & 1))" -eq 1 ] ||
+            die "munged needs $up searchable by all (chmod o+x), or use a DIR elsewhere"
+    done
     rm -rf "$dir/state" "$dir/spool" "$dir/log" "$dir/munge" "$dir/munge-run"
     mkdir -p "$dir/state" "$dir/spool" "$dir/log" "$dir/munge" "$dir/munge-run"
     # munged: the key's dir private, the socket's dir searchable by all, none writable by others.
