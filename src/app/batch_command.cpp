@@ -12,21 +12,18 @@
 #include <chrono>
 #include <csignal>
 #include <filesystem>
-#include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <system_error>
 
+#include "app/batch_runner.h"
 #include "app/commands.h"
 #include "app/exit_code.h"
 #include "batch/clip_list.h"
-#include "batch/clip_record.h"
 #include "batch/gallery.h"
-#include "io/image_file.h"
 #include "pipeline/interrupt.h"
 #include "spec/flag_reader.h"
 #include "spec/manifest_reader.h"
-#include "video/concat.h"
 #include "video/muxer.h"
 
 namespace mocap::app {
@@ -37,10 +34,6 @@ namespace fs = std::filesystem;
 constexpr std::string_view kNotBatchFlags[] = {"path",  "--json",        "chunk",
                                                "frame", "contact_sheet", "at"};
 
-// A contact sheet's layout beside each video, and its tiles' size against the video's.
-constexpr std::pair<int, int> kSheetLayout = {4, 3};
-constexpr int kSheetTileDivisor = 4;
-
 struct BatchArgs {
     std::string source;      // a manifest (.toml) or a folder of clips
     std::string output_dir;  // required with a folder
@@ -49,279 +42,6 @@ struct BatchArgs {
     int join = 0;           // --join N: the number of parts
     bool list = false, json = false, gallery = false;
     std::optional<spec::FlagReader> flags;
-};
-
-// How a clip ended.
-struct ClipResult {
-    enum class Status { kRendered, kSkipped, kFailed, kPart };
-    Status status = Status::kFailed;
-    std::optional<batch::ClipFacts> facts;
-    std::vector<std::string> outputs;  // the files it has (rendered or skipped)
-    std::uint64_t bytes = 0;
-    double seconds = 0;  // wall time spent on it in this run
-    std::string error;
-};
-
-std::string_view StatusName(ClipResult::Status status) {
-    switch (status) {
-        case ClipResult::Status::kRendered:
-            return "rendered";
-        case ClipResult::Status::kSkipped:
-            return "skipped";
-        case ClipResult::Status::kPart:
-            return "empty part";
-        case ClipResult::Status::kFailed:
-            break;
-    }
-    return "failed";
-}
-
-// The poster still and contact sheet beside a video: NAME.poster.png, NAME.sheet.png.
-std::string Beside(const std::string& video, std::string_view suffix) {
-    fs::path path(video);
-    return (path.parent_path() / path.stem()).string() + std::string(suffix);
-}
-
-std::string PartPath(const std::string& output, const spec::Chunk& part) {
-    return fmt::format("{}.parts/{}-of-{}{}", output, part.index, part.count,
-                       fs::path(output).extension().string());
-}
-
-std::string SourceName(const spec::ActorSpec& actor) {
-    const std::string skeleton = fs::path(actor.skeleton_path).filename().string();
-    if (actor.motion_path.empty()) return skeleton;
-    return fmt::format("{} + {}", skeleton, fs::path(actor.motion_path).filename().string());
-}
-
-std::uint64_t SizeOf(const std::vector<std::string>& files) {
-    std::uint64_t bytes = 0;
-    for (const std::string& f : files) {
-        std::error_code ec;
-        const auto size = fs::file_size(f, ec);
-        if (!ec) bytes += size;
-    }
-    return bytes;
-}
-
-// One batch run: the clips, the GL context they share, and what each came to.
-class BatchRun {
-  public:
-    BatchRun(const BatchArgs& args, std::optional<spec::Chunk> chunk)
-        : args_(args), chunk_(chunk) {}
-
-    ClipResult Process(batch::BatchClip& clip) {
-        const auto start = std::chrono::steady_clock::now();
-        ClipResult result;
-        auto done = clip.error ? core::Expected<void>(*clip.error) : Dispatch(clip, &result);
-        if (!done) {
-            result.status = ClipResult::Status::kFailed;
-            result.error = done.error().ToString();
-        }
-        result.bytes = SizeOf(result.outputs);
-        result.seconds =
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        return result;
-    }
-
-  private:
-    core::Expected<void> Dispatch(batch::BatchClip& clip, ClipResult* result) {
-        spec::RenderSpec& spec = clip.spec;
-        spec.actors.front().load.quiet = true;  // one line per clip, from the batch
-        std::error_code ec;
-        const fs::path folder = fs::path(spec.output.path).parent_path();
-        if (!folder.empty() && !fs::is_directory(folder, ec) &&
-            !fs::create_directories(folder, ec)) {
-            return core::Error(core::ErrorKind::kOutput, core::FileLoc{folder.string(), 0, 0},
-                               fmt::format("cannot make the folder: {}", ec.message()));
-        }
-        MOCAP_ASSIGN_OR_RETURN(const std::string fingerprint, batch::Fingerprint(spec, clip.asked));
-        const bool video = video::IsVideoPath(spec.output.path);
-        if (chunk_ && video) return RenderPart(clip, fingerprint, result);
-        if (chunk_ && chunk_->index != 1) {
-            result->status = ClipResult::Status::kPart;  // part 1 renders it whole
-            return {};
-        }
-        if (auto record = batch::CompleteRecord(spec.output.path, fingerprint)) {
-            result->status = ClipResult::Status::kSkipped;
-            result->facts = record->facts;
-            result->outputs = record->outputs;
-            return {};
-        }
-        if (args_.join > 0 && video) return JoinParts(clip, fingerprint, result);
-        if (args_.join > 0) {
-            return core::Error(core::ErrorKind::kInput, core::FileLoc{spec.output.path, 0, 0},
-                               "not rendered: part 1 of a chunked batch renders it whole "
-                               "(run batch --chunk 1/N first)");
-        }
-        return RenderWhole(clip, fingerprint, result);
-    }
-
-    // The clip's outputs: the video (or images), and beside a video its poster and sheet.
-    static std::vector<std::string> OutputsOf(const spec::RenderSpec& spec) {
-        if (!video::IsVideoPath(spec.output.path)) return {spec.output.path};
-        return {spec.output.path, Beside(spec.output.path, ".poster.png"),
-                Beside(spec.output.path, ".sheet.png")};
-    }
-
-    core::Expected<void> RenderWhole(batch::BatchClip& clip, const std::string& fingerprint,
-                                     ClipResult* result) {
-        const spec::RenderSpec& spec = clip.spec;
-        batch::ForgetClip(spec.output.path, OutputsOf(spec));
-        const auto start = std::chrono::steady_clock::now();
-        MOCAP_ASSIGN_OR_RETURN(const RenderOutcome outcome,
-                               RenderWith(&resources_, spec, clip.given, nullptr, nullptr));
-        batch::ClipFacts facts = FactsOf(spec, outcome);
-        std::vector<std::string> outputs = {spec.output.path};
-        if (video::IsVideoPath(spec.output.path)) {
-            MOCAP_TRY(RenderPosterAndSheet(clip, facts, &outputs));
-        } else {
-            outputs = WrittenImages(spec, outcome);
-        }
-        facts.render_seconds =
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        return Finish(spec.output.path, fingerprint, facts, outputs, result);
-    }
-
-    // The frame files an image-sequence render wrote (one file for a still).
-    static std::vector<std::string> WrittenImages(const spec::RenderSpec& spec,
-                                                  const RenderOutcome& outcome) {
-        auto pattern = io::FramePattern::Parse(spec.output.path);
-        if (!pattern || !pattern->has_pattern()) return {spec.output.path};
-        std::vector<std::string> files;
-        for (int k = outcome.first_frame; k < outcome.first_frame + outcome.frames; ++k) {
-            files.push_back(pattern->Path(k));
-        }
-        return files;
-    }
-
-    core::Expected<void> Finish(const std::string& output, const std::string& fingerprint,
-                                const batch::ClipFacts& facts, std::vector<std::string> outputs,
-                                ClipResult* result) {
-        MOCAP_TRY(batch::WriteRecord(output, {fingerprint, outputs, facts}));
-        result->status = ClipResult::Status::kRendered;
-        result->facts = facts;
-        result->outputs = std::move(outputs);
-        return {};
-    }
-
-    static batch::ClipFacts FactsOf(const spec::RenderSpec& spec, const RenderOutcome& outcome) {
-        batch::ClipFacts facts;
-        facts.frames = outcome.frames;
-        facts.first_frame = outcome.first_frame;
-        facts.fps = outcome.fps;
-        facts.width = spec.output.width;
-        facts.height = spec.output.height;
-        facts.duration_s = outcome.frames / outcome.fps;
-        facts.source_seconds = outcome.source_seconds;
-        facts.source = SourceName(spec.actors.front());
-        facts.warp = outcome.warp;
-        return facts;
-    }
-
-    // The poster (the middle frame) and the contact sheet of the frames the video holds.
-    core::Expected<void> RenderPosterAndSheet(const batch::BatchClip& clip,
-                                              const batch::ClipFacts& facts,
-                                              std::vector<std::string>* outputs) {
-        spec::RenderSpec poster = clip.spec;
-        poster.output.path = Beside(clip.spec.output.path, ".poster.png");
-        poster.output.chunk.reset();
-        poster.output.still = facts.first_frame + facts.frames / 2;
-        MOCAP_TRY(RenderWith(&resources_, poster, clip.given, nullptr, nullptr));
-        outputs->push_back(poster.output.path);
-        spec::RenderSpec sheet = clip.spec;
-        sheet.output.path = Beside(clip.spec.output.path, ".sheet.png");
-        sheet.output.chunk.reset();
-        sheet.output.frames = spec::FrameRange{facts.first_frame, facts.first_frame + facts.frames};
-        sheet.output.contact_sheet = kSheetLayout;
-        auto tile = [](int size) { return std::max(16, size / kSheetTileDivisor / 2 * 2); };
-        sheet.output.width = tile(clip.spec.output.width);
-        sheet.output.height = tile(clip.spec.output.height);
-        MOCAP_TRY(RenderWith(&resources_, sheet, clip.given, nullptr, nullptr));
-        outputs->push_back(sheet.output.path);
-        return {};
-    }
-
-    // --chunk K/N: part K of the video, under OUTPUT.parts/, with its own record.
-    core::Expected<void> RenderPart(batch::BatchClip& clip, const std::string& fingerprint,
-                                    ClipResult* result) {
-        const spec::Chunk part = *chunk_;
-        spec::RenderSpec spec = clip.spec;
-        spec.output.path = PartPath(clip.spec.output.path, part);
-        const std::string part_fingerprint = PartFingerprint(fingerprint, part);
-        if (auto record = batch::CompleteRecord(spec.output.path, part_fingerprint)) {
-            result->status = ClipResult::Status::kSkipped;
-            result->facts = record->facts;
-            result->outputs = record->outputs;
-            return {};
-        }
-        std::error_code ec;
-        fs::create_directories(fs::path(spec.output.path).parent_path(), ec);
-        batch::ForgetClip(spec.output.path, {spec.output.path});
-        spec.output.chunk = part;
-        spec.output.empty_chunk_ok = true;
-        const auto start = std::chrono::steady_clock::now();
-        MOCAP_ASSIGN_OR_RETURN(const RenderOutcome outcome,
-                               RenderWith(&resources_, spec, clip.given, nullptr, nullptr));
-        batch::ClipFacts facts = FactsOf(spec, outcome);
-        facts.render_seconds =
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        std::vector<std::string> outputs;
-        if (outcome.frames > 0) outputs.push_back(spec.output.path);
-        MOCAP_TRY(Finish(spec.output.path, part_fingerprint, facts, outputs, result));
-        if (outcome.frames == 0) result->status = ClipResult::Status::kPart;
-        return {};
-    }
-
-    static std::string PartFingerprint(const std::string& fingerprint, const spec::Chunk& part) {
-        return fmt::format("{} part {}/{}", fingerprint, part.index, part.count);
-    }
-
-    // --join N: the N parts' videos joined into the clip's, then its poster and sheet.
-    core::Expected<void> JoinParts(batch::BatchClip& clip, const std::string& fingerprint,
-                                   ClipResult* result) {
-        const spec::RenderSpec& spec = clip.spec;
-        const auto start = std::chrono::steady_clock::now();
-        std::vector<std::string> videos;
-        std::optional<batch::ClipFacts> facts;
-        for (int k = 1; k <= args_.join; ++k) {
-            const spec::Chunk part{k, args_.join};
-            const std::string path = PartPath(spec.output.path, part);
-            auto record = batch::CompleteRecord(path, PartFingerprint(fingerprint, part));
-            if (!record) {
-                return core::Error(core::ErrorKind::kInput, core::FileLoc{path, 0, 0},
-                                   fmt::format("part {} of {} is missing or incomplete (expected "
-                                               "batch --chunk {}/{} to have rendered it)",
-                                               k, args_.join, k, args_.join));
-            }
-            if (record->facts.frames == 0) continue;
-            videos.push_back(path);
-            if (!facts) {
-                facts = record->facts;
-            } else {
-                facts->frames += record->facts.frames;
-                facts->render_seconds += record->facts.render_seconds;
-            }
-        }
-        if (!facts) {
-            return core::Error(core::ErrorKind::kInput, core::FileLoc{spec.output.path, 0, 0},
-                               "every part is empty");
-        }
-        facts->duration_s = facts->frames / facts->fps;
-        batch::ForgetClip(spec.output.path, OutputsOf(spec));
-        MOCAP_TRY(video::ConcatVideos(videos, spec.output.path));
-        std::vector<std::string> outputs = {spec.output.path};
-        MOCAP_TRY(RenderPosterAndSheet(clip, *facts, &outputs));
-        facts->render_seconds +=
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        MOCAP_TRY(Finish(spec.output.path, fingerprint, *facts, outputs, result));
-        std::error_code ec;
-        fs::remove_all(spec.output.path + ".parts", ec);  // joined: the parts are done with
-        return {};
-    }
-
-    const BatchArgs& args_;
-    std::optional<spec::Chunk> chunk_;
-    RenderResources resources_;  // one GL context for every clip
 };
 
 // The clips the arguments name, with the flags applied over each, outputs checked for clashes,
@@ -460,7 +180,7 @@ core::Expected<int> RunBatch(const BatchArgs& args) {
         return 0;
     }
     pipeline::InterruptGuard interrupt_guard;
-    BatchRun run(args, chunk);
+    BatchRunner run(BatchMode{chunk, args.join});
     std::vector<ClipResult> results;
     const auto start = std::chrono::steady_clock::now();
     const int n = static_cast<int>(list.clips.size());
