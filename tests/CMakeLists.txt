@@ -118,9 +118,10 @@ endif()
 # scripts/slurm/submit on a real single-node cluster (tests/slurm/cluster.sh, in a temp dir): its
 # outputs equal a local batch's, whole, chunked and after a running task was cancelled and
 # requeued. Needs root and the Slurm packages; skips without them (fails with
-# MOCAP_REQUIRE_SLURM=1, as in CI). Its array tasks use both of a 2-core machine's CPUs.
+# MOCAP_REQUIRE_SLURM=1, as in CI). Its array tasks use both of a 2-core machine's CPUs. Label gl:
+# its renders make GL contexts (scripts/test-sanitize runs those without leak checks).
 add_test(NAME Slurm.SubmitEqualsLocalBatchAndSurvivesRequeue
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_test.sh $<TARGET_FILE:mocap-render>
                  ${PROJECT_SOURCE_DIR})
-set_tests_properties(Slurm.SubmitEqualsLocalBatchAndSurvivesRequeue PROPERTIES LABELS slurm
+set_tests_properties(Slurm.SubmitEqualsLocalBatchAndSurvivesRequeue PROPERTIES LABELS "gl;slurm"
                      SKIP_RETURN_CODE 77 TIMEOUT 300 PROCESSORS 2)

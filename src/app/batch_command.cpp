@@ -54,7 +54,7 @@ core::Expected<batch::ClipList> ListClips(const BatchArgs& args, bool lossless) 
         MOCAP_ASSIGN_OR_RETURN(list, batch::ClipsFromManifest(args.source, out_dir));
     } else {
         std::error_code ec;
-        if (!fs::is_directory(args.source, ec)) {
+        if (fs::exists(args.source, ec) && !fs::is_directory(args.source, ec)) {
             return core::Error(core::ErrorKind::kUsage,
                                fmt::format("batch needs a manifest (.toml) or a folder of clips "
                                            "(got '{}')",
@@ -87,6 +87,16 @@ core::Expected<batch::ClipList> ListClips(const BatchArgs& args, bool lossless) 
     return list;
 }
 
+// `text` on one line: control characters (a newline in a file name) shown as \xNN.
+std::string OneLine(std::string_view text) {
+    std::string line;
+    for (const char c : text) {
+        const auto byte = static_cast<unsigned char>(c);
+        line += byte < 0x20 || byte == 0x7f ? fmt::format("\\x{:02x}", byte) : std::string(1, c);
+    }
+    return line;
+}
+
 void PrintClipLine(std::FILE* log, int i, int n, const batch::BatchClip& clip,
                    const ClipResult& r) {
     const std::string what =
@@ -96,7 +106,7 @@ void PrintClipLine(std::FILE* log, int i, int n, const batch::BatchClip& clip,
             ? std::string("nothing in this part")
             : fmt::format("rendered {} frames in {:.2f} s", r.facts ? r.facts->frames : 0,
                           r.seconds);
-    fmt::print(log, "[{}/{}] {}: {}\n", i + 1, n, clip.name, what);
+    fmt::print(log, "[{}/{}] {}: {}\n", i + 1, n, OneLine(clip.name), OneLine(what));
     std::fflush(log);
 }
 
@@ -134,13 +144,28 @@ std::vector<batch::GalleryEntry> GalleryEntries(const std::vector<batch::BatchCl
         const std::string& output = clips[i].spec.output.path;
         if (!e.failed && video::IsVideoPath(output)) {
             e.video = output;
-            e.poster = Beside(output, ".poster.png");
-            e.sheet = Beside(output, ".sheet.png");
+            e.poster = batch::PosterPath(output);
+            e.sheet = batch::SheetPath(output);
         }
         entries.push_back(std::move(e));
     }
     (void)out_dir;
     return entries;
+}
+
+// -o OUTDIR: an existing folder, or one made now; anything else is an output error, once.
+core::Expected<void> MakeOutputFolder(const std::string& dir) {
+    std::error_code ec;
+    if (fs::is_directory(dir, ec)) return {};
+    if (fs::exists(fs::symlink_status(dir, ec))) {
+        return core::Error(core::ErrorKind::kOutput, core::FileLoc{dir, 0, 0},
+                           "is not a folder (expected the folder the outputs go to)");
+    }
+    if (!fs::create_directories(dir, ec)) {
+        return core::Error(core::ErrorKind::kOutput, core::FileLoc{dir, 0, 0},
+                           fmt::format("cannot make the folder: {}", ec.message()));
+    }
+    return {};
 }
 
 // The run's kInterrupted error once a signal came, at clip `i` of `n`.
@@ -166,8 +191,12 @@ core::Expected<int> RunBatch(const BatchArgs& args) {
     }
     if (args.gallery && args.output_dir.empty()) {
         return core::Error(core::ErrorKind::kUsage,
-                           "--gallery needs -o OUTDIR (it writes "
-                           "OUTDIR/index.html)");
+                           "--gallery needs -o OUTDIR (it writes OUTDIR/index.html)");
+    }
+    if (args.gallery && !args.shard_text.empty()) {
+        return core::Error(core::ErrorKind::kUsage,
+                           "--gallery shows every clip: write it without --shard (as "
+                           "scripts/slurm/submit's last job does)");
     }
     // The flags over a default spec: a bad one fails the batch, not each clip.
     spec::RenderSpec probe;
@@ -175,6 +204,7 @@ core::Expected<int> RunBatch(const BatchArgs& args) {
     MOCAP_TRY(args.flags->Apply({&probe, &probe.actors.front()}, &probe_given));
     const bool quiet = probe.actors.front().load.quiet;
     MOCAP_ASSIGN_OR_RETURN(batch::ClipList list, ListClips(args, probe.video.lossless));
+    if (!args.list && !args.output_dir.empty()) MOCAP_TRY(MakeOutputFolder(args.output_dir));
     if (args.list) {
         for (const batch::BatchClip& clip : list.clips) fmt::print("{}\n", clip.name);
         return 0;

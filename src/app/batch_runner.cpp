@@ -5,10 +5,12 @@
 
 #include <algorithm>
 #include <chrono>
+#include <climits>
 #include <filesystem>
 #include <system_error>
 
 #include "app/commands.h"
+#include "app/render_sinks.h"
 #include "batch/clip_record.h"
 #include "io/image_file.h"
 #include "video/concat.h"
@@ -29,12 +31,6 @@ std::string_view StatusName(ClipResult::Status status) {
             break;
     }
     return "failed";
-}
-
-// The poster still and contact sheet beside a video: NAME.poster.png, NAME.sheet.png.
-std::string Beside(const std::string& video, std::string_view suffix) {
-    fs::path path(video);
-    return (path.parent_path() / path.stem()).string() + std::string(suffix);
 }
 
 namespace {
@@ -89,24 +85,21 @@ class BatchRunner::Impl {
     core::Expected<void> Dispatch(batch::BatchClip& clip, ClipResult* result) {
         spec::RenderSpec& spec = clip.spec;
         spec.actors.front().load.quiet = true;  // one line per clip, from the batch
-        std::error_code ec;
-        const fs::path folder = fs::path(spec.output.path).parent_path();
-        if (!folder.empty() && !fs::is_directory(folder, ec) &&
-            !fs::create_directories(folder, ec)) {
-            return core::Error(core::ErrorKind::kOutput, core::FileLoc{folder.string(), 0, 0},
-                               fmt::format("cannot make the folder: {}", ec.message()));
-        }
         MOCAP_ASSIGN_OR_RETURN(const std::string fingerprint, batch::Fingerprint(spec, clip.asked));
         const bool video = video::IsVideoPath(spec.output.path);
-        if (chunk_ && video) return RenderPart(clip, fingerprint, result);
-        if (chunk_ && chunk_->index != 1) {
-            result->status = ClipResult::Status::kPart;  // part 1 renders it whole
-            return {};
-        }
         if (auto record = batch::CompleteRecord(spec.output.path, fingerprint)) {
+            // Done (a requeued part of a joined clip too): what its parts left goes.
+            if (chunk_ || join_ > 0) RemoveParts(spec.output.path);
             result->status = ClipResult::Status::kSkipped;
             result->facts = record->facts;
             result->outputs = record->outputs;
+            return {};
+        }
+        MOCAP_TRY(MakeFolder(spec.output.path));
+        MOCAP_TRY(CheckClipFiles(spec));
+        if (chunk_ && video) return RenderPart(clip, fingerprint, result);
+        if (chunk_ && chunk_->index != 1) {
+            result->status = ClipResult::Status::kPart;  // part 1 renders it whole
             return {};
         }
         if (join_ > 0 && video) return JoinParts(clip, fingerprint, result);
@@ -118,11 +111,60 @@ class BatchRunner::Impl {
         return RenderWhole(clip, fingerprint, result);
     }
 
+    static core::Expected<void> MakeFolder(const std::string& output) {
+        std::error_code ec;
+        const fs::path folder = fs::path(output).parent_path();
+        if (folder.empty() || fs::is_directory(folder, ec) || fs::create_directories(folder, ec)) {
+            return {};
+        }
+        return core::Error(core::ErrorKind::kOutput, core::FileLoc{folder.string(), 0, 0},
+                           fmt::format("cannot make the folder: {}", ec.message()));
+    }
+
+    // Before anything is rendered: every file the clip writes can be written (a name the system
+    // takes, not an input, the record not a link or special file), so that a clip fails whole.
+    static core::Expected<void> CheckClipFiles(const spec::RenderSpec& spec) {
+        const std::vector<std::string> inputs = RenderInputs(spec);
+        for (const std::string& file : batch::ClipFiles(spec)) {
+            const std::size_t length = fs::path(file).filename().string().size();
+            if (length > NAME_MAX) {
+                return core::Error(
+                    core::ErrorKind::kOutput, core::FileLoc{spec.output.path, 0, 0},
+                    fmt::format("the name of '{}' is {} bytes, over the {} a file name may have "
+                                "(a clip's poster, sheet and record add up to 15 bytes to its "
+                                "output's name)",
+                                fs::path(file).filename().string(), length, NAME_MAX));
+            }
+        }
+        MOCAP_TRY(batch::CheckRecordPath(spec.output.path, inputs));
+        if (!video::IsVideoPath(spec.output.path)) return {};
+        for (const std::string& image :
+             {batch::PosterPath(spec.output.path), batch::SheetPath(spec.output.path)}) {
+            MOCAP_TRY(core::CheckOutputPath(image, inputs));
+        }
+        return {};
+    }
+
+    static void RemoveParts(const std::string& output) {
+        std::error_code ec;
+        const std::string parts = output + ".parts";
+        if (fs::is_directory(fs::symlink_status(parts, ec))) fs::remove_all(parts, ec);
+    }
+
+    // After a clip failed half way (its poster could not be written, a full disk): the files
+    // this run put in place go too, so that nothing is left under the clip's names.
+    static void Discard(const std::vector<std::string>& written) {
+        for (const std::string& file : written) {
+            std::error_code ec;
+            if (fs::is_regular_file(fs::symlink_status(file, ec))) fs::remove(file, ec);
+        }
+    }
+
     // The clip's outputs: the video (or images), and beside a video its poster and sheet.
     static std::vector<std::string> OutputsOf(const spec::RenderSpec& spec) {
         if (!video::IsVideoPath(spec.output.path)) return {spec.output.path};
-        return {spec.output.path, Beside(spec.output.path, ".poster.png"),
-                Beside(spec.output.path, ".sheet.png")};
+        return {spec.output.path, batch::PosterPath(spec.output.path),
+                batch::SheetPath(spec.output.path)};
     }
 
     core::Expected<void> RenderWhole(batch::BatchClip& clip, const std::string& fingerprint,
@@ -133,15 +175,17 @@ class BatchRunner::Impl {
         MOCAP_ASSIGN_OR_RETURN(const RenderOutcome outcome,
                                RenderWith(&resources_, spec, clip.given, nullptr, nullptr));
         batch::ClipFacts facts = FactsOf(spec, outcome);
-        std::vector<std::string> outputs = {spec.output.path};
-        if (video::IsVideoPath(spec.output.path)) {
-            MOCAP_TRY(RenderPosterAndSheet(clip, facts, &outputs));
-        } else {
-            outputs = WrittenImages(spec, outcome);
-        }
+        std::vector<std::string> outputs = video::IsVideoPath(spec.output.path)
+                                               ? std::vector<std::string>{spec.output.path}
+                                               : WrittenImages(spec, outcome);
+        auto finished = video::IsVideoPath(spec.output.path)
+                            ? RenderPosterAndSheet(clip, facts, &outputs)
+                            : core::Expected<void>();
         facts.render_seconds =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        return Finish(spec.output.path, fingerprint, facts, outputs, result);
+        if (finished) finished = Finish(spec.output.path, fingerprint, facts, outputs, result);
+        if (!finished) Discard(outputs);
+        return finished;
     }
 
     // The frame files an image-sequence render wrote (one file for a still).
@@ -185,13 +229,13 @@ class BatchRunner::Impl {
                                               const batch::ClipFacts& facts,
                                               std::vector<std::string>* outputs) {
         spec::RenderSpec poster = clip.spec;
-        poster.output.path = Beside(clip.spec.output.path, ".poster.png");
+        poster.output.path = batch::PosterPath(clip.spec.output.path);
         poster.output.chunk.reset();
         poster.output.still = facts.first_frame + facts.frames / 2;
         MOCAP_TRY(RenderWith(&resources_, poster, clip.given, nullptr, nullptr));
         outputs->push_back(poster.output.path);
         spec::RenderSpec sheet = clip.spec;
-        sheet.output.path = Beside(clip.spec.output.path, ".sheet.png");
+        sheet.output.path = batch::SheetPath(clip.spec.output.path);
         sheet.output.chunk.reset();
         sheet.output.frames = spec::FrameRange{facts.first_frame, facts.first_frame + facts.frames};
         sheet.output.contact_sheet = kSheetLayout;
@@ -272,12 +316,15 @@ class BatchRunner::Impl {
         batch::ForgetClip(spec.output.path, OutputsOf(spec));
         MOCAP_TRY(video::ConcatVideos(videos, spec.output.path));
         std::vector<std::string> outputs = {spec.output.path};
-        MOCAP_TRY(RenderPosterAndSheet(clip, *facts, &outputs));
+        auto finished = RenderPosterAndSheet(clip, *facts, &outputs);
         facts->render_seconds +=
             std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        MOCAP_TRY(Finish(spec.output.path, fingerprint, *facts, outputs, result));
-        std::error_code ec;
-        fs::remove_all(spec.output.path + ".parts", ec);  // joined: the parts are done with
+        if (finished) finished = Finish(spec.output.path, fingerprint, *facts, outputs, result);
+        if (!finished) {
+            Discard(outputs);
+            return finished;
+        }
+        RemoveParts(spec.output.path);  // joined: the parts are done with
         return {};
     }
 

@@ -32,9 +32,6 @@ struct ClipResult {
 // "rendered", "skipped", "failed", "empty part".
 std::string_view StatusName(ClipResult::Status status);
 
-// The poster still and contact sheet beside a video: NAME.poster.png, NAME.sheet.png.
-std::string Beside(const std::string& video, std::string_view suffix);
-
 // What each clip is asked for: the whole clip, part `chunk` of it, or its `join` parts joined.
 struct BatchMode {
     std::optional<spec::Chunk> chunk;

@@ -11,11 +11,23 @@
 #include <set>
 #include <system_error>
 
+#include "batch/clip_record.h"
 #include "spec/manifest_reader.h"
+#include "video/muxer.h"
 
 namespace mocap::batch {
 namespace fs = std::filesystem;
 namespace {
+
+// NAME.poster.png beside NAME.mp4. '%' and '#' in NAME become '_': an image name holding them
+// would be read as a frame pattern.
+std::string Beside(const std::string& video, std::string_view suffix) {
+    const fs::path path(video);
+    std::string stem = path.stem().string();
+    std::replace(stem.begin(), stem.end(), '%', '_');
+    std::replace(stem.begin(), stem.end(), '#', '_');
+    return (path.parent_path() / stem).string() + std::string(suffix);
+}
 
 std::string LowerExtension(const fs::path& path) {
     std::string ext = path.extension().string();
@@ -29,33 +41,50 @@ std::string RelativeName(const std::string& path, const fs::path& base) {
     return ec || relative.empty() || *relative.begin() == ".." ? path : relative.string();
 }
 
-// The motion files under `dir` by folder, and each folder's ASF files; sorted by path bytes.
+// The motion files under `dir` in byte order of their paths, each folder's ASF files, and the
+// folders that could not be read.
 struct Tree {
-    std::map<fs::path, std::vector<fs::path>> motions;  // folder -> .amc and .bvh files
-    std::map<fs::path, std::vector<fs::path>> skeletons;
+    std::vector<fs::path> motions;                             // .amc and .bvh files
+    std::map<fs::path, std::vector<fs::path>> skeletons;       // folder -> its .asf files, sorted
+    std::vector<std::pair<fs::path, std::string>> unreadable;  // folder, why
 };
+
+// Adds `folder`'s files to `tree` and recurses into its folders (links to folders are not
+// followed: no loops). Any entry that is not a folder counts by its extension (a FIFO named
+// x.amc is a clip that fails as the parser refuses it, not one silently left out).
+void ScanFolder(const fs::path& folder, Tree* tree) {
+    std::error_code ec;
+    fs::directory_iterator it(folder, ec);
+    for (; !ec && it != fs::directory_iterator(); it.increment(ec)) {
+        std::error_code kind_ec;
+        if (it->is_directory(kind_ec) && !it->is_symlink(kind_ec)) {
+            ScanFolder(it->path(), tree);
+            continue;
+        }
+        if (it->is_directory(kind_ec)) continue;  // a link to a folder
+        const std::string ext = LowerExtension(it->path());
+        if (ext == ".amc" || ext == ".bvh") tree->motions.push_back(it->path());
+        if (ext == ".asf") tree->skeletons[folder].push_back(it->path());
+    }
+    if (ec) tree->unreadable.emplace_back(folder, ec.message());
+}
 
 core::Expected<Tree> Scan(const std::string& dir) {
     std::error_code ec;
+    if (!fs::exists(dir, ec)) {
+        return core::Error(core::ErrorKind::kInput, core::FileLoc{dir, 0, 0},
+                           "no such file or folder (expected a manifest .toml or a folder of "
+                           "clips)");
+    }
     if (!fs::is_directory(dir, ec)) {
         return core::Error(core::ErrorKind::kInput, core::FileLoc{dir, 0, 0},
                            "not a folder (expected a folder of clips: .asf with .amc, or .bvh)");
     }
     Tree tree;
-    fs::recursive_directory_iterator it(dir, fs::directory_options::skip_permission_denied, ec);
-    for (; !ec && it != fs::recursive_directory_iterator(); it.increment(ec)) {
-        if (!it->is_regular_file(ec)) continue;
-        const std::string ext = LowerExtension(it->path());
-        if (ext == ".amc" || ext == ".bvh") tree.motions[it->path().parent_path()].push_back(*it);
-        if (ext == ".asf") tree.skeletons[it->path().parent_path()].push_back(*it);
-    }
-    if (ec) {
-        return core::Error(core::ErrorKind::kInput, core::FileLoc{dir, 0, 0},
-                           fmt::format("cannot list the folder: {}", ec.message()));
-    }
-    for (auto* group : {&tree.motions, &tree.skeletons}) {
-        for (auto& [folder, files] : *group) std::sort(files.begin(), files.end());
-    }
+    ScanFolder(dir, &tree);
+    auto by_bytes = [](const fs::path& a, const fs::path& b) { return a.native() < b.native(); };
+    std::sort(tree.motions.begin(), tree.motions.end(), by_bytes);
+    for (auto& [folder, files] : tree.skeletons) std::sort(files.begin(), files.end(), by_bytes);
     return tree;
 }
 
@@ -139,12 +168,20 @@ core::Expected<ClipList> ClipsFromDirectory(const std::string& dir, const std::s
     MOCAP_ASSIGN_OR_RETURN(const Tree tree, Scan(dir));
     ClipList list;
     list.title = fs::path(dir).lexically_normal().filename().string();
-    if (list.title.empty())
+    if (list.title.empty()) {
         list.title = fs::path(dir).lexically_normal().parent_path().filename().string();
-    for (const auto& [folder, motions] : tree.motions) {
-        for (const fs::path& motion : motions) {
-            list.clips.push_back(DirectoryClip(motion, tree, dir, output_dir, extension));
-        }
+    }
+    for (const fs::path& motion : tree.motions) {
+        list.clips.push_back(DirectoryClip(motion, tree, dir, output_dir, extension));
+    }
+    // A folder that cannot be read fails as a clip would: the batch says so and exits 7.
+    for (const auto& [folder, why] : tree.unreadable) {
+        BatchClip clip;
+        clip.name = fs::relative(folder, dir).string() + "/";
+        clip.error =
+            core::Error(core::ErrorKind::kInput, core::FileLoc{folder.string(), 0, 0},
+                        fmt::format("cannot read the folder: {} (its clips are left out)", why));
+        list.clips.push_back(std::move(clip));
     }
     return list;
 }
@@ -157,17 +194,33 @@ std::vector<BatchClip> ShardOf(std::vector<BatchClip> clips, const spec::Chunk& 
     return mine;
 }
 
+std::string PosterPath(const std::string& video) { return Beside(video, ".poster.png"); }
+std::string SheetPath(const std::string& video) { return Beside(video, ".sheet.png"); }
+
+std::vector<std::string> ClipFiles(const spec::RenderSpec& spec) {
+    const std::string& output = spec.output.path;
+    if (!video::IsVideoPath(output)) return {output, RecordPath(output)};
+    return {output, PosterPath(output), SheetPath(output), RecordPath(output)};
+}
+
 void RefuseSharedOutputs(std::vector<BatchClip>* clips) {
-    std::map<std::string, std::string> owner;  // normalised output -> the clip writing it
+    std::map<std::string, std::string> owner;  // a normalised file name -> the clip writing it
     for (BatchClip& clip : *clips) {
         if (clip.error) continue;
-        const std::string key = fs::path(clip.spec.output.path).lexically_normal().string();
-        const auto [it, fresh] = owner.emplace(key, clip.name);
-        if (fresh) continue;
-        clip.error = core::Error(core::ErrorKind::kUsage,
-                                 fmt::format("output '{}' is also {}'s (expected one output per "
-                                             "clip)",
-                                             clip.spec.output.path, it->second));
+        for (const std::string& file : ClipFiles(clip.spec)) {
+            const std::string key = fs::absolute(file).lexically_normal().string();
+            const auto found = owner.find(key);
+            if (found == owner.end()) continue;
+            clip.error = core::Error(core::ErrorKind::kUsage,
+                                     fmt::format("its file '{}' is also {}'s (expected each clip "
+                                                 "to write files of its own)",
+                                                 file, found->second));
+            break;
+        }
+        if (clip.error) continue;
+        for (const std::string& file : ClipFiles(clip.spec)) {
+            owner.emplace(fs::absolute(file).lexically_normal().string(), clip.name);
+        }
     }
 }
 

@@ -34,11 +34,12 @@ core::Expected<ClipList> ClipsFromManifest(const std::string& path,
                                            const std::optional<std::string>& output_dir);
 
 // Every .amc and .bvh file under `dir` (links to folders not followed), each a clip with the
-// default spec. An AMC is paired with the ASF of its folder: the only one, or else the one whose
-// name is the longest prefix of the AMC's (01.asf for 01_02.amc); a folder with no ASF, or
-// several and none a prefix, fails that clip with an error naming the folder. Outputs mirror the
-// tree under `output_dir`: DIR/a/b/01_02.amc -> OUTDIR/a/b/01_02`extension` (".mp4"). Fails
-// (kInput) when `dir` is not a readable folder.
+// default spec, in byte order of their paths; a folder that cannot be read is a failed clip. An AMC
+// is paired with the ASF of its folder: the only one, or else the one whose name is the longest
+// prefix of the AMC's (01.asf for 01_02.amc); a folder with no ASF, or several and none a prefix,
+// fails that clip with an error naming the folder. Outputs mirror the tree under `output_dir`:
+// DIR/a/b/01_02.amc -> OUTDIR/a/b/01_02`extension` (".mp4"). Fails (kInput) when `dir` is not a
+// readable folder.
 core::Expected<ClipList> ClipsFromDirectory(const std::string& dir, const std::string& output_dir,
                                             const std::string& extension);
 
@@ -46,7 +47,16 @@ core::Expected<ClipList> ClipsFromDirectory(const std::string& dir, const std::s
 // shard; interleaved, so that clips of one folder spread across shards).
 std::vector<BatchClip> ShardOf(std::vector<BatchClip> clips, const spec::Chunk& shard);
 
-// A clip whose output another clip before it writes too fails, naming that clip.
+// The still (the middle frame) and the contact sheet beside a video: NAME.poster.png and
+// NAME.sheet.png for NAME.mp4 ('%' and '#' in NAME become '_', as images read them as frame
+// patterns).
+std::string PosterPath(const std::string& video);
+std::string SheetPath(const std::string& video);
+
+// Every file a clip writes: its output, beside a video its poster and sheet, and its record.
+std::vector<std::string> ClipFiles(const spec::RenderSpec& spec);
+
+// A clip that would write a file another clip before it writes too fails, naming that clip.
 void RefuseSharedOutputs(std::vector<BatchClip>* clips);
 
 }  // namespace mocap::batch

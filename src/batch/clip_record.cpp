@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
@@ -61,8 +62,17 @@ class Sha256 {
     std::unique_ptr<AVSHA, Free> sha_;
 };
 
-// Adds the bytes of the file at `path`, or of each file in the folder (a cubemap's faces).
-core::Expected<void> AddFile(const std::string& path, Sha256* sha) {
+// Adds a text input (a skeleton, a motion), read as its parser will read it: a FIFO, a device
+// or a file over the size limit is the parser's own error, at once.
+core::Expected<void> AddText(const std::string& path, Sha256* sha) {
+    MOCAP_ASSIGN_OR_RETURN(const std::string text, core::ReadTextFile(path));
+    sha->AddField(text);
+    return {};
+}
+
+// Adds the bytes of the image at `path`, or of each file in the folder (a cubemap's faces),
+// stopping when a signal comes.
+core::Expected<void> AddImage(const std::string& path, Sha256* sha) {
     std::error_code ec;
     if (fs::is_directory(path, ec)) {
         std::vector<fs::path> files;
@@ -72,10 +82,11 @@ core::Expected<void> AddFile(const std::string& path, Sha256* sha) {
         std::sort(files.begin(), files.end());
         for (const fs::path& f : files) {
             sha->AddField(f.filename().string());
-            MOCAP_TRY(AddFile(f.string(), sha));
+            MOCAP_TRY(AddImage(f.string(), sha));
         }
         return {};
     }
+    MOCAP_TRY(core::CheckInputFile(path, "an image file or a folder of cubemap faces"));
     std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "rb"),
                                                          std::fclose);
     if (!file) {
@@ -83,16 +94,18 @@ core::Expected<void> AddFile(const std::string& path, Sha256* sha) {
                            fmt::format("cannot read: {}", std::strerror(errno)));
     }
     std::vector<char> buffer(1 << 20);
-    std::uint64_t size = 0;
     Sha256 content;
     while (const std::size_t n = std::fread(buffer.data(), 1, buffer.size(), file.get())) {
+        if (core::PendingInterrupt()) {
+            return core::Error(core::ErrorKind::kInterrupted, core::FileLoc{path, 0, 0},
+                               "interrupted while reading it");
+        }
         content.Add(std::string_view(buffer.data(), n));
-        size += n;
     }
     if (std::ferror(file.get())) {
         return core::Error(core::ErrorKind::kInput, core::FileLoc{path, 0, 0}, "read error");
     }
-    sha->AddField(fmt::format("{} bytes {}", size, content.HexDigest()));
+    sha->AddField(content.HexDigest());
     return {};
 }
 
@@ -138,8 +151,22 @@ bool Running(long pid) {
     return pid > 0 && (kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM);
 }
 
-// Removes the temporary files of `output` (".NAME.tmp-PID-N...", core/file_io.h) whose process
-// is gone.
+// True for "PID-N" or "PID-N.EXT" (the tail of a temporary name, core/file_io.h); sets `pid`.
+bool IsTemporaryTail(std::string_view tail, long* pid) {
+    std::size_t i = 0;
+    auto digits = [&] {
+        const std::size_t start = i;
+        while (i < tail.size() && std::isdigit(static_cast<unsigned char>(tail[i]))) ++i;
+        return i > start;
+    };
+    if (!digits()) return false;
+    *pid = std::strtol(std::string(tail.substr(0, i)).c_str(), nullptr, 10);
+    if (i >= tail.size() || tail[i++] != '-' || !digits()) return false;
+    return i == tail.size() || tail[i] == '.';
+}
+
+// Removes the temporary files of `output` (".NAME.tmp-PID-N[.EXT]", core/file_io.h) whose
+// process is gone: regular files of exactly that form, nothing else.
 void RemoveStaleTemporaries(const std::string& output) {
     const fs::path target(output);
     const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
@@ -147,9 +174,13 @@ void RemoveStaleTemporaries(const std::string& output) {
     std::error_code ec;
     for (const fs::directory_entry& e : fs::directory_iterator(dir, ec)) {
         const std::string name = e.path().filename().string();
-        if (name.compare(0, prefix.size(), prefix) != 0) continue;
-        const long pid = std::strtol(name.c_str() + prefix.size(), nullptr, 10);
-        if (!Running(pid)) fs::remove(e.path(), ec);
+        long pid = 0;
+        if (name.compare(0, prefix.size(), prefix) != 0 ||
+            !IsTemporaryTail(std::string_view(name).substr(prefix.size()), &pid) ||
+            !fs::is_regular_file(e.symlink_status(ec)) || Running(pid)) {
+            continue;
+        }
+        fs::remove(e.path(), ec);
     }
 }
 
@@ -162,12 +193,12 @@ core::Expected<std::string> Fingerprint(const spec::RenderSpec& spec, std::strin
     sha.AddField(fmt::format("mocap-render {} batch record {}", MOCAP_VERSION, kRecordFormat));
     sha.AddField(asked);
     for (const spec::ActorSpec& actor : spec.actors) {
-        MOCAP_TRY(AddFile(actor.skeleton_path, &sha));
-        if (!actor.motion_path.empty()) MOCAP_TRY(AddFile(actor.motion_path, &sha));
+        MOCAP_TRY(AddText(actor.skeleton_path, &sha));
+        if (!actor.motion_path.empty()) MOCAP_TRY(AddText(actor.motion_path, &sha));
     }
     for (const std::string* image : {&spec.sky.image, &spec.floor.image}) {
         sha.AddField(image->empty() ? "no image" : "image");
-        if (!image->empty()) MOCAP_TRY(AddFile(*image, &sha));
+        if (!image->empty()) MOCAP_TRY(AddImage(*image, &sha));
     }
     return sha.HexDigest();
 }
@@ -197,7 +228,21 @@ std::optional<ClipRecord> CompleteRecord(const std::string& output, std::string_
     }
 }
 
+core::Expected<void> CheckRecordPath(const std::string& output,
+                                     std::span<const std::string> inputs) {
+    const std::string path = RecordPath(output);
+    std::error_code ec;
+    const fs::file_status status = fs::symlink_status(path, ec);
+    if (fs::exists(status) && !fs::is_regular_file(status)) {
+        return core::Error(core::ErrorKind::kOutput, core::FileLoc{path, 0, 0},
+                           "is not a regular file (expected this batch's record of the clip, or "
+                           "nothing: remove it)");
+    }
+    return core::CheckOutputPath(path, inputs);
+}
+
 core::Expected<void> WriteRecord(const std::string& output, const ClipRecord& record) {
+    MOCAP_TRY(CheckRecordPath(output, {}));
     const std::string folder = Folder(output);
     nlohmann::json outputs = nlohmann::json::array();
     for (const std::string& path : record.outputs) {

@@ -10,6 +10,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -50,12 +51,17 @@ core::Expected<std::string> Fingerprint(const spec::RenderSpec& spec, std::strin
 // The record of `output` when it is complete (see the top) and made from `fingerprint`.
 std::optional<ClipRecord> CompleteRecord(const std::string& output, std::string_view fingerprint);
 
+// Checks that the record of `output` may be written: it is absent or a regular file (never a
+// link, FIFO or device: a record is this tool's own file), and none of `inputs`.
+core::Expected<void> CheckRecordPath(const std::string& output,
+                                     std::span<const std::string> inputs);
+
 // Writes the record, with each output's current size, beside `output` (atomically).
 core::Expected<void> WriteRecord(const std::string& output, const ClipRecord& record);
 
 // Before a clip is redone: its record goes (so that a crash from here on leaves none), and so do
-// the temporary files a killed run of it left beside its outputs (those of processes that are
-// not running on this machine).
+// the temporary files a killed run of it left beside its outputs (".NAME.tmp-PID-N" files of
+// processes not running on this machine; nothing else).
 void ForgetClip(const std::string& output, const std::vector<std::string>& outputs);
 
 }  // namespace mocap::batch

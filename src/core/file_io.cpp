@@ -178,6 +178,11 @@ std::string TempDirectory() {
 
 void SetInterruptCheck(int (*check)()) { g_interrupt_check.store(check); }
 
+int PendingInterrupt() {
+    int (*check)() = g_interrupt_check.load();
+    return check ? check() : 0;
+}
+
 Expected<void> CheckNotAnInput(const std::string& path, std::span<const std::string> inputs) {
     std::error_code ec;
     for (const std::string& input : inputs) {

@@ -91,6 +91,10 @@ Expected<void> CommitStaged(const std::string& temp, const OutputTarget& target)
 // that blocks, as a shell's redirection does, and SIGINT ends the process.
 void SetInterruptCheck(int (*check)());
 
+// The signal the interrupt check reports (0: none, or no check set), for long reads that stop
+// between chunks.
+int PendingInterrupt();
+
 class OutputFile {
   public:
     // Resolves `path` (ResolveOutput) and opens a temporary file beside it, or opens the device

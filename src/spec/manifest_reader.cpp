@@ -70,6 +70,13 @@ core::Expected<Manifest> ReadManifestText(std::string_view text, const std::stri
         const std::string_view key = k.str();
         const bool ok = (key == "title" && v.is_string()) || (key == "defaults" && v.is_table()) ||
                         (key == "clip" && v.is_array_of_tables());
+        const bool known = key == "title" || key == "defaults" || key == "clip";
+        if (!ok && known) {
+            return locator.At(v.source(), fmt::format("{} has the wrong type (expected {})", key,
+                                                      key == "title"      ? "a string"
+                                                      : key == "defaults" ? "a table, [defaults]"
+                                                                          : "[[clip]] tables"));
+        }
         if (!ok) {
             return locator.At(k.source(), fmt::format("'{}' is not a manifest's (expected title = "
                                                       "\"...\", [defaults] and [[clip]] tables)",

@@ -4,6 +4,7 @@
 // resuming after SIGKILL, shards, chunks joined, manifests.
 #include <gtest/gtest.h>
 #include <signal.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -341,6 +342,102 @@ TEST(Batch, RenderChunkSplitsOnKeyFrames) {
     r = RunCli("render " + clip + "-o a.mp4 --chunk 1/9", dir);  // 3 GOPs of 60 frames
     EXPECT_EQ(r.exit_code, 2);
     EXPECT_NE(r.err.find("chunk 1/9 has no frames"), std::string::npos) << r.err;
+}
+
+// What a hostile tree or output folder holds is refused per clip, before anything is written,
+// and nothing of the user's is touched: a record that is a link to an input, a FIFO or device as
+// an input, a poster another clip writes, names with pattern characters, names too long for
+// the files beside them, a file that only looks like a temporary.
+TEST(Batch, HostileFilesFailTheirClipAndTouchNothingElse) {
+    const std::string dir = testing::ScratchDir("batch_hostile");
+    const std::string data = testing::DataDir();
+    Copy(data + "/skeleton.asf", dir + "/in/skeleton.asf");
+    Copy(data + "/run.amc", dir + "/in/run.amc");
+    Copy(data + "/run.amc", dir + "/in/hash#1.amc");
+    Copy(data + "/run.amc", dir + "/in/pct%41.amc");
+    Copy(data + "/run.amc", dir + "/in/" + std::string(245, 'l') + ".amc");
+    fs::create_directories(dir + "/out");
+    fs::create_symlink("../in/run.amc", dir + "/out/run.mkv.batch.json");
+    std::ofstream(dir + "/out/.run.mkv.tmp-backup") << "precious\n";
+    const std::string run_amc = Slurp(dir + "/in/run.amc");
+    RunResult r = RunCli(std::string("batch in -o out --json ") + kSmall, dir);
+    EXPECT_EQ(r.exit_code, 7) << r.err;
+    auto status = StatusByName(Summary(r));
+    EXPECT_EQ(status["run.mkv"], "failed");
+    EXPECT_NE(r.err.find("run.mkv.batch.json: is not a regular file"), std::string::npos) << r.err;
+    EXPECT_EQ(Slurp(dir + "/in/run.amc"), run_amc);  // the link's target, an input, is intact
+    EXPECT_FALSE(fs::exists(dir + "/out/run.mkv"));  // the clip failed whole
+    EXPECT_EQ(Slurp(dir + "/out/.run.mkv.tmp-backup"), "precious\n");
+    EXPECT_EQ(status["hash#1.mkv"], "rendered");
+    EXPECT_EQ(status["pct%41.mkv"], "rendered");
+    EXPECT_TRUE(fs::exists(dir + "/out/hash_1.poster.png"));
+    EXPECT_TRUE(fs::exists(dir + "/out/pct_41.sheet.png"));
+    EXPECT_EQ(status[std::string(245, 'l') + ".mkv"], "failed");
+    EXPECT_NE(r.err.find("over the 255 a file name may have"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(dir + "/out/" + std::string(245, 'l') + ".mkv"));
+
+    // A manifest: inputs that are a FIFO or a device fail at once (no hang, no read of
+    // /dev/zero); a poster two clips would write fails the second.
+    ASSERT_EQ(mkfifo((dir + "/fifo.amc").c_str(), 0644), 0);
+    std::ofstream(dir + "/m.toml") << R"([defaults.output]
+width = 96
+height = 64
+[[clip]]
+skeleton = "in/skeleton.asf"
+motion = "fifo.amc"
+output = "f.mp4"
+[[clip]]
+skeleton = "in/skeleton.asf"
+motion = "/dev/zero"
+output = "z.mp4"
+[[clip]]
+skeleton = "in/skeleton.asf"
+motion = "in/run.amc"
+output = "a.mp4"
+[[clip]]
+skeleton = "in/skeleton.asf"
+motion = "in/run.amc"
+output = "a.mov"
+)";
+    r = RunCli("batch m.toml -o mout --json", dir, "timeout 60");
+    EXPECT_EQ(r.exit_code, 7) << r.err;
+    status = StatusByName(Summary(r));
+    EXPECT_EQ(status["f.mp4"], "failed");
+    EXPECT_EQ(status["z.mp4"], "failed");
+    EXPECT_EQ(status["a.mp4"], "rendered");
+    EXPECT_EQ(status["a.mov"], "failed");
+    EXPECT_NE(r.err.find("fifo.amc: is a FIFO"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("its file 'mout/a.poster.png' is also a.mp4's"), std::string::npos)
+        << r.err;
+}
+
+TEST(Batch, CommandLineAndOutputFolderErrors) {
+    const std::string dir = testing::ScratchDir("batch_errors");
+    MakeTree(dir);
+    std::ofstream(dir + "/afile") << "x\n";
+    RunResult r = RunCli("batch in -o afile", dir);
+    EXPECT_EQ(r.exit_code, 4) << r.err;
+    EXPECT_EQ(r.err, "error: afile: is not a folder (expected the folder the outputs go to)\n");
+    EXPECT_EQ(RunCli("batch missing -o out", dir).exit_code, 3);
+    EXPECT_EQ(RunCli("batch in -o out --gallery --shard 1/2", dir).exit_code, 2);
+    EXPECT_EQ(RunCli("batch in -o out --chunk 1/2 --join 2", dir).exit_code, 2);
+    EXPECT_EQ(RunCli("batch in -o out --shard 0/2", dir).exit_code, 2);
+    EXPECT_EQ(RunCli("batch in -o out --crf 99", dir).exit_code, 2);  // a bad flag fails once
+}
+
+// A part rendered again after its clip was joined (a requeued Slurm task) does nothing, and
+// leaves no parts behind.
+TEST(Batch, APartAfterTheJoinIsANoOp) {
+    const std::string dir = testing::ScratchDir("batch_requeued_part");
+    Copy(testing::DataDir() + "/skeleton.asf", dir + "/in/skeleton.asf");
+    Copy(testing::DataDir() + "/run.amc", dir + "/in/run.amc");
+    for (const char* step : {"--chunk 1/2", "--chunk 2/2", "--join 2", "--chunk 1/2"}) {
+        ASSERT_EQ(RunCli(std::string("batch in -o out -q ") + step + " " + kSmall, dir).exit_code,
+                  0)
+            << step;
+    }
+    EXPECT_FALSE(fs::exists(dir + "/out/run.mkv.parts"));
+    EXPECT_TRUE(fs::exists(dir + "/out/run.mkv"));
 }
 
 }  // namespace
