@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <chrono>
 #include <climits>
+#include <cmath>
 #include <filesystem>
 #include <system_error>
 
@@ -38,6 +39,8 @@ namespace {
 // A contact sheet's layout beside each video, and its tiles' size against the video's.
 constexpr std::pair<int, int> kSheetLayout = {4, 3};
 constexpr int kSheetTileDivisor = 4;
+// ... but tiles at least this wide (or the video's width), so that their captions fit.
+constexpr int kMinSheetTileWidth = 320;
 
 std::string PartPath(const std::string& output, const spec::Chunk& part) {
     return fmt::format("{}.parts/{}-of-{}{}", output, part.index, part.count,
@@ -239,8 +242,13 @@ class BatchRunner::Impl {
         sheet.output.chunk.reset();
         sheet.output.frames = spec::FrameRange{facts.first_frame, facts.first_frame + facts.frames};
         sheet.output.contact_sheet = kSheetLayout;
-        auto tile = [](int size) { return std::max(16, size / kSheetTileDivisor / 2 * 2); };
-        sheet.output.width = tile(clip.spec.output.width);
+        const int width = clip.spec.output.width;
+        const double scale =
+            std::min(1.0, std::max<double>(kMinSheetTileWidth, width / kSheetTileDivisor) / width);
+        auto tile = [&](int size) {
+            return std::max(16, static_cast<int>(std::lround(size * scale / 2)) * 2);
+        };
+        sheet.output.width = tile(width);
         sheet.output.height = tile(clip.spec.output.height);
         MOCAP_TRY(RenderWith(&resources_, sheet, clip.given, nullptr, nullptr));
         outputs->push_back(sheet.output.path);
