@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <filesystem>
@@ -44,6 +45,13 @@ struct BatchArgs {
     std::optional<spec::FlagReader> flags;
 };
 
+// True when the clip's tables set `ball` (for any actor). A batch draws no ball unless asked: a
+// database's clips are walks and dances, not throws; --ball (a flag, applied after) asks too.
+bool BallAskedFor(const std::vector<spec::Origin>& given) {
+    return std::any_of(given.begin(), given.end(),
+                       [](const spec::Origin& o) { return o.setting && o.setting->key == "ball"; });
+}
+
 // The clips the arguments name, with the flags applied over each, outputs checked for clashes,
 // and the shard taken.
 core::Expected<batch::ClipList> ListClips(const BatchArgs& args, bool lossless) {
@@ -73,6 +81,9 @@ core::Expected<batch::ClipList> ListClips(const BatchArgs& args, bool lossless) 
     for (batch::BatchClip& clip : list.clips) {
         clip.asked += "\nflags " + flags;
         if (clip.error) continue;
+        if (!BallAskedFor(clip.given)) {
+            for (spec::ActorSpec& actor : clip.spec.actors) actor.ball.enabled = false;
+        }
         auto applied = args.flags->Apply({&clip.spec, &clip.spec.actors.front()}, &clip.given);
         if (applied) applied = spec::CheckGiven(clip.spec, clip.given);
         if (!applied) clip.error = applied.error();
@@ -99,13 +110,20 @@ std::string OneLine(std::string_view text) {
 
 void PrintClipLine(std::FILE* log, int i, int n, const batch::BatchClip& clip,
                    const ClipResult& r) {
-    const std::string what =
-        r.status == ClipResult::Status::kFailed    ? fmt::format("FAILED: {}", r.error)
-        : r.status == ClipResult::Status::kSkipped ? std::string("up to date, skipped")
-        : r.status == ClipResult::Status::kPart
-            ? std::string("nothing in this part")
-            : fmt::format("rendered {} frames in {:.2f} s", r.facts ? r.facts->frames : 0,
-                          r.seconds);
+    std::string what;
+    if (r.status == ClipResult::Status::kFailed) {
+        what = fmt::format("FAILED: {}", r.error);
+    } else if (r.status == ClipResult::Status::kSkipped) {
+        what = "up to date, skipped";
+    } else if (r.status == ClipResult::Status::kPart) {
+        what = "nothing in this part";
+    } else {
+        const int frames = r.facts ? r.facts->frames : 0;
+        what = r.joined_parts > 0
+                   ? fmt::format("joined {} parts, {} frames, in {:.2f} s", r.joined_parts, frames,
+                                 r.seconds)
+                   : fmt::format("rendered {} frames in {:.2f} s", frames, r.seconds);
+    }
     fmt::print(log, "[{}/{}] {}: {}\n", i + 1, n, OneLine(clip.name), OneLine(what));
     std::fflush(log);
 }

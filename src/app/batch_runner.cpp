@@ -15,6 +15,7 @@
 #include "batch/clip_record.h"
 #include "io/image_file.h"
 #include "video/concat.h"
+#include "video/ffmpeg_log.h"
 #include "video/muxer.h"
 
 namespace mocap::app {
@@ -87,7 +88,9 @@ class BatchRunner::Impl {
   private:
     core::Expected<void> Dispatch(batch::BatchClip& clip, ClipResult* result) {
         spec::RenderSpec& spec = clip.spec;
-        spec.actors.front().load.quiet = true;  // one line per clip, from the batch
+        // The renders print no lines of their own (the batch prints one per clip), but their
+        // warnings (a truncated AMC, an implausible height) unless -q: a preview of a database
+        // is where a damaged clip should be seen.
         MOCAP_ASSIGN_OR_RETURN(const std::string fingerprint, batch::Fingerprint(spec, clip.asked));
         const bool video = video::IsVideoPath(spec.output.path);
         if (auto record = batch::CompleteRecord(spec.output.path, fingerprint)) {
@@ -232,12 +235,14 @@ class BatchRunner::Impl {
                                               const batch::ClipFacts& facts,
                                               std::vector<std::string>* outputs) {
         spec::RenderSpec poster = clip.spec;
+        poster.actors.front().load.quiet = true;  // the video's render warned already
         poster.output.path = batch::PosterPath(clip.spec.output.path);
         poster.output.chunk.reset();
         poster.output.still = facts.first_frame + facts.frames / 2;
         MOCAP_TRY(RenderWith(&resources_, poster, clip.given, nullptr, nullptr));
         outputs->push_back(poster.output.path);
-        spec::RenderSpec sheet = clip.spec;
+        spec::RenderSpec sheet = poster;
+        sheet.output.still.reset();
         sheet.output.path = batch::SheetPath(clip.spec.output.path);
         sheet.output.chunk.reset();
         sheet.output.frames = spec::FrameRange{facts.first_frame, facts.first_frame + facts.frames};
@@ -273,6 +278,7 @@ class BatchRunner::Impl {
         batch::ForgetClip(spec.output.path, {spec.output.path});
         spec.output.chunk = part;
         spec.output.empty_chunk_ok = true;
+        if (part.index > 1) spec.actors.front().load.quiet = true;  // part 1 warns
         const auto start = std::chrono::steady_clock::now();
         MOCAP_ASSIGN_OR_RETURN(const RenderOutcome outcome,
                                RenderWith(&resources_, spec, clip.given, nullptr, nullptr));
@@ -284,6 +290,21 @@ class BatchRunner::Impl {
         MOCAP_TRY(Finish(spec.output.path, part_fingerprint, facts, outputs, result));
         if (outcome.frames == 0) result->status = ClipResult::Status::kPart;
         return {};
+    }
+
+    // Why part `part` (at `path`) cannot be joined: not there, or made from other settings.
+    static core::Error MissingPart(const std::string& path, const spec::Chunk& part) {
+        std::error_code ec;
+        const bool other = fs::exists(batch::RecordPath(path), ec);
+        return core::Error(
+            core::ErrorKind::kInput, core::FileLoc{path, 0, 0},
+            other ? fmt::format("part {} of {} was rendered from other settings, inputs or tool "
+                                "version (expected batch --chunk {}/{} with the same flags as "
+                                "--join, or the same flags as the parts here)",
+                                part.index, part.count, part.index, part.count)
+                  : fmt::format("part {} of {} is missing or incomplete (expected batch --chunk "
+                                "{}/{} to have rendered it)",
+                                part.index, part.count, part.index, part.count));
     }
 
     static std::string PartFingerprint(const std::string& fingerprint, const spec::Chunk& part) {
@@ -301,12 +322,7 @@ class BatchRunner::Impl {
             const spec::Chunk part{k, join_};
             const std::string path = PartPath(spec.output.path, part);
             auto record = batch::CompleteRecord(path, PartFingerprint(fingerprint, part));
-            if (!record) {
-                return core::Error(core::ErrorKind::kInput, core::FileLoc{path, 0, 0},
-                                   fmt::format("part {} of {} is missing or incomplete (expected "
-                                               "batch --chunk {}/{} to have rendered it)",
-                                               k, join_, k, join_));
-            }
+            if (!record) return MissingPart(path, part);
             if (record->facts.frames == 0) continue;
             videos.push_back(path);
             if (!facts) {
@@ -322,7 +338,9 @@ class BatchRunner::Impl {
         }
         facts->duration_s = facts->frames / facts->fps;
         batch::ForgetClip(spec.output.path, OutputsOf(spec));
+        video::ConfigureFfmpegLog(spec.output.verbose);  // FFmpeg's own lines only with -v
         MOCAP_TRY(video::ConcatVideos(videos, spec.output.path));
+        result->joined_parts = static_cast<int>(videos.size());
         std::vector<std::string> outputs = {spec.output.path};
         auto finished = RenderPosterAndSheet(clip, *facts, &outputs);
         facts->render_seconds +=

@@ -27,6 +27,7 @@ struct ClipResult {
     std::uint64_t bytes = 0;           // their size
     double seconds = 0;                // wall time spent on it in this run
     std::string error;                 // when failed: the one-line error
+    int joined_parts = 0;              // --join: the parts its video was joined from
 };
 
 // "rendered", "skipped", "failed", "empty part".

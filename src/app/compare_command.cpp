@@ -8,10 +8,21 @@
 #include "app/commands.h"
 #include "app/exit_code.h"
 #include "io/image_compare.h"
+#include "video/muxer.h"
 
 namespace mocap::app {
 
 core::Expected<int> RunCompare(const CompareCommandOptions& options, std::FILE* out) {
+    for (const std::string& input : {options.a_path, options.b_path}) {
+        if (video::IsVideoPath(input)) {
+            // OpenImageIO would read a video's first frame alone and say PASS for the rest.
+            return core::Error(core::ErrorKind::kUsage,
+                               fmt::format("compare takes two images; '{}' is a video (expected "
+                                           "images: render the frames to compare with --frame K "
+                                           "or a frame pattern)",
+                                           input));
+        }
+    }
     if (!options.diff_path.empty()) {
         std::error_code ec;
         for (const std::string& input : {options.a_path, options.b_path}) {

@@ -156,8 +156,9 @@ core::Expected<ClipList> ClipsFromManifest(const std::string& path,
         clip.spec = std::move(row.spec);
         clip.given = std::move(row.given);
         clip.asked = std::move(row.settings_text);
-        clip.name = clip.error ? fmt::format("clip at line {}", row.loc.line)
-                               : RelativeName(clip.spec.output.path, base);
+        clip.name = !clip.error                ? RelativeName(clip.spec.output.path, base)
+                    : !row.output_hint.empty() ? row.output_hint
+                                               : fmt::format("clip at line {}", row.loc.line);
         list.clips.push_back(std::move(clip));
     }
     return list;

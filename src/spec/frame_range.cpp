@@ -77,7 +77,9 @@ FrameRange ChunkFrames(const FrameRange& range, int gop, const Chunk& chunk) {
     const std::int64_t frames = range.end - range.begin;
     const std::int64_t groups = (frames + gop - 1) / gop;
     auto start = [&](int k) {  // the first frame of part k (1-based; k = N + 1: the end)
-        const std::int64_t group = (k - 1) * groups / chunk.count;
+        // Rounded up: with fewer groups than parts, the first parts get them and the last are
+        // empty (part 1 always has frames).
+        const std::int64_t group = ((k - 1) * groups + chunk.count - 1) / chunk.count;
         return static_cast<int>(range.begin + std::min(frames, group * gop));
     };
     return FrameRange{start(chunk.index), start(chunk.index + 1)};

@@ -40,9 +40,9 @@ core::Expected<Chunk> ParseChunk(std::string_view text);
 
 // The frames of part `chunk` of `range` (resolved), cut on GOP boundaries: `range` is split into
 // whole groups of `gop` frames counted from range.begin (the last may be shorter), and the part
-// gets groups [floor((K-1) G / N), floor(K G / N)) of the G groups, so the N parts are disjoint,
-// in order, cover `range` and start with key frames where a single render has them. A part may
-// be empty (begin == end) when N > G.
+// gets groups [ceil((K-1) G / N), ceil(K G / N)) of the G groups, so the N parts are disjoint,
+// in order, cover `range` and start with key frames where a single render has them. When N > G
+// the last parts are empty (begin == end); part 1 never is.
 FrameRange ChunkFrames(const FrameRange& range, int gop, const Chunk& chunk);
 
 }  // namespace mocap::spec

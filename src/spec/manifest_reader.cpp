@@ -37,6 +37,8 @@ ManifestClip ReadClip(const toml::table* defaults, const toml::table& clip, cons
     out.loc = core::FileLoc{path, static_cast<int>(clip.source().begin.line),
                             static_cast<int>(clip.source().begin.column)};
     out.settings_text = TomlText(defaults) + "\n[[clip]]\n" + TomlText(&clip);
+    // A clip whose settings fail is still named by its output where the table gives one.
+    out.output_hint = clip["output"].value_or(clip["output"]["path"].value_or(std::string()));
     TomlSpecReader reader(path, &out.spec, &out.given, output_base);
     if (auto read = reader.ReadClip(defaults, clip); !read) {
         out.error = read.error();

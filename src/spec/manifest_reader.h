@@ -41,6 +41,7 @@ struct ManifestClip {
     RenderSpec spec;                   // the defaults, then the clip's settings
     std::vector<Origin> given;
     std::string settings_text;  // the defaults' and the clip's tables as TOML (a fingerprint)
+    std::string output_hint;    // the output as the clip's table writes it ("" if it does not)
 };
 
 struct Manifest {

@@ -168,6 +168,38 @@ bool IsOneOf(const std::vector<std::string>& names, std::string_view name) {
     return std::find(names.begin(), names.end(), name) != names.end();
 }
 
+// Edit distance (insertions, deletions, substitutions), for "did you mean" hints.
+std::size_t EditDistance(std::string_view a, std::string_view b) {
+    std::vector<std::size_t> row(b.size() + 1);
+    for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+    for (std::size_t i = 1; i <= a.size(); ++i) {
+        std::size_t diagonal = row[0];
+        row[0] = i;
+        for (std::size_t j = 1; j <= b.size(); ++j) {
+            const std::size_t above = row[j];
+            row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] != b[j - 1])});
+            diagonal = above;
+        }
+    }
+    return row[b.size()];
+}
+
+// The known key nearest `key` when it is a likely typo (at most 2 edits, fewer than its length),
+// else "".
+std::string Nearest(std::string_view key, const std::set<std::string>& known) {
+    if (key.size() > 64) return "";  // no typo of a key is that long; bounds the work
+    std::string best;
+    std::size_t best_distance = 3;
+    for (const std::string& candidate : known) {
+        const std::size_t d = EditDistance(key, candidate);
+        if (d < best_distance && d < key.size()) {
+            best = candidate;
+            best_distance = d;
+        }
+    }
+    return best;
+}
+
 }  // namespace
 
 core::Expected<toml::table> ParseToml(std::string_view text, const std::string& path) {
@@ -405,7 +437,10 @@ core::Expected<void> TomlSpecReader::ReadTable(const toml::table& table, std::st
     }
     for (const auto& [k, v] : table) {
         if (!known.count(std::string(k.str()))) {
-            return At(k.source(), fmt::format("unknown key '{}' in [{}]", k.str(), name));
+            const std::string near = Nearest(k.str(), known);
+            return At(k.source(),
+                      fmt::format("unknown key '{}' in [{}]{}", k.str(), name,
+                                  near.empty() ? "" : " (did you mean '" + near + "'?)"));
         }
     }
     return {};

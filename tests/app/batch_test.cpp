@@ -339,9 +339,9 @@ TEST(Batch, RenderChunkSplitsOnKeyFrames) {
     r = RunCli("render " + clip + "-o a.png --frame 3 --chunk 1/2", dir);
     EXPECT_EQ(r.exit_code, 2);
     EXPECT_NE(r.err.find("chunk splits a video or an image sequence"), std::string::npos) << r.err;
-    r = RunCli("render " + clip + "-o a.mp4 --chunk 1/9", dir);  // 3 GOPs of 60 frames
+    r = RunCli("render " + clip + "-o a.mp4 --chunk 9/9", dir);  // 3 GOPs of 60 frames
     EXPECT_EQ(r.exit_code, 2);
-    EXPECT_NE(r.err.find("chunk 1/9 has no frames"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("chunk 9/9 has no frames"), std::string::npos) << r.err;
 }
 
 // What a hostile tree or output folder holds is refused per clip, before anything is written,

@@ -20,6 +20,7 @@
 #include <OpenImageIO/imagebufalgo.h>
 #include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -71,7 +72,10 @@ std::string Demo(const char* clip) {
 // floor texture. Returns their folder.
 std::string ImageInputs() {
     static const std::string dir = [] {
-        const std::string d = testing::ScratchDir("golden_images_inputs");
+        // One folder per process: CTest runs each test in its own process, several at once, and
+        // a shared folder was removed under another test's feet.
+        const std::string d =
+            testing::ScratchDir("golden_images_inputs_" + std::to_string(getpid()));
         OIIO::ImageBuf pano(OIIO::ImageSpec(256, 128, 3, OIIO::TypeDesc::HALF));
         const float top[3] = {0.08f, 0.22f, 0.70f}, bottom[3] = {0.60f, 0.45f, 0.30f};
         OIIO::ImageBufAlgo::fill(pano, top, top, bottom, bottom);
@@ -545,7 +549,7 @@ TEST(SceneFile, ErrorsNameTheLine) {
     EXPECT_EQ(WEXITSTATUS(status), 3);
     std::string expected = "error: ";  // built by appending (GCC 12 -Wrestrict false positive)
     expected += dir;
-    expected += "/typo.toml:5:1: unknown key 'azimuht' in [camera]\n";
+    expected += "/typo.toml:5:1: unknown key 'azimuht' in [camera] (did you mean 'azimuth'?)\n";
     EXPECT_EQ(Slurp(dir + "/err.txt"), expected);
     std::ofstream(dir + "/negative.toml") << "[actor]\nskeleton = \"a.asf\"\nmotion = \"b.amc\"\n"
                                              "[camera]\ndistance = -2\n";

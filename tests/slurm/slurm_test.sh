@@ -5,6 +5,8 @@
 #     contact sheet is byte-identical to the local batch's, the file sets are the same (the
 #     .batch.json records all exist; their contents hold timings, so they are not compared),
 #     and index.html shows every poster;
+#  4. a manifest with one broken clip: its task fails (submit --wait exits 1 naming it), but the
+#     gallery job still runs (afterany) and shows the clip's error beside the good clip;
 #  2. submit --chunks 3 --wait (3 chunks per clip, then the join job): the same bytes, and no
 #     OUTPUT.parts/ folder is left;
 #  3. a slower 4-clip manifest in 2 shards, submitted without --wait: once shard 1 has finished
@@ -233,8 +235,8 @@ n_local="$(files local | wc -l)"
 [ "$n_local" -eq 20 ] || fail "the local batch wrote $n_local files, not 5 x (video, poster, sheet, record)"
 say "local batch: 5 clips, $n_local files ($((SECONDS))s)"
 
-timeout --foreground "$(budget 120)" "$submit" m.toml out --wait --gallery >ids1.txt 2>submit1.log ||
-    fail "submit m.toml out --wait --gallery exited $? (124: timed out)"
+timeout --foreground "$(budget 120)" "$submit" m.toml out --shards 5 --wait --gallery >ids1.txt \
+    2>submit1.log || fail "submit m.toml out --shards 5 --wait --gallery exited $? (124: timed out)"
 submitted_id array ids1.txt >/dev/null
 submitted_id gallery ids1.txt >/dev/null
 same_outputs local out
@@ -251,7 +253,7 @@ submitted_id join ids2.txt >/dev/null
 parts="$(find out2 -name '*.parts')"
 [ -z "$parts" ] || fail "chunk folders left after the join: $parts"
 same_outputs local out2
-say "submit --chunks 3 --wait: 15 tasks + join job, outputs byte-identical, no .parts ($((SECONDS))s)"
+say "submit --chunks 3 --wait: 3 chunk tasks + join job, outputs byte-identical, no .parts ($((SECONDS))s)"
 
 # --- 3. Cancel a running task mid-way, requeue it ---------------------------------------------
 timeout --foreground "$(budget 60)" "$submit" slow.toml out3 --shards 2 >ids3.txt 2>submit3.log ||
@@ -319,4 +321,30 @@ tmps="$(find out3 -name '*.tmp-*')"
 [ -z "$tmps" ] || fail "temporaries left in out3: $tmps"
 same_outputs local3 out3
 say "re-run over out3 skipped all 4 clips; no temporaries; outputs byte-identical ($((SECONDS))s)"
+
+# --- 4. A broken clip fails its task, not the gallery ------------------------------------------
+printf ':FULLY-SPECIFIED\n:DEGREES\n1\nroot 0 0\n' >clips/broken.amc
+cat >broken.toml <<EOF
+[defaults.output]
+width = 128
+height = 72
+lossless = true
+[[clip]]
+$asf
+motion = "clips/broken.amc"
+output = "broken.mkv"
+[[clip]]
+$asf
+motion = "clips/run.amc"
+output = "run.mkv"
+EOF
+rc=0
+timeout --foreground "$(budget 90)" "$submit" broken.toml out4 --shards 2 --wait --gallery \
+    >ids4.txt 2>submit4.log || rc=$?
+[ "$rc" -eq 1 ] || fail "submit broken.toml --wait exited $rc (expected 1: a task failed a clip)"
+grep -q 'FAILED' submit4.log || fail "submit --wait did not name the failed task: $(cat submit4.log)"
+[ -s out4/index.html ] || fail "no gallery after one broken clip (the final job must still run)"
+grep -q 'failed: .*broken.amc:4:' out4/index.html || fail "the gallery does not show the broken clip"
+cmp -s local/run.mkv out4/run.mkv || fail "out4/run.mkv differs from the local batch's"
+say "a broken clip: its task failed (submit exit 1), the gallery ran and lists it ($((SECONDS))s)"
 say "PASS in ${SECONDS}s"

@@ -79,8 +79,9 @@ TEST(Chunk, PartsCoverTheRangeOnGopBoundaries) {
     // 135 frames of 60-frame GOPs in 3 parts: one GOP each, the last short.
     EXPECT_EQ(ChunkFrames({0, 135}, 60, {3, 3}).begin, 120);
     EXPECT_EQ(ChunkFrames({0, 135}, 60, {3, 3}).end, 135);
-    // More parts than GOPs: some parts are empty.
-    EXPECT_EQ(ChunkFrames({0, 135}, 60, {1, 9}).begin, ChunkFrames({0, 135}, 60, {1, 9}).end);
+    // More parts than GOPs: the first parts get one each, the last are empty.
+    EXPECT_EQ(ChunkFrames({0, 135}, 60, {1, 9}).end, 60);
+    EXPECT_EQ(ChunkFrames({0, 135}, 60, {9, 9}).begin, ChunkFrames({0, 135}, 60, {9, 9}).end);
 }
 
 }  // namespace

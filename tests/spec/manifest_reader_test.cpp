@@ -117,7 +117,8 @@ fov = 500
 )");
     ASSERT_EQ(m.clips.size(), 4u);
     ASSERT_TRUE(m.clips[0].error);
-    EXPECT_EQ(m.clips[0].error->ToString(), "dir/m.toml:5:1: unknown key 'widht' in [output]");
+    EXPECT_EQ(m.clips[0].error->ToString(),
+              "dir/m.toml:5:1: unknown key 'widht' in [output] (did you mean 'width'?)");
     EXPECT_FALSE(m.clips[1].error);
     ASSERT_TRUE(m.clips[2].error);
     EXPECT_NE(m.clips[2].error->ToString().find("needs skeleton"), std::string::npos);
