@@ -29,7 +29,7 @@ status=0
 
 # Chromium as root, headless, with nothing reaching for the network.
 browse() {
-    chromium --headless --no-sandbox --disable-gpu --disable-quic --no-first-run \
+    chromium --headless --no-sandbox --disable-gpu --disable-dev-shm-usage --disable-quic --no-first-run \
         --disable-background-networking --disable-component-update --disable-sync \
         --user-data-dir="$scratch/profile-$RANDOM" --window-size=1280,2000 \
         --virtual-time-budget=5000 "$@" 2>"$scratch/chromium.log"
