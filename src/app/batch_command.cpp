@@ -150,8 +150,7 @@ nlohmann::ordered_json JsonSummary(const std::vector<batch::BatchClip>& clips,
 }
 
 std::vector<batch::GalleryEntry> GalleryEntries(const std::vector<batch::BatchClip>& clips,
-                                                const std::vector<ClipResult>& results,
-                                                const std::string& out_dir) {
+                                                const std::vector<ClipResult>& results) {
     std::vector<batch::GalleryEntry> entries;
     for (std::size_t i = 0; i < clips.size(); ++i) {
         batch::GalleryEntry e;
@@ -167,7 +166,6 @@ std::vector<batch::GalleryEntry> GalleryEntries(const std::vector<batch::BatchCl
         }
         entries.push_back(std::move(e));
     }
-    (void)out_dir;
     return entries;
 }
 
@@ -196,12 +194,14 @@ core::Expected<void> CheckInterrupted(const batch::BatchClip& clip, int i, int n
                                    signal == SIGTERM ? "SIGTERM" : "SIGINT", clip.name, i + 1, n));
 }
 
-core::Expected<int> RunBatch(const BatchArgs& args) {
+// The options that do not go together; the chunk asked for, if any.
+core::Expected<std::optional<spec::Chunk>> CheckOptions(const BatchArgs& args) {
     std::optional<spec::Chunk> chunk;
     if (!args.chunk_text.empty()) {
         auto parsed = spec::ParseChunk(args.chunk_text);
-        if (!parsed)
+        if (!parsed) {
             return core::Error(core::ErrorKind::kUsage, "--chunk " + parsed.error().message());
+        }
         chunk = *parsed;
     }
     if (chunk && args.join > 0) {
@@ -216,6 +216,11 @@ core::Expected<int> RunBatch(const BatchArgs& args) {
                            "--gallery shows every clip: write it without --shard (as "
                            "scripts/slurm/submit's last job does)");
     }
+    return chunk;
+}
+
+core::Expected<int> RunBatch(const BatchArgs& args) {
+    MOCAP_ASSIGN_OR_RETURN(const std::optional<spec::Chunk> chunk, CheckOptions(args));
     // The flags over a default spec: a bad one fails the batch, not each clip.
     spec::RenderSpec probe;
     std::vector<spec::Origin> probe_given;
@@ -245,8 +250,8 @@ core::Expected<int> RunBatch(const BatchArgs& args) {
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (args.gallery) {
-        MOCAP_TRY(batch::WriteGallery(args.output_dir, list.title,
-                                      GalleryEntries(list.clips, results, args.output_dir)));
+        MOCAP_TRY(
+            batch::WriteGallery(args.output_dir, list.title, GalleryEntries(list.clips, results)));
     }
     if (args.json) {
         fmt::print("{}\n",
