@@ -11,7 +11,6 @@
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
-#include <csignal>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -22,9 +21,10 @@
 #include "app/exit_code.h"
 #include "batch/clip_list.h"
 #include "batch/gallery.h"
+#include "core/file_io.h"
 #include "pipeline/interrupt.h"
 #include "spec/flag_reader.h"
-#include "spec/manifest_reader.h"
+#include "spec/scene_reader.h"
 #include "video/muxer.h"
 
 namespace mocap::app {
@@ -44,6 +44,16 @@ struct BatchArgs {
     bool list = false, json = false, gallery = false;
     std::optional<spec::FlagReader> flags;
 };
+
+// `--shard K/N` or `--chunk K/N` (spec::ParseChunk), its error naming the flag.
+core::Expected<spec::Chunk> ParseKOfN(std::string_view flag, const std::string& text) {
+    auto parsed = spec::ParseChunk(text);
+    if (!parsed) {
+        return core::Error(core::ErrorKind::kUsage,
+                           fmt::format("{} {}", flag, parsed.error().message()));
+    }
+    return *parsed;
+}
 
 // True when the clip's tables set `ball` (for any actor). A batch draws no ball unless asked: a
 // database's clips are walks and dances, not throws; --ball (a flag, applied after) asks too.
@@ -90,22 +100,10 @@ core::Expected<batch::ClipList> ListClips(const BatchArgs& args, bool lossless) 
     }
     batch::RefuseSharedOutputs(&list.clips);
     if (!args.shard_text.empty()) {
-        auto shard = spec::ParseChunk(args.shard_text);
-        if (!shard)
-            return core::Error(core::ErrorKind::kUsage, "--shard " + shard.error().message());
-        list.clips = batch::ShardOf(std::move(list.clips), *shard);
+        MOCAP_ASSIGN_OR_RETURN(const spec::Chunk shard, ParseKOfN("--shard", args.shard_text));
+        list.clips = batch::ShardOf(std::move(list.clips), shard);
     }
     return list;
-}
-
-// `text` on one line: control characters (a newline in a file name) shown as \xNN.
-std::string OneLine(std::string_view text) {
-    std::string line;
-    for (const char c : text) {
-        const auto byte = static_cast<unsigned char>(c);
-        line += byte < 0x20 || byte == 0x7f ? fmt::format("\\x{:02x}", byte) : std::string(1, c);
-    }
-    return line;
 }
 
 void PrintClipLine(std::FILE* log, int i, int n, const batch::BatchClip& clip,
@@ -124,7 +122,7 @@ void PrintClipLine(std::FILE* log, int i, int n, const batch::BatchClip& clip,
                                  r.seconds)
                    : fmt::format("rendered {} frames in {:.2f} s", frames, r.seconds);
     }
-    fmt::print(log, "[{}/{}] {}: {}\n", i + 1, n, OneLine(clip.name), OneLine(what));
+    fmt::print(log, "[{}/{}] {}: {}\n", i + 1, n, core::OneLine(clip.name), core::OneLine(what));
     std::fflush(log);
 }
 
@@ -169,21 +167,6 @@ std::vector<batch::GalleryEntry> GalleryEntries(const std::vector<batch::BatchCl
     return entries;
 }
 
-// -o OUTDIR: an existing folder, or one made now; anything else is an output error, once.
-core::Expected<void> MakeOutputFolder(const std::string& dir) {
-    std::error_code ec;
-    if (fs::is_directory(dir, ec)) return {};
-    if (fs::exists(fs::symlink_status(dir, ec))) {
-        return core::Error(core::ErrorKind::kOutput, core::FileLoc{dir, 0, 0},
-                           "is not a folder (expected the folder the outputs go to)");
-    }
-    if (!fs::create_directories(dir, ec)) {
-        return core::Error(core::ErrorKind::kOutput, core::FileLoc{dir, 0, 0},
-                           fmt::format("cannot make the folder: {}", ec.message()));
-    }
-    return {};
-}
-
 // The run's kInterrupted error once a signal came, at clip `i` of `n`.
 core::Expected<void> CheckInterrupted(const batch::BatchClip& clip, int i, int n) {
     const int signal = pipeline::InterruptGuard::received();
@@ -191,18 +174,14 @@ core::Expected<void> CheckInterrupted(const batch::BatchClip& clip, int i, int n
     return core::Error(core::ErrorKind::kInterrupted,
                        fmt::format("interrupted by {} at {} (clip {} of {}); finished clips are "
                                    "kept: run the same batch again to resume",
-                                   signal == SIGTERM ? "SIGTERM" : "SIGINT", clip.name, i + 1, n));
+                                   core::SignalName(signal), clip.name, i + 1, n));
 }
 
 // The options that do not go together; the chunk asked for, if any.
 core::Expected<std::optional<spec::Chunk>> CheckOptions(const BatchArgs& args) {
     std::optional<spec::Chunk> chunk;
     if (!args.chunk_text.empty()) {
-        auto parsed = spec::ParseChunk(args.chunk_text);
-        if (!parsed) {
-            return core::Error(core::ErrorKind::kUsage, "--chunk " + parsed.error().message());
-        }
-        chunk = *parsed;
+        MOCAP_ASSIGN_OR_RETURN(chunk, ParseKOfN("--chunk", args.chunk_text));
     }
     if (chunk && args.join > 0) {
         return core::Error(core::ErrorKind::kUsage, "--chunk and --join are separate steps");
@@ -227,7 +206,7 @@ core::Expected<int> RunBatch(const BatchArgs& args) {
     MOCAP_TRY(args.flags->Apply({&probe, &probe.actors.front()}, &probe_given));
     const bool quiet = probe.actors.front().load.quiet;
     MOCAP_ASSIGN_OR_RETURN(batch::ClipList list, ListClips(args, probe.video.lossless));
-    if (!args.list && !args.output_dir.empty()) MOCAP_TRY(MakeOutputFolder(args.output_dir));
+    if (!args.list && !args.output_dir.empty()) MOCAP_TRY(MakeFolder(args.output_dir));
     if (args.list) {
         for (const batch::BatchClip& clip : list.clips) fmt::print("{}\n", clip.name);
         return 0;

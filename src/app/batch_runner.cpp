@@ -54,6 +54,17 @@ std::string SourceName(const spec::ActorSpec& actor) {
     return fmt::format("{} + {}", skeleton, fs::path(actor.motion_path).filename().string());
 }
 
+double SecondsSince(std::chrono::steady_clock::time_point start) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// A clip (or part) whose record says it is complete.
+void Skipped(const batch::ClipRecord& record, ClipResult* result) {
+    result->status = ClipResult::Status::kSkipped;
+    result->facts = record.facts;
+    result->outputs = record.outputs;
+}
+
 std::uint64_t SizeOf(const std::vector<std::string>& files) {
     std::uint64_t bytes = 0;
     for (const std::string& f : files) {
@@ -65,6 +76,20 @@ std::uint64_t SizeOf(const std::vector<std::string>& files) {
 }
 
 }  // namespace
+
+core::Expected<void> MakeFolder(const std::string& dir) {
+    std::error_code ec;
+    if (dir.empty() || fs::is_directory(dir, ec)) return {};
+    if (fs::exists(fs::symlink_status(dir, ec))) {
+        return core::Error(core::ErrorKind::kOutput, core::FileLoc{dir, 0, 0},
+                           "is not a folder (expected the folder the outputs go to)");
+    }
+    if (!fs::create_directories(dir, ec)) {
+        return core::Error(core::ErrorKind::kOutput, core::FileLoc{dir, 0, 0},
+                           fmt::format("cannot make the folder: {}", ec.message()));
+    }
+    return {};
+}
 
 // The clips of one run, on the GL context they share.
 class BatchRunner::Impl {
@@ -80,28 +105,22 @@ class BatchRunner::Impl {
             result.error = done.error().ToString();
         }
         result.bytes = SizeOf(result.outputs);
-        result.seconds =
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        result.seconds = SecondsSince(start);
         return result;
     }
 
   private:
     core::Expected<void> Dispatch(batch::BatchClip& clip, ClipResult* result) {
         spec::RenderSpec& spec = clip.spec;
-        // The renders print no lines of their own (the batch prints one per clip), but their
-        // warnings (a truncated AMC, an implausible height) unless -q: a preview of a database
-        // is where a damaged clip should be seen.
         MOCAP_ASSIGN_OR_RETURN(const std::string fingerprint, batch::Fingerprint(spec, clip.asked));
         const bool video = video::IsVideoPath(spec.output.path);
         if (auto record = batch::CompleteRecord(spec.output.path, fingerprint)) {
             // Done (a requeued part of a joined clip too): what its parts left goes.
             if (chunk_ || join_ > 0) RemoveParts(spec.output.path);
-            result->status = ClipResult::Status::kSkipped;
-            result->facts = record->facts;
-            result->outputs = record->outputs;
+            Skipped(*record, result);
             return {};
         }
-        MOCAP_TRY(MakeFolder(spec.output.path));
+        MOCAP_TRY(MakeFolder(fs::path(spec.output.path).parent_path().string()));
         MOCAP_TRY(CheckClipFiles(spec));
         if (chunk_ && video) return RenderPart(clip, fingerprint, result);
         if (chunk_ && chunk_->index != 1) {
@@ -115,16 +134,6 @@ class BatchRunner::Impl {
                                "(run batch --chunk 1/N first)");
         }
         return RenderWhole(clip, fingerprint, result);
-    }
-
-    static core::Expected<void> MakeFolder(const std::string& output) {
-        std::error_code ec;
-        const fs::path folder = fs::path(output).parent_path();
-        if (folder.empty() || fs::is_directory(folder, ec) || fs::create_directories(folder, ec)) {
-            return {};
-        }
-        return core::Error(core::ErrorKind::kOutput, core::FileLoc{folder.string(), 0, 0},
-                           fmt::format("cannot make the folder: {}", ec.message()));
     }
 
     // Before anything is rendered: every file the clip writes can be written (a name the system
@@ -166,18 +175,14 @@ class BatchRunner::Impl {
         }
     }
 
-    // The clip's outputs: the video (or images), and beside a video its poster and sheet.
-    static std::vector<std::string> OutputsOf(const spec::RenderSpec& spec) {
-        if (!video::IsVideoPath(spec.output.path)) return {spec.output.path};
-        return {spec.output.path, batch::PosterPath(spec.output.path),
-                batch::SheetPath(spec.output.path)};
-    }
-
     core::Expected<void> RenderWhole(batch::BatchClip& clip, const std::string& fingerprint,
                                      ClipResult* result) {
         const spec::RenderSpec& spec = clip.spec;
-        batch::ForgetClip(spec.output.path, OutputsOf(spec));
+        batch::ForgetClip(spec.output.path, batch::ClipFiles(spec));
         const auto start = std::chrono::steady_clock::now();
+        // The render prints no lines of its own (the batch prints one per clip), but its
+        // warnings (a truncated AMC, an implausible height) unless -q: a preview of a database
+        // is where a damaged clip should be seen.
         MOCAP_ASSIGN_OR_RETURN(const RenderOutcome outcome,
                                RenderWith(&resources_, spec, clip.given, nullptr, nullptr));
         batch::ClipFacts facts = FactsOf(spec, outcome);
@@ -187,8 +192,7 @@ class BatchRunner::Impl {
         auto finished = video::IsVideoPath(spec.output.path)
                             ? RenderPosterAndSheet(clip, facts, &outputs)
                             : core::Expected<void>();
-        facts.render_seconds =
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        facts.render_seconds = SecondsSince(start);
         if (finished) finished = Finish(spec.output.path, fingerprint, facts, outputs, result);
         if (!finished) Discard(outputs);
         return finished;
@@ -268,14 +272,12 @@ class BatchRunner::Impl {
         spec.output.path = PartPath(clip.spec.output.path, part);
         const std::string part_fingerprint = PartFingerprint(fingerprint, part);
         if (auto record = batch::CompleteRecord(spec.output.path, part_fingerprint)) {
-            result->status = ClipResult::Status::kSkipped;
-            result->facts = record->facts;
-            result->outputs = record->outputs;
+            Skipped(*record, result);
             return {};
         }
-        std::error_code ec;
-        fs::create_directories(fs::path(spec.output.path).parent_path(), ec);
-        batch::ForgetClip(spec.output.path, {spec.output.path});
+        MOCAP_TRY(MakeFolder(fs::path(spec.output.path).parent_path().string()));
+        batch::ForgetClip(spec.output.path,
+                          {spec.output.path, batch::RecordPath(spec.output.path)});
         spec.output.chunk = part;
         spec.output.empty_chunk_ok = true;
         if (part.index > 1) spec.actors.front().load.quiet = true;  // part 1 warns
@@ -283,8 +285,7 @@ class BatchRunner::Impl {
         MOCAP_ASSIGN_OR_RETURN(const RenderOutcome outcome,
                                RenderWith(&resources_, spec, clip.given, nullptr, nullptr));
         batch::ClipFacts facts = FactsOf(spec, outcome);
-        facts.render_seconds =
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        facts.render_seconds = SecondsSince(start);
         std::vector<std::string> outputs;
         if (outcome.frames > 0) outputs.push_back(spec.output.path);
         MOCAP_TRY(Finish(spec.output.path, part_fingerprint, facts, outputs, result));
@@ -337,14 +338,13 @@ class BatchRunner::Impl {
                                "every part is empty");
         }
         facts->duration_s = facts->frames / facts->fps;
-        batch::ForgetClip(spec.output.path, OutputsOf(spec));
+        batch::ForgetClip(spec.output.path, batch::ClipFiles(spec));
         video::ConfigureFfmpegLog(spec.output.verbose);  // FFmpeg's own lines only with -v
         MOCAP_TRY(video::ConcatVideos(videos, spec.output.path));
         result->joined_parts = static_cast<int>(videos.size());
         std::vector<std::string> outputs = {spec.output.path};
         auto finished = RenderPosterAndSheet(clip, *facts, &outputs);
-        facts->render_seconds +=
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        facts->render_seconds += SecondsSince(start);
         if (finished) finished = Finish(spec.output.path, fingerprint, *facts, outputs, result);
         if (!finished) {
             Discard(outputs);

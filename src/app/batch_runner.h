@@ -33,6 +33,10 @@ struct ClipResult {
 // "rendered", "skipped", "failed", "empty part".
 std::string_view StatusName(ClipResult::Status status);
 
+// `dir` as a folder: an existing one, or one made now (with its parents); anything else under
+// that name is an output error (kOutput). "" is the current folder.
+core::Expected<void> MakeFolder(const std::string& dir);
+
 // What each clip is asked for: the whole clip, part `chunk` of it, or its `join` parts joined.
 struct BatchMode {
     std::optional<spec::Chunk> chunk;

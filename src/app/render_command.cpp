@@ -7,7 +7,6 @@
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
-#include <cctype>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -247,21 +246,13 @@ struct RenderArgs {
     std::optional<spec::FlagReader> flags;
 };
 
-// "scene.toml" or "SCENE.TOML".
-bool IsSceneFile(const std::string& path) {
-    if (path.size() <= 5) return false;
-    std::string ext = path.substr(path.size() - 5);
-    for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    return ext == ".toml";
-}
-
 // The spec: the scene file's settings (if one is named), then the flags over them; `given`
 // receives where each value came from.
 core::Expected<spec::RenderSpec> BuildSpec(const RenderArgs& args,
                                            std::vector<spec::Origin>* given_out) {
     spec::RenderSpec spec;
     std::vector<spec::Origin>& given = *given_out;
-    if (IsSceneFile(args.first)) {
+    if (spec::IsTomlPath(args.first)) {
         if (!args.motion.empty()) {
             return core::Error(core::ErrorKind::kUsage,
                                "render SCENE.toml takes no motion file (the scene names it)");

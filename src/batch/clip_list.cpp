@@ -208,8 +208,11 @@ void RefuseSharedOutputs(std::vector<BatchClip>* clips) {
     std::map<std::string, std::string> owner;  // a normalised file name -> the clip writing it
     for (BatchClip& clip : *clips) {
         if (clip.error) continue;
+        std::vector<std::pair<std::string, std::string>> files;  // as named, normalised
         for (const std::string& file : ClipFiles(clip.spec)) {
-            const std::string key = fs::absolute(file).lexically_normal().string();
+            files.emplace_back(file, fs::absolute(file).lexically_normal().string());
+        }
+        for (const auto& [file, key] : files) {
             const auto found = owner.find(key);
             if (found == owner.end()) continue;
             clip.error = core::Error(core::ErrorKind::kUsage,
@@ -219,9 +222,7 @@ void RefuseSharedOutputs(std::vector<BatchClip>* clips) {
             break;
         }
         if (clip.error) continue;
-        for (const std::string& file : ClipFiles(clip.spec)) {
-            owner.emplace(fs::absolute(file).lexically_normal().string(), clip.name);
-        }
+        for (const auto& [file, key] : files) owner.emplace(key, clip.name);
     }
 }
 

@@ -6,12 +6,11 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <cctype>
 #include <cerrno>
 #include <cstdio>
-#include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <system_error>
@@ -151,36 +150,25 @@ bool Running(long pid) {
     return pid > 0 && (kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM);
 }
 
-// True for "PID-N" or "PID-N.EXT" (the tail of a temporary name, core/file_io.h); sets `pid`.
-bool IsTemporaryTail(std::string_view tail, long* pid) {
-    std::size_t i = 0;
-    auto digits = [&] {
-        const std::size_t start = i;
-        while (i < tail.size() && std::isdigit(static_cast<unsigned char>(tail[i]))) ++i;
-        return i > start;
-    };
-    if (!digits()) return false;
-    *pid = std::strtol(std::string(tail.substr(0, i)).c_str(), nullptr, 10);
-    if (i >= tail.size() || tail[i++] != '-' || !digits()) return false;
-    return i == tail.size() || tail[i] == '.';
-}
-
-// Removes the temporary files of `output` (".NAME.tmp-PID-N[.EXT]", core/file_io.h) whose
-// process is gone: regular files of exactly that form, nothing else.
-void RemoveStaleTemporaries(const std::string& output) {
-    const fs::path target(output);
-    const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
-    const std::string prefix = fmt::format(".{}.tmp-", target.filename().string());
-    std::error_code ec;
-    for (const fs::directory_entry& e : fs::directory_iterator(dir, ec)) {
-        const std::string name = e.path().filename().string();
-        long pid = 0;
-        if (name.compare(0, prefix.size(), prefix) != 0 ||
-            !IsTemporaryTail(std::string_view(name).substr(prefix.size()), &pid) ||
-            !fs::is_regular_file(e.symlink_status(ec)) || Running(pid)) {
-            continue;
+// Removes the temporary files of `files` (".NAME.tmp-PID-N[.EXT]", core/file_io.h) whose
+// process is gone: regular files of exactly that form, nothing else. Each folder is listed once.
+void RemoveStaleTemporaries(const std::vector<std::string>& files) {
+    std::map<fs::path, std::vector<const std::string*>> by_folder;
+    for (const std::string& file : files) {
+        const fs::path target(file);
+        by_folder[target.has_parent_path() ? target.parent_path() : fs::path(".")].push_back(&file);
+    }
+    for (const auto& [dir, targets] : by_folder) {
+        std::error_code ec;
+        for (const fs::directory_entry& e : fs::directory_iterator(dir, ec)) {
+            const std::string name = e.path().filename().string();
+            for (const std::string* target : targets) {
+                const auto pid = core::TempFileProcess(name, *target);
+                if (pid && !Running(*pid) && fs::is_regular_file(e.symlink_status(ec))) {
+                    fs::remove(e.path(), ec);
+                }
+            }
         }
-        fs::remove(e.path(), ec);
     }
 }
 
@@ -264,13 +252,12 @@ core::Expected<void> WriteRecord(const std::string& output, const ClipRecord& re
     return file.Commit();
 }
 
-void ForgetClip(const std::string& output, const std::vector<std::string>& outputs) {
+void ForgetClip(const std::string& output, const std::vector<std::string>& files) {
     std::error_code ec;
     if (fs::is_regular_file(fs::symlink_status(RecordPath(output), ec))) {
         fs::remove(RecordPath(output), ec);
     }
-    RemoveStaleTemporaries(RecordPath(output));
-    for (const std::string& path : outputs) RemoveStaleTemporaries(path);
+    RemoveStaleTemporaries(files);
 }
 
 }  // namespace mocap::batch

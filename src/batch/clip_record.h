@@ -60,8 +60,8 @@ core::Expected<void> CheckRecordPath(const std::string& output,
 core::Expected<void> WriteRecord(const std::string& output, const ClipRecord& record);
 
 // Before a clip is redone: its record goes (so that a crash from here on leaves none), and so do
-// the temporary files a killed run of it left beside its outputs (".NAME.tmp-PID-N" files of
-// processes not running on this machine; nothing else).
-void ForgetClip(const std::string& output, const std::vector<std::string>& outputs);
+// the temporary files a killed run of it left beside `files`, every file it writes, its record
+// included (".NAME.tmp-PID-N" files of processes not running on this machine; nothing else).
+void ForgetClip(const std::string& output, const std::vector<std::string>& files);
 
 }  // namespace mocap::batch

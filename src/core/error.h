@@ -51,4 +51,8 @@ class Error {
     std::string message_;
 };
 
+// `text` with its control characters (a line break in a file name, a NUL) shown as \xNN, so that
+// a message holding it stays one line.
+std::string OneLine(std::string_view text);
+
 }  // namespace mocap::core

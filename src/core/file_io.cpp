@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <cctype>
 #include <cerrno>
 #include <climits>
 #include <csignal>
@@ -122,8 +123,6 @@ class SigpipeBlock {
     sigset_t old_;
 };
 
-std::string SignalName(int signal) { return signal == SIGTERM ? "SIGTERM" : "SIGINT"; }
-
 // Opens an existing device or FIFO for writing. A FIFO is opened once a reader has it open: with
 // an interrupt check set, by polling (so SIGINT/SIGTERM stop the wait); else by a blocking open.
 Expected<int> OpenStream(const OutputTarget& target) {
@@ -177,6 +176,8 @@ std::string TempDirectory() {
 }  // namespace
 
 void SetInterruptCheck(int (*check)()) { g_interrupt_check.store(check); }
+
+std::string SignalName(int signal) { return signal == SIGTERM ? "SIGTERM" : "SIGINT"; }
 
 int PendingInterrupt() {
     int (*check)() = g_interrupt_check.load();
@@ -264,19 +265,40 @@ Expected<void> CheckOutputPath(const std::string& path, std::span<const std::str
     return {};
 }
 
+// What a temporary name holds after ".NAME": this marker, then "PID-N", then the suffix.
+constexpr std::string_view kTempMarker = ".tmp-";
+
 std::string TempPathBeside(const std::string& path, std::string_view suffix) {
     namespace fs = std::filesystem;
     const fs::path target(path);
     const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
     static std::atomic<unsigned> counter{0};
     const std::string tail =
-        fmt::format(".tmp-{}-{}{}", static_cast<long>(getpid()), counter++, suffix);
+        fmt::format("{}{}-{}{}", kTempMarker, static_cast<long>(getpid()), counter++, suffix);
     NoteTempDirectory(dir.string());
     std::string name = target.filename().string();
     constexpr std::size_t kNameMax = NAME_MAX;  // bytes in one path component
     const std::size_t room = kNameMax > tail.size() + 1 ? kNameMax - tail.size() - 1 : 1;
     if (name.size() > room) name.resize(room);
     return (dir / fmt::format(".{}{}", name, tail)).string();
+}
+
+std::optional<long> TempFileProcess(std::string_view name, const std::string& path) {
+    const std::string prefix =
+        fmt::format(".{}{}", std::filesystem::path(path).filename().string(), kTempMarker);
+    if (name.substr(0, prefix.size()) != prefix) return std::nullopt;
+    const std::string_view tail = name.substr(prefix.size());  // "PID-N[SUFFIX]"
+    std::size_t i = 0;
+    auto digits = [&] {
+        const std::size_t start = i;
+        while (i < tail.size() && std::isdigit(static_cast<unsigned char>(tail[i]))) ++i;
+        return i > start;
+    };
+    if (!digits()) return std::nullopt;
+    const long pid = std::strtol(std::string(tail.substr(0, i)).c_str(), nullptr, 10);
+    if (i >= tail.size() || tail[i++] != '-' || !digits()) return std::nullopt;
+    if (i < tail.size() && tail[i] != '.') return std::nullopt;
+    return pid;
 }
 
 std::string StagingPath(const OutputTarget& target, std::string_view suffix) {

@@ -19,6 +19,7 @@
 
 #include <cstdint>
 #include <cstdio>
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -57,6 +58,11 @@ Expected<void> CheckOutputPath(const std::string& path, std::span<const std::str
 // bytes): a legal 255-byte output name gets a legal temporary name.
 std::string TempPathBeside(const std::string& path, std::string_view suffix = {});
 
+// The process id in `name` (a file name in `path`'s folder) when it is a name TempPathBeside(path,
+// suffix) gives for some suffix: ".NAME.tmp-PID-N" then nothing or a suffix starting with '.'
+// (NAME in full, not shortened); nullopt for any other name. For cleaning up after a killed run.
+std::optional<long> TempFileProcess(std::string_view name, const std::string& path);
+
 // What an output path names now, and so how it is written (see the top of this file).
 struct OutputTarget {
     enum class Kind {
@@ -94,6 +100,9 @@ void SetInterruptCheck(int (*check)());
 // The signal the interrupt check reports (0: none, or no check set), for long reads that stop
 // between chunks.
 int PendingInterrupt();
+
+// "SIGTERM" or "SIGINT", for messages about the signal an interrupt check reported.
+std::string SignalName(int signal);
 
 class OutputFile {
   public:

@@ -42,7 +42,7 @@ int InterruptGuard::received() { return g_received; }
 core::Error InterruptedError(int signal, int frame) {
     return core::Error(core::ErrorKind::kInterrupted,
                        fmt::format("interrupted by {} at frame {}; no output was kept",
-                                   signal == SIGTERM ? "SIGTERM" : "SIGINT", frame));
+                                   core::SignalName(signal), frame));
 }
 
 core::Expected<void> CheckInterrupted(int frame) {

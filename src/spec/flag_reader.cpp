@@ -7,6 +7,7 @@
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <map>
 #include <set>
 
@@ -159,8 +160,25 @@ core::Expected<Value> FlagReader::ValueOf(const Bound& bound, std::size_t occurr
     return value;
 }
 
+core::Expected<void> FlagReader::ForEachGiven(
+    const std::function<core::Expected<void>(const Bound&, std::size_t)>& visit) const {
+    for (const Bound& b : bound_) {
+        if (b.setting->scope == Scope::kWarpStep || b.option->count() == 0) continue;
+        MOCAP_TRY(visit(b, b.option->results().size() - 1));
+    }
+    if (!steps_) return {};
+    // parse_order() lists each occurrence of each option; results() holds their values in order.
+    std::map<const CLI::Option*, std::size_t> seen;
+    for (const CLI::Option* option : steps_->parse_order()) {
+        for (const Bound& b : bound_) {
+            if (b.option == option) MOCAP_TRY(visit(b, seen[option]++));
+        }
+    }
+    return {};
+}
+
 core::Expected<void> FlagReader::Apply(Target target, std::vector<Origin>* given) const {
-    auto apply = [&](const Bound& b, std::size_t occurrence) -> core::Expected<void> {
+    return ForEachGiven([&](const Bound& b, std::size_t occurrence) -> core::Expected<void> {
         const Setting& s = *b.setting;
         CHECK(s.scope != Scope::kRender || target.render != nullptr);
         Origin origin{&s, std::string(s.LongFlag()), {}, {}, 0};
@@ -169,43 +187,22 @@ core::Expected<void> FlagReader::Apply(Target target, std::vector<Origin>* given
         if (auto ok = s.apply(*value, target); !ok) return Locate(origin, ok.error());
         given->push_back(std::move(origin));
         return {};
-    };
-    for (const Bound& b : bound_) {
-        if (b.setting->scope == Scope::kWarpStep || b.option->count() == 0) continue;
-        MOCAP_TRY(apply(b, b.option->results().size() - 1));
-    }
-    if (!steps_) return {};
-    // parse_order() lists each occurrence of each option; results() holds their values in order.
-    std::map<const CLI::Option*, std::size_t> seen;
-    for (const CLI::Option* option : steps_->parse_order()) {
-        for (const Bound& b : bound_) {
-            if (b.option == option) MOCAP_TRY(apply(b, seen[option]++));
-        }
-    }
-    return {};
+    });
 }
 
 std::string FlagReader::GivenText() const {
     std::string text;
-    auto add = [&](const Bound& b, const std::vector<std::string>& values) {
-        text += fmt::format("{}{}={}", text.empty() ? "" : " ", b.setting->LongFlag(),
-                            fmt::join(values, ","));
-    };
-    for (const Bound& b : bound_) {
-        if (b.setting->scope == Scope::kWarpStep || b.option->count() == 0) continue;
-        if (b.setting->key.empty()) continue;  // -q, -v, --json: how it reports, not what
+    (void)ForEachGiven([&](const Bound& b, std::size_t occurrence) -> core::Expected<void> {
+        const Setting& s = *b.setting;
+        if (s.key.empty()) return {};  // -q, -v, --json: how it reports, not what
         const std::vector<std::string>& results = b.option->results();
-        const bool list =
-            b.setting->type == ValueType::kReals || b.setting->type == ValueType::kTexts;
-        add(b, list ? results : std::vector<std::string>{results.back()});
-    }
-    if (!steps_) return text;
-    std::map<const CLI::Option*, std::size_t> seen;
-    for (const CLI::Option* option : steps_->parse_order()) {
-        for (const Bound& b : bound_) {
-            if (b.option == option) add(b, {b.option->results()[seen[option]++]});
-        }
-    }
+        const bool list = s.type == ValueType::kReals || s.type == ValueType::kTexts;
+        const std::vector<std::string> values =
+            list ? results : std::vector<std::string>{results[occurrence]};
+        text +=
+            fmt::format("{}{}={}", text.empty() ? "" : " ", s.LongFlag(), fmt::join(values, ","));
+        return {};
+    });
     return text;
 }
 

@@ -6,6 +6,7 @@
 // it; warp steps are applied in command-line order. Errors name the flag (kUsage).
 #pragma once
 
+#include <functional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -47,6 +48,11 @@ class FlagReader {
         CLI::Option* option;
     };
     core::Expected<Value> ValueOf(const Bound& bound, std::size_t occurrence) const;
+    // Calls `visit` with each given flag and the occurrence of it to use, in the order Apply
+    // applies them: each setting's last occurrence in table order, then the warp steps in
+    // command-line order. Stops at the first failure.
+    core::Expected<void> ForEachGiven(
+        const std::function<core::Expected<void>(const Bound&, std::size_t)>& visit) const;
     std::vector<Bound> bound_;
     CLI::App* steps_ = nullptr;  // the option group holding the warp steps (owned by the command)
 };

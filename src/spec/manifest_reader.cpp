@@ -4,7 +4,6 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <cctype>
 #include <filesystem>
 #include <sstream>
 
@@ -49,13 +48,6 @@ ManifestClip ReadClip(const toml::table* defaults, const toml::table& clip, cons
 }
 
 }  // namespace
-
-bool IsTomlPath(std::string_view path) {
-    if (path.size() <= 5) return false;
-    std::string ext(path.substr(path.size() - 5));
-    for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    return ext == ".toml";
-}
 
 core::Expected<Manifest> ReadManifestFile(const std::string& path,
                                           const std::optional<std::string>& output_base) {

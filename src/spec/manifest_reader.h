@@ -56,7 +56,4 @@ core::Expected<Manifest> ReadManifestFile(const std::string& path,
 core::Expected<Manifest> ReadManifestText(std::string_view text, const std::string& path,
                                           const std::optional<std::string>& output_base);
 
-// True for a path ending in .toml (any case): a manifest or a scene file.
-bool IsTomlPath(std::string_view path);
-
 }  // namespace mocap::spec

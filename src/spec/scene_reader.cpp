@@ -1,10 +1,19 @@
 // Copyright (c) 2026 mocap-render authors. MIT licence.
 #include "spec/scene_reader.h"
 
+#include <cctype>
+
 #include "core/file_io.h"
 #include "spec/toml_spec_reader.h"
 
 namespace mocap::spec {
+
+bool IsTomlPath(std::string_view path) {
+    if (path.size() <= 5) return false;
+    std::string ext(path.substr(path.size() - 5));
+    for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return ext == ".toml";
+}
 
 core::Expected<void> ReadSceneFile(const std::string& path, RenderSpec* spec,
                                    std::vector<Origin>* given) {

@@ -31,4 +31,7 @@ core::Expected<void> ReadSceneFile(const std::string& path, RenderSpec* spec,
 core::Expected<void> ReadSceneText(std::string_view text, const std::string& path, RenderSpec* spec,
                                    std::vector<Origin>* given);
 
+// True for a path ending in .toml (any case): a scene file, or a batch manifest.
+bool IsTomlPath(std::string_view path);
+
 }  // namespace mocap::spec

@@ -771,15 +771,7 @@ core::Error Locate(const Origin& origin, const core::Error& error) {
     // In a scene file a domain message that names the key ("speed 0 is outside ...") follows
     // the table's name alone. A value quoted in the message may hold control characters (a
     // line break, a NUL): they are shown as \xNN, so the error stays one line.
-    std::string message;
-    for (const char c : error.message()) {
-        const auto byte = static_cast<unsigned char>(c);
-        if (byte < 0x20 || byte == 0x7f) {
-            message += fmt::format("\\x{:02x}", byte);
-        } else {
-            message += c;
-        }
-    }
+    const std::string message = core::OneLine(error.message());
     const bool follows_name = message.rfind("is ", 0) == 0 || message.rfind("has ", 0) == 0;
     const std::string glue = follows_name ? " " : ": ";
     if (!origin.flag.empty()) {

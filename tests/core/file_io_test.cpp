@@ -446,5 +446,18 @@ TEST(FileIo, PermissionDeniedIsAClearError) {
                                << child.failures;
 }
 
+// TempFileProcess reads back exactly the names TempPathBeside makes, and nothing else.
+TEST(TempFileProcess, ReadsBackTheNamesTempPathBesideMakes) {
+    const std::string made =
+        std::filesystem::path(TempPathBeside("/out/run.mkv", ".mkv")).filename().string();
+    EXPECT_EQ(TempFileProcess(made, "/out/run.mkv"), static_cast<long>(getpid()));
+    EXPECT_EQ(TempFileProcess(".run.mkv.tmp-12-3", "/out/run.mkv"), 12);
+    EXPECT_EQ(TempFileProcess(".run.mkv.tmp-12-3.png", "run.mkv"), 12);
+    for (const char* other : {".run.mkv.tmp-backup", ".run.mkv.tmp-12", ".run.mkv.tmp-12-",
+                              ".run.mkv.tmp-12-3x", ".walk.mkv.tmp-12-3", "run.mkv.tmp-12-3"}) {
+        EXPECT_FALSE(TempFileProcess(other, "/out/run.mkv")) << other;
+    }
+}
+
 }  // namespace
 }  // namespace mocap::core

@@ -7,6 +7,8 @@
 
 #include <string>
 
+#include "spec/scene_reader.h"
+
 namespace mocap::spec {
 namespace {
 
