@@ -30,6 +30,7 @@
 #include "gl/context.h"
 #include "render/renderer.h"
 #include "scene/frame_scene.h"
+#include "scene/framing.h"
 #include "spec/settings_table.h"
 #include "video/ffmpeg_log.h"
 #include "video/video_sink.h"
@@ -84,17 +85,25 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "%s\n", renderer.error().ToString().c_str());
         return 5;
     }
-    const scene::Bounds bounds = scene::ClipBounds(*skeleton, *clip);
+    const double aspect = static_cast<double>(width) / height;
     const std::vector<std::string> words(argv + std::min(argc, 6), argv + argc);
     auto has_word = [&](const char* word) {
         return std::find(words.begin(), words.end(), word) != words.end();
     };
     scene::CameraRig rig;
     if (has_word("follow")) rig.kind = scene::CameraRig::Kind::kFollow;
+    // The cameras as `render` plans them (scene/framing.h), on a stage of the clip unwarped.
+    scene::StageActor actor(*skeleton, *clip);
+    actor.map = anim::TimeMap::Identity(clip->duration());
+    actor.frames = actor.map.FrameCount(30.0);
+    std::vector<scene::StageActor> actors;
+    actors.push_back(std::move(actor));
+    scene::Stage stage(std::move(actors), 30.0);
+    const scene::Framing framing = scene::Framing::Plan(stage, rig, aspect);
     anim::LocalPose local(*skeleton);
     anim::WorldPose world(*skeleton);
     scene::FrameScene scene;
-    scene.floor_center = bounds.center();
+    scene.floor_center = framing.box().center();
     core::Image image;
     auto render_frame = [&](int k) {
         const double s = k / 30.0;
@@ -102,8 +111,7 @@ int main(int argc, char** argv) {
         anim::ForwardKinematics(*skeleton, local, &world);
         scene.capsules.clear();
         scene::BuildActorGeometry(*skeleton, world, scene::ActorStyle{}, &scene.capsules);
-        scene.camera = scene::EvaluateRig(rig, *skeleton, *clip, bounds, s,
-                                          static_cast<double>(width) / height);
+        scene.camera = framing.At(k);
         if (!(*renderer)->Render(scene, &image)) std::exit(5);
     };
     render_frame(0);  // warm-up: shader compilation

@@ -36,6 +36,7 @@ mocap_test(anim_test
     DEPS mocap_acclaim mocap_anim)
 mocap_test(bvh_test SOURCES bvh/bvh_parser_test.cpp bvh/bvh_writer_test.cpp
            DEPS mocap_bvh mocap_acclaim mocap_anim)
+mocap_test(scene_test SOURCES scene/framing_test.cpp DEPS mocap_app)
 mocap_test(sim_test SOURCES sim/ball_test.cpp DEPS mocap_sim mocap_acclaim mocap_anim)
 add_library(mocap_test_decode STATIC video/decode_video.cpp)
 target_link_libraries(mocap_test_decode PUBLIC mocap_core PkgConfig::FFmpeg PRIVATE mocap_warnings)

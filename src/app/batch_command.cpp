@@ -55,13 +55,6 @@ core::Expected<spec::Chunk> ParseKOfN(std::string_view flag, const std::string& 
     return *parsed;
 }
 
-// True when the clip's tables set `ball` (for any actor). A batch draws no ball unless asked: a
-// database's clips are walks and dances, not throws; --ball (a flag, applied after) asks too.
-bool BallAskedFor(const std::vector<spec::Origin>& given) {
-    return std::any_of(given.begin(), given.end(),
-                       [](const spec::Origin& o) { return o.setting && o.setting->key == "ball"; });
-}
-
 // The clips the arguments name, with the flags applied over each, outputs checked for clashes,
 // and the shard taken.
 core::Expected<batch::ClipList> ListClips(const BatchArgs& args, bool lossless) {
@@ -91,9 +84,6 @@ core::Expected<batch::ClipList> ListClips(const BatchArgs& args, bool lossless) 
     for (batch::BatchClip& clip : list.clips) {
         clip.asked += "\nflags " + flags;
         if (clip.error) continue;
-        if (!BallAskedFor(clip.given)) {
-            for (spec::ActorSpec& actor : clip.spec.actors) actor.ball.enabled = false;
-        }
         auto applied = args.flags->Apply({&clip.spec, &clip.spec.actors.front()}, &clip.given);
         if (applied) applied = spec::CheckGiven(clip.spec, clip.given);
         if (!applied) clip.error = applied.error();

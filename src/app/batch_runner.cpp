@@ -78,17 +78,19 @@ std::uint64_t SizeOf(const std::vector<std::string>& files) {
 }  // namespace
 
 core::Expected<void> MakeFolder(const std::string& dir) {
+    if (dir.empty()) return {};
+    // Another process (a chunk of the same clip on another node) may make it at the same time:
+    // that is success, as long as a folder is there afterwards.
     std::error_code ec;
-    if (dir.empty() || fs::is_directory(dir, ec)) return {};
-    if (fs::exists(fs::symlink_status(dir, ec))) {
+    fs::create_directories(dir, ec);
+    std::error_code status_ec;
+    if (fs::is_directory(dir, status_ec)) return {};
+    if (fs::exists(fs::symlink_status(dir, status_ec))) {
         return core::Error(core::ErrorKind::kOutput, core::FileLoc{dir, 0, 0},
                            "is not a folder (expected the folder the outputs go to)");
     }
-    if (!fs::create_directories(dir, ec)) {
-        return core::Error(core::ErrorKind::kOutput, core::FileLoc{dir, 0, 0},
-                           fmt::format("cannot make the folder: {}", ec.message()));
-    }
-    return {};
+    return core::Error(core::ErrorKind::kOutput, core::FileLoc{dir, 0, 0},
+                       fmt::format("cannot make the folder: {}", ec.message()));
 }
 
 // The clips of one run, on the GL context they share.

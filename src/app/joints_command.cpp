@@ -196,7 +196,6 @@ Command AddJointsCommand(CLI::App* app) {
                 }
                 args->options.format = format->second;
                 spec::RenderSpec spec;
-                spec.actors.front().ball.enabled = false;  // joints adds the ball when asked
                 std::vector<spec::Origin> given;
                 MOCAP_TRY(args->flags->Apply({&spec, &spec.actors.front()}, &given));
                 args->options.load = spec.actors.front().load;

@@ -90,9 +90,7 @@ core::Expected<void> LoadSkyImages(const std::string& sky, render::RenderSetting
 
 void View::Prepare(int k) {
     stage->Build(k, &frame);
-    const scene::StageActor& first = stage->actor(0);
-    frame.camera = scene::EvaluateRig(spec->camera, first.skeleton, first.clip, bounds,
-                                      stage->SourceTime(0, k), aspect);
+    frame.camera = framing->At(k);
 }
 
 core::Expected<void> View::Render(int k, core::Image* rgba, core::FloatImage* linear) {
@@ -111,15 +109,12 @@ core::Expected<View> MakeView(const spec::RenderSpec& options,
     view.stage = &stage;
     view.spec = &options;
     MOCAP_ASSIGN_OR_RETURN(view.renderer, render::Renderer::Create(settings));
-    // The fit camera frames every actor and every ball's whole flight; the other rigs centre on
-    // the first actor.
-    const bool fit = options.camera.kind == scene::CameraRig::Kind::kFit;
-    view.bounds = fit ? stage.PlacedBounds(true)
-                      : scene::ClipBounds(stage.actor(0).skeleton, stage.actor(0).clip);
-    view.aspect = static_cast<double>(settings.width) / settings.height;
+    view.framing.emplace(scene::Framing::Plan(
+        stage, options.camera, static_cast<double>(settings.width) / settings.height));
     // An image sky is lit by its lighting preset.
     view.frame.sky = options.sky.image.empty() ? options.sky.preset : options.sky.lighting;
-    view.frame.floor_center = view.bounds.center();
+    // The floor is centred on every actor and ball over the whole render.
+    view.frame.floor_center = stage.PlacedBounds(true).center();
     return view;
 }
 

@@ -6,10 +6,12 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 
 #include "core/image.h"
 #include "io/image_backend.h"
 #include "render/renderer.h"
+#include "scene/framing.h"
 #include "scene/stage.h"
 #include "spec/render_spec.h"
 
@@ -20,14 +22,13 @@ namespace mocap::app {
 core::Expected<render::RenderSettings> MakeRenderSettings(const spec::RenderSpec& spec,
                                                           bool linear_float);
 
-// One viewport: a stage, its renderer and its camera's box. Borrows the stage and the spec.
+// One viewport: a stage, its renderer and its cameras. Borrows the stage and the spec.
 struct View {
     scene::Stage* stage = nullptr;
     const spec::RenderSpec* spec = nullptr;
     std::unique_ptr<render::Renderer> renderer;
-    scene::Bounds bounds;
+    std::optional<scene::Framing> framing;  // set by MakeView
     scene::FrameScene frame;
-    double aspect = 1;
     core::Image image;  // this view's pixels, when it is one of several
 
     // Output frame k into `rgba` (8-bit sinks) or `linear` (when not null).

@@ -35,18 +35,13 @@ core::Expected<ResolvedWarp> ResolveWarp(const spec::WarpSpec& spec, const anim:
 
 core::Expected<std::optional<sim::BallFlight>> MakeBallFlight(const spec::BallSpec& ball,
                                                               const anim::Skeleton& skeleton,
-                                                              const anim::Clip& clip,
-                                                              bool optional_without_hand) {
-    if (!ball.enabled) return std::optional<sim::BallFlight>();
+                                                              const anim::Clip& clip) {
+    if (!ball.On()) return std::optional<sim::BallFlight>();
     sim::BallParams params = ball.params;
     // The default holding bone is CMU's; another naming scheme's right hand stands in for it.
     if (params.bone == sim::BallParams{}.bone && skeleton.Find(params.bone) < 0) {
         const int hand = anim::FindBodyPart(skeleton, anim::BodyPart::kRightHand);
-        if (hand >= 0) {
-            params.bone = skeleton.bone(hand).name;
-        } else if (optional_without_hand) {
-            return std::optional<sim::BallFlight>();  // the default ball, with no hand for it
-        }
+        if (hand >= 0) params.bone = skeleton.bone(hand).name;
     }
     switch (ball.release.kind) {
         case spec::ReleaseSpec::Kind::kAuto:
@@ -119,7 +114,7 @@ core::Expected<scene::StageActor> LoadStageActor(const spec::ActorSpec& spec, in
     ResolvedWarp warp = std::move(*resolved);
     scene::StageActor a(std::move(loaded.skeleton), std::move(*loaded.clip));
     a.name = spec.look.name.empty() ? spec.MotionFile() : spec.look.name;
-    auto ball = MakeBallFlight(spec.ball, a.skeleton, a.clip, /*optional_without_hand=*/true);
+    auto ball = MakeBallFlight(spec.ball, a.skeleton, a.clip);
     if (!ball) {
         const bool bone_known = a.skeleton.Find(spec.ball.params.bone) >= 0;
         *blame = spec::Blame{bone_known ? "release" : "ball_bone", index, -1};

@@ -31,13 +31,12 @@ struct ResolvedWarp {
 core::Expected<ResolvedWarp> ResolveWarp(const spec::WarpSpec& warp, const anim::Clip& clip,
                                          double default_fps);
 
-// The flight for this clip, or nullopt when the ball is off. When the default holding bone
-// (CMU's `rfingers`) is not in the skeleton, the right hand found by name holds it; if none is
-// found, `optional_without_hand` (render's default ball) leaves the ball out instead of failing.
+// The flight for this clip, or nullopt when the ball is off (spec::BallSpec::On). When the
+// default holding bone (CMU's `rfingers`) is not in the skeleton, the right hand found by name
+// holds it; with none found, an asked-for ball is an error naming the bone.
 core::Expected<std::optional<sim::BallFlight>> MakeBallFlight(const spec::BallSpec& ball,
                                                               const anim::Skeleton& skeleton,
-                                                              const anim::Clip& clip,
-                                                              bool optional_without_hand = false);
+                                                              const anim::Clip& clip);
 
 // One line saying where the ball leaves the hand (source frame and time, speed, found or
 // given), or that it stays held. Printed once the run is set up, so errors stay one line.

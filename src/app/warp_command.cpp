@@ -4,10 +4,12 @@
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <memory>
 #include <vector>
 
 #include "acclaim/amc_writer.h"
+#include "acclaim/asf_writer.h"
 #include "acclaim/tokenizer.h"
 #include "anim/euler_export.h"
 #include "anim/sampling.h"
@@ -22,9 +24,10 @@ namespace mocap::app {
 
 namespace {
 
-// The warped motion as AMC for the input's ASF, in the input's layout and angle unit.
-core::Expected<void> WriteAmc(const LoadedActor& loaded, const ResolvedWarp& warp,
-                              core::OutputFile& out) {
+// The warped motion as AMC for `raw` (the input's ASF, or the one written beside it for a
+// BVH), in the input's layout and angle unit.
+core::Expected<void> WriteAmc(const LoadedActor& loaded, const anim::RawSkeleton& raw,
+                              const ResolvedWarp& warp, core::OutputFile& out) {
     const anim::Skeleton& skeleton = loaded.skeleton;
     const anim::Clip& clip = *loaded.clip;
     const anim::RawMotion& input = *loaded.raw_motion;
@@ -32,6 +35,7 @@ core::Expected<void> WriteAmc(const LoadedActor& loaded, const ResolvedWarp& war
     // flat however long the warped motion is.
     anim::RawMotion format;  // the input's header, angle unit, layout and bone order
     format.header = input.header;
+    if (loaded.bvh) format.header = {":FULLY-SPECIFIED"};  // as CMU's AMC files begin
     format.bone_order = input.bone_order;
     format.layout = input.layout;
     format.angles_in_degrees = input.angles_in_degrees;
@@ -39,7 +43,7 @@ core::Expected<void> WriteAmc(const LoadedActor& loaded, const ResolvedWarp& war
         fmt::format("warped by mocap-render: {}; {} frames for {:g} fps (source {} frames at "
                     "{:g} fps)",
                     warp.description, warp.frames, warp.fps, clip.num_frames(), clip.fps())};
-    acclaim::AmcWriter writer(loaded.raw, format, comments,
+    acclaim::AmcWriter writer(raw, format, comments,
                               [&](std::string_view chunk) { out.Write(chunk); });
     anim::EulerExporter exporter(skeleton, input.layout, input.angles_in_degrees);
     anim::LocalPose pose(skeleton);
@@ -85,11 +89,17 @@ core::Expected<void> RunWarp(const WarpCommandOptions& options, std::FILE* log) 
                            "-o is empty (expected OUT.amc, or '-' for standard output)");
     }
     const bool to_bvh = options.bvh_output;
-    if (bvh::IsBvhPath(options.asf_path) && !to_bvh) {
+    // A BVH written as AMC gets its skeleton as an ASF beside it: OUT.asf for OUT.amc.
+    const bool with_asf = bvh::IsBvhPath(options.asf_path) && !to_bvh;
+    const std::string asf_output =
+        with_asf ? std::filesystem::path(options.output_path).replace_extension(".asf").string()
+                 : std::string();
+    if (with_asf && (options.output_path == "-" || asf_output == options.output_path)) {
         return core::Error(core::ErrorKind::kUsage,
-                           fmt::format("{} is a BVH: it can be written as BVH (-o OUT.bvh), not "
-                                       "as AMC, which needs an ASF skeleton",
-                                       options.asf_path));
+                           fmt::format("{} is a BVH: as AMC it is written with its skeleton "
+                                       "beside it (expected -o OUT.amc, which also writes "
+                                       "OUT.asf; found -o {})",
+                                       options.asf_path, options.output_path));
     }
     if (options.amc_path.empty() && !bvh::IsBvhPath(options.asf_path)) {
         return core::Error(core::ErrorKind::kUsage,
@@ -108,14 +118,24 @@ core::Expected<void> RunWarp(const WarpCommandOptions& options, std::FILE* log) 
 
     if (to_bvh) {
         MOCAP_TRY(WriteBvh(loaded, warp, out));
+    } else if (!with_asf) {
+        MOCAP_TRY(WriteAmc(loaded, loaded.raw, warp, out));
     } else {
-        MOCAP_TRY(WriteAmc(loaded, warp, out));
+        MOCAP_ASSIGN_OR_RETURN(const anim::RawSkeleton raw, acclaim::WithAsfNames(loaded.raw));
+        MOCAP_ASSIGN_OR_RETURN(core::OutputFile asf, core::OutputFile::Create(asf_output, inputs));
+        asf.Write(acclaim::WriteAsf(
+            raw,
+            loaded.scale_from_user ? std::optional<double>(loaded.skeleton.scale()) : std::nullopt,
+            fmt::format("converted by mocap-render from {} (BVH: {} per unit{})", options.asf_path,
+                        loaded.bvh->unit_name, loaded.bvh->z_up ? ", Z up turned to Y up" : "")));
+        MOCAP_TRY(WriteAmc(loaded, raw, warp, out));
+        MOCAP_TRY(asf.Commit());
     }
     MOCAP_TRY(out.Commit());
     if (!options.load.quiet && log) {
-        fmt::print(log, "wrote {}: {} frames, {:.4f} s at {:g} fps (warp: {})\n",
-                   options.output_path, warp.frames, (warp.frames - 1) / warp.fps, warp.fps,
-                   warp.description);
+        fmt::print(log, "wrote {}{}: {} frames, {:.4f} s at {:g} fps (warp: {})\n",
+                   options.output_path, with_asf ? " and " + asf_output : "", warp.frames,
+                   (warp.frames - 1) / warp.fps, warp.fps, warp.description);
     }
     return {};
 }
@@ -131,8 +151,9 @@ void AddClipArguments(CLI::App* cmd, WarpCommandOptions* options) {
     cmd->add_option("skeleton", options->asf_path, "ASF skeleton file, or a BVH clip")->required();
     cmd->add_option("motion", options->amc_path, "AMC motion file (not with a BVH)");
     cmd->add_option("-o,--output", options->output_path,
-                    "Output .amc (for an ASF skeleton) or .bvh ('-' = standard output; never the "
-                    "input; written to a temporary name and renamed when complete)")
+                    "Output .amc or .bvh ('-' = standard output; never the input; written to a "
+                    "temporary name and renamed when complete). A BVH written as OUT.amc gets "
+                    "its skeleton as OUT.asf beside it")
         ->required();
 }
 
@@ -164,7 +185,7 @@ Command AddConvertCommand(CLI::App* app) {
     return AddClipWriterCommand(
         app, "convert",
         "Write a clip as BVH (metres, one joint per bone; '-o -' for standard output), or as AMC "
-        "when -o ends in .amc; warp with no warp flags",
+        "when -o ends in .amc (from a BVH, with its ASF beside it); warp with no warp flags",
         spec::kInfoCommand,  // the load flags: --scale, --source-fps, ...
         [](const std::string& out) {
             return !(out.size() >= 4 && acclaim::KeywordIs(out.substr(out.size() - 4), ".amc"));

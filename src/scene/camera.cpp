@@ -7,7 +7,6 @@
 #include <cmath>
 
 #include "anim/forward_kinematics.h"
-#include "anim/sampling.h"
 
 namespace mocap::scene {
 
@@ -85,89 +84,78 @@ double FitDistance(double radius, double fov_y_deg, double aspect) {
     return radius / std::sin(std::min(half_x, half_y));
 }
 
-// The distance from `target` along `dir` at which all eight corners of `bounds` fall inside the
-// view (with a 6% margin on each side): tighter than a bounding sphere, so a long box seen end
-// on (a throw's flight along the view) does not push the camera far away.
-double FitBoxDistance(const Bounds& bounds, const math::Vec3& target, const math::Vec3& dir,
-                      const math::Vec3& rig_up, double fov_y_deg, double aspect) {
-    const math::Vec3 forward = -dir;
-    const math::Vec3 right = forward.cross(rig_up).normalized();
+// kFit's azimuth: a box over twice as long as it is wide (on the floor) is seen from its side,
+// the side view nearest the asked-for azimuth, unless an azimuth was given.
+double RigAzimuth(const CameraRig& rig, const Bounds& bounds) {
+    if (rig.kind == CameraRig::Kind::kOrbit || !rig.auto_azimuth) return rig.azimuth_deg;
+    const double along_x = bounds.size().x(), along_z = bounds.size().z();
+    if (!(std::max(along_x, along_z) > 2 * std::max(std::min(along_x, along_z), 0.5))) {
+        return rig.azimuth_deg;
+    }
+    const double side = along_z > along_x ? 90.0 : 0.0;
+    const double wanted = std::remainder(rig.azimuth_deg - side, 360.0);
+    return std::abs(wanted) <= 90 ? side : side + 180.0;
+}
+
+// The least distance from `target` along `view.dir` at which all eight corners of `box` fall
+// inside the view with the fit margin (never closer than a 1 m box needs): tighter than a
+// bounding sphere, so a long box seen end on does not push the camera far away.
+double FitBoxDistance(const Bounds& box, const math::Vec3& target, const RigView& view,
+                      double fov_y_deg, double aspect) {
+    const math::Vec3 forward = -view.dir;
+    const math::Vec3 right = forward.cross(view.up).normalized();
     const math::Vec3 up = right.cross(forward);
-    const double tan_v = std::tan(math::DegToRad(fov_y_deg) / 2) / 1.06;
+    const double tan_v = std::tan(math::DegToRad(fov_y_deg) / 2) / (1 + kFitMargin);
     const double tan_h = tan_v * aspect;
-    double distance = FitDistance(0.5, fov_y_deg, aspect);  // never closer than a 1 m box
+    double distance = FitDistance(0.5, fov_y_deg, aspect);
     for (int corner = 0; corner < 8; ++corner) {
-        const math::Vec3 c((corner & 1) ? bounds.max.x() : bounds.min.x(),
-                           (corner & 2) ? bounds.max.y() : bounds.min.y(),
-                           (corner & 4) ? bounds.max.z() : bounds.min.z());
+        const math::Vec3 c((corner & 1) ? box.max.x() : box.min.x(),
+                           (corner & 2) ? box.max.y() : box.min.y(),
+                           (corner & 4) ? box.max.z() : box.min.z());
         const math::Vec3 rel = c - target;
-        const double toward_eye = rel.dot(dir);
+        const double toward_eye = rel.dot(view.dir);
         distance = std::max({distance, toward_eye + std::abs(rel.dot(right)) / tan_h,
                              toward_eye + std::abs(rel.dot(up)) / tan_v});
     }
     return distance;
 }
 
-// A box filter of the root path over [s - half_width, s + half_width] (9 taps); no allocation.
-math::Vec3 SmoothedRoot(const anim::Skeleton& skeleton, const anim::Clip& clip, double s,
-                        double half_width) {
-    constexpr int kTaps = 9;
-    math::Vec3 sum = math::Vec3::Zero();
-    for (int i = 0; i < kTaps; ++i) {
-        const double t = s + half_width * (2.0 * i / (kTaps - 1) - 1.0);
-        sum += skeleton.root_position() + anim::SampleRootTranslation(clip, t);
-    }
-    return sum / kTaps;
-}
-
 }  // namespace
 
-Camera EvaluateRig(const CameraRig& rig, const anim::Skeleton& skeleton, const anim::Clip& clip,
-                   const Bounds& bounds, double source_time_s, double aspect) {
+RigView ViewOf(const CameraRig& rig, const Bounds& bounds) {
+    const double azimuth_deg = RigAzimuth(rig, bounds);
+    const math::Vec3 dir = Direction(azimuth_deg, rig.elevation_deg);
+    return {dir, RigUp(dir, azimuth_deg)};
+}
+
+Camera PlaceCamera(const CameraRig& rig, const RigView& view, const math::Vec3& target,
+                   double distance) {
     Camera camera;
     camera.fov_y_deg = rig.fov_y_deg;
-    double azimuth_deg = rig.azimuth_deg;
-    if (rig.kind == CameraRig::Kind::kFit && rig.auto_azimuth) {
-        // A box over twice as long as it is wide (on the floor) is seen from its side: the
-        // side view nearest the asked-for azimuth.
-        const double along_x = bounds.size().x(), along_z = bounds.size().z();
-        if (std::max(along_x, along_z) > 2 * std::max(std::min(along_x, along_z), 0.5)) {
-            const double side = along_z > along_x ? 90.0 : 0.0;
-            const double wanted = std::remainder(rig.azimuth_deg - side, 360.0);
-            azimuth_deg = std::abs(wanted) <= 90 ? side : side + 180.0;
-        }
-    }
-    const math::Vec3 dir = Direction(azimuth_deg, rig.elevation_deg);
-    if (rig.kind != CameraRig::Kind::kLookAt) camera.up = RigUp(dir, azimuth_deg);
-    switch (rig.kind) {
-        case CameraRig::Kind::kFit:
-        case CameraRig::Kind::kOrbit: {
-            camera.target =
-                rig.kind == CameraRig::Kind::kOrbit && rig.target ? *rig.target : bounds.center();
-            const double distance =
-                rig.kind == CameraRig::Kind::kOrbit && rig.distance_m
-                    ? *rig.distance_m
-                    : FitBoxDistance(bounds, camera.target, dir, camera.up, rig.fov_y_deg, aspect);
-            camera.eye = camera.target + dir * distance;
-            break;
-        }
-        case CameraRig::Kind::kFollow: {
-            math::Vec3 root = SmoothedRoot(skeleton, clip, source_time_s, rig.follow_smoothing_s);
-            camera.target = math::Vec3(root.x(), 0.5 * (bounds.min.y() + bounds.max.y()), root.z());
-            const double height = bounds.size().y();
-            const double distance =
-                rig.distance_m ? *rig.distance_m
-                               : FitDistance(std::max(0.75 * height, 0.5), rig.fov_y_deg, aspect);
-            camera.eye = camera.target + dir * distance;
-            break;
-        }
-        case CameraRig::Kind::kLookAt:
-            camera.eye = rig.eye.value_or(bounds.center() + dir * 5.0);
-            camera.target = rig.target.value_or(bounds.center());
-            break;
-    }
-    camera.far_m = std::max(400.0, (camera.eye - camera.target).norm() * 20);
+    camera.up = view.up;
+    camera.target = target;
+    camera.eye = target + view.dir * distance;
+    camera.far_m = std::max(400.0, distance * 20);
     return camera;
+}
+
+Camera EvaluateRig(const CameraRig& rig, const Bounds& bounds, double aspect) {
+    if (rig.kind == CameraRig::Kind::kLookAt) {
+        Camera camera;
+        camera.fov_y_deg = rig.fov_y_deg;
+        camera.eye =
+            rig.eye.value_or(bounds.center() + Direction(rig.azimuth_deg, rig.elevation_deg) * 5.0);
+        camera.target = rig.target.value_or(bounds.center());
+        camera.far_m = std::max(400.0, (camera.eye - camera.target).norm() * 20);
+        return camera;
+    }
+    const RigView view = ViewOf(rig, bounds);
+    const bool orbit = rig.kind == CameraRig::Kind::kOrbit;
+    const math::Vec3 target = orbit && rig.target ? *rig.target : bounds.center();
+    const double distance = orbit && rig.distance_m
+                                ? *rig.distance_m
+                                : FitBoxDistance(bounds, target, view, rig.fov_y_deg, aspect);
+    return PlaceCamera(rig, view, target, distance);
 }
 
 core::Expected<void> CheckRig(const CameraRig& rig, const Bounds& bounds) {

@@ -1,13 +1,12 @@
 // Copyright (c) 2026 mocap-render authors. MIT licence.
 //
 // Cameras and camera rigs. A Camera is a pinhole (eye, target, up, vertical field of view); a rig
-// computes one for an output frame as a pure function of the clip and the frame's source time,
-// so every frame renders on its own:
-//  - kFit (default): frames the bounding box of the whole clip from (azimuth, elevation); fixed.
-//    Without an explicit azimuth it may turn toward the side to see a long box across.
+// says how to place one:
+//  - kFit (default): keeps the actors large, framed still when they stay in place and followed
+//    when they travel (scene/framing.h plans it over the whole render). Without an explicit
+//    azimuth it turns toward the side to see a long path across.
 //  - kOrbit: looks at `target` (default: the clip's box centre) from azimuth/elevation/distance.
-//  - kFollow: like orbit around a smoothed root path (a box filter over +-smoothing seconds of
-//    source time around the frame), so the actor stays in view without jitter.
+//  - kFollow: as kFit, but always following.
 //  - kLookAt: a fixed eye and target.
 // Azimuth is measured from +z (the way CMU subjects face) toward +x, in degrees; elevation up
 // from the floor, in degrees. Distances in metres.
@@ -73,18 +72,32 @@ struct CameraRig {
     std::optional<math::Vec3> target;  // orbit/lookat; default: the clip's box centre
     std::optional<math::Vec3> eye;     // lookat
     double fov_y_deg = 35.0;
-    double follow_smoothing_s = 0.5;  // half-width of the follow rig's box filter
 };
 
 // Joint positions over a whole clip, sampled every few source frames, for rigs and shadows.
 Bounds ClipBounds(const anim::Skeleton& skeleton, const anim::Clip& clip);
 
-// The camera for source time `source_time_s` (only kFollow depends on it). `aspect` is width /
-// height of the image; `bounds` the whole clip's box (ClipBounds). A rig looking straight down
-// or up (elevation +-90) keeps its azimuth: the image's up points away from (down) or toward
-// (up) the azimuth's side, as at an elevation just short of it.
-Camera EvaluateRig(const CameraRig& rig, const anim::Skeleton& skeleton, const anim::Clip& clip,
-                   const Bounds& bounds, double source_time_s, double aspect);
+// Which way a fit, orbit or follow rig looks at `bounds` (the whole render's box): `dir` points
+// from the target toward the eye (unit), `up` is the image's up. A rig looking straight down or
+// up (elevation +-90) keeps its azimuth: the image's up points away from (down) or toward (up)
+// the azimuth's side, as at an elevation just short of it.
+struct RigView {
+    math::Vec3 dir;
+    math::Vec3 up;
+};
+RigView ViewOf(const CameraRig& rig, const Bounds& bounds);
+
+// The share of the image's half-width and half-height that a fitted camera leaves around what
+// it frames, on each side.
+inline constexpr double kFitMargin = 0.06;
+
+// The camera `distance` metres from `target` along `view`, with the rig's field of view.
+Camera PlaceCamera(const CameraRig& rig, const RigView& view, const math::Vec3& target,
+                   double distance);
+
+// The camera of a fixed rig on `bounds` (the first actor's box for orbit and lookat; the box
+// to frame for fit and follow, seen still). `aspect` is the image's width / height.
+Camera EvaluateRig(const CameraRig& rig, const Bounds& bounds, double aspect);
 
 // Checks what only the clip can tell: a kLookAt rig whose eye would be (within
 // kMinEyeDistanceM of) its target, one of them being the default, the clip's box centre.

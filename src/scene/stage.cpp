@@ -90,6 +90,18 @@ Bounds Stage::PlacedBounds(bool with_balls) const {
     return box;
 }
 
+void Stage::ActorJointPositions(int i, double source_s,
+                                const std::function<void(const math::Vec3&)>& visit) {
+    Actor& actor = actors_[i];
+    const StageActor& a = actor.data;
+    PoseAt(a.skeleton, a.clip, std::nullopt, a.placement, source_s, &actor.local, &actor.world);
+    for (const math::Vec3& p : actor.world.positions) visit(p);
+}
+
+void Stage::JointPositions(int k, const std::function<void(const math::Vec3&)>& visit) {
+    for (int i = 0; i < size(); ++i) ActorJointPositions(i, SourceTime(i, k), visit);
+}
+
 void Stage::Build(int k, FrameScene* scene) {
     scene->capsules.clear();
     for (int i = 0; i < size(); ++i) {

@@ -8,6 +8,7 @@
 // The Stage owns its actors' data; it reads no files (app/stage_loader.h builds one from specs).
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -64,6 +65,13 @@ class Stage {
     // The box every placed actor's joints pass through over its clip (floor included); with
     // `with_balls`, also every ball's path, landing included.
     Bounds PlacedBounds(bool with_balls) const;
+
+    // Calls `visit` with every placed actor's joint positions at output frame k (no balls).
+    // These use the same scratch poses as Build.
+    void JointPositions(int k, const std::function<void(const math::Vec3&)>& visit);
+    // Calls `visit` with actor i's placed joint positions at its source time `source_s`.
+    void ActorJointPositions(int i, double source_s,
+                             const std::function<void(const math::Vec3&)>& visit);
 
     // Replaces `scene->capsules` with output frame k's actors and balls.
     void Build(int k, FrameScene* scene);

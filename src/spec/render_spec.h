@@ -59,8 +59,12 @@ struct ReleaseSpec {
     anim::TimeValue at;       // kAt: source seconds, or source frames
 };
 
+// The ball is off unless asked for: `ball = true` (--ball), or any other ball setting given (its
+// bone, offset, radius, release, gravity or bounce), unless `ball = false` (--no-ball) says no.
 struct BallSpec {
-    bool enabled = true;  // render draws it by default; joints adds it only when asked
+    std::optional<bool> enabled;  // ball / --ball / --no-ball, when given
+    bool configured = false;      // another ball setting was given
+    bool On() const { return enabled.value_or(configured); }
     sim::BallParams params;
     ReleaseSpec release;
 };

@@ -298,22 +298,33 @@ std::vector<Setting> ActorSettings() {
         actor("", "-q,--quiet", "No warnings, progress or summary line", kAllCommands),
         [](Target x) -> auto& { return x.actor->load.quiet; }));
     const unsigned ball = kRenderCommand | kJointsCommand;
-    t.push_back(Bool(
+    Setting on = Bool(
         actor("ball", "--ball,!--no-ball",
-              "The ball: drawn by render (default on); joints adds its centre as "
-              "bone \"ball\" (default off)",
+              "The ball: drawn by render, and added by joints as bone \"ball\" (its "
+              "centre); off unless this or another ball setting is given",
               ball),
-        [](Target x) -> auto& { return x.actor->ball.enabled; }));
-    t.push_back(Text(
-        actor("ball_bone", "--ball-bone", "Bone holding the ball (at its middle)", ball),
-        ValueType::kText, [](Target x) -> auto& { return x.actor->ball.params.bone; }));
-    t.push_back(Vec3(
+        [](Target x) -> auto& { return x.actor->ball.enabled; });
+    on.show = [](const RenderSpec&) { return std::string("false"); };
+    t.push_back(std::move(on));
+    // Every other ball setting asks for the ball.
+    auto asks = [](Setting s) {
+        s.apply = [set = s.apply](const Value& v, Target x) {
+            x.actor->ball.configured = true;
+            return set(v, x);
+        };
+        return s;
+    };
+    t.push_back(asks(Text(
+        actor("ball_bone", "--ball-bone",
+              "Bone holding the ball (at its middle; default: the right hand found by name)", ball),
+        ValueType::kText, [](Target x) -> auto& { return x.actor->ball.params.bone; })));
+    t.push_back(asks(Vec3(
         actor("ball_offset", "--ball-offset",
               "Ball offset in metres from the bone's middle, in the bone's frame", ball),
-        [](Target x) -> auto& { return x.actor->ball.params.offset; }));
-    t.push_back(Number(
+        [](Target x) -> auto& { return x.actor->ball.params.offset; })));
+    t.push_back(asks(Number(
         actor("ball_radius", "--ball-radius", "Ball radius in metres", ball), 1e-3,
-        sim::kMaxBallRadius, [](Target x) -> auto& { return x.actor->ball.params.radius_m; }));
+        sim::kMaxBallRadius, [](Target x) -> auto& { return x.actor->ball.params.radius_m; })));
     Setting release =
         Parsed(actor("release", "--release",
                      "Release at a source time: seconds (2.1) or source frames (252f); auto finds "
@@ -322,15 +333,15 @@ std::vector<Setting> ActorSettings() {
                "T", ApplyRelease);
     release.accepts_number = true;
     release.show = [](const RenderSpec&) { return std::string("\"auto\""); };
-    t.push_back(std::move(release));
-    t.push_back(Number(
+    t.push_back(asks(std::move(release)));
+    t.push_back(asks(Number(
         actor("gravity", "--gravity", "Gravity in m/s^2 after the release", ball), 0.0,
-        sim::kMaxGravity, [](Target x) -> auto& { return x.actor->ball.params.gravity; }));
-    t.push_back(Number(
+        sim::kMaxGravity, [](Target x) -> auto& { return x.actor->ball.params.gravity; })));
+    t.push_back(asks(Number(
         actor("bounce", "--bounce", "Floor bounce restitution (0: the ball stops where it lands)",
               ball),
         0.0, sim::kMaxRestitution,
-        [](Target x) -> auto& { return x.actor->ball.params.restitution; }));
+        [](Target x) -> auto& { return x.actor->ball.params.restitution; })));
     t.push_back(Parsed(actor("color", "", "Colour \"#rrggbb\" (default: a colour per actor)"),
                        "#rrggbb", [](const std::string& text, Target x) -> core::Expected<void> {
                            MOCAP_ASSIGN_OR_RETURN(x.actor->look.color, ColorFrom(text));

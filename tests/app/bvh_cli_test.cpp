@@ -5,8 +5,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <fstream>
 #include <limits>
+#include <map>
 #include <sstream>
 #include <string>
 
@@ -126,6 +128,49 @@ TEST(BvhCli, ConvertWritesBvhToStandardOutputAndTheDefaultBallNeedsNoHand) {
     EXPECT_EQ(asked.exit_code, 2) << asked.err;
 }
 
+// The rows of a `joints` CSV: "frame,bone" -> x, y, z.
+std::map<std::string, std::array<double, 3>> JointRows(const std::string& csv) {
+    std::map<std::string, std::array<double, 3>> rows;
+    std::istringstream in(csv);
+    std::string line;
+    std::getline(in, line);  // header
+    while (std::getline(in, line)) {
+        std::istringstream row(line);
+        std::string frame, bone, x, y, z;
+        std::getline(row, frame, ',');
+        std::getline(row, bone, ',');
+        std::getline(row, x, ',');
+        std::getline(row, y, ',');
+        std::getline(row, z, ',');
+        rows[frame + "," + bone] = {std::stod(x), std::stod(y), std::stod(z)};
+    }
+    return rows;
+}
+
+TEST(BvhCli, ConvertToAmcWritesTheAsfBesideItWithTheSameJoints) {
+    const std::string dir = testing::ScratchDir("bvh_cli_to_amc");
+    WriteCentimetreBvh(dir + "/fig.bvh");
+    const RunResult convert = RunCli("convert fig.bvh -o out.amc", dir);
+    ASSERT_EQ(convert.exit_code, 0) << convert.err;
+    EXPECT_EQ(convert.err.rfind("wrote out.amc and out.asf: 3 frames", 0), 0u) << convert.err;
+    const std::string asf = testing::Slurp(dir + "/out.asf");
+    EXPECT_NE(asf.find(":units\n  mass 1\n  length 2.54\n"), std::string::npos) << asf;
+    EXPECT_NE(asf.find("name mixamorig:RightHand\n"), std::string::npos) << asf;
+    EXPECT_EQ(testing::Slurp(dir + "/out.amc").find(":FULLY-SPECIFIED\n:DEGREES\n1\n"),
+              testing::Slurp(dir + "/out.amc").find(":FULLY-SPECIFIED"));
+    const RunResult from_bvh = RunCli("joints fig.bvh -o -", dir);
+    const RunResult from_amc = RunCli("joints out.asf out.amc -o -", dir);
+    ASSERT_EQ(from_bvh.exit_code, 0) << from_bvh.err;
+    ASSERT_EQ(from_amc.exit_code, 0) << from_amc.err;
+    const auto a = JointRows(from_bvh.out), b = JointRows(from_amc.out);
+    ASSERT_EQ(a.size(), b.size());
+    ASSERT_GT(a.size(), 20u);
+    for (const auto& [key, p] : a) {
+        ASSERT_EQ(b.count(key), 1u) << key;
+        for (int i = 0; i < 3; ++i) EXPECT_NEAR(b.at(key)[i], p[i], 2e-6) << key;
+    }
+}
+
 TEST(BvhCli, MisuseIsAUsageError) {
     const std::string dir = testing::ScratchDir("bvh_cli_misuse");
     WriteCentimetreBvh(dir + "/fig.bvh");
@@ -139,10 +184,12 @@ TEST(BvhCli, MisuseIsAUsageError) {
     EXPECT_EQ(as_motion.err,
               "error: fig.bvh is a BVH, which holds its own skeleton (expected it alone, without "
               "other.asf)\n");
-    const RunResult warp = RunCli("warp fig.bvh -o out.amc", dir);
+    // As AMC a BVH needs a file beside which its ASF goes.
+    const RunResult warp = RunCli("warp fig.bvh -o -", dir);
     EXPECT_EQ(warp.exit_code, 2);
-    EXPECT_NE(warp.err.find("fig.bvh is a BVH"), std::string::npos) << warp.err;
-    EXPECT_FALSE(std::filesystem::exists(dir + "/out.amc"));
+    EXPECT_EQ(warp.err,
+              "error: fig.bvh is a BVH: as AMC it is written with its skeleton beside it "
+              "(expected -o OUT.amc, which also writes OUT.asf; found -o -)\n");
     const RunResult up = RunCli("info fig.bvh --up x", dir);
     EXPECT_EQ(up.exit_code, 2) << up.err;
 }

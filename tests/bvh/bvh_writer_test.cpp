@@ -12,8 +12,11 @@
 #include <string>
 
 #include "acclaim/amc_parser.h"
+#include "acclaim/amc_writer.h"
 #include "acclaim/asf_parser.h"
+#include "acclaim/asf_writer.h"
 #include "anim/clip.h"
+#include "anim/euler_export.h"
 #include "anim/forward_kinematics.h"
 #include "anim/skeleton.h"
 #include "bvh/bvh_parser.h"
@@ -135,6 +138,110 @@ TEST(BvhWriter, SharedBvhFilesReadBackWithTheSameJoints) {
         const Loaded out = LoadBvhText(WriteBvh(in, file->skeleton.name), 1.0);
         ExpectSameJoints(in, out, 1e-6 * anim::RestHeight(in.skeleton));
     }
+}
+
+// `in` (read from `raw`) written as ASF and AMC the way `convert x.bvh -o y.amc` writes them
+// (WithAsfNames, WriteAsf, EulerExporter, AmcWriter), and read back.
+Loaded ThroughAsfAmc(const Loaded& in, const anim::RawSkeleton& raw,
+                     const anim::RawMotion& motion) {
+    auto named = acclaim::WithAsfNames(raw);
+    EXPECT_TRUE(named) << named.error().ToString();
+    const std::string asf = acclaim::WriteAsf(*named, in.skeleton.scale(), "round trip");
+    std::string amc;
+    anim::RawMotion format;
+    format.header = {":FULLY-SPECIFIED"};
+    format.bone_order = motion.bone_order;
+    format.layout = motion.layout;
+    format.angles_in_degrees = true;
+    acclaim::AmcWriter writer(*named, format, {}, [&](std::string_view chunk) { amc += chunk; });
+    anim::EulerExporter exporter(in.skeleton, motion.layout, true);
+    anim::LocalPose pose(in.skeleton);
+    std::vector<double> row(static_cast<std::size_t>(motion.layout.channels_per_frame));
+    for (int f = 0; f < in.clip.num_frames(); ++f) {
+        in.clip.GetFrame(in.skeleton, f, &pose);
+        exporter.Convert(pose, {}, row);
+        writer.WriteFrame(f + 1, row);
+    }
+    writer.Finish();
+    auto raw_back = acclaim::ParseAsf(asf, "written.asf");
+    EXPECT_TRUE(raw_back) << raw_back.error().ToString();
+    auto skeleton = anim::BuildSkeleton(*raw_back, raw_back->DefaultScale());
+    EXPECT_TRUE(skeleton) << skeleton.error().ToString();
+    EXPECT_NEAR(skeleton->scale(), in.skeleton.scale(), 1e-12 * in.skeleton.scale());
+    auto motion_back = acclaim::ParseAmc(amc, "written.amc", *raw_back);
+    EXPECT_TRUE(motion_back) << motion_back.error().ToString();
+    auto clip = anim::BuildClip(*skeleton, *motion_back, in.clip.fps());
+    EXPECT_TRUE(clip) << clip.error().ToString();
+    return {std::move(*skeleton), std::move(*clip)};
+}
+
+TEST(AsfAmcWriter, SharedBvhFilesReadBackAsAsfAmcAndAsBvhAgainWithTheSameJoints) {
+    MOCAP_REQUIRE_REFERENCE_DIR(dir);
+    for (const char* name : {"bvh/01_01.bvh", "bvh/walk_normal.bvh", "bvh/example.bvh"}) {
+        SCOPED_TRACE(name);
+        auto file = ReadBvhFile(dir + "/" + name);
+        ASSERT_TRUE(file) << file.error().ToString();
+        auto skeleton = anim::BuildSkeleton(file->skeleton, file->skeleton.DefaultScale());
+        ASSERT_TRUE(skeleton) << skeleton.error().ToString();
+        auto clip = anim::BuildClip(*skeleton, file->motion, 1.0 / file->frame_time_s);
+        ASSERT_TRUE(clip) << clip.error().ToString();
+        const Loaded in{std::move(*skeleton), std::move(*clip)};
+        const double tolerance = 1e-6 * anim::RestHeight(in.skeleton);
+        // BVH -> AMC + ASF -> read back.
+        const Loaded amc = ThroughAsfAmc(in, file->skeleton, file->motion);
+        ExpectSameJoints(in, amc, tolerance);
+        // BVH -> AMC -> BVH: the AMC's clip written as BVH again.
+        ExpectSameJoints(in, LoadBvhText(WriteBvh(amc, file->skeleton.name), 1.0), tolerance);
+    }
+}
+
+TEST(AsfAmcWriter, AsfSkeletonsReadBackAsTheSameSkeleton) {
+    MOCAP_REQUIRE_REFERENCE_DIR(dir);
+    for (const char* name : {"skeleton.asf", "cmu_07/07-walk.asf"}) {
+        SCOPED_TRACE(name);
+        auto raw = acclaim::ReadAsfFile(dir + "/" + name);
+        ASSERT_TRUE(raw) << raw.error().ToString();
+        auto back = acclaim::ParseAsf(acclaim::WriteAsf(*raw, std::nullopt, "again"), "again.asf");
+        ASSERT_TRUE(back) << back.error().ToString();
+        EXPECT_EQ(back->length_unit, raw->length_unit);
+        EXPECT_EQ(back->root_order, raw->root_order);
+        ASSERT_EQ(back->bones.size(), raw->bones.size());
+        for (std::size_t i = 0; i < raw->bones.size(); ++i) {
+            const anim::RawBone& a = raw->bones[i];
+            const anim::RawBone& b = back->bones[i];
+            EXPECT_EQ(a.name, b.name);
+            EXPECT_EQ(a.direction, b.direction) << a.name;
+            EXPECT_EQ(a.length, b.length) << a.name;
+            EXPECT_EQ(a.axis, b.axis) << a.name;
+            EXPECT_EQ(a.axis_order, b.axis_order) << a.name;
+            EXPECT_EQ(a.dofs, b.dofs) << a.name;
+            EXPECT_EQ(a.parent, b.parent) << a.name;
+            ASSERT_EQ(a.limits.size(), b.limits.size()) << a.name;
+            for (std::size_t d = 0; d < a.limits.size(); ++d) {
+                EXPECT_EQ(a.limits[d].lo, b.limits[d].lo) << a.name;
+                EXPECT_EQ(a.limits[d].hi, b.limits[d].hi) << a.name;
+            }
+        }
+    }
+}
+
+TEST(AsfAmcWriter, NamesWithSpacesAreJoinedAndClashesRefused) {
+    anim::RawSkeleton raw;
+    anim::RawBone bone;
+    bone.name = "Bip01 R Hand";
+    bone.parent = anim::RawBone::kRootParent;
+    raw.bones.push_back(bone);
+    auto named = acclaim::WithAsfNames(raw);
+    ASSERT_TRUE(named);
+    EXPECT_EQ(named->bones[0].name, "Bip01_R_Hand");
+    bone.name = "Bip01_R_Hand";
+    raw.bones.push_back(bone);
+    auto clash = acclaim::WithAsfNames(raw);
+    ASSERT_FALSE(clash);
+    EXPECT_NE(clash.error().message().find("'Bip01_R_Hand' would be written to ASF as "
+                                           "'Bip01_R_Hand', the name of bone 'Bip01 R Hand'"),
+              std::string::npos)
+        << clash.error().message();
 }
 
 // The number of times `word` starts a line (after indentation) in `text`.

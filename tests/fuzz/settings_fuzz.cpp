@@ -20,6 +20,7 @@
 #include "anim/clip.h"
 #include "anim/skeleton.h"
 #include "scene/camera.h"
+#include "scene/framing.h"
 #include "scene/stage.h"
 #include "spec/flag_reader.h"
 #include "spec/scene_reader.h"
@@ -220,7 +221,7 @@ void CheckSpec(const mocap::spec::RenderSpec& spec) {
         actor.map = std::move(*map);
         actor.frames = actor.map.FrameCount(fps);
         actor.placement = a.look.placement;
-        if (a.ball.enabled && a.ball.params.bone == "rfingers") {
+        if (a.ball.On() && a.ball.params.bone == "rfingers") {
             if (!a.ball.params.Validate()) Finding("ball parameters the table accepted fail");
             mocap::sim::BallParams params = a.ball.params;
             if (a.ball.release.kind == mocap::spec::ReleaseSpec::Kind::kAt) {
@@ -255,8 +256,7 @@ void CheckSpec(const mocap::spec::RenderSpec& spec) {
         }
     }
     if (!scene::CheckRig(rig, box)) return;  // a clean error (eye on a default target)
-    const scene::Camera camera =
-        scene::EvaluateRig(rig, stage.actor(0).skeleton, stage.actor(0).clip, box, 0.5, 16.0 / 9);
+    const scene::Camera camera = scene::Framing::Plan(stage, rig, 16.0 / 9).At(stage.frames() / 2);
     const Eigen::Matrix4d view = camera.View();
     if (!view.allFinite()) Finding("the view is not finite");
     const Eigen::Matrix3d r = view.topLeftCorner<3, 3>();

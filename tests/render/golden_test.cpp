@@ -186,57 +186,63 @@ std::string FreshPath(const GoldenCase& c, const std::string& what) {
 const GoldenCase kGoldenCases[] = {
     // The throw at release under the follow rig, day sky: shadow, ball, floor, sky.
     {"throw_release_day", "throw",
-     "--width 320 --height 180 --frame 55 --camera follow --distance 4.4 --elevation 14 "
+     "--width 320 --height 180 --ball --frame 55 --camera follow --distance 4.4 --elevation 14 "
      "--azimuth 60"},
     // The run at dusk (low sun, long shadow), the ball carried.
     {"run_follow_dusk", "run",
-     "--width 320 --height 180 --frame 30 --camera follow --distance 4.6 --elevation 8 --sky dusk "
+     "--width 320 --height 180 --ball --frame 36 --camera follow --distance 4.6 --elevation 8 "
+     "--sky dusk "
      "--release never"},
     // The ball in flight under 4x slow motion, seen from the side: released at source frame 221
     // (found automatically, output frame 221), 0.11 s into its flight at output frame 234.
     {"throw_slowmo_flight", "throw",
-     "--width 320 --height 180 --speed 0.25 --frame 234 --camera follow --azimuth 90 "
+     "--width 320 --height 180 --ball --speed 0.25 --frame 234 --camera follow --azimuth 90 "
      "--distance 5.5 --elevation 2"},
     // Original against warped: half speed, with the unwarped motion as a translucent ghost
     // beside it (its ball already thrown; the warped thrower's still in the hand).
     {"throw_ghost", "throw",
-     "--width 320 --height 180 --speed 0.5 --frame 110 --ghost --ghost-offset 1.2,0,0 "
+     "--width 320 --height 180 --ball --speed 0.5 --frame 110 --ghost --ghost-offset 1.2,0,0 "
      "--camera orbit --azimuth 60 --distance 4.5"},
     // The studio sky with an orbit camera from the side.
     {"throw_orbit_studio", "throw",
-     "--width 320 --height 180 --frame 40 --camera orbit --azimuth 80 --distance 5 --sky studio"},
+     "--width 320 --height 180 --ball --frame 40 --camera orbit --azimuth 80 --distance 5 --sky "
+     "studio"},
     // A warped frame: four times slower, the release moment at output frame 221.
     {"throw_slowmo_release", "throw",
-     "--width 320 --height 180 --speed 0.25 --frame 221 --camera follow --distance 3.6 "
+     "--width 320 --height 180 --ball --speed 0.25 --frame 221 --camera follow --distance 3.6 "
      "--azimuth 20"},
     // Hardware 4x multisampling (the fine mesh) instead of analytic edges.
     {"throw_follow_msaa4", "throw",
-     "--width 320 --height 180 --frame 40 --camera follow --azimuth 200 --distance 4.2 "
+     "--width 320 --height 180 --ball --frame 40 --camera follow --azimuth 200 --distance 4.2 "
      "--aa msaa4"},
     // A fixed look-at camera, no antialiasing.
     {"run_lookat_noaa", "run",
-     "--width 320 --height 180 --frame 12 --camera lookat --eye 3.5,1.4,4.5 --target 0,0.9,1.6 "
+     "--width 320 --height 180 --ball --frame 12 --camera lookat --eye 3.5,1.4,4.5 --target "
+     "0,0.9,1.6 "
      "--aa none"},
     // Image inputs: the panorama sky and the textured floor of ImageInputs().
     {"panorama_sky_textured_floor", "throw",
-     "--width 320 --height 180 --frame 55 --camera follow --distance 4.4 --elevation 14 "
+     "--width 320 --height 180 --ball --frame 55 --camera follow --distance 4.4 --elevation 14 "
      "--azimuth 60 --sky '{inputs}/sky.exr' --floor '{inputs}/floor.png' --floor-tile 1.5"},
     // The built-in demo scene (several actors, each with its own warp and colour) at output
-    // frame 75, closer than its own fit camera: the 4x slow thrower with the ball still in hand
-    // beside the 2x one, finished.
+    // frame 30 from the front, where its own camera sees the throwers' backs: the real-speed
+    // thrower (the first actor, whose ball the flags reach) and the 4x slow one with the ball
+    // still in hand, the 2x one's ball just thrown (top left).
     {"demo_scene", "scenes/demo.toml",
-     "--width 320 --height 180 --frame 75 --camera orbit --target -3,0.8,-2.8 --distance 6.5 "
-     "--azimuth -20 --elevation 10"},
+     "--width 320 --height 180 --frame 30 --camera orbit --target 0,1,0 --distance 6.5 "
+     "--azimuth 15 --elevation 10"},
     // A report still: a 3x2 contact sheet of the throw in 2x slow motion, evenly spaced frames
     // captioned with their output frame, output time and source time (DejaVu Sans via OIIO).
     {"contact_sheet", "throw",
-     "--width 192 --height 108 --speed 0.5 --contact-sheet 3x2 --camera follow --distance 4.4 "
+     "--width 192 --height 108 --ball --speed 0.5 --contact-sheet 3x2 --camera follow --distance "
+     "4.4 "
      "--elevation 14 --azimuth 60"},
     // Original against warped in two viewports, with the burn-in caption: 4x slow motion, output
     // frame 240 (source 2.0 s: the warped thrower just released, the ball above the view; the
     // original already finished).
     {"side_by_side_burn_in", "throw",
-     "--width 640 --height 180 --speed 0.25 --side-by-side --burn-in --frame 240 --camera follow "
+     "--width 640 --height 180 --ball --speed 0.25 --side-by-side --burn-in --frame 240 --camera "
+     "follow "
      "--distance 4.4 --elevation 14 --azimuth 60",
      /*ball_in_view=*/false},
 };
@@ -258,9 +264,9 @@ INSTANTIATE_TEST_SUITE_P(Demo, Golden, ::testing::ValuesIn(kGoldenCases), CaseNa
 // moment where the figure is clearly posed, with no ball: the figure stands on the floor, the
 // right way up (walk_normal.bvh is Z up), at its guessed unit's size.
 const GoldenCase kBvhClips[] = {
-    {"bvh_01_01", "bvh/01_01.bvh", "--width 320 --height 180 --frame 120 --no-ball"},
-    {"bvh_walk_normal", "bvh/walk_normal.bvh", "--width 320 --height 180 --frame 100 --no-ball"},
-    {"bvh_example", "bvh/example.bvh", "--width 320 --height 180 --frame 200 --no-ball"},
+    {"bvh_01_01", "bvh/01_01.bvh", "--width 320 --height 180 --frame 120"},
+    {"bvh_walk_normal", "bvh/walk_normal.bvh", "--width 320 --height 180 --frame 100"},
+    {"bvh_example", "bvh/example.bvh", "--width 320 --height 180 --frame 200"},
 };
 
 class BvhGolden : public ::testing::TestWithParam<GoldenCase> {};

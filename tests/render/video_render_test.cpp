@@ -116,15 +116,16 @@ TEST(VideoRender, H264MatchesTheRequestAndTheStills) {
     ASSERT_EQ(s.size(), std::size_t(end - begin + 2));
     // At 0.5x, output frame 2j shows source frame j.
     EXPECT_TRUE(testing::SameRgb(s[104 - begin + 1], Still(dir, 52)));
-    // Decoded frame k against stills k-1, k, k+1, measured at CRF 20 (4:2:0 chroma on thin limbs):
-    // 41.2-41.9 dB to still k, 37.5-39.0 dB to its neighbours, still k ahead by 2.5-4.0 dB.
-    // A video one frame out fails both the floor and the margin.
+    // Decoded frame k against stills k-1, k, k+1, measured at CRF 20 (4:2:0 chroma on thin limbs;
+    // the default framing shows the thrower at about 60% of the frame's height): 37.0-38.8 dB to
+    // still k, and still k ahead of its neighbours by more than 1.5 dB. A video one frame out
+    // fails the margin.
     for (int i = 0; i < end - begin; ++i) {
         const int k = begin + i;
         const double own = testing::Psnr(v.frames[i], s[i + 1]);
         const double prev = testing::Psnr(v.frames[i], s[i]);
         const double next = testing::Psnr(v.frames[i], s[i + 2]);
-        EXPECT_GT(own, 39.5) << "frame " << k;
+        EXPECT_GT(own, 36.0) << "frame " << k;
         EXPECT_GT(own - std::max(prev, next), 1.5)
             << "frame " << k << ": " << own << " dB to still " << k << ", " << prev << " to "
             << k - 1 << ", " << next << " to " << k + 1;
@@ -134,9 +135,9 @@ TEST(VideoRender, H264MatchesTheRequestAndTheStills) {
 // The default MP4 (H.264 CRF 20 veryfast, 4:2:0) of the whole demo throw at 640x360, every
 // frame against the same frame of the lossless render (the rendered bytes). Each frame's
 // changed rectangle alone is read back and converted (FrameConverter), so a change lost or
-// late would leave the previous frame showing. Measured: 42.9 dB lowest, mean 44.6; in the moving
-// part (frames 20-95) 40.6 dB at most to the previous lossless frame, 2.9 dB or more below the
-// own frame.
+// late would leave the previous frame showing. Measured with the default framing (the thrower
+// at about 60% of the frame's height): 39.6 dB lowest, mean 42.1; in the moving part (frames
+// 20-95) more than 1.5 dB below the own frame to the previous lossless frame.
 TEST(VideoRender, DefaultMp4IsWithinItsPsnrOfTheLosslessRender) {
     const std::string dir = ScratchDir("video_render_quality");
     ASSERT_EQ(RunCli(Throw(640) + " --height 360 -q -o clip.mp4", dir).exit_code, 0);
@@ -151,13 +152,13 @@ TEST(VideoRender, DefaultMp4IsWithinItsPsnrOfTheLosslessRender) {
     for (std::size_t i = 0; i < mp4.frames.size(); ++i) {
         const double own = testing::Psnr(mp4.frames[i], mkv.frames[i]);
         sum += own;
-        EXPECT_GT(own, 41.5) << "frame " << i;
+        EXPECT_GT(own, 38.5) << "frame " << i;
         if (i < 20 || i >= 96) continue;
         const double previous = testing::Psnr(mp4.frames[i], mkv.frames[i - 1]);
         EXPECT_GT(own - previous, 1.5) << "frame " << i << ": " << own << " dB to its own frame, "
                                        << previous << " to the one before";
     }
-    EXPECT_GT(sum / 135, 43.5);
+    EXPECT_GT(sum / 135, 41.5);
 }
 
 TEST(VideoRender, PartsJoinedWithConcatEqualTheFullRender) {

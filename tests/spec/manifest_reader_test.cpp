@@ -55,7 +55,7 @@ steps = [{ reverse = true }]
     EXPECT_EQ(a.output.path, "dir/01/01_01.mp4");
     EXPECT_EQ(a.output.width, 640);
     EXPECT_EQ(a.output.height, 360);
-    EXPECT_FALSE(a.actors[0].ball.enabled);
+    EXPECT_FALSE(a.actors[0].ball.On());
     ASSERT_EQ(a.actors[0].warp.steps.size(), 1u);
     EXPECT_EQ(a.actors[0].warp.steps[0].speed, 0.5);
     // The second clip: its own values over the defaults; its steps replace theirs; its output
@@ -64,7 +64,7 @@ steps = [{ reverse = true }]
     ASSERT_FALSE(m.clips[1].error) << m.clips[1].error->ToString();
     EXPECT_EQ(b.output.width, 640);
     EXPECT_EQ(b.output.height, 480);
-    EXPECT_TRUE(b.actors[0].ball.enabled);
+    EXPECT_TRUE(b.actors[0].ball.On());
     ASSERT_EQ(b.actors[0].warp.steps.size(), 1u);
     EXPECT_EQ(b.actors[0].warp.steps[0].kind, anim::WarpStep::Kind::kReverse);
     EXPECT_EQ(b.output.path, "dir/walk.mp4");

@@ -132,11 +132,30 @@ TEST(Settings, BallSettingsAreTheActorsInScenesAndTheFirstActorsOnFlags) {
     auto [release_kind, release_text] = FlagError({"--release", "soon"});
     EXPECT_EQ(release_kind, core::ErrorKind::kUsage);
     EXPECT_EQ(release_text.rfind("--release: release 'soon' is not a time", 0), 0u) << release_text;
+    // The ball is off unless asked for: by --ball, or by any other ball setting, unless
+    // --no-ball says no (in either order).
+    EXPECT_FALSE(RenderSpec{}.actors[0].ball.On());
     RenderSpec spec;
     EXPECT_EQ(FlagError({"--release", "252f", "--no-ball"}, &spec).second, "(ok)");
-    EXPECT_FALSE(spec.actors[0].ball.enabled);
+    EXPECT_FALSE(spec.actors[0].ball.On());
     EXPECT_EQ(spec.actors[0].ball.release.kind, ReleaseSpec::Kind::kAt);
     EXPECT_TRUE(spec.actors[0].ball.release.at.in_frames);
+    for (const std::vector<std::string>& asks : {std::vector<std::string>{"--ball"},
+                                                 {"--release", "2.1"},
+                                                 {"--ball-bone", "lhand"},
+                                                 {"--ball-radius", "0.2"},
+                                                 {"--gravity", "3"},
+                                                 {"--bounce", "0.2"},
+                                                 {"--ball-offset", "0,0,0"}}) {
+        RenderSpec asked;
+        EXPECT_EQ(FlagError(asks, &asked).second, "(ok)");
+        EXPECT_TRUE(asked.actors[0].ball.On()) << asks[0];
+        std::vector<std::string> refused = asks;
+        refused.insert(refused.begin(), "--no-ball");
+        RenderSpec no;
+        EXPECT_EQ(FlagError(refused, &no).second, "(ok)");
+        EXPECT_EQ(no.actors[0].ball.On(), asks[0] == "--ball") << asks[0];
+    }
 }
 
 TEST(Settings, FlagsKeepTheirOrderForWarpStepsAndTheLastValueOtherwise) {
@@ -383,31 +402,6 @@ TEST(Settings, StringsRefuseNulAndPathsControlCharactersAtTheValue) {
 
 // ---- The camera: every direction gives a valid view (the views straight down rendered blank).
 
-// A one-bone skeleton and a one-frame clip, for EvaluateRig (only follow reads them).
-struct TinyClip {
-    anim::Skeleton skeleton;
-    anim::Clip clip;
-};
-TinyClip MakeTinyClip() {
-    anim::RawSkeleton raw;
-    raw.root_order = {anim::Channel::kTx, anim::Channel::kTy, anim::Channel::kTz};
-    anim::RawBone bone;
-    bone.name = "a";
-    bone.direction = math::Vec3(0, 1, 0);
-    bone.length = 1;
-    bone.parent = anim::RawBone::kRootParent;
-    raw.bones.push_back(bone);
-    auto skeleton = anim::BuildSkeleton(raw, 1.0);
-    EXPECT_TRUE(skeleton) << skeleton.error().ToString();
-    anim::RawMotion motion;
-    motion.layout = anim::ChannelLayout::Of(raw);
-    motion.num_frames = 1;
-    motion.values.assign(motion.layout.channels_per_frame, 0.0);
-    auto clip = anim::BuildClip(*skeleton, motion);
-    EXPECT_TRUE(clip) << clip.error().ToString();
-    return {std::move(*skeleton), std::move(*clip)};
-}
-
 // The view is finite and a rotation plus a translation, and the target lands at the centre of
 // the image, in front of the eye.
 void ExpectValidView(const scene::Camera& camera, const std::string& what) {
@@ -425,7 +419,6 @@ void ExpectValidView(const scene::Camera& camera, const std::string& what) {
 }
 
 TEST(Camera, EveryDirectionGivesAnOrthonormalViewWithTheTargetAtTheCentre) {
-    const TinyClip tiny = MakeTinyClip();
     scene::Bounds box;
     box.min = math::Vec3(-0.5, 0, -0.5);
     box.max = math::Vec3(0.5, 1.8, 0.5);
@@ -441,8 +434,7 @@ TEST(Camera, EveryDirectionGivesAnOrthonormalViewWithTheTargetAtTheCentre) {
                 rig.auto_azimuth = false;
                 rig.elevation_deg = el;
                 if (kind == scene::CameraRig::Kind::kOrbit) rig.distance_m = 4.0;
-                const scene::Camera camera =
-                    scene::EvaluateRig(rig, tiny.skeleton, tiny.clip, box, 0.0, 16.0 / 9);
+                const scene::Camera camera = scene::EvaluateRig(rig, box, 16.0 / 9);
                 ExpectValidView(camera,
                                 fmt::format("rig {} az {} el {}", static_cast<int>(kind), az, el));
             }
@@ -455,10 +447,7 @@ TEST(Camera, EveryDirectionGivesAnOrthonormalViewWithTheTargetAtTheCentre) {
         rig.azimuth_deg = az;
         auto up_at = [&](double el) -> math::Vec3 {
             rig.elevation_deg = el;
-            return scene::EvaluateRig(rig, tiny.skeleton, tiny.clip, box, 0.0, 1.0)
-                .View()
-                .block<1, 3>(1, 0)
-                .transpose();
+            return scene::EvaluateRig(rig, box, 1.0).View().block<1, 3>(1, 0).transpose();
         };
         EXPECT_GT(up_at(90).dot(up_at(89.9)), 0.999) << az;
         EXPECT_GT(up_at(-90).dot(up_at(-89.9)), 0.999) << az;
@@ -475,7 +464,7 @@ TEST(Camera, EveryDirectionGivesAnOrthonormalViewWithTheTargetAtTheCentre) {
         rig.eye = eye;
         rig.target = target;
         ASSERT_TRUE(scene::CheckRig(rig, box));
-        ExpectValidView(scene::EvaluateRig(rig, tiny.skeleton, tiny.clip, box, 0.0, 16.0 / 9),
+        ExpectValidView(scene::EvaluateRig(rig, box, 16.0 / 9),
                         fmt::format("eye [{} {} {}] target [{} {} {}]", eye.x(), eye.y(), eye.z(),
                                     target.x(), target.y(), target.z()));
     }

@@ -1,0 +1,109 @@
+// Copyright (c) 2026 mocap-render authors. MIT licence.
+#include "acclaim/asf_writer.h"
+
+#include <fmt/format.h>
+
+#include <iterator>
+#include <map>
+#include <vector>
+
+namespace mocap::acclaim {
+namespace {
+
+// Three numbers, -0 written as 0.
+std::string Vec(const math::Vec3& v) {
+    return fmt::format("{} {} {}", v.x() + 0.0, v.y() + 0.0, v.z() + 0.0);
+}
+
+std::string Channels(const std::vector<anim::Channel>& dofs, bool upper) {
+    std::string text;
+    for (anim::Channel c : dofs) {
+        std::string name(anim::ToString(c));
+        if (upper) {
+            for (char& ch : name) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
+        }
+        text += (text.empty() ? "" : " ") + name;
+    }
+    return text;
+}
+
+void WriteBone(const anim::RawBone& bone, int id, fmt::memory_buffer* out) {
+    auto o = std::back_inserter(*out);
+    const bool pointless = bone.direction.isZero();
+    fmt::format_to(o, "  begin\n     id {}\n     name {}\n     direction {}\n     length {}\n", id,
+                   bone.name, pointless ? "0 1 0" : Vec(bone.direction), bone.length);
+    fmt::format_to(o, "     axis {} {}\n", Vec(bone.axis), math::ToString(bone.axis_order));
+    if (!bone.dofs.empty()) fmt::format_to(o, "     dof {}\n", Channels(bone.dofs, false));
+    for (std::size_t i = 0; i < bone.limits.size(); ++i) {
+        fmt::format_to(o, "     {}({} {})\n", i == 0 ? "limits " : "       ", bone.limits[i].lo,
+                       bone.limits[i].hi);
+    }
+    fmt::format_to(o, "  end\n");
+}
+
+}  // namespace
+
+core::Expected<anim::RawSkeleton> WithAsfNames(anim::RawSkeleton skeleton) {
+    auto asf_name = [](std::string name) {
+        for (char& c : name) {
+            if (c == ' ' || c == '\t' || c == '#') c = '_';
+        }
+        return name;
+    };
+    skeleton.name = asf_name(skeleton.name);
+    std::map<std::string, std::string> written{{"root", "root"}};  // as written -> as read
+    for (anim::RawBone& bone : skeleton.bones) {
+        std::string name = asf_name(bone.name);
+        const auto [it, fresh] = written.emplace(name, bone.name);
+        if (!fresh) {
+            return core::Error(
+                core::ErrorKind::kInput, bone.decl_loc,
+                fmt::format("bone '{}' would be written to ASF as '{}', the name of {} (expected "
+                            "names that stay apart without spaces, which ASF names cannot hold)",
+                            bone.name, name,
+                            it->second == "root" ? "the root" : "bone '" + it->second + "'"));
+        }
+        bone.name = std::move(name);
+    }
+    return skeleton;
+}
+
+std::string WriteAsf(const anim::RawSkeleton& skeleton, std::optional<double> metres_per_unit,
+                     const std::string& documentation) {
+    fmt::memory_buffer out;
+    auto o = std::back_inserter(out);
+    const double length_unit = metres_per_unit ? 0.0254 / *metres_per_unit : skeleton.length_unit;
+    fmt::format_to(o, ":version 1.10\n:name {}\n:units\n  mass {}\n  length {}\n  angle {}\n",
+                   skeleton.name.empty() ? "VICON" : skeleton.name, skeleton.mass_unit,
+                   length_unit, skeleton.angles_in_degrees ? "deg" : "rad");
+    fmt::format_to(o, ":documentation\n");
+    for (std::size_t begin = 0; begin <= documentation.size();) {
+        const std::size_t end = std::min(documentation.find('\n', begin), documentation.size());
+        fmt::format_to(o, "  {}\n", documentation.substr(begin, end - begin));
+        begin = end + 1;
+    }
+    fmt::format_to(o, ":root\n   order {}\n   axis {}\n   position {}\n   orientation {}\n",
+                   Channels(skeleton.root_order, true), math::ToString(skeleton.root_axis_order),
+                   Vec(skeleton.root_position), Vec(skeleton.root_orientation));
+    fmt::format_to(o, ":bonedata\n");
+    for (std::size_t i = 0; i < skeleton.bones.size(); ++i) {
+        WriteBone(skeleton.bones[i], static_cast<int>(i) + 1, &out);
+    }
+    // Each parent (the root first, then bones in file order) with its children, in file order.
+    std::vector<std::vector<int>> children(skeleton.bones.size() + 1);
+    for (std::size_t i = 0; i < skeleton.bones.size(); ++i) {
+        children[static_cast<std::size_t>(skeleton.bones[i].parent + 1)].push_back(
+            static_cast<int>(i));
+    }
+    fmt::format_to(o, ":hierarchy\n  begin\n");
+    for (std::size_t p = 0; p < children.size(); ++p) {
+        if (children[p].empty()) continue;
+        fmt::format_to(o, "    {}", p == 0 ? "root" : skeleton.bones[p - 1].name);
+        for (int c : children[p]) fmt::format_to(o, " {}", skeleton.bones[c].name);
+        fmt::format_to(o, "\n");
+    }
+    fmt::format_to(o, "  end\n");
+    return fmt::to_string(out);
+}
+
+}  // namespace mocap::acclaim
