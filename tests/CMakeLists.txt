@@ -36,6 +36,10 @@ mocap_test(anim_test
     DEPS mocap_acclaim mocap_anim)
 mocap_test(bvh_test SOURCES bvh/bvh_parser_test.cpp bvh/bvh_writer_test.cpp
            DEPS mocap_bvh mocap_acclaim mocap_anim)
+mocap_test(blender_test SOURCES blender/blender_import_test.cpp
+           DEPS mocap_bvh mocap_acclaim mocap_anim nlohmann_json::nlohmann_json LABEL blender)
+target_compile_definitions(blender_test PRIVATE
+    MOCAP_BLENDER_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/blender/joint_heads.py")
 mocap_test(scene_test SOURCES scene/framing_test.cpp DEPS mocap_app)
 mocap_test(sim_test SOURCES sim/ball_test.cpp DEPS mocap_sim mocap_acclaim mocap_anim)
 add_library(mocap_test_decode STATIC video/decode_video.cpp)

@@ -20,9 +20,11 @@ std::string Channels(const std::vector<anim::Channel>& dofs, bool upper) {
     for (anim::Channel c : dofs) {
         std::string name(anim::ToString(c));
         if (upper) {
-            for (char& ch : name) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
+            for (char& ch : name)
+                ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
         }
-        text += (text.empty() ? "" : " ") + name;
+        if (!text.empty()) text += ' ';
+        text += name;
     }
     return text;
 }
@@ -61,7 +63,8 @@ core::Expected<anim::RawSkeleton> WithAsfNames(anim::RawSkeleton skeleton) {
                 fmt::format("bone '{}' would be written to ASF as '{}', the name of {} (expected "
                             "names that stay apart without spaces, which ASF names cannot hold)",
                             bone.name, name,
-                            it->second == "root" ? "the root" : "bone '" + it->second + "'"));
+                            it->second == "root" ? std::string("the root")
+                                                 : fmt::format("bone '{}'", it->second)));
         }
         bone.name = std::move(name);
     }
@@ -74,8 +77,8 @@ std::string WriteAsf(const anim::RawSkeleton& skeleton, std::optional<double> me
     auto o = std::back_inserter(out);
     const double length_unit = metres_per_unit ? 0.0254 / *metres_per_unit : skeleton.length_unit;
     fmt::format_to(o, ":version 1.10\n:name {}\n:units\n  mass {}\n  length {}\n  angle {}\n",
-                   skeleton.name.empty() ? "VICON" : skeleton.name, skeleton.mass_unit,
-                   length_unit, skeleton.angles_in_degrees ? "deg" : "rad");
+                   skeleton.name.empty() ? "VICON" : skeleton.name, skeleton.mass_unit, length_unit,
+                   skeleton.angles_in_degrees ? "deg" : "rad");
     fmt::format_to(o, ":documentation\n");
     for (std::size_t begin = 0; begin <= documentation.size();) {
         const std::size_t end = std::min(documentation.find('\n', begin), documentation.size());

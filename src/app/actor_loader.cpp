@@ -42,6 +42,12 @@ double LowestJointHeight(const anim::Skeleton& skeleton, const anim::Clip& clip)
 // else the file's unit.
 core::Expected<double> ResolveScale(const anim::RawSkeleton& raw, const std::string& path,
                                     const spec::LoadSpec& options) {
+    if (options.scale && options.height) {
+        return core::Error(core::ErrorKind::kUsage,
+                           fmt::format("--scale {:g} and --body-height {:g} both set the size of "
+                                       "{} (expected one of them)",
+                                       *options.scale, *options.height, path));
+    }
     const double base = options.scale.value_or(raw.DefaultScale());
     if (!options.height) return base;
     MOCAP_ASSIGN_OR_RETURN(const anim::Skeleton probe, anim::BuildSkeleton(raw, base));

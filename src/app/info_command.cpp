@@ -35,13 +35,20 @@ void PrintBodyParts(std::FILE* out, const anim::Skeleton& skeleton) {
 
 // A BVH's layout, assumed unit and up axis, and the scale they give.
 void PrintBvhUnits(std::FILE* out, const BvhFacts& bvh, double scale, bool scale_from_user) {
-    fmt::print(out, "  bvh       {} joints, {} End Sites, Frame Time {:g} s\n", bvh.num_joints,
-               bvh.num_end_sites, bvh.frame_time_s);
+    fmt::print(out, "  bvh       {} joint{}, {} End Site{}, Frame Time {:g} s\n", bvh.num_joints,
+               bvh.num_joints == 1 ? "" : "s", bvh.num_end_sites, bvh.num_end_sites == 1 ? "" : "s",
+               bvh.frame_time_s);
     fmt::print(out, "  up        {} ({})\n", bvh.z_up ? "z (turned to y up)" : "y",
                bvh.up_guessed ? "guessed from the rest pose; --up y|z overrides" : "from --up");
-    fmt::print(out,
-               "  units     {} (guessed: the rest pose is {:.4g} file units tall), angle deg\n",
-               bvh.unit_name, bvh.rest_height);
+    if (scale_from_user) {
+        fmt::print(out,
+                   "  units     set by --scale or --body-height (a guess would be {}), angle deg\n",
+                   bvh.unit_name);
+    } else {
+        fmt::print(out,
+                   "  units     {} (guessed: the rest pose is {:.4g} file units tall), angle deg\n",
+                   bvh.unit_name, bvh.rest_height);
+    }
     fmt::print(out, "  scale     {:.6g} m per file unit ({})\n", scale,
                scale_from_user ? "from --scale or --body-height"
                                : "from the guessed unit; --scale or --body-height overrides");

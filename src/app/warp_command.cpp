@@ -134,8 +134,8 @@ core::Expected<void> RunWarp(const WarpCommandOptions& options, std::FILE* log) 
     MOCAP_TRY(out.Commit());
     if (!options.load.quiet && log) {
         fmt::print(log, "wrote {}{}: {} frames, {:.4f} s at {:g} fps (warp: {})\n",
-                   options.output_path, with_asf ? " and " + asf_output : "", warp.frames,
-                   (warp.frames - 1) / warp.fps, warp.fps, warp.description);
+                   options.output_path, with_asf ? fmt::format(" and {}", asf_output) : "",
+                   warp.frames, (warp.frames - 1) / warp.fps, warp.fps, warp.description);
     }
     return {};
 }

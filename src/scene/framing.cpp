@@ -124,8 +124,7 @@ Framing Framing::Plan(Stage& stage, const CameraRig& rig, double aspect) {
     // shown, not how it is framed), else the output frames.
     f.by_source_ = stage.size() == 1;
     f.rate_ = f.by_source_ ? stage.actor(0).clip.fps() : stage.fps();
-    const int count =
-        std::max(f.by_source_ ? stage.actor(0).clip.num_frames() : stage.frames(), 1);
+    const int count = std::max(f.by_source_ ? stage.actor(0).clip.num_frames() : stage.frames(), 1);
     f.step_ = (count + kMaxSamples - 1) / kMaxSamples;
     auto visit_sample = [&](int j, const std::function<void(const math::Vec3&)>& visit) {
         if (f.by_source_) {

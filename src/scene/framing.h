@@ -59,10 +59,10 @@ class Framing {
     bool by_source_ = false;  // samples the lone actor's source frames, not output frames
     double rate_ = 30;        // samples per second of that clock, before the step
     RigView view_{};
-    Camera still_;                   // the camera when not following
+    Camera still_;  // the camera when not following
     bool following_ = false;
-    int step_ = 1;                   // frames of that clock between samples
-    std::vector<math::Vec3> track_;  // per sample: the followed path (smoothed)
+    int step_ = 1;                    // frames of that clock between samples
+    std::vector<math::Vec3> track_;   // per sample: the followed path (smoothed)
     math::Vec3 eye_offset_{0, 0, 0};  // following: the eye, relative to the path
     double depth_ = 0;                // following: metres from the eye to the target
     Bounds box_;

@@ -78,6 +78,11 @@ TEST(BvhCli, InfoSaysWhatWasReadAndAssumed) {
           "  duration  0.0667 s at 30 fps (source; from the BVH's Frame Time)"}) {
         EXPECT_NE(r.out.find(line), std::string::npos) << line << "\n" << r.out;
     }
+    const RunResult scaled = RunCli("info fig.bvh --scale 0.02", dir);
+    EXPECT_NE(scaled.out.find("  units     set by --scale or --body-height (a guess would be "
+                              "cm), angle deg\n"),
+              std::string::npos)
+        << scaled.out;
     const RunResult fps = RunCli("info fig.bvh --source-fps 60", dir);
     EXPECT_NE(fps.out.find("at 60 fps (source; from --source-fps)"), std::string::npos) << fps.out;
 }
@@ -243,6 +248,11 @@ TEST(AsfUnits, AnImplausibleHeightWarnsOnceAndBodyHeightScalesToIt) {
         << fixed.out;
     EXPECT_EQ(RunCli("info s.asf --scale 0.0175", dir).err, "");
     EXPECT_EQ(RunCli("info s.asf -q", dir).err, "");
+    const RunResult both = RunCli("info s.asf --scale 0.0175 --body-height 1.8", dir);
+    EXPECT_EQ(both.exit_code, 2);
+    EXPECT_EQ(both.err,
+              "error: --scale 0.0175 and --body-height 1.8 both set the size of s.asf (expected "
+              "one of them)\n");
 }
 
 }  // namespace

@@ -34,10 +34,10 @@ Stage Load(const std::string& skeleton, const std::string& motion,
 }
 
 struct OnScreen {
-    double lowest_share = 1;   // the smallest on-screen height over the clip / image height
-    double median_share = 0;   // its median
-    double farthest_ndc = 0;   // the largest |x| or |y| of a joint in normalized device coords
-    bool still = true;         // one camera for every frame
+    double lowest_share = 1;    // the smallest on-screen height over the clip / image height
+    double median_share = 0;    // its median
+    double farthest_ndc = 0;    // the largest |x| or |y| of a joint in normalized device coords
+    bool still = true;          // one camera for every frame
     double largest_jerk_m = 0;  // the largest second difference of the eye between frames
 };
 
@@ -99,8 +99,8 @@ TEST(Framing, LongRunIsFollowedSmoothlyAndCutWithItsLoop) {
     // Three laps of the 4 s loop: 13 m each, and a jump back to the start between laps.
     auto parsed = spec::ParseStep(anim::WarpStep::Kind::kLoop, "0:479fx3");
     ASSERT_TRUE(parsed) << parsed.error().ToString();
-    Stage stage = Load(testing::DataDir() + "/skeleton.asf", testing::DataDir() + "/run.amc",
-                       {*parsed});
+    Stage stage =
+        Load(testing::DataDir() + "/skeleton.asf", testing::DataDir() + "/run.amc", {*parsed});
     const Framing framing = Framing::Plan(stage, CameraRig{}, kAspect);
     EXPECT_TRUE(framing.following());
     const OnScreen s = Measure(stage, framing);
