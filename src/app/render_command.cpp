@@ -208,7 +208,7 @@ core::Expected<void> MakeViews(RenderJob* job, std::FILE* log) {
         MOCAP_ASSIGN_OR_RETURN(View view, MakeView(spec, settings, *s));
         job->views.push_back(std::move(view));
     }
-    if (spec.output.burn_in || job->original) {
+    if (spec.output.burn_in || spec.output.labels || job->original) {
         MOCAP_ASSIGN_OR_RETURN(job->labels, io::GetImageBackend());
     }
     return {};
@@ -229,6 +229,13 @@ core::Expected<void> RenderFrame(RenderJob& job, int k, pipeline::FrameSlot* slo
         JoinSideBySide(job.views[0].image, job.views[1].image, &slot->rgba);
     }
     if (!job.labels) return {};
+    if (job.spec->output.labels) {
+        int x_offset = 0;
+        for (View& v : job.views) {
+            MOCAP_TRY(DrawActorLabels(v, k, x_offset, *job.labels, &slot->rgba));
+            x_offset += slot->rgba.width() / static_cast<int>(job.views.size());
+        }
+    }
     return BurnIn(*job.spec, *job.stage, job.original ? &*job.original : nullptr, k, *job.labels,
                   &slot->rgba);
 }

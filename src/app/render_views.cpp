@@ -4,9 +4,11 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 
+#include "anim/body_parts.h"
 #include "io/image_file.h"
 
 namespace mocap::app {
@@ -109,8 +111,8 @@ core::Expected<View> MakeView(const spec::RenderSpec& options,
     view.stage = &stage;
     view.spec = &options;
     MOCAP_ASSIGN_OR_RETURN(view.renderer, render::Renderer::Create(settings));
-    view.framing.emplace(scene::Framing::Plan(
-        stage, options.camera, static_cast<double>(settings.width) / settings.height));
+    view.aspect = static_cast<double>(settings.width) / settings.height;
+    view.framing.emplace(scene::Framing::Plan(stage, options.camera, view.aspect));
     // An image sky is lit by its lighting preset.
     view.frame.sky = options.sky.image.empty() ? options.sky.preset : options.sky.lighting;
     // The floor is centred on every actor and ball over the whole render.
@@ -130,6 +132,38 @@ void JoinSideBySide(const core::Image& left, const core::Image& right, core::Ima
                     right.data() + static_cast<std::size_t>(y) * right.width() * 4,
                     static_cast<std::size_t>(right.width()) * 4);
     }
+}
+
+core::Expected<void> DrawActorLabels(View& view, int k, int x_offset,
+                                     const io::ImageBackend& labels, core::Image* image) {
+    const int view_width = static_cast<int>(std::lround(image->height() * view.aspect));
+    const int size = std::clamp(image->height() / 28, 10, 40);
+    const Eigen::Matrix4d to_clip =
+        view.frame.camera.Projection(view.aspect, false) * view.frame.camera.View();
+    scene::Stage& stage = *view.stage;
+    for (int i = 0; i < stage.size(); ++i) {
+        // A third of a metre above the head (the bone found by name), or else the highest joint.
+        const int head = anim::FindBodyPart(stage.actor(i).skeleton, anim::BodyPart::kHead);
+        math::Vec3 top(0, -1e300, 0);
+        int joint = 0;
+        stage.ActorJointPositions(i, stage.SourceTime(i, k), [&](const math::Vec3& p) {
+            if (head >= 0 ? joint == head : p.y() > top.y()) top = p;
+            ++joint;
+        });
+        const Eigen::Vector4d c = to_clip * (top + math::Vec3(0, 0.3, 0)).homogeneous();
+        if (!(c.w() > 0)) continue;  // behind the camera
+        const std::string& name = stage.actor(i).name;
+        const std::string text = name.find('/') == std::string::npos
+                                     ? name
+                                     : std::filesystem::path(name).filename().string();
+        // Centred on the point: DejaVu Sans averages about 0.55 em a character.
+        const int width = static_cast<int>(0.55 * size * static_cast<double>(text.size()));
+        const int x = x_offset + static_cast<int>((c.x() / c.w() + 1) / 2 * view_width) - width / 2;
+        const int y = static_cast<int>((1 - c.y() / c.w()) / 2 * image->height());
+        MOCAP_TRY(labels.draw_label(image, std::clamp(x, 0, std::max(0, image->width() - width)),
+                                    std::clamp(y, size, image->height()), text, size));
+    }
+    return {};
 }
 
 // --burn-in: a caption at the bottom left (clip, output frame and time, source time, warp);

@@ -29,6 +29,7 @@ struct View {
     std::unique_ptr<render::Renderer> renderer;
     std::optional<scene::Framing> framing;  // set by MakeView
     scene::FrameScene frame;
+    double aspect = 1;  // this view's width / height
     core::Image image;  // this view's pixels, when it is one of several
 
     // Output frame k into `rgba` (8-bit sinks) or `linear` (when not null).
@@ -47,6 +48,11 @@ core::Expected<View> MakeView(const spec::RenderSpec& spec, const render::Render
 
 // `left` and `right` (equal heights) side by side in `out`.
 void JoinSideBySide(const core::Image& left, const core::Image& right, core::Image* out);
+
+// --labels: each actor of `view` named above its head in frame k, in `image` (the view's pixels
+// start `x_offset` pixels from its left).
+core::Expected<void> DrawActorLabels(View& view, int k, int x_offset,
+                                     const io::ImageBackend& labels, core::Image* image);
 
 // --burn-in: a caption at the bottom left (clip, output frame and time, source time, warp);
 // with --side-by-side (`original` set) each half says which it is.

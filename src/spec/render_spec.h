@@ -104,6 +104,7 @@ struct OutputSpec {
     std::vector<double> at_s;   // contact sheet of the frames at these output times (s)
     bool side_by_side = false;  // two viewports: the first actor unwarped | the stage
     bool burn_in = false;       // caption every frame: clip, frame, times, warp
+    bool labels = false;        // each actor's name above its head
     bool json = false;          // a JSON summary on standard output
     bool verbose = false;       // report the GL renderer and the encoder settings
 };

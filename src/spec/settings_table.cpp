@@ -490,6 +490,10 @@ std::vector<Setting> OutputSettings() {
         Out("burn_in", "--burn-in",
             "Caption every frame: clip, output frame and time, source time, warp"),
         [](Target x) -> auto& { return x.render->output.burn_in; }));
+    t.push_back(Bool(
+        Out("labels", "--labels",
+            "Each actor's name above its head (its name key, or the motion file's name)"),
+        [](Target x) -> auto& { return x.render->output.labels; }));
     t.push_back(Parsed(Out("contact_sheet", "--contact-sheet",
                            "One image of COLSxROWS evenly spaced frames, captioned with their "
                            "times"),

@@ -25,16 +25,16 @@ namespace {
 
 bool HaveBlender() { return std::system("command -v blender >/dev/null 2>&1") == 0; }
 
-#define MOCAP_REQUIRE_BLENDER()                                                           \
-    do {                                                                                  \
-        const char* required = std::getenv("MOCAP_REQUIRE_BLENDER");                      \
-        if (HaveBlender()) break;                                                         \
-        if (required && std::string(required) == "1") {                                   \
-            GTEST_FAIL() << "blender not found, and MOCAP_REQUIRE_BLENDER=1 expects it "  \
-                            "(Debian package blender)";                                   \
-        }                                                                                 \
-        GTEST_SKIP() << "blender not found (Debian package blender; the test needs its "  \
-                        "BVH importer)";                                                  \
+#define MOCAP_REQUIRE_BLENDER()                                                          \
+    do {                                                                                 \
+        const char* required = std::getenv("MOCAP_REQUIRE_BLENDER");                     \
+        if (HaveBlender()) break;                                                        \
+        if (required && std::string(required) == "1") {                                  \
+            GTEST_FAIL() << "blender not found, and MOCAP_REQUIRE_BLENDER=1 expects it " \
+                            "(Debian package blender)";                                  \
+        }                                                                                \
+        GTEST_SKIP() << "blender not found (Debian package blender; the test needs its " \
+                        "BVH importer)";                                                 \
     } while (0)
 
 // Writes the clip as BVH, has Blender import it, and compares every bone head at `frames`.
@@ -63,9 +63,9 @@ void ExpectBlenderAgrees(const std::string& asf, const std::string& amc, const s
     std::string frames;
     const int step = std::max(1, clip->num_frames() / 12);
     for (int f = 0; f < clip->num_frames(); f += step) frames += fmt::format(" {}", f);
-    const std::string command =
-        fmt::format("blender -b --factory-startup --python '{}' -- '{}' '{}'{} >'{}/blender.log' 2>&1",
-                    MOCAP_BLENDER_SCRIPT, bvh, heads, frames, dir);
+    const std::string command = fmt::format(
+        "blender -b --factory-startup --python '{}' -- '{}' '{}'{} >'{}/blender.log' 2>&1",
+        MOCAP_BLENDER_SCRIPT, bvh, heads, frames, dir);
     ASSERT_EQ(std::system(command.c_str()), 0) << testing::Slurp(dir + "/blender.log");
     const auto json = nlohmann::json::parse(testing::Slurp(heads), nullptr, false);
     ASSERT_FALSE(json.is_discarded()) << testing::Slurp(dir + "/blender.log");
@@ -97,8 +97,8 @@ TEST(Blender, ImportsOurBvhWithTheJointsWhereWePutThem) {
     MOCAP_REQUIRE_BLENDER();
     const std::string dir = testing::ScratchDir("blender_import");
     for (const char* amc : {"throw.amc", "run.amc"}) {
-        ExpectBlenderAgrees(testing::DataDir() + "/skeleton.asf",
-                            testing::DataDir() + "/" + amc, dir);
+        ExpectBlenderAgrees(testing::DataDir() + "/skeleton.asf", testing::DataDir() + "/" + amc,
+                            dir);
     }
     if (const auto shared = testing::ReferenceDir()) {
         for (const char* amc : {"shoot.amc", "punch_kick.amc"}) {
