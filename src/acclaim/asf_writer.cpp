@@ -61,7 +61,8 @@ core::Expected<anim::RawSkeleton> WithAsfNames(anim::RawSkeleton skeleton) {
             return core::Error(
                 core::ErrorKind::kInput, bone.decl_loc,
                 fmt::format("bone '{}' would be written to ASF as '{}', the name of {} (expected "
-                            "names that stay apart without spaces, which ASF names cannot hold)",
+                            "names that stay apart once a space, tab or # becomes _: ASF names "
+                            "are single words)",
                             bone.name, name,
                             it->second == "root" ? std::string("the root")
                                                  : fmt::format("bone '{}'", it->second)));

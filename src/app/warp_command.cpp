@@ -88,6 +88,13 @@ core::Expected<void> RunWarp(const WarpCommandOptions& options, std::FILE* log) 
         return core::Error(core::ErrorKind::kUsage,
                            "-o is empty (expected OUT.amc, or '-' for standard output)");
     }
+    const std::string& out_path = options.output_path;
+    if (out_path.size() >= 4 && acclaim::KeywordIs(out_path.substr(out_path.size() - 4), ".asf")) {
+        return core::Error(core::ErrorKind::kUsage,
+                           fmt::format("-o {} names a skeleton file; a motion goes to OUT.amc or "
+                                       "OUT.bvh (a BVH written as OUT.amc gets OUT.asf beside it)",
+                                       out_path));
+    }
     const bool to_bvh = options.bvh_output;
     // A BVH written as AMC gets its skeleton as an ASF beside it: OUT.asf for OUT.amc.
     const bool with_asf = bvh::IsBvhPath(options.asf_path) && !to_bvh;
@@ -129,6 +136,9 @@ core::Expected<void> RunWarp(const WarpCommandOptions& options, std::FILE* log) 
             fmt::format("converted by mocap-render from {} (BVH: {} per unit{})", options.asf_path,
                         loaded.bvh->unit_name, loaded.bvh->z_up ? ", Z up turned to Y up" : "")));
         MOCAP_TRY(WriteAmc(loaded, raw, warp, out));
+        // Neither is renamed into place until both are written: a failure keeps both targets.
+        MOCAP_TRY(out.Flush());
+        MOCAP_TRY(asf.Flush());
         MOCAP_TRY(asf.Commit());
     }
     MOCAP_TRY(out.Commit());
@@ -136,6 +146,13 @@ core::Expected<void> RunWarp(const WarpCommandOptions& options, std::FILE* log) 
         fmt::print(log, "wrote {}{}: {} frames, {:.4f} s at {:g} fps (warp: {})\n",
                    options.output_path, with_asf ? fmt::format(" and {}", asf_output) : "",
                    warp.frames, (warp.frames - 1) / warp.fps, warp.fps, warp.description);
+        // (A BVH's Frame Time 0.0083333 is 120 fps to 5 digits: no warning for it.)
+        if (!to_bvh && std::abs(warp.fps / anim::kDefaultSourceFps - 1) > 1e-4) {
+            fmt::print(log,
+                       "warning: an AMC stores no frame rate and its readers assume {:g} fps; "
+                       "read this one with --source-fps {:g}\n",
+                       anim::kDefaultSourceFps, warp.fps);
+        }
     }
     return {};
 }

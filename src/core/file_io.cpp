@@ -449,6 +449,22 @@ void OutputFile::Write(std::string_view bytes) {
     }
 }
 
+Expected<void> OutputFile::Flush() {
+    if (!file_) return OutputError(path_, "output already committed or discarded");
+    const SigpipeBlock no_sigpipe;
+    bool ok = !write_failed_ && std::fflush(file_) == 0;
+    int err = write_failed_ ? write_errno_ : errno;
+    if (ok && file_ != stdout && !temp_path_.empty() && fsync(fileno(file_)) != 0) {
+        ok = false;
+        err = errno;
+    }
+    if (ok) return {};
+    const bool to_stdout = file_ == stdout;
+    Discard();
+    return OutputError(to_stdout ? "<stdout>" : path_,
+                       fmt::format("write failed: {}", std::strerror(err)));
+}
+
 Expected<void> OutputFile::Commit() {
     if (!file_) return OutputError(path_, "output already committed or discarded");
     const SigpipeBlock no_sigpipe;

@@ -123,6 +123,11 @@ class OutputFile {
     // Buffered write; errors are remembered and reported by Commit().
     void Write(std::string_view bytes);
 
+    // Flushes and syncs what was written, and reports any write error (then, as Commit, the
+    // temporary file is removed). The file stays under its temporary name until Commit: outputs
+    // that belong together (an AMC and its ASF) are each flushed before either is committed.
+    Expected<void> Flush();
+
     // Flushes, syncs and renames the temporary file onto the target (a device, FIFO or stdout:
     // flushes, and reports any write error). After a failure the temporary file is removed and
     // the target is untouched.

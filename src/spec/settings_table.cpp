@@ -276,12 +276,23 @@ std::vector<Setting> ActorSettings() {
               "':units length L'; 1 keeps raw file units)",
               kAllCommands),
         anim::kMinScale, anim::kMaxScale, [](Target x) -> auto& { return x.actor->load.scale; }));
-    t.push_back(Number(
+    Setting body_height = Number(
         actor("body_height", "--body-height",
               "Scale the skeleton so that its rest pose stands this tall, in metres (instead of "
               "--scale or the file's units)",
               kAllCommands),
-        0.01, 100.0, [](Target x) -> auto& { return x.actor->load.height; }));
+        0.01, 100.0, [](Target x) -> auto& { return x.actor->load.height; });
+    body_height.check = [](const RenderSpec& s) -> core::Expected<void> {
+        for (const ActorSpec& a : s.actors) {
+            if (a.load.scale && a.load.height) {
+                return DomainError(
+                    "is given with scale, which also sets the skeleton's size (expected one of "
+                    "them)");
+            }
+        }
+        return {};
+    };
+    t.push_back(std::move(body_height));
     t.push_back(Number(
         actor("source_fps", "--source-fps",
               "Frame rate of the motion (default: a BVH's Frame Time; 120 for an AMC, which "

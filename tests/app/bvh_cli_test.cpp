@@ -176,6 +176,43 @@ TEST(BvhCli, ConvertToAmcWritesTheAsfBesideItWithTheSameJoints) {
     }
 }
 
+TEST(BvhCli, ConvertToAmcCommitsBothFilesOrNeither) {
+    const std::string dir = testing::ScratchDir("bvh_cli_pair");
+    // A clip long enough that its AMC outgrows a 64 KiB file limit while its ASF does not.
+    std::string text =
+        "HIERARCHY\nROOT Hips\n{\n OFFSET 0 0 0\n CHANNELS 6 Xposition Yposition "
+        "Zposition Zrotation Xrotation Yrotation\n JOINT Head\n {\n  OFFSET 0 "
+        "60 0\n  CHANNELS 3 Zrotation Xrotation Yrotation\n  End Site\n  {\n"
+        "   OFFSET 0 20 0\n  }\n }\n}\nMOTION\nFrames: 3000\nFrame Time: "
+        "0.0333333\n";
+    for (int f = 0; f < 3000; ++f)
+        text += "0 90 " + std::to_string(f) + " 1.5 2.5 3.5 4.5 5.5 6.5\n";
+    std::ofstream(dir + "/long.bvh") << text;
+    std::ofstream(dir + "/big.asf") << "precious skeleton\n";
+    std::ofstream(dir + "/big.amc") << "precious motion\n";
+    const RunResult full = RunCli("convert long.bvh -o big.amc", dir, "ulimit -f 64;");
+    EXPECT_EQ(full.exit_code, 4) << full.err;
+    EXPECT_NE(full.err.find("big.amc: write failed: File too large"), std::string::npos)
+        << full.err;
+    EXPECT_EQ(testing::Slurp(dir + "/big.asf"), "precious skeleton\n");
+    EXPECT_EQ(testing::Slurp(dir + "/big.amc"), "precious motion\n");
+    EXPECT_TRUE(testing::TempFilesIn(dir).empty());
+    // Written whole, the pair says what an AMC cannot hold: its rate.
+    const RunResult ok = RunCli("convert long.bvh -o big.amc", dir);
+    ASSERT_EQ(ok.exit_code, 0) << ok.err;
+    EXPECT_NE(ok.err.find("warning: an AMC stores no frame rate and its readers assume 120 fps; "
+                          "read this one with --source-fps 30\n"),
+              std::string::npos)
+        << ok.err;
+    EXPECT_NE(testing::Slurp(dir + "/big.asf").find(":bonedata"), std::string::npos);
+    // A motion is never written over a skeleton's name.
+    const RunResult asf = RunCli("convert long.bvh -o big.asf", dir);
+    EXPECT_EQ(asf.exit_code, 2) << asf.err;
+    EXPECT_EQ(asf.err,
+              "error: -o big.asf names a skeleton file; a motion goes to OUT.amc or OUT.bvh (a "
+              "BVH written as OUT.amc gets OUT.asf beside it)\n");
+}
+
 TEST(BvhCli, MisuseIsAUsageError) {
     const std::string dir = testing::ScratchDir("bvh_cli_misuse");
     WriteCentimetreBvh(dir + "/fig.bvh");
