@@ -3,6 +3,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <array>
 #include <iterator>
 #include <map>
 #include <vector>
@@ -68,6 +70,41 @@ core::Expected<anim::RawSkeleton> WithAsfNames(anim::RawSkeleton skeleton) {
                                                  : fmt::format("bone '{}'", it->second)));
         }
         bone.name = std::move(name);
+    }
+    return skeleton;
+}
+
+namespace {
+
+// The rotation channels of `dofs` put in `order`'s application order, in the places rotation
+// channels held; `limits` (empty, or one per dof) follow their dofs.
+void RotationsInOrder(math::RotationOrder order, std::vector<anim::Channel>* dofs,
+                      std::vector<anim::DofLimit>* limits) {
+    std::vector<std::size_t> places;  // where the rotation channels are
+    for (std::size_t i = 0; i < dofs->size(); ++i) {
+        if (anim::IsRotation((*dofs)[i])) places.push_back(i);
+    }
+    std::vector<std::size_t> sorted = places;  // the same places, by their axis's turn
+    const std::array<int, 3> axes = math::AxesOf(order);
+    auto turn = [&](std::size_t i) {
+        return std::find(axes.begin(), axes.end(), anim::AxisOf((*dofs)[i])) - axes.begin();
+    };
+    std::stable_sort(sorted.begin(), sorted.end(),
+                     [&](std::size_t a, std::size_t b) { return turn(a) < turn(b); });
+    const std::vector<anim::Channel> old_dofs = *dofs;
+    const std::vector<anim::DofLimit> old_limits = limits ? *limits : std::vector<anim::DofLimit>();
+    for (std::size_t k = 0; k < places.size(); ++k) {
+        (*dofs)[places[k]] = old_dofs[sorted[k]];
+        if (limits && !limits->empty()) (*limits)[places[k]] = old_limits[sorted[k]];
+    }
+}
+
+}  // namespace
+
+anim::RawSkeleton WithDofsInAxisOrder(anim::RawSkeleton skeleton) {
+    RotationsInOrder(skeleton.root_axis_order, &skeleton.root_order, nullptr);
+    for (anim::RawBone& bone : skeleton.bones) {
+        RotationsInOrder(bone.axis_order, &bone.dofs, &bone.limits);
     }
     return skeleton;
 }

@@ -21,6 +21,13 @@ namespace mocap::acclaim {
 // names equal, or a bone's name `root`.
 core::Expected<anim::RawSkeleton> WithAsfNames(anim::RawSkeleton skeleton);
 
+// `skeleton` with each bone's rotation dofs (and their limits), and the root's rotation channels,
+// listed in the order its `axis` applies them (axis ZXY: rz rx ry), where a BVH lists its
+// channels in the reverse (Yrotation Xrotation Zrotation). This library turns a bone in its axis
+// order whatever the dof order; readers that turn it in dof order then agree, as on CMU's files,
+// where the two orders are the same. The translation and length dofs keep their places.
+anim::RawSkeleton WithDofsInAxisOrder(anim::RawSkeleton skeleton);
+
 // The ASF text of `skeleton`, whose names are single tokens (WithAsfNames). `metres_per_unit`,
 // when given, is declared instead of the skeleton's own unit (`:units length 0.0254 /
 // metres_per_unit`), for a skeleton scaled on load. `documentation` lines go in a

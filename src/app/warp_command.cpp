@@ -25,10 +25,14 @@ namespace mocap::app {
 namespace {
 
 // The warped motion as AMC for `raw` (the input's ASF, or the one written beside it for a
-// BVH), in the input's layout and angle unit.
+// BVH), in the input's layout and angle unit; `dofs` is the skeleton whose dof order the values
+// follow (the input's, or the ASF's written beside a BVH).
 core::Expected<void> WriteAmc(const LoadedActor& loaded, const anim::RawSkeleton& raw,
-                              const ResolvedWarp& warp, core::OutputFile& out) {
+                              const anim::Skeleton& dofs, const ResolvedWarp& warp,
+                              core::OutputFile& out) {
     const anim::Skeleton& skeleton = loaded.skeleton;
+    // The input's values (to start near them) are in the input's dof order.
+    const bool same_order = &dofs == &loaded.skeleton;
     const anim::Clip& clip = *loaded.clip;
     const anim::RawMotion& input = *loaded.raw_motion;
     // Streamed: each output frame is sampled, converted and written in turn, so memory stays
@@ -45,7 +49,7 @@ core::Expected<void> WriteAmc(const LoadedActor& loaded, const anim::RawSkeleton
                     warp.description, warp.frames, warp.fps, clip.num_frames(), clip.fps())};
     acclaim::AmcWriter writer(raw, format, comments,
                               [&](std::string_view chunk) { out.Write(chunk); });
-    anim::EulerExporter exporter(skeleton, input.layout, input.angles_in_degrees);
+    anim::EulerExporter exporter(dofs, input.layout, input.angles_in_degrees);
     anim::LocalPose pose(skeleton);
     std::vector<double> row(static_cast<std::size_t>(input.layout.channels_per_frame));
     for (int k = 0; k < warp.frames; ++k) {
@@ -56,7 +60,8 @@ core::Expected<void> WriteAmc(const LoadedActor& loaded, const anim::RawSkeleton
         // warp writes back the input's own angles.
         const int nearest =
             std::clamp(static_cast<int>(std::lround(s * clip.fps())), 0, clip.num_frames() - 1);
-        exporter.Convert(pose, k == 0 ? input.frame(nearest) : std::span<const double>(), row);
+        exporter.Convert(
+            pose, k == 0 && same_order ? input.frame(nearest) : std::span<const double>(), row);
         writer.WriteFrame(input.first_frame_number + k, row);
     }
     writer.Finish();
@@ -126,16 +131,19 @@ core::Expected<void> RunWarp(const WarpCommandOptions& options, std::FILE* log) 
     if (to_bvh) {
         MOCAP_TRY(WriteBvh(loaded, warp, out));
     } else if (!with_asf) {
-        MOCAP_TRY(WriteAmc(loaded, loaded.raw, warp, out));
+        MOCAP_TRY(WriteAmc(loaded, loaded.raw, loaded.skeleton, warp, out));
     } else {
-        MOCAP_ASSIGN_OR_RETURN(const anim::RawSkeleton raw, acclaim::WithAsfNames(loaded.raw));
+        MOCAP_ASSIGN_OR_RETURN(anim::RawSkeleton named, acclaim::WithAsfNames(loaded.raw));
+        const anim::RawSkeleton raw = acclaim::WithDofsInAxisOrder(std::move(named));
+        MOCAP_ASSIGN_OR_RETURN(const anim::Skeleton dofs,
+                               anim::BuildSkeleton(raw, loaded.skeleton.scale()));
         MOCAP_ASSIGN_OR_RETURN(core::OutputFile asf, core::OutputFile::Create(asf_output, inputs));
         asf.Write(acclaim::WriteAsf(
             raw,
             loaded.scale_from_user ? std::optional<double>(loaded.skeleton.scale()) : std::nullopt,
             fmt::format("converted by mocap-render from {} (BVH: {} per unit{})", options.asf_path,
                         loaded.bvh->unit_name, loaded.bvh->z_up ? ", Z up turned to Y up" : "")));
-        MOCAP_TRY(WriteAmc(loaded, raw, warp, out));
+        MOCAP_TRY(WriteAmc(loaded, raw, dofs, warp, out));
         // Neither is renamed into place until both are written: a failure keeps both targets.
         MOCAP_TRY(out.Flush());
         MOCAP_TRY(asf.Flush());

@@ -141,11 +141,14 @@ TEST(BvhWriter, SharedBvhFilesReadBackWithTheSameJoints) {
 }
 
 // `in` (read from `raw`) written as ASF and AMC the way `convert x.bvh -o y.amc` writes them
-// (WithAsfNames, WriteAsf, EulerExporter, AmcWriter), and read back.
+// (WithAsfNames, WithDofsInAxisOrder, WriteAsf, EulerExporter, AmcWriter), and read back.
 Loaded ThroughAsfAmc(const Loaded& in, const anim::RawSkeleton& raw,
                      const anim::RawMotion& motion) {
-    auto named = acclaim::WithAsfNames(raw);
-    EXPECT_TRUE(named) << named.error().ToString();
+    auto renamed = acclaim::WithAsfNames(raw);
+    EXPECT_TRUE(renamed) << renamed.error().ToString();
+    const std::optional<anim::RawSkeleton> named = acclaim::WithDofsInAxisOrder(*renamed);
+    auto dofs = anim::BuildSkeleton(*named, in.skeleton.scale());
+    EXPECT_TRUE(dofs) << dofs.error().ToString();
     const std::string asf = acclaim::WriteAsf(*named, in.skeleton.scale(), "round trip");
     std::string amc;
     anim::RawMotion format;
@@ -154,7 +157,7 @@ Loaded ThroughAsfAmc(const Loaded& in, const anim::RawSkeleton& raw,
     format.layout = motion.layout;
     format.angles_in_degrees = true;
     acclaim::AmcWriter writer(*named, format, {}, [&](std::string_view chunk) { amc += chunk; });
-    anim::EulerExporter exporter(in.skeleton, motion.layout, true);
+    anim::EulerExporter exporter(*dofs, motion.layout, true);
     anim::LocalPose pose(in.skeleton);
     std::vector<double> row(static_cast<std::size_t>(motion.layout.channels_per_frame));
     for (int f = 0; f < in.clip.num_frames(); ++f) {
@@ -223,6 +226,29 @@ TEST(AsfAmcWriter, AsfSkeletonsReadBackAsTheSameSkeleton) {
             }
         }
     }
+}
+
+TEST(AsfAmcWriter, RotationDofsAreListedInTheirAxisOrder) {
+    anim::RawSkeleton raw;
+    raw.root_order = {anim::Channel::kTx, anim::Channel::kTy, anim::Channel::kTz,
+                      anim::Channel::kRy, anim::Channel::kRx, anim::Channel::kRz};
+    raw.root_axis_order = math::RotationOrder::kZXY;
+    anim::RawBone bone;
+    bone.name = "a";
+    bone.parent = anim::RawBone::kRootParent;
+    bone.axis_order = math::RotationOrder::kYZX;
+    bone.dofs = {anim::Channel::kTx, anim::Channel::kRx, anim::Channel::kL, anim::Channel::kRz,
+                 anim::Channel::kRy};
+    bone.limits = {{0, 1}, {-10, 10}, {0, 2}, {-30, 30}, {-20, 20}};
+    raw.bones.push_back(bone);
+    const anim::RawSkeleton out = acclaim::WithDofsInAxisOrder(raw);
+    using C = anim::Channel;
+    EXPECT_EQ(out.root_order, (std::vector<C>{C::kTx, C::kTy, C::kTz, C::kRz, C::kRx, C::kRy}));
+    EXPECT_EQ(out.bones[0].dofs, (std::vector<C>{C::kTx, C::kRy, C::kL, C::kRz, C::kRx}));
+    EXPECT_EQ(out.bones[0].limits[1].hi, 20);
+    EXPECT_EQ(out.bones[0].limits[2].hi, 2);
+    EXPECT_EQ(out.bones[0].limits[3].hi, 30);
+    EXPECT_EQ(out.bones[0].limits[4].hi, 10);
 }
 
 TEST(AsfAmcWriter, NamesWithSpacesAreJoinedAndClashesRefused) {
