@@ -97,6 +97,10 @@ double RigAzimuth(const CameraRig& rig, const Bounds& bounds) {
     return std::abs(wanted) <= 90 ? side : side + 180.0;
 }
 
+// The share of the image's half-width and half-height that EvaluateRig's fit of a box leaves
+// around it, on each side (scene/framing.h has its own margin for the default camera).
+constexpr double kFitMargin = 0.06;
+
 // The least distance from `target` along `view.dir` at which all eight corners of `box` fall
 // inside the view with the fit margin (never closer than a 1 m box needs): tighter than a
 // bounding sphere, so a long box seen end on does not push the camera far away.

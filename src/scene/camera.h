@@ -87,10 +87,6 @@ struct RigView {
 };
 RigView ViewOf(const CameraRig& rig, const Bounds& bounds);
 
-// The share of the image's half-width and half-height that a fitted camera leaves around what
-// it frames, on each side.
-inline constexpr double kFitMargin = 0.06;
-
 // The camera `distance` metres from `target` along `view`, with the rig's field of view.
 Camera PlaceCamera(const CameraRig& rig, const RigView& view, const math::Vec3& target,
                    double distance);

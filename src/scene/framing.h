@@ -4,23 +4,23 @@
 // that each frame's camera is a pure function of its index (a still, a chunk and the whole video
 // agree frame for frame).
 //
-// The fit rig (the default) keeps the actors large. It samples every actor's placed joints at
-// the output frames (all of them, or kMaxSamples evenly spaced), pads each frame's box by
-// kPadShare of the tallest actor's rest height (the capsules and the head around the joints),
-// and then:
-//  - frames them still, on the box of all the frames, when that shows them at least
-//    1 / kStillRatio as large as following would (a clip that stays in place);
-//  - else follows them (a walk, a run): the target is the frames' box centre on the floor,
-//    smoothed by a box filter of +-kSmoothingS output seconds (narrowed near the ends so it
-//    stays symmetric, and cut where the centre jumps by over kCutShare of the tallest actor's
-//    height in one output frame, as a loop does when it starts a lap again), at the mid height
-//    of all the frames' box; the distance is constant, the
-//    least that keeps every sampled frame's box inside the view (6% margin) around its target,
-//    so no limb leaves the frame and the figure does not pulse in size.
-// A standing actor then fills about three quarters of the frame's height. The balls' flights are
-// not framed (a throw's ball may leave the view; an orbit or lookat camera shows it whole).
-// The follow rig always follows (at rig.distance_m when given); orbit and lookat are fixed
-// (EvaluateRig on the first actor's clip box).
+// The fit rig (the default) keeps the actors large. It samples every joint at every frame of a
+// clock (a lone actor's source frames, so that a warp changes when a pose is shown, not how it is
+// framed; with several actors, the output frames; at most kMaxSamples, evenly spaced), each joint
+// a sphere of kPadShare of the tallest actor's rest height (the capsules and the head around it),
+// and looks along the rig's direction (ViewOf: a long path is seen from its side):
+//  - still, when that shows the actors at least 1 / kStillRatio as large as following would (a
+//    clip that stays in place): the closest eye that holds every sphere of every frame inside
+//    1 / (1 + kMargin) of the image, centred (ViewFit, a closed form);
+//  - else following (a walk, a run): the frames' box centre on the floor, smoothed by a
+//    least-squares line over +-kSmoothingS seconds of that clock (exact for a steady walk, ends
+//    included) and cut where it jumps faster than kCutSpeed body heights a second (a loop
+//    starting its lap again), plus one constant eye offset fitted the same way around it, so
+//    no limb leaves the frame and the figure does not pulse in size.
+// A standing actor then fills about 60-70% of the frame's height. The balls' flights are not
+// framed (a throw's ball may leave the view; an orbit or lookat camera shows it whole).
+// The follow rig always follows (at rig.distance_m when given, looking at the path); orbit and
+// lookat are fixed (EvaluateRig on the first actor's clip box).
 #pragma once
 
 #include <vector>

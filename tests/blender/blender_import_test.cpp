@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -91,6 +92,8 @@ void ExpectBlenderAgrees(const std::string& asf, const std::string& amc, const s
     }
     EXPECT_GE(compared, 12 * 30);
     EXPECT_LT(worst, 1e-5) << "Blender " << json.value("version", "?");
+    std::printf("Blender %s, %s: %d bone heads, worst %.2g m from ours\n",
+                json.value("version", "?").c_str(), amc.c_str(), compared, worst);
 }
 
 TEST(Blender, ImportsOurBvhWithTheJointsWhereWePutThem) {
