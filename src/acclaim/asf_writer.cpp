@@ -76,19 +76,17 @@ core::Expected<anim::RawSkeleton> WithAsfNames(anim::RawSkeleton skeleton) {
 
 namespace {
 
-// The rotation channels of `dofs` put in `order`'s application order, in the places rotation
-// channels held; `limits` (empty, or one per dof) follow their dofs.
-void RotationsInOrder(math::RotationOrder order, std::vector<anim::Channel>* dofs,
-                      std::vector<anim::DofLimit>* limits) {
-    std::vector<std::size_t> places;  // where the rotation channels are
+// The channels of `dofs` that `kind` picks, put in the order `rank` gives them, in the places
+// those channels held; `limits` (empty, or one per dof) follow their dofs.
+template <typename Pick, typename Rank>
+void SortChannels(Pick kind, Rank rank, std::vector<anim::Channel>* dofs,
+                  std::vector<anim::DofLimit>* limits) {
+    std::vector<std::size_t> places;  // where the picked channels are
     for (std::size_t i = 0; i < dofs->size(); ++i) {
-        if (anim::IsRotation((*dofs)[i])) places.push_back(i);
+        if (kind((*dofs)[i])) places.push_back(i);
     }
-    std::vector<std::size_t> sorted = places;  // the same places, by their axis's turn
-    const std::array<int, 3> axes = math::AxesOf(order);
-    auto turn = [&](std::size_t i) {
-        return std::find(axes.begin(), axes.end(), anim::AxisOf((*dofs)[i])) - axes.begin();
-    };
+    std::vector<std::size_t> sorted = places;  // the same places, ranked
+    auto turn = [&](std::size_t i) { return rank((*dofs)[i]); };
     std::stable_sort(sorted.begin(), sorted.end(),
                      [&](std::size_t a, std::size_t b) { return turn(a) < turn(b); });
     const std::vector<anim::Channel> old_dofs = *dofs;
@@ -99,13 +97,25 @@ void RotationsInOrder(math::RotationOrder order, std::vector<anim::Channel>* dof
     }
 }
 
+// Rotations in the order `order` applies them; translations X, Y, Z (their order means nothing).
+void InAxisOrder(math::RotationOrder order, std::vector<anim::Channel>* dofs,
+                 std::vector<anim::DofLimit>* limits) {
+    const std::array<int, 3> axes = math::AxesOf(order);
+    SortChannels([](anim::Channel c) { return anim::IsRotation(c); },
+                 [&](anim::Channel c) {
+                     return std::find(axes.begin(), axes.end(), anim::AxisOf(c)) - axes.begin();
+                 },
+                 dofs, limits);
+    SortChannels([](anim::Channel c) { return anim::IsTranslation(c); },
+                 [](anim::Channel c) { return anim::AxisOf(c); }, dofs, limits);
+}
+
 }  // namespace
 
 anim::RawSkeleton WithDofsInAxisOrder(anim::RawSkeleton skeleton) {
-    RotationsInOrder(skeleton.root_axis_order, &skeleton.root_order, nullptr);
-    for (anim::RawBone& bone : skeleton.bones) {
-        RotationsInOrder(bone.axis_order, &bone.dofs, &bone.limits);
-    }
+    InAxisOrder(skeleton.root_axis_order, &skeleton.root_order, nullptr);
+    for (anim::RawBone& bone : skeleton.bones)
+        InAxisOrder(bone.axis_order, &bone.dofs, &bone.limits);
     return skeleton;
 }
 

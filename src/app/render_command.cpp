@@ -196,9 +196,14 @@ core::Expected<void> PrepareJob(const spec::RenderSpec& spec, RenderJob* job, sp
 core::Expected<void> MakeViews(RenderJob* job, std::FILE* log) {
     const spec::RenderSpec& spec = *job->spec;
     const bool linear = job->sink->wants_linear();
-    if (linear && (spec.output.side_by_side || spec.output.burn_in)) {
+    if (linear && (spec.output.side_by_side || spec.output.burn_in || spec.output.labels)) {
+        const char* what = spec.output.side_by_side ? "--side-by-side"
+                           : spec.output.burn_in    ? "--burn-in"
+                                                    : "--labels";
         return core::Error(core::ErrorKind::kUsage,
-                           "side by side and burn-in need an 8-bit output (not .exr)");
+                           fmt::format("{} needs an 8-bit output (expected .png, .jpg, .tif or a "
+                                       "video, not .exr)",
+                                       what));
     }
     MOCAP_ASSIGN_OR_RETURN(render::RenderSettings settings, MakeRenderSettings(spec, linear));
     if (job->original) settings.width /= 2;

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <optional>
 
 #include "anim/body_parts.h"
 #include "io/image_file.h"
@@ -137,14 +138,46 @@ void JoinSideBySide(const core::Image& left, const core::Image& right, core::Ima
     }
 }
 
+namespace {
+
+// A label's text: the actor's name, or its motion file's name; at most kMaxLabelBytes (cut at a
+// character's start, marked "...").
+std::string LabelText(const std::string& name) {
+    constexpr std::size_t kMaxLabelBytes = 64;
+    std::string text = name.find('/') == std::string::npos
+                           ? name
+                           : std::filesystem::path(name).filename().string();
+    if (text.size() <= kMaxLabelBytes) return text;
+    std::size_t cut = kMaxLabelBytes;
+    while (cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xC0) == 0x80) --cut;
+    return text.substr(0, cut) + "...";
+}
+
+// Where a point of the world lands in a view `width` x `height` pixels, or nullopt when it is
+// behind the camera or outside the view.
+std::optional<Eigen::Vector2d> Project(const Eigen::Matrix4d& to_clip, const math::Vec3& p,
+                                       int width, int height) {
+    const Eigen::Vector4d c = to_clip * p.homogeneous();
+    if (!(c.w() > 0)) return std::nullopt;
+    const double x = c.x() / c.w(), y = c.y() / c.w();
+    if (!(std::abs(x) <= 1 && std::abs(y) <= 1)) return std::nullopt;
+    return Eigen::Vector2d((x + 1) / 2 * width, (1 - y) / 2 * height);
+}
+
+}  // namespace
+
 core::Expected<void> DrawActorLabels(View& view, int k, int x_offset,
                                      const io::ImageBackend& labels, core::Image* image) {
+    // Below this the 10-pixel text would cover the actors it names.
+    constexpr int kMinImageHeight = 150;
+    if (image->height() < kMinImageHeight) return {};
     const int view_width = static_cast<int>(std::lround(image->height() * view.aspect));
-    const int size = std::clamp(image->height() / 28, 10, 40);
+    const int size = std::clamp(image->height() / 24, 10, 44);
     const Eigen::Matrix4d to_clip =
         view.frame.camera.Projection(view.aspect, false) * view.frame.camera.View();
     scene::Stage& stage = *view.stage;
     for (int i = 0; i < stage.size(); ++i) {
+        if (stage.actor(i).opacity < 1) continue;  // a ghost: it would print over its actor
         // A third of a metre above the head (the bone found by name), or else the highest joint.
         const int head = anim::FindBodyPart(stage.actor(i).skeleton, anim::BodyPart::kHead);
         math::Vec3 top(0, -1e300, 0);
@@ -153,18 +186,11 @@ core::Expected<void> DrawActorLabels(View& view, int k, int x_offset,
             if (head >= 0 ? joint == head : p.y() > top.y()) top = p;
             ++joint;
         });
-        const Eigen::Vector4d c = to_clip * (top + math::Vec3(0, 0.3, 0)).homogeneous();
-        if (!(c.w() > 0)) continue;  // behind the camera
-        const std::string& name = stage.actor(i).name;
-        const std::string text = name.find('/') == std::string::npos
-                                     ? name
-                                     : std::filesystem::path(name).filename().string();
-        // Centred on the point: DejaVu Sans averages about 0.55 em a character.
-        const int width = static_cast<int>(0.55 * size * static_cast<double>(text.size()));
-        const int x = x_offset + static_cast<int>((c.x() / c.w() + 1) / 2 * view_width) - width / 2;
-        const int y = static_cast<int>((1 - c.y() / c.w()) / 2 * image->height());
-        MOCAP_TRY(labels.draw_label(image, std::clamp(x, 0, std::max(0, image->width() - width)),
-                                    std::clamp(y, size, image->height()), text, size));
+        const auto at = Project(to_clip, top + math::Vec3(0, 0.3, 0), view_width, image->height());
+        if (!at) continue;  // off screen: no label pinned to an edge
+        MOCAP_TRY(labels.draw_label(image, x_offset + static_cast<int>(std::lround(at->x())),
+                                    std::max(size, static_cast<int>(std::lround(at->y()))),
+                                    LabelText(stage.actor(i).name), size, /*centred=*/true));
     }
     return {};
 }
@@ -178,11 +204,12 @@ core::Expected<void> BurnIn(const spec::RenderSpec& options, const scene::Stage&
     const int margin = size / 2;
     const int half = original ? image->width() / 2 : 0;
     if (original) {
-        if (auto ok = labels.draw_label(image, margin, margin + size, "original", size); !ok) {
+        if (auto ok = labels.draw_label(image, margin, margin + size, "original", size, false);
+            !ok) {
             return ok;
         }
         if (auto ok = labels.draw_label(image, half + margin, margin + size,
-                                        "warped: " + stage.actor(0).warp_description, size);
+                                        "warped: " + stage.actor(0).warp_description, size, false);
             !ok) {
             return ok;
         }
@@ -193,7 +220,7 @@ core::Expected<void> BurnIn(const spec::RenderSpec& options, const scene::Stage&
     const std::string text =
         fmt::format("{}   frame {}   {:.3f} s   source {:.3f} s   {}", clip, k, k / stage.fps(),
                     stage.SourceTime(0, k), stage.actor(0).warp_description);
-    return labels.draw_label(image, half + margin, image->height() - margin, text, size);
+    return labels.draw_label(image, half + margin, image->height() - margin, text, size, false);
 }
 
 core::Expected<render::RenderSettings> MakeRenderSettings(const spec::RenderSpec& spec,

@@ -151,9 +151,10 @@ core::Expected<void> RunWarp(const WarpCommandOptions& options, std::FILE* log) 
     }
     MOCAP_TRY(out.Commit());
     if (!options.load.quiet && log) {
-        fmt::print(log, "wrote {}{}: {} frames, {:.4f} s at {:g} fps (warp: {})\n",
+        fmt::print(log, "wrote {}{}: {} frame{}, {:.4f} s at {:g} fps (warp: {})\n",
                    options.output_path, with_asf ? fmt::format(" and {}", asf_output) : "",
-                   warp.frames, (warp.frames - 1) / warp.fps, warp.fps, warp.description);
+                   warp.frames, warp.frames == 1 ? "" : "s", (warp.frames - 1) / warp.fps, warp.fps,
+                   warp.description);
         // (A BVH's Frame Time 0.0083333 is 120 fps to 5 digits: no warning for it.)
         if (!to_bvh && std::abs(warp.fps / anim::kDefaultSourceFps - 1) > 1e-4) {
             fmt::print(log,

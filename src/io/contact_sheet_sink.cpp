@@ -71,7 +71,7 @@ core::Expected<void> ContactSheetSink::Finish() {
         const int column = i % columns_, row = i / columns_;
         const int x = gap_ + column * (tile_width_ + gap_) + size / 2;
         const int y = gap_ + row * (tile_height_ + gap_) + tile_height_ - size / 2;
-        MOCAP_TRY(backend->draw_label(&sheet_, x, y, captions_[i], size));
+        MOCAP_TRY(backend->draw_label(&sheet_, x, y, captions_[i], size, false));
     }
     MOCAP_TRY(WriteImage(path_, sheet_.view()));
     std::error_code ec;

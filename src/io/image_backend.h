@@ -30,10 +30,12 @@ struct ImageBackend {
                                              const CompareThresholds& thresholds);
     core::Expected<void> (*write_diff)(const std::string& a, const std::string& b,
                                        const std::string& out, float gain);
-    // Draws `text` (UTF-8) into `image` with its baseline's left end at (x, y) pixels, white
-    // with a dark shadow, `size` pixels high.
+    // Draws `text` into `image` with its baseline's left end (or with `centred`, its middle) at
+    // (x, y) pixels, white with a dark shadow, `size` pixels high. Only ASCII is drawn as itself:
+    // each other character (a UTF-8 sequence) is drawn as '?', because OpenImageIO 2.4's text
+    // rendering draws them as the wrong glyphs.
     core::Expected<void> (*draw_label)(core::Image* image, int x, int y, const std::string& text,
-                                       int size);
+                                       int size, bool centred);
 };
 
 // Loads the module once (thread-safe) and returns its table; a kInternal error naming the places

@@ -69,7 +69,8 @@ core::Expected<CompareResult> CompareImageFiles(const std::string& a, const std:
                                                 const CompareThresholds& thresholds);
 core::Expected<void> WriteDiffImage(const std::string& a, const std::string& b,
                                     const std::string& out, float gain);
-core::Expected<void> DrawLabel(core::Image* image, int x, int y, const std::string& text, int size);
+core::Expected<void> DrawLabel(core::Image* image, int x, int y, const std::string& text, int size,
+                               bool centred);
 
 }  // namespace mocap::io::oiio
 

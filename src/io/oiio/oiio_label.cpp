@@ -15,10 +15,26 @@ namespace {
 // Debian's fonts-dejavu-core; OIIO would otherwise look only for its own bundled fonts.
 constexpr const char* kFont = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
 
+// `text` with each non-ASCII character (a UTF-8 lead byte and its continuation bytes, or a
+// stray byte) as one '?'.
+std::string AsciiOnly(const std::string& text) {
+    std::string out;
+    out.reserve(text.size());
+    for (unsigned char c : text) {
+        if (c < 0x80) {
+            out += static_cast<char>(c);
+        } else if ((c & 0xC0) != 0x80) {
+            out += '?';  // a lead byte (or a stray one); its continuation bytes are dropped
+        }
+    }
+    return out;
+}
+
 }  // namespace
 
-core::Expected<void> DrawLabel(core::Image* image, int x, int y, const std::string& text,
-                               int size) {
+core::Expected<void> DrawLabel(core::Image* image, int x, int y, const std::string& utf8, int size,
+                               bool centred) {
+    const std::string text = AsciiOnly(utf8);
     if (!std::filesystem::exists(kFont)) {
         return core::Error(core::ErrorKind::kInternal,
                            fmt::format("labels need the font {} (apt-get install "
@@ -30,8 +46,11 @@ core::Expected<void> DrawLabel(core::Image* image, int x, int y, const std::stri
     const float shadow[4] = {0.0f, 0.0f, 0.0f, 1.0f};
     const float white[4] = {1.0f, 1.0f, 1.0f, 1.0f};
     const int offset = std::max(1, size / 14);
-    if (!OIIO::ImageBufAlgo::render_text(buf, x + offset, y + offset, text, size, kFont, shadow) ||
-        !OIIO::ImageBufAlgo::render_text(buf, x, y, text, size, kFont, white)) {
+    const auto align =
+        centred ? OIIO::ImageBufAlgo::TextAlignX::Center : OIIO::ImageBufAlgo::TextAlignX::Left;
+    if (!OIIO::ImageBufAlgo::render_text(buf, x + offset, y + offset, text, size, kFont, shadow,
+                                         align) ||
+        !OIIO::ImageBufAlgo::render_text(buf, x, y, text, size, kFont, white, align)) {
         return core::Error(core::ErrorKind::kInternal,
                            fmt::format("cannot draw the label '{}': {}", text, buf.geterror()));
     }
