@@ -237,7 +237,7 @@ core::Expected<void> RenderFrame(RenderJob& job, int k, pipeline::FrameSlot* slo
     if (job.spec->output.labels) {
         int x_offset = 0;
         for (View& v : job.views) {
-            MOCAP_TRY(DrawActorLabels(v, k, x_offset, *job.labels, &slot->rgba));
+            MOCAP_TRY(DrawActorLabels(v, x_offset, *job.labels, &slot->rgba));
             x_offset += slot->rgba.width() / static_cast<int>(job.views.size());
         }
     }

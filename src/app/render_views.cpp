@@ -9,7 +9,6 @@
 #include <filesystem>
 #include <optional>
 
-#include "anim/body_parts.h"
 #include "io/image_file.h"
 
 namespace mocap::app {
@@ -166,8 +165,8 @@ std::optional<Eigen::Vector2d> Project(const Eigen::Matrix4d& to_clip, const mat
 
 }  // namespace
 
-core::Expected<void> DrawActorLabels(View& view, int k, int x_offset,
-                                     const io::ImageBackend& labels, core::Image* image) {
+core::Expected<void> DrawActorLabels(const View& view, int x_offset, const io::ImageBackend& labels,
+                                     core::Image* image) {
     // Below this the 10-pixel text would cover the actors it names.
     constexpr int kMinImageHeight = 150;
     if (image->height() < kMinImageHeight) return {};
@@ -175,17 +174,18 @@ core::Expected<void> DrawActorLabels(View& view, int k, int x_offset,
     const int size = std::clamp(image->height() / 24, 10, 44);
     const Eigen::Matrix4d to_clip =
         view.frame.camera.Projection(view.aspect, false) * view.frame.camera.View();
-    scene::Stage& stage = *view.stage;
+    const scene::Stage& stage = *view.stage;
     for (int i = 0; i < stage.size(); ++i) {
         if (stage.actor(i).opacity < 1) continue;  // a ghost: it would print over its actor
-        // A third of a metre above the head (the bone found by name), or else the highest joint.
-        const int head = anim::FindBodyPart(stage.actor(i).skeleton, anim::BodyPart::kHead);
-        math::Vec3 top(0, -1e300, 0);
-        int joint = 0;
-        stage.ActorJointPositions(i, stage.SourceTime(i, k), [&](const math::Vec3& p) {
-            if (head >= 0 ? joint == head : p.y() > top.y()) top = p;
-            ++joint;
-        });
+        // A third of a metre above the head (the bone found by name), or else the highest joint,
+        // as the stage posed them for this frame.
+        const std::span<const math::Vec3> joints = stage.BuiltJoints(i);
+        const int head = stage.HeadJoint(i);
+        const math::Vec3 top =
+            head >= 0
+                ? joints[head]
+                : *std::max_element(joints.begin(), joints.end(),
+                                    [](const auto& a, const auto& b) { return a.y() < b.y(); });
         const auto at = Project(to_clip, top + math::Vec3(0, 0.3, 0), view_width, image->height());
         if (!at) continue;  // off screen: no label pinned to an edge
         MOCAP_TRY(labels.draw_label(image, x_offset + static_cast<int>(std::lround(at->x())),

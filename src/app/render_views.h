@@ -49,10 +49,10 @@ core::Expected<View> MakeView(const spec::RenderSpec& spec, const render::Render
 // `left` and `right` (equal heights) side by side in `out`.
 void JoinSideBySide(const core::Image& left, const core::Image& right, core::Image* out);
 
-// --labels: each actor of `view` named above its head in frame k, in `image` (the view's pixels
-// start `x_offset` pixels from its left).
-core::Expected<void> DrawActorLabels(View& view, int k, int x_offset,
-                                     const io::ImageBackend& labels, core::Image* image);
+// --labels: each actor of `view` named above its head, as the view rendered its last frame, in
+// `image` (the view's pixels start `x_offset` pixels from its left).
+core::Expected<void> DrawActorLabels(const View& view, int x_offset, const io::ImageBackend& labels,
+                                     core::Image* image);
 
 // --burn-in: a caption at the bottom left (clip, output frame and time, source time, warp);
 // with --side-by-side (`original` set) each half says which it is.

@@ -26,13 +26,12 @@ namespace {
 
 // The warped motion as AMC for `raw` (the input's ASF, or the one written beside it for a
 // BVH), in the input's layout and angle unit; `dofs` is the skeleton whose dof order the values
-// follow (the input's, or the ASF's written beside a BVH).
+// follow (the input's, or the ASF's written beside a BVH). With `start_near_input` (the input's
+// own dof order) the first frame's angles are chosen near the input's.
 core::Expected<void> WriteAmc(const LoadedActor& loaded, const anim::RawSkeleton& raw,
-                              const anim::Skeleton& dofs, const ResolvedWarp& warp,
-                              core::OutputFile& out) {
+                              const anim::Skeleton& dofs, bool start_near_input,
+                              const ResolvedWarp& warp, core::OutputFile& out) {
     const anim::Skeleton& skeleton = loaded.skeleton;
-    // The input's values (to start near them) are in the input's dof order.
-    const bool same_order = &dofs == &loaded.skeleton;
     const anim::Clip& clip = *loaded.clip;
     const anim::RawMotion& input = *loaded.raw_motion;
     // Streamed: each output frame is sampled, converted and written in turn, so memory stays
@@ -61,7 +60,8 @@ core::Expected<void> WriteAmc(const LoadedActor& loaded, const anim::RawSkeleton
         const int nearest =
             std::clamp(static_cast<int>(std::lround(s * clip.fps())), 0, clip.num_frames() - 1);
         exporter.Convert(
-            pose, k == 0 && same_order ? input.frame(nearest) : std::span<const double>(), row);
+            pose, k == 0 && start_near_input ? input.frame(nearest) : std::span<const double>(),
+            row);
         writer.WriteFrame(input.first_frame_number + k, row);
     }
     writer.Finish();
@@ -94,7 +94,7 @@ core::Expected<void> RunWarp(const WarpCommandOptions& options, std::FILE* log) 
                            "-o is empty (expected OUT.amc, or '-' for standard output)");
     }
     const std::string& out_path = options.output_path;
-    if (out_path.size() >= 4 && acclaim::KeywordIs(out_path.substr(out_path.size() - 4), ".asf")) {
+    if (core::HasExtension(out_path, ".asf")) {
         return core::Error(core::ErrorKind::kUsage,
                            fmt::format("-o {} names a skeleton file; a motion goes to OUT.amc or "
                                        "OUT.bvh (a BVH written as OUT.amc gets OUT.asf beside it)",
@@ -131,7 +131,8 @@ core::Expected<void> RunWarp(const WarpCommandOptions& options, std::FILE* log) 
     if (to_bvh) {
         MOCAP_TRY(WriteBvh(loaded, warp, out));
     } else if (!with_asf) {
-        MOCAP_TRY(WriteAmc(loaded, loaded.raw, loaded.skeleton, warp, out));
+        MOCAP_TRY(
+            WriteAmc(loaded, loaded.raw, loaded.skeleton, /*start_near_input=*/true, warp, out));
     } else {
         MOCAP_ASSIGN_OR_RETURN(anim::RawSkeleton named, acclaim::WithAsfNames(loaded.raw));
         const anim::RawSkeleton raw = acclaim::WithDofsInAxisOrder(std::move(named));
@@ -143,7 +144,7 @@ core::Expected<void> RunWarp(const WarpCommandOptions& options, std::FILE* log) 
             loaded.scale_from_user ? std::optional<double>(loaded.skeleton.scale()) : std::nullopt,
             fmt::format("converted by mocap-render from {} (BVH: {} per unit{})", options.asf_path,
                         loaded.bvh->unit_name, loaded.bvh->z_up ? ", Z up turned to Y up" : "")));
-        MOCAP_TRY(WriteAmc(loaded, raw, dofs, warp, out));
+        MOCAP_TRY(WriteAmc(loaded, raw, dofs, /*start_near_input=*/false, warp, out));
         // Neither is renamed into place until both are written: a failure keeps both targets.
         MOCAP_TRY(out.Flush());
         MOCAP_TRY(asf.Flush());
@@ -213,9 +214,7 @@ Command AddConvertCommand(CLI::App* app) {
         "Write a clip as BVH (metres, one joint per bone; '-o -' for standard output), or as AMC "
         "when -o ends in .amc (from a BVH, with its ASF beside it); warp with no warp flags",
         spec::kInfoCommand,  // the load flags: --scale, --source-fps, ...
-        [](const std::string& out) {
-            return !(out.size() >= 4 && acclaim::KeywordIs(out.substr(out.size() - 4), ".amc"));
-        });
+        [](const std::string& out) { return !core::HasExtension(out, ".amc"); });
 }
 
 Command AddWarpCommand(CLI::App* app) {

@@ -574,9 +574,6 @@ Expected<BvhClip> ReadBvhFile(const std::string& path, UpAxis up) {
     return ParseBvh(text, path, up);
 }
 
-bool IsBvhPath(std::string_view path) {
-    if (path.size() < 4) return false;
-    return KeywordIs(path.substr(path.size() - 4), ".bvh");
-}
+bool IsBvhPath(std::string_view path) { return core::HasExtension(path, ".bvh"); }
 
 }  // namespace mocap::bvh

@@ -449,6 +449,15 @@ void OutputFile::Write(std::string_view bytes) {
     }
 }
 
+bool HasExtension(std::string_view path, std::string_view extension) {
+    if (path.size() < extension.size()) return false;
+    const std::string_view end = path.substr(path.size() - extension.size());
+    return std::equal(end.begin(), end.end(), extension.begin(), [](char a, char b) {
+        return std::tolower(static_cast<unsigned char>(a)) ==
+               std::tolower(static_cast<unsigned char>(b));
+    });
+}
+
 Expected<void> OutputFile::Flush() {
     if (!file_) return OutputError(path_, "output already committed or discarded");
     const SigpipeBlock no_sigpipe;

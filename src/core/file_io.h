@@ -104,6 +104,9 @@ int PendingInterrupt();
 // "SIGTERM" or "SIGINT", for messages about the signal an interrupt check reported.
 std::string SignalName(int signal);
 
+// True when `path` ends in `extension` (".bvh"), in any case.
+bool HasExtension(std::string_view path, std::string_view extension);
+
 class OutputFile {
   public:
     // Resolves `path` (ResolveOutput) and opens a temporary file beside it, or opens the device

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "anim/body_parts.h"
 #include "anim/forward_kinematics.h"
 #include "anim/sampling.h"
 
@@ -50,7 +51,8 @@ Stage::Stage(std::vector<StageActor> actors, double fps) : fps_(fps) {
         frames_ = std::max(frames_, data.frames);
         anim::LocalPose local(data.skeleton);
         anim::WorldPose world(data.skeleton);
-        actors_.push_back(Actor{std::move(data), std::move(local), std::move(world)});
+        const int head = anim::FindBodyPart(data.skeleton, anim::BodyPart::kHead);
+        actors_.push_back(Actor{std::move(data), std::move(local), std::move(world), head});
     }
 }
 

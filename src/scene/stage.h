@@ -10,6 +10,7 @@
 
 #include <functional>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -73,6 +74,11 @@ class Stage {
     void ActorJointPositions(int i, double source_s,
                              const std::function<void(const math::Vec3&)>& visit);
 
+    // Actor i's placed joint positions in the frame Build made last.
+    std::span<const math::Vec3> BuiltJoints(int i) const { return actors_[i].world.positions; }
+    // The joint a label of actor i goes above: its head (anim::FindBodyPart), or -1 for none.
+    int HeadJoint(int i) const { return actors_[i].head; }
+
     // Replaces `scene->capsules` with output frame k's actors and balls.
     void Build(int k, FrameScene* scene);
 
@@ -81,6 +87,7 @@ class Stage {
         StageActor data;
         anim::LocalPose local;  // scratch poses, reused every frame
         anim::WorldPose world;
+        int head = -1;  // anim::FindBodyPart's head, or -1
     };
     std::vector<Actor> actors_;
     double fps_ = 30.0;

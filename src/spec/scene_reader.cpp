@@ -9,10 +9,7 @@
 namespace mocap::spec {
 
 bool IsTomlPath(std::string_view path) {
-    if (path.size() <= 5) return false;
-    std::string ext(path.substr(path.size() - 5));
-    for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    return ext == ".toml";
+    return path.size() > 5 && core::HasExtension(path, ".toml");
 }
 
 core::Expected<void> ReadSceneFile(const std::string& path, RenderSpec* spec,

@@ -43,18 +43,29 @@ void WriteCentimetreBvh(const std::string& path) {
            "2 0 0 0 0 0 0 0 0 0 0 0 90 0 0 30 0 0 0 0 0\n";
 }
 
-// The lowest y of any bone end over a `joints` CSV.
-double LowestY(const std::string& csv) {
+// The rows of a `joints` CSV: "frame,bone" -> x, y, z.
+std::map<std::string, std::array<double, 3>> JointRows(const std::string& csv) {
+    std::map<std::string, std::array<double, 3>> rows;
     std::istringstream in(csv);
     std::string line;
     std::getline(in, line);  // header
-    double lowest = std::numeric_limits<double>::infinity();
     while (std::getline(in, line)) {
         std::istringstream row(line);
-        std::string field;
-        for (int i = 0; i < 4; ++i) std::getline(row, field, ',');
-        lowest = std::min(lowest, std::stod(field));
+        std::string frame, bone, x, y, z;
+        std::getline(row, frame, ',');
+        std::getline(row, bone, ',');
+        std::getline(row, x, ',');
+        std::getline(row, y, ',');
+        std::getline(row, z, ',');
+        rows[frame + "," + bone] = {std::stod(x), std::stod(y), std::stod(z)};
     }
+    return rows;
+}
+
+// The lowest y of any bone end over a `joints` CSV.
+double LowestY(const std::string& csv) {
+    double lowest = std::numeric_limits<double>::infinity();
+    for (const auto& [key, p] : JointRows(csv)) lowest = std::min(lowest, p[1]);
     return lowest;
 }
 
@@ -131,25 +142,6 @@ TEST(BvhCli, ConvertWritesBvhToStandardOutputAndTheDefaultBallNeedsNoHand) {
     EXPECT_EQ(render.exit_code, 0) << render.err;
     const RunResult asked = RunCli("joints handless.bvh --ball -o j.csv -q", dir);
     EXPECT_EQ(asked.exit_code, 2) << asked.err;
-}
-
-// The rows of a `joints` CSV: "frame,bone" -> x, y, z.
-std::map<std::string, std::array<double, 3>> JointRows(const std::string& csv) {
-    std::map<std::string, std::array<double, 3>> rows;
-    std::istringstream in(csv);
-    std::string line;
-    std::getline(in, line);  // header
-    while (std::getline(in, line)) {
-        std::istringstream row(line);
-        std::string frame, bone, x, y, z;
-        std::getline(row, frame, ',');
-        std::getline(row, bone, ',');
-        std::getline(row, x, ',');
-        std::getline(row, y, ',');
-        std::getline(row, z, ',');
-        rows[frame + "," + bone] = {std::stod(x), std::stod(y), std::stod(z)};
-    }
-    return rows;
 }
 
 TEST(BvhCli, ConvertToAmcWritesTheAsfBesideItWithTheSameJoints) {

@@ -124,17 +124,22 @@ TEST(BvhWriter, AsfAmcClipsReadBackWithTheSameJoints) {
     }
 }
 
+// A BVH read in, built at its guessed unit and its Frame Time, as the file places it.
+Loaded BuildLoaded(const BvhClip& file) {
+    auto skeleton = anim::BuildSkeleton(file.skeleton, file.skeleton.DefaultScale());
+    EXPECT_TRUE(skeleton) << skeleton.error().ToString();
+    auto clip = anim::BuildClip(*skeleton, file.motion, 1.0 / file.frame_time_s);
+    EXPECT_TRUE(clip) << clip.error().ToString();
+    return {std::move(*skeleton), std::move(*clip)};
+}
+
 TEST(BvhWriter, SharedBvhFilesReadBackWithTheSameJoints) {
     MOCAP_REQUIRE_REFERENCE_DIR(dir);
     for (const char* name : {"bvh/01_01.bvh", "bvh/walk_normal.bvh", "bvh/example.bvh"}) {
         SCOPED_TRACE(name);
         auto file = ReadBvhFile(dir + "/" + name);
         ASSERT_TRUE(file) << file.error().ToString();
-        auto skeleton = anim::BuildSkeleton(file->skeleton, file->skeleton.DefaultScale());
-        ASSERT_TRUE(skeleton) << skeleton.error().ToString();
-        auto clip = anim::BuildClip(*skeleton, file->motion, 1.0 / file->frame_time_s);
-        ASSERT_TRUE(clip) << clip.error().ToString();
-        const Loaded in{std::move(*skeleton), std::move(*clip)};
+        const Loaded in = BuildLoaded(*file);
         const Loaded out = LoadBvhText(WriteBvh(in, file->skeleton.name), 1.0);
         ExpectSameJoints(in, out, 1e-6 * anim::RestHeight(in.skeleton));
     }
@@ -184,11 +189,7 @@ TEST(AsfAmcWriter, SharedBvhFilesReadBackAsAsfAmcAndAsBvhAgainWithTheSameJoints)
         SCOPED_TRACE(name);
         auto file = ReadBvhFile(dir + "/" + name);
         ASSERT_TRUE(file) << file.error().ToString();
-        auto skeleton = anim::BuildSkeleton(file->skeleton, file->skeleton.DefaultScale());
-        ASSERT_TRUE(skeleton) << skeleton.error().ToString();
-        auto clip = anim::BuildClip(*skeleton, file->motion, 1.0 / file->frame_time_s);
-        ASSERT_TRUE(clip) << clip.error().ToString();
-        const Loaded in{std::move(*skeleton), std::move(*clip)};
+        const Loaded in = BuildLoaded(*file);
         const double tolerance = 1e-6 * anim::RestHeight(in.skeleton);
         // BVH -> AMC + ASF -> read back.
         const Loaded amc = ThroughAsfAmc(in, file->skeleton, file->motion);
