@@ -58,6 +58,19 @@ if(NOT FFmpeg_FOUND)
                   "libavformat-dev libavcodec-dev libavutil-dev libswscale-dev")
 endif()
 
+# libavfilter's ssim and psnr filters score compared frames; loaded only by `compare` and `golden`
+# (compare/metrics_backend.h), as its dependency tree is large.
+pkg_check_modules(AVFilter QUIET IMPORTED_TARGET libavfilter)
+if(NOT AVFilter_FOUND)
+    mocap_missing("FFmpeg's libavfilter" "libavfilter-dev")
+endif()
+
+# pugixml writes the JUnit reports of `compare` and `golden`.
+find_package(pugixml QUIET)
+if(NOT TARGET pugixml::pugixml)
+    mocap_missing("pugixml" "libpugixml-dev")
+endif()
+
 if(MOCAP_BUILD_TESTS)
     find_package(GTest QUIET)
     if(NOT TARGET GTest::gtest_main)

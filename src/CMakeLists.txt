@@ -1,5 +1,5 @@
 # One static library per module; dependencies point one way (see STYLE.md):
-#   app -> spec, pipeline, render, video, io, acclaim, scene ...;  spec -> render, video, gl,
+#   app -> compare, spec, pipeline, render, video, io, acclaim, scene ...;  spec -> render, video, gl,
 #   scene, sim, anim;  scene -> sim -> anim -> math -> core;  acclaim -> anim (Raw* only).
 function(mocap_module name)
     cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
@@ -19,6 +19,7 @@ add_subdirectory(gl)
 add_subdirectory(render)
 add_subdirectory(io)
 add_subdirectory(video)
+add_subdirectory(compare)
 add_subdirectory(pipeline)
 add_subdirectory(spec)
 add_subdirectory(batch)

@@ -3,7 +3,7 @@ mocap_module(app
             joints_command.cpp render_command.cpp render_sinks.cpp render_views.cpp
             settings_command.cpp stage_loader.cpp warp_command.cpp batch_command.cpp
             batch_runner.cpp
-    DEPS mocap_batch mocap_spec mocap_pipeline mocap_render mocap_sim mocap_video mocap_io mocap_gl mocap_scene
+    DEPS mocap_compare mocap_batch mocap_spec mocap_pipeline mocap_render mocap_sim mocap_video mocap_io mocap_gl mocap_scene
          mocap_bvh mocap_acclaim mocap_anim mocap_core fmt::fmt CLI11::CLI11 nlohmann_json::nlohmann_json)
 
 add_executable(mocap-render main.cpp)

@@ -17,9 +17,15 @@
 
 #include "app/actor_loader.h"
 #include "app/stage_loader.h"
+#include "compare/comparison.h"
+#include "compare/report_files.h"
 #include "spec/frame_range.h"
 #include "spec/render_spec.h"
 #include "spec/settings_table.h"
+
+namespace CLI {
+class App;
+}
 
 namespace mocap::app {
 
@@ -111,22 +117,30 @@ struct CompareCommandOptions {
     double fail = 0.004;        // per-channel error above which a pixel fails (1/255 = 0.0039)
     double fail_percent = 0.0;  // allowed % of failing pixels
     double hard_fail = 1.0;     // no pixel may differ by more
-    std::string diff_path;      // write |a - b| x 4 here when set
+    std::optional<double> warn, warn_percent, hard_warn;  // default: the fail thresholds
+    std::optional<double> min_ssim, min_psnr_db;
+    std::string diff_path;  // two images: write |a - b| x 4 here when set
+    compare::ReportPaths reports;
+    compare::CompareOptions Options() const;
 };
 
-// Prints idiff-style statistics to `out`. Returns the exit code (0 pass, 1 differ, 6 size) or
-// an Error for unreadable inputs and unwritable diffs.
+// Compares (compare/comparison.h), prints idiff-style statistics to `out` and writes the
+// reports. Returns the exit code (0 pass, 1 differ, 6 size, 8 warn) or an Error for unreadable
+// inputs and unwritable outputs.
 core::Expected<int> RunCompare(const CompareCommandOptions& options, std::FILE* out);
+
+// The exit code for a comparison's status.
+int ExitCodeOf(compare::FrameStatus status);
+
+// The compare options shared with `golden`: the thresholds' and the reports' flags.
+void AddThresholdOptions(CLI::App* cmd, CompareCommandOptions* options);
+void AddReportOptions(CLI::App* cmd, compare::ReportPaths* reports);
 
 // Writes the warped motion as AMC (see acclaim/amc_writer.h); prints a one-line summary to
 // `log` unless quiet.
 core::Expected<void> RunWarp(const WarpCommandOptions& options, std::FILE* log);
 
 }  // namespace mocap::app
-
-namespace CLI {
-class App;
-}
 
 namespace mocap::app {
 

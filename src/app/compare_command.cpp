@@ -1,81 +1,204 @@
 // Copyright (c) 2026 mocap-render authors. MIT licence.
+//
+// `compare A B`: two images, two image sequences or two videos (or a mix), frame by frame; see
+// compare/comparison.h. Prints idiff-style statistics (for two images, idiff's own layout) and
+// writes the reports asked for; the exit code says same, warn, differ or size.
 #include <fmt/format.h>
 
 #include <CLI/CLI.hpp>
+#include <cmath>
 #include <filesystem>
 #include <memory>
 
 #include "app/commands.h"
 #include "app/exit_code.h"
+#include "compare/report_files.h"
 #include "io/image_compare.h"
-#include "video/muxer.h"
 
 namespace mocap::app {
+namespace {
 
-core::Expected<int> RunCompare(const CompareCommandOptions& options, std::FILE* out) {
-    for (const std::string& input : {options.a_path, options.b_path}) {
-        if (video::IsVideoPath(input)) {
-            // OpenImageIO would read a video's first frame alone and say PASS for the rest.
-            return core::Error(core::ErrorKind::kUsage,
-                               fmt::format("compare takes two images; '{}' is a video (expected "
-                                           "images: render the frames to compare with --frame K "
-                                           "or a frame pattern)",
-                                           input));
-        }
-    }
-    if (!options.diff_path.empty()) {
-        std::error_code ec;
-        for (const std::string& input : {options.a_path, options.b_path}) {
-            if (std::filesystem::equivalent(options.diff_path, input, ec)) {
-                return core::Error(core::ErrorKind::kOutput, core::FileLoc{options.diff_path, 0, 0},
-                                   fmt::format("output is the same file as the input '{}' "
-                                               "(expected a different --diff path)",
-                                               input));
-            }
-        }
-    }
-    io::CompareThresholds t;
-    t.fail = options.fail;
-    t.fail_percent = options.fail_percent;
-    t.hard_fail = options.hard_fail;
-    MOCAP_ASSIGN_OR_RETURN(const io::CompareResult& r,
-                           io::CompareImageFiles(options.a_path, options.b_path, t));
-    fmt::print(out, "Comparing \"{}\" and \"{}\"\n", options.a_path, options.b_path);
-    if (!r.same_size) {
-        fmt::print(out, "  images differ in size or channels\nFAILURE\n");
-        return static_cast<int>(ExitCode::kDifferentSize);
-    }
+void PrintImagePair(std::FILE* out, const compare::FrameResult& f, double fail) {
     static const char* kChannels = "RGBA";
+    const io::CompareResult& r = *f.pixels;
     fmt::print(out, "  Mean error = {:.6g}\n  RMS error = {:.6g}\n  Peak SNR = {:.6g}\n",
                r.mean_error, r.rms_error, r.psnr);
     fmt::print(out, "  Max error  = {:.6g} @ ({}, {}, {})\n", r.max_error, r.max_x, r.max_y,
                kChannels[std::clamp(r.max_channel, 0, 3)]);
-    fmt::print(out, "  {} pixels ({:.4g}%) over {:g}\n", r.failing_pixels, r.failing_percent,
-               options.fail);
-    if (!options.diff_path.empty()) {
-        MOCAP_TRY(io::WriteDiffImage(options.a_path, options.b_path, options.diff_path));
+    fmt::print(out, "  {} pixels ({:.4g}%) over {:g}\n", r.failing_pixels, r.failing_percent, fail);
+    if (f.scores) {
+        fmt::print(out, "  SSIM = {:.6f} ({:.3f} dB)\n  PSNR = {:.2f} dB (FFmpeg psnr)\n",
+                   f.scores->ssim, f.scores->ssim_db, f.scores->psnr_db);
     }
-    fmt::print(out, "{}\n", r.passed ? "PASS" : "FAILURE");
-    return static_cast<int>(r.passed ? ExitCode::kOk : ExitCode::kDiffer);
 }
 
-}  // namespace mocap::app
+std::string Frames(std::size_t n) { return fmt::format("{} frame{}", n, n == 1 ? "" : "s"); }
 
-namespace mocap::app {
+void PrintSequence(std::FILE* out, const compare::Comparison& c) {
+    for (const compare::FrameResult& f : c.frames) {
+        if (f.status == compare::FrameStatus::kPass) continue;
+        fmt::print(out, "  {}: {}: {}\n", f.Label(), compare::StatusName(f.status), f.why);
+    }
+    std::string counts;
+    for (compare::FrameStatus s :
+         {compare::FrameStatus::kPass, compare::FrameStatus::kWarn, compare::FrameStatus::kFail,
+          compare::FrameStatus::kTime, compare::FrameStatus::kMissing, compare::FrameStatus::kExtra,
+          compare::FrameStatus::kSize}) {
+        if (const int n = c.Count(s)) {
+            counts += fmt::format("{}{} {}", counts.empty() ? "" : ", ", n, StatusName(s));
+        }
+    }
+    fmt::print(out, "  {}: {}\n", Frames(c.frames.size()), counts);
+    const compare::ScoreSummary s = compare::Summarise(c);
+    if (s.scored > 0) {
+        fmt::print(out, "  SSIM mean {:.6f}, lowest {:.6f} ({})\n", s.ssim_mean, s.ssim_low,
+                   c.frames[s.ssim_low_frame].Label());
+        fmt::print(out, "  PSNR mean {:.2f} dB, lowest {:.2f} dB ({})\n", s.psnr_mean_db,
+                   s.psnr_low_db, c.frames[s.psnr_low_frame].Label());
+    }
+}
+
+bool IsImagePair(const compare::Comparison& c) {
+    return c.a.kind == compare::InputKind::kImage && c.b.kind == compare::InputKind::kImage;
+}
+
+core::Expected<void> CheckDiffPath(const CompareCommandOptions& options) {
+    if (options.diff_path.empty()) return {};
+    std::error_code ec;
+    for (const std::string& input : {options.a_path, options.b_path}) {
+        if (std::filesystem::equivalent(options.diff_path, input, ec)) {
+            return core::Error(core::ErrorKind::kOutput, core::FileLoc{options.diff_path, 0, 0},
+                               fmt::format("output is the same file as the input '{}' "
+                                           "(expected a different --diff path)",
+                                           input));
+        }
+    }
+    return {};
+}
+
+}  // namespace
+
+int ExitCodeOf(compare::FrameStatus status) {
+    switch (status) {
+        case compare::FrameStatus::kPass:
+            return static_cast<int>(ExitCode::kOk);
+        case compare::FrameStatus::kWarn:
+            return static_cast<int>(ExitCode::kWarn);
+        case compare::FrameStatus::kSize:
+            return static_cast<int>(ExitCode::kDifferentSize);
+        default:
+            return static_cast<int>(ExitCode::kDiffer);
+    }
+}
+
+core::Expected<int> RunCompare(const CompareCommandOptions& options, std::FILE* out) {
+    MOCAP_TRY(CheckDiffPath(options));
+    MOCAP_ASSIGN_OR_RETURN(const compare::CompareInput a,
+                           compare::ResolveCompareInput(options.a_path));
+    MOCAP_ASSIGN_OR_RETURN(const compare::CompareInput b,
+                           compare::ResolveCompareInput(options.b_path));
+    const bool images =
+        a.kind == compare::InputKind::kImage && b.kind == compare::InputKind::kImage;
+    if (!options.diff_path.empty() && !images) {
+        return core::Error(core::ErrorKind::kUsage,
+                           "--diff writes one image, for two images (expected --html DIR for "
+                           "sequences and videos: it shows each failing frame's difference)");
+    }
+    const std::vector<std::string> inputs = {options.a_path, options.b_path};
+    MOCAP_ASSIGN_OR_RETURN(compare::ReportFiles reports,
+                           compare::ReportFiles::Open(options.reports, inputs));
+    MOCAP_ASSIGN_OR_RETURN(compare::Comparison c,
+                           compare::Compare(a, b, options.Options(), reports.Keeper(0)));
+    std::FILE* text = options.reports.json == "-" ? nullptr : out;
+    if (text) {
+        fmt::print(text, "Comparing \"{}\" and \"{}\"{}\n", options.a_path, options.b_path,
+                   images ? ""
+                          : fmt::format(" ({} and {})", compare::InputKindName(a.kind),
+                                        compare::InputKindName(b.kind)));
+        if (IsImagePair(c) && c.frames.size() == 1 && c.frames[0].pixels) {
+            PrintImagePair(text, c.frames[0], options.fail);
+        } else if (IsImagePair(c) && c.frames.size() == 1) {
+            fmt::print(text, "  images differ in size or channels ({})\n", c.frames[0].why);
+        } else {
+            PrintSequence(text, c);
+        }
+    }
+    if (!options.diff_path.empty() && c.status != compare::FrameStatus::kSize) {
+        MOCAP_TRY(io::WriteDiffImage(options.a_path, options.b_path, options.diff_path));
+    }
+    const compare::ReportEntry entry{fmt::format("{} vs {}", options.a_path, options.b_path),
+                                     std::move(c), ""};
+    MOCAP_TRY(reports.Write(std::span(&entry, 1)));
+    if (text) fmt::print(text, "{}\n", compare::Verdict(entry.comparison.status));
+    return ExitCodeOf(entry.comparison.status);
+}
+
+compare::CompareOptions CompareCommandOptions::Options() const {
+    compare::CompareOptions o;
+    o.pixels.fail = fail;
+    o.pixels.fail_percent = fail_percent;
+    o.pixels.hard_fail = hard_fail;
+    o.pixels.warn = warn.value_or(fail);
+    o.pixels.warn_percent = warn_percent.value_or(fail_percent);
+    o.pixels.hard_warn = hard_warn.value_or(hard_fail);
+    o.min_ssim = min_ssim;
+    o.min_psnr_db = min_psnr_db;
+    return o;
+}
+
+void AddThresholdOptions(CLI::App* cmd, CompareCommandOptions* o) {
+    CLI::Option_group* g =
+        cmd->add_option_group("Thresholds", "When a frame passes, warns or fails");
+    g->add_option("--fail", o->fail, "Per-channel error (0..1) above which a pixel fails")
+        ->capture_default_str()
+        ->check(CLI::Range(0.0, 1.0));
+    g->add_option("--failpercent", o->fail_percent, "Percentage of failing pixels allowed")
+        ->capture_default_str()
+        ->check(CLI::Range(0.0, 100.0));
+    g->add_option("--hardfail", o->hard_fail, "Largest per-channel error allowed anywhere")
+        ->capture_default_str()
+        ->check(CLI::Range(0.0, 1.0));
+    g->add_option("--warn", o->warn,
+                  "Per-channel error above which a pixel warns (default: --fail)")
+        ->check(CLI::Range(0.0, 1.0));
+    g->add_option("--warnpercent", o->warn_percent,
+                  "Percentage of warning pixels allowed (default: --failpercent)")
+        ->check(CLI::Range(0.0, 100.0));
+    g->add_option("--hardwarn", o->hard_warn,
+                  "Per-channel error that warns anywhere (default: --hardfail)")
+        ->check(CLI::Range(0.0, 1.0));
+    g->add_option("--min-ssim", o->min_ssim,
+                  "A frame whose SSIM (FFmpeg ssim, 0..1) is lower fails")
+        ->check(CLI::Range(0.0, 1.0));
+    g->add_option("--min-psnr", o->min_psnr_db,
+                  "A frame whose PSNR (FFmpeg psnr, dB) is lower fails")
+        ->check(CLI::Range(0.0, 1000.0));
+}
+
+void AddReportOptions(CLI::App* cmd, compare::ReportPaths* reports) {
+    CLI::Option_group* g = cmd->add_option_group("Reports", "Files the comparison writes");
+    g->add_option("--json", reports->json,
+                  "Write every frame's figures as JSON to this file ('-': standard output, "
+                  "instead of the text)");
+    g->add_option("--junit", reports->junit, "Write a JUnit XML report (a test case per frame)");
+    g->add_option("--html", reports->html,
+                  "Write a static HTML report into this folder (index.html; the worst frames' "
+                  "pictures, difference, slider and blink views, and a plot of SSIM and PSNR)");
+}
 
 Command AddCompareCommand(CLI::App* app) {
     auto options = std::make_shared<CompareCommandOptions>();
     CLI::App* cmd = app->add_subcommand(
-        "compare", "Compare two images (idiff-style); exit 0 same, 1 differ, 6 different size");
-    cmd->add_option("a", options->a_path, "First image")->required();
-    cmd->add_option("b", options->b_path, "Second image")->required();
-    cmd->add_option("--fail", options->fail, "Per-channel error (0..1) above which a pixel fails")
-        ->capture_default_str();
-    cmd->add_option("--failpercent", options->fail_percent, "Percentage of failing pixels allowed")
-        ->capture_default_str();
-    cmd->add_option("--hardfail", options->hard_fail, "Largest per-channel error allowed anywhere")
-        ->capture_default_str();
-    cmd->add_option("--diff", options->diff_path, "Write |a - b| x 4 to this image");
+        "compare",
+        "Compare two images, image sequences or videos frame by frame (idiff-style thresholds, "
+        "FFmpeg's SSIM and PSNR); exit 0 same, 1 differ, 6 different size, 8 warn");
+    cmd->add_option("a", options->a_path,
+                    "Expected: an image, a sequence (frame pattern or folder), or a video")
+        ->required();
+    cmd->add_option("b", options->b_path, "Actual: the same kinds")->required();
+    AddThresholdOptions(cmd, options.get());
+    cmd->add_option("--diff", options->diff_path, "Two images: write |a - b| x 4 to this image");
+    AddReportOptions(cmd, &options->reports);
     return {cmd, [options] { return RunCompare(*options, stdout); }};
 }
 

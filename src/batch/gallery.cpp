@@ -9,51 +9,15 @@
 #include <vector>
 
 #include "core/file_io.h"
+#include "core/html.h"
 
 namespace mocap::batch {
 namespace fs = std::filesystem;
 namespace {
 
-// Text for HTML content and attribute values.
-std::string Escape(std::string_view text) {
-    std::string out;
-    for (char c : text) {
-        switch (c) {
-            case '&':
-                out += "&amp;";
-                break;
-            case '<':
-                out += "&lt;";
-                break;
-            case '>':
-                out += "&gt;";
-                break;
-            case '"':
-                out += "&quot;";
-                break;
-            case '\'':
-                out += "&#39;";
-                break;
-            default:
-                out += c;
-        }
-    }
-    return out;
-}
+using core::HtmlEscape;
 
-// `path` as a relative URL from `base`: each byte outside the unreserved set percent-encoded,
-// the slashes kept.
-std::string Link(const std::string& path, const fs::path& base) {
-    const std::string relative =
-        fs::absolute(path).lexically_normal().lexically_relative(base).generic_string();
-    std::string url;
-    for (unsigned char c : relative) {
-        const bool plain =
-            std::isalnum(c) || c == '-' || c == '_' || c == '.' || c == '~' || c == '/';
-        url += plain ? std::string(1, static_cast<char>(c)) : fmt::format("%{:02X}", c);
-    }
-    return url;
-}
+using core::RelativeUrl;
 
 constexpr std::string_view kStyle = R"(
 body { font: 14px/1.4 system-ui, sans-serif; margin: 0 24px 48px; color: #222; background: #f6f6f4; }
@@ -109,9 +73,9 @@ window.addEventListener('load', () => {
 std::string FactsLine(const ClipFacts& f) {
     std::string line = fmt::format("{} frames, {:.2f} s at {:g} fps, {}x{}", f.frames, f.duration_s,
                                    f.fps, f.width, f.height);
-    line += fmt::format(" &middot; {} ({:.2f} s)", Escape(f.source), f.source_seconds);
+    line += fmt::format(" &middot; {} ({:.2f} s)", HtmlEscape(f.source), f.source_seconds);
     if (!f.warp.empty() && f.warp != "none")
-        line += fmt::format(" &middot; warp {}", Escape(f.warp));
+        line += fmt::format(" &middot; warp {}", HtmlEscape(f.warp));
     return line;
 }
 
@@ -121,19 +85,20 @@ std::string Card(const GalleryEntry& e, const fs::path& base) {
     if (e.failed) text += " failed";
     for (char& c : text) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
     std::string html = fmt::format("<figure class=\"clip{}\" data-text=\"{}\">",
-                                   e.failed ? " failed" : "", Escape(text));
+                                   e.failed ? " failed" : "", HtmlEscape(text));
     if (!e.failed && !e.poster.empty()) {
-        html += fmt::format("<a href=\"{}\"><img src=\"{}\" alt=\"{}\" loading=\"lazy\"></a>",
-                            Link(e.video, base), Link(e.poster, base), Escape(name));
+        html +=
+            fmt::format("<a href=\"{}\"><img src=\"{}\" alt=\"{}\" loading=\"lazy\"></a>",
+                        RelativeUrl(e.video, base), RelativeUrl(e.poster, base), HtmlEscape(name));
     }
-    html += fmt::format("<figcaption><b>{}</b>", Escape(name));
-    if (e.failed) html += fmt::format("<div class=\"error\">failed: {}</div>", Escape(e.error));
+    html += fmt::format("<figcaption><b>{}</b>", HtmlEscape(name));
+    if (e.failed) html += fmt::format("<div class=\"error\">failed: {}</div>", HtmlEscape(e.error));
     if (e.facts) html += fmt::format("<div class=\"facts\">{}</div>", FactsLine(*e.facts));
     if (!e.video.empty()) {
         html += fmt::format(
             "<div><a href=\"{}\">video</a> &middot; <a href=\"{}\">contact "
             "sheet</a></div>",
-            Link(e.video, base), Link(e.sheet, base));
+            RelativeUrl(e.video, base), RelativeUrl(e.sheet, base));
     }
     return html + "</figcaption></figure>\n";
 }
@@ -155,11 +120,11 @@ core::Expected<void> WriteGallery(const std::string& out_dir, std::string_view t
         "<body>\n<header><h1>{}</h1><input id=\"filter\" type=\"search\" placeholder=\"filter "
         "clips: name, source, warp, failed\"> <span id=\"shown\">{}</span> of {} clips{}"
         "</header>\n",
-        Escape(title), kStyle, Escape(title), entries.size(), entries.size(),
+        HtmlEscape(title), kStyle, HtmlEscape(title), entries.size(), entries.size(),
         failed ? fmt::format(", <b>{} failed</b>", failed) : std::string());
     for (const auto& [folder, clips] : groups) {
         html += fmt::format("<section><h2>{}</h2><div class=\"grid\">\n",
-                            Escape(folder.empty() ? "(top level)" : folder));
+                            HtmlEscape(folder.empty() ? "(top level)" : folder));
         for (const GalleryEntry* e : clips) html += Card(*e, base);
         html += "</div></section>\n";
     }

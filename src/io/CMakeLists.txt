@@ -1,7 +1,7 @@
 mocap_module(io
     SOURCES contact_sheet_sink.cpp image_backend.cpp image_compare.cpp image_file.cpp
             image_sequence_sink.cpp
-    DEPS mocap_core fmt::fmt ${CMAKE_DL_LIBS})
+    DEPS mocap_core fmt::fmt)
 
 # OpenImageIO is reached only through this module, loaded on first use (see image_backend.h).
 add_library(mocap_oiio MODULE oiio/oiio_image_file.cpp oiio/oiio_image_compare.cpp oiio/oiio_label.cpp

@@ -28,6 +28,9 @@ struct ImageBackend {
     core::Expected<core::FloatImage> (*read_linear)(const std::string& path, int max_side);
     core::Expected<CompareResult> (*compare)(const std::string& a, const std::string& b,
                                              const CompareThresholds& thresholds);
+    core::Expected<CompareResult> (*compare_pixels)(const core::ImageView& a,
+                                                    const core::ImageView& b,
+                                                    const CompareThresholds& thresholds);
     core::Expected<void> (*write_diff)(const std::string& a, const std::string& b,
                                        const std::string& out, float gain);
     // Draws `text` into `image` with its baseline's left end (or with `centred`, its middle) at

@@ -52,6 +52,25 @@ std::string FramePattern::Path(int frame) const {
     return fmt::format("{}{:0{}d}{}", prefix_, frame, std::max(width_, 1), suffix_);
 }
 
+std::optional<int> FramePattern::FrameOf(std::string_view path) const {
+    if (!has_pattern() || path.size() <= prefix_.size() + suffix_.size() ||
+        path.substr(0, prefix_.size()) != prefix_ ||
+        path.substr(path.size() - suffix_.size()) != suffix_) {
+        return std::nullopt;
+    }
+    const std::string_view digits =
+        path.substr(prefix_.size(), path.size() - prefix_.size() - suffix_.size());
+    const std::size_t padding = static_cast<std::size_t>(std::max(width_, 1));
+    if (digits.size() < padding || digits.size() > 9) return std::nullopt;
+    if (digits.size() > padding && digits[0] == '0') return std::nullopt;
+    int frame = 0;
+    for (const char c : digits) {
+        if (c < '0' || c > '9') return std::nullopt;
+        frame = frame * 10 + (c - '0');
+    }
+    return frame;
+}
+
 core::Expected<bool> CanWrite(const std::string& path) {
     if (path == "-") {
         return core::Error(core::ErrorKind::kUsage,

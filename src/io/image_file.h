@@ -12,7 +12,9 @@
 #pragma once
 
 #include <filesystem>
+#include <optional>
 #include <string>
+#include <string_view>
 
 #include "core/expected.h"
 #include "core/file_io.h"
@@ -28,6 +30,9 @@ class FramePattern {
     bool has_pattern() const { return width_ >= 0; }
     // The file for frame `frame` (the path itself when there is no pattern).
     std::string Path(int frame) const;
+    // The frame whose file `path` is (the inverse of Path: the prefix, at least the padding's
+    // digits with no extra leading zero, the suffix), or nullopt for any other path.
+    std::optional<int> FrameOf(std::string_view path) const;
     const std::string& text() const { return text_; }
 
   private:

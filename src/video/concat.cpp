@@ -11,6 +11,7 @@
 #include "core/file_io.h"
 #include "video/ffmpeg_log.h"
 #include "video/muxer.h"
+#include "video/picture_reader.h"
 
 extern "C" {
 #include <libavcodec/avcodec.h>
@@ -39,14 +40,6 @@ struct DecoderFree {
 struct FrameFree {
     void operator()(AVFrame* f) const { av_frame_free(&f); }
 };
-
-// True for FFmpeg's still-image readers (image2, png_pipe, jpeg_pipe, ...), which present one
-// picture as a one-frame "video".
-bool IsImageDemuxer(const AVInputFormat& format) {
-    const std::string_view name = format.name ? format.name : "";
-    return name == "image2" || name == "apng" ||
-           (name.size() > 5 && name.substr(name.size() - 5) == "_pipe");
-}
 
 // Opens a part (a regular file, checked first: never a FIFO or a device) and finds its one video
 // stream, which must be a real video (a video codec in a video container, not a still image).

@@ -67,6 +67,8 @@ core::Expected<core::Image> ReadImage(const std::string& path, int max_side);
 core::Expected<core::FloatImage> ReadLinearImage(const std::string& path, int max_side);
 core::Expected<CompareResult> CompareImageFiles(const std::string& a, const std::string& b,
                                                 const CompareThresholds& thresholds);
+core::Expected<CompareResult> ComparePixels(const core::ImageView& a, const core::ImageView& b,
+                                            const CompareThresholds& thresholds);
 core::Expected<void> WriteDiffImage(const std::string& a, const std::string& b,
                                     const std::string& out, float gain);
 core::Expected<void> DrawLabel(core::Image* image, int x, int y, const std::string& text, int size,

@@ -66,6 +66,43 @@ core::Expected<void> ForEachStrip(
     return {};
 }
 
+// The statistics of a comparison summed strip by strip (errors weighted by each strip's size).
+struct Totals {
+    double sum = 0, sum_sq = 0, values = 0;
+    bool first = true;
+
+    void Add(const OIIO::ImageBuf& ia, const OIIO::ImageBuf& ib, const CompareThresholds& t,
+             CompareResult* r) {
+        const auto c = OIIO::ImageBufAlgo::compare(ia, ib, static_cast<float>(t.fail),
+                                                   static_cast<float>(t.warn));
+        const double n = static_cast<double>(ia.spec().image_pixels()) * ia.spec().nchannels;
+        sum += c.meanerror * n;
+        sum_sq += c.rms_error * c.rms_error * n;
+        values += n;
+        if (first || c.maxerror > r->max_error) {
+            r->max_error = c.maxerror;
+            r->max_x = c.maxx;
+            r->max_y = c.maxy;
+            r->max_channel = c.maxc;
+        }
+        first = false;
+        r->failing_pixels += static_cast<long long>(c.nfail);
+        r->warning_pixels += static_cast<long long>(c.nwarn);
+    }
+
+    void Finish(const CompareThresholds& t, CompareResult* r) const {
+        r->mean_error = values > 0 ? sum / values : 0;
+        r->rms_error = values > 0 ? std::sqrt(sum_sq / values) : 0;
+        r->psnr = r->rms_error > 0 ? 20.0 * std::log10(1.0 / r->rms_error)
+                                   : std::numeric_limits<double>::infinity();
+        const double pixels = static_cast<double>(r->width) * r->height;
+        r->failing_percent = pixels > 0 ? 100.0 * r->failing_pixels / pixels : 0.0;
+        r->warning_percent = pixels > 0 ? 100.0 * r->warning_pixels / pixels : 0.0;
+        r->passed = r->failing_percent <= t.fail_percent && r->max_error <= t.hard_fail;
+        r->warned = r->warning_percent > t.warn_percent || r->max_error > t.hard_warn;
+    }
+};
+
 }  // namespace
 
 core::Expected<CompareResult> CompareImageFiles(const std::string& a, const std::string& b,
@@ -79,32 +116,30 @@ core::Expected<CompareResult> CompareImageFiles(const std::string& a, const std:
         r.same_size = false;
         return r;
     }
-    const double values = static_cast<double>(r.width) * r.height * p.a->channels();
-    double total = 0, total_sq = 0;
-    bool first = true;
+    Totals totals;
     MOCAP_TRY(ForEachStrip(p, [&](int, const OIIO::ImageBuf& ia, const OIIO::ImageBuf& ib) {
-        const auto c = OIIO::ImageBufAlgo::compare(ia, ib, static_cast<float>(t.fail),
-                                                   static_cast<float>(t.fail));
-        const double strip_values =
-            static_cast<double>(ia.spec().image_pixels()) * ia.spec().nchannels;
-        total += c.meanerror * strip_values;
-        total_sq += c.rms_error * c.rms_error * strip_values;
-        if (first || c.maxerror > r.max_error) {
-            r.max_error = c.maxerror;
-            r.max_x = c.maxx;
-            r.max_y = c.maxy;
-            r.max_channel = c.maxc;
-        }
-        first = false;
-        r.failing_pixels += static_cast<long long>(c.nfail);
+        totals.Add(ia, ib, t, &r);
     }));
-    r.mean_error = total / values;
-    r.rms_error = std::sqrt(total_sq / values);
-    r.psnr = r.rms_error > 0 ? 20.0 * std::log10(1.0 / r.rms_error)
-                             : std::numeric_limits<double>::infinity();
-    const double pixels = static_cast<double>(r.width) * r.height;
-    r.failing_percent = pixels > 0 ? 100.0 * r.failing_pixels / pixels : 0.0;
-    r.passed = r.failing_percent <= t.fail_percent && r.max_error <= t.hard_fail;
+    totals.Finish(t, &r);
+    return r;
+}
+
+core::Expected<CompareResult> ComparePixels(const core::ImageView& a, const core::ImageView& b,
+                                            const CompareThresholds& t) {
+    CompareResult r;
+    r.width = a.width;
+    r.height = a.height;
+    if (a.width != b.width || a.height != b.height) {
+        r.same_size = false;
+        return r;
+    }
+    const OIIO::ImageSpec spec(a.width, a.height, 4, OIIO::TypeDesc::UINT8);
+    // ImageBuf wraps the caller's pixels read-only here: compare never writes its inputs.
+    const OIIO::ImageBuf ia(spec, const_cast<std::uint8_t*>(a.pixels), OIIO::AutoStride, a.stride);
+    const OIIO::ImageBuf ib(spec, const_cast<std::uint8_t*>(b.pixels), OIIO::AutoStride, b.stride);
+    Totals totals;
+    totals.Add(ia, ib, t, &r);
+    totals.Finish(t, &r);
     return r;
 }
 

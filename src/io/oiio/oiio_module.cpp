@@ -15,6 +15,7 @@ mocap_image_backend_v1() {
         &oiio::ReadImage,
         &oiio::ReadLinearImage,
         &oiio::CompareImageFiles,
+        &oiio::ComparePixels,
         &oiio::WriteDiffImage,
         &oiio::DrawLabel,
     };

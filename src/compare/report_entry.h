@@ -1,0 +1,32 @@
+// Copyright (c) 2026 mocap-render authors. MIT licence.
+//
+// What the reports (JSON, JUnit, HTML) are written from: one named comparison for `compare`, one
+// per golden for `golden check`.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "compare/comparison.h"
+
+namespace mocap::compare {
+
+struct ReportEntry {
+    std::string name;  // a test suite's name: "a.png vs b.png", or the golden's name
+    Comparison comparison;
+    std::string note;  // shown with the entry when it fails (the renderer against the goldens')
+};
+
+// Summary figures over a comparison's scored frames (the PSNR mean over those that differ: an
+// identical frame's is infinite).
+struct ScoreSummary {
+    int scored = 0;
+    double ssim_mean = 0, ssim_low = 1, psnr_mean_db = 0, psnr_low_db = 0;
+    int ssim_low_frame = -1, psnr_low_frame = -1;  // indices into frames
+};
+ScoreSummary Summarise(const Comparison& c);
+
+// "PASS", "WARNING", "FAILURE" (idiff's words) for the comparison's status.
+const char* Verdict(FrameStatus status);
+
+}  // namespace mocap::compare
