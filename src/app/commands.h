@@ -18,6 +18,7 @@
 #include "app/actor_loader.h"
 #include "app/stage_loader.h"
 #include "compare/comparison.h"
+#include "compare/golden_store.h"
 #include "compare/report_files.h"
 #include "spec/frame_range.h"
 #include "spec/render_spec.h"
@@ -114,14 +115,10 @@ core::Expected<void> RunConcat(const ConcatCommandOptions& options, std::FILE* l
 struct CompareCommandOptions {
     std::string a_path;
     std::string b_path;
-    double fail = 0.004;        // per-channel error above which a pixel fails (1/255 = 0.0039)
-    double fail_percent = 0.0;  // allowed % of failing pixels
-    double hard_fail = 1.0;     // no pixel may differ by more
-    std::optional<double> warn, warn_percent, hard_warn;  // default: the fail thresholds
-    std::optional<double> min_ssim, min_psnr_db;
+    compare::ThresholdSettings
+        thresholds;         // unset: compare's defaults (ThresholdSettings::Resolve)
     std::string diff_path;  // two images: write |a - b| x 4 here when set
     compare::ReportPaths reports;
-    compare::CompareOptions Options() const;
 };
 
 // Compares (compare/comparison.h), prints idiff-style statistics to `out` and writes the
@@ -133,7 +130,7 @@ core::Expected<int> RunCompare(const CompareCommandOptions& options, std::FILE* 
 int ExitCodeOf(compare::FrameStatus status);
 
 // The compare options shared with `golden`: the thresholds' and the reports' flags.
-void AddThresholdOptions(CLI::App* cmd, CompareCommandOptions* options);
+void AddThresholdOptions(CLI::App* cmd, compare::ThresholdSettings* thresholds);
 void AddReportOptions(CLI::App* cmd, compare::ReportPaths* reports);
 
 // Writes the warped motion as AMC (see acclaim/amc_writer.h); prints a one-line summary to
@@ -160,5 +157,6 @@ Command AddConcatCommand(CLI::App* app);
 Command AddCompareCommand(CLI::App* app);
 Command AddSettingsCommand(CLI::App* app);
 Command AddBatchCommand(CLI::App* app);
+Command AddGoldenCommand(CLI::App* app);
 
 }  // namespace mocap::app

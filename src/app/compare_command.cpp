@@ -53,7 +53,7 @@ void PrintSequence(std::FILE* out, const compare::Comparison& c) {
     if (s.scored > 0) {
         fmt::print(out, "  SSIM mean {:.6f}, lowest {:.6f} ({})\n", s.ssim_mean, s.ssim_low,
                    c.frames[s.ssim_low_frame].Label());
-        fmt::print(out, "  PSNR mean {:.2f} dB, lowest {:.2f} dB ({})\n", s.psnr_mean_db,
+        fmt::print(out, "  PSNR overall {:.2f} dB, lowest {:.2f} dB ({})\n", s.psnr_overall_db,
                    s.psnr_low_db, c.frames[s.psnr_low_frame].Label());
     }
 }
@@ -108,7 +108,7 @@ core::Expected<int> RunCompare(const CompareCommandOptions& options, std::FILE* 
     MOCAP_ASSIGN_OR_RETURN(compare::ReportFiles reports,
                            compare::ReportFiles::Open(options.reports, inputs));
     MOCAP_ASSIGN_OR_RETURN(compare::Comparison c,
-                           compare::Compare(a, b, options.Options(), reports.Keeper(0)));
+                           compare::Compare(a, b, options.thresholds.Resolve(), reports.Keeper(0)));
     std::FILE* text = options.reports.json == "-" ? nullptr : out;
     if (text) {
         fmt::print(text, "Comparing \"{}\" and \"{}\"{}\n", options.a_path, options.b_path,
@@ -116,7 +116,7 @@ core::Expected<int> RunCompare(const CompareCommandOptions& options, std::FILE* 
                           : fmt::format(" ({} and {})", compare::InputKindName(a.kind),
                                         compare::InputKindName(b.kind)));
         if (IsImagePair(c) && c.frames.size() == 1 && c.frames[0].pixels) {
-            PrintImagePair(text, c.frames[0], options.fail);
+            PrintImagePair(text, c.frames[0], c.options.pixels.fail);
         } else if (IsImagePair(c) && c.frames.size() == 1) {
             fmt::print(text, "  images differ in size or channels ({})\n", c.frames[0].why);
         } else {
@@ -133,44 +133,31 @@ core::Expected<int> RunCompare(const CompareCommandOptions& options, std::FILE* 
     return ExitCodeOf(entry.comparison.status);
 }
 
-compare::CompareOptions CompareCommandOptions::Options() const {
-    compare::CompareOptions o;
-    o.pixels.fail = fail;
-    o.pixels.fail_percent = fail_percent;
-    o.pixels.hard_fail = hard_fail;
-    o.pixels.warn = warn.value_or(fail);
-    o.pixels.warn_percent = warn_percent.value_or(fail_percent);
-    o.pixels.hard_warn = hard_warn.value_or(hard_fail);
-    o.min_ssim = min_ssim;
-    o.min_psnr_db = min_psnr_db;
-    return o;
-}
-
-void AddThresholdOptions(CLI::App* cmd, CompareCommandOptions* o) {
+void AddThresholdOptions(CLI::App* cmd, compare::ThresholdSettings* t) {
     CLI::Option_group* g =
         cmd->add_option_group("Thresholds", "When a frame passes, warns or fails");
-    g->add_option("--fail", o->fail, "Per-channel error (0..1) above which a pixel fails")
-        ->capture_default_str()
+    g->add_option("--fail", t->fail,
+                  "Per-channel error (0..1) above which a pixel fails (default 0.004)")
         ->check(CLI::Range(0.0, 1.0));
-    g->add_option("--failpercent", o->fail_percent, "Percentage of failing pixels allowed")
-        ->capture_default_str()
+    g->add_option("--failpercent", t->fail_percent,
+                  "Percentage of failing pixels allowed (default 0)")
         ->check(CLI::Range(0.0, 100.0));
-    g->add_option("--hardfail", o->hard_fail, "Largest per-channel error allowed anywhere")
-        ->capture_default_str()
+    g->add_option("--hardfail", t->hard_fail,
+                  "Largest per-channel error allowed anywhere (default 1)")
         ->check(CLI::Range(0.0, 1.0));
-    g->add_option("--warn", o->warn,
+    g->add_option("--warn", t->warn,
                   "Per-channel error above which a pixel warns (default: --fail)")
         ->check(CLI::Range(0.0, 1.0));
-    g->add_option("--warnpercent", o->warn_percent,
+    g->add_option("--warnpercent", t->warn_percent,
                   "Percentage of warning pixels allowed (default: --failpercent)")
         ->check(CLI::Range(0.0, 100.0));
-    g->add_option("--hardwarn", o->hard_warn,
+    g->add_option("--hardwarn", t->hard_warn,
                   "Per-channel error that warns anywhere (default: --hardfail)")
         ->check(CLI::Range(0.0, 1.0));
-    g->add_option("--min-ssim", o->min_ssim,
+    g->add_option("--min-ssim", t->min_ssim,
                   "A frame whose SSIM (FFmpeg ssim, 0..1) is lower fails")
         ->check(CLI::Range(0.0, 1.0));
-    g->add_option("--min-psnr", o->min_psnr_db,
+    g->add_option("--min-psnr", t->min_psnr_db,
                   "A frame whose PSNR (FFmpeg psnr, dB) is lower fails")
         ->check(CLI::Range(0.0, 1000.0));
 }
@@ -196,7 +183,7 @@ Command AddCompareCommand(CLI::App* app) {
                     "Expected: an image, a sequence (frame pattern or folder), or a video")
         ->required();
     cmd->add_option("b", options->b_path, "Actual: the same kinds")->required();
-    AddThresholdOptions(cmd, options.get());
+    AddThresholdOptions(cmd, &options->thresholds);
     cmd->add_option("--diff", options->diff_path, "Two images: write |a - b| x 4 to this image");
     AddReportOptions(cmd, &options->reports);
     return {cmd, [options] { return RunCompare(*options, stdout); }};

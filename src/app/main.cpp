@@ -33,7 +33,7 @@ int Run(int argc, char** argv) {
     CLI::App app{
         "mocap-render: headless renderer and toolkit for motion capture (Acclaim ASF/AMC, BVH)",
         "mocap-render"};
-    app.set_version_flag("--version", "mocap-render 0.1.0");
+    app.set_version_flag("--version", "mocap-render " MOCAP_VERSION);
     app.require_subcommand(1);
     app.get_formatter()->column_width(34);
     const std::vector<mocap::app::Command> commands = {
@@ -41,7 +41,7 @@ int Run(int argc, char** argv) {
         mocap::app::AddWarpCommand(&app),    mocap::app::AddConvertCommand(&app),
         mocap::app::AddRenderCommand(&app),  mocap::app::AddConcatCommand(&app),
         mocap::app::AddCompareCommand(&app), mocap::app::AddSettingsCommand(&app),
-        mocap::app::AddBatchCommand(&app),
+        mocap::app::AddBatchCommand(&app),   mocap::app::AddGoldenCommand(&app),
     };
     try {
         app.parse(argc, argv);

@@ -1,8 +1,8 @@
 mocap_module(compare
     SOURCES compare_input.cpp comparison.cpp metrics_backend.cpp report_entry.cpp json_report.cpp
-            junit_report.cpp html_report.cpp report_files.cpp
-    DEPS mocap_video mocap_io mocap_core fmt::fmt PkgConfig::FFmpeg pugixml::pugixml
-         nlohmann_json::nlohmann_json)
+            junit_report.cpp html_report.cpp report_files.cpp golden_store.cpp
+    DEPS mocap_spec mocap_video mocap_io mocap_core fmt::fmt PkgConfig::FFmpeg pugixml::pugixml
+         nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus)
 target_compile_definitions(mocap_compare PRIVATE
     MOCAP_METRICS_MODULE_BUILD_PATH="$<TARGET_FILE:mocap_lavfi>")
 

@@ -18,9 +18,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr std::array<std::string_view, 12> kImageExtensions = {
-    ".png", ".jpg", ".jpeg", ".exr", ".tif", ".tiff", ".bmp", ".tga", ".hdr", ".webp", ".ppm",
-    ".dpx"};
+constexpr std::array<std::string_view, 12> kImageExtensions = {".png", ".jpg",  ".jpeg", ".exr",
+                                                               ".tif", ".tiff", ".bmp",  ".tga",
+                                                               ".hdr", ".webp", ".ppm",  ".dpx"};
 
 bool IsImageFile(const std::string& name) {
     return std::any_of(kImageExtensions.begin(), kImageExtensions.end(),
@@ -47,10 +47,10 @@ core::Expected<void> SortByNumber(const std::string& text, std::vector<FrameFile
               [](const FrameFile& x, const FrameFile& y) { return x.number < y.number; });
     for (std::size_t i = 1; i < files->size(); ++i) {
         if ((*files)[i].number == (*files)[i - 1].number) {
-            return InputError(text, fmt::format("'{}' and '{}' are both frame {} (expected one "
-                                                "file per frame)",
-                                                (*files)[i - 1].path, (*files)[i].path,
-                                                (*files)[i].number));
+            return InputError(
+                text, fmt::format("'{}' and '{}' are both frame {} (expected one "
+                                  "file per frame)",
+                                  (*files)[i - 1].path, (*files)[i].path, (*files)[i].number));
         }
     }
     if (files->empty()) {
@@ -78,9 +78,12 @@ core::Expected<std::vector<FrameFile>> ListFolder(const std::string& text, const
 
 const char* InputKindName(InputKind kind) {
     switch (kind) {
-        case InputKind::kImage: return "image";
-        case InputKind::kSequence: return "sequence";
-        case InputKind::kVideo: return "video";
+        case InputKind::kImage:
+            return "image";
+        case InputKind::kSequence:
+            return "sequence";
+        case InputKind::kVideo:
+            return "video";
     }
     return "?";
 }
@@ -94,9 +97,9 @@ core::Expected<CompareInput> ResolveCompareInput(const std::string& text) {
     std::error_code ec;
     if (pattern.has_pattern()) {
         input.kind = InputKind::kSequence;
-        MOCAP_ASSIGN_OR_RETURN(input.files,
-                               ListFolder(text, fs::path(text).parent_path(),
-                                          [&](const std::string& p) { return pattern.FrameOf(p); }));
+        MOCAP_ASSIGN_OR_RETURN(
+            input.files, ListFolder(text, fs::path(text).parent_path(),
+                                    [&](const std::string& p) { return pattern.FrameOf(p); }));
         MOCAP_TRY(SortByNumber(text, &input.files));
     } else if (fs::is_directory(text, ec)) {
         input.kind = InputKind::kSequence;

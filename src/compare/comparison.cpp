@@ -108,9 +108,8 @@ core::Expected<void> ScorePair(const Picture& a, const Picture& b, const Compare
     } else {
         MOCAP_ASSIGN_OR_RETURN(*rgba_a, Rgba(a));
         MOCAP_ASSIGN_OR_RETURN(*rgba_b, Rgba(b));
-        MOCAP_ASSIGN_OR_RETURN(r->pixels,
-                               io::ComparePixels((*rgba_a)->view(), (*rgba_b)->view(),
-                                                 options.pixels));
+        MOCAP_ASSIGN_OR_RETURN(
+            r->pixels, io::ComparePixels((*rgba_a)->view(), (*rgba_b)->view(), options.pixels));
     }
     if (!r->pixels->same_size) {
         r->status = FrameStatus::kSize;
@@ -190,8 +189,10 @@ core::Expected<void> PairByNumber(const DifferingFrame& on_differing, Comparison
     const bool lone = fa.size() == 1 && fb.size() == 1;  // two images: numbers do not matter
     std::size_t i = 0, j = 0;
     while (i < fa.size() || j < fb.size()) {
-        const bool take_a = i < fa.size() && (j >= fb.size() || lone || fa[i].number <= fb[j].number);
-        const bool take_b = j < fb.size() && (i >= fa.size() || lone || fb[j].number <= fa[i].number);
+        const bool take_a =
+            i < fa.size() && (j >= fb.size() || lone || fa[i].number <= fb[j].number);
+        const bool take_b =
+            j < fb.size() && (i >= fa.size() || lone || fb[j].number <= fa[i].number);
         std::optional<Picture> a, b;
         if (take_a) {
             MOCAP_ASSIGN_OR_RETURN(a, OpenFile(fa[i++]));
@@ -221,13 +222,20 @@ core::Expected<void> PairByPosition(const DifferingFrame& on_differing, Comparis
 
 const char* StatusName(FrameStatus status) {
     switch (status) {
-        case FrameStatus::kPass: return "pass";
-        case FrameStatus::kWarn: return "warn";
-        case FrameStatus::kFail: return "fail";
-        case FrameStatus::kTime: return "time";
-        case FrameStatus::kMissing: return "missing";
-        case FrameStatus::kExtra: return "extra";
-        case FrameStatus::kSize: return "size";
+        case FrameStatus::kPass:
+            return "pass";
+        case FrameStatus::kWarn:
+            return "warn";
+        case FrameStatus::kFail:
+            return "fail";
+        case FrameStatus::kTime:
+            return "time";
+        case FrameStatus::kMissing:
+            return "missing";
+        case FrameStatus::kExtra:
+            return "extra";
+        case FrameStatus::kSize:
+            return "size";
     }
     return "?";
 }
@@ -241,8 +249,8 @@ std::string FrameResult::Label() const {
 }
 
 int Comparison::Count(FrameStatus s) const {
-    return static_cast<int>(
-        std::count_if(frames.begin(), frames.end(), [&](const FrameResult& f) { return f.status == s; }));
+    return static_cast<int>(std::count_if(frames.begin(), frames.end(),
+                                          [&](const FrameResult& f) { return f.status == s; }));
 }
 
 core::Expected<Comparison> Compare(const CompareInput& a, const CompareInput& b,

@@ -137,9 +137,9 @@ std::string Plot(const Comparison& c) {
         const double p = std::isfinite(f->scores->psnr_db) ? f->scores->psnr_db : psnr_hi;
         psnr_line += fmt::format("{:.1f},{:.1f} ", px, y(p, psnr_lo, psnr_hi));
         if (f->status != FrameStatus::kPass) {
-            marks += fmt::format(R"(<circle cx="{:.1f}" cy="{:.1f}" r="3" fill="#d00"><title>{}: {}</title></circle>)",
-                                 px, y(f->scores->ssim, ssim_lo, 1.0), HtmlEscape(f->Label()),
-                                 HtmlEscape(f->why));
+            marks += fmt::format(
+                R"(<circle cx="{:.1f}" cy="{:.1f}" r="3" fill="#d00"><title>{}: {}</title></circle>)",
+                px, y(f->scores->ssim, ssim_lo, 1.0), HtmlEscape(f->Label()), HtmlEscape(f->why));
         }
     }
     return fmt::format(
@@ -170,9 +170,8 @@ struct HtmlReport::Impl {
         std::map<int, Badness>& frames = kept[entry];
         const Badness bad = BadnessOf(f);
         if (static_cast<int>(frames.size()) >= kFramesShown) {
-            auto least = std::min_element(frames.begin(), frames.end(), [](auto& x, auto& y) {
-                return x.second < y.second;
-            });
+            auto least = std::min_element(frames.begin(), frames.end(),
+                                          [](auto& x, auto& y) { return x.second < y.second; });
             if (!(least->second < bad)) return {};
             for (const char* what : {".a.png", ".b.png", ".diff.png"}) {
                 std::error_code ec;
@@ -198,9 +197,8 @@ struct HtmlReport::Impl {
 std::string HtmlReport::Impl::FrameCard(int e, const FrameResult& f) const {
     const std::string stem = "frames/" + FrameStem(e, f.index);
     std::string html = fmt::format(
-        R"(<div class="frame" id="e{}-f{}"><h3 class="{}">{} &mdash; {}</h3><p>{}</p>)", e,
-        f.index, StatusClass(f.status), HtmlEscape(f.Label()), StatusName(f.status),
-        HtmlEscape(f.why));
+        R"(<div class="frame" id="e{}-f{}"><h3 class="{}">{} &mdash; {}</h3><p>{}</p>)", e, f.index,
+        StatusClass(f.status), HtmlEscape(f.Label()), StatusName(f.status), HtmlEscape(f.why));
     html += fmt::format(
         R"(<div class="trio"><figure><img src="{0}.a.png" alt="A"><figcaption>expected (A){1}</figcaption></figure>)"
         R"(<figure><img src="{0}.b.png" alt="B"><figcaption>actual (B){2}</figcaption></figure>)"
@@ -217,16 +215,17 @@ std::string HtmlReport::Impl::FrameCard(int e, const FrameResult& f) const {
 std::string HtmlReport::Impl::EntrySection(int e, const ReportEntry& entry) const {
     const Comparison& c = entry.comparison;
     const ScoreSummary s = Summarise(c);
-    std::string html = fmt::format(R"(<section id="e{}"><h2 class="{}">{} &mdash; {}</h2>)", e,
-                                   StatusClass(c.status), HtmlEscape(entry.name), Verdict(c.status));
+    std::string html =
+        fmt::format(R"(<section id="e{}"><h2 class="{}">{} &mdash; {}</h2>)", e,
+                    StatusClass(c.status), HtmlEscape(entry.name), Verdict(c.status));
     html += "<table class=\"facts\">";
     html += fmt::format("<tr><th>A</th><td>{} ({})</td></tr><tr><th>B</th><td>{} ({})</td></tr>",
                         HtmlEscape(c.a.text), InputKindName(c.a.kind), HtmlEscape(c.b.text),
                         InputKindName(c.b.kind));
     std::string counts;
-    for (FrameStatus st : {FrameStatus::kPass, FrameStatus::kWarn, FrameStatus::kFail,
-                           FrameStatus::kTime, FrameStatus::kMissing, FrameStatus::kExtra,
-                           FrameStatus::kSize}) {
+    for (FrameStatus st :
+         {FrameStatus::kPass, FrameStatus::kWarn, FrameStatus::kFail, FrameStatus::kTime,
+          FrameStatus::kMissing, FrameStatus::kExtra, FrameStatus::kSize}) {
         if (const int n = c.Count(st)) counts += fmt::format("{} {} &middot; ", n, StatusName(st));
     }
     if (counts.size() > 10) counts.resize(counts.size() - 10);
@@ -234,9 +233,9 @@ std::string HtmlReport::Impl::EntrySection(int e, const ReportEntry& entry) cons
     if (s.scored > 0) {
         html += fmt::format(
             "<tr><th>SSIM</th><td>mean {}, lowest {} ({})</td></tr>"
-            "<tr><th>PSNR</th><td>mean {} dB, lowest {} dB ({})</td></tr>",
+            "<tr><th>PSNR</th><td>overall {} dB (from the mean MSE), lowest {} dB ({})</td></tr>",
             Fixed(s.ssim_mean, 6), Fixed(s.ssim_low, 6),
-            HtmlEscape(c.frames[s.ssim_low_frame].Label()), Fixed(s.psnr_mean_db, 2),
+            HtmlEscape(c.frames[s.ssim_low_frame].Label()), Fixed(s.psnr_overall_db, 2),
             Fixed(s.psnr_low_db, 2), HtmlEscape(c.frames[s.psnr_low_frame].Label()));
     }
     const io::CompareThresholds& t = c.options.pixels;
@@ -263,18 +262,19 @@ std::string HtmlReport::Impl::EntrySection(int e, const ReportEntry& entry) cons
     auto has_pictures = [&](int index) {
         return kept_here != kept.end() && kept_here->second.count(index) > 0;
     };
-    html += "<h3>Frames that do not pass, worst first</h3><table class=\"worst\"><tr><th>frame</th>"
-            "<th>status</th><th>SSIM</th><th>PSNR dB</th><th>why</th></tr>";
+    html +=
+        "<h3>Frames that do not pass, worst first</h3><table class=\"worst\"><tr><th>frame</th>"
+        "<th>status</th><th>SSIM</th><th>PSNR dB</th><th>why</th></tr>";
     for (const FrameResult* f : bad) {
-        const std::string label = has_pictures(f->index)
-                                      ? fmt::format(R"(<a href="#e{}-f{}">{}</a>)", e, f->index,
-                                                    HtmlEscape(f->Label()))
-                                      : HtmlEscape(f->Label());
+        const std::string label =
+            has_pictures(f->index)
+                ? fmt::format(R"(<a href="#e{}-f{}">{}</a>)", e, f->index, HtmlEscape(f->Label()))
+                : HtmlEscape(f->Label());
         html += fmt::format(
             R"(<tr><td>{}</td><td class="{}">{}</td><td class="num">{}</td><td class="num">{}</td><td>{}</td></tr>)",
             label, StatusClass(f->status), StatusName(f->status),
-            f->scores ? Fixed(f->scores->ssim, 6) : "", f->scores ? Fixed(f->scores->psnr_db, 2) : "",
-            HtmlEscape(f->why));
+            f->scores ? Fixed(f->scores->ssim, 6) : "",
+            f->scores ? Fixed(f->scores->psnr_db, 2) : "", HtmlEscape(f->why));
     }
     html += "</table>";
     for (const FrameResult* f : bad) {
@@ -293,10 +293,12 @@ std::string HtmlReport::Impl::Page(std::span<const ReportEntry> entries) const {
     });
     std::string html = fmt::format(
         "<!doctype html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>{0}: comparison "
-        "report</title><style>{1}</style></head>\n<body data-status=\"{2}\"><h1 class=\"{3}\">{0}</h1>",
+        "report</title><style>{1}</style></head>\n<body data-status=\"{2}\"><h1 "
+        "class=\"{3}\">{0}</h1>",
         Verdict(worst), kStyle, StatusName(worst), StatusClass(worst));
-    html += "<table class=\"entries\"><tr><th>comparison</th><th>result</th><th>frames</th>"
-            "<th>not passing</th><th>lowest SSIM</th><th>lowest PSNR dB</th></tr>";
+    html +=
+        "<table class=\"entries\"><tr><th>comparison</th><th>result</th><th>frames</th>"
+        "<th>not passing</th><th>lowest SSIM</th><th>lowest PSNR dB</th></tr>";
     for (const int e : order) {
         const Comparison& c = entries[e].comparison;
         const ScoreSummary s = Summarise(c);
@@ -353,9 +355,9 @@ core::Expected<void> HtmlReport::Finish(std::span<const ReportEntry> entries) {
     fs::remove_all(frames, ec);
     fs::rename(impl_->stage, frames, ec);
     if (ec) {
-        return core::Error(core::ErrorKind::kOutput, core::FileLoc{frames.string(), 0, 0},
-                           fmt::format("cannot put the report's pictures in place: {}",
-                                       ec.message()));
+        return core::Error(
+            core::ErrorKind::kOutput, core::FileLoc{frames.string(), 0, 0},
+            fmt::format("cannot put the report's pictures in place: {}", ec.message()));
     }
     impl_->finished = true;
     return page.Commit();

@@ -46,22 +46,20 @@ Json Frame(const FrameResult& f) {
     return j;
 }
 
-Json Input(const CompareInput& in) {
-    return {{"path", in.text}, {"kind", InputKindName(in.kind)}};
-}
+Json Input(const CompareInput& in) { return {{"path", in.text}, {"kind", InputKindName(in.kind)}}; }
 
 Json Entry(const ReportEntry& e) {
     const Comparison& c = e.comparison;
     const io::CompareThresholds& t = c.options.pixels;
-    Json thresholds = {{"fail", t.fail},         {"failpercent", t.fail_percent},
-                       {"hardfail", t.hard_fail}, {"warn", t.warn},
-                       {"warnpercent", t.warn_percent}, {"hardwarn", t.hard_warn}};
+    Json thresholds = {
+        {"fail", t.fail}, {"failpercent", t.fail_percent}, {"hardfail", t.hard_fail},
+        {"warn", t.warn}, {"warnpercent", t.warn_percent}, {"hardwarn", t.hard_warn}};
     thresholds["min_ssim"] = c.options.min_ssim ? Json(*c.options.min_ssim) : Json();
     thresholds["min_psnr_db"] = c.options.min_psnr_db ? Json(*c.options.min_psnr_db) : Json();
     Json counts = Json::object();
-    for (FrameStatus s : {FrameStatus::kPass, FrameStatus::kWarn, FrameStatus::kFail,
-                          FrameStatus::kTime, FrameStatus::kMissing, FrameStatus::kExtra,
-                          FrameStatus::kSize}) {
+    for (FrameStatus s :
+         {FrameStatus::kPass, FrameStatus::kWarn, FrameStatus::kFail, FrameStatus::kTime,
+          FrameStatus::kMissing, FrameStatus::kExtra, FrameStatus::kSize}) {
         counts[StatusName(s)] = c.Count(s);
     }
     const ScoreSummary s = Summarise(c);
@@ -77,7 +75,7 @@ Json Entry(const ReportEntry& e) {
               {"counts", counts},
               {"ssim_mean", s.scored ? Json(s.ssim_mean) : Json()},
               {"ssim_lowest", s.scored ? Json(s.ssim_low) : Json()},
-              {"psnr_mean_db", s.scored ? Number(s.psnr_mean_db) : Json()},
+              {"psnr_overall_db", s.scored ? Number(s.psnr_overall_db) : Json()},
               {"psnr_lowest_db", s.scored ? Number(s.psnr_low_db) : Json()}};
     if (!e.note.empty()) j["note"] = e.note;
     j["frames"] = std::move(frames);

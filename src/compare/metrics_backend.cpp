@@ -12,9 +12,9 @@ core::Expected<const MetricsBackend*> GetMetricsBackend() {
     static core::Expected<const MetricsBackend*> backend =
         core::Error(core::ErrorKind::kInternal, "metrics module not loaded");
     std::call_once(once, [] {
-        static const core::PluginModule kModule = {
-            "libmocap_lavfi.so", "MOCAP_METRICS_MODULE", MOCAP_METRICS_MODULE_BUILD_PATH,
-            "mocap_metrics_backend_v1", "SSIM/PSNR support"};
+        static const core::PluginModule kModule = {"libmocap_lavfi.so", "MOCAP_METRICS_MODULE",
+                                                   MOCAP_METRICS_MODULE_BUILD_PATH,
+                                                   "mocap_metrics_backend_v1", "SSIM/PSNR support"};
         auto loaded = core::LoadPluginModule(kModule);
         if (!loaded) {
             backend = loaded.error();

@@ -8,17 +8,13 @@ namespace mocap::compare {
 
 ScoreSummary Summarise(const Comparison& c) {
     ScoreSummary s;
-    double ssim_sum = 0, psnr_sum = 0;
-    int psnr_finite = 0;
+    double ssim_sum = 0, relative_mse_sum = 0;  // MSE over the peak squared, 10^(-PSNR/10)
     s.psnr_low_db = std::numeric_limits<double>::infinity();
     for (const FrameResult& f : c.frames) {
         if (!f.scores) continue;
         ++s.scored;
         ssim_sum += f.scores->ssim;
-        if (std::isfinite(f.scores->psnr_db)) {
-            psnr_sum += f.scores->psnr_db;
-            ++psnr_finite;
-        }
+        relative_mse_sum += std::pow(10.0, -f.scores->psnr_db / 10);
         if (s.ssim_low_frame < 0 || f.scores->ssim < s.ssim_low) {
             s.ssim_low = f.scores->ssim;
             s.ssim_low_frame = f.index;
@@ -30,8 +26,7 @@ ScoreSummary Summarise(const Comparison& c) {
     }
     if (s.scored > 0) {
         s.ssim_mean = ssim_sum / s.scored;
-        s.psnr_mean_db = psnr_finite > 0 ? psnr_sum / psnr_finite
-                                         : std::numeric_limits<double>::infinity();
+        s.psnr_overall_db = -10 * std::log10(relative_mse_sum / s.scored);  // inf when all equal
     }
     return s;
 }

@@ -17,11 +17,12 @@ struct ReportEntry {
     std::string note;  // shown with the entry when it fails (the renderer against the goldens')
 };
 
-// Summary figures over a comparison's scored frames (the PSNR mean over those that differ: an
-// identical frame's is infinite).
+// Summary figures over a comparison's scored frames. The clip's PSNR is ffmpeg's psnr "average":
+// from the frames' mean MSE, so identical frames (infinite PSNR) count as error-free rather than
+// being left out or making the mean infinite.
 struct ScoreSummary {
     int scored = 0;
-    double ssim_mean = 0, ssim_low = 1, psnr_mean_db = 0, psnr_low_db = 0;
+    double ssim_mean = 0, ssim_low = 1, psnr_overall_db = 0, psnr_low_db = 0;
     int ssim_low_frame = -1, psnr_low_frame = -1;  // indices into frames
 };
 ScoreSummary Summarise(const Comparison& c);

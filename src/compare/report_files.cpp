@@ -39,7 +39,11 @@ DifferingFrame ReportFiles::Keeper(int entry) {
 
 core::Expected<void> ReportFiles::Write(std::span<const ReportEntry> entries) {
     if (!paths_.json.empty()) {
-        MOCAP_TRY(WriteText(paths_.json, JsonReport(entries).dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n", inputs_));
+        MOCAP_TRY(WriteText(paths_.json,
+                            JsonReport(entries).dump(
+                                2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) +
+                                "\n",
+                            inputs_));
     }
     if (!paths_.junit.empty()) MOCAP_TRY(WriteText(paths_.junit, JunitReport(entries), inputs_));
     if (html_) MOCAP_TRY(html_->Finish(entries));

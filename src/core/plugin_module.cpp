@@ -42,8 +42,9 @@ Expected<const void*> LoadPluginModule(const PluginModule& module) {
         using Entry = const void* (*)();
         auto entry = reinterpret_cast<Entry>(dlsym(handle, module.entry));
         if (!entry) {
-            return Error(ErrorKind::kInternal,
-                         fmt::format("{} is not a mocap-render module (no {})", path, module.entry));
+            return Error(
+                ErrorKind::kInternal,
+                fmt::format("{} is not a mocap-render module (no {})", path, module.entry));
         }
         return entry();
     }

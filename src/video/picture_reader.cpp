@@ -76,9 +76,9 @@ core::Expected<void> OpenStream(PictureReader::State& s) {
     MOCAP_TRY(CheckPictureSize(s.path, par.width, par.height));
     const AVCodec* decoder = avcodec_find_decoder(par.codec_id);
     if (!decoder) {
-        return core::Error(core::ErrorKind::kInput, core::FileLoc{s.path, 0, 0},
-                           fmt::format("this FFmpeg cannot decode {}",
-                                       avcodec_get_name(par.codec_id)));
+        return core::Error(
+            core::ErrorKind::kInput, core::FileLoc{s.path, 0, 0},
+            fmt::format("this FFmpeg cannot decode {}", avcodec_get_name(par.codec_id)));
     }
     s.codec = avcodec_alloc_context3(decoder);
     s.packet = av_packet_alloc();
@@ -150,10 +150,9 @@ const std::string& PictureReader::path() const { return state_->path; }
 
 core::Expected<core::Image> ToRgba(const AVFrame& frame) {
     const auto format = static_cast<AVPixelFormat>(frame.format);
-    SwsContext* sws = sws_getContext(frame.width, frame.height, format, frame.width, frame.height,
-                                     AV_PIX_FMT_RGBA,
-                                     SWS_BILINEAR | SWS_ACCURATE_RND | SWS_FULL_CHR_H_INT,
-                                     nullptr, nullptr, nullptr);
+    SwsContext* sws = sws_getContext(
+        frame.width, frame.height, format, frame.width, frame.height, AV_PIX_FMT_RGBA,
+        SWS_BILINEAR | SWS_ACCURATE_RND | SWS_FULL_CHR_H_INT, nullptr, nullptr, nullptr);
     if (!sws) {
         const char* name = av_get_pix_fmt_name(format);
         return core::Error(core::ErrorKind::kInput,

@@ -46,9 +46,9 @@ core::Error Failed(const char* what, int code) {
 core::Expected<AVFilterContext*> Add(AVFilterGraph* graph, const char* filter, const char* name,
                                      const std::string& args = {}) {
     AVFilterContext* ctx = nullptr;
-    const int rc = avfilter_graph_create_filter(&ctx, avfilter_get_by_name(filter), name,
-                                                args.empty() ? nullptr : args.c_str(), nullptr,
-                                                graph);
+    const int rc =
+        avfilter_graph_create_filter(&ctx, avfilter_get_by_name(filter), name,
+                                     args.empty() ? nullptr : args.c_str(), nullptr, graph);
     if (rc < 0) return Failed(filter, rc);
     return ctx;
 }
