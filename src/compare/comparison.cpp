@@ -13,30 +13,44 @@ extern "C" {
 #include <memory>
 
 #include "io/image_file.h"
+#include "video/ffmpeg_log.h"
 #include "video/picture_reader.h"
 
 namespace mocap::compare {
 namespace {
 
-// A decoded picture and what owns it (its reader: a lone image's, or a video's, shared).
+// A decoded picture and what owns it: an image file's reader or RGBA frame, or (a video's
+// picture) the video's reader, shared.
 struct Picture {
     FrameSide side;
-    const AVFrame* frame = nullptr;
-    std::unique_ptr<video::PictureReader> owner;  // set for an image file
+    const AVFrame* frame = nullptr;                // what libavfilter scores
+    std::optional<core::Image> rgba;               // an image file's pixels (OpenImageIO's)
+    std::unique_ptr<video::PictureReader> reader;  // an image file's, when FFmpeg decodes it
+    video::OwnedFrame own_frame;                   // else its pixels as an RGBA frame
 };
 
+// An image file: read (and checked: a FIFO, a device, a damaged file or one over the size
+// limits is refused) by OpenImageIO, and decoded by FFmpeg as the ffmpeg command would for the
+// metrics (RGB or RGBA as stored); a format FFmpeg does not read is scored as RGBA.
 core::Expected<Picture> OpenFile(const FrameFile& file) {
     Picture p;
-    MOCAP_ASSIGN_OR_RETURN(p.owner, video::PictureReader::Open(file.path));
-    MOCAP_ASSIGN_OR_RETURN(p.frame, p.owner->Next());
+    MOCAP_ASSIGN_OR_RETURN(p.rgba, io::ReadImage(file.path));
+    if (auto reader = video::PictureReader::Open(file.path)) {
+        auto frame = (*reader)->Next();
+        if (frame && *frame && (*frame)->width == p.rgba->width() &&
+            (*frame)->height == p.rgba->height()) {
+            p.reader = std::move(*reader);
+            p.frame = *frame;
+        }
+    }
     if (!p.frame) {
-        return core::Error(core::ErrorKind::kInput, core::FileLoc{file.path, 0, 0},
-                           "has no picture (expected an image file)");
+        MOCAP_ASSIGN_OR_RETURN(p.own_frame, video::FrameOfRgba(p.rgba->view()));
+        p.frame = p.own_frame.get();
     }
     p.side.number = file.number;
     p.side.file = file.path;
-    p.side.width = p.frame->width;
-    p.side.height = p.frame->height;
+    p.side.width = p.rgba->width();
+    p.side.height = p.rgba->height();
     return p;
 }
 
@@ -86,7 +100,7 @@ class Stream {
 // The picture as RGBA8: an image file through OpenImageIO (which knows EXR's linear light), a
 // video's picture through its colour tags.
 core::Expected<core::Image> Rgba(const Picture& p) {
-    if (!p.side.file.empty()) return io::ReadImage(p.side.file);
+    if (p.rgba) return *p.rgba;
     return video::ToRgba(*p.frame);
 }
 
@@ -256,6 +270,7 @@ int Comparison::Count(FrameStatus s) const {
 core::Expected<Comparison> Compare(const CompareInput& a, const CompareInput& b,
                                    const CompareOptions& options,
                                    const DifferingFrame& on_differing) {
+    video::ConfigureFfmpegLog(false);  // FFmpeg's warnings are kept for errors, not printed
     Comparison c;
     c.a = a;
     c.b = b;

@@ -3,6 +3,8 @@
 
 #include <fmt/format.h>
 
+#include <cstring>
+
 extern "C" {
 #include <libavcodec/avcodec.h>
 #include <libavformat/avformat.h>
@@ -171,6 +173,23 @@ core::Expected<core::Image> ToRgba(const AVFrame& frame) {
     sws_scale(sws, frame.data, frame.linesize, 0, frame.height, dst, stride);
     sws_freeContext(sws);
     return image;
+}
+
+void AvFrameDeleter::operator()(AVFrame* frame) const { av_frame_free(&frame); }
+
+core::Expected<OwnedFrame> FrameOfRgba(const core::ImageView& image) {
+    OwnedFrame frame(av_frame_alloc());
+    if (!frame) return FfmpegError(core::ErrorKind::kInternal, "", "av_frame_alloc", AVERROR(ENOMEM));
+    frame->format = AV_PIX_FMT_RGBA;
+    frame->width = image.width;
+    frame->height = image.height;
+    const int rc = av_frame_get_buffer(frame.get(), 0);
+    if (rc < 0) return FfmpegError(core::ErrorKind::kInternal, "", "av_frame_get_buffer", rc);
+    for (int y = 0; y < image.height; ++y) {
+        std::memcpy(frame->data[0] + static_cast<std::ptrdiff_t>(y) * frame->linesize[0],
+                    image.row(y), static_cast<std::size_t>(image.width) * 4);
+    }
+    return frame;
 }
 
 }  // namespace mocap::video

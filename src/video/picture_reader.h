@@ -55,4 +55,12 @@ class PictureReader {
 // untagged, as players assume); RGB pictures are copied. Alpha is opaque unless it has alpha.
 core::Expected<core::Image> ToRgba(const AVFrame& frame);
 
+struct AvFrameDeleter {
+    void operator()(AVFrame* frame) const;
+};
+using OwnedFrame = std::unique_ptr<AVFrame, AvFrameDeleter>;
+
+// A copy of `image` as an RGBA frame, for a picture FFmpeg cannot decode but OpenImageIO can.
+core::Expected<OwnedFrame> FrameOfRgba(const core::ImageView& image);
+
 }  // namespace mocap::video

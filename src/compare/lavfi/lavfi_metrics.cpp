@@ -131,7 +131,6 @@ core::Expected<Frame> Pull(AVFilterContext* sink) {
 }
 
 core::Expected<PictureScores> Score(const AVFrame& a, const AVFrame& b) {
-    av_log_set_level(AV_LOG_ERROR);
     MOCAP_ASSIGN_OR_RETURN(Graph g, Build(a, b));
     MOCAP_TRY(Push(g.a, a));
     MOCAP_TRY(Push(g.b, b));
