@@ -137,9 +137,9 @@ class TempFolder {
     static core::Expected<TempFolder> Make(const fs::path& parent, const std::string& prefix) {
         std::string pattern = (parent / (prefix + "XXXXXX")).string();
         if (!::mkdtemp(pattern.data())) {
-            return core::Error(core::ErrorKind::kOutput, core::FileLoc{parent.string(), 0, 0},
-                               fmt::format("cannot make a temporary folder: {}",
-                                           std::strerror(errno)));
+            return core::Error(
+                core::ErrorKind::kOutput, core::FileLoc{parent.string(), 0, 0},
+                fmt::format("cannot make a temporary folder: {}", std::strerror(errno)));
         }
         TempFolder t;
         t.path_ = pattern;
@@ -183,9 +183,9 @@ compare::GoldenRecord RecordOf(const RenderResources& resources, int frames) {
         r.gl_version = resources.context->version();
     }
     r.tool = fmt::format("mocap-render {}", MOCAP_VERSION);
-    r.updated = fmt::format("{:%Y-%m-%dT%H:%M:%SZ}",
-                            fmt::gmtime(std::chrono::system_clock::to_time_t(
-                                std::chrono::system_clock::now())));
+    r.updated = fmt::format(
+        "{:%Y-%m-%dT%H:%M:%SZ}",
+        fmt::gmtime(std::chrono::system_clock::to_time_t(std::chrono::system_clock::now())));
     return r;
 }
 
@@ -200,7 +200,8 @@ std::string RendererNote(const compare::GoldenRecord& now,
     note += recorded ? fmt::format("\ngoldens by  {} (updated {})", Describe(*recorded),
                                    recorded->updated)
                      : "\ngoldens by  (not recorded in goldens.toml)";
-    if (recorded && (recorded->renderer != now.renderer || recorded->gl_version != now.gl_version)) {
+    if (recorded &&
+        (recorded->renderer != now.renderer || recorded->gl_version != now.gl_version)) {
         note += "\nthe renderers differ: see README, 'Goldens across machines'";
     }
     return note;
@@ -255,8 +256,7 @@ core::Expected<int> RunCheck(const GoldenArgs& args, std::vector<GoldenJob>& job
                                RenderGolden(&resources, &job, temp.path()));
         MOCAP_ASSIGN_OR_RETURN(const compare::CompareInput golden,
                                compare::GoldenInput(args.goldens_dir, job.name));
-        const compare::CompareOptions options =
-            args.thresholds.Over(index.For(job.name)).Resolve();
+        const compare::CompareOptions options = args.thresholds.Over(index.For(job.name)).Resolve();
         MOCAP_ASSIGN_OR_RETURN(
             compare::Comparison c,
             compare::Compare(golden, rendered, options, reports.Keeper(static_cast<int>(i))));
@@ -297,7 +297,8 @@ core::Expected<int> RunUpdate(const GoldenArgs& args, std::vector<GoldenJob>& jo
 core::Expected<int> RunGolden(const GoldenArgs& args) {
     MOCAP_ASSIGN_OR_RETURN(std::vector<GoldenJob> jobs, Jobs(args));
     if (args.action == "update") {
-        if (!args.reports.json.empty() || !args.reports.junit.empty() || !args.reports.html.empty()) {
+        if (!args.reports.json.empty() || !args.reports.junit.empty() ||
+            !args.reports.html.empty()) {
             return core::Error(core::ErrorKind::kUsage,
                                "golden update writes no report (expected --json, --junit and "
                                "--html with golden check)");
@@ -323,8 +324,9 @@ Command AddGoldenCommand(CLI::App* app) {
         ->required();
     cmd->add_option("motion", args->motion, "AMC motion file (with an ASF skeleton)");
     CLI::App* golden = cmd->add_option_group("Goldens");
-    golden->add_option("--goldens", args->goldens_dir,
-                       "The goldens' folder (NAME.png or NAME.0001.png ..., and goldens.toml)")
+    golden
+        ->add_option("--goldens", args->goldens_dir,
+                     "The goldens' folder (NAME.png or NAME.0001.png ..., and goldens.toml)")
         ->required();
     golden->add_option("--name", args->name,
                        "The golden's name (default: the scene's or motion's file name, a "

@@ -4,6 +4,7 @@
 #include <fcntl.h>
 #include <fmt/format.h>
 #include <sys/file.h>
+#include <toml++/toml.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -13,7 +14,6 @@
 #include <fstream>
 #include <iterator>
 #include <sstream>
-#include <toml++/toml.h>
 
 #include "core/file_io.h"
 #include "io/image_file.h"
@@ -56,7 +56,8 @@ class IndexReader {
                            what);
     }
 
-    core::Expected<const toml::table*> Table(const toml::node& node, const std::string& what) const {
+    core::Expected<const toml::table*> Table(const toml::node& node,
+                                             const std::string& what) const {
         if (const toml::table* t = node.as_table()) return t;
         return At(node, fmt::format("{} is not a table (expected [{}])", what, what));
     }
@@ -166,16 +167,20 @@ core::Expected<int> MoveFrames(const std::string& dir, const std::string& name,
     const fs::path folder = fs::path(GoldenPath(dir, name, single)).parent_path();
     std::error_code ec;
     fs::create_directories(folder, ec);
-    if (ec) return OutputError(folder.string(), fmt::format("cannot make the folder: {}", ec.message()));
+    if (ec)
+        return OutputError(folder.string(),
+                           fmt::format("cannot make the folder: {}", ec.message()));
     std::vector<std::string> kept;
     int changed = 0;
     for (const FrameFile& f : rendered.files) {
-        const std::string target = single ? GoldenPath(dir, name, true)
-                                          : io::FramePattern::Parse(GoldenPath(dir, name, false))
-                                                ->Path(f.number);
+        const std::string target =
+            single ? GoldenPath(dir, name, true)
+                   : io::FramePattern::Parse(GoldenPath(dir, name, false))->Path(f.number);
         if (!SameBytes(f.path, target)) ++changed;
         fs::rename(f.path, target, ec);
-        if (ec) return OutputError(target, fmt::format("cannot put the golden in place: {}", ec.message()));
+        if (ec)
+            return OutputError(target,
+                               fmt::format("cannot put the golden in place: {}", ec.message()));
         kept.push_back(target);
     }
     for (const FrameFile& f : old_files.files) {
@@ -255,9 +260,9 @@ std::string GoldenIndexText(const GoldenIndex& index) {
         text += fmt::format("\n[goldens.\"{}\"]\n", name);
         if (config.record) {
             const GoldenRecord& r = *config.record;
-            text += fmt::format("frames = {}\nrenderer = {}\ngl_version = {}\ntool = {}\nupdated = {}\n",
-                                r.frames, Quoted(r.renderer), Quoted(r.gl_version), Quoted(r.tool),
-                                Quoted(r.updated));
+            text += fmt::format(
+                "frames = {}\nrenderer = {}\ngl_version = {}\ntool = {}\nupdated = {}\n", r.frames,
+                Quoted(r.renderer), Quoted(r.gl_version), Quoted(r.tool), Quoted(r.updated));
         }
         const std::string own = ThresholdLines(config.thresholds);
         if (!own.empty()) text += fmt::format("[goldens.\"{}\".thresholds]\n{}", name, own);
@@ -335,7 +340,11 @@ core::Expected<int> ReplaceGolden(const std::string& dir, const std::string& nam
     MOCAP_ASSIGN_OR_RETURN(const CompareInput old_files, GoldenInput(dir, name));
     MOCAP_ASSIGN_OR_RETURN(const int changed, MoveFrames(dir, name, old_files, rendered));
     GoldenConfig& config = index.goldens[name];
-    config.record = record;
+    const bool same_maker = config.record && config.record->frames == record.frames &&
+                            config.record->renderer == record.renderer &&
+                            config.record->gl_version == record.gl_version &&
+                            config.record->tool == record.tool;
+    if (changed > 0 || !same_maker) config.record = record;  // else keep when it was made
     config.thresholds = own.Over(config.thresholds);
     MOCAP_ASSIGN_OR_RETURN(core::OutputFile file, core::OutputFile::Create(IndexPath(dir)));
     file.Write(GoldenIndexText(index));

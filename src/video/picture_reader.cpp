@@ -179,7 +179,8 @@ void AvFrameDeleter::operator()(AVFrame* frame) const { av_frame_free(&frame); }
 
 core::Expected<OwnedFrame> FrameOfRgba(const core::ImageView& image) {
     OwnedFrame frame(av_frame_alloc());
-    if (!frame) return FfmpegError(core::ErrorKind::kInternal, "", "av_frame_alloc", AVERROR(ENOMEM));
+    if (!frame)
+        return FfmpegError(core::ErrorKind::kInternal, "", "av_frame_alloc", AVERROR(ENOMEM));
     frame->format = AV_PIX_FMT_RGBA;
     frame->width = image.width;
     frame->height = image.height;

@@ -1,23 +1,28 @@
 // Copyright (c) 2026 mocap-render authors. MIT licence.
 //
 // Golden frames: the real binary renders frames of the demo data (OSMesa), framed so that the
-// figure fills most of the frame height, and each is compared with golden_images/<case>.png.
+// figure fills most of the frame height, through `mocap-render golden check` (the workflow users
+// have), against golden_images/<case>.png.
 //
-// Thresholds (per channel, values in 0..1), set from measurement (scripts/golden-spread): across
-// the llvmpipe variants this Mesa build can be made to run, OSMesa and EGL, 0 to 7 raster
-// threads, 128- and 256-bit vectors and the JIT limited to AVX give byte-identical frames; limited
-// to SSE4.1 or SSE2 (a CPU without AVX) up to 25 pixels of a golden move, isolated antialiased
-// edge pixels, the largest by 0.28; with SSE disabled altogether (no x86-64 CPU lacks it) 65
-// pixels and 0.37. So a pixel fails above kFail = 0.004 (one 8-bit step passes), at most
-// kFailPercent = 0.08% of the pixels may fail (46 of 320x180: about twice the measured 25), and
-// no pixel may differ by more than kHardFail = 0.5. The Perturbed test below proves that these
-// still catch what a user would notice, with every golden framed so that the figure is large.
+// Thresholds (per channel, values in 0..1) are golden_images/goldens.toml's, set from measurement
+// (scripts/golden-spread): across the llvmpipe variants this Mesa build can be made to run, OSMesa
+// and EGL, 0 to 7 raster threads, 128- and 256-bit vectors and the JIT limited to AVX give
+// byte-identical frames; limited to SSE4.1 or SSE2 (a CPU without AVX) up to 25 pixels of a
+// golden move, isolated antialiased edge pixels, the largest by 0.28; with SSE disabled
+// altogether (no x86-64 CPU lacks it) 65 pixels and 0.37. So a pixel fails above fail = 0.004
+// (one 8-bit step passes), at most failpercent = 0.08% of the pixels may fail (46 of 320x180:
+// about twice the measured 25), and no pixel may differ by more than hardfail = 0.5. The
+// Perturbed test below proves that these still catch what a user would notice, with every golden
+// framed so that the figure is large.
 //
-// On failure the actual frame and a diff (|a - b| x 4) go to <build>/test_output/. Run
-// scripts/update-goldens (MOCAP_UPDATE_GOLDENS=1) to accept new frames, after looking at them.
-// MOCAP_GOLDEN_FLAGS (e.g. "--gl egl") is appended to every render, for measuring the spread.
+// On failure `golden check` prints each frame's figures and the renderer beside the goldens', and
+// its HTML report (expected, actual, difference) is under <build>/test_output/<case>.report/.
+// Run scripts/update-goldens (MOCAP_UPDATE_GOLDENS=1: `golden update`) to accept new frames,
+// after looking at them. MOCAP_GOLDEN_FLAGS (e.g. "--gl egl") is appended to every render, for
+// measuring the spread.
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -28,10 +33,12 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <nlohmann/json.hpp>
 #include <regex>
 #include <sstream>
 #include <string>
 
+#include "compare/golden_store.h"
 #include "core/srgb.h"
 #include "io/image_compare.h"
 #include "io/image_file.h"
@@ -41,10 +48,6 @@ namespace mocap {
 namespace {
 
 namespace fs = std::filesystem;
-
-constexpr double kFail = 0.004;
-constexpr double kFailPercent = 0.08;
-constexpr double kHardFail = 0.5;
 
 int RunCli(const std::string& args) {
     std::string cmd = std::string("'") + MOCAP_BINARY + "' " + args + " -q";
@@ -142,38 +145,44 @@ std::string GoldenPath(const GoldenCase& c) {
     return std::string(MOCAP_GOLDEN_DIR) + "/" + c.name + ".png";
 }
 
-io::CompareThresholds GoldenThresholds() {
-    io::CompareThresholds t;
-    t.fail = kFail;
-    t.fail_percent = kFailPercent;
-    t.hard_fail = kHardFail;
-    return t;
+// The thresholds golden_images/goldens.toml sets for the case.
+io::CompareThresholds GoldenThresholds(const GoldenCase& c) {
+    auto index = compare::ReadGoldenIndex(MOCAP_GOLDEN_DIR);
+    EXPECT_TRUE(index) << index.error().ToString();
+    return index ? index->For(c.name).Resolve().pixels : io::CompareThresholds{};
 }
 
-// Compares `actual` with the case's golden (or, with MOCAP_UPDATE_GOLDENS=1, replaces it).
-// Prints one "spread NAME: ..." line either way (scripts/golden-spread reads them).
-void CheckGolden(const GoldenCase& c, const std::string& actual) {
-    const std::string golden = GoldenPath(c);
+// Runs `golden check` on the case (its own input, or `input`), which must pass; with
+// MOCAP_UPDATE_GOLDENS=1 `golden update` instead. Prints one "spread NAME: ..." line
+// (scripts/golden-spread reads them) from the check's JSON report.
+void CheckGolden(const GoldenCase& c, const std::string& input = "") {
     const char* update = std::getenv("MOCAP_UPDATE_GOLDENS");
-    if (update && std::string(update) == "1") {
-        const bool changed = !fs::exists(golden) || Slurp(golden) != Slurp(actual);
-        fs::copy_file(actual, golden, fs::copy_options::overwrite_existing);
-        std::printf("%s %s\n", changed ? "updated" : "unchanged", golden.c_str());
+    const bool updating = update && std::string(update) == "1";
+    const std::string base = OutputDir() + "/" + c.name;
+    // fmt, not operator+: GCC 12 reports a false -Wrestrict on the equivalent chain.
+    std::string args =
+        fmt::format("golden {} {} {} --goldens '{}' --name {}", updating ? "update" : "check",
+                    input.empty() ? Input(c) : input, Flags(c), MOCAP_GOLDEN_DIR, c.name);
+    if (!updating) args += fmt::format(" --json '{0}.json' --html '{0}.report'", base);
+    args += fmt::format(" > '{}.txt'", base);
+    const int rc = RunCli(args);
+    const std::string text = Slurp(base + ".txt");
+    if (updating) {
+        std::printf("%s", text.c_str());
+        EXPECT_EQ(rc, 0) << text;
         return;
     }
-    ASSERT_TRUE(fs::exists(golden)) << golden << " is missing: run scripts/update-goldens";
-    auto r = io::CompareImageFiles(golden, actual, GoldenThresholds());
-    ASSERT_TRUE(r) << r.error().ToString();
-    ASSERT_TRUE(r->same_size);
-    std::printf("spread %s: %lld pixels over %g, max error %g\n", c.name, r->failing_pixels, kFail,
-                r->max_error);
-    if (!r->passed) {
-        const std::string diff = OutputDir() + "/" + c.name + ".diff.png";
-        (void)io::WriteDiffImage(golden, actual, diff);
-        ADD_FAILURE() << c.name << ": " << r->failing_pixels << " pixels (" << r->failing_percent
-                      << "%) over " << kFail << ", max error " << r->max_error << " at ("
-                      << r->max_x << ", " << r->max_y << "); see " << actual << " and " << diff;
+    const auto report = nlohmann::json::parse(Slurp(base + ".json"), nullptr, false);
+    ASSERT_FALSE(report.is_discarded()) << text;
+    const auto& frames = report["comparisons"][0]["frames"];
+    ASSERT_EQ(frames.size(), 1u) << text;
+    if (frames[0].contains("failing_pixels")) {
+        std::printf("spread %s: %lld pixels over %g, max error %g\n", c.name,
+                    frames[0]["failing_pixels"].get<long long>(),
+                    report["comparisons"][0]["thresholds"]["fail"].get<double>(),
+                    frames[0]["max_error"].get<double>());
     }
+    EXPECT_EQ(rc, 0) << text << "see " << base << ".report/index.html";
 }
 
 // A fresh path under <build>/test_output for one of the case's images.
@@ -251,12 +260,7 @@ std::string CaseName(const ::testing::TestParamInfo<GoldenCase>& p) { return p.p
 
 class Golden : public ::testing::TestWithParam<GoldenCase> {};
 
-TEST_P(Golden, MatchesTheGoldenFrame) {
-    const GoldenCase& c = GetParam();
-    const std::string actual = FreshPath(c, "actual");
-    ASSERT_EQ(RunCli(RenderArgs(c, actual)), 0);
-    CheckGolden(c, actual);
-}
+TEST_P(Golden, MatchesTheGoldenFrame) { CheckGolden(GetParam()); }
 
 INSTANTIATE_TEST_SUITE_P(Demo, Golden, ::testing::ValuesIn(kGoldenCases), CaseName);
 
@@ -274,9 +278,7 @@ class BvhGolden : public ::testing::TestWithParam<GoldenCase> {};
 TEST_P(BvhGolden, MatchesTheGoldenFrame) {
     MOCAP_REQUIRE_REFERENCE_DIR(dir);
     const GoldenCase& c = GetParam();
-    const std::string actual = FreshPath(c, "actual");
-    ASSERT_EQ(RunCli(RenderArgs(c, actual, "", "'" + dir + "/" + c.input + "'")), 0);
-    CheckGolden(c, actual);
+    CheckGolden(c, "'" + dir + "/" + c.input + "'");
 }
 
 INSTANTIATE_TEST_SUITE_P(Shared, BvhGolden, ::testing::ValuesIn(kBvhClips), CaseName);
@@ -329,12 +331,14 @@ std::string ShadowlessInput(const GoldenCase& c, const std::string& dir) {
     std::string scene;
     if (IsScene(c)) {
         scene = Slurp(testing::DataDir() + "/" + c.input);
-        scene = std::regex_replace(scene, std::regex("\"\\.\\./"), "\"" + testing::DataDir() + "/");
+        scene = std::regex_replace(scene, std::regex("\"\\.\\./"),
+                                   fmt::format("\"{}/", testing::DataDir()));
         scene = std::regex_replace(scene, std::regex("(^|\n)(\\[\\[?actor\\]\\]?)"),
                                    "$1$2\nopacity = 0.999");
     } else {
-        scene = "[actor]\nskeleton = \"" + testing::DataDir() + "/skeleton.asf\"\nmotion = \"" +
-                testing::DataDir() + "/" + c.input + ".amc\"\nopacity = 0.999\n";
+        scene = fmt::format(
+            "[actor]\nskeleton = \"{0}/skeleton.asf\"\nmotion = \"{0}/{1}.amc\"\nopacity = 0.999\n",
+            testing::DataDir(), c.input);
     }
     const std::string path = dir + "/" + c.name + ".shadowless.toml";
     std::ofstream(path) << scene;
@@ -350,10 +354,11 @@ class Perturbed : public ::testing::TestWithParam<GoldenCase> {
   protected:
     // Compares the perturbed image with the golden; it must fail the golden thresholds.
     void ExpectCaught(const std::string& what, const std::string& perturbed) {
-        auto r = io::CompareImageFiles(GoldenPath(GetParam()), perturbed, GoldenThresholds());
+        const io::CompareThresholds thresholds = GoldenThresholds(GetParam());
+        auto r = io::CompareImageFiles(GoldenPath(GetParam()), perturbed, thresholds);
         ASSERT_TRUE(r) << r.error().ToString();
         std::printf("%-28s %-22s %6lld pixels over %g, max error %.3f\n", GetParam().name,
-                    what.c_str(), r->failing_pixels, kFail, r->max_error);
+                    what.c_str(), r->failing_pixels, thresholds.fail, r->max_error);
         EXPECT_FALSE(r->passed) << what << " passes the golden thresholds: " << r->failing_pixels
                                 << " pixels, max error " << r->max_error;
     }
