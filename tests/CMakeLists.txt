@@ -42,7 +42,7 @@ target_compile_definitions(blender_test PRIVATE
     MOCAP_BLENDER_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/blender/joint_heads.py")
 mocap_test(scene_test SOURCES scene/framing_test.cpp DEPS mocap_app)
 mocap_test(sim_test SOURCES sim/ball_test.cpp DEPS mocap_sim mocap_acclaim mocap_anim)
-add_library(mocap_test_decode STATIC video/decode_video.cpp)
+add_library(mocap_test_decode STATIC video/decode_video.cpp video/write_video.cpp)
 target_link_libraries(mocap_test_decode PUBLIC mocap_core PkgConfig::FFmpeg PRIVATE mocap_warnings)
 target_include_directories(mocap_test_decode PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/video)
 mocap_test(video_test SOURCES video/video_sink_test.cpp DEPS mocap_video mocap_test_decode)
@@ -53,6 +53,9 @@ mocap_test(app_test SOURCES app/cli_test.cpp app/bvh_cli_test.cpp app/joints_jso
                             app/signals_test.cpp
            DEPS mocap_app nlohmann_json::nlohmann_json)
 add_dependencies(app_test mocap-render)
+mocap_test(compare_test SOURCES app/compare_test.cpp
+           DEPS mocap_io mocap_test_decode nlohmann_json::nlohmann_json pugixml::pugixml)
+add_dependencies(compare_test mocap-render)
 # docs/settings.md is generated from the option table: it must be what the binary prints
 # (after changing a setting, run `build/mocap-render settings > docs/settings.md`).
 add_test(NAME Docs.SettingsReferenceIsCurrent

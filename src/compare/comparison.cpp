@@ -9,6 +9,7 @@ extern "C" {
 
 #include <algorithm>
 #include <chrono>
+#include <climits>
 #include <cmath>
 #include <memory>
 
@@ -174,7 +175,7 @@ core::Expected<void> ComparePair(const std::optional<Picture>& a, const std::opt
                             b->side.height);
     } else {
         MOCAP_TRY(ScorePair(*a, *b, c->options, &r, &rgba_a, &rgba_b));
-        const double tolerance = frame_rate > 0 ? 0.5 / frame_rate : 1e-3;
+        const double tolerance = frame_rate > 0 ? 0.25 / frame_rate : 1e-3;  // a quarter frame
         if (std::abs(r.a.time_s - r.b.time_s) > tolerance) {
             r.why = fmt::format("shown at {:.4f} s in A, {:.4f} s in B{}{}", r.a.time_s, r.b.time_s,
                                 r.why.empty() ? "" : "; ", r.why);
@@ -219,7 +220,44 @@ core::Expected<void> PairByNumber(const DifferingFrame& on_differing, Comparison
     return {};
 }
 
-// Either input is a video: pairs the i-th pictures.
+// A video's picture's place at `rate`: the frame its presentation time rounds to.
+int SlotOf(const Picture& p, double rate) {
+    return static_cast<int>(std::llround(p.side.time_s * rate));
+}
+
+// Both inputs are videos: pairs pictures by their place in time at A's frame rate, so that a
+// picture one video lacks (a dropped frame: a gap in its timestamps) is reported as missing (or
+// extra) and the others still pair. Numbers are those places.
+core::Expected<void> PairByTime(const DifferingFrame& on_differing, Comparison* c) {
+    MOCAP_ASSIGN_OR_RETURN(Stream sa, Stream::Open(c->a));
+    MOCAP_ASSIGN_OR_RETURN(Stream sb, Stream::Open(c->b));
+    const double rate = sa.frame_rate() > 0 ? sa.frame_rate() : sb.frame_rate();
+    MOCAP_ASSIGN_OR_RETURN(std::optional<Picture> a, sa.Next());
+    MOCAP_ASSIGN_OR_RETURN(std::optional<Picture> b, sb.Next());
+    while (a || b) {
+        const int slot_a = a ? SlotOf(*a, rate) : INT_MAX;
+        const int slot_b = b ? SlotOf(*b, rate) : INT_MAX;
+        std::optional<Picture> pa, pb;
+        if (slot_a <= slot_b) {
+            a->side.number = slot_a;
+            pa = std::move(a);
+        }
+        if (slot_b <= slot_a) {
+            b->side.number = slot_b;
+            pb = std::move(b);
+        }
+        MOCAP_TRY(ComparePair(pa, pb, rate, on_differing, c));
+        if (pa) {
+            MOCAP_ASSIGN_OR_RETURN(a, sa.Next());
+        }
+        if (pb) {
+            MOCAP_ASSIGN_OR_RETURN(b, sb.Next());
+        }
+    }
+    return {};
+}
+
+// One input is a video, the other images: pairs the i-th pictures.
 core::Expected<void> PairByPosition(const DifferingFrame& on_differing, Comparison* c) {
     MOCAP_ASSIGN_OR_RETURN(Stream sa, Stream::Open(c->a));
     MOCAP_ASSIGN_OR_RETURN(Stream sb, Stream::Open(c->b));
@@ -277,6 +315,8 @@ core::Expected<Comparison> Compare(const CompareInput& a, const CompareInput& b,
     c.options = options;
     if (a.kind != InputKind::kVideo && b.kind != InputKind::kVideo) {
         MOCAP_TRY(PairByNumber(on_differing, &c));
+    } else if (a.kind == InputKind::kVideo && b.kind == InputKind::kVideo) {
+        MOCAP_TRY(PairByTime(on_differing, &c));
     } else {
         MOCAP_TRY(PairByPosition(on_differing, &c));
     }

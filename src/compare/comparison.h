@@ -4,10 +4,12 @@
 // statistics (io/image_compare.h: OpenImageIO on the files for two images, on the decoded RGBA8
 // pictures otherwise) and libavfilter's SSIM and PSNR (metrics_backend.h), and a status.
 //
-// Frames are paired by frame number when both inputs are images or sequences, and by position
-// (the i-th picture of each) when either is a video; a video's pictures are also checked for
-// the same presentation time (within half a frame). A frame one side lacks is reported as
-// missing or extra. Pictures are read one pair at a time: memory does not grow with length.
+// Frames are paired by frame number when both inputs are images or sequences; by their place in
+// time (presentation time x A's frame rate, rounded) when both are videos, so that a dropped
+// frame is one missing frame; and by position (the i-th picture of each) for a video against
+// images. A video's pictures must also be shown at the same time, within a quarter of a frame.
+// A frame one side lacks is reported as missing or extra. Pictures are read one pair at a time:
+// memory does not grow with length.
 #pragma once
 
 #include <functional>
