@@ -88,6 +88,14 @@ if(MOCAP_BUILD_GL_TESTS)
                      ${CMAKE_CURRENT_BINARY_DIR}/tmp/gallery ${PROJECT_BINARY_DIR}/test_output/gallery.png)
     set_tests_properties(Gallery.RendersInChromium PROPERTIES LABELS "gl;browser" SKIP_RETURN_CODE 77
                          TIMEOUT 120)
+    # A failing comparison's HTML report in the same browser; its screenshot is left to look at.
+    add_test(NAME CompareReport.RendersInChromium
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/browser/compare_report_test.sh
+                     $<TARGET_FILE:mocap-render> ${PROJECT_SOURCE_DIR}/data
+                     ${CMAKE_CURRENT_BINARY_DIR}/tmp/compare_report
+                     ${PROJECT_BINARY_DIR}/test_output/compare_report.png)
+    set_tests_properties(CompareReport.RendersInChromium PROPERTIES LABELS "gl;browser"
+                         SKIP_RETURN_CODE 77 TIMEOUT 120)
 endif()
 
 find_package(Python3 COMPONENTS Interpreter)
