@@ -68,8 +68,9 @@ add_test(NAME Docs.SettingsReferenceIsCurrent
 if(MOCAP_BUILD_GL_TESTS)
     mocap_test(gl_test SOURCES gl/context_test.cpp DEPS mocap_render mocap_gl LABEL gl)
     mocap_test(renderer_test SOURCES render/renderer_test.cpp DEPS mocap_render mocap_gl LABEL gl)
-    mocap_test(render_test SOURCES render/golden_test.cpp
+    mocap_test(render_test SOURCES render/golden_test.cpp render/golden_command_test.cpp
                DEPS mocap_compare mocap_io PkgConfig::OpenImageIO nlohmann_json::nlohmann_json fmt::fmt
+                    pugixml::pugixml
                LABEL gl)
     target_compile_definitions(render_test PRIVATE
         MOCAP_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/golden_images"

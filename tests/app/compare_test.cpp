@@ -254,9 +254,9 @@ TEST_F(CompareVideos, AResizedVideoIsASizeMismatch) {
 std::vector<std::string> FfmpegStats(const std::string& dir, const std::string& a,
                                      const std::string& b, const std::string& filter) {
     const std::string out = dir + "/" + filter + ".txt";
-    const std::string cmd = "ffmpeg -nostdin -hide_banner -loglevel error -i '" + a + "' -i '" +
-                            b + "' -lavfi '[0][1]" + filter + "=stats_file=-' -f null - > '" +
-                            out + "'";
+    const std::string cmd = "ffmpeg -nostdin -hide_banner -loglevel error -i '" + a + "' -i '" + b +
+                            "' -lavfi '[0][1]" + filter + "=stats_file=-' -f null - > '" + out +
+                            "'";
     EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
     std::vector<std::string> lines;
     std::istringstream in(testing::Slurp(out));
