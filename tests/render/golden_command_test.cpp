@@ -29,8 +29,8 @@ std::string Clip(const char* motion) {
 class GoldenCommand : public ::testing::Test {
   protected:
     void SetUp() override {
-        dir_ = testing::ScratchDir(
-            fmt::format("golden_{}", ::testing::UnitTest::GetInstance()->current_test_info()->name()));
+        dir_ = testing::ScratchDir(fmt::format(
+            "golden_{}", ::testing::UnitTest::GetInstance()->current_test_info()->name()));
     }
     testing::RunResult Golden(const std::string& action, const std::string& args) {
         return RunCli(fmt::format("golden {} {} --goldens '{}/g'", action, args, dir_), dir_);
@@ -102,8 +102,9 @@ TEST_F(GoldenCommand, ConcurrentUpdatesKeepEveryRecord) {
     fs::create_directories(dir_ + "/g");
     std::string script = "set -e; pids=;";
     for (int i = 0; i < 4; ++i) {
-        script += fmt::format(" '{}' golden update {} --frame {} --goldens '{}/g' --name g{} & pids=\"$pids $!\";",
-                              MOCAP_BINARY, Clip("run"), 2 + i, dir_, i);
+        script += fmt::format(
+            " '{}' golden update {} --frame {} --goldens '{}/g' --name g{} & pids=\"$pids $!\";",
+            MOCAP_BINARY, Clip("run"), 2 + i, dir_, i);
     }
     script += " for p in $pids; do wait $p; done";
     std::ofstream(dir_ + "/updates.sh") << script << "\n";
