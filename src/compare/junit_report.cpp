@@ -53,7 +53,9 @@ std::string Figures(const FrameResult& f) {
     return text;
 }
 
-void AddSuite(pugi::xml_node root, const ReportEntry& e, const std::string& timestamp,
+// A <testsuite> under <testsuites>: junit-4.xsd (the schema Jenkins and GitLab read) wants its
+// `package` and `id` there too.
+void AddSuite(pugi::xml_node root, int id, const ReportEntry& e, const std::string& timestamp,
               const std::string& host) {
     const Comparison& c = e.comparison;
     int failures = 0;
@@ -64,6 +66,8 @@ void AddSuite(pugi::xml_node root, const ReportEntry& e, const std::string& time
     }
     pugi::xml_node suite = root.append_child("testsuite");
     suite.append_attribute("name") = e.name.c_str();
+    suite.append_attribute("package") = "mocap-render";
+    suite.append_attribute("id") = id;
     suite.append_attribute("timestamp") = timestamp.c_str();
     suite.append_attribute("hostname") = host.c_str();
     suite.append_attribute("tests") = static_cast<long long>(c.frames.size());
@@ -107,7 +111,7 @@ std::string JunitReport(std::span<const ReportEntry> entries) {
     int tests = 0, failures = 0;
     double seconds = 0;
     for (const ReportEntry& e : entries) {
-        AddSuite(root, e, timestamp, host);
+        AddSuite(root, static_cast<int>(&e - entries.data()), e, timestamp, host);
         for (const FrameResult& f : e.comparison.frames) {
             ++tests;
             failures += Fails(f.status) ? 1 : 0;
