@@ -14,6 +14,8 @@
 #include "app/exit_code.h"
 #include "compare/report_files.h"
 #include "io/image_compare.h"
+#include "io/image_file.h"
+#include "pipeline/interrupt.h"
 
 namespace mocap::app {
 namespace {
@@ -30,6 +32,7 @@ void PrintImagePair(std::FILE* out, const compare::FrameResult& f, double fail) 
         fmt::print(out, "  SSIM = {:.6f} ({:.3f} dB)\n  PSNR = {:.2f} dB (FFmpeg psnr)\n",
                    f.scores->ssim, f.scores->ssim_db, f.scores->psnr_db);
     }
+    if (!f.why.empty()) fmt::print(out, "  {}: {}\n", compare::StatusName(f.status), f.why);
 }
 
 std::string Frames(std::size_t n) { return fmt::format("{} frame{}", n, n == 1 ? "" : "s"); }
@@ -73,7 +76,14 @@ core::Expected<void> CheckDiffPath(const CompareCommandOptions& options) {
                                            input));
         }
     }
-    return {};
+    MOCAP_ASSIGN_OR_RETURN(const bool writable, io::CanWrite(options.diff_path));
+    if (!writable) {
+        return core::Error(core::ErrorKind::kUsage,
+                           fmt::format("--diff {}: no image format for its extension (expected "
+                                       ".png, .tif, .exr, .jpg ...)",
+                                       options.diff_path));
+    }
+    return core::CheckOutputPath(options.diff_path, {});
 }
 
 }  // namespace
@@ -92,6 +102,7 @@ int ExitCodeOf(compare::FrameStatus status) {
 }
 
 core::Expected<int> RunCompare(const CompareCommandOptions& options, std::FILE* out) {
+    pipeline::InterruptGuard interrupt_guard;  // a signal stops it between frames, no report left
     MOCAP_TRY(CheckDiffPath(options));
     MOCAP_ASSIGN_OR_RETURN(const compare::CompareInput a,
                            compare::ResolveCompareInput(options.a_path));
@@ -104,12 +115,15 @@ core::Expected<int> RunCompare(const CompareCommandOptions& options, std::FILE* 
                            "--diff writes one image, for two images (expected --html DIR for "
                            "sequences and videos: it shows each failing frame's difference)");
     }
-    const std::vector<std::string> inputs = {options.a_path, options.b_path};
+    std::vector<std::string> inputs = {options.a_path, options.b_path};
+    for (const compare::CompareInput* side : {&a, &b}) {
+        for (const compare::FrameFile& f : side->files) inputs.push_back(f.path);
+    }
     MOCAP_ASSIGN_OR_RETURN(compare::ReportFiles reports,
                            compare::ReportFiles::Open(options.reports, inputs));
     MOCAP_ASSIGN_OR_RETURN(compare::Comparison c,
                            compare::Compare(a, b, options.thresholds.Resolve(), reports.Keeper(0)));
-    std::FILE* text = options.reports.json == "-" ? nullptr : out;
+    std::FILE* text = options.reports.OnStdout() ? nullptr : out;
     if (text) {
         fmt::print(text, "Comparing \"{}\" and \"{}\"{}\n", options.a_path, options.b_path,
                    images ? ""
@@ -133,33 +147,46 @@ core::Expected<int> RunCompare(const CompareCommandOptions& options, std::FILE* 
     return ExitCodeOf(entry.comparison.status);
 }
 
+// CLI::Range lets NaN through (every comparison with it is false): a number in [low, high].
+CLI::Validator NumberIn(double low, double high) {
+    return CLI::Validator(
+        [low, high](std::string& text) -> std::string {
+            double v = 0;
+            if (!CLI::detail::lexical_cast(text, v) || !(v >= low && v <= high)) {
+                return fmt::format("Value {} is not a number from {:g} to {:g}", text, low, high);
+            }
+            return {};
+        },
+        fmt::format("FLOAT in [{:g} - {:g}]", low, high));
+}
+
 void AddThresholdOptions(CLI::App* cmd, compare::ThresholdSettings* t) {
     CLI::Option_group* g =
         cmd->add_option_group("Thresholds", "When a frame passes, warns or fails");
     g->add_option("--fail", t->fail,
                   "Per-channel error (0..1) above which a pixel fails (default 0.004)")
-        ->check(CLI::Range(0.0, 1.0));
+        ->check(NumberIn(0, 1));
     g->add_option("--failpercent", t->fail_percent,
                   "Percentage of failing pixels allowed (default 0)")
-        ->check(CLI::Range(0.0, 100.0));
+        ->check(NumberIn(0, 100));
     g->add_option("--hardfail", t->hard_fail,
                   "Largest per-channel error allowed anywhere (default 1)")
-        ->check(CLI::Range(0.0, 1.0));
+        ->check(NumberIn(0, 1));
     g->add_option("--warn", t->warn,
                   "Per-channel error above which a pixel warns (default: --fail)")
-        ->check(CLI::Range(0.0, 1.0));
+        ->check(NumberIn(0, 1));
     g->add_option("--warnpercent", t->warn_percent,
                   "Percentage of warning pixels allowed (default: --failpercent)")
-        ->check(CLI::Range(0.0, 100.0));
+        ->check(NumberIn(0, 100));
     g->add_option("--hardwarn", t->hard_warn,
                   "Per-channel error that warns anywhere (default: --hardfail)")
-        ->check(CLI::Range(0.0, 1.0));
+        ->check(NumberIn(0, 1));
     g->add_option("--min-ssim", t->min_ssim,
                   "A frame whose SSIM (FFmpeg ssim, 0..1) is lower fails")
-        ->check(CLI::Range(0.0, 1.0));
+        ->check(NumberIn(0, 1));
     g->add_option("--min-psnr", t->min_psnr_db,
                   "A frame whose PSNR (FFmpeg psnr, dB) is lower fails")
-        ->check(CLI::Range(0.0, 1000.0));
+        ->check(NumberIn(0, 1000));
 }
 
 void AddReportOptions(CLI::App* cmd, compare::ReportPaths* reports) {

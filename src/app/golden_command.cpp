@@ -12,6 +12,7 @@
 #include <stdlib.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <optional>
@@ -25,6 +26,7 @@
 #include "compare/report_files.h"
 #include "core/file_io.h"
 #include "gl/context.h"
+#include "pipeline/interrupt.h"
 #include "spec/flag_reader.h"
 #include "spec/manifest_reader.h"
 #include "spec/scene_reader.h"
@@ -162,6 +164,12 @@ bool IsOneImage(const spec::RenderSpec& spec) {
     return spec.output.still || spec.output.contact_sheet || !spec.output.at_s.empty();
 }
 
+// `error` of golden `name`'s render, saying which golden when the error names no file.
+core::Error InGolden(const std::string& name, const core::Error& error) {
+    if (error.has_loc() || error.kind() == core::ErrorKind::kInterrupted) return error;
+    return core::Error(error.kind(), fmt::format("golden {}: {}", name, error.message()));
+}
+
 // Renders the job's frames as PNG under `folder`; returns them as a comparison's side.
 core::Expected<compare::CompareInput> RenderGolden(RenderResources* resources, GoldenJob* job,
                                                    const std::string& folder) {
@@ -171,7 +179,8 @@ core::Expected<compare::CompareInput> RenderGolden(RenderResources* resources, G
     job->spec.actors.front().load.quiet = true;
     std::error_code ec;
     fs::create_directories(fs::path(job->spec.output.path).parent_path(), ec);
-    MOCAP_TRY(RenderWith(resources, job->spec, job->given, stderr, nullptr));
+    auto rendered = RenderWith(resources, job->spec, job->given, stderr, nullptr);
+    if (!rendered) return InGolden(job->name, rendered.error());
     return compare::ResolveCompareInput(job->spec.output.path);
 }
 
@@ -267,35 +276,67 @@ core::Expected<int> RunCheck(const GoldenArgs& args, std::vector<GoldenJob>& job
                                 it == index.goldens.end() ? std::nullopt : it->second.record);
         }
         entries.push_back({job.name, std::move(c), std::move(note)});
-        if (args.reports.json != "-") PrintCheck(entries.back(), args.goldens_dir);
+        if (!args.reports.OnStdout()) PrintCheck(entries.back(), args.goldens_dir);
         worst = std::max(worst, entries.back().comparison.status);
     }
     MOCAP_TRY(reports.Write(entries));
     return ExitCodeOf(worst);
 }
 
+// Renders every golden first, so that a failed render replaces none; then replaces them one by
+// one, each whole (a signal stops it between two goldens, not inside one).
 core::Expected<int> RunUpdate(const GoldenArgs& args, std::vector<GoldenJob>& jobs) {
     MOCAP_TRY(MakeFolder(args.goldens_dir));
     // Rendered inside the folder, so that the frames are renamed into place.
     MOCAP_ASSIGN_OR_RETURN(const TempFolder temp, TempFolder::Make(args.goldens_dir, ".update-"));
     RenderResources resources;
+    std::vector<compare::CompareInput> rendered;
     for (GoldenJob& job : jobs) {
-        MOCAP_ASSIGN_OR_RETURN(const compare::CompareInput rendered,
+        MOCAP_ASSIGN_OR_RETURN(compare::CompareInput frames,
                                RenderGolden(&resources, &job, temp.path()));
-        const int frames = static_cast<int>(rendered.files.size());
+        rendered.push_back(std::move(frames));
+    }
+    for (std::size_t i = 0; i < jobs.size(); ++i) {
+        if (const int signal = pipeline::InterruptGuard::received()) {
+            return core::Error(core::ErrorKind::kInterrupted,
+                               fmt::format("interrupted by {} with {} of {} goldens updated",
+                                           core::SignalName(signal), i, jobs.size()));
+        }
+        const int frames = static_cast<int>(rendered[i].files.size());
         MOCAP_ASSIGN_OR_RETURN(
             const int changed,
-            compare::ReplaceGolden(args.goldens_dir, job.name, rendered,
+            compare::ReplaceGolden(args.goldens_dir, jobs[i].name, rendered[i],
                                    RecordOf(resources, frames), args.thresholds));
-        fmt::print("golden {}: {} ({} frame{}{})\n", job.name,
+        fmt::print("golden {}: {} ({} frame{}{})\n", jobs[i].name,
                    changed > 0 ? "updated" : "unchanged", frames, frames == 1 ? "" : "s",
                    changed > 0 ? fmt::format(", {} changed", changed) : "");
+        std::fflush(stdout);
     }
     return 0;
 }
 
+// Reports are never written into the goldens' folder (over a golden, or goldens.toml).
+core::Expected<void> CheckReportsOutsideGoldens(const GoldenArgs& args) {
+    std::error_code ec;
+    const fs::path goldens = fs::weakly_canonical(args.goldens_dir, ec);
+    for (const std::string* path : {&args.reports.json, &args.reports.junit, &args.reports.html}) {
+        if (path->empty() || *path == "-") continue;
+        const fs::path p = fs::weakly_canonical(*path, ec);
+        const auto [end, rest] = std::mismatch(goldens.begin(), goldens.end(), p.begin(), p.end());
+        if (end == goldens.end()) {
+            return core::Error(core::ErrorKind::kOutput, core::FileLoc{*path, 0, 0},
+                               fmt::format("is in the goldens' folder '{}' (expected a report "
+                                           "outside it)",
+                                           args.goldens_dir));
+        }
+    }
+    return {};
+}
+
 core::Expected<int> RunGolden(const GoldenArgs& args) {
+    pipeline::InterruptGuard interrupt_guard;
     MOCAP_ASSIGN_OR_RETURN(std::vector<GoldenJob> jobs, Jobs(args));
+    MOCAP_TRY(CheckReportsOutsideGoldens(args));
     if (args.action == "update") {
         if (!args.reports.json.empty() || !args.reports.junit.empty() ||
             !args.reports.html.empty()) {

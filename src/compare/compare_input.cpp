@@ -42,7 +42,8 @@ core::Error InputError(const std::string& path, const std::string& what) {
 }
 
 // Sorts by number; two files with one number are an error.
-core::Expected<void> SortByNumber(const std::string& text, std::vector<FrameFile>* files) {
+core::Expected<void> SortByNumber(const std::string& text, const std::string& if_empty,
+                                  std::vector<FrameFile>* files) {
     std::sort(files->begin(), files->end(),
               [](const FrameFile& x, const FrameFile& y) { return x.number < y.number; });
     for (std::size_t i = 1; i < files->size(); ++i) {
@@ -54,7 +55,7 @@ core::Expected<void> SortByNumber(const std::string& text, std::vector<FrameFile
         }
     }
     if (files->empty()) {
-        return InputError(text, "no image file matches (expected frames such as 0001.png)");
+        return InputError(text, if_empty);
     }
     return {};
 }
@@ -92,15 +93,21 @@ core::Expected<CompareInput> ResolveCompareInput(const std::string& text) {
     CompareInput input;
     input.text = text;
     // A name that is not a valid pattern ("50%.png") is a plain file name.
-    const auto parsed = io::FramePattern::Parse(text);
-    const io::FramePattern pattern = parsed ? *parsed : *io::FramePattern::Parse("");
+    // An existing file or folder is what it names, even with '#' or "%d" in its name.
     std::error_code ec;
+    const bool exists = fs::exists(fs::symlink_status(text, ec));
+    const auto parsed = io::FramePattern::Parse(text);
+    const io::FramePattern pattern = parsed && !exists ? *parsed : *io::FramePattern::Parse("");
     if (pattern.has_pattern()) {
         input.kind = InputKind::kSequence;
         MOCAP_ASSIGN_OR_RETURN(
             input.files, ListFolder(text, fs::path(text).parent_path(),
                                     [&](const std::string& p) { return pattern.FrameOf(p); }));
-        MOCAP_TRY(SortByNumber(text, &input.files));
+        MOCAP_TRY(
+            SortByNumber(text,
+                         fmt::format("no file matches the pattern (expected files such as '{}')",
+                                     pattern.Path(1)),
+                         &input.files));
     } else if (fs::is_directory(text, ec)) {
         input.kind = InputKind::kSequence;
         MOCAP_ASSIGN_OR_RETURN(
@@ -108,7 +115,9 @@ core::Expected<CompareInput> ResolveCompareInput(const std::string& text) {
                 const fs::path path(p);
                 return IsImageFile(p) ? LastNumber(path.stem().string()) : std::nullopt;
             }));
-        MOCAP_TRY(SortByNumber(text, &input.files));
+        MOCAP_TRY(SortByNumber(
+            text, "holds no image file (expected images numbered by frame, such as 0001.png)",
+            &input.files));
     } else if (video::IsVideoPath(text)) {
         input.kind = InputKind::kVideo;
     } else {

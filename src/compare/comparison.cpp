@@ -13,6 +13,7 @@ extern "C" {
 #include <cmath>
 #include <memory>
 
+#include "core/file_io.h"
 #include "io/image_file.h"
 #include "video/ffmpeg_log.h"
 #include "video/picture_reader.h"
@@ -107,10 +108,12 @@ core::Expected<core::Image> Rgba(const Picture& p) {
 
 std::string PixelWhy(const io::CompareResult& r, const io::CompareThresholds& t, bool failed) {
     static const char* kChannels = "RGBA";
-    return fmt::format("{} pixels ({:.4g}%) over {:g}, max error {:.4g} at ({}, {}, {})",
+    const double hard = failed ? t.hard_fail : t.hard_warn;
+    return fmt::format("{} pixels ({:.4g}%) over {:g}, max error {:.4g} at ({}, {}, {}){}",
                        failed ? r.failing_pixels : r.warning_pixels,
                        failed ? r.failing_percent : r.warning_percent, failed ? t.fail : t.warn,
-                       r.max_error, r.max_x, r.max_y, kChannels[std::clamp(r.max_channel, 0, 3)]);
+                       r.max_error, r.max_x, r.max_y, kChannels[std::clamp(r.max_channel, 0, 3)],
+                       r.max_error > hard ? fmt::format(", over the hard limit {:g}", hard) : "");
 }
 
 // Scores a pair of same-size pictures and sets the frame's status and why.
@@ -157,6 +160,11 @@ core::Expected<void> ScorePair(const Picture& a, const Picture& b, const Compare
 core::Expected<void> ComparePair(const std::optional<Picture>& a, const std::optional<Picture>& b,
                                  double frame_rate, const DifferingFrame& on_differing,
                                  Comparison* c) {
+    if (const int signal = core::PendingInterrupt()) {
+        return core::Error(core::ErrorKind::kInterrupted,
+                           fmt::format("interrupted by {} after {} frames; no report was written",
+                                       core::SignalName(signal), c->frames.size()));
+    }
     const auto start = std::chrono::steady_clock::now();
     FrameResult r;
     r.index = static_cast<int>(c->frames.size());

@@ -288,6 +288,14 @@ core::Expected<void> CheckGoldenName(const std::string& name) {
     for (const fs::path& part : fs::path(name)) {
         if (part == ".." || part == "." || part.empty()) return bad("has an empty, . or .. part");
     }
+    // "walk.0021" would be frame 21 of golden "walk".
+    const std::size_t dot = name.find_last_of('.');
+    if (dot != std::string::npos && dot + 1 < name.size() &&
+        name.find('/', dot) == std::string::npos &&
+        std::all_of(name.begin() + dot + 1, name.end(),
+                    [](char ch) { return ch >= '0' && ch <= '9'; })) {
+        return bad("ends in .DIGITS, as another golden's frames do");
+    }
     return {};
 }
 
@@ -338,6 +346,10 @@ core::Expected<int> ReplaceGolden(const std::string& dir, const std::string& nam
     // Read under the lock: another update may have recorded its golden since.
     MOCAP_ASSIGN_OR_RETURN(GoldenIndex index, ReadGoldenIndex(dir));
     MOCAP_ASSIGN_OR_RETURN(const CompareInput old_files, GoldenInput(dir, name));
+    for (const FrameFile& f : old_files.files) {
+        // A FIFO or device is never read (to compare bytes) or replaced.
+        MOCAP_TRY(core::CheckInputFile(f.path, "an image file"));
+    }
     MOCAP_ASSIGN_OR_RETURN(const int changed, MoveFrames(dir, name, old_files, rendered));
     GoldenConfig& config = index.goldens[name];
     const bool same_maker = config.record && config.record->frames == record.frames &&

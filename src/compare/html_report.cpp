@@ -93,6 +93,24 @@ window.addEventListener('load', () => {
 });
 )";
 
+// Marks a page as this report, so that a later report may replace it (and nothing else).
+constexpr std::string_view kGenerator = R"(<meta name="generator" content="mocap-render compare">)";
+
+// A folder the report may be written into: new, empty, or holding an earlier report (whose
+// index.html and frames/ it replaces; the folder's other files stay).
+core::Expected<void> CheckReportFolder(const fs::path& dir) {
+    std::error_code ec;
+    if (!fs::exists(dir, ec) || fs::is_empty(dir, ec)) return {};
+    const fs::path page = dir / "index.html";
+    if (fs::is_regular_file(page, ec)) {
+        auto text = core::ReadTextFile(page.string(), std::uint64_t{64} << 20);
+        if (text && text->find(kGenerator) != std::string::npos) return {};
+    }
+    return core::Error(core::ErrorKind::kOutput, core::FileLoc{dir.string(), 0, 0},
+                       "holds files that are not a mocap-render report (expected a new or empty "
+                       "folder, or an earlier report, which is replaced)");
+}
+
 const char* StatusClass(FrameStatus s) {
     if (s == FrameStatus::kPass) return "pass";
     if (s == FrameStatus::kWarn) return "warn";
@@ -292,10 +310,11 @@ std::string HtmlReport::Impl::Page(std::span<const ReportEntry> entries) const {
         return entries[y].comparison.status < entries[x].comparison.status;
     });
     std::string html = fmt::format(
-        "<!doctype html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>{0}: comparison "
+        "<!doctype html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">{4}<title>{0}: "
+        "comparison "
         "report</title><style>{1}</style></head>\n<body data-status=\"{2}\"><h1 "
         "class=\"{3}\">{0}</h1>",
-        Verdict(worst), kStyle, StatusName(worst), StatusClass(worst));
+        Verdict(worst), kStyle, StatusName(worst), StatusClass(worst), kGenerator);
     html +=
         "<table class=\"entries\"><tr><th>comparison</th><th>result</th><th>frames</th>"
         "<th>not passing</th><th>lowest SSIM</th><th>lowest PSNR dB</th></tr>";
@@ -322,6 +341,7 @@ core::Expected<std::unique_ptr<HtmlReport>> HtmlReport::Begin(const std::string&
         return core::Error(core::ErrorKind::kOutput, core::FileLoc{dir, 0, 0},
                            "is not a folder (expected a folder for the HTML report)");
     }
+    MOCAP_TRY(CheckReportFolder(dir));
     fs::create_directories(dir, ec);
     if (ec) {
         return core::Error(core::ErrorKind::kOutput, core::FileLoc{dir, 0, 0},

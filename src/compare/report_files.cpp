@@ -19,6 +19,15 @@ core::Expected<void> WriteText(const std::string& path, const std::string& text,
 
 core::Expected<ReportFiles> ReportFiles::Open(const ReportPaths& paths,
                                               std::span<const std::string> inputs) {
+    if (paths.html == "-") {
+        return core::Error(core::ErrorKind::kUsage,
+                           "--html takes a folder (expected a folder's name, not '-')");
+    }
+    if (paths.json == "-" && paths.junit == "-") {
+        return core::Error(core::ErrorKind::kUsage,
+                           "--json - and --junit - both ask for standard output (expected one "
+                           "of them there, the other in a file)");
+    }
     ReportFiles files;
     files.paths_ = paths;
     files.inputs_.assign(inputs.begin(), inputs.end());

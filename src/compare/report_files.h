@@ -17,13 +17,16 @@ namespace mocap::compare {
 
 struct ReportPaths {
     std::string json;   // "" none, "-" standard output
-    std::string junit;  // "" none
+    std::string junit;  // "" none, "-" standard output
     std::string html;   // a folder; "" none
+    // A report goes to standard output (then the command prints no text there).
+    bool OnStdout() const { return json == "-" || junit == "-"; }
 };
 
 class ReportFiles {
   public:
-    // Checks the paths (none may be one of `inputs`) and opens the HTML report's folder.
+    // Checks the paths (none may be one of `inputs`; one at most "-"; the HTML report's folder
+    // new, empty or an earlier report) and opens the HTML report's folder.
     static core::Expected<ReportFiles> Open(const ReportPaths& paths,
                                             std::span<const std::string> inputs);
 

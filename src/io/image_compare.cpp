@@ -1,6 +1,9 @@
 // Copyright (c) 2026 mocap-render authors. MIT licence.
 #include "io/image_compare.h"
 
+#include <filesystem>
+
+#include "core/file_io.h"
 #include "io/image_backend.h"
 
 namespace mocap::io {
@@ -20,7 +23,21 @@ core::Expected<CompareResult> ComparePixels(const core::ImageView& a, const core
 core::Expected<void> WriteDiffImage(const std::string& a, const std::string& b,
                                     const std::string& out, float gain) {
     MOCAP_ASSIGN_OR_RETURN(const ImageBackend* backend, GetImageBackend());
-    return backend->write_diff(a, b, out, gain);
+    const std::string inputs[] = {a, b};
+    MOCAP_ASSIGN_OR_RETURN(const core::OutputTarget target, core::ResolveOutput(out, inputs));
+    // Written through a staged file with the target's extension (the library picks the format by
+    // it), then put in place: a FIFO or device is written into, never replaced.
+    const std::string temp =
+        core::StagingPath(target, std::filesystem::path(target.path).extension().string());
+    auto written = backend->write_diff(a, b, temp, gain);
+    if (!written) {
+        std::error_code ec;
+        std::filesystem::remove(temp, ec);
+        if (written.error().kind() != core::ErrorKind::kOutput) return written.error();
+        return core::Error(core::ErrorKind::kOutput, core::FileLoc{out, 0, 0},
+                           "cannot write the difference image (is its folder writable?)");
+    }
+    return core::CommitStaged(temp, target);
 }
 
 }  // namespace mocap::io
