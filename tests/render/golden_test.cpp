@@ -159,6 +159,7 @@ void CheckGolden(const GoldenCase& c, const std::string& input = "") {
     const char* update = std::getenv("MOCAP_UPDATE_GOLDENS");
     const bool updating = update && std::string(update) == "1";
     const std::string base = OutputDir() + "/" + c.name;
+    fs::remove_all(base + ".report");  // this run's report only
     // fmt, not operator+: GCC 12 reports a false -Wrestrict on the equivalent chain.
     std::string args =
         fmt::format("golden {} {} {} --goldens '{}' --name {}", updating ? "update" : "check",
