@@ -63,7 +63,7 @@ core::Expected<Frame> AtTimeZero(const AVFrame& f) {
     Frame copy(av_frame_clone(&f));
     if (!copy) return Failed("av_frame_clone", AVERROR(ENOMEM));
     copy->pts = 0;
-    copy->metadata = nullptr;
+    av_dict_free(&copy->metadata);  // the filters' figures are to be the only metadata
     return copy;
 }
 
@@ -116,7 +116,8 @@ core::Expected<Graph> Build(const AVFrame& a, const AVFrame& b) {
 
 core::Expected<void> Push(AVFilterContext* source, const AVFrame& f) {
     MOCAP_ASSIGN_OR_RETURN(Frame copy, AtTimeZero(f));
-    int rc = av_buffersrc_add_frame(source, copy.release());
+    // Takes the frame's references and resets it; the AVFrame itself stays ours to free.
+    int rc = av_buffersrc_add_frame(source, copy.get());
     if (rc >= 0) rc = av_buffersrc_add_frame(source, nullptr);  // end of stream
     if (rc < 0) return Failed("av_buffersrc_add_frame", rc);
     return {};
