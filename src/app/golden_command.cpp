@@ -269,6 +269,9 @@ core::Expected<int> RunCheck(const GoldenArgs& args, std::vector<GoldenJob>& job
         MOCAP_ASSIGN_OR_RETURN(
             compare::Comparison c,
             compare::Compare(golden, rendered, options, reports.Keeper(static_cast<int>(i))));
+        // The rendered frames' files are gone with the temporary folder: not named in reports.
+        c.b.text = "rendered by this check";
+        for (compare::FrameResult& f : c.frames) f.b.file.clear();
         const auto it = index.goldens.find(job.name);
         std::string note;
         if (c.status != compare::FrameStatus::kPass) {
