@@ -6,8 +6,10 @@ include(GoogleTest)
 set(MOCAP_REFERENCE_DIR "${PROJECT_SOURCE_DIR}/../shared/mocap" CACHE PATH
     "Folder of the CMU reference clips used by tests and benchmarks")
 
+# GL_TESTS: a gtest filter of the executable's tests that make a GL context (in the binary they
+# run): they get the label gl too, as scripts/test-sanitize runs those without LeakSanitizer.
 function(mocap_test name)
-    cmake_parse_arguments(ARG "" "LABEL" "SOURCES;DEPS" ${ARGN})
+    cmake_parse_arguments(ARG "" "LABEL;GL_TESTS" "SOURCES;DEPS" ${ARGN})
     add_executable(${name} ${ARG_SOURCES})
     target_link_libraries(${name} PRIVATE ${ARG_DEPS} Eigen3::Eigen GTest::gtest_main mocap_warnings)
     target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -16,7 +18,11 @@ function(mocap_test name)
         MOCAP_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
         MOCAP_BINARY="$<TARGET_FILE:mocap-render>"
         MOCAP_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
-    if(ARG_LABEL)
+    if(ARG_GL_TESTS)
+        gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "-${ARG_GL_TESTS}")
+        gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "${ARG_GL_TESTS}"
+                             PROPERTIES LABELS gl)
+    elseif(ARG_LABEL)
         gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${ARG_LABEL})
     else()
         gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
@@ -51,7 +57,8 @@ mocap_test(spec_test SOURCES spec/frame_range_test.cpp spec/manifest_reader_test
                              spec/settings_table_test.cpp DEPS mocap_spec)
 mocap_test(app_test SOURCES app/cli_test.cpp app/bvh_cli_test.cpp app/joints_json_test.cpp
                             app/signals_test.cpp
-           DEPS mocap_app nlohmann_json::nlohmann_json)
+           DEPS mocap_app nlohmann_json::nlohmann_json
+           GL_TESTS "BvhCli.RenderTakesABvhAlone:BvhCli.ConvertWritesBvhToStandardOutputAndTheDefaultBallNeedsNoHand")
 add_dependencies(app_test mocap-render)
 mocap_test(compare_test SOURCES app/compare_test.cpp
            DEPS mocap_io mocap_test_decode nlohmann_json::nlohmann_json pugixml::pugixml)
