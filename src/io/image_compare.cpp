@@ -1,6 +1,11 @@
 // Copyright (c) 2026 mocap-render authors. MIT licence.
 #include "io/image_compare.h"
 
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 
 #include "core/file_io.h"
@@ -34,8 +39,13 @@ core::Expected<void> WriteDiffImage(const std::string& a, const std::string& b,
         std::error_code ec;
         std::filesystem::remove(temp, ec);
         if (written.error().kind() != core::ErrorKind::kOutput) return written.error();
-        return core::Error(core::ErrorKind::kOutput, core::FileLoc{out, 0, 0},
-                           "cannot write the difference image (is its folder writable?)");
+        // The library's words name the staged file; say it of the user's.
+        const std::filesystem::path folder = std::filesystem::path(temp).parent_path();
+        const bool writable = ::access(folder.empty() ? "." : folder.c_str(), W_OK) == 0;
+        return core::Error(
+            core::ErrorKind::kOutput, core::FileLoc{out, 0, 0},
+            writable ? "could not write the image"
+                     : fmt::format("could not write the image: {}", std::strerror(errno)));
     }
     return core::CommitStaged(temp, target);
 }
