@@ -29,8 +29,12 @@ void PrintImagePair(std::FILE* out, const compare::FrameResult& f, double fail) 
                kChannels[std::clamp(r.max_channel, 0, 3)]);
     fmt::print(out, "  {} pixels ({:.4g}%) over {:g}\n", r.failing_pixels, r.failing_percent, fail);
     if (f.scores) {
-        fmt::print(out, "  SSIM = {:.6f} ({:.3f} dB)\n  PSNR = {:.2f} dB (FFmpeg psnr)\n",
-                   f.scores->ssim, f.scores->ssim_db, f.scores->psnr_db);
+        fmt::print(
+            out, "{}  PSNR = {:.2f} dB (FFmpeg psnr)\n",
+            std::isfinite(f.scores->ssim)
+                ? fmt::format("  SSIM = {:.6f} ({:.3f} dB)\n", f.scores->ssim, f.scores->ssim_db)
+                : fmt::format("  SSIM = n/a (pictures under {0}x{0})\n", compare::kMinSsimSide),
+            f.scores->psnr_db);
     }
     if (!f.why.empty()) fmt::print(out, "  {}: {}\n", compare::StatusName(f.status), f.why);
 }
@@ -54,8 +58,10 @@ void PrintSequence(std::FILE* out, const compare::Comparison& c) {
     fmt::print(out, "  {}: {}\n", Frames(c.frames.size()), counts);
     const compare::ScoreSummary s = compare::Summarise(c);
     if (s.scored > 0) {
-        fmt::print(out, "  SSIM mean {:.6f}, lowest {:.6f} ({})\n", s.ssim_mean, s.ssim_low,
-                   c.frames[s.ssim_low_frame].Label());
+        if (s.ssim_scored > 0) {
+            fmt::print(out, "  SSIM mean {:.6f}, lowest {:.6f} ({})\n", s.ssim_mean, s.ssim_low,
+                       c.frames[s.ssim_low_frame].Label());
+        }
         fmt::print(out, "  PSNR overall {:.2f} dB, lowest {:.2f} dB ({})\n", s.psnr_overall_db,
                    s.psnr_low_db, c.frames[s.psnr_low_frame].Label());
     }
@@ -123,7 +129,7 @@ core::Expected<int> RunCompare(const CompareCommandOptions& options, std::FILE* 
                            compare::ReportFiles::Open(options.reports, inputs));
     MOCAP_ASSIGN_OR_RETURN(compare::Comparison c,
                            compare::Compare(a, b, options.thresholds.Resolve(), reports.Keeper(0)));
-    std::FILE* text = options.reports.OnStdout() ? nullptr : out;
+    std::FILE* text = reports.on_stdout() ? nullptr : out;
     if (text) {
         fmt::print(text, "Comparing \"{}\" and \"{}\"{}\n", options.a_path, options.b_path,
                    images ? ""
@@ -160,6 +166,11 @@ CLI::Validator NumberIn(double low, double high) {
         fmt::format("FLOAT in [{:g} - {:g}]", low, high));
 }
 
+// An output path: not empty (an empty one would silently mean "none").
+const CLI::Validator kPath(
+    [](std::string& text) { return text.empty() ? std::string("expected a path, not ''") : ""; },
+    "PATH");
+
 void AddThresholdOptions(CLI::App* cmd, compare::ThresholdSettings* t) {
     CLI::Option_group* g =
         cmd->add_option_group("Thresholds", "When a frame passes, warns or fails");
@@ -193,11 +204,14 @@ void AddReportOptions(CLI::App* cmd, compare::ReportPaths* reports) {
     CLI::Option_group* g = cmd->add_option_group("Reports", "Files the comparison writes");
     g->add_option("--json", reports->json,
                   "Write every frame's figures as JSON to this file ('-': standard output, "
-                  "instead of the text)");
-    g->add_option("--junit", reports->junit, "Write a JUnit XML report (a test case per frame)");
+                  "instead of the text)")
+        ->check(kPath);
+    g->add_option("--junit", reports->junit, "Write a JUnit XML report (a test case per frame)")
+        ->check(kPath);
     g->add_option("--html", reports->html,
                   "Write a static HTML report into this folder (index.html; the worst frames' "
-                  "pictures, difference, slider and blink views, and a plot of SSIM and PSNR)");
+                  "pictures, difference, slider and blink views, and a plot of SSIM and PSNR)")
+        ->check(kPath);
 }
 
 Command AddCompareCommand(CLI::App* app) {
@@ -211,7 +225,8 @@ Command AddCompareCommand(CLI::App* app) {
         ->required();
     cmd->add_option("b", options->b_path, "Actual: the same kinds")->required();
     AddThresholdOptions(cmd, &options->thresholds);
-    cmd->add_option("--diff", options->diff_path, "Two images: write |a - b| x 4 to this image");
+    cmd->add_option("--diff", options->diff_path, "Two images: write |a - b| x 4 to this image")
+        ->check(kPath);
     AddReportOptions(cmd, &options->reports);
     return {cmd, [options] { return RunCompare(*options, stdout); }};
 }

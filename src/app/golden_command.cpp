@@ -20,6 +20,7 @@
 #include "app/batch_runner.h"
 #include "app/commands.h"
 #include "app/exit_code.h"
+#include "app/render_sinks.h"
 #include "batch/clip_list.h"
 #include "bvh/bvh_parser.h"
 #include "compare/golden_store.h"
@@ -251,7 +252,13 @@ core::Expected<int> RunCheck(const GoldenArgs& args, std::vector<GoldenJob>& job
     }
     MOCAP_ASSIGN_OR_RETURN(const compare::GoldenIndex index,
                            compare::ReadGoldenIndex(args.goldens_dir));
-    const std::vector<std::string> inputs = {args.first};
+    // No report may replace what the check reads: the source, every file the renders read, the
+    // goldens' folder.
+    std::vector<std::string> inputs = {args.first, args.goldens_dir};
+    for (const GoldenJob& job : jobs) {
+        const std::vector<std::string> read = RenderInputs(job.spec);
+        inputs.insert(inputs.end(), read.begin(), read.end());
+    }
     MOCAP_ASSIGN_OR_RETURN(compare::ReportFiles reports,
                            compare::ReportFiles::Open(args.reports, inputs));
     MOCAP_ASSIGN_OR_RETURN(const TempFolder temp,
@@ -279,7 +286,7 @@ core::Expected<int> RunCheck(const GoldenArgs& args, std::vector<GoldenJob>& job
                                 it == index.goldens.end() ? std::nullopt : it->second.record);
         }
         entries.push_back({job.name, std::move(c), std::move(note)});
-        if (!args.reports.OnStdout()) PrintCheck(entries.back(), args.goldens_dir);
+        if (!reports.on_stdout()) PrintCheck(entries.back(), args.goldens_dir);
         worst = std::max(worst, entries.back().comparison.status);
     }
     MOCAP_TRY(reports.Write(entries));
@@ -298,6 +305,9 @@ core::Expected<int> RunUpdate(const GoldenArgs& args, std::vector<GoldenJob>& jo
         MOCAP_ASSIGN_OR_RETURN(compare::CompareInput frames,
                                RenderGolden(&resources, &job, temp.path()));
         rendered.push_back(std::move(frames));
+    }
+    for (std::size_t i = 0; i < jobs.size(); ++i) {
+        MOCAP_TRY(compare::CheckReplaceable(args.goldens_dir, jobs[i].name, rendered[i]));
     }
     for (std::size_t i = 0; i < jobs.size(); ++i) {
         if (const int signal = pipeline::InterruptGuard::received()) {

@@ -139,7 +139,7 @@ core::Expected<void> ScorePair(const Picture& a, const Picture& b, const Compare
     MOCAP_ASSIGN_OR_RETURN(r->scores, metrics->score(*a.frame, *b.frame));
     std::vector<std::string> fails;
     if (!r->pixels->passed) fails.push_back(PixelWhy(*r->pixels, options.pixels, true));
-    if (options.min_ssim && !(r->scores->ssim >= *options.min_ssim)) {
+    if (options.min_ssim && std::isfinite(r->scores->ssim) && r->scores->ssim < *options.min_ssim) {
         fails.push_back(fmt::format("SSIM {:.6f} below {:g}", r->scores->ssim, *options.min_ssim));
     }
     if (options.min_psnr_db && !(r->scores->psnr_db >= *options.min_psnr_db)) {
@@ -173,10 +173,10 @@ core::Expected<void> ComparePair(const std::optional<Picture>& a, const std::opt
     std::optional<core::Image> rgba_a, rgba_b;
     if (!b) {
         r.status = FrameStatus::kMissing;
-        r.why = fmt::format("{} is missing from B", r.Label());
+        r.why = "not in B";
     } else if (!a) {
         r.status = FrameStatus::kExtra;
-        r.why = fmt::format("{} is in B only", r.Label());
+        r.why = "in B only";
     } else if (a->side.width != b->side.width || a->side.height != b->side.height) {
         r.status = FrameStatus::kSize;
         r.why = fmt::format("A is {}x{}, B is {}x{}", a->side.width, a->side.height, b->side.width,
@@ -235,7 +235,7 @@ int SlotOf(const Picture& p, double rate) {
 
 // Both inputs are videos: pairs pictures by their place in time at A's frame rate, so that a
 // picture one video lacks (a dropped frame: a gap in its timestamps) is reported as missing (or
-// extra) and the others still pair. Numbers are those places.
+// extra) and the others still pair.
 core::Expected<void> PairByTime(const DifferingFrame& on_differing, Comparison* c) {
     MOCAP_ASSIGN_OR_RETURN(Stream sa, Stream::Open(c->a));
     MOCAP_ASSIGN_OR_RETURN(Stream sb, Stream::Open(c->b));
@@ -246,14 +246,10 @@ core::Expected<void> PairByTime(const DifferingFrame& on_differing, Comparison* 
         const int slot_a = a ? SlotOf(*a, rate) : INT_MAX;
         const int slot_b = b ? SlotOf(*b, rate) : INT_MAX;
         std::optional<Picture> pa, pb;
-        if (slot_a <= slot_b) {
-            a->side.number = slot_a;
-            pa = std::move(a);
-        }
-        if (slot_b <= slot_a) {
-            b->side.number = slot_b;
-            pb = std::move(b);
-        }
+        // Each side keeps its own picture number: they differ after a dropped frame, or
+        // between two frame rates ("frame 4 / 3").
+        if (slot_a <= slot_b) pa = std::move(a);
+        if (slot_b <= slot_a) pb = std::move(b);
         MOCAP_TRY(ComparePair(pa, pb, rate, on_differing, c));
         if (pa) {
             MOCAP_ASSIGN_OR_RETURN(a, sa.Next());

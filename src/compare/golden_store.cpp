@@ -160,6 +160,12 @@ bool SameBytes(const std::string& a, const std::string& b) {
                       std::istreambuf_iterator<char>(fb), std::istreambuf_iterator<char>());
 }
 
+// Where frame `number` of golden `name` lies.
+std::string TargetOf(const std::string& dir, const std::string& name, bool single, int number) {
+    return single ? GoldenPath(dir, name, true)
+                  : io::FramePattern::Parse(GoldenPath(dir, name, false))->Path(number);
+}
+
 // Moves the rendered files in place of the golden's; returns how many changed.
 core::Expected<int> MoveFrames(const std::string& dir, const std::string& name,
                                const CompareInput& old_files, const CompareInput& rendered) {
@@ -173,9 +179,7 @@ core::Expected<int> MoveFrames(const std::string& dir, const std::string& name,
     std::vector<std::string> kept;
     int changed = 0;
     for (const FrameFile& f : rendered.files) {
-        const std::string target =
-            single ? GoldenPath(dir, name, true)
-                   : io::FramePattern::Parse(GoldenPath(dir, name, false))->Path(f.number);
+        const std::string target = TargetOf(dir, name, single, f.number);
         if (!SameBytes(f.path, target)) ++changed;
         fs::rename(f.path, target, ec);
         if (ec)
@@ -285,6 +289,9 @@ core::Expected<void> CheckGoldenName(const std::string& name) {
         return bad("holds % # \" \\ or a control character");
     }
     if (name.front() == '/') return bad("is absolute");
+    if (name.back() == '/' || name.find("//") != std::string::npos) {
+        return bad("has an empty, . or .. part");
+    }
     for (const fs::path& part : fs::path(name)) {
         if (part == ".." || part == "." || part.empty()) return bad("has an empty, . or .. part");
     }
@@ -339,17 +346,32 @@ GoldenLock::~GoldenLock() {
     if (fd_ >= 0) ::close(fd_);  // releases the lock
 }
 
+core::Expected<void> CheckReplaceable(const std::string& dir, const std::string& name,
+                                      const CompareInput& rendered) {
+    MOCAP_ASSIGN_OR_RETURN(const CompareInput old_files, GoldenInput(dir, name));
+    for (const FrameFile& f : old_files.files) {
+        // A FIFO or device is never read (to compare bytes) or replaced.
+        MOCAP_TRY(core::CheckInputFile(f.path, "an image file"));
+    }
+    const bool single = rendered.kind == InputKind::kImage;
+    for (const FrameFile& f : rendered.files) {
+        const std::string target = TargetOf(dir, name, single, f.number);
+        std::error_code ec;
+        if (fs::exists(fs::symlink_status(target, ec))) {
+            MOCAP_TRY(core::CheckInputFile(target, "an image file"));
+        }
+    }
+    return {};
+}
+
 core::Expected<int> ReplaceGolden(const std::string& dir, const std::string& name,
                                   const CompareInput& rendered, const GoldenRecord& record,
                                   const ThresholdSettings& own) {
     MOCAP_ASSIGN_OR_RETURN(const GoldenLock lock, GoldenLock::Acquire(dir));
     // Read under the lock: another update may have recorded its golden since.
     MOCAP_ASSIGN_OR_RETURN(GoldenIndex index, ReadGoldenIndex(dir));
+    MOCAP_TRY(CheckReplaceable(dir, name, rendered));
     MOCAP_ASSIGN_OR_RETURN(const CompareInput old_files, GoldenInput(dir, name));
-    for (const FrameFile& f : old_files.files) {
-        // A FIFO or device is never read (to compare bytes) or replaced.
-        MOCAP_TRY(core::CheckInputFile(f.path, "an image file"));
-    }
     MOCAP_ASSIGN_OR_RETURN(const int changed, MoveFrames(dir, name, old_files, rendered));
     GoldenConfig& config = index.goldens[name];
     const bool same_maker = config.record && config.record->frames == record.frames &&

@@ -99,6 +99,11 @@ class GoldenLock {
     int fd_ = -1;
 };
 
+// Whether golden `name`'s files can be replaced by `rendered`'s: its old frames and every target
+// are regular files (never a FIFO, a device or a folder). ReplaceGolden checks again.
+core::Expected<void> CheckReplaceable(const std::string& dir, const std::string& name,
+                                      const CompareInput& rendered);
+
 // Under the lock: replaces golden `name`'s files with `rendered` (files of one folder on the
 // same file system, renamed into place; frames the golden had and `rendered` lacks are removed),
 // and records `record` in goldens.toml, with `own` (thresholds given to update) over the

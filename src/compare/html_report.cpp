@@ -29,7 +29,9 @@ struct Badness {
     }
 };
 
-Badness BadnessOf(const FrameResult& f) { return {f.status, f.scores ? f.scores->ssim : 0.0}; }
+Badness BadnessOf(const FrameResult& f) {
+    return {f.status, f.scores && std::isfinite(f.scores->ssim) ? f.scores->ssim : 0.0};
+}
 
 // |a - b| per channel times kDiffGain, opaque.
 core::Image Difference(const core::Image& a, const core::Image& b) {
@@ -119,6 +121,7 @@ const char* StatusClass(FrameStatus s) {
 
 std::string Fixed(double v, int digits) {
     if (std::isinf(v)) return "&infin;";
+    if (std::isnan(v)) return "n/a";
     return fmt::format("{:.{}f}", v, digits);
 }
 
@@ -127,7 +130,7 @@ std::string Fixed(double v, int digits) {
 std::string Plot(const Comparison& c) {
     std::vector<const FrameResult*> scored;
     for (const FrameResult& f : c.frames) {
-        if (f.scores) scored.push_back(&f);
+        if (f.scores && std::isfinite(f.scores->ssim)) scored.push_back(&f);
     }
     if (scored.size() < 2) return "";
     constexpr double kW = 860, kH = 180, kPad = 36;
@@ -248,13 +251,16 @@ std::string HtmlReport::Impl::EntrySection(int e, const ReportEntry& entry) cons
     }
     if (counts.size() > 10) counts.resize(counts.size() - 10);
     html += fmt::format("<tr><th>frames</th><td>{}: {}</td></tr>", c.frames.size(), counts);
+    if (s.ssim_scored > 0) {
+        html += fmt::format("<tr><th>SSIM</th><td>mean {}, lowest {} ({})</td></tr>",
+                            Fixed(s.ssim_mean, 6), Fixed(s.ssim_low, 6),
+                            HtmlEscape(c.frames[s.ssim_low_frame].Label()));
+    }
     if (s.scored > 0) {
         html += fmt::format(
-            "<tr><th>SSIM</th><td>mean {}, lowest {} ({})</td></tr>"
             "<tr><th>PSNR</th><td>overall {} dB (from the mean MSE), lowest {} dB ({})</td></tr>",
-            Fixed(s.ssim_mean, 6), Fixed(s.ssim_low, 6),
-            HtmlEscape(c.frames[s.ssim_low_frame].Label()), Fixed(s.psnr_overall_db, 2),
-            Fixed(s.psnr_low_db, 2), HtmlEscape(c.frames[s.psnr_low_frame].Label()));
+            Fixed(s.psnr_overall_db, 2), Fixed(s.psnr_low_db, 2),
+            HtmlEscape(c.frames[s.psnr_low_frame].Label()));
     }
     const io::CompareThresholds& t = c.options.pixels;
     html += fmt::format(
@@ -325,7 +331,7 @@ std::string HtmlReport::Impl::Page(std::span<const ReportEntry> entries) const {
             R"(<tr><td><a href="#e{}">{}</a></td><td class="{}">{}</td><td class="num">{}</td><td class="num">{}</td><td class="num">{}</td><td class="num">{}</td></tr>)",
             e, HtmlEscape(entries[e].name), StatusClass(c.status), Verdict(c.status),
             c.frames.size(), static_cast<int>(c.frames.size()) - c.Count(FrameStatus::kPass),
-            s.scored ? Fixed(s.ssim_low, 6) : "", s.scored ? Fixed(s.psnr_low_db, 2) : "");
+            s.ssim_scored ? Fixed(s.ssim_low, 6) : "", s.scored ? Fixed(s.psnr_low_db, 2) : "");
     }
     html += "</table>\n";
     for (const int e : order) html += EntrySection(e, entries[e]) + "\n";
@@ -335,13 +341,26 @@ std::string HtmlReport::Impl::Page(std::span<const ReportEntry> entries) const {
 HtmlReport::HtmlReport(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 HtmlReport::~HtmlReport() = default;
 
-core::Expected<std::unique_ptr<HtmlReport>> HtmlReport::Begin(const std::string& dir) {
+core::Expected<std::unique_ptr<HtmlReport>> HtmlReport::Begin(const std::string& dir,
+                                                              std::span<const std::string> inputs) {
     std::error_code ec;
     if (fs::exists(dir, ec) && !fs::is_directory(dir, ec)) {
         return core::Error(core::ErrorKind::kOutput, core::FileLoc{dir, 0, 0},
                            "is not a folder (expected a folder for the HTML report)");
     }
     MOCAP_TRY(CheckReportFolder(dir));
+    // What the report replaces: its page and its pictures' folder.
+    const std::string page = (fs::path(dir) / "index.html").string();
+    const std::string frames = (fs::path(dir) / "frames").string();
+    for (const std::string& input : inputs) {
+        if (core::IsWithin(input, frames) || core::IsWithin(page, input) ||
+            core::IsWithin(input, page)) {
+            return core::Error(core::ErrorKind::kOutput, core::FileLoc{dir, 0, 0},
+                               fmt::format("the report would replace the input '{}' (expected "
+                                           "a report folder that holds no input)",
+                                           input));
+        }
+    }
     fs::create_directories(dir, ec);
     if (ec) {
         return core::Error(core::ErrorKind::kOutput, core::FileLoc{dir, 0, 0},

@@ -26,8 +26,10 @@ inline constexpr float kDiffGain = 4.0f;
 
 class HtmlReport {
   public:
-    // Makes `dir` (and its parents) if it is not there; kOutput if it is not a folder.
-    static core::Expected<std::unique_ptr<HtmlReport>> Begin(const std::string& dir);
+    // Makes `dir` (and its parents) if it is not there; kOutput if it is not a folder, holds
+    // files that are not an earlier report, or would replace one of `inputs` (files or folders).
+    static core::Expected<std::unique_ptr<HtmlReport>> Begin(const std::string& dir,
+                                                             std::span<const std::string> inputs);
     ~HtmlReport();  // removes the staged pictures unless Finish succeeded
 
     // The callback for Compare of entry `entry` (its place in Finish's list): keeps the

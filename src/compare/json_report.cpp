@@ -38,7 +38,7 @@ Json Frame(const FrameResult& f) {
         j["warning_pixels"] = p.warning_pixels;
     }
     if (f.scores) {
-        j["ssim"] = f.scores->ssim;
+        j["ssim"] = Number(f.scores->ssim);
         j["ssim_db"] = Number(f.scores->ssim_db);
         j["psnr_db"] = Number(f.scores->psnr_db);
         j["mse"] = f.scores->mse;
@@ -73,8 +73,8 @@ Json Entry(const ReportEntry& e) {
               {"thresholds", thresholds},
               {"frames_compared", c.frames.size()},
               {"counts", counts},
-              {"ssim_mean", s.scored ? Json(s.ssim_mean) : Json()},
-              {"ssim_lowest", s.scored ? Json(s.ssim_low) : Json()},
+              {"ssim_mean", s.ssim_scored ? Json(s.ssim_mean) : Json()},
+              {"ssim_lowest", s.ssim_scored ? Json(s.ssim_low) : Json()},
               {"psnr_overall_db", s.scored ? Number(s.psnr_overall_db) : Json()},
               {"psnr_lowest_db", s.scored ? Number(s.psnr_low_db) : Json()}};
     if (!e.note.empty()) j["note"] = e.note;

@@ -45,8 +45,12 @@ std::string Figures(const FrameResult& f) {
                             f.pixels->failing_pixels, f.pixels->failing_percent);
     }
     if (f.scores) {
-        text += fmt::format("SSIM {:.6f} ({:.3f} dB), PSNR {:.2f} dB, MSE {:.4g}\n", f.scores->ssim,
-                            f.scores->ssim_db, f.scores->psnr_db, f.scores->mse);
+        text +=
+            fmt::format("SSIM {}, PSNR {:.2f} dB, MSE {:.4g}\n",
+                        std::isfinite(f.scores->ssim)
+                            ? fmt::format("{:.6f} ({:.3f} dB)", f.scores->ssim, f.scores->ssim_db)
+                            : std::string("n/a"),
+                        f.scores->psnr_db, f.scores->mse);
     }
     if (!f.a.file.empty()) text += "A: " + f.a.file + "\n";
     if (!f.b.file.empty()) text += "B: " + f.b.file + "\n";

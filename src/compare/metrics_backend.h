@@ -13,9 +13,13 @@ struct AVFrame;
 
 namespace mocap::compare {
 
+// The ssim filter works on 8x8 windows: on a smaller picture its figure is noise (0, NaN, -3),
+// so there SSIM is not measured (NaN: no --min-ssim verdict, "n/a" in reports).
+inline constexpr int kMinSsimSide = 8;
+
 // libavfilter's per-frame figures, as its filters put them in the frame's metadata.
 struct PictureScores {
-    double ssim = 0;     // ssim "All": the planes' SSIM weighted by their size, 0..1
+    double ssim = 0;     // ssim "All": the planes' SSIM weighted by their size, 0..1; NaN: n/a
     double ssim_db = 0;  // -10 log10(1 - ssim); infinite for identical pictures
     double psnr_db = 0;  // psnr "psnr_avg" (over the planes' average MSE); infinite when equal
     double mse = 0;      // psnr "mse_avg", in code values squared

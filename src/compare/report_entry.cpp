@@ -13,19 +13,21 @@ ScoreSummary Summarise(const Comparison& c) {
     for (const FrameResult& f : c.frames) {
         if (!f.scores) continue;
         ++s.scored;
-        ssim_sum += f.scores->ssim;
         relative_mse_sum += std::pow(10.0, -f.scores->psnr_db / 10);
-        if (s.ssim_low_frame < 0 || f.scores->ssim < s.ssim_low) {
-            s.ssim_low = f.scores->ssim;
-            s.ssim_low_frame = f.index;
-        }
         if (s.psnr_low_frame < 0 || f.scores->psnr_db < s.psnr_low_db) {
             s.psnr_low_db = f.scores->psnr_db;
             s.psnr_low_frame = f.index;
         }
+        if (!std::isfinite(f.scores->ssim)) continue;  // not measured (a tiny picture)
+        ++s.ssim_scored;
+        ssim_sum += f.scores->ssim;
+        if (s.ssim_low_frame < 0 || f.scores->ssim < s.ssim_low) {
+            s.ssim_low = f.scores->ssim;
+            s.ssim_low_frame = f.index;
+        }
     }
+    if (s.ssim_scored > 0) s.ssim_mean = ssim_sum / s.ssim_scored;
     if (s.scored > 0) {
-        s.ssim_mean = ssim_sum / s.scored;
         s.psnr_overall_db = -10 * std::log10(relative_mse_sum / s.scored);  // inf when all equal
     }
     return s;

@@ -21,7 +21,8 @@ struct ReportEntry {
 // from the frames' mean MSE, so identical frames (infinite PSNR) count as error-free rather than
 // being left out or making the mean infinite.
 struct ScoreSummary {
-    int scored = 0;
+    int scored = 0;       // frames with figures
+    int ssim_scored = 0;  // of them, with an SSIM (pictures of at least 8x8)
     double ssim_mean = 0, ssim_low = 1, psnr_overall_db = 0, psnr_low_db = 0;
     int ssim_low_frame = -1, psnr_low_frame = -1;  // indices into frames
 };

@@ -19,16 +19,18 @@ struct ReportPaths {
     std::string json;   // "" none, "-" standard output
     std::string junit;  // "" none, "-" standard output
     std::string html;   // a folder; "" none
-    // A report goes to standard output (then the command prints no text there).
-    bool OnStdout() const { return json == "-" || junit == "-"; }
 };
 
 class ReportFiles {
   public:
-    // Checks the paths (none may be one of `inputs`; one at most "-"; the HTML report's folder
-    // new, empty or an earlier report) and opens the HTML report's folder.
+    // Checks the paths (none may be one of `inputs`, two reports never one file, one at most on
+    // standard output; the HTML report's folder new, empty or an earlier report holding no
+    // input) and opens the HTML report's folder.
     static core::Expected<ReportFiles> Open(const ReportPaths& paths,
                                             std::span<const std::string> inputs);
+
+    // A report goes to standard output ("-", or a name for it): the command prints no text there.
+    bool on_stdout() const { return paths_.json == "-" || paths_.junit == "-"; }
 
     // The callback that keeps entry `entry`'s worst pictures for the HTML report (none without).
     DifferingFrame Keeper(int entry);

@@ -7,6 +7,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cctype>
 #include <cerrno>
@@ -16,6 +17,7 @@
 #include <cstring>
 #include <ctime>
 #include <filesystem>
+#include <iterator>
 #include <vector>
 
 #include "core/crash_cleanup.h"
@@ -508,6 +510,22 @@ Expected<void> OutputFile::Commit() {
     }
     temp_path_.clear();
     return {};
+}
+
+bool IsWithin(const std::string& path, const std::string& folder) {
+    std::error_code ec;
+    const std::filesystem::path p = std::filesystem::weakly_canonical(path, ec);
+    const std::filesystem::path f = std::filesystem::weakly_canonical(folder, ec);
+    const auto [end, rest] = std::mismatch(f.begin(), f.end(), p.begin(), p.end());
+    (void)rest;
+    return end == f.end() || (std::next(end) == f.end() && end->empty());  // "dir/" ends in ""
+}
+
+bool IsStandardOutput(const std::string& path) {
+    struct stat out {
+    }, named{};
+    return ::fstat(STDOUT_FILENO, &out) == 0 && ::stat(path.c_str(), &named) == 0 &&
+           out.st_dev == named.st_dev && out.st_ino == named.st_ino;
 }
 
 }  // namespace mocap::core

@@ -52,6 +52,13 @@ Expected<void> CheckNotAnInput(const std::string& path, std::span<const std::str
 
 Expected<void> CheckOutputPath(const std::string& path, std::span<const std::string> inputs = {});
 
+// True when `path` is `folder` or lies under it, links resolved as far as they exist.
+bool IsWithin(const std::string& path, const std::string& folder);
+
+// True when `path` names what standard output is (/dev/stdout, /proc/self/fd/1, a file stdout is
+// redirected to).
+bool IsStandardOutput(const std::string& path);
+
 // A fresh name for a temporary file beside `path`: "DIR/.NAME.tmp-PID-N" followed by `suffix`
 // (e.g. the extension, for libraries that choose a format by name); unique within the process.
 // The name part is shortened (bytes cut from the end of NAME) so the whole fits NAME_MAX (255

@@ -10,6 +10,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <limits>
 #include <memory>
 #include <string>
 
@@ -142,6 +143,9 @@ core::Expected<PictureScores> Score(const AVFrame& a, const AVFrame& b) {
     MOCAP_ASSIGN_OR_RETURN(s.ssim_db, Metadata(*ssim, "lavfi.ssim.dB"));
     MOCAP_ASSIGN_OR_RETURN(s.psnr_db, Metadata(*psnr, "lavfi.psnr.psnr_avg"));
     MOCAP_ASSIGN_OR_RETURN(s.mse, Metadata(*psnr, "lavfi.psnr.mse_avg"));
+    if (a.width < kMinSsimSide || a.height < kMinSsimSide) {
+        s.ssim = s.ssim_db = std::numeric_limits<double>::quiet_NaN();  // the filter's is noise
+    }
     return s;
 }
 
