@@ -513,6 +513,7 @@ Expected<void> OutputFile::Commit() {
 }
 
 bool IsWithin(const std::string& path, const std::string& folder) {
+    if (path.empty() || folder.empty()) return false;
     std::error_code ec;
     const std::filesystem::path p = std::filesystem::weakly_canonical(path, ec);
     const std::filesystem::path f = std::filesystem::weakly_canonical(folder, ec);

@@ -52,7 +52,8 @@ Expected<void> CheckNotAnInput(const std::string& path, std::span<const std::str
 
 Expected<void> CheckOutputPath(const std::string& path, std::span<const std::string> inputs = {});
 
-// True when `path` is `folder` or lies under it, links resolved as far as they exist.
+// True when `path` is `folder` or lies under it, links resolved as far as they exist (false when
+// either is empty).
 bool IsWithin(const std::string& path, const std::string& folder);
 
 // True when `path` names what standard output is (/dev/stdout, /proc/self/fd/1, a file stdout is
