@@ -11,16 +11,10 @@
 set -euo pipefail
 binary=$1 data=$2 scratch=$3 screenshot=$4
 
-if ! command -v chromium >/dev/null; then
-    if [ "${MOCAP_REQUIRE_BROWSER:-}" = 1 ]; then
-        echo "FAIL: chromium is not installed (apt-get install chromium) and MOCAP_REQUIRE_BROWSER=1" >&2
-        exit 1
-    fi
-    echo "SKIP: chromium is not installed (apt-get install chromium)"
-    exit 77
-fi
+source "$(dirname "${BASH_SOURCE[0]}")/chromium.sh"
+require_chromium
+window=1280,1800
 
-fail() { echo "FAIL: $*" >&2; exit 1; }
 rm -rf "$scratch" && mkdir -p "$scratch/a" "$scratch/b"
 clip=("$data/skeleton.asf" "$data/throw.amc" --width 320 --height 180 --ball -q)
 "$binary" render "${clip[@]}" --frames 50:56 -o "$scratch/a/%04d.png"
@@ -31,13 +25,6 @@ status=0
 [ "$status" = 1 ] || fail "compare exited $status (expected 1: frame 53 differs)"
 grep -q '^  frame 53: fail: ' "$scratch/compare.txt" || fail "compare does not report frame 53"
 
-# Chromium as root, headless, with nothing reaching for the network.
-browse() {
-    chromium --headless --no-sandbox --disable-gpu --disable-dev-shm-usage --disable-quic --no-first-run \
-        --disable-background-networking --disable-component-update --disable-sync \
-        --user-data-dir="$scratch/profile-$RANDOM" --window-size=1280,1800 \
-        --virtual-time-budget=5000 "$@" 2>"$scratch/chromium.log"
-}
 page="file://$scratch/report/index.html"
 browse --dump-dom "$page" > "$scratch/dom.html"
 

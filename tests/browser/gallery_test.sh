@@ -9,14 +9,8 @@
 set -euo pipefail
 binary=$1 data=$2 scratch=$3 screenshot=$4
 
-if ! command -v chromium >/dev/null; then
-    if [ "${MOCAP_REQUIRE_BROWSER:-}" = 1 ]; then
-        echo "FAIL: chromium is not installed (apt-get install chromium) and MOCAP_REQUIRE_BROWSER=1" >&2
-        exit 1
-    fi
-    echo "SKIP: chromium is not installed (apt-get install chromium)"
-    exit 77
-fi
+source "$(dirname "${BASH_SOURCE[0]}")/chromium.sh"
+require_chromium
 
 rm -rf "$scratch" && mkdir -p "$scratch/in/s01" "$scratch/in/s02"
 cp "$data/skeleton.asf" "$data/throw.amc" "$scratch/in/"
@@ -27,17 +21,9 @@ status=0
 "$binary" batch "$scratch/in" -o "$scratch/out" --gallery -q --width 320 --height 180 || status=$?
 [ "$status" = 7 ] || { echo "FAIL: batch exited $status (expected 7: one clip is broken)" >&2; exit 1; }
 
-# Chromium as root, headless, with nothing reaching for the network.
-browse() {
-    chromium --headless --no-sandbox --disable-gpu --disable-dev-shm-usage --disable-quic --no-first-run \
-        --disable-background-networking --disable-component-update --disable-sync \
-        --user-data-dir="$scratch/profile-$RANDOM" --window-size=1280,2000 \
-        --virtual-time-budget=5000 "$@" 2>"$scratch/chromium.log"
-}
 page="file://$scratch/out/index.html"
 browse --dump-dom "$page" > "$scratch/dom.html"
 
-fail() { echo "FAIL: $*" >&2; exit 1; }
 has() { grep -q -- "$1" "$scratch/dom.html" || fail "the page does not show: $1"; }
 has '<body data-images="2" data-broken="0"'
 has '<b>throw.mp4</b>'
