@@ -26,33 +26,34 @@ namespace {
 struct Picture {
     FrameSide side;
     const AVFrame* frame = nullptr;                // what libavfilter scores
-    std::optional<core::Image> rgba;               // an image file's pixels (OpenImageIO's)
+    std::optional<core::Image> rgba;               // an image FFmpeg does not read (OIIO's)
     std::unique_ptr<video::PictureReader> reader;  // an image file's, when FFmpeg decodes it
-    video::OwnedFrame own_frame;                   // else its pixels as an RGBA frame
+    video::OwnedFrame own_frame;                   // else `rgba` as an RGBA frame
 };
 
-// An image file: read (and checked: a FIFO, a device, a damaged file or one over the size
-// limits is refused) by OpenImageIO, and decoded by FFmpeg as the ffmpeg command would for the
-// metrics (RGB or RGBA as stored); a format FFmpeg does not read is scored as RGBA.
+// An image file, decoded by FFmpeg as the ffmpeg command would for the metrics (RGB or RGBA as
+// stored). What FFmpeg does not read is read by OpenImageIO, whose errors are the ones users
+// know (a FIFO, a device, a damaged file or one over the size limits), and scored as RGBA. Two
+// image files' statistics read the files with OpenImageIO again (CompareImageFiles), so a file
+// FFmpeg reads is never decoded by OpenImageIO here as well.
 core::Expected<Picture> OpenFile(const FrameFile& file) {
     Picture p;
-    MOCAP_ASSIGN_OR_RETURN(p.rgba, io::ReadImage(file.path));
     if (auto reader = video::PictureReader::Open(file.path)) {
         auto frame = (*reader)->Next();
-        if (frame && *frame && (*frame)->width == p.rgba->width() &&
-            (*frame)->height == p.rgba->height()) {
+        if (frame && *frame) {
             p.reader = std::move(*reader);
             p.frame = *frame;
         }
     }
     if (!p.frame) {
+        MOCAP_ASSIGN_OR_RETURN(p.rgba, io::ReadImage(file.path));
         MOCAP_ASSIGN_OR_RETURN(p.own_frame, video::FrameOfRgba(p.rgba->view()));
         p.frame = p.own_frame.get();
     }
     p.side.number = file.number;
     p.side.file = file.path;
-    p.side.width = p.rgba->width();
-    p.side.height = p.rgba->height();
+    p.side.width = p.frame->width;
+    p.side.height = p.frame->height;
     return p;
 }
 
@@ -103,6 +104,7 @@ class Stream {
 // video's picture through its colour tags.
 core::Expected<core::Image> Rgba(const Picture& p) {
     if (p.rgba) return *p.rgba;
+    if (!p.side.file.empty()) return io::ReadImage(p.side.file);
     return video::ToRgba(*p.frame);
 }
 
