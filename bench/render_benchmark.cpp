@@ -25,8 +25,6 @@
 
 #include "acclaim/amc_parser.h"
 #include "acclaim/asf_parser.h"
-#include "anim/forward_kinematics.h"
-#include "anim/sampling.h"
 #include "gl/context.h"
 #include "render/renderer.h"
 #include "scene/frame_scene.h"
@@ -96,21 +94,16 @@ int main(int argc, char** argv) {
     scene::StageActor actor(*skeleton, *clip);
     actor.map = anim::TimeMap::Identity(clip->duration());
     actor.frames = actor.map.FrameCount(30.0);
+    actor.style = scene::TintedStyle(scene::DefaultActorColor(0, false), spec::LookSpec().tint);
     std::vector<scene::StageActor> actors;
     actors.push_back(std::move(actor));
     scene::Stage stage(std::move(actors), 30.0);
     const scene::Framing framing = scene::Framing::Plan(stage, rig, aspect);
-    anim::LocalPose local(*skeleton);
-    anim::WorldPose world(*skeleton);
     scene::FrameScene scene;
     scene.floor_center = framing.box().center();
     core::Image image;
     auto render_frame = [&](int k) {
-        const double s = k / 30.0;
-        anim::SampleClip(*skeleton, *clip, s, &local);
-        anim::ForwardKinematics(*skeleton, local, &world);
-        scene.capsules.clear();
-        scene::BuildActorGeometry(*skeleton, world, scene::ActorStyle{}, &scene.capsules);
+        stage.Build(k, &scene);
         scene.camera = framing.At(k);
         if (!(*renderer)->Render(scene, &image)) std::exit(5);
     };

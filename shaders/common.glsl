@@ -17,8 +17,10 @@ uniform sampler2DShadow u_shadow_map;
 // wherever a caster was drawn. Callers only draw where shadows can fall (the renderer's floor
 // decal) or need them (the casters themselves): no branch here, since llvmpipe would run the
 // lookups under an untaken branch anyway.
-float SunVisibility(vec3 p, vec3 n) {
-    vec4 lp = u_light_vp * vec4(p + n * 0.01, 1.0);  // normal offset against acne (1 cm)
+// `ndl` is dot(n, sun): the normal offset against acne grows from 1 cm facing the sun to 3 cm
+// at grazing light, where a map texel spans most depth.
+float SunVisibility(vec3 p, vec3 n, float ndl) {
+    vec4 lp = u_light_vp * vec4(p + n * (0.01 + 0.02 * (1.0 - ndl)), 1.0);
     vec3 uvz = lp.xyz / lp.w * 0.5 + 0.5;
     // Four bilinear-filtered comparisons (hardware 2x2 PCF each) on a rotated grid: a 4x4-texel
     // soft edge for four lookups.
@@ -35,7 +37,10 @@ float SunVisibility(vec3 p, vec3 n) {
 vec3 Shade(vec3 albedo, vec3 p, vec3 n, float shininess, float specular) {
     vec3 v = normalize(u_eye - p);
     float ndl = max(dot(n, u_sun_dir), 0.0);
-    float visibility = ndl > 0.0 ? SunVisibility(p, n) : 0.0;
+    // Near the terminator the sun's own falloff shades the surface: the map's stair-stepped
+    // edge of the surface shadowing itself fades out there.
+    float visibility = ndl > 0.0 ? mix(1.0, SunVisibility(p, n, ndl), smoothstep(0.0, 0.25, ndl))
+                                 : 0.0;
     vec3 h = normalize(u_sun_dir + v);
     float spec = ndl > 0.0 ? pow(max(dot(n, h), 0.0), shininess) * specular : 0.0;
     vec3 ambient = mix(u_ground_color, u_sky_color, n.y * 0.5 + 0.5);

@@ -8,12 +8,12 @@ uniform mat4 u_view_proj;
 
 out vec3 v_world;
 flat out vec4 v_start;
-flat out vec3 v_end;
+flat out vec4 v_end;
 
 void main() {
     vec3 normal;
-    v_world = CapsuleVertex(a_unit, a_end, i_start, i_end.xyz, 0.0, normal);
+    v_world = CapsuleVertex(a_unit, a_end, i_start, i_end, 0.0, normal);
     v_start = i_start;
-    v_end = i_end.xyz;
+    v_end = i_end;
     gl_Position = u_view_proj * vec4(v_world, 1.0);
 }

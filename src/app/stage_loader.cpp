@@ -131,7 +131,11 @@ core::Expected<scene::StageActor> LoadStageActor(const spec::ActorSpec& spec, in
         a.warp_description = "unwarped";
     }
     a.placement = spec.look.placement;
-    a.style.color = spec.look.color.value_or(scene::DefaultActorColor(index, spec.unwarped));
+    // A colour asked for is the whole actor's; else the actor's own with tinted limbs (ghosts
+    // and originals stay one pale colour).
+    const float tint = spec.look.color || spec.unwarped ? 0.0f : spec.look.tint;
+    a.style = scene::TintedStyle(
+        spec.look.color.value_or(scene::DefaultActorColor(index, spec.unwarped)), tint);
     a.opacity = spec.look.opacity;
     a.unwarped = spec.unwarped;
     return a;

@@ -85,6 +85,8 @@ namespace mocap::gl {
     X(PFNGLDRAWELEMENTSINSTANCEDPROC, DrawElementsInstanced)                         \
     X(PFNGLDRAWELEMENTSINSTANCEDBASEINSTANCEPROC, DrawElementsInstancedBaseInstance) \
     X(PFNGLBLENDFUNCSEPARATEPROC, BlendFuncSeparate)                                 \
+    X(PFNGLBLENDEQUATIONSEPARATEPROC, BlendEquationSeparate)                         \
+    X(PFNGLDRAWARRAYSINSTANCEDPROC, DrawArraysInstanced)                             \
     X(PFNGLCOLORMASKPROC, ColorMask)                                                 \
     X(PFNGLFENCESYNCPROC, FenceSync)                                                 \
     X(PFNGLCLIENTWAITSYNCPROC, ClientWaitSync)                                       \

@@ -7,6 +7,7 @@
 #include <array>
 #include <cmath>
 #include <optional>
+#include <span>
 #include <utility>
 #include <vector>
 
@@ -26,9 +27,11 @@ constexpr int kMaxCapsules = 4096;
 constexpr float kShadowBiasM = 0.005f;
 
 struct Instance {
-    float start[4];  // xyz, radius
-    float end[4];
-    float color[4];  // rgb, specular
+    float start[4];  // xyz, radius there (metres)
+    float end[4];    // xyz, radius there (metres)
+    float color[4];        // rgb, specular
+    float start_color[4];  // rgb, blend length (metres; see scene::Capsule)
+    float opacity;
 };
 
 struct SkyLook {
@@ -87,6 +90,13 @@ struct BackgroundKey {
 // Pixel rectangles in GL window coordinates, which are the image's: the projection is flipped
 // in y, so GL row y is the image's row y.
 using core::PixelRect;
+
+// The end radius the shaders get: within half the capsule's length of its start radius (see
+// ConeLean in capsule.glsl; a cone leaning further is nearly one of its end spheres anyway).
+float ShaderEndRadius(const scene::Capsule& c) {
+    const float half_length = 0.5f * (c.end - c.start).norm();
+    return std::clamp(c.EndRadius(), c.radius - half_length, c.radius + half_length);
+}
 
 // The pixels a world box can cover, with a margin for antialiasing; the whole frame when part
 // of the box is behind the eye.
@@ -246,8 +256,8 @@ LightFit FitLight(const scene::FrameScene& scene, const SkyLook& look, GLsizei s
         if (c.opacity < 1.0f) continue;
         for (const Vector3f& p : {c.start, c.end}) {
             const Vector3f q = (light.view * p.homogeneous()).head<3>();
-            lo = lo.cwiseMin(q - Vector3f::Constant(c.radius));
-            hi = hi.cwiseMax(q + Vector3f::Constant(c.radius));
+            lo = lo.cwiseMin(q - Vector3f::Constant(c.MaxRadius()));
+            hi = hi.cwiseMax(q + Vector3f::Constant(c.MaxRadius()));
         }
     }
     if (solid_count == 0) lo = hi = Vector3f::Zero();
@@ -262,74 +272,89 @@ LightFit FitLight(const scene::FrameScene& scene, const SkyLook& look, GLsizei s
     return light;
 }
 
-// The floor under the shadow map: the light box's cross-section carried along the sun's rays to
-// y = 0, a parallelogram. Where that leaves the floor, its bounding rectangle clipped to the
-// floor instead (the decal must not draw floor over the sky). Nullopt where none of it is on
-// the floor. Needs casters (a fitted light box).
-std::optional<FloorQuad> ShadowDecal(const LightFit& light, const SkyLook& look,
-                                     const Eigen::AlignedBox2f& floor_box) {
-    const float margin = kLightMarginM;
-    const Matrix4f light_to_world = light.view.inverse();
-    FloorQuad decal;
-    Eigen::AlignedBox2f bounds;
-    for (int i = 0; i < 4; ++i) {
-        const float x = i & 1 ? light.hi.x() + margin : light.lo.x() - margin;
-        const float y = i & 2 ? light.hi.y() + margin : light.lo.y() - margin;
-        const Vector3f p = (light_to_world * Eigen::Vector4f(x, y, 0.f, 1.f)).head<3>();
-        const float t = look.sun_dir.y() > 0.05f ? p.y() / look.sun_dir.y() : 0.f;
-        const Vector3f on_floor = p - look.sun_dir * t;
-        decal[i] = Eigen::Vector2f(on_floor.x(), on_floor.z());
-        bounds.extend(decal[i]);
+// The floor light map (floor_light.frag): the sun's and the sky's visibility on the floor
+// under the casters, from each caster's closed-form occlusion.
+//  - kSunTan: tan of the sun's angular radius (about 2.6 degrees: a soft sun, as a studio key
+//    light; the real sun's 0.27 degrees gives hard shadows);
+//  - kAoReachRadii: a caster darkens the floor within this many of its radii;
+//  - kFloorLightSize: the map's side in texels; it spans the casters' reach at
+//    kFloorLightMinTexelM metres a texel or coarser, with one cleared texel around it.
+constexpr float kSunTan = 0.045f;
+constexpr float kAoReachRadii = 4.0f;
+constexpr float kAoStrength = 1.0f;
+constexpr int kFloorLightSize = 512;
+constexpr float kFloorLightMinTexelM = 0.008f;
+
+// The rectangle of the floor (x, z, metres) a solid caster's shadow and sky occlusion can
+// reach: a sphere carried along the sun's rays to the floor lies within (radius + the sun's
+// half-width there) / sin(sun elevation) of where its centre lands, and the occlusion within
+// kAoReachRadii radii of the axis. Empty for a translucent capsule.
+Eigen::AlignedBox2f FloorReach(const scene::Capsule& c, const Vector3f& sun) {
+    Eigen::AlignedBox2f reach;
+    if (c.opacity < 1.0f) return reach;
+    for (const auto& [p, r] : {std::pair{c.start, c.radius}, std::pair{c.end, c.EndRadius()}}) {
+        const float ao = kAoReachRadii * c.MaxRadius();
+        if (p.y() - r < ao) {
+            reach.extend(Eigen::Vector2f(p.x() - ao, p.z() - ao));
+            reach.extend(Eigen::Vector2f(p.x() + ao, p.z() + ao));
+        }
+        if (sun.y() <= 0.05f || p.y() + r <= 0.0f) continue;  // no shadow from a grazing sun
+        const float along = std::max(p.y(), 0.0f) / sun.y();   // to the floor, on the sun's ray
+        const Vector3f q = p - sun * along;
+        const float half = (r + along * kSunTan) / sun.y();
+        reach.extend(Eigen::Vector2f(q.x() - half, q.z() - half));
+        reach.extend(Eigen::Vector2f(q.x() + half, q.z() + half));
     }
-    if (!floor_box.contains(bounds)) {
-        bounds = bounds.intersection(floor_box);
-        decal = CornersOf(bounds);
-    }
-    if (bounds.isEmpty()) return std::nullopt;
-    return decal;
+    return reach;
 }
 
-// The shadow filter's reach beyond a caster's edge in the map, texels (SunVisibility's taps
-// reach 1.6 texels, and each is bilinear), and in metres the normal offset and a margin.
-constexpr float kShadowFilterTexels = 3.0f;
-constexpr float kShadowFilterM = 0.02f;
+// Where this frame's floor light map lies: the casters' reach on the floor, with one texel of
+// margin (cleared, so bilinear lookups at the edge read "unoccluded").
+struct FloorLight {
+    Eigen::AlignedBox2f reach;  // the casters' reach, clipped to the floor (metres)
+    Eigen::Vector2f origin;     // floor (x, z) at texel (0, 0)'s corner
+    float texel_m = 0;
+    int width = 0, height = 0;  // texels drawn and cleared
+};
 
-// The pixels of a `w` x `h` image that the capsules and their shadows can cover: the union of
-// each capsule's projected box and, with a decal, of its shadow's. A sphere carried along the
-// sun's rays to the floor lies within (radius + the filter's reach) / sin(sun elevation) of
-// where its centre lands. The decal and the actors are drawn scissored to this rectangle, so
-// no pixel outside it ever differs from the background. With the sun too low for that bound
-// (or no casters' light box), the decal's own bounds stand for the shadows.
-PixelRect DrawnRect(const scene::FrameScene& scene, const SkyLook& look, const LightFit& light,
-                    const std::optional<FloorQuad>& decal, const Matrix4f& view_proj,
-                    int shadow_map_size, int w, int h) {
-    const Vector3f sun = look.sun_dir;
-    const bool carry = decal && sun.y() > 0.05f;
-    const Vector3f light_extent = light.hi - light.lo;
-    const float texel_m =
-        (std::max(light_extent.x(), light_extent.y()) + 2 * kLightMarginM) / shadow_map_size;
-    const float reach_m = kShadowFilterTexels * texel_m + kShadowFilterM;
+std::optional<FloorLight> PlanFloorLight(std::span<const Eigen::AlignedBox2f> reaches,
+                                         const Eigen::AlignedBox2f& floor_box) {
+    Eigen::AlignedBox2f all;
+    for (const Eigen::AlignedBox2f& r : reaches) all.extend(r);
+    if (all.isEmpty()) return std::nullopt;
+    all = all.intersection(floor_box);
+    if (all.isEmpty()) return std::nullopt;
+    FloorLight light;
+    light.reach = all;
+    const Eigen::Vector2f size = all.sizes();
+    light.texel_m = std::max(size.maxCoeff() / (kFloorLightSize - 2), kFloorLightMinTexelM);
+    light.origin = all.min() - Eigen::Vector2f::Constant(light.texel_m);
+    light.width = std::min(kFloorLightSize, static_cast<int>(std::ceil(size.x() / light.texel_m)) + 2);
+    light.height =
+        std::min(kFloorLightSize, static_cast<int>(std::ceil(size.y() / light.texel_m)) + 2);
+    return light;
+}
+
+// The pixels of a `w` x `h` image that the capsules, their shadows and their occlusion of the
+// floor can cover: the union of each capsule's projected box and of its floor reach. The floor
+// under the casters and the actors are drawn scissored to this rectangle, so no pixel outside
+// it ever differs from the background.
+PixelRect DrawnRect(const scene::FrameScene& scene, std::span<const Eigen::AlignedBox2f> reaches,
+                    const Matrix4f& view_proj, int w, int h) {
     PixelRect drawn;
     for (const scene::Capsule& c : scene.capsules) {
         Eigen::AlignedBox3f body;
-        Eigen::AlignedBox3f shadow;
         for (const Vector3f& p : {c.start, c.end}) {
-            body.extend(p - Vector3f::Constant(c.radius));
-            body.extend(p + Vector3f::Constant(c.radius));
-            if (!carry || c.opacity < 1.0f) continue;
-            const Vector3f q = p - sun * (p.y() / sun.y());
-            const float r = (c.radius + reach_m) / sun.y();
-            shadow.extend(Vector3f(q.x() - r, 0.f, q.z() - r));
-            shadow.extend(Vector3f(q.x() + r, 0.f, q.z() + r));
+            body.extend(p - Vector3f::Constant(c.MaxRadius()));
+            body.extend(p + Vector3f::Constant(c.MaxRadius()));
         }
         drawn = core::Union(drawn, ProjectBox(body, view_proj, w, h));
-        if (!shadow.isEmpty()) drawn = core::Union(drawn, ProjectBox(shadow, view_proj, w, h));
     }
-    if (decal && !carry) {
-        Eigen::AlignedBox3f box;
-        for (const Eigen::Vector2f& corner : *decal)
-            box.extend(Vector3f(corner.x(), 0.f, corner.y()));
-        drawn = core::Union(drawn, ProjectBox(box, view_proj, w, h));
+    for (const Eigen::AlignedBox2f& r : reaches) {
+        if (r.isEmpty()) continue;
+        const Eigen::AlignedBox3f floor(Vector3f(r.min().x(), 0.f, r.min().y()),
+                                        Vector3f(r.max().x(), 0.f, r.max().y()));
+        drawn = core::Union(drawn, ProjectBox(floor, view_proj, w, h));
     }
     return drawn;
 }
@@ -372,8 +397,21 @@ struct Renderer::State {
     // What the previous frame drew over the background (valid while the key is unchanged).
     std::optional<PixelRect> previous_drawn;
     gl::Framebuffer msaa_fbo, resolved_fbo, shadow_fbo;  // msaa_fbo only with multisampling
+    // Without multisampling: a copy of the covered pass's depth (the true surfaces'), which the
+    // shading and edge passes test against in actor.frag.
+    gl::Texture solid_depth;
+    gl::Framebuffer solid_depth_fbo;
     std::vector<Instance> staging;  // this frame's instances; capacity kMaxCapsules
     GLsizei solid_count = 0;        // staging[0, solid_count) are solid, the rest translucent
+    // The floor light map (RGBA8: r sun, a sky visibility), its program and quads: per solid
+    // staged capsule its floor reach (x0, z0, x1, z1), in staging order.
+    gl::Program floor_light;
+    gl::Texture floor_light_map;
+    gl::Framebuffer floor_light_fbo;
+    gl::Buffer reach_buffer;
+    gl::VertexArray floor_light_vao;
+    std::vector<Eigen::AlignedBox2f> reaches;
+    std::vector<float> reach_quads;  // the same, as uploaded
 };
 
 // One frame's plan, computed on the CPU before any drawing (PlanFrame), except `dirty`, which
@@ -388,8 +426,8 @@ struct Renderer::Frame {
     bool msaa = false;               // multisampled main target (the kMsaa modes)
     GLuint target = 0;               // the main pass's framebuffer: msaa_fbo or resolved_fbo
     Eigen::AlignedBox2f floor_box;   // the floor's x, z extent, metres
-    std::optional<FloorQuad> decal;  // the floor under the shadow map, where it is on the floor
-    PixelRect drawn;  // the pixels this frame's actors and decal can cover (empty: no capsules)
+    std::optional<FloorLight> floor_light;  // where casters shadow or occlude the floor
+    PixelRect drawn;  // the pixels this frame's actors and floor light can cover (empty: none)
     PixelRect dirty;  // the pixels that differ from the background: drawn and previously drawn
 };
 
@@ -485,6 +523,9 @@ void Set(const gl::Program& p, const char* name, const Matrix4f& m) {
 void Set(const gl::Program& p, const char* name, const Vector3f& v) {
     gl::fn().ProgramUniform3fv(p.id(), Loc(p, name), 1, v.data());
 }
+void Set(const gl::Program& p, const char* name, const Eigen::Vector2f& v) {
+    gl::fn().ProgramUniform2fv(p.id(), Loc(p, name), 1, v.data());
+}
 void Set(const gl::Program& p, const char* name, float v) {
     gl::fn().ProgramUniform1f(p.id(), Loc(p, name), v);
 }
@@ -550,6 +591,7 @@ core::Expected<std::unique_ptr<Renderer>> Renderer::Create(const RenderSettings&
     r->CreateMainTargets();
     r->CreateBackgroundTarget();
     r->CreateShadowMap();
+    r->CreateFloorLightMap();
     MOCAP_TRY(r->CheckFramebuffers());
     if (settings.sky_panorama) {
         r->UploadSkyPanorama();
@@ -563,6 +605,8 @@ core::Expected<std::unique_ptr<Renderer>> Renderer::Create(const RenderSettings&
     for (core::FloatImage& face : r->settings_.sky_faces) face = core::FloatImage();
     if (r->settings_.floor_texture) *r->settings_.floor_texture = core::Image();
     s.staging.reserve(kMaxCapsules);
+    s.reaches.reserve(kMaxCapsules);
+    s.reach_quads.reserve(4 * kMaxCapsules);
     MOCAP_TRY(gl::CheckError("while creating the renderer"));
     return r;
 }
@@ -587,6 +631,11 @@ core::Expected<void> Renderer::BuildPrograms() {
          {"floor.vert"},
          {"common.glsl", "floor.frag"}},
         {&s.sky, "sky", fmt::format("#define SKY_MODE {}\n", sky_mode), {"sky.vert"}, {"sky.frag"}},
+        {&s.floor_light,
+         "floor_light",
+         "",
+         {"floor_light.vert"},
+         {"capsule.glsl", "floor_light.frag"}},
         {&s.shadow,
          "shadow",
          "",
@@ -602,6 +651,10 @@ core::Expected<void> Renderer::BuildPrograms() {
     for (const ProgramSpec& p : programs) {
         MOCAP_ASSIGN_OR_RETURN(*p.out, Build(s.shaders, p.name, p.defines, p.vs, p.fs));
     }
+    SetInt(s.floor_shadowed, "u_floor_light", 4);
+    Set(s.floor_light, "u_sun_tan", kSunTan);
+    Set(s.floor_light, "u_ao_reach", kAoReachRadii);
+    Set(s.floor_light, "u_ao_strength", kAoStrength);
     for (const gl::Program* p : {&s.floor_lit, &s.floor_shadowed}) {
         SetInt(*p, "u_floor_texture", 1);
         Set(*p, "u_floor_tile", settings.floor_tile_m);
@@ -627,6 +680,7 @@ void Renderer::CreateCapsuleMeshes() {
     }
     Set(s.shadow, "u_mesh_inflate", s.shadow_mesh.inflate);
     for (const gl::Program& p : s.actor) Set(p, "u_mesh_inflate", s.actor_mesh.inflate);
+    for (const int pass : {kCoveredShading, kEdges}) SetInt(s.actor[pass], "u_solid_depth", 5);
     s.mesh_vertices = gl::CreateBuffer(vertices.size() * sizeof(MeshVertex), vertices.data(), 0);
     s.mesh_indices = gl::CreateBuffer(indices.size() * 2, indices.data(), 0);
     s.instances =
@@ -647,6 +701,8 @@ void Renderer::CreateCapsuleMeshes() {
     attrib(2, 4, offsetof(Instance, start), 1);
     attrib(3, 4, offsetof(Instance, end), 1);
     attrib(4, 4, offsetof(Instance, color), 1);
+    attrib(5, 1, offsetof(Instance, opacity), 1);
+    attrib(6, 4, offsetof(Instance, start_color), 1);
     s.empty_vao = gl::VertexArray::Create();
 }
 
@@ -673,6 +729,13 @@ void Renderer::CreateMainTargets() {
         s.msaa_depth = gl::CreateTexture(GL_TEXTURE_2D);
         f.TextureStorage2D(s.msaa_depth.id(), 1, GL_DEPTH_COMPONENT24, w, h);
         f.NamedFramebufferTexture(s.resolved_fbo.id(), GL_DEPTH_ATTACHMENT, s.msaa_depth.id(), 0);
+        // What the shading and edge passes read back of the covered pass's depth.
+        s.solid_depth = gl::CreateTexture(GL_TEXTURE_2D);
+        f.TextureStorage2D(s.solid_depth.id(), 1, GL_DEPTH_COMPONENT24, w, h);
+        s.solid_depth_fbo = gl::Framebuffer::Create();
+        f.NamedFramebufferTexture(s.solid_depth_fbo.id(), GL_DEPTH_ATTACHMENT, s.solid_depth.id(),
+                                  0);
+        f.NamedFramebufferDrawBuffer(s.solid_depth_fbo.id(), GL_NONE);
     }
 }
 
@@ -720,11 +783,44 @@ void Renderer::CreateShadowMap() {
     f.NamedFramebufferDrawBuffer(s.shadow_fbo.id(), GL_NONE);
 }
 
+// The floor light map (see floor_light.frag), its framebuffer, and the quads' vertex array: the
+// casters' ends from the instance buffer, their floor reach from reach_buffer.
+void Renderer::CreateFloorLightMap() {
+    State& s = *state_;
+    const gl::Functions& f = gl::fn();
+    s.floor_light_map = gl::CreateTexture(GL_TEXTURE_2D);
+    f.TextureStorage2D(s.floor_light_map.id(), 1, GL_RGBA8, kFloorLightSize, kFloorLightSize);
+    f.TextureParameteri(s.floor_light_map.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    f.TextureParameteri(s.floor_light_map.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    f.TextureParameteri(s.floor_light_map.id(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    f.TextureParameteri(s.floor_light_map.id(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    s.floor_light_fbo = gl::Framebuffer::Create();
+    f.NamedFramebufferTexture(s.floor_light_fbo.id(), GL_COLOR_ATTACHMENT0, s.floor_light_map.id(),
+                              0);
+    s.reach_buffer = gl::CreateBuffer(kMaxCapsules * 4 * sizeof(float), nullptr,
+                                      GL_DYNAMIC_STORAGE_BIT);
+    s.floor_light_vao = gl::VertexArray::Create();
+    const GLuint vao = s.floor_light_vao.id();
+    f.VertexArrayVertexBuffer(vao, 0, s.instances.id(), 0, sizeof(Instance));
+    f.VertexArrayVertexBuffer(vao, 1, s.reach_buffer.id(), 0, 4 * sizeof(float));
+    f.VertexArrayBindingDivisor(vao, 0, 1);
+    f.VertexArrayBindingDivisor(vao, 1, 1);
+    auto attrib = [&](GLuint index, GLuint offset, GLuint binding) {
+        f.EnableVertexArrayAttrib(vao, index);
+        f.VertexArrayAttribFormat(vao, index, 4, GL_FLOAT, GL_FALSE, offset);
+        f.VertexArrayAttribBinding(vao, index, binding);
+    };
+    attrib(2, offsetof(Instance, start), 0);
+    attrib(3, offsetof(Instance, end), 0);
+    attrib(7, 0, 1);
+}
+
 core::Expected<void> Renderer::CheckFramebuffers() const {
     const State& s = *state_;
     const gl::Functions& f = gl::fn();
     for (const gl::Framebuffer* fb :
-         {&s.resolved_fbo, &s.msaa_fbo, &s.shadow_fbo, &s.background_fbo}) {
+         {&s.resolved_fbo, &s.msaa_fbo, &s.shadow_fbo, &s.background_fbo, &s.floor_light_fbo,
+          &s.solid_depth_fbo}) {
         if (!*fb) continue;
         const GLenum status = f.CheckNamedFramebufferStatus(fb->id(), GL_FRAMEBUFFER);
         if (status != GL_FRAMEBUFFER_COMPLETE) {
@@ -874,6 +970,7 @@ core::Expected<PixelRect> Renderer::Draw(const scene::FrameScene& scene) {
     MOCAP_TRY(StageCapsules(scene));
     Frame frame = PlanFrame(scene);
     DrawShadowPass(frame);
+    DrawFloorLight(frame);
     SetFrameUniforms(frame, scene);
     const bool background_changed = UpdateBackground(frame, scene);
     BeginMainPass(background_changed, &frame);
@@ -898,14 +995,32 @@ core::Expected<void> Renderer::StageCapsules(const scene::FrameScene& scene) {
         for (const scene::Capsule& c : scene.capsules) {
             if ((c.opacity >= 1.0f) != solid) continue;
             s.staging.push_back({{c.start.x(), c.start.y(), c.start.z(), c.radius},
-                                 {c.end.x(), c.end.y(), c.end.z(), std::min(c.opacity, 1.0f)},
-                                 {c.color.x(), c.color.y(), c.color.z(), c.specular}});
+                                 {c.end.x(), c.end.y(), c.end.z(), ShaderEndRadius(c)},
+                                 {c.color.x(), c.color.y(), c.color.z(), c.specular},
+                                 {c.start_color.x(), c.start_color.y(), c.start_color.z(),
+                                  c.blend_m},
+                                 std::min(c.opacity, 1.0f)});
         }
         if (solid) s.solid_count = static_cast<GLsizei>(s.staging.size());
     }
     if (!s.staging.empty()) {
         gl::fn().NamedBufferSubData(s.instances.id(), 0, s.staging.size() * sizeof(Instance),
                                     s.staging.data());
+    }
+    const Vector3f sun = LookOf(scene.sky).sun_dir;
+    s.reaches.clear();
+    std::vector<float>& reach_quads = s.reach_quads;
+    reach_quads.clear();
+    for (const scene::Capsule& c : scene.capsules) {
+        if (c.opacity < 1.0f) continue;
+        s.reaches.push_back(FloorReach(c, sun));
+        const Eigen::AlignedBox2f& r = s.reaches.back();
+        // An empty reach is an inverted box: its quad has no area and draws nothing.
+        reach_quads.insert(reach_quads.end(), {r.min().x(), r.min().y(), r.max().x(), r.max().y()});
+    }
+    if (!reach_quads.empty()) {
+        gl::fn().NamedBufferSubData(s.reach_buffer.id(), 0, reach_quads.size() * sizeof(float),
+                                    reach_quads.data());
     }
     return {};
 }
@@ -929,11 +1044,8 @@ Renderer::Frame Renderer::PlanFrame(const scene::FrameScene& scene) const {
                                        static_cast<float>(scene.floor_center.z()));
     frame.floor_box = Eigen::AlignedBox2f(floor_center.array() - scene.floor.half_size_m,
                                           floor_center.array() + scene.floor.half_size_m);
-    if (frame.solid_count > 0) frame.decal = ShadowDecal(frame.light, frame.look, frame.floor_box);
-    if (frame.count > 0) {
-        frame.drawn = DrawnRect(scene, frame.look, frame.light, frame.decal, frame.view_proj,
-                                settings_.shadow_map_size, w, h);
-    }
+    frame.floor_light = PlanFloorLight(s.reaches, frame.floor_box);
+    if (frame.count > 0) frame.drawn = DrawnRect(scene, s.reaches, frame.view_proj, w, h);
     return frame;
 }
 
@@ -962,6 +1074,34 @@ void Renderer::DrawShadowPass(const Frame& frame) {
     Set(s.shadow, "u_light_dir", Vector3f(-frame.look.sun_dir));
     f.BindVertexArray(s.actor_vao.id());
     DrawCapsules(s.shadow_mesh, 0, frame.solid_count);
+}
+
+// Pass 1b: the floor light map, one quad per solid capsule over its floor reach, blended as
+// floor_light.frag says (sun visibility by minimum, sky visibility by product).
+void Renderer::DrawFloorLight(const Frame& frame) {
+    if (!frame.floor_light) return;
+    State& s = *state_;
+    const gl::Functions& f = gl::fn();
+    const FloorLight& light = *frame.floor_light;
+    f.BindFramebuffer(GL_FRAMEBUFFER, s.floor_light_fbo.id());
+    f.Viewport(0, 0, light.width, light.height);
+    f.Disable(GL_DEPTH_TEST);
+    f.Disable(GL_CULL_FACE);
+    f.ClearColor(1.f, 1.f, 1.f, 1.f);
+    f.Clear(GL_COLOR_BUFFER_BIT);
+    f.Enable(GL_BLEND);
+    f.BlendEquationSeparate(GL_MIN, GL_FUNC_ADD);
+    f.BlendFuncSeparate(GL_ONE, GL_ONE, GL_ZERO, GL_SRC_ALPHA);
+    f.UseProgram(s.floor_light.id());
+    Set(s.floor_light, "u_map_origin", light.origin);
+    Set(s.floor_light, "u_map_size",
+        Eigen::Vector2f(light.width * light.texel_m, light.height * light.texel_m));
+    Set(s.floor_light, "u_sun_dir", frame.look.sun_dir);
+    f.BindVertexArray(s.floor_light_vao.id());
+    f.DrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, frame.solid_count);
+    f.BlendEquationSeparate(GL_FUNC_ADD, GL_FUNC_ADD);
+    f.Disable(GL_BLEND);
+    f.Enable(GL_DEPTH_TEST);
 }
 
 // The lit programs' per-frame uniforms (camera, sun, shadow map, the floor's lighting and
@@ -998,6 +1138,12 @@ void Renderer::SetFrameUniforms(const Frame& frame, const scene::FrameScene& sce
         Set(*p, "u_fade_end", scene.floor.half_size_m * 0.9f);
     }
     if (s.floor_texture) f.BindTextureUnit(1, s.floor_texture.id());
+    if (frame.floor_light) {
+        f.BindTextureUnit(4, s.floor_light_map.id());
+        Set(s.floor_shadowed, "u_floor_light_origin", frame.floor_light->origin);
+        Set(s.floor_shadowed, "u_floor_light_scale",
+            1.0f / (kFloorLightSize * frame.floor_light->texel_m));
+    }
 }
 
 // Pass 2a: re-renders the cached background (the whole floor unshadowed, then the sky) when
@@ -1078,12 +1224,12 @@ void Renderer::BeginMainPass(bool background_changed, Frame* frame) {
 // Pass 2c: the floor under the shadow map, with shadows, over the floor's own depth from the
 // background (nothing is below the floor).
 void Renderer::DrawShadowedFloor(const Frame& frame) {
-    if (!frame.decal) return;
+    if (!frame.floor_light) return;
     State& s = *state_;
     const gl::Functions& f = gl::fn();
     f.DepthFunc(GL_ALWAYS);
     f.DepthMask(GL_FALSE);
-    DrawFloorQuad(s.floor_shadowed, s.empty_vao, *frame.decal);
+    DrawFloorQuad(s.floor_shadowed, s.empty_vao, CornersOf(frame.floor_light->reach));
     f.DepthMask(GL_TRUE);
     f.DepthFunc(GL_LESS);
 }
@@ -1126,15 +1272,23 @@ void Renderer::DrawSolidActors(const Frame& frame, bool analytic) {
     f.ColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
     DrawCapsulesWith(s.actor[kCoveredDepth], s.actor_mesh, 0, n);
     f.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-    f.DepthFunc(GL_EQUAL);
+    // The shading and edge passes read that depth (in the drawn rectangle, which the scissor
+    // bounds the blit to) and test it themselves, before shading.
+    const PixelRect& d = frame.drawn;
+    f.BlitNamedFramebuffer(frame.target, s.solid_depth_fbo.id(), d.x0, d.y0, d.x1, d.y1, d.x0, d.y0,
+                           d.x1, d.y1, GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+    f.BindTextureUnit(5, s.solid_depth.id());
+    f.Disable(GL_DEPTH_TEST);
     f.DepthMask(GL_FALSE);
     DrawCapsulesWith(s.actor[kCoveredShading], s.actor_mesh, 0, n);
+    if (analytic) {
+        SetBlending(true, GL_LESS);
+        DrawCapsulesWith(s.actor[kEdges], s.actor_mesh, 0, n);
+        SetBlending(false, GL_LESS);
+    }
+    f.Enable(GL_DEPTH_TEST);
     f.DepthMask(GL_TRUE);
     f.DepthFunc(GL_LESS);
-    if (!analytic) return;
-    SetBlending(true, GL_LESS);
-    DrawCapsulesWith(s.actor[kEdges], s.actor_mesh, 0, n);
-    SetBlending(false, GL_LESS);
 }
 
 // Ghosts (the translucent capsules): their depth first, then their colour blended where they

@@ -111,6 +111,7 @@ class Renderer {
     void CreateMainTargets();
     void CreateBackgroundTarget();
     void CreateShadowMap();
+    void CreateFloorLightMap();
     core::Expected<void> CheckFramebuffers() const;
     void UploadSkyPanorama();
     core::Expected<void> UploadSkyCube();
@@ -123,6 +124,7 @@ class Renderer {
     core::Expected<void> StageCapsules(const scene::FrameScene& scene);
     Frame PlanFrame(const scene::FrameScene& scene) const;
     void DrawShadowPass(const Frame& frame);
+    void DrawFloorLight(const Frame& frame);
     void SetFrameUniforms(const Frame& frame, const scene::FrameScene& scene);
     bool UpdateBackground(const Frame& frame, const scene::FrameScene& scene);
     void DrawSky(const Frame& frame);

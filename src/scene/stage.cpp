@@ -38,9 +38,9 @@ math::Vec3 PoseAt(const anim::Skeleton& skeleton, const anim::Clip& clip,
 }  // namespace
 
 Eigen::Vector3f DefaultActorColor(int index, bool unwarped) {
-    // Terracotta, teal, gold, violet; ghosts and originals pale blue.
+    // Clay, teal, gold, violet; ghosts and originals pale blue.
     static const Eigen::Vector3f kPalette[] = {
-        {0.85f, 0.36f, 0.20f}, {0.12f, 0.50f, 0.55f}, {0.80f, 0.60f, 0.12f}, {0.45f, 0.28f, 0.70f}};
+        {0.55f, 0.53f, 0.50f}, {0.12f, 0.50f, 0.55f}, {0.80f, 0.60f, 0.12f}, {0.45f, 0.28f, 0.70f}};
     static const Eigen::Vector3f kGhostColor{0.55f, 0.68f, 0.90f};
     return unwarped ? kGhostColor : kPalette[index % std::size(kPalette)];
 }
@@ -52,7 +52,9 @@ Stage::Stage(std::vector<StageActor> actors, double fps) : fps_(fps) {
         anim::LocalPose local(data.skeleton);
         anim::WorldPose world(data.skeleton);
         const int head = anim::FindBodyPart(data.skeleton, anim::BodyPart::kHead);
-        actors_.push_back(Actor{std::move(data), std::move(local), std::move(world), head});
+        ActorBody body = MakeActorBody(data.skeleton, data.style);
+        actors_.push_back(
+            Actor{std::move(data), std::move(local), std::move(world), std::move(body), head});
     }
 }
 
@@ -112,7 +114,7 @@ void Stage::Build(int k, FrameScene* scene) {
         const math::Vec3 ball = PoseAt(a.skeleton, a.clip, a.ball, a.placement, SourceTime(i, k),
                                        &actor.local, &actor.world);
         const std::size_t first = scene->capsules.size();
-        BuildActorGeometry(a.skeleton, actor.world, a.style, &scene->capsules);
+        BuildActorGeometry(a.skeleton, actor.world, actor.body, &scene->capsules);
         if (a.ball) {
             const Eigen::Vector3f c = ball.cast<float>();
             const float r = static_cast<float>(a.ball->params().radius_m);

@@ -43,7 +43,7 @@ struct StageActor {
     std::string warp_description;  // "speed 0.25", "none", "unwarped"
     std::optional<sim::BallFlight> ball;
     Placement placement;
-    ActorStyle style;       // colour and radii
+    ActorStyle style;       // colours by side
     float opacity = 1.0f;   // < 1: translucent, no shadow
     bool unwarped = false;  // a ghost or an original: source time = output time
 };
@@ -87,7 +87,8 @@ class Stage {
         StageActor data;
         anim::LocalPose local;  // scratch poses, reused every frame
         anim::WorldPose world;
-        int head = -1;  // anim::FindBodyPart's head, or -1
+        ActorBody body;  // radii and colours per bone, from the skeleton and style
+        int head = -1;   // anim::FindBodyPart's head, or -1
     };
     std::vector<Actor> actors_;
     double fps_ = 30.0;

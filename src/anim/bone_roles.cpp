@@ -1,0 +1,115 @@
+// Copyright (c) 2026 mocap-render authors. MIT licence.
+#include "anim/bone_roles.h"
+
+#include <algorithm>
+
+#include "anim/body_parts.h"
+
+namespace mocap::anim {
+namespace {
+
+// The bones from `bone` up to (not including) the first one `stop` says is the end, nearest
+// first; the root (index 0) always ends it.
+template <typename Stop>
+std::vector<int> PathUp(const Skeleton& skeleton, int bone, Stop stop) {
+    std::vector<int> path;
+    for (int b = bone; b > 0 && !stop(b); b = skeleton.parents()[b]) path.push_back(b);
+    return path;
+}
+
+struct LimbClasses {
+    BoneClass extremity, tip, lower, upper, connector;
+};
+
+// Classifies one limb's path (from the hand or foot up), as the header describes.
+void ClassifyLimb(const Skeleton& skeleton, const std::vector<int>& path, const LimbClasses& c,
+                  BodySide side, std::vector<BoneRole>* roles) {
+    double longest = 0;
+    for (const int b : path) longest = std::max(longest, skeleton.bone(b).length);
+    int found = 0;  // limb segments found so far, walking up
+    std::vector<int> extremities;
+    for (const int b : path) {
+        BoneClass cls = c.connector;
+        if (found < 2 && skeleton.bone(b).length >= kLimbFraction * longest) {
+            cls = found++ == 0 ? c.lower : c.upper;
+        } else if (found == 0) {
+            extremities.push_back(b);
+            continue;
+        }
+        (*roles)[b] = {cls, side};
+    }
+    // The extremity bone nearest the lower limb is the hand or foot; any beyond it the tips.
+    for (std::size_t i = 0; i < extremities.size(); ++i) {
+        const bool nearest = i + 1 == extremities.size();
+        (*roles)[extremities[i]] = {nearest ? c.extremity : c.tip, side};
+    }
+}
+
+bool IsExtremity(BoneClass c) {
+    return c == BoneClass::kHand || c == BoneClass::kFinger || c == BoneClass::kFoot ||
+           c == BoneClass::kToe;
+}
+
+}  // namespace
+
+std::vector<BoneRole> ClassifyBones(const Skeleton& skeleton) {
+    const int n = skeleton.num_bones();
+    std::vector<BoneRole> roles(static_cast<std::size_t>(n));
+    std::vector<bool> spine(static_cast<std::size_t>(n), false);
+    const int head = FindBodyPart(skeleton, BodyPart::kHead);
+    const std::vector<int> spine_path =
+        head > 0 ? PathUp(skeleton, head, [](int) { return false; }) : std::vector<int>{};
+    for (const int b : spine_path) spine[b] = true;
+    const auto on_spine = [&](int b) { return spine[b]; };
+
+    // The limbs; where the arms leave the spine bounds the neck.
+    std::size_t neck_end = 0;  // spine_path[0, neck_end) are the head and neck
+    struct Limb {
+        BodyPart part;
+        BodySide side;
+        bool arm;
+    };
+    constexpr Limb kLimbs[] = {{BodyPart::kLeftHand, BodySide::kLeft, true},
+                               {BodyPart::kRightHand, BodySide::kRight, true},
+                               {BodyPart::kLeftFoot, BodySide::kLeft, false},
+                               {BodyPart::kRightFoot, BodySide::kRight, false}};
+    constexpr LimbClasses kArm{BoneClass::kHand, BoneClass::kFinger, BoneClass::kForearm,
+                               BoneClass::kUpperArm, BoneClass::kShoulder};
+    constexpr LimbClasses kLeg{BoneClass::kFoot, BoneClass::kToe, BoneClass::kShin,
+                               BoneClass::kThigh, BoneClass::kPelvis};
+    for (const Limb& limb : kLimbs) {
+        const int end = FindBodyPart(skeleton, limb.part);
+        if (end <= 0 || spine[end]) continue;
+        const std::vector<int> path = PathUp(skeleton, end, on_spine);
+        ClassifyLimb(skeleton, path, limb.arm ? kArm : kLeg, limb.side, &roles);
+        if (!limb.arm || path.empty()) continue;
+        const int branch = skeleton.parents()[path.back()];
+        const auto at = std::find(spine_path.begin(), spine_path.end(), branch);
+        if (at != spine_path.end()) {
+            neck_end = std::max(neck_end, static_cast<std::size_t>(at - spine_path.begin()));
+        }
+    }
+    // Without arms on the spine, the bone below the head is the neck.
+    if (neck_end == 0) neck_end = std::min<std::size_t>(2, spine_path.size());
+    for (std::size_t i = 0; i < spine_path.size(); ++i) {
+        const BoneClass cls = i == 0 ? BoneClass::kHead
+                              : i < neck_end ? BoneClass::kNeck
+                                             : BoneClass::kTorso;
+        roles[spine_path[i]] = {cls, BodySide::kCentre};
+    }
+
+    // The rest: thumbs and the like take their parent's extremity, or stay kOther.
+    for (int b = 1; b < n; ++b) {
+        if (roles[b].bone_class != BoneClass::kOther || spine[b]) continue;
+        const BoneRole parent = roles[skeleton.parents()[b]];
+        roles[b].side = parent.side;
+        if (IsExtremity(parent.bone_class)) {
+            const bool arm =
+                parent.bone_class == BoneClass::kHand || parent.bone_class == BoneClass::kFinger;
+            roles[b].bone_class = arm ? BoneClass::kFinger : BoneClass::kToe;
+        }
+    }
+    return roles;
+}
+
+}  // namespace mocap::anim
