@@ -1,23 +1,22 @@
-// Ray-traced capsule surface on the mesh's fragments: exact position and normal for lighting,
-// and (analytic antialiasing) the pixel's exact coverage of the capsule.
+// Ray-traced round-cone surface on the mesh's fragments (capsule.glsl): exact position and
+// normal for lighting, and (analytic antialiasing) the pixel's exact coverage of the capsule.
 //
 // ACTOR_PASS (a #define: one program per pass) says which fragments this program keeps:
-//  0 every fragment, shaded opaque (hardware multisampling: the mesh's own edges are the
-//    antialiased silhouette);
-//  1 the pixels the capsule covers fully, depth only (no colour): the nearest covered capsule
-//    wins each pixel;
-//  2 shading of what pass 1 left, tested EQUAL before the shader runs: each visible pixel is
-//    shaded once, whatever the overdraw (a fragment of another capsule whose mesh has the same
-//    depth there, as meshes sharing a vertex do, is discarded unless it covers the pixel too);
-//  3 the partly covered pixels, alpha = coverage, blended over passes 1-2 and tested LESS
-//    before the shader runs (the interiors pass 1 wrote have the same depth and fail);
+//  0 every fragment, shaded opaque, at its true depth (hardware multisampling: the mesh's own
+//    edges are the antialiased silhouette);
+//  1 the pixels the capsule covers fully: the mesh's depth, and stencil 1 (no colour);
+//  2 the same pixels at the true surface's depth, into the winner target: the index of the
+//    capsule whose surface is nearest, not whose coarse mesh is (where two capsules cross,
+//    their meshes' depths would pick the winner by facet, a stair-stepped crease);
+//    actor_deferred.frag then shades each covered pixel once, as its winner;
+//  3 the partly covered pixels, alpha = coverage, blended over them and tested LESS against
+//    pass 1's depth before the shader runs (the interiors have the same depth and fail);
 //  4 a ghost's colour over its pass-1 depth, alpha = coverage x opacity, tested LEQUAL first.
-// Passes 2-4 write no depth, so testing before the shader gives what testing after would.
-// Passes 3 and 4 discard nothing: an uncovered fragment has alpha 0 and blends to exactly what
-// was there, and a shader with no discard is one llvmpipe can depth test before it runs.
-#if ACTOR_PASS == 2 || ACTOR_PASS == 3
-// Passes 2 and 3 test depth themselves, against a copy of pass 1's (the true surfaces' depths).
-uniform sampler2D u_solid_depth;
+// Passes 3 and 4 write no depth and discard nothing (an uncovered fragment has alpha 0 and
+// blends to exactly what was there), so llvmpipe depth tests them before they run: on llvmpipe
+// a discard or a branch saves no work, only a test before the shader does.
+#if ACTOR_PASS >= 3
+layout(early_fragment_tests) in;
 #endif
 in vec3 v_world;
 flat in vec4 v_start;    // xyz start (m), w its radius (m)
@@ -25,14 +24,18 @@ flat in vec4 v_end;      // xyz end (m), w its radius (m)
 flat in vec4 v_color;
 flat in float v_opacity;  // 1 solid; < 1 ghosts, blended with destination alpha kept
 flat in vec4 v_start_color;  // rgb near the start, a: blend length (m; 0 none)
+flat in float v_index;       // this instance's index in the instance buffer
+#if ACTOR_PASS == 2
+out uint o_winner;
+#else
 out vec4 o_color;
+#endif
 
 uniform mat4 u_view_proj;
 uniform vec3 u_view_forward;
 uniform float u_pixel_per_m;  // 0: coverage is 1 inside the capsule, 0 outside (no ramp)
 
-// The window depth of world point `p`: every pass writes its surface's true depth, so the
-// nearest surface wins each pixel, not the nearest of the coarse meshes around them.
+// The window depth of world point `p` (passes 0 and 2 write their surface's).
 float WindowDepth(vec3 p) {
     vec4 clip = u_view_proj * vec4(p, 1.0);
     return clip.z / clip.w * 0.5 + 0.5;
@@ -52,43 +55,22 @@ void main() {
                                : float(gap < radius);
 #if ACTOR_PASS <= 2
     if (coverage < 1.0) discard;
-#elif ACTOR_PASS == 3
-    if (coverage >= 1.0 || coverage <= 0.0) discard;  // interiors are passes 1-2's
-#else
-    if (coverage <= 0.0) discard;
 #endif
-#endif
-    precise float t_hit;
-    vec3 n;
-    if (!RoundConeHit(u_eye, dir, v_start, v_end, t_hit, n)) {
-        // The pixel's centre just misses: light it as the grazing point nearest its ray.
-        t_hit = t;
-        n = normalize(u_eye + t * dir - mix(v_start.xyz, v_end.xyz, s));
-    }
-    precise vec3 p = u_eye + t_hit * dir;
-    float depth = WindowDepth(p);
-#if ACTOR_PASS == 2 || ACTOR_PASS == 3
-    // Pass 1 left the nearest covered surface's depth (24-bit): pass 2 shades its own winner
-    // (within a depth step), pass 3 blends only in front of it.
-    float solid = texelFetch(u_solid_depth, ivec2(gl_FragCoord.xy), 0).r;
-#if ACTOR_PASS == 2
-    if (abs(depth - solid) > 1.5 / 16777215.0) discard;
-#else
-    if (depth >= solid) discard;
-#endif
-#else
-    gl_FragDepth = depth;
 #endif
 #if ACTOR_PASS == 1
     o_color = vec4(0.0);
-    return;
+#else
+    vec3 n;
+    vec3 p = RoundConeSurface(dir, v_start, v_end, t, s, n);
+#if ACTOR_PASS == 2
+    gl_FragDepth = WindowDepth(p);
+    o_winner = uint(v_index);
+#else
+#if ACTOR_PASS == 0
+    gl_FragDepth = WindowDepth(p);
 #endif
-    // The colour of the part this one starts from, blended to its own past the joint sphere.
-    vec3 axis = v_end.xyz - v_start.xyz;
-    float along = dot(p - v_start.xyz, axis) * inversesqrt(max(dot(axis, axis), 1e-12));
-    float own = v_start_color.a > 0.0
-                    ? smoothstep(0.3 * v_start.w, 0.3 * v_start.w + v_start_color.a, along)
-                    : 1.0;
-    vec3 albedo = mix(v_start_color.rgb, v_color.rgb, own);
-    o_color = vec4(Shade(albedo, p, n, 48.0, v_color.a), v_opacity * coverage);
+    o_color = vec4(ShadeRoundCone(p, n, v_start, v_end, v_color, v_start_color),
+                   v_opacity * coverage);
+#endif
+#endif
 }

@@ -5,7 +5,7 @@ layout(location = 1) in float a_end;
 layout(location = 2) in vec4 i_start;     // xyz start (m), w its radius (m)
 layout(location = 3) in vec4 i_end;       // xyz end (m), w its radius (m)
 layout(location = 4) in vec4 i_color;     // linear albedo, a: specular strength
-layout(location = 5) in float i_opacity;  // 1 solid; < 1 ghosts
+layout(location = 5) in vec2 i_extra;     // x opacity (1 solid; < 1 ghosts), y instance index
 layout(location = 6) in vec4 i_start_color;  // rgb near the start, a: blend length (m; 0 none)
 
 uniform mat4 u_view_proj;
@@ -18,6 +18,7 @@ flat out vec4 v_start;  // as i_start
 flat out vec4 v_end;    // as i_end
 flat out vec4 v_color;
 flat out float v_opacity;
+flat out float v_index;
 flat out vec4 v_start_color;
 
 // The coverage passes draw the same triangles twice and rely on equal depths.
@@ -32,7 +33,8 @@ void main() {
     v_start = i_start;
     v_end = i_end;
     v_color = i_color;
-    v_opacity = i_opacity;
+    v_opacity = i_extra.x;
+    v_index = i_extra.y;
     v_start_color = i_start_color;
     gl_Position = u_view_proj * vec4(v_world, 1.0);
 }

@@ -86,6 +86,10 @@ namespace mocap::gl {
     X(PFNGLDRAWELEMENTSINSTANCEDBASEINSTANCEPROC, DrawElementsInstancedBaseInstance) \
     X(PFNGLBLENDFUNCSEPARATEPROC, BlendFuncSeparate)                                 \
     X(PFNGLBLENDEQUATIONSEPARATEPROC, BlendEquationSeparate)                         \
+    X(PFNGLSTENCILFUNCPROC, StencilFunc)                                             \
+    X(PFNGLSTENCILOPPROC, StencilOp)                                                 \
+    X(PFNGLCLEARSTENCILPROC, ClearStencil)                                           \
+    X(PFNGLBINDBUFFERBASEPROC, BindBufferBase)                                       \
     X(PFNGLDRAWARRAYSINSTANCEDPROC, DrawArraysInstanced)                             \
     X(PFNGLCOLORMASKPROC, ColorMask)                                                 \
     X(PFNGLFENCESYNCPROC, FenceSync)                                                 \

@@ -31,8 +31,10 @@ struct Instance {
     float end[4];    // xyz, radius there (metres)
     float color[4];        // rgb, specular
     float start_color[4];  // rgb, blend length (metres; see scene::Capsule)
-    float opacity;
+    float extra[4];        // opacity, this instance's index, unused, unused
 };
+// actor_deferred.frag reads the instances as std430 structs of five vec4s.
+static_assert(sizeof(Instance) == 5 * 4 * sizeof(float));
 
 struct SkyLook {
     Vector3f sun_dir;
@@ -364,7 +366,7 @@ PixelRect DrawnRect(const scene::FrameScene& scene, std::span<const Eigen::Align
 enum ActorPass {
     kAllSamples,      // multisampling: every fragment, shaded
     kCoveredDepth,    // the fully covered pixels' depth
-    kCoveredShading,  // their shading, where their depth won
+    kWinner,          // which covered capsule's true surface is nearest (then deferred shading)
     kEdges,           // analytic antialiasing: the partly covered pixels, blended
     kGhostColour,     // a ghost's colour over its own depth
     kActorPassCount
@@ -375,8 +377,10 @@ enum ActorPass {
 // Owned by the Renderer; every GL object is created in Create and lives as long as it.
 struct Renderer::State {
     ShaderLibrary shaders;
-    // actor[pass]: actor.frag compiled for each ACTOR_PASS (see ActorPass).
+    // actor[pass]: actor.frag compiled for each ACTOR_PASS (see ActorPass); actor_deferred
+    // shades the covered pixels as the winner pass picked.
     std::array<gl::Program, kActorPassCount> actor;
+    gl::Program actor_deferred;
     gl::Program sky, shadow;
     gl::Program floor_lit;       // the background's floor: no shadow lookups
     gl::Program floor_shadowed;  // the floor where shadows can fall, drawn every frame
@@ -397,10 +401,10 @@ struct Renderer::State {
     // What the previous frame drew over the background (valid while the key is unchanged).
     std::optional<PixelRect> previous_drawn;
     gl::Framebuffer msaa_fbo, resolved_fbo, shadow_fbo;  // msaa_fbo only with multisampling
-    // Without multisampling: a copy of the covered pass's depth (the true surfaces'), which the
-    // shading and edge passes test against in actor.frag.
-    gl::Texture solid_depth;
-    gl::Framebuffer solid_depth_fbo;
+    // Without multisampling: the winner pass's target, each covered pixel's nearest capsule
+    // (R32UI instance index) by its true surface's depth (winner_depth).
+    gl::Texture winner_id, winner_depth;
+    gl::Framebuffer winner_fbo;
     std::vector<Instance> staging;  // this frame's instances; capacity kMaxCapsules
     GLsizei solid_count = 0;        // staging[0, solid_count) are solid, the rest translucent
     // The floor light map (RGBA8: r sun, a sky visibility), its program and quads: per solid
@@ -646,8 +650,13 @@ core::Expected<void> Renderer::BuildPrograms() {
                             "actor",
                             fmt::format("#define ACTOR_PASS {}\n", pass),
                             {"capsule.glsl", "actor.vert"},
-                            {"capsule.glsl", "common.glsl", "actor.frag"}});
+                            {"capsule.glsl", "common.glsl", "actor_shading.glsl", "actor.frag"}});
     }
+    programs.push_back({&s.actor_deferred,
+                        "actor_deferred",
+                        "",
+                        {"sky.vert"},
+                        {"capsule.glsl", "common.glsl", "actor_shading.glsl", "actor_deferred.frag"}});
     for (const ProgramSpec& p : programs) {
         MOCAP_ASSIGN_OR_RETURN(*p.out, Build(s.shaders, p.name, p.defines, p.vs, p.fs));
     }
@@ -680,7 +689,7 @@ void Renderer::CreateCapsuleMeshes() {
     }
     Set(s.shadow, "u_mesh_inflate", s.shadow_mesh.inflate);
     for (const gl::Program& p : s.actor) Set(p, "u_mesh_inflate", s.actor_mesh.inflate);
-    for (const int pass : {kCoveredShading, kEdges}) SetInt(s.actor[pass], "u_solid_depth", 5);
+    SetInt(s.actor_deferred, "u_winner", 5);
     s.mesh_vertices = gl::CreateBuffer(vertices.size() * sizeof(MeshVertex), vertices.data(), 0);
     s.mesh_indices = gl::CreateBuffer(indices.size() * 2, indices.data(), 0);
     s.instances =
@@ -701,7 +710,7 @@ void Renderer::CreateCapsuleMeshes() {
     attrib(2, 4, offsetof(Instance, start), 1);
     attrib(3, 4, offsetof(Instance, end), 1);
     attrib(4, 4, offsetof(Instance, color), 1);
-    attrib(5, 1, offsetof(Instance, opacity), 1);
+    attrib(5, 2, offsetof(Instance, extra), 1);
     attrib(6, 4, offsetof(Instance, start_color), 1);
     s.empty_vao = gl::VertexArray::Create();
 }
@@ -726,16 +735,21 @@ void Renderer::CreateMainTargets() {
         f.NamedFramebufferTexture(s.msaa_fbo.id(), GL_COLOR_ATTACHMENT0, s.msaa_color.id(), 0);
         f.NamedFramebufferTexture(s.msaa_fbo.id(), GL_DEPTH_ATTACHMENT, s.msaa_depth.id(), 0);
     } else {
+        // Depth and stencil: the stencil marks the covered pixels for the deferred shading.
         s.msaa_depth = gl::CreateTexture(GL_TEXTURE_2D);
-        f.TextureStorage2D(s.msaa_depth.id(), 1, GL_DEPTH_COMPONENT24, w, h);
-        f.NamedFramebufferTexture(s.resolved_fbo.id(), GL_DEPTH_ATTACHMENT, s.msaa_depth.id(), 0);
-        // What the shading and edge passes read back of the covered pass's depth.
-        s.solid_depth = gl::CreateTexture(GL_TEXTURE_2D);
-        f.TextureStorage2D(s.solid_depth.id(), 1, GL_DEPTH_COMPONENT24, w, h);
-        s.solid_depth_fbo = gl::Framebuffer::Create();
-        f.NamedFramebufferTexture(s.solid_depth_fbo.id(), GL_DEPTH_ATTACHMENT, s.solid_depth.id(),
-                                  0);
-        f.NamedFramebufferDrawBuffer(s.solid_depth_fbo.id(), GL_NONE);
+        f.TextureStorage2D(s.msaa_depth.id(), 1, GL_DEPTH24_STENCIL8, w, h);
+        f.NamedFramebufferTexture(s.resolved_fbo.id(), GL_DEPTH_STENCIL_ATTACHMENT,
+                                  s.msaa_depth.id(), 0);
+        s.winner_id = gl::CreateTexture(GL_TEXTURE_2D);
+        f.TextureStorage2D(s.winner_id.id(), 1, GL_R32UI, w, h);
+        // An integer texture with a linear filter is incomplete (and reads 0).
+        f.TextureParameteri(s.winner_id.id(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+        f.TextureParameteri(s.winner_id.id(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+        s.winner_depth = gl::CreateTexture(GL_TEXTURE_2D);
+        f.TextureStorage2D(s.winner_depth.id(), 1, GL_DEPTH_COMPONENT24, w, h);
+        s.winner_fbo = gl::Framebuffer::Create();
+        f.NamedFramebufferTexture(s.winner_fbo.id(), GL_COLOR_ATTACHMENT0, s.winner_id.id(), 0);
+        f.NamedFramebufferTexture(s.winner_fbo.id(), GL_DEPTH_ATTACHMENT, s.winner_depth.id(), 0);
     }
 }
 
@@ -756,13 +770,15 @@ void Renderer::CreateBackgroundTarget() {
     } else {
         s.background_color = gl::CreateTexture(GL_TEXTURE_2D);
         f.TextureStorage2D(s.background_color.id(), 1, color_format, w, h);
+        // The main target's format, so that depth blits between them are plain copies.
         s.background_depth = gl::CreateTexture(GL_TEXTURE_2D);
-        f.TextureStorage2D(s.background_depth.id(), 1, GL_DEPTH_COMPONENT24, w, h);
+        f.TextureStorage2D(s.background_depth.id(), 1, GL_DEPTH24_STENCIL8, w, h);
     }
     f.NamedFramebufferTexture(s.background_fbo.id(), GL_COLOR_ATTACHMENT0, s.background_color.id(),
                               0);
-    f.NamedFramebufferTexture(s.background_fbo.id(), GL_DEPTH_ATTACHMENT, s.background_depth.id(),
-                              0);
+    f.NamedFramebufferTexture(s.background_fbo.id(),
+                              n > 1 ? GL_DEPTH_ATTACHMENT : GL_DEPTH_STENCIL_ATTACHMENT,
+                              s.background_depth.id(), 0);
 }
 
 // The shadow map: shadow_map_size^2 depth texels, sampled with hardware depth comparison.
@@ -820,7 +836,7 @@ core::Expected<void> Renderer::CheckFramebuffers() const {
     const gl::Functions& f = gl::fn();
     for (const gl::Framebuffer* fb :
          {&s.resolved_fbo, &s.msaa_fbo, &s.shadow_fbo, &s.background_fbo, &s.floor_light_fbo,
-          &s.solid_depth_fbo}) {
+          &s.winner_fbo}) {
         if (!*fb) continue;
         const GLenum status = f.CheckNamedFramebufferStatus(fb->id(), GL_FRAMEBUFFER);
         if (status != GL_FRAMEBUFFER_COMPLETE) {
@@ -999,7 +1015,8 @@ core::Expected<void> Renderer::StageCapsules(const scene::FrameScene& scene) {
                                  {c.color.x(), c.color.y(), c.color.z(), c.specular},
                                  {c.start_color.x(), c.start_color.y(), c.start_color.z(),
                                   c.blend_m},
-                                 std::min(c.opacity, 1.0f)});
+                                 {std::min(c.opacity, 1.0f), static_cast<float>(s.staging.size()),
+                                  0.0f, 0.0f}});
         }
         if (solid) s.solid_count = static_cast<GLsizei>(s.staging.size());
     }
@@ -1113,8 +1130,9 @@ void Renderer::SetFrameUniforms(const Frame& frame, const scene::FrameScene& sce
     const int sm = settings_.shadow_map_size;
     f.Enable(GL_FRAMEBUFFER_SRGB);
     f.BindTextureUnit(0, s.shadow_depth.id());
-    std::array<const gl::Program*, 2 + kActorPassCount> lit = {&s.floor_lit, &s.floor_shadowed};
-    for (int pass = 0; pass < kActorPassCount; ++pass) lit[2 + pass] = &s.actor[pass];
+    std::array<const gl::Program*, 3 + kActorPassCount> lit = {&s.floor_lit, &s.floor_shadowed,
+                                                               &s.actor_deferred};
+    for (int pass = 0; pass < kActorPassCount; ++pass) lit[3 + pass] = &s.actor[pass];
     for (const gl::Program* p : lit) {
         Set(*p, "u_view_proj", frame.view_proj);
         Set(*p, "u_light_vp", frame.light.view_proj);
@@ -1255,6 +1273,7 @@ void Renderer::DrawActors(const Frame& frame, const scene::FrameScene& scene) {
         Set(p, "u_pixel_per_m", static_cast<float>(pixel_per_m));
         Set(p, "u_view_forward", forward);
     }
+    Set(s.actor_deferred, "u_inv_view_proj", Matrix4f(frame.view_proj.inverse()));
     if (frame.solid_count > 0) DrawSolidActors(frame, analytic);
     if (frame.count > frame.solid_count) DrawGhosts(frame);
 }
@@ -1269,26 +1288,41 @@ void Renderer::DrawSolidActors(const Frame& frame, bool analytic) {
     const gl::Functions& f = gl::fn();
     const GLsizei n = frame.solid_count;
     if (frame.msaa) return DrawCapsulesWith(s.actor[kAllSamples], s.actor_mesh, 0, n);
+    // The covered pixels: the meshes' depth (for the edges) and stencil 1.
+    f.Enable(GL_STENCIL_TEST);
+    f.ClearStencil(0);
+    f.Clear(GL_STENCIL_BUFFER_BIT);
+    f.StencilFunc(GL_ALWAYS, 1, 0xFF);
+    f.StencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
     f.ColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
     DrawCapsulesWith(s.actor[kCoveredDepth], s.actor_mesh, 0, n);
     f.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-    // The shading and edge passes read that depth (in the drawn rectangle, which the scissor
-    // bounds the blit to) and test it themselves, before shading.
-    const PixelRect& d = frame.drawn;
-    f.BlitNamedFramebuffer(frame.target, s.solid_depth_fbo.id(), d.x0, d.y0, d.x1, d.y1, d.x0, d.y0,
-                           d.x1, d.y1, GL_DEPTH_BUFFER_BIT, GL_NEAREST);
-    f.BindTextureUnit(5, s.solid_depth.id());
+    // Each covered pixel's winner, by the true surfaces' depth (the scissor still bounds it).
+    f.BindFramebuffer(GL_FRAMEBUFFER, s.winner_fbo.id());
+    f.Disable(GL_STENCIL_TEST);
+    f.ClearDepth(1.0);
+    f.Clear(GL_DEPTH_BUFFER_BIT);
+    DrawCapsulesWith(s.actor[kWinner], s.actor_mesh, 0, n);
+    // Their shading, once per covered pixel, where the stencil says (tested before it runs).
+    f.BindFramebuffer(GL_FRAMEBUFFER, frame.target);
+    f.Enable(GL_STENCIL_TEST);
+    f.StencilFunc(GL_EQUAL, 1, 0xFF);
+    f.StencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
     f.Disable(GL_DEPTH_TEST);
-    f.DepthMask(GL_FALSE);
-    DrawCapsulesWith(s.actor[kCoveredShading], s.actor_mesh, 0, n);
-    if (analytic) {
-        SetBlending(true, GL_LESS);
-        DrawCapsulesWith(s.actor[kEdges], s.actor_mesh, 0, n);
-        SetBlending(false, GL_LESS);
-    }
+    f.Disable(GL_CULL_FACE);
+    f.UseProgram(s.actor_deferred.id());
+    f.BindTextureUnit(5, s.winner_id.id());
+    f.BindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, s.instances.id());
+    f.BindVertexArray(s.empty_vao.id());
+    f.DrawArrays(GL_TRIANGLES, 0, 3);
+    f.Disable(GL_STENCIL_TEST);
     f.Enable(GL_DEPTH_TEST);
-    f.DepthMask(GL_TRUE);
-    f.DepthFunc(GL_LESS);
+    f.Enable(GL_CULL_FACE);
+    f.BindVertexArray(s.actor_vao.id());
+    if (!analytic) return;
+    SetBlending(true, GL_LESS);
+    DrawCapsulesWith(s.actor[kEdges], s.actor_mesh, 0, n);
+    SetBlending(false, GL_LESS);
 }
 
 // Ghosts (the translucent capsules): their depth first, then their colour blended where they
