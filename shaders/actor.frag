@@ -11,11 +11,15 @@
 //    actor_deferred.frag then shades each covered pixel once, as its winner;
 //  3 the partly covered pixels, alpha = coverage, blended over them and tested LESS against
 //    pass 1's depth before the shader runs (the interiors have the same depth and fail);
-//  4 a ghost's colour over its pass-1 depth, alpha = coverage x opacity, tested LEQUAL first.
+//  4 a ghost's colour over its pass-5 depth, alpha = coverage x opacity, tested LEQUAL first;
+//  5 a ghost's depth wherever it covers at least half a pixel: its nearest surface there is
+//    the one pass 4 blends, so where ghost capsules overlap (a trail's segments at their
+//    joints, even at their edges) a pixel takes one layer, not two; a fainter edge in front of
+//    another ghost still lets it show through.
 // Passes 3 and 4 write no depth and discard nothing (an uncovered fragment has alpha 0 and
 // blends to exactly what was there), so llvmpipe depth tests them before they run: on llvmpipe
 // a discard or a branch saves no work, only a test before the shader does.
-#if ACTOR_PASS >= 3
+#if ACTOR_PASS == 3 || ACTOR_PASS == 4
 layout(early_fragment_tests) in;
 #endif
 in vec3 v_world;
@@ -55,9 +59,11 @@ void main() {
                                : float(gap < radius);
 #if ACTOR_PASS <= 2
     if (coverage < 1.0) discard;
+#elif ACTOR_PASS == 5
+    if (coverage < 0.5) discard;
 #endif
 #endif
-#if ACTOR_PASS == 1
+#if ACTOR_PASS == 1 || ACTOR_PASS == 5
     o_color = vec4(0.0);
 #else
     vec3 n;

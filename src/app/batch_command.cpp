@@ -24,6 +24,7 @@
 #include "core/file_io.h"
 #include "pipeline/interrupt.h"
 #include "spec/flag_reader.h"
+#include "spec/look_preset.h"
 #include "spec/scene_reader.h"
 #include "video/muxer.h"
 
@@ -85,7 +86,10 @@ core::Expected<batch::ClipList> ListClips(const BatchArgs& args, bool lossless) 
         clip.asked += "\nflags " + flags;
         if (clip.error) continue;
         auto applied = args.flags->Apply({&clip.spec, &clip.spec.actors.front()}, &clip.given);
-        if (applied) applied = spec::CheckGiven(clip.spec, clip.given);
+        if (applied) {
+            spec::ApplyLookPreset(&clip.spec, clip.given);
+            applied = spec::CheckGiven(clip.spec, clip.given);
+        }
         if (!applied) clip.error = applied.error();
     }
     batch::RefuseSharedOutputs(&list.clips);

@@ -29,6 +29,7 @@
 #include "gl/context.h"
 #include "pipeline/interrupt.h"
 #include "spec/flag_reader.h"
+#include "spec/look_preset.h"
 #include "spec/manifest_reader.h"
 #include "spec/scene_reader.h"
 #include "spec/toml_spec_reader.h"
@@ -129,6 +130,7 @@ core::Expected<std::vector<GoldenJob>> Jobs(const GoldenArgs& args) {
             }
         }
         MOCAP_TRY(args.flags->Apply({&job.spec, &job.spec.actors.front()}, &job.given));
+        spec::ApplyLookPreset(&job.spec, job.given);
         MOCAP_TRY(spec::CheckGiven(job.spec, job.given));
     }
     return jobs;

@@ -22,6 +22,7 @@
 #include "pipeline/interrupt.h"
 #include "pipeline/progress.h"
 #include "spec/flag_reader.h"
+#include "spec/look_preset.h"
 #include "spec/scene_reader.h"
 #include "video/ffmpeg_log.h"
 #include "video/muxer.h"
@@ -159,7 +160,7 @@ core::Expected<spec::FrameRange> ChunkRange(const spec::RenderSpec& spec, double
 // blame for, `blame` names it.
 core::Expected<void> PrepareJob(const spec::RenderSpec& spec, RenderJob* job, spec::Blame* blame) {
     job->spec = &spec;
-    MOCAP_ASSIGN_OR_RETURN(job->stage, LoadStage(StageActors(spec), 30.0, blame));
+    MOCAP_ASSIGN_OR_RETURN(job->stage, LoadStage(StageActors(spec), 30.0, blame, spec.figure));
     if (spec.output.side_by_side) {
         if (spec.output.width % 2 != 0) {
             return core::Error(
@@ -168,7 +169,8 @@ core::Expected<void> PrepareJob(const spec::RenderSpec& spec, RenderJob* job, sp
         }
         spec::ActorSpec first = spec.actors.front();
         first.unwarped = true;
-        MOCAP_ASSIGN_OR_RETURN(job->original, LoadStage({first}, job->stage->fps(), blame));
+        MOCAP_ASSIGN_OR_RETURN(job->original,
+                               LoadStage({first}, job->stage->fps(), blame, spec.figure));
     }
     const int total = std::max(job->stage->frames(), job->original ? job->original->frames() : 0);
     spec::FrameRange wanted = spec.output.frames;
@@ -278,6 +280,7 @@ core::Expected<spec::RenderSpec> BuildSpec(const RenderArgs& args,
         spec.actors.front().motion_path = args.motion;
     }
     MOCAP_TRY(args.flags->Apply({&spec, &spec.actors.front()}, &given));
+    spec::ApplyLookPreset(&spec, given);
     MOCAP_TRY(spec::CheckGiven(spec, given));
     if (spec.output.path.empty()) {
         return core::Error(core::ErrorKind::kUsage,

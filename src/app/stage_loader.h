@@ -46,9 +46,17 @@ void PrintBallRelease(const sim::BallFlight& ball, const anim::Clip& clip, std::
 // (`default_fps` unless it asks for one); every actor runs on it. `-q` on the first actor
 // silences every actor.
 // On a failure that a setting of an actor is to blame for (a warp step that does not fit the
-// clip, the ball's bone or release), `blame` (when not null) says which.
+// clip, the ball's bone or release, a trail's bone), `blame` (when not null) says which.
+// `figure` adds trails and contact marks to every solid actor (not to ghosts).
 core::Expected<scene::Stage> LoadStage(const std::vector<spec::ActorSpec>& actors,
-                                       double default_fps, spec::Blame* blame = nullptr);
+                                       double default_fps, spec::Blame* blame = nullptr,
+                                       const spec::FigureSpec& figure = {});
+
+// The joints a trail of `name` follows in `skeleton`: a part (root, hands, feet, head,
+// left-hand, right-hand, left-foot, right-foot), or the bone of that exact name. Fails (kUsage)
+// naming what was expected when none is found.
+core::Expected<std::vector<int>> TrailJoints(const anim::Skeleton& skeleton,
+                                             const std::string& name);
 
 // The index of the first step, counting from the clip outward, that makes `warp` fail against
 // `clip` (the one TimeMap::Build reports), or -1 when the steps alone all fit.

@@ -20,7 +20,7 @@ using Eigen::Matrix4f;
 using Eigen::Vector3f;
 
 // Largest number of capsules per frame (bones, joints, balls of all actors).
-constexpr int kMaxCapsules = 4096;
+constexpr int kMaxCapsules = 16384;
 
 // How far behind the nearest caster (along the sun's rays, metres) a point must be to count as
 // shadowed; with the normal offset in common.glsl it keeps lit surfaces free of acne.
@@ -65,6 +65,15 @@ SkyLook LookOf(scene::SkyPreset sky) {
                     {0.0f, 0.0f, 0.0f},
                     {0.42f, 0.42f, 0.44f},
                     {0.22f, 0.22f, 0.22f}};
+        case scene::SkyPreset::kWhite:  // a white page: the studio's light, no visible sky
+            return {Vector3f(0.35f, 0.85f, 0.40f).normalized(),
+                    {0.95f, 0.94f, 0.92f},
+                    {1.0f, 1.0f, 1.0f},
+                    {1.0f, 1.0f, 1.0f},
+                    {1.0f, 1.0f, 1.0f},
+                    {0.0f, 0.0f, 0.0f},
+                    {0.50f, 0.50f, 0.52f},
+                    {0.26f, 0.26f, 0.26f}};
         case scene::SkyPreset::kDay:
         default:
             return {Vector3f(0.45f, 0.78f, 0.42f).normalized(),
@@ -369,6 +378,7 @@ enum ActorPass {
     kWinner,          // which covered capsule's true surface is nearest (then deferred shading)
     kEdges,           // analytic antialiasing: the partly covered pixels, blended
     kGhostColour,     // a ghost's colour over its own depth
+    kGhostDepth,      // a ghost's depth wherever it covers half a pixel or more
     kActorPassCount
 };
 
@@ -1332,7 +1342,7 @@ void Renderer::DrawGhosts(const Frame& frame) {
     const State& s = *state_;
     const gl::Functions& f = gl::fn();
     const GLsizei ghosts = frame.count - frame.solid_count;
-    const gl::Program& depth = s.actor[frame.msaa ? kAllSamples : kCoveredDepth];
+    const gl::Program& depth = s.actor[frame.msaa ? kAllSamples : kGhostDepth];
     const gl::Program& colour = s.actor[frame.msaa ? kAllSamples : kGhostColour];
     f.ColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
     DrawCapsulesWith(depth, s.actor_mesh, frame.solid_count, ghosts);

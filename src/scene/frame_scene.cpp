@@ -10,8 +10,8 @@ namespace {
 
 using anim::BoneClass;
 
-// The rest pose's largest extent along x, y or z (metres): its standing height, or its length
-// where a skeleton lies along another axis.
+}  // namespace
+
 double SkeletonSize(const anim::Skeleton& skeleton) {
     const anim::WorldPose rest = anim::RestPose(skeleton);
     math::Vec3 lo = rest.positions[0], hi = lo;
@@ -21,6 +21,8 @@ double SkeletonSize(const anim::Skeleton& skeleton) {
     }
     return (hi - lo).maxCoeff();
 }
+
+namespace {
 
 // Bones shorter than this (metres) are points: connectors of zero length, end markers.
 constexpr double kMinBoneLengthM = 1e-4;

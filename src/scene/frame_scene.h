@@ -38,7 +38,7 @@ struct Capsule {
     float MaxRadius() const { return std::max(radius, EndRadius()); }
 };
 
-enum class SkyPreset { kDay, kDusk, kStudio };
+enum class SkyPreset { kDay, kDusk, kStudio, kWhite };
 
 struct Floor {
     float half_size_m = 60.0f;
@@ -98,6 +98,10 @@ struct ActorBody {
 BoneRadii RadiiOf(anim::BoneClass c, double length_m, double size_m);
 
 ActorBody MakeActorBody(const anim::Skeleton& skeleton, const ActorStyle& style);
+
+// The skeleton's size (metres): its rest pose's largest extent along x, y or z, its standing
+// height for an upright one. Radii, trails and contact rules scale with it.
+double SkeletonSize(const anim::Skeleton& skeleton);
 
 // Appends to `out` a round cone for every drawn bone of `skeleton` at `pose`, then the head.
 // Bones meet without joint spheres: each round cone's end spheres are the joints, and a limb's

@@ -53,8 +53,11 @@ Stage::Stage(std::vector<StageActor> actors, double fps) : fps_(fps) {
         anim::WorldPose world(data.skeleton);
         const int head = anim::FindBodyPart(data.skeleton, anim::BodyPart::kHead);
         ActorBody body = MakeActorBody(data.skeleton, data.style);
-        actors_.push_back(
-            Actor{std::move(data), std::move(local), std::move(world), std::move(body), head});
+        anim::LocalPose overlay_local(data.skeleton);
+        anim::WorldPose overlay_world(data.skeleton);
+        actors_.push_back(Actor{std::move(data), std::move(local), std::move(world),
+                                std::move(body), head, std::move(overlay_local),
+                                std::move(overlay_world), {}, {}});
     }
 }
 
@@ -126,6 +129,23 @@ void Stage::Build(int k, FrameScene* scene) {
             }
         }
     }
+    for (int i = 0; i < size(); ++i) AppendOverlay(i, SourceTime(i, k), scene);
+}
+
+void Stage::AppendOverlay(int i, double source_s, FrameScene* scene) {
+    Actor& actor = actors_[i];
+    const StageActor& a = actor.data;
+    if (a.overlay.empty()) return;
+    OverlayTimes(source_s, a.overlay.window_s, &actor.overlay_times);
+    actor.overlay_positions.resize(actor.overlay_times.size());
+    for (std::size_t j = 0; j < actor.overlay_times.size(); ++j) {
+        PoseAt(a.skeleton, a.clip, std::nullopt, a.placement, actor.overlay_times[j],
+               &actor.overlay_local, &actor.overlay_world);
+        actor.overlay_positions[j].assign(actor.overlay_world.positions.begin(),
+                                          actor.overlay_world.positions.end());
+    }
+    scene::AppendOverlay(a.overlay, actor.overlay_times, actor.overlay_positions,
+                         &scene->capsules);
 }
 
 }  // namespace mocap::scene

@@ -20,6 +20,7 @@
 #include "anim/time_map.h"
 #include "scene/camera.h"
 #include "scene/frame_scene.h"
+#include "scene/trails.h"
 #include "sim/ball.h"
 
 namespace mocap::scene {
@@ -44,6 +45,7 @@ struct StageActor {
     std::optional<sim::BallFlight> ball;
     Placement placement;
     ActorStyle style;       // colours by side
+    Overlay overlay;        // trails and contact marks (none by default)
     float opacity = 1.0f;   // < 1: translucent, no shadow
     bool unwarped = false;  // a ghost or an original: source time = output time
 };
@@ -79,16 +81,26 @@ class Stage {
     // The joint a label of actor i goes above: its head (anim::FindBodyPart), or -1 for none.
     int HeadJoint(int i) const { return actors_[i].head; }
 
-    // Replaces `scene->capsules` with output frame k's actors and balls.
+    // Replaces `scene->capsules` with output frame k's actors, balls and overlays (trails and
+    // contact marks, after all the actors).
     void Build(int k, FrameScene* scene);
 
   private:
+    // Appends actor i's trails and contact marks at its source time `source_s`.
+    void AppendOverlay(int i, double source_s, FrameScene* scene);
+
     struct Actor {
         StageActor data;
         anim::LocalPose local;  // scratch poses, reused every frame
         anim::WorldPose world;
         ActorBody body;  // radii and colours per bone, from the skeleton and style
         int head = -1;   // anim::FindBodyPart's head, or -1
+        // Scratch for the overlay (apart from `world`, which holds the frame's pose): its poses,
+        // source times, and the joint positions at each.
+        anim::LocalPose overlay_local;
+        anim::WorldPose overlay_world;
+        std::vector<double> overlay_times;
+        std::vector<std::vector<math::Vec3>> overlay_positions;
     };
     std::vector<Actor> actors_;
     double fps_ = 30.0;

@@ -134,6 +134,34 @@ struct FloorSpec {
     Eigen::Vector3f color_b = render::RenderSettings().floor_color_b;
 };
 
+// The look's presets (--look): each sets defaults for the sky, the floor, the limbs' tints,
+// trails and contacts; a value given explicitly, by a flag or in the scene file, wins
+// (spec/look_preset.h).
+//  kClean: the day sky over the grey checker, limbs tinted left and right (the defaults);
+//  kStudio: the studio sky over a low-contrast grey floor;
+//  kReport: a white background, a neutral floor, full-strength tints, trails and contacts on.
+enum class LookPreset { kClean, kStudio, kReport };
+
+// Trails: the path of some bones over the last `seconds` of each solid actor's source time,
+// drawn as tubes fading with age (scene/trails.h).
+struct TrailSpec {
+    // Bone names as the skeleton has them, or the parts root, hands, feet, head, left-hand,
+    // right-hand, left-foot, right-foot (anim/body_parts.h finds them by name).
+    std::vector<std::string> bones;
+    double seconds = 1.0;
+};
+
+// Bounds of a trail: the window in source seconds, and how many bones it names.
+inline constexpr double kMaxTrailSeconds = 60.0;
+inline constexpr std::size_t kMaxTrailBones = 32;
+
+// Render-wide look: the preset, trails and foot contacts.
+struct FigureSpec {
+    LookPreset preset = LookPreset::kClean;
+    std::optional<TrailSpec> trail;  // nullopt: no trails
+    bool contacts = false;           // mark foot contacts on the floor (scene/trails.h)
+};
+
 // The first actor's unwarped motion drawn translucent over it (or beside it, with an offset).
 struct GhostSpec {
     bool enabled = false;
@@ -151,6 +179,7 @@ struct RenderSpec {
     QualitySpec quality;
     video::VideoSettings video;  // width, height and fps are taken from the output
     GhostSpec ghost;
+    FigureSpec figure;
     // The scene file(s) the spec was read from (ReadSceneFile), protected from being written
     // over like the other inputs.
     std::vector<std::string> scene_files;

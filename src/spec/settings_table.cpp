@@ -9,6 +9,7 @@
 #include <type_traits>
 
 #include "core/srgb.h"
+#include "spec/number_text.h"
 #include "spec/warp_text.h"
 
 namespace mocap::spec {
@@ -31,7 +32,11 @@ constexpr EnumName<gl::Backend> kBackendNames[] = {
     {"osmesa", gl::Backend::kOsMesa}, {"egl", gl::Backend::kEgl}, {"auto", gl::Backend::kAuto}};
 constexpr EnumName<scene::SkyPreset> kSkyNames[] = {{"day", scene::SkyPreset::kDay},
                                                     {"dusk", scene::SkyPreset::kDusk},
-                                                    {"studio", scene::SkyPreset::kStudio}};
+                                                    {"studio", scene::SkyPreset::kStudio},
+                                                    {"white", scene::SkyPreset::kWhite}};
+constexpr EnumName<LookPreset> kLookNames[] = {{"clean", LookPreset::kClean},
+                                               {"studio", LookPreset::kStudio},
+                                               {"report", LookPreset::kReport}};
 using RigKind = scene::CameraRig::Kind;
 constexpr EnumName<RigKind> kRigNames[] = {{"fit", RigKind::kFit},
                                            {"orbit", RigKind::kOrbit},
@@ -224,6 +229,41 @@ core::Expected<Eigen::Vector3f> ColorFrom(std::string_view text) {
     return *color;
 }
 
+// "BONES[:SECONDS]": comma-separated bone or part names, and the window in source seconds.
+core::Expected<TrailSpec> ParseTrail(std::string_view text) {
+    TrailSpec trail;
+    std::string_view names = text;
+    if (const std::size_t colon = text.rfind(':'); colon != std::string_view::npos) {
+        names = text.substr(0, colon);
+        const std::string_view seconds = text.substr(colon + 1);
+        if (!ParseFiniteNumber(seconds, &trail.seconds) || trail.seconds <= 0 ||
+            trail.seconds > kMaxTrailSeconds) {
+            return DomainError(fmt::format(
+                "trail '{}': '{}' is not a window in seconds (expected a number above 0 and at "
+                "most {})",
+                text, seconds, kMaxTrailSeconds));
+        }
+    }
+    while (true) {
+        const std::size_t comma = names.find(',');
+        const std::string_view name = names.substr(0, comma);
+        if (name.empty() || name.find_first_not_of(' ') == std::string_view::npos) {
+            return DomainError(fmt::format(
+                "trail '{}' has an empty bone name (expected BONES[:SECONDS], e.g. "
+                "root,hands,feet:1.5)",
+                text));
+        }
+        trail.bones.emplace_back(name);
+        if (comma == std::string_view::npos) break;
+        names.remove_prefix(comma + 1);
+    }
+    if (trail.bones.size() > kMaxTrailBones) {
+        return DomainError(fmt::format("trail '{}' names {} bones (at most {})", text,
+                                       trail.bones.size(), kMaxTrailBones));
+    }
+    return trail;
+}
+
 core::Expected<void> ApplyRelease(const std::string& text, Target t) {
     ReleaseSpec& r = t.actor->ball.release;
     if (text == "auto") {
@@ -353,11 +393,18 @@ std::vector<Setting> ActorSettings() {
               ball),
         0.0, sim::kMaxRestitution,
         [](Target x) -> auto& { return x.actor->ball.params.restitution; })));
-    t.push_back(Parsed(actor("color", "", "Colour \"#rrggbb\" (default: a colour per actor)"),
+    t.push_back(Parsed(actor("color", "--color",
+                             "The whole actor in one colour, #rrggbb (default: a colour per "
+                             "actor, its left and right limbs tinted blue and orange)"),
                        "#rrggbb", [](const std::string& text, Target x) -> core::Expected<void> {
                            MOCAP_ASSIGN_OR_RETURN(x.actor->look.color, ColorFrom(text));
                            return {};
                        }));
+    t.push_back(Number(
+        actor("tint", "--tint",
+              "How far left and right limbs go from the actor's colour to blue and orange (0 "
+              "none, 1 full; not with a colour given)"),
+        0.0, 1.0, [](Target x) -> auto& { return x.actor->look.tint; }));
     t.push_back(Number(
         actor("opacity", "", "Opacity; below 1 the actor casts no shadow"), 0.01, 1.0,
         [](Target x) -> auto& { return x.actor->look.opacity; }));
@@ -631,6 +678,26 @@ std::vector<Setting> LookSettings() {
     };
     t.push_back(std::move(checker));
     t.push_back(Enum(
+        in("look", "preset", "--look",
+           "Look preset: clean (day sky, checker, tinted limbs), studio (grey studio), report "
+           "(white background, neutral floor, strong left/right tints, trails and contacts)"),
+        kLookNames, [](Target x) -> auto& { return x.render->figure.preset; }));
+    Setting trail = Parsed(
+        in("look", "trail", "--trail",
+           "Trails of these bones over the last SECONDS of source time (default 1): bone names "
+           "or root, hands, feet, head, left-hand, right-hand, left-foot, right-foot"),
+        "BONES[:SECONDS]", [](const std::string& text, Target x) -> core::Expected<void> {
+            MOCAP_ASSIGN_OR_RETURN(x.render->figure.trail, ParseTrail(text));
+            return {};
+        });
+    trail.show = [](const RenderSpec&) { return std::string(); };
+    t.push_back(std::move(trail));
+    t.push_back(Bool(
+        in("look", "contacts", "--contacts",
+           "Mark foot contacts on the floor over the trail's window (else the last second): "
+           "where a heel or toe is near the floor and nearly still (see the README)"),
+        [](Target x) -> auto& { return x.render->figure.contacts; }));
+    t.push_back(Enum(
         in("gl", "backend", "--gl", "OpenGL backend: osmesa, egl or auto"), kBackendNames,
         [](Target x) -> auto& { return x.render->quality.backend; }));
     t.push_back(Text(
@@ -692,6 +759,7 @@ std::span<const Section> Sections() {
         {"camera", "[camera]"},
         {"sky", "[sky]"},
         {"floor", "[floor]"},
+        {"look", "[look]: the look preset, trails and contacts"},
         {"gl", "[gl]"},
         {"ghost", "[ghost]: the first actor's unwarped motion, translucent"},
     };
