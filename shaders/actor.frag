@@ -12,7 +12,7 @@
 //  3 the partly covered pixels, alpha = coverage, blended over them and tested LESS against
 //    pass 1's depth before the shader runs (the interiors have the same depth and fail);
 //  4 a ghost's colour over its pass-5 depth, alpha = coverage x opacity, tested LEQUAL first;
-//  5 a ghost's depth wherever it covers at least half a pixel: its nearest surface there is
+//  5 a ghost's depth wherever it covers at least half a pixel (or half what it can): its nearest surface there is
 //    the one pass 4 blends, so where ghost capsules overlap (a trail's segments at their
 //    joints, even at their edges) a pixel takes one layer, not two; a fainter edge in front of
 //    another ghost still lets it show through.
@@ -60,7 +60,10 @@ void main() {
 #if ACTOR_PASS <= 2
     if (coverage < 1.0) discard;
 #elif ACTOR_PASS == 5
-    if (coverage < 0.5) discard;
+    // Half of what this capsule can cover at most: a tube thinner than a pixel (a distant
+    // trail) never covers all of one.
+    float most = footprint > 0.0 ? min(1.0, 2.0 * radius / footprint) : 1.0;
+    if (coverage < 0.5 * most) discard;
 #endif
 #endif
 #if ACTOR_PASS == 1 || ACTOR_PASS == 5

@@ -247,6 +247,22 @@ const GoldenCase kGoldenCases[] = {
      "--width 192 --height 108 --ball --speed 0.5 --contact-sheet 3x2 --camera follow --distance "
      "4.4 "
      "--elevation 14 --azimuth 60"},
+    // The look presets (spec/look_preset.h). Studio: the grey studio sky and floor.
+    {"look_studio", "throw",
+     "--width 320 --height 180 --ball --frame 40 --camera orbit --azimuth 40 --distance 4.5 "
+     "--look studio"},
+    // Report: the white page and neutral floor, full tints, and its trails (root, hands, feet
+    // over the last second) and foot contacts, on the run under the follow rig.
+    {"look_report_run", "run",
+     "--width 320 --height 180 --frame 40 --camera follow --distance 4.6 --azimuth 80 "
+     "--elevation 12 --look report",
+     /*ball_in_view=*/false},
+    // Trails and contacts on the day look: the hands over 0.8 s, the marks of the planted
+    // feet, in a contact sheet (each cell its own source time's overlay).
+    {"trail_contacts_sheet", "run",
+     "--width 192 --height 108 --contact-sheet 3x2 --camera follow --distance 4.6 --azimuth 80 "
+     "--elevation 12 --trail hands,root:0.8 --contacts",
+     /*ball_in_view=*/false},
     // Original against warped in two viewports, with the burn-in caption: 4x slow motion, output
     // frame 240 (source 2.0 s: the warped thrower just released, the ball above the view; the
     // original already finished).
