@@ -9,8 +9,9 @@
 //  a: ambient visibility. The caster as the sphere on its axis nearest the point: a sphere of
 //     radius r at distance d, at angle theta from the floor's normal, hides cos(theta) r^2 / d^2
 //     of the sky (its form factor), faded to 0 at u_ao_reach radii so its quad bounds it.
-// The renderer blends the casters' results into the map: sun visibility by minimum (the darkest
-// caster wins; their penumbras do not multiply), ambient by product (independent occluders).
+// The renderer multiplies the casters' results into the map, as for independent occluders: a
+// point any caster hides fully stays dark, and where two penumbras overlap they darken each
+// other (a minimum instead leaves light seams where the shadows of two limbs meet).
 in vec2 v_floor;
 flat in vec4 v_start;
 flat in vec4 v_end;

@@ -46,7 +46,7 @@ mocap_test(blender_test SOURCES blender/blender_import_test.cpp
            DEPS mocap_bvh mocap_acclaim mocap_anim nlohmann_json::nlohmann_json LABEL blender)
 target_compile_definitions(blender_test PRIVATE
     MOCAP_BLENDER_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/blender/joint_heads.py")
-mocap_test(scene_test SOURCES scene/framing_test.cpp DEPS mocap_app)
+mocap_test(scene_test SOURCES scene/framing_test.cpp scene/figure_test.cpp DEPS mocap_app)
 mocap_test(sim_test SOURCES sim/ball_test.cpp DEPS mocap_sim mocap_acclaim mocap_anim)
 add_library(mocap_test_decode STATIC video/decode_video.cpp video/write_video.cpp)
 target_link_libraries(mocap_test_decode PUBLIC mocap_core PkgConfig::FFmpeg PRIVATE mocap_warnings)

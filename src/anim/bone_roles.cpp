@@ -21,28 +21,34 @@ struct LimbClasses {
     BoneClass extremity, tip, lower, upper, connector;
 };
 
-// Classifies one limb's path (from the hand or foot up), as the header describes.
-void ClassifyLimb(const Skeleton& skeleton, const std::vector<int>& path, const LimbClasses& c,
-                  BodySide side, std::vector<BoneRole>* roles) {
-    double longest = 0;
-    for (const int b : path) longest = std::max(longest, skeleton.bone(b).length);
+// Classifies one limb's path (from the hand or foot up), as the header describes, by the
+// bones' lengths `lengths` (one per path bone).
+void ClassifyLimb(const std::vector<int>& path, const std::vector<double>& lengths,
+                  const LimbClasses& c, BodySide side, std::vector<BoneRole>* roles) {
+    const double longest = *std::max_element(lengths.begin(), lengths.end());
     int found = 0;  // limb segments found so far, walking up
     std::vector<int> extremities;
-    for (const int b : path) {
+    for (std::size_t i = 0; i < path.size(); ++i) {
         BoneClass cls = c.connector;
-        if (found < 2 && skeleton.bone(b).length >= kLimbFraction * longest) {
+        if (found < 2 && lengths[i] >= kLimbFraction * longest) {
             cls = found++ == 0 ? c.lower : c.upper;
         } else if (found == 0) {
-            extremities.push_back(b);
+            extremities.push_back(path[i]);
             continue;
         }
-        (*roles)[b] = {cls, side};
+        (*roles)[path[i]] = {cls, side};
     }
     // The extremity bone nearest the lower limb is the hand or foot; any beyond it the tips.
     for (std::size_t i = 0; i < extremities.size(); ++i) {
         const bool nearest = i + 1 == extremities.size();
         (*roles)[extremities[i]] = {nearest ? c.extremity : c.tip, side};
     }
+}
+
+std::vector<double> LengthsOf(const Skeleton& skeleton, const std::vector<int>& path) {
+    std::vector<double> lengths;
+    for (const int b : path) lengths.push_back(skeleton.bone(b).length);
+    return lengths;
 }
 
 bool IsExtremity(BoneClass c) {
@@ -77,12 +83,27 @@ std::vector<BoneRole> ClassifyBones(const Skeleton& skeleton) {
                                BoneClass::kUpperArm, BoneClass::kShoulder};
     constexpr LimbClasses kLeg{BoneClass::kFoot, BoneClass::kToe, BoneClass::kShin,
                                BoneClass::kThigh, BoneClass::kPelvis};
-    for (const Limb& limb : kLimbs) {
-        const int end = FindBodyPart(skeleton, limb.part);
-        if (end <= 0 || spine[end]) continue;
-        const std::vector<int> path = PathUp(skeleton, end, on_spine);
-        ClassifyLimb(skeleton, path, limb.arm ? kArm : kLeg, limb.side, &roles);
-        if (!limb.arm || path.empty()) continue;
+    std::vector<int> paths[4];
+    for (int i = 0; i < 4; ++i) {
+        const int end = FindBodyPart(skeleton, kLimbs[i].part);
+        if (end > 0 && !spine[end]) paths[i] = PathUp(skeleton, end, on_spine);
+    }
+    for (int i = 0; i < 4; ++i) {
+        const Limb& limb = kLimbs[i];
+        const std::vector<int>& path = paths[i];
+        if (path.empty()) continue;
+        // A limb of the same shape on the other side: both are read by their mean lengths, so
+        // a recording's asymmetry does not make the two sides' bones differ.
+        const std::vector<int>& other = paths[i ^ 1];
+        std::vector<double> lengths = LengthsOf(skeleton, path);
+        if (other.size() == path.size()) {
+            const std::vector<double> mirrored = LengthsOf(skeleton, other);
+            for (std::size_t k = 0; k < lengths.size(); ++k) {
+                lengths[k] = 0.5 * (lengths[k] + mirrored[k]);
+            }
+        }
+        ClassifyLimb(path, lengths, limb.arm ? kArm : kLeg, limb.side, &roles);
+        if (!limb.arm) continue;
         const int branch = skeleton.parents()[path.back()];
         const auto at = std::find(spine_path.begin(), spine_path.end(), branch);
         if (at != spine_path.end()) {

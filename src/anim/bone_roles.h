@@ -10,7 +10,9 @@
 //    Walking up from the hand or foot, the first bone at least kLimbFraction of the path's
 //    longest bone is the lower limb (forearm, shin), the next such bone the upper limb (upper
 //    arm, thigh); bones below the lower limb are the hand or foot (the one next to it) and the
-//    fingers or toes (beyond), bones above the upper limb the connectors (shoulder, pelvis);
+//    fingers or toes (beyond), bones above the upper limb the connectors (shoulder, pelvis).
+//    Where the other side's limb has as many bones, both are read by their mean lengths (a
+//    recording's arms may differ by a bone's length);
 //  - a bone on no path takes the fingers' or toes' class when its parent is a hand, foot, finger
 //    or toe (a thumb), else kOther; its side is its parent's.
 // A limb's side is the side of the part it was found from (the names say which hand is left).

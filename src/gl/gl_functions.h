@@ -85,7 +85,6 @@ namespace mocap::gl {
     X(PFNGLDRAWELEMENTSINSTANCEDPROC, DrawElementsInstanced)                         \
     X(PFNGLDRAWELEMENTSINSTANCEDBASEINSTANCEPROC, DrawElementsInstancedBaseInstance) \
     X(PFNGLBLENDFUNCSEPARATEPROC, BlendFuncSeparate)                                 \
-    X(PFNGLBLENDEQUATIONSEPARATEPROC, BlendEquationSeparate)                         \
     X(PFNGLSTENCILFUNCPROC, StencilFunc)                                             \
     X(PFNGLSTENCILOPPROC, StencilOp)                                                 \
     X(PFNGLCLEARSTENCILPROC, ClearStencil)                                           \

@@ -1103,8 +1103,8 @@ void Renderer::DrawShadowPass(const Frame& frame) {
     DrawCapsules(s.shadow_mesh, 0, frame.solid_count);
 }
 
-// Pass 1b: the floor light map, one quad per solid capsule over its floor reach, blended as
-// floor_light.frag says (sun visibility by minimum, sky visibility by product).
+// Pass 1b: the floor light map, one quad per solid capsule over its floor reach, each
+// multiplying what the others leave (floor_light.frag).
 void Renderer::DrawFloorLight(const Frame& frame) {
     if (!frame.floor_light) return;
     State& s = *state_;
@@ -1117,8 +1117,7 @@ void Renderer::DrawFloorLight(const Frame& frame) {
     f.ClearColor(1.f, 1.f, 1.f, 1.f);
     f.Clear(GL_COLOR_BUFFER_BIT);
     f.Enable(GL_BLEND);
-    f.BlendEquationSeparate(GL_MIN, GL_FUNC_ADD);
-    f.BlendFuncSeparate(GL_ONE, GL_ONE, GL_ZERO, GL_SRC_ALPHA);
+    f.BlendFuncSeparate(GL_ZERO, GL_SRC_COLOR, GL_ZERO, GL_SRC_ALPHA);  // dst *= src
     f.UseProgram(s.floor_light.id());
     Set(s.floor_light, "u_map_origin", light.origin);
     Set(s.floor_light, "u_map_size",
@@ -1126,7 +1125,6 @@ void Renderer::DrawFloorLight(const Frame& frame) {
     Set(s.floor_light, "u_sun_dir", frame.look.sun_dir);
     f.BindVertexArray(s.floor_light_vao.id());
     f.DrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, frame.solid_count);
-    f.BlendEquationSeparate(GL_FUNC_ADD, GL_FUNC_ADD);
     f.Disable(GL_BLEND);
     f.Enable(GL_DEPTH_TEST);
 }
