@@ -10,15 +10,16 @@
 //    their meshes' depths would pick the winner by facet, a stair-stepped crease);
 //    actor_deferred.frag then shades each covered pixel once, as its winner;
 //  3 the partly covered pixels, alpha = coverage, blended over them and tested LESS against
-//    pass 1's depth before the shader runs (the interiors have the same depth and fail);
+//    pass 1's depth before the shader runs (the interiors have the same depth and fail), then
+//    against the true depth of the covered pixel's winner;
 //  4 a ghost's colour over its pass-5 depth, alpha = coverage x opacity, tested LEQUAL first;
 //  5 a ghost's depth wherever it covers at least half a pixel (or half what it can): its nearest surface there is
 //    the one pass 4 blends, so where ghost capsules overlap (a trail's segments at their
 //    joints, even at their edges) a pixel takes one layer, not two; a fainter edge in front of
 //    another ghost still lets it show through.
-// Passes 3 and 4 write no depth and discard nothing (an uncovered fragment has alpha 0 and
-// blends to exactly what was there), so llvmpipe depth tests them before they run: on llvmpipe
-// a discard or a branch saves no work, only a test before the shader does.
+// Passes 3 and 4 write no depth (an uncovered fragment has alpha 0 and blends to exactly what
+// was there), so llvmpipe depth tests them before they run: on llvmpipe a discard or a branch
+// saves no work, only a test before the shader does.
 #if ACTOR_PASS == 3 || ACTOR_PASS == 4
 layout(early_fragment_tests) in;
 #endif
@@ -32,6 +33,10 @@ flat in float v_index;       // this instance's index in the instance buffer
 #if ACTOR_PASS == 2
 out uint o_winner;
 #else
+#if ACTOR_PASS == 3
+// The winner pass's depths (the true surfaces' at the covered pixels, 1 elsewhere).
+uniform sampler2D u_winner_depth;
+#endif
 out vec4 o_color;
 #endif
 
@@ -77,6 +82,10 @@ void main() {
 #else
 #if ACTOR_PASS == 0
     gl_FragDepth = WindowDepth(p);
+#elif ACTOR_PASS == 3
+    // The depth test before the shader compared meshes; an edge behind the covered pixel's
+    // true surface (a neck's outline under the head) must not blend over it.
+    if (WindowDepth(p) >= texelFetch(u_winner_depth, ivec2(gl_FragCoord.xy), 0).r) discard;
 #endif
     o_color = vec4(ShadeRoundCone(p, n, v_start, v_end, v_color, v_start_color),
                    v_opacity * coverage);

@@ -700,6 +700,7 @@ void Renderer::CreateCapsuleMeshes() {
     Set(s.shadow, "u_mesh_inflate", s.shadow_mesh.inflate);
     for (const gl::Program& p : s.actor) Set(p, "u_mesh_inflate", s.actor_mesh.inflate);
     SetInt(s.actor_deferred, "u_winner", 5);
+    SetInt(s.actor[kEdges], "u_winner_depth", 6);
     s.mesh_vertices = gl::CreateBuffer(vertices.size() * sizeof(MeshVertex), vertices.data(), 0);
     s.mesh_indices = gl::CreateBuffer(indices.size() * 2, indices.data(), 0);
     s.instances =
@@ -1320,6 +1321,7 @@ void Renderer::DrawSolidActors(const Frame& frame, bool analytic) {
     f.Disable(GL_CULL_FACE);
     f.UseProgram(s.actor_deferred.id());
     f.BindTextureUnit(5, s.winner_id.id());
+    f.BindTextureUnit(6, s.winner_depth.id());
     f.BindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, s.instances.id());
     f.BindVertexArray(s.empty_vao.id());
     f.DrawArrays(GL_TRIANGLES, 0, 3);
