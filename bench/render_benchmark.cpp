@@ -8,8 +8,9 @@
 // encoding (VideoSink: swscale + libx264 veryfast CRF 20 + MP4 muxing, as `render -o x.mp4`),
 // printing wall-clock fps (see bench/video_bench). With `follow` the camera is the follow rig
 // (it moves every frame, so the sky and floor are redrawn in full) instead of the fixed fit.
+// With `report` the figure has the report look (--look report: trails and contact marks).
 //
-//   render_benchmark WIDTH HEIGHT AA [FRAMES] [REPETITIONS] [encode] [follow]
+//   render_benchmark WIDTH HEIGHT AA [FRAMES] [REPETITIONS] [encode] [follow] [report]
 // $MOCAP_BENCH_ASF and $MOCAP_BENCH_AMC replace the demo throw with another clip;
 // $MOCAP_BENCH_SHADER_DIR loads the GLSL from a folder (as render --shader-dir), to time a change.
 // AA: analytic, msaa2, msaa4, msaa8 or none (as render --aa).
@@ -94,13 +95,24 @@ int main(int argc, char** argv) {
     scene::StageActor actor(*skeleton, *clip);
     actor.map = anim::TimeMap::Identity(clip->duration());
     actor.frames = actor.map.FrameCount(30.0);
-    actor.style = scene::TintedStyle(scene::DefaultActorColor(0, false), spec::LookSpec().tint);
+    // The default look, or with `report` the report preset's: full tints, the white sky, and
+    // trails of the root, hands and feet over a second with contact marks.
+    const bool report = has_word("report");
+    actor.style =
+        scene::TintedStyle(scene::DefaultActorColor(0, false), report ? 1.0f : spec::LookSpec().tint);
+    if (report) {
+        auto overlay = scene::MakeOverlay(*skeleton, actor.style, {"root", "hands", "feet"}, 1.0,
+                                          true);
+        if (!overlay) std::exit(5);
+        actor.overlay = std::move(*overlay);
+    }
     std::vector<scene::StageActor> actors;
     actors.push_back(std::move(actor));
     scene::Stage stage(std::move(actors), 30.0);
     const scene::Framing framing = scene::Framing::Plan(stage, rig, aspect);
     scene::FrameScene scene;
     scene.floor_center = framing.box().center();
+    if (report) scene.sky = scene::SkyPreset::kWhite;
     core::Image image;
     auto render_frame = [&](int k) {
         stage.Build(k, &scene);

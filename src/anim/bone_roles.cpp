@@ -4,6 +4,7 @@
 #include <algorithm>
 
 #include "anim/body_parts.h"
+#include "anim/forward_kinematics.h"
 
 namespace mocap::anim {
 namespace {
@@ -51,6 +52,25 @@ std::vector<double> LengthsOf(const Skeleton& skeleton, const std::vector<int>& 
     return lengths;
 }
 
+// The head found by name; else the highest bone in the rest pose that holds no hand (neither
+// is one nor has one below it): the top of the neck, where a skeleton names no head.
+int HeadBone(const Skeleton& skeleton) {
+    if (const int head = FindBodyPart(skeleton, BodyPart::kHead); head > 0) return head;
+    std::vector<bool> holds_hand(static_cast<std::size_t>(skeleton.num_bones()), false);
+    for (const BodyPart hand : {BodyPart::kLeftHand, BodyPart::kRightHand}) {
+        for (int b = FindBodyPart(skeleton, hand); b > 0; b = skeleton.parents()[b]) {
+            holds_hand[b] = true;
+        }
+    }
+    const WorldPose rest = RestPose(skeleton);
+    int best = -1;
+    for (int b = 1; b < skeleton.num_bones(); ++b) {
+        if (holds_hand[b] || skeleton.bone(b).length <= 0) continue;
+        if (best < 0 || rest.positions[b].y() > rest.positions[best].y()) best = b;
+    }
+    return best;
+}
+
 bool IsExtremity(BoneClass c) {
     return c == BoneClass::kHand || c == BoneClass::kFinger || c == BoneClass::kFoot ||
            c == BoneClass::kToe;
@@ -62,7 +82,7 @@ std::vector<BoneRole> ClassifyBones(const Skeleton& skeleton) {
     const int n = skeleton.num_bones();
     std::vector<BoneRole> roles(static_cast<std::size_t>(n));
     std::vector<bool> spine(static_cast<std::size_t>(n), false);
-    const int head = FindBodyPart(skeleton, BodyPart::kHead);
+    const int head = HeadBone(skeleton);
     const std::vector<int> spine_path =
         head > 0 ? PathUp(skeleton, head, [](int) { return false; }) : std::vector<int>{};
     for (const int b : spine_path) spine[b] = true;
@@ -119,16 +139,15 @@ std::vector<BoneRole> ClassifyBones(const Skeleton& skeleton) {
         roles[spine_path[i]] = {cls, BodySide::kCentre};
     }
 
-    // The rest: thumbs and the like take their parent's extremity, or stay kOther.
+    // The rest: thumbs and the like take their parent's extremity and side; any other stays
+    // kOther and central (a neck hanging from a collar bone is not the collar's side).
     for (int b = 1; b < n; ++b) {
         if (roles[b].bone_class != BoneClass::kOther || spine[b]) continue;
         const BoneRole parent = roles[skeleton.parents()[b]];
-        roles[b].side = parent.side;
-        if (IsExtremity(parent.bone_class)) {
-            const bool arm =
-                parent.bone_class == BoneClass::kHand || parent.bone_class == BoneClass::kFinger;
-            roles[b].bone_class = arm ? BoneClass::kFinger : BoneClass::kToe;
-        }
+        if (!IsExtremity(parent.bone_class)) continue;
+        const bool arm =
+            parent.bone_class == BoneClass::kHand || parent.bone_class == BoneClass::kFinger;
+        roles[b] = {arm ? BoneClass::kFinger : BoneClass::kToe, parent.side};
     }
     return roles;
 }

@@ -4,7 +4,8 @@
 // arm, shin, ...) and its side. Found from the skeleton's structure, anchored on the hands, feet
 // and head that anim/body_parts.h finds by name, so that the same rules serve CMU/VICON ASF,
 // BVH conversions (whose bones are named after the joint they start at) and other exporters:
-//  - the spine is the path from the head bone down to the root; the head bone is kHead, the
+//  - the spine is the path from the head bone (anim/body_parts.h's head; without one, the
+//    highest bone of the rest pose that holds no hand) down to the root; the head bone is kHead, the
 //    bones above the highest point an arm leaves the spine are kNeck, the rest kTorso;
 //  - a limb is the path from a hand or foot up to where it leaves the spine (or the root).
 //    Walking up from the hand or foot, the first bone at least kLimbFraction of the path's
@@ -13,8 +14,8 @@
 //    fingers or toes (beyond), bones above the upper limb the connectors (shoulder, pelvis).
 //    Where the other side's limb has as many bones, both are read by their mean lengths (a
 //    recording's arms may differ by a bone's length);
-//  - a bone on no path takes the fingers' or toes' class when its parent is a hand, foot, finger
-//    or toe (a thumb), else kOther; its side is its parent's.
+//  - a bone on no path takes the fingers' or toes' class and side when its parent is a hand,
+//    foot, finger or toe (a thumb), else it is kOther and central.
 // A limb's side is the side of the part it was found from (the names say which hand is left).
 #pragma once
 

@@ -84,7 +84,7 @@ core::Expected<void> LoadSkyImages(const std::string& sky, render::RenderSetting
     }
     return core::Error(core::ErrorKind::kUsage,
                        fmt::format("sky '{}' is not a preset, an image or a folder of cubemap "
-                                   "faces (expected day, dusk, studio or an existing path)",
+                                   "faces (expected day, dusk, studio, white or an existing path)",
                                    sky));
 }
 
@@ -118,8 +118,12 @@ core::Expected<View> MakeView(const spec::RenderSpec& options,
     view.framing.emplace(scene::Framing::Plan(stage, options.camera, view.aspect));
     // An image sky is lit by its lighting preset.
     view.frame.sky = options.sky.image.empty() ? options.sky.preset : options.sky.lighting;
-    // The floor is centred on every actor and ball over the whole render.
-    view.frame.floor_center = stage.PlacedBounds(true).center();
+    // The floor is centred on every actor and ball over the whole render, and reaches well
+    // beyond them (120 m across, or more for a giant's stage: its camera stands farther off).
+    const scene::Bounds bounds = stage.PlacedBounds(true);
+    view.frame.floor_center = bounds.center();
+    view.frame.floor.half_size_m = static_cast<float>(
+        std::max<double>(scene::Floor().half_size_m, 12.0 * (bounds.max - bounds.min).maxCoeff()));
     return view;
 }
 

@@ -7,7 +7,6 @@
 #include <cmath>
 
 #include "anim/body_parts.h"
-#include "anim/bone_roles.h"
 #include "app/actor_loader.h"
 #include "spec/warp_text.h"
 
@@ -142,91 +141,18 @@ core::Expected<scene::StageActor> LoadStageActor(const spec::ActorSpec& spec, in
     return a;
 }
 
-// The actor's trails and contact marks, coloured by the side of the limb each joint ends.
+// The actor's trails and contact marks, as `figure` asks (scene/trails.h).
 core::Expected<scene::Overlay> MakeOverlay(const spec::FigureSpec& figure,
                                            const scene::StageActor& a, spec::Blame* blame) {
-    scene::Overlay overlay;
-    if (!figure.trail && !figure.contacts) return overlay;
-    const std::vector<anim::BoneRole> roles = anim::ClassifyBones(a.skeleton);
-    const auto color_of = [&](int joint) {
-        switch (roles[joint].side) {
-            case anim::BodySide::kLeft:
-                return a.style.left;
-            case anim::BodySide::kRight:
-                return a.style.right;
-            default:
-                return Eigen::Vector3f(a.style.centre * 0.45f);  // darker: a line must show
-        }
-    };
-    overlay.size_m = scene::SkeletonSize(a.skeleton);
-    if (figure.trail) {
-        overlay.window_s = figure.trail->seconds;
-        for (const std::string& name : figure.trail->bones) {
-            auto joints = TrailJoints(a.skeleton, name);
-            if (!joints) {
-                *blame = spec::Blame{"trail"};
-                return joints.error();
-            }
-            for (const int j : *joints) overlay.trails.push_back({j, color_of(j)});
-        }
-    }
-    if (figure.contacts) {
-        for (const anim::BodyPart part : {anim::BodyPart::kLeftFoot, anim::BodyPart::kRightFoot}) {
-            const int toe = anim::FindBodyPart(a.skeleton, part);
-            if (toe <= 0) continue;
-            // The heel: the end of the shin above the foot, else the foot bone's start.
-            int heel = a.skeleton.parents()[toe];
-            for (int b = toe; b > 0; b = a.skeleton.parents()[b]) {
-                if (roles[b].bone_class == anim::BoneClass::kShin) {
-                    heel = b;
-                    break;
-                }
-            }
-            overlay.feet.push_back({heel, toe, color_of(toe)});
-        }
-    }
+    if (!figure.trail && !figure.contacts) return scene::Overlay{};
+    const std::vector<std::string> none;
+    auto overlay = scene::MakeOverlay(a.skeleton, a.style, figure.trail ? figure.trail->bones : none,
+                                      figure.trail ? figure.trail->seconds : 1.0, figure.contacts);
+    if (!overlay) *blame = spec::Blame{"trail"};
     return overlay;
 }
 
 }  // namespace
-
-core::Expected<std::vector<int>> TrailJoints(const anim::Skeleton& skeleton,
-                                             const std::string& name) {
-    using anim::BodyPart;
-    struct Named {
-        std::string_view name;
-        std::vector<BodyPart> parts;
-    };
-    const Named kParts[] = {{"hands", {BodyPart::kLeftHand, BodyPart::kRightHand}},
-                            {"feet", {BodyPart::kLeftFoot, BodyPart::kRightFoot}},
-                            {"head", {BodyPart::kHead}},
-                            {"left-hand", {BodyPart::kLeftHand}},
-                            {"right-hand", {BodyPart::kRightHand}},
-                            {"left-foot", {BodyPart::kLeftFoot}},
-                            {"right-foot", {BodyPart::kRightFoot}}};
-    if (name == "root") return std::vector<int>{0};
-    if (const int bone = skeleton.Find(name); bone >= 0) return std::vector<int>{bone};
-    for (const Named& n : kParts) {
-        if (n.name != name) continue;
-        std::vector<int> joints;
-        for (const BodyPart part : n.parts) {
-            const int bone = anim::FindBodyPart(skeleton, part);
-            if (bone < 0) {
-                return core::Error(core::ErrorKind::kUsage,
-                                   fmt::format("trail: no bone of the skeleton is a {} (expected "
-                                               "a bone name for it)",
-                                               anim::ToString(part)));
-            }
-            joints.push_back(bone);
-        }
-        return joints;
-    }
-    return core::Error(core::ErrorKind::kUsage,
-                       fmt::format("trail: no bone '{}' in the skeleton (expected a bone name, "
-                                   "or root, hands, feet, head, left-hand, right-hand, left-foot, "
-                                   "right-foot)",
-                                   core::OneLine(name)));
-}
 
 core::Expected<scene::Stage> LoadStage(const std::vector<spec::ActorSpec>& actors,
                                        double default_fps, spec::Blame* blame,

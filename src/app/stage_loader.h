@@ -52,11 +52,6 @@ core::Expected<scene::Stage> LoadStage(const std::vector<spec::ActorSpec>& actor
                                        double default_fps, spec::Blame* blame = nullptr,
                                        const spec::FigureSpec& figure = {});
 
-// The joints a trail of `name` follows in `skeleton`: a part (root, hands, feet, head,
-// left-hand, right-hand, left-foot, right-foot), or the bone of that exact name. Fails (kUsage)
-// naming what was expected when none is found.
-core::Expected<std::vector<int>> TrailJoints(const anim::Skeleton& skeleton,
-                                             const std::string& name);
 
 // The index of the first step, counting from the clip outward, that makes `warp` fail against
 // `clip` (the one TimeMap::Build reports), or -1 when the steps alone all fit.

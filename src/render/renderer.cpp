@@ -20,7 +20,7 @@ using Eigen::Matrix4f;
 using Eigen::Vector3f;
 
 // Largest number of capsules per frame (bones, joints, balls of all actors).
-constexpr int kMaxCapsules = 16384;
+constexpr int kMaxCapsules = 65536;
 
 // How far behind the nearest caster (along the sun's rays, metres) a point must be to count as
 // shadowed; with the normal offset in common.glsl it keeps lit surfaces free of acne.
@@ -398,6 +398,9 @@ struct Renderer::State {
     gl::Buffer mesh_vertices, mesh_indices, instances;
     CapsuleMesh shadow_mesh;    // coarse and inflated: the shadow pass ray-traces on it
     CapsuleMesh actor_mesh;     // the same, except with multisampling: fine, not inflated
+    // The ghosts' (translucent capsules: ghost actors, trails, contact marks): coarser still,
+    // since trails bring hundreds of thin ones a frame and llvmpipe pays per triangle.
+    CapsuleMesh ghost_mesh;
     gl::VertexArray empty_vao;  // for attribute-less draws (floor, sky)
     // Main target: msaa_color only with multisampling; msaa_depth is single-sampled (and
     // attached to resolved_fbo) without it.
@@ -691,6 +694,7 @@ void Renderer::CreateCapsuleMeshes() {
     std::vector<std::uint16_t> indices;
     s.shadow_mesh = AppendCapsuleMesh(8, 2, &vertices, &indices);
     s.actor_mesh = s.shadow_mesh;
+    s.ghost_mesh = AppendCapsuleMesh(6, 1, &vertices, &indices);
     if (SampleCount(settings_.antialiasing) > 1) {
         // Multisampling antialiases the mesh's own edges: they are the silhouette, so a fine
         // mesh, drawn as it is.
@@ -699,6 +703,13 @@ void Renderer::CreateCapsuleMeshes() {
     }
     Set(s.shadow, "u_mesh_inflate", s.shadow_mesh.inflate);
     for (const gl::Program& p : s.actor) Set(p, "u_mesh_inflate", s.actor_mesh.inflate);
+    if (SampleCount(settings_.antialiasing) > 1) {
+        s.ghost_mesh = s.actor_mesh;  // multisampled ghosts need the fine mesh's own edges
+    } else {
+        for (const int pass : {kGhostDepth, kGhostColour}) {
+            Set(s.actor[pass], "u_mesh_inflate", s.ghost_mesh.inflate);
+        }
+    }
     SetInt(s.actor_deferred, "u_winner", 5);
     SetInt(s.actor[kEdges], "u_winner_depth", 6);
     s.mesh_vertices = gl::CreateBuffer(vertices.size() * sizeof(MeshVertex), vertices.data(), 0);
@@ -1345,10 +1356,10 @@ void Renderer::DrawGhosts(const Frame& frame) {
     const gl::Program& depth = s.actor[frame.msaa ? kAllSamples : kGhostDepth];
     const gl::Program& colour = s.actor[frame.msaa ? kAllSamples : kGhostColour];
     f.ColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
-    DrawCapsulesWith(depth, s.actor_mesh, frame.solid_count, ghosts);
+    DrawCapsulesWith(depth, s.ghost_mesh, frame.solid_count, ghosts);
     f.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     SetBlending(true, GL_LEQUAL);
-    DrawCapsulesWith(colour, s.actor_mesh, frame.solid_count, ghosts);
+    DrawCapsulesWith(colour, s.ghost_mesh, frame.solid_count, ghosts);
     SetBlending(false, GL_LESS);
 }
 

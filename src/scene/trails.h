@@ -4,7 +4,7 @@
 // a joint over the last `window_s` seconds of its actor's source time, drawn as a thin
 // translucent round cone per step; a contact mark is a footprint (a flat stroke from heel to
 // toe on the floor) at each step where the foot is planted. Both fade with age. The steps lie
-// on a fixed grid of source time (kOverlayStepS), plus the frame's own time, so a still, a
+// on a fixed grid of source time (OverlayStep), plus the frame's own time, so a still, a
 // contact sheet cell and a video frame of the same source time show the same thing: the overlay
 // is a pure function of the source time.
 //
@@ -12,10 +12,13 @@
 // kToeContactHeight of the floor (y = 0) and moving slower than kContactSpeed, or its heel (the
 // ankle joint) is within kHeelContactHeight and slower than kContactSpeed; heights and speeds
 // are fractions of the skeleton's size (its standing height), per second for speeds, measured
-// over one step.
+// over one step (kOverlayStepS for windows up to 16 s).
 #pragma once
 
+#include <string>
 #include <vector>
+
+#include "core/expected.h"
 
 #include "anim/skeleton.h"
 #include "math/rotation.h"
@@ -23,7 +26,12 @@
 
 namespace mocap::scene {
 
-inline constexpr double kOverlayStepS = 1.0 / 60.0;
+inline constexpr double kOverlayStepS = 1.0 / 30.0;
+inline constexpr int kMaxOverlaySteps = 480;
+
+// The grid's step for a window of `window_s` source seconds: kOverlayStepS, or coarser so that
+// a window holds at most kMaxOverlaySteps steps.
+double OverlayStep(double window_s);
 inline constexpr double kToeContactHeight = 0.035;
 inline constexpr double kHeelContactHeight = 0.065;
 inline constexpr double kContactSpeed = 0.35;
@@ -65,5 +73,18 @@ bool Planted(const math::Vec3& now, const math::Vec3& before, double dt_s, doubl
 void AppendOverlay(const Overlay& overlay, const std::vector<double>& times,
                    const std::vector<std::vector<math::Vec3>>& positions,
                    std::vector<Capsule>* out);
+
+// The joints a trail of `name` follows in `skeleton`: a part (root, hands, feet, head,
+// left-hand, right-hand, left-foot, right-foot), or the bone of that exact name. Fails (kUsage)
+// naming what was expected when none is found.
+core::Expected<std::vector<int>> TrailJoints(const anim::Skeleton& skeleton,
+                                             const std::string& name);
+
+// An actor's overlay: trails of `trail_bones` (TrailJoints) over `window_s` source seconds, and
+// with `contacts` the marks of both feet (anim::FindBodyPart's; the heel is the shin's end),
+// each coloured by its side in `style` (central joints a darker centre colour).
+core::Expected<Overlay> MakeOverlay(const anim::Skeleton& skeleton, const ActorStyle& style,
+                                    const std::vector<std::string>& trail_bones, double window_s,
+                                    bool contacts);
 
 }  // namespace mocap::scene

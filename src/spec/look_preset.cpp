@@ -67,8 +67,10 @@ void ApplyLookPreset(RenderSpec* spec, std::span<const Origin> given) {
         spec->floor.color_b = preset.floor_b;
     }
     for (std::size_t i = 0; i < spec->actors.size(); ++i) {
-        if (!Given(given, "actor", "tint", static_cast<int>(i))) {
-            spec->actors[i].look.tint = preset.tint;
+        ActorSpec& a = spec->actors[i];
+        // An actor given one colour keeps it whole.
+        if (!a.look.color && !Given(given, "actor", "tint", static_cast<int>(i))) {
+            a.look.tint = preset.tint;
         }
     }
     if (preset.trail && !Given(given, "look", "trail")) spec->figure.trail = DefaultTrail();

@@ -230,18 +230,27 @@ core::Expected<Eigen::Vector3f> ColorFrom(std::string_view text) {
 }
 
 // "BONES[:SECONDS]": comma-separated bone or part names, and the window in source seconds.
-core::Expected<TrailSpec> ParseTrail(std::string_view text) {
+core::Expected<TrailSpec> ParseTrail(std::string_view full) {
     TrailSpec trail;
-    std::string_view names = text;
-    if (const std::size_t colon = text.rfind(':'); colon != std::string_view::npos) {
-        names = text.substr(0, colon);
-        const std::string_view seconds = text.substr(colon + 1);
+    // Messages quote at most 60 characters of the value.
+    const std::string text =
+        full.size() > 60 ? fmt::format("{}...", full.substr(0, 57)) : std::string(full);
+    std::string_view names = full;
+    if (const std::size_t colon = full.rfind(':'); colon != std::string_view::npos) {
+        names = full.substr(0, colon);
+        const std::string_view seconds = full.substr(colon + 1);
+        if (names.find(':') != std::string_view::npos) {
+            return DomainError(fmt::format(
+                "trail '{}' has more than one window (expected BONES[:SECONDS]: one window, "
+                "after the last bone)",
+                text));
+        }
         if (!ParseFiniteNumber(seconds, &trail.seconds) || trail.seconds <= 0 ||
             trail.seconds > kMaxTrailSeconds) {
             return DomainError(fmt::format(
                 "trail '{}': '{}' is not a window in seconds (expected a number above 0 and at "
                 "most {})",
-                text, seconds, kMaxTrailSeconds));
+                text, seconds.substr(0, 20), kMaxTrailSeconds));
         }
     }
     while (true) {
@@ -400,11 +409,23 @@ std::vector<Setting> ActorSettings() {
                            MOCAP_ASSIGN_OR_RETURN(x.actor->look.color, ColorFrom(text));
                            return {};
                        }));
-    t.push_back(Number(
+    Setting tint = Number(
         actor("tint", "--tint",
               "How far left and right limbs go from the actor's colour to blue and orange (0 "
               "none, 1 full; not with a colour given)"),
-        0.0, 1.0, [](Target x) -> auto& { return x.actor->look.tint; }));
+        0.0, 1.0, [](Target x) -> auto& { return x.actor->look.tint; });
+    // A colour makes the whole actor one colour: a tint there would be ignored.
+    tint.check = [](const RenderSpec& s) -> core::Expected<void> {
+        for (const ActorSpec& a : s.actors) {
+            if (a.look.color && a.look.tint != LookSpec().tint) {
+                return DomainError(
+                    "is given with a colour, which makes the actor one colour (expected one of "
+                    "them)");
+            }
+        }
+        return {};
+    };
+    t.push_back(std::move(tint));
     t.push_back(Number(
         actor("opacity", "", "Opacity; below 1 the actor casts no shadow"), 0.01, 1.0,
         [](Target x) -> auto& { return x.actor->look.opacity; }));
@@ -636,8 +657,8 @@ std::vector<Setting> LookSettings() {
     };
     std::vector<Setting> t;
     t.push_back(Parsed(in("sky", "", "--sky",
-                          "Sky: day, dusk, studio, an equirectangular image (exr hdr png jpg) or "
-                          "a folder of cubemap faces px nx py ny pz nz"),
+                          "Sky: day, dusk, studio, white, an equirectangular image (exr hdr png "
+                          "jpg) or a folder of cubemap faces px nx py ny pz nz"),
                        "SKY", [](const std::string& text, Target x) -> core::Expected<void> {
                            for (const auto& n : kSkyNames) {
                                if (n.name == text) {

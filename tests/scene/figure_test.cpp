@@ -166,28 +166,33 @@ TEST(ActorBody, LimbsTakeTheirSidesTintAndBlendFromTheTrunk) {
 
 TEST(Overlay, SamplesTheSourceTimeGridBelowTheFrame) {
     std::vector<double> times;
-    scene::OverlayTimes(1.0, 0.05, &times);
+    const double step = scene::kOverlayStepS;
+    scene::OverlayTimes(1.0, 3.5 * step, &times);
     // 1.0 is on the grid: it is the frame's own time, then the three grid times below.
     ASSERT_EQ(times.size(), 4u);
     EXPECT_DOUBLE_EQ(times[0], 1.0);
-    EXPECT_NEAR(times[1], 59.0 / 60, 1e-12);
-    EXPECT_NEAR(times[3], 57.0 / 60, 1e-12);
+    EXPECT_NEAR(times[1], 1.0 - step, 1e-12);
+    EXPECT_NEAR(times[3], 1.0 - 3 * step, 1e-12);
     // Between grid times the frame's time comes first and the grid follows.
-    scene::OverlayTimes(0.5 + 0.004, 0.05, &times);
+    scene::OverlayTimes(0.5 + 0.004, 3 * step, &times);
     EXPECT_DOUBLE_EQ(times[0], 0.504);
-    EXPECT_NEAR(times[1], 30.0 / 60, 1e-12);
+    EXPECT_NEAR(times[1], 0.5, 1e-12);
     // Nothing before the clip's start.
-    scene::OverlayTimes(0.02, 1.0, &times);
+    scene::OverlayTimes(1.5 * step, 1.0, &times);
     EXPECT_EQ(times.back(), 0.0);
     EXPECT_EQ(times.size(), 3u);
+    // A long window is sampled coarser, at most kMaxOverlaySteps steps.
+    scene::OverlayTimes(60.0, 60.0, &times);
+    EXPECT_LE(times.size(), static_cast<std::size_t>(scene::kMaxOverlaySteps) + 2);
+    EXPECT_NEAR(times[1] - times[2], 60.0 / scene::kMaxOverlaySteps, 1e-9);
     EXPECT_GT(scene::AgeOpacity(0.1, 1.0), scene::AgeOpacity(0.5, 1.0));
     EXPECT_EQ(scene::AgeOpacity(1.0, 1.0), 0.0f);
 }
 
 TEST(Overlay, APlantedFootIsNearTheFloorAndNearlyStill) {
     const double dt = scene::kOverlayStepS;
-    EXPECT_TRUE(scene::Planted({0, 0.02, 0}, {0.002, 0.02, 0}, dt, 0.06, 0.6));
-    EXPECT_FALSE(scene::Planted({0, 0.02, 0}, {0.02, 0.02, 0}, dt, 0.06, 0.6));  // 1.2 m/s
+    EXPECT_TRUE(scene::Planted({0, 0.02, 0}, {0.5 * dt, 0.02, 0}, dt, 0.06, 0.6));  // 0.5 m/s
+    EXPECT_FALSE(scene::Planted({0, 0.02, 0}, {dt, 0.02, 0}, dt, 0.06, 0.6));       // 1 m/s
     EXPECT_FALSE(scene::Planted({0, 0.10, 0}, {0, 0.10, 0}, dt, 0.06, 0.6));     // lifted
     // A foot standing still for the window leaves one mark per step; lifted, none.
     scene::Overlay overlay;
@@ -227,20 +232,20 @@ TEST(Overlay, ATrailIsAPureFunctionOfTheFrame) {
         EXPECT_EQ(first.capsules[i].opacity, again.capsules[i].opacity);
         translucent += first.capsules[i].opacity < 1.0f;
     }
-    // Five joints over a second of 60 steps, and some footprints.
-    EXPECT_GE(translucent, 5 * 60);
+    // Five joints over a second of steps, and some footprints.
+    EXPECT_GE(translucent, 5 * static_cast<int>(1.0 / scene::kOverlayStepS));
     EXPECT_EQ(stage->BuiltJoints(0).size(), static_cast<std::size_t>(stage->actor(0).skeleton.num_bones()));
 }
 
 TEST(Overlay, ATrailNamesBonesOrParts) {
     const anim::Skeleton s = LoadSkeleton(testing::DataDir() + "/skeleton.asf");
-    EXPECT_EQ(*app::TrailJoints(s, "root"), std::vector<int>{0});
-    EXPECT_EQ(app::TrailJoints(s, "hands")->size(), 2u);
-    EXPECT_EQ(*app::TrailJoints(s, "ltibia"), std::vector<int>{s.Find("ltibia")});
-    const auto unknown = app::TrailJoints(s, "tail");
+    EXPECT_EQ(*scene::TrailJoints(s, "root"), std::vector<int>{0});
+    EXPECT_EQ(scene::TrailJoints(s, "hands")->size(), 2u);
+    EXPECT_EQ(*scene::TrailJoints(s, "ltibia"), std::vector<int>{s.Find("ltibia")});
+    const auto unknown = scene::TrailJoints(s, "tail");
     ASSERT_FALSE(unknown);
     EXPECT_EQ(unknown.error().message(),
-              "trail: no bone 'tail' in the skeleton (expected a bone name, or root, hands, "
+              "trail bone 'tail' is not in the skeleton (expected a bone name, or root, hands, "
               "feet, head, left-hand, right-hand, left-foot, right-foot)");
 }
 
