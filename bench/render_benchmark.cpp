@@ -98,11 +98,11 @@ int main(int argc, char** argv) {
     // The default look, or with `report` the report preset's: full tints, the white sky, and
     // trails of the root, hands and feet over a second with contact marks.
     const bool report = has_word("report");
-    actor.style =
-        scene::TintedStyle(scene::DefaultActorColor(0, false), report ? 1.0f : spec::LookSpec().tint);
+    actor.style = scene::TintedStyle(scene::DefaultActorColor(0, false),
+                                     report ? 1.0f : spec::LookSpec().tint);
     if (report) {
-        auto overlay = scene::MakeOverlay(*skeleton, actor.style, {"root", "hands", "feet"}, 1.0,
-                                          true);
+        auto overlay =
+            scene::MakeOverlay(*skeleton, actor.style, {"root", "hands", "feet"}, 1.0, true);
         if (!overlay) std::exit(5);
         actor.overlay = std::move(*overlay);
     }

@@ -133,7 +133,7 @@ std::vector<BoneRole> ClassifyBones(const Skeleton& skeleton) {
     // Without arms on the spine, the bone below the head is the neck.
     if (neck_end == 0) neck_end = std::min<std::size_t>(2, spine_path.size());
     for (std::size_t i = 0; i < spine_path.size(); ++i) {
-        const BoneClass cls = i == 0 ? BoneClass::kHead
+        const BoneClass cls = i == 0         ? BoneClass::kHead
                               : i < neck_end ? BoneClass::kNeck
                                              : BoneClass::kTorso;
         roles[spine_path[i]] = {cls, BodySide::kCentre};

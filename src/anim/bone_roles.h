@@ -5,8 +5,8 @@
 // and head that anim/body_parts.h finds by name, so that the same rules serve CMU/VICON ASF,
 // BVH conversions (whose bones are named after the joint they start at) and other exporters:
 //  - the spine is the path from the head bone (anim/body_parts.h's head; without one, the
-//    highest bone of the rest pose that holds no hand) down to the root; the head bone is kHead, the
-//    bones above the highest point an arm leaves the spine are kNeck, the rest kTorso;
+//    highest bone of the rest pose that holds no hand) down to the root; the head bone is kHead,
+//    the bones above the highest point an arm leaves the spine are kNeck, the rest kTorso;
 //  - a limb is the path from a hand or foot up to where it leaves the spine (or the root).
 //    Walking up from the hand or foot, the first bone at least kLimbFraction of the path's
 //    longest bone is the lower limb (forearm, shin), the next such bone the upper limb (upper

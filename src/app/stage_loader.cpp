@@ -146,8 +146,9 @@ core::Expected<scene::Overlay> MakeOverlay(const spec::FigureSpec& figure,
                                            const scene::StageActor& a, spec::Blame* blame) {
     if (!figure.trail && !figure.contacts) return scene::Overlay{};
     const std::vector<std::string> none;
-    auto overlay = scene::MakeOverlay(a.skeleton, a.style, figure.trail ? figure.trail->bones : none,
-                                      figure.trail ? figure.trail->seconds : 1.0, figure.contacts);
+    auto overlay =
+        scene::MakeOverlay(a.skeleton, a.style, figure.trail ? figure.trail->bones : none,
+                           figure.trail ? figure.trail->seconds : 1.0, figure.contacts);
     if (!overlay) *blame = spec::Blame{"trail"};
     return overlay;
 }

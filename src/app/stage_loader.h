@@ -52,7 +52,6 @@ core::Expected<scene::Stage> LoadStage(const std::vector<spec::ActorSpec>& actor
                                        double default_fps, spec::Blame* blame = nullptr,
                                        const spec::FigureSpec& figure = {});
 
-
 // The index of the first step, counting from the clip outward, that makes `warp` fail against
 // `clip` (the one TimeMap::Build reports), or -1 when the steps alone all fit.
 int FailingStep(const spec::WarpSpec& warp, const anim::Clip& clip, double fps);

@@ -27,8 +27,8 @@ constexpr int kMaxCapsules = 65536;
 constexpr float kShadowBiasM = 0.005f;
 
 struct Instance {
-    float start[4];  // xyz, radius there (metres)
-    float end[4];    // xyz, radius there (metres)
+    float start[4];        // xyz, radius there (metres)
+    float end[4];          // xyz, radius there (metres)
     float color[4];        // rgb, specular
     float start_color[4];  // rgb, blend length (metres; see scene::Capsule)
     float extra[4];        // opacity, this instance's index, unused, unused
@@ -310,7 +310,7 @@ Eigen::AlignedBox2f FloorReach(const scene::Capsule& c, const Vector3f& sun) {
             reach.extend(Eigen::Vector2f(p.x() + ao, p.z() + ao));
         }
         if (sun.y() <= 0.05f || p.y() + r <= 0.0f) continue;  // no shadow from a grazing sun
-        const float along = std::max(p.y(), 0.0f) / sun.y();   // to the floor, on the sun's ray
+        const float along = std::max(p.y(), 0.0f) / sun.y();  // to the floor, on the sun's ray
         const Vector3f q = p - sun * along;
         const float half = (r + along * kSunTan) / sun.y();
         reach.extend(Eigen::Vector2f(q.x() - half, q.z() - half));
@@ -340,7 +340,8 @@ std::optional<FloorLight> PlanFloorLight(std::span<const Eigen::AlignedBox2f> re
     const Eigen::Vector2f size = all.sizes();
     light.texel_m = std::max(size.maxCoeff() / (kFloorLightSize - 2), kFloorLightMinTexelM);
     light.origin = all.min() - Eigen::Vector2f::Constant(light.texel_m);
-    light.width = std::min(kFloorLightSize, static_cast<int>(std::ceil(size.x() / light.texel_m)) + 2);
+    light.width =
+        std::min(kFloorLightSize, static_cast<int>(std::ceil(size.x() / light.texel_m)) + 2);
     light.height =
         std::min(kFloorLightSize, static_cast<int>(std::ceil(size.y() / light.texel_m)) + 2);
     return light;
@@ -373,12 +374,12 @@ PixelRect DrawnRect(const scene::FrameScene& scene, std::span<const Eigen::Align
 // The programs actor.frag is compiled into, by ACTOR_PASS (see actor.frag): which of a
 // capsule's fragments each keeps, and what it writes.
 enum ActorPass {
-    kAllSamples,      // multisampling: every fragment, shaded
-    kCoveredDepth,    // the fully covered pixels' depth
-    kWinner,          // which covered capsule's true surface is nearest (then deferred shading)
-    kEdges,           // analytic antialiasing: the partly covered pixels, blended
-    kGhostColour,     // a ghost's colour over its own depth
-    kGhostDepth,      // a ghost's depth wherever it covers half a pixel or more
+    kAllSamples,    // multisampling: every fragment, shaded
+    kCoveredDepth,  // the fully covered pixels' depth
+    kWinner,        // which covered capsule's true surface is nearest (then deferred shading)
+    kEdges,         // analytic antialiasing: the partly covered pixels, blended
+    kGhostColour,   // a ghost's colour over its own depth
+    kGhostDepth,    // a ghost's depth wherever it covers half a pixel or more
     kActorPassCount
 };
 
@@ -396,8 +397,8 @@ struct Renderer::State {
     gl::Program floor_shadowed;  // the floor where shadows can fall, drawn every frame
     gl::VertexArray actor_vao;
     gl::Buffer mesh_vertices, mesh_indices, instances;
-    CapsuleMesh shadow_mesh;    // coarse and inflated: the shadow pass ray-traces on it
-    CapsuleMesh actor_mesh;     // the same, except with multisampling: fine, not inflated
+    CapsuleMesh shadow_mesh;  // coarse and inflated: the shadow pass ray-traces on it
+    CapsuleMesh actor_mesh;   // the same, except with multisampling: fine, not inflated
     // The ghosts' (translucent capsules: ghost actors, trails, contact marks): coarser still,
     // since trails bring hundreds of thin ones a frame and llvmpipe pays per triangle.
     CapsuleMesh ghost_mesh;
@@ -436,13 +437,13 @@ struct Renderer::State {
 struct Renderer::Frame {
     SkyLook look;
     LightFit light;
-    GLsizei count = 0;               // capsules staged this frame
-    GLsizei solid_count = 0;         // of which solid (drawn first, cast shadows)
-    Matrix4f view_proj;              // the camera, flipped in y so rows read back top-down
-    Vector3f eye;                    // the camera's position, metres
-    bool msaa = false;               // multisampled main target (the kMsaa modes)
-    GLuint target = 0;               // the main pass's framebuffer: msaa_fbo or resolved_fbo
-    Eigen::AlignedBox2f floor_box;   // the floor's x, z extent, metres
+    GLsizei count = 0;                      // capsules staged this frame
+    GLsizei solid_count = 0;                // of which solid (drawn first, cast shadows)
+    Matrix4f view_proj;                     // the camera, flipped in y so rows read back top-down
+    Vector3f eye;                           // the camera's position, metres
+    bool msaa = false;                      // multisampled main target (the kMsaa modes)
+    GLuint target = 0;                      // the main pass's framebuffer: msaa_fbo or resolved_fbo
+    Eigen::AlignedBox2f floor_box;          // the floor's x, z extent, metres
     std::optional<FloorLight> floor_light;  // where casters shadow or occlude the floor
     PixelRect drawn;  // the pixels this frame's actors and floor light can cover (empty: none)
     PixelRect dirty;  // the pixels that differ from the background: drawn and previously drawn
@@ -665,11 +666,12 @@ core::Expected<void> Renderer::BuildPrograms() {
                             {"capsule.glsl", "actor.vert"},
                             {"capsule.glsl", "common.glsl", "actor_shading.glsl", "actor.frag"}});
     }
-    programs.push_back({&s.actor_deferred,
-                        "actor_deferred",
-                        "",
-                        {"sky.vert"},
-                        {"capsule.glsl", "common.glsl", "actor_shading.glsl", "actor_deferred.frag"}});
+    programs.push_back(
+        {&s.actor_deferred,
+         "actor_deferred",
+         "",
+         {"sky.vert"},
+         {"capsule.glsl", "common.glsl", "actor_shading.glsl", "actor_deferred.frag"}});
     for (const ProgramSpec& p : programs) {
         MOCAP_ASSIGN_OR_RETURN(*p.out, Build(s.shaders, p.name, p.defines, p.vs, p.fs));
     }
@@ -835,8 +837,8 @@ void Renderer::CreateFloorLightMap() {
     s.floor_light_fbo = gl::Framebuffer::Create();
     f.NamedFramebufferTexture(s.floor_light_fbo.id(), GL_COLOR_ATTACHMENT0, s.floor_light_map.id(),
                               0);
-    s.reach_buffer = gl::CreateBuffer(kMaxCapsules * 4 * sizeof(float), nullptr,
-                                      GL_DYNAMIC_STORAGE_BIT);
+    s.reach_buffer =
+        gl::CreateBuffer(kMaxCapsules * 4 * sizeof(float), nullptr, GL_DYNAMIC_STORAGE_BIT);
     s.floor_light_vao = gl::VertexArray::Create();
     const GLuint vao = s.floor_light_vao.id();
     f.VertexArrayVertexBuffer(vao, 0, s.instances.id(), 0, sizeof(Instance));
@@ -856,9 +858,8 @@ void Renderer::CreateFloorLightMap() {
 core::Expected<void> Renderer::CheckFramebuffers() const {
     const State& s = *state_;
     const gl::Functions& f = gl::fn();
-    for (const gl::Framebuffer* fb :
-         {&s.resolved_fbo, &s.msaa_fbo, &s.shadow_fbo, &s.background_fbo, &s.floor_light_fbo,
-          &s.winner_fbo}) {
+    for (const gl::Framebuffer* fb : {&s.resolved_fbo, &s.msaa_fbo, &s.shadow_fbo,
+                                      &s.background_fbo, &s.floor_light_fbo, &s.winner_fbo}) {
         if (!*fb) continue;
         const GLenum status = f.CheckNamedFramebufferStatus(fb->id(), GL_FRAMEBUFFER);
         if (status != GL_FRAMEBUFFER_COMPLETE) {
@@ -1032,13 +1033,12 @@ core::Expected<void> Renderer::StageCapsules(const scene::FrameScene& scene) {
     for (const bool solid : {true, false}) {
         for (const scene::Capsule& c : scene.capsules) {
             if ((c.opacity >= 1.0f) != solid) continue;
-            s.staging.push_back({{c.start.x(), c.start.y(), c.start.z(), c.radius},
-                                 {c.end.x(), c.end.y(), c.end.z(), ShaderEndRadius(c)},
-                                 {c.color.x(), c.color.y(), c.color.z(), c.specular},
-                                 {c.start_color.x(), c.start_color.y(), c.start_color.z(),
-                                  c.blend_m},
-                                 {std::min(c.opacity, 1.0f), static_cast<float>(s.staging.size()),
-                                  0.0f, 0.0f}});
+            s.staging.push_back(
+                {{c.start.x(), c.start.y(), c.start.z(), c.radius},
+                 {c.end.x(), c.end.y(), c.end.z(), ShaderEndRadius(c)},
+                 {c.color.x(), c.color.y(), c.color.z(), c.specular},
+                 {c.start_color.x(), c.start_color.y(), c.start_color.z(), c.blend_m},
+                 {std::min(c.opacity, 1.0f), static_cast<float>(s.staging.size()), 0.0f, 0.0f}});
         }
         if (solid) s.solid_count = static_cast<GLsizei>(s.staging.size());
     }

@@ -138,8 +138,8 @@ BoneRadii RadiiOf(BoneClass c, double length_m, double size_m) {
             break;
         case BoneClass::kOther: {
             // Unrecognised: a sixth of its length, within a finger's and a shoulder's radius.
-            const auto r = static_cast<float>(std::clamp(length_m * 0.16, 0.010 * size_m,
-                                                         0.028 * size_m));
+            const auto r =
+                static_cast<float>(std::clamp(length_m * 0.16, 0.010 * size_m, 0.028 * size_m));
             return {r, r};
         }
     }

@@ -80,8 +80,8 @@ struct BoneRadii {
 };
 
 struct ActorBody {
-    std::vector<BoneRadii> radii;         // per bone
-    std::vector<Eigen::Vector3f> color;   // per bone, linear albedo
+    std::vector<BoneRadii> radii;        // per bone
+    std::vector<Eigen::Vector3f> color;  // per bone, linear albedo
     // Per bone: the colour of the part it starts from, where that differs (else its own), and
     // the blend's length (metres; 0: none). See Capsule.
     std::vector<Eigen::Vector3f> start_color;

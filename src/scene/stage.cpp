@@ -55,9 +55,15 @@ Stage::Stage(std::vector<StageActor> actors, double fps) : fps_(fps) {
         ActorBody body = MakeActorBody(data.skeleton, data.style);
         anim::LocalPose overlay_local(data.skeleton);
         anim::WorldPose overlay_world(data.skeleton);
-        actors_.push_back(Actor{std::move(data), std::move(local), std::move(world),
-                                std::move(body), head, std::move(overlay_local),
-                                std::move(overlay_world), {}, {}});
+        actors_.push_back(Actor{std::move(data),
+                                std::move(local),
+                                std::move(world),
+                                std::move(body),
+                                head,
+                                std::move(overlay_local),
+                                std::move(overlay_world),
+                                {},
+                                {}});
     }
 }
 
@@ -144,8 +150,7 @@ void Stage::AppendOverlay(int i, double source_s, FrameScene* scene) {
         actor.overlay_positions[j].assign(actor.overlay_world.positions.begin(),
                                           actor.overlay_world.positions.end());
     }
-    scene::AppendOverlay(a.overlay, actor.overlay_times, actor.overlay_positions,
-                         &scene->capsules);
+    scene::AppendOverlay(a.overlay, actor.overlay_times, actor.overlay_positions, &scene->capsules);
 }
 
 }  // namespace mocap::scene

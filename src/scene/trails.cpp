@@ -1,11 +1,11 @@
 // Copyright (c) 2026 mocap-render authors. MIT licence.
 #include "scene/trails.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <string_view>
-
-#include <fmt/format.h>
 
 #include "anim/body_parts.h"
 #include "anim/bone_roles.h"
@@ -22,9 +22,7 @@ Eigen::Vector3f F(const math::Vec3& p) { return p.cast<float>(); }
 
 }  // namespace
 
-double OverlayStep(double window_s) {
-    return std::max(kOverlayStepS, window_s / kMaxOverlaySteps);
-}
+double OverlayStep(double window_s) { return std::max(kOverlayStepS, window_s / kMaxOverlaySteps); }
 
 void OverlayTimes(double s, double window_s, std::vector<double>* out) {
     out->clear();
@@ -117,12 +115,12 @@ core::Expected<std::vector<int>> TrailJoints(const anim::Skeleton& skeleton,
         }
         return joints;
     }
-    return core::Error(core::ErrorKind::kUsage,
-                       fmt::format("trail bone '{}' is not in the skeleton (expected a bone "
-                                   "name, or root, hands, feet, head, left-hand, right-hand, "
-                                   "left-foot, right-foot)",
-                                   core::OneLine(name.size() > 60 ? name.substr(0, 57) + "..."
-                                                                  : name)));
+    return core::Error(
+        core::ErrorKind::kUsage,
+        fmt::format("trail bone '{}' is not in the skeleton (expected a bone "
+                    "name, or root, hands, feet, head, left-hand, right-hand, "
+                    "left-foot, right-foot)",
+                    core::OneLine(name.size() > 60 ? name.substr(0, 57) + "..." : name)));
 }
 
 core::Expected<Overlay> MakeOverlay(const anim::Skeleton& skeleton, const ActorStyle& style,

@@ -18,9 +18,8 @@
 #include <string>
 #include <vector>
 
-#include "core/expected.h"
-
 #include "anim/skeleton.h"
+#include "core/expected.h"
 #include "math/rotation.h"
 #include "scene/frame_scene.h"
 

@@ -36,11 +36,19 @@ Preset PresetOf(LookPreset look) {
     const float tint = LookSpec().tint;
     switch (look) {
         case LookPreset::kStudio:
-            return {scene::SkyPreset::kStudio, Srgb(0.56f, 0.56f, 0.56f),
-                    Srgb(0.52f, 0.52f, 0.52f), tint, false, false};
+            return {scene::SkyPreset::kStudio,
+                    Srgb(0.56f, 0.56f, 0.56f),
+                    Srgb(0.52f, 0.52f, 0.52f),
+                    tint,
+                    false,
+                    false};
         case LookPreset::kReport:
-            return {scene::SkyPreset::kWhite, Srgb(0.80f, 0.80f, 0.80f),
-                    Srgb(0.76f, 0.76f, 0.76f), 1.0f, true, true};
+            return {scene::SkyPreset::kWhite,
+                    Srgb(0.80f, 0.80f, 0.80f),
+                    Srgb(0.76f, 0.76f, 0.76f),
+                    1.0f,
+                    true,
+                    true};
         case LookPreset::kClean:
         default:
             return {scene::SkyPreset::kDay, floor.color_a, floor.color_b, tint, false, false};

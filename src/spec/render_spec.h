@@ -74,8 +74,9 @@ struct LookSpec {
     std::string name;                      // for messages and captions; default: the motion file
     std::optional<Eigen::Vector3f> color;  // linear albedo of the whole actor; default: a
                                            // colour per actor, limbs tinted by side
-    float tint = 0.7f;  // how far (0..1) left and right limbs move to their tints (scene/frame_scene.h)
-    float opacity = 1.0f;                  // < 1: translucent, casts no shadow
+    float tint =
+        0.7f;  // how far (0..1) left and right limbs move to their tints (scene/frame_scene.h)
+    float opacity = 1.0f;  // < 1: translucent, casts no shadow
     scene::Placement placement;
 };
 

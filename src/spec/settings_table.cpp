@@ -257,10 +257,10 @@ core::Expected<TrailSpec> ParseTrail(std::string_view full) {
         const std::size_t comma = names.find(',');
         const std::string_view name = names.substr(0, comma);
         if (name.empty() || name.find_first_not_of(' ') == std::string_view::npos) {
-            return DomainError(fmt::format(
-                "trail '{}' has an empty bone name (expected BONES[:SECONDS], e.g. "
-                "root,hands,feet:1.5)",
-                text));
+            return DomainError(
+                fmt::format("trail '{}' has an empty bone name (expected BONES[:SECONDS], e.g. "
+                            "root,hands,feet:1.5)",
+                            text));
         }
         trail.bones.emplace_back(name);
         if (comma == std::string_view::npos) break;

@@ -8,7 +8,6 @@
 #include <gtest/gtest.h>
 
 #include <CLI/CLI.hpp>
-
 #include <map>
 #include <string>
 #include <vector>
@@ -25,8 +24,8 @@
 namespace mocap {
 namespace {
 
-using anim::BoneClass;
 using anim::BodySide;
+using anim::BoneClass;
 
 anim::Skeleton LoadSkeleton(const std::string& path, const std::string& motion = "",
                             std::optional<double> scale = std::nullopt) {
@@ -45,8 +44,7 @@ void ExpectRoles(const anim::Skeleton& skeleton,
     for (const auto& [name, role] : expected) {
         const int b = skeleton.Find(name);
         ASSERT_GE(b, 0) << name;
-        EXPECT_EQ(static_cast<int>(roles[b].bone_class), static_cast<int>(role.bone_class))
-            << name;
+        EXPECT_EQ(static_cast<int>(roles[b].bone_class), static_cast<int>(role.bone_class)) << name;
         EXPECT_EQ(static_cast<int>(roles[b].side), static_cast<int>(role.side)) << name;
     }
 }
@@ -57,17 +55,18 @@ constexpr auto C = BodySide::kCentre;
 
 TEST(BoneRoles, CmuAsfBonesAreClassifiedBySide) {
     const anim::Skeleton s = LoadSkeleton(testing::DataDir() + "/skeleton.asf");
-    ExpectRoles(s, {{"lhipjoint", {BoneClass::kPelvis, L}},  {"lfemur", {BoneClass::kThigh, L}},
-                    {"ltibia", {BoneClass::kShin, L}},       {"lfoot", {BoneClass::kFoot, L}},
-                    {"ltoes", {BoneClass::kToe, L}},         {"rfemur", {BoneClass::kThigh, R}},
-                    {"rtibia", {BoneClass::kShin, R}},       {"lowerback", {BoneClass::kTorso, C}},
-                    {"upperback", {BoneClass::kTorso, C}},   {"thorax", {BoneClass::kTorso, C}},
-                    {"lowerneck", {BoneClass::kNeck, C}},    {"upperneck", {BoneClass::kNeck, C}},
-                    {"head", {BoneClass::kHead, C}},         {"lclavicle", {BoneClass::kShoulder, L}},
-                    {"lhumerus", {BoneClass::kUpperArm, L}}, {"lradius", {BoneClass::kForearm, L}},
-                    {"lwrist", {BoneClass::kHand, L}},       {"lhand", {BoneClass::kFinger, L}},
-                    {"lfingers", {BoneClass::kFinger, L}},   {"lthumb", {BoneClass::kFinger, L}},
-                    {"rhumerus", {BoneClass::kUpperArm, R}}, {"rradius", {BoneClass::kForearm, R}}});
+    ExpectRoles(s,
+                {{"lhipjoint", {BoneClass::kPelvis, L}},  {"lfemur", {BoneClass::kThigh, L}},
+                 {"ltibia", {BoneClass::kShin, L}},       {"lfoot", {BoneClass::kFoot, L}},
+                 {"ltoes", {BoneClass::kToe, L}},         {"rfemur", {BoneClass::kThigh, R}},
+                 {"rtibia", {BoneClass::kShin, R}},       {"lowerback", {BoneClass::kTorso, C}},
+                 {"upperback", {BoneClass::kTorso, C}},   {"thorax", {BoneClass::kTorso, C}},
+                 {"lowerneck", {BoneClass::kNeck, C}},    {"upperneck", {BoneClass::kNeck, C}},
+                 {"head", {BoneClass::kHead, C}},         {"lclavicle", {BoneClass::kShoulder, L}},
+                 {"lhumerus", {BoneClass::kUpperArm, L}}, {"lradius", {BoneClass::kForearm, L}},
+                 {"lwrist", {BoneClass::kHand, L}},       {"lhand", {BoneClass::kFinger, L}},
+                 {"lfingers", {BoneClass::kFinger, L}},   {"lthumb", {BoneClass::kFinger, L}},
+                 {"rhumerus", {BoneClass::kUpperArm, R}}, {"rradius", {BoneClass::kForearm, R}}});
 }
 
 TEST(BoneRoles, BvhBonesNamedAfterTheirStartJointAreClassifiedByStructure) {
@@ -193,7 +192,7 @@ TEST(Overlay, APlantedFootIsNearTheFloorAndNearlyStill) {
     const double dt = scene::kOverlayStepS;
     EXPECT_TRUE(scene::Planted({0, 0.02, 0}, {0.5 * dt, 0.02, 0}, dt, 0.06, 0.6));  // 0.5 m/s
     EXPECT_FALSE(scene::Planted({0, 0.02, 0}, {dt, 0.02, 0}, dt, 0.06, 0.6));       // 1 m/s
-    EXPECT_FALSE(scene::Planted({0, 0.10, 0}, {0, 0.10, 0}, dt, 0.06, 0.6));     // lifted
+    EXPECT_FALSE(scene::Planted({0, 0.10, 0}, {0, 0.10, 0}, dt, 0.06, 0.6));        // lifted
     // A foot standing still for the window leaves one mark per step; lifted, none.
     scene::Overlay overlay;
     overlay.feet.push_back({0, 1, {1, 0, 0}});
@@ -234,7 +233,8 @@ TEST(Overlay, ATrailIsAPureFunctionOfTheFrame) {
     }
     // Five joints over a second of steps, and some footprints.
     EXPECT_GE(translucent, 5 * static_cast<int>(1.0 / scene::kOverlayStepS));
-    EXPECT_EQ(stage->BuiltJoints(0).size(), static_cast<std::size_t>(stage->actor(0).skeleton.num_bones()));
+    EXPECT_EQ(stage->BuiltJoints(0).size(),
+              static_cast<std::size_t>(stage->actor(0).skeleton.num_bones()));
 }
 
 TEST(Overlay, ATrailNamesBonesOrParts) {
@@ -274,9 +274,9 @@ TEST(LookPreset, AReportIsOneFlagAndWhatIsGivenWins) {
     EXPECT_EQ(report.figure.trail->bones, (std::vector<std::string>{"root", "hands", "feet"}));
     EXPECT_TRUE(report.figure.contacts);
     EXPECT_NE(report.floor.color_a, clean.floor.color_a);
-    const spec::RenderSpec mine = FromFlags({"--look", "report", "--sky", "dusk", "--tint", "0.2",
-                                             "--trail", "head:3", "--checker-colors",
-                                             "#101010,#202020"});
+    const spec::RenderSpec mine =
+        FromFlags({"--look", "report", "--sky", "dusk", "--tint", "0.2", "--trail", "head:3",
+                   "--checker-colors", "#101010,#202020"});
     EXPECT_EQ(mine.sky.preset, scene::SkyPreset::kDusk);
     EXPECT_EQ(mine.actors[0].look.tint, 0.2f);
     EXPECT_EQ(mine.figure.trail->bones, std::vector<std::string>{"head"});
