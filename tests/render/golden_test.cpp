@@ -238,9 +238,12 @@ const GoldenCase kGoldenCases[] = {
     // frame 30 from the front, where its own camera sees the throwers' backs: the real-speed
     // thrower (the first actor, whose ball the flags reach) and the 4x slow one with the ball
     // still in hand, the 2x one's ball just thrown (top left).
+    // Its three balls cover 41 pixels at 320x180, under the thresholds' 0.08%: a recoloured
+    // ball is the Perturbed test's to catch in the other cases.
     {"demo_scene", "scenes/demo.toml",
      "--width 320 --height 180 --frame 30 --camera orbit --target 0,1,0 --distance 6.5 "
-     "--azimuth 15 --elevation 10"},
+     "--azimuth 15 --elevation 10",
+     /*ball_in_view=*/false},
     // A report still: a 3x2 contact sheet of the throw in 2x slow motion, evenly spaced frames
     // captioned with their output frame, output time and source time (DejaVu Sans via OIIO).
     {"contact_sheet", "throw",
@@ -442,8 +445,9 @@ TEST_P(Perturbed, EveryPerturbationFails) {
     // The actors' ground shadows removed.
     ExpectCaught("no actor shadow",
                  RenderVariant("shadowless", "", ShadowlessInput(c, OutputDir())));
-    // The shadow map at 128 texels instead of 512.
-    ExpectCaught("shadow map 128", RenderVariant("shadow_map_128", "--shadow-map 128"));
+    // The shadow map (now the body's self-shadows alone: the floor's are analytic) at its
+    // smallest, 64 texels instead of 512.
+    ExpectCaught("shadow map 64", RenderVariant("shadow_map_64", "--shadow-map 64"));
     // Antialiasing off.
     if (std::string(c.flags).find("--aa none") == std::string::npos)
         ExpectCaught("aa none", RenderVariant("aa_none", "--aa none"));
