@@ -25,6 +25,7 @@ std::string GroupTitle(const Setting& s) {
         {"camera", "Camera"},
         {"sky", "Sky"},
         {"floor", "Floor"},
+        {"look", "Look (presets, trails, contacts)"},
         {"gl", "OpenGL"},
         {"ghost", "Ghost"},
     };
