@@ -604,12 +604,13 @@ core::Expected<std::unique_ptr<Renderer>> Renderer::Create(const RenderSettings&
     GLint max_samples = 0;
     gl::fn().GetIntegerv(GL_MAX_SAMPLES, &max_samples);
     if (SampleCount(settings.antialiasing) > std::max(max_samples, 1)) {
-        return core::Error(core::ErrorKind::kUsage,
-                           fmt::format("{} samples per pixel asked, but this OpenGL ({}) offers "
-                                       "at most {} (expected --aa msaa{} or fewer, or analytic)",
-                                       SampleCount(settings.antialiasing),
-                                       reinterpret_cast<const char*>(gl::fn().GetString(GL_RENDERER)),
-                                       max_samples, max_samples));
+        return core::Error(
+            core::ErrorKind::kUsage,
+            fmt::format("{} samples per pixel asked, but this OpenGL ({}) offers "
+                        "at most {} (expected --aa msaa{} or fewer, or analytic)",
+                        SampleCount(settings.antialiasing),
+                        reinterpret_cast<const char*>(gl::fn().GetString(GL_RENDERER)), max_samples,
+                        max_samples));
     }
     std::unique_ptr<Renderer> r(new Renderer(settings));
     r->state_ = std::make_unique<State>();
