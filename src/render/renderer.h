@@ -1,20 +1,26 @@
 // Copyright (c) 2026 mocap-render authors. MIT licence.
 //
 // Renderer: draws a scene::FrameScene with OpenGL 4.5 core into an offscreen framebuffer and
-// reads it back into a core::Image (RGBA8, sRGB, rows top-down). Passes, per frame:
-//  1. shadow (DrawShadowPass): the casters' depth from the sun into a shadow map fitted to
-//     their bounds;
+// reads it back into a core::Image (RGBA8, sRGB, rows top-down). Capsules are round cones
+// (capsule.glsl), ray-traced on a coarse mesh's fragments. Passes, per frame:
+//  1. shadow (DrawShadowPass): the casters' true depth from the sun into a shadow map fitted to
+//     their bounds, for the bodies' self-shadows;
+//  1b. floor light (DrawFloorLight): each solid capsule's closed-form occlusion of the sun and
+//     the sky on the floor it reaches, multiplied into a floor light map (floor_light.frag);
 //  2. main, into an sRGB framebuffer (multisampled only with the kMsaa modes): the cached
 //     background (UpdateBackground: the analytic sky and the filtered procedural floor), the
-//     floor again where a caster can shadow it (DrawShadowedFloor), then the instanced capsules
-//     (DrawActors: bones, joints, ball), ray-traced on a coarse mesh's fragments; with analytic
-//     antialiasing, the fully covered pixels first, then the partly covered ones blended by
-//     their coverage; ghosts last (DrawGhosts);
+//     floor again where casters reach it, lit by the floor light map (DrawShadowedFloor), then
+//     the solid capsules (DrawSolidActors): with analytic antialiasing, the fully covered pixels
+//     marked in the stencil, each one's winner by the true surfaces' depth (a winner pass), each
+//     shaded once as its winner (actor_deferred.frag), then the partly covered pixels blended by
+//     their coverage; ghosts, trails and contact marks last (DrawGhosts), one translucent layer;
 //  3. resolve (Resolve, multisampling only), then readback (of the whole frame, or with
 //     RenderChanged only of what changed). The projection is flipped in y, so GL's bottom-up
 //     rows arrive top-down with no CPU flip.
 // Lighting is linear; the sRGB framebuffer encodes on write. Requires a current Context; owns
 // its GL objects; reuses every buffer across frames (no per-frame allocation at steady state).
+// On llvmpipe only a depth or stencil test before the shader saves work (a discard or a branch
+// does not), which is what the pass structure is built around.
 #pragma once
 
 #include <memory>
