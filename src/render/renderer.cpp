@@ -1271,8 +1271,8 @@ void Renderer::BeginMainPass(bool background_changed, Frame* frame) {
     f.Scissor(drawn.x0, drawn.y0, drawn.width(), drawn.height());
 }
 
-// Pass 2c: the floor under the shadow map, with shadows, over the floor's own depth from the
-// background (nothing is below the floor).
+// Pass 2c: the floor the casters reach, lit by the floor light map, over the floor's own depth from
+// the background (nothing is below the floor).
 void Renderer::DrawShadowedFloor(const Frame& frame) {
     if (!frame.floor_light) return;
     State& s = *state_;
