@@ -6,11 +6,8 @@
 #include "anim/forward_kinematics.h"
 
 namespace mocap::scene {
-namespace {
 
 using anim::BoneClass;
-
-}  // namespace
 
 double SkeletonSize(const anim::Skeleton& skeleton) {
     const anim::WorldPose rest = anim::RestPose(skeleton);
@@ -149,7 +146,6 @@ BoneRadii RadiiOf(BoneClass c, double length_m, double size_m) {
 ActorBody MakeActorBody(const anim::Skeleton& skeleton, const ActorStyle& style) {
     const std::vector<anim::BoneRole> roles = anim::ClassifyBones(skeleton);
     const double size = SkeletonSize(skeleton);
-    const auto parents = skeleton.parents();
     ActorBody body;
     body.specular = style.specular;
     body.radii.assign(roles.size(), BoneRadii{});

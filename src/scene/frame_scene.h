@@ -70,15 +70,15 @@ inline const Eigen::Vector3f kRightTint{0.90f, 0.36f, 0.06f};
 // kRightTint; tint 0 is one colour.
 ActorStyle TintedStyle(const Eigen::Vector3f& centre, float tint);
 
-// An actor's drawing, fixed for its skeleton: a round cone's radii and a colour per bone, and
-// the head sphere. Radii are fractions of the skeleton's size (its rest
-// pose's largest extent), by bone class, so any skeleton at any scale reads as a mannequin:
-// torso and pelvis widest, limbs tapering to hands and feet.
 // A bone's radius at its start and end (metres; 0: not drawn).
 struct BoneRadii {
     float start = 0, end = 0;
 };
 
+// An actor's drawing, fixed for its skeleton: a round cone's radii and a colour per bone, and
+// the head sphere. Radii are fractions of the skeleton's size (its rest pose's largest
+// extent), by bone class, so any skeleton at any scale reads as a mannequin: torso and pelvis
+// widest, limbs tapering to hands and feet.
 struct ActorBody {
     std::vector<BoneRadii> radii;        // per bone
     std::vector<Eigen::Vector3f> color;  // per bone, linear albedo

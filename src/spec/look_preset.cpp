@@ -9,13 +9,13 @@
 namespace mocap::spec {
 namespace {
 
-// Whether a setting of `section` (any key, or just `key`) was given, for actor `actor` when it
-// is an actor setting (-1: any actor).
-bool Given(std::span<const Origin> given, std::string_view section, std::string_view key = {},
+// Whether the setting [section] key (key "": a flag-only setting of that section, as --sky) was
+// given, for actor `actor` when it is an actor setting (-1: any actor).
+bool Given(std::span<const Origin> given, std::string_view section, std::string_view key,
            int actor = -1) {
     return std::any_of(given.begin(), given.end(), [&](const Origin& o) {
         const Setting& s = *o.setting;
-        return s.section == section && (key.empty() || s.key == key) &&
+        return s.section == section && s.key == key &&
                (actor < 0 || s.scope == Scope::kRender || o.actor == actor);
     });
 }
@@ -65,10 +65,8 @@ TrailSpec DefaultTrail() {
 
 void ApplyLookPreset(RenderSpec* spec, std::span<const Origin> given) {
     const Preset preset = PresetOf(spec->figure.preset);
-    const bool sky_given = Given(given, "sky", "preset") || Given(given, "sky", "image") ||
-                           std::any_of(given.begin(), given.end(), [](const Origin& o) {
-                               return o.setting->LongFlag() == "--sky";
-                           });
+    const bool sky_given =
+        Given(given, "sky", "") || Given(given, "sky", "preset") || Given(given, "sky", "image");
     if (!sky_given) spec->sky.preset = preset.sky;
     if (!Given(given, "floor", "checker_colors") && !Given(given, "floor", "image")) {
         spec->floor.color_a = preset.floor_a;
