@@ -397,8 +397,8 @@ struct Renderer::State {
     gl::Program floor_shadowed;  // the floor where shadows can fall, drawn every frame
     gl::VertexArray actor_vao;
     gl::Buffer mesh_vertices, mesh_indices, instances;
-    CapsuleMesh shadow_mesh;  // coarse and inflated: the shadow pass ray-traces on it
-    CapsuleMesh actor_mesh;   // the same, except with multisampling: fine, not inflated
+    CapsuleMesh shadow_mesh;  // finer, and close to the surface: its depth is the caster's
+    CapsuleMesh actor_mesh;   // coarse and inflated (fine, not inflated with multisampling)
     // The ghosts' (translucent capsules: ghost actors, trails, contact marks): coarser still,
     // since trails bring hundreds of thin ones a frame and llvmpipe pays per triangle.
     CapsuleMesh ghost_mesh;
@@ -706,8 +706,13 @@ void Renderer::CreateCapsuleMeshes() {
     const gl::Functions& f = gl::fn();
     std::vector<MeshVertex> vertices;
     std::vector<std::uint16_t> indices;
-    s.shadow_mesh = AppendCapsuleMesh(8, 2, &vertices, &indices);
-    s.actor_mesh = s.shadow_mesh;
+    s.actor_mesh = AppendCapsuleMesh(8, 2, &vertices, &indices);
+    // The shadow pass keeps the mesh's own depth (no ray tracing: a test before the shader
+    // saves the work), so a finer mesh, halfway between inscribed and circumscribed: its faces
+    // and vertices are within 3.5% of the radius of the true surface (2 mm on a limb, 4 on the
+    // head), inside the shadow bias (kShadowBiasM) and under a shadow-map texel.
+    s.shadow_mesh = AppendCapsuleMesh(12, 3, &vertices, &indices);
+    s.shadow_mesh.inflate = 0.5f * (1.0f + s.shadow_mesh.inflate);
     s.ghost_mesh = AppendCapsuleMesh(6, 1, &vertices, &indices);
     if (SampleCount(settings_.antialiasing) > 1) {
         // Multisampling antialiases the mesh's own edges: they are the silhouette, so a fine
@@ -1100,7 +1105,8 @@ Renderer::Frame Renderer::PlanFrame(const scene::FrameScene& scene) const {
     return frame;
 }
 
-// Pass 1: the solid capsules' depth from the sun, ray-traced on the coarse inflated mesh.
+// Pass 1: the solid capsules' depth from the sun: the shadow mesh's own, tested before the
+// (empty) fragment shader.
 // Also sets the depth and blend state every later pass starts from.
 void Renderer::DrawShadowPass(const Frame& frame) {
     State& s = *state_;
@@ -1115,14 +1121,13 @@ void Renderer::DrawShadowPass(const Frame& frame) {
     f.ClearDepth(1.0);
     f.Clear(GL_DEPTH_BUFFER_BIT);
     if (frame.solid_count == 0) return;
-    // Front faces only: the mesh is convex, so every sun ray through it enters by a front face,
-    // and the fragment finds the capsule's entry depth from there (half the fragments).
+    // Front faces only: the mesh is convex, so a sun ray's entry into it is a front face's
+    // depth (half the fragments).
     f.FrontFace(GL_CCW);
     f.Enable(GL_CULL_FACE);
     f.CullFace(GL_BACK);
     f.UseProgram(s.shadow.id());
     Set(s.shadow, "u_view_proj", frame.light.view_proj);
-    Set(s.shadow, "u_light_dir", Vector3f(-frame.look.sun_dir));
     f.BindVertexArray(s.actor_vao.id());
     DrawCapsules(s.shadow_mesh, 0, frame.solid_count);
 }

@@ -3,8 +3,8 @@
 // Renderer: draws a scene::FrameScene with OpenGL 4.5 core into an offscreen framebuffer and
 // reads it back into a core::Image (RGBA8, sRGB, rows top-down). Capsules are round cones
 // (capsule.glsl), ray-traced on a coarse mesh's fragments. Passes, per frame:
-//  1. shadow (DrawShadowPass): the casters' true depth from the sun into a shadow map fitted to
-//     their bounds, for the bodies' self-shadows;
+//  1. shadow (DrawShadowPass): the casters' depth from the sun (a finer mesh's own) into a
+//     shadow map fitted to their bounds, for the bodies' self-shadows;
 //  1b. floor light (DrawFloorLight): each solid capsule's closed-form occlusion of the sun and
 //     the sky on the floor it reaches, multiplied into a floor light map (floor_light.frag);
 //  2. main, into an sRGB framebuffer (multisampled only with the kMsaa modes): the cached
