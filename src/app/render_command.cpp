@@ -226,7 +226,8 @@ core::Expected<void> RenderFrame(RenderJob& job, int k, pipeline::FrameSlot* slo
     // A sink that keeps the previous frame gets only what changed, where the frame is the
     // renderer's alone (no second view, no caption drawn over it).
     if (job.views.size() == 1 && !job.labels && job.sink->accepts_changes()) {
-        MOCAP_ASSIGN_OR_RETURN(slot->changed, job.views[0].RenderChanged(k, &slot->rgba));
+        MOCAP_ASSIGN_OR_RETURN(slot->changed,
+                               job.views[0].RenderChanged(k, &slot->rgba, slot->previous));
         return {};
     }
     if (job.views.size() == 1) {

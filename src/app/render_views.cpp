@@ -100,12 +100,22 @@ void View::Prepare(int k) {
 
 core::Expected<void> View::Render(int k, core::Image* rgba, core::FloatImage* linear) {
     Prepare(k);
+    last_frame = k;
     return linear ? renderer->RenderLinear(frame, linear) : renderer->Render(frame, rgba);
 }
 
-core::Expected<core::PixelRect> View::RenderChanged(int k, core::Image* rgba) {
+core::Expected<core::PixelRect> View::RenderChanged(int k, core::Image* rgba,
+                                                    std::optional<int> previous) {
+    std::optional<render::FrameFootprint> before;
+    if (previous && previous == last_frame) {
+        before = renderer->last_footprint();
+    } else if (previous) {  // drawn by another view: its scene says where
+        Prepare(*previous);
+        before = renderer->Footprint(frame);
+    }
     Prepare(k);
-    return renderer->RenderChanged(frame, rgba);
+    last_frame = k;
+    return renderer->RenderChanged(frame, rgba, before);
 }
 
 core::Expected<View> MakeView(const spec::RenderSpec& options,

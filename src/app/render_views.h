@@ -29,14 +29,17 @@ struct View {
     std::unique_ptr<render::Renderer> renderer;
     std::optional<scene::Framing> framing;  // set by MakeView
     scene::FrameScene frame;
-    double aspect = 1;  // this view's width / height
-    core::Image image;  // this view's pixels, when it is one of several
+    double aspect = 1;              // this view's width / height
+    core::Image image;              // this view's pixels, when it is one of several
+    std::optional<int> last_frame;  // the output frame this view's renderer drew last
 
     // Output frame k into `rgba` (8-bit sinks) or `linear` (when not null).
     core::Expected<void> Render(int k, core::Image* rgba, core::FloatImage* linear);
-    // Output frame k into `rgba`, only where it can differ from the frame this view rendered
-    // before (render::Renderer::RenderChanged): returns that rectangle.
-    core::Expected<core::PixelRect> RenderChanged(int k, core::Image* rgba);
+    // Output frame k into `rgba`, only where it can differ from output frame `previous` (none:
+    // everywhere), which this view or another (on another thread) rendered just before: returns
+    // that rectangle (render::Renderer::RenderChanged).
+    core::Expected<core::PixelRect> RenderChanged(int k, core::Image* rgba,
+                                                  std::optional<int> previous);
     // Builds frame k's scene and camera into `frame` (Render and RenderChanged start so).
     void Prepare(int k);
 };

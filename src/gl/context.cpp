@@ -42,9 +42,7 @@ class OsMesaBackend final : public Context {
                             "(is libosmesa6 from Mesa installed?)",
                             config.major_version, config.minor_version));
         }
-        if (!OSMesaMakeCurrent(self->context_, self->placeholder_, GL_UNSIGNED_BYTE, 1, 1)) {
-            return ContextError("OSMesaMakeCurrent failed");
-        }
+        if (!self->BindCurrent()) return ContextError("OSMesaMakeCurrent failed");
         MOCAP_TRY(self->Finish(Backend::kOsMesa, &OsMesaProc));
         return owner;
     }
@@ -53,6 +51,11 @@ class OsMesaBackend final : public Context {
     }
 
   private:
+    bool BindCurrent() override {
+        return OSMesaMakeCurrent(context_, placeholder_, GL_UNSIGNED_BYTE, 1, 1);
+    }
+    void UnbindCurrent() override { OSMesaMakeCurrent(nullptr, nullptr, GL_UNSIGNED_BYTE, 0, 0); }
+
     ::OSMesaContext context_ = nullptr;
     unsigned char placeholder_[4] = {};
 };
@@ -121,10 +124,15 @@ class EglContext final : public Context {
                             "(error 0x{:x})",
                             config.major_version, config.minor_version, eglGetError()));
         }
-        if (!eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_)) {
-            return ContextError("eglMakeCurrent without a surface failed");
-        }
+        if (!BindCurrent()) return ContextError("eglMakeCurrent without a surface failed");
         return Finish(Backend::kEgl, &EglProc);
+    }
+
+    bool BindCurrent() override {
+        return eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_);
+    }
+    void UnbindCurrent() override {
+        eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
     }
 
     EGLDisplay display_ = EGL_NO_DISPLAY;
@@ -133,7 +141,27 @@ class EglContext final : public Context {
 
 }  // namespace
 
+Backend CompanionBackend(Backend backend) {
+    return backend == Backend::kOsMesa ? Backend::kEgl : Backend::kOsMesa;
+}
+
 Context::~Context() {
+    if (CurrentFunctions() == &functions_) SetCurrentFunctions(nullptr);
+}
+
+bool Context::software() const { return renderer_.rfind("llvmpipe", 0) == 0; }
+
+core::Expected<void> Context::MakeCurrent() {
+    if (!BindCurrent()) {
+        return ContextError(fmt::format("could not make the {} context current",
+                                        backend_ == Backend::kEgl ? "EGL" : "OSMesa"));
+    }
+    SetCurrentFunctions(&functions_);
+    return {};
+}
+
+void Context::Release() {
+    UnbindCurrent();
     if (CurrentFunctions() == &functions_) SetCurrentFunctions(nullptr);
 }
 

@@ -4,7 +4,13 @@
 //  - OSMesa (default): Mesa's software rasterizer llvmpipe, in process, anywhere;
 //  - EGL: Mesa's surfaceless platform here, or an EGL device (NVIDIA's driver) on GPU servers.
 // Rendering goes to framebuffer objects; the context's own buffer is a 1x1 placeholder.
-// Create() makes the context current on the calling thread; use it from that thread only.
+// Create() makes the context current on the calling thread. A context is current on one thread
+// at a time: Release() it there before MakeCurrent() on another.
+//
+// Each backend has its own llvmpipe screen, and a screen's rasterizer serves its contexts one
+// at a time: two OSMesa contexts on two threads take the sum of their times (measured), while
+// an OSMesa and an EGL context render at once. CompanionBackend names the backend a second
+// rendering thread uses for that.
 #pragma once
 
 #include <memory>
@@ -16,6 +22,9 @@
 namespace mocap::gl {
 
 enum class Backend { kOsMesa, kEgl, kAuto };  // kAuto: EGL, falling back to OSMesa
+
+// The backend whose contexts render in parallel with `backend`'s: the other one.
+Backend CompanionBackend(Backend backend);
 
 struct ContextConfig {
     Backend backend = Backend::kOsMesa;
@@ -37,9 +46,19 @@ class Context {
     const std::string& renderer() const { return renderer_; }  // GL_RENDERER
     const std::string& version() const { return version_; }    // GL_VERSION
     const Functions& functions() const { return functions_; }
+    // Whether GL_RENDERER is Mesa's llvmpipe (software rendering on the CPU's cores).
+    bool software() const;
+
+    // Makes this context (and its entry points, gl::fn()) current on the calling thread; fails
+    // (kGl) if the backend refuses. Release() leaves the calling thread with no context.
+    core::Expected<void> MakeCurrent();
+    void Release();
 
   protected:
     Context() = default;
+    // The backend's own calls behind MakeCurrent and Release (a null context for the latter).
+    virtual bool BindCurrent() = 0;
+    virtual void UnbindCurrent() = 0;
     // Loads the entry points, reads GL_RENDERER/GL_VERSION, and makes the table current.
     core::Expected<void> Finish(Backend backend, GetProcAddressFn get_proc);
 

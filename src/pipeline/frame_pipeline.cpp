@@ -3,8 +3,10 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <memory>
 #include <new>
 #include <optional>
 #include <thread>
@@ -23,6 +25,31 @@ double SecondsSince(Clock::time_point start) {
     return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
+// One render worker's slots, its queues of free and rendered slots (indices into `slots`), and
+// how it did. The sink takes its frames from `full` in order and gives the slots back to `free`.
+struct Lane {
+    explicit Lane(int slot_count)
+        : slots(static_cast<std::size_t>(slot_count)), free(slots.size()), full(slots.size()) {
+        for (int i = 0; i < slot_count; ++i) free.Push(i);
+    }
+    std::vector<FrameSlot> slots;
+    core::BoundedQueue<int> free, full;
+    double render_s = 0;
+    // The first failure: the output index of the frame it happened at, and the error.
+    std::optional<std::pair<int, core::Error>> failure;
+};
+
+// An exception out of a worker or the sink (std::bad_alloc from an encoder or a library) as an
+// error: one must not escape a thread function (std::terminate).
+core::Error ErrorOf(const std::exception& e, const char* doing) {
+    if (dynamic_cast<const std::bad_alloc*>(&e)) {
+        return core::Error(core::ErrorKind::kOutput,
+                           fmt::format("out of memory while {} (no output was kept)", doing));
+    }
+    return core::Error(core::ErrorKind::kInternal,
+                       fmt::format("unexpected failure while {}: {}", doing, e.what()));
+}
+
 }  // namespace
 
 core::Expected<PipelineStats> RunFramePipeline(int count, const std::function<int(int)>& frame_at,
@@ -30,23 +57,31 @@ core::Expected<PipelineStats> RunFramePipeline(int count, const std::function<in
                                                const PipelineOptions& options) {
     const auto start = Clock::now();
     const double cpu_start = core::ProcessCpuSeconds();
-    const int slot_count = std::max(2, options.slots);
-    std::vector<FrameSlot> slots(static_cast<std::size_t>(slot_count));
-    core::BoundedQueue<int> free_slots(slots.size()), full_slots(slots.size());
-    for (int i = 0; i < slot_count; ++i) free_slots.Push(i);
+    const int workers = 1 + static_cast<int>(options.extra_workers.size());
+    const int per_worker = std::max(2, options.slots > 0 ? options.slots : workers == 1 ? 3 : 2);
+    std::vector<std::unique_ptr<Lane>> lanes;
+    for (int w = 0; w < workers; ++w) lanes.push_back(std::make_unique<Lane>(per_worker));
+    auto stop_all = [&] {
+        for (auto& lane : lanes) {
+            lane->free.Close();
+            lane->full.Close();
+        }
+    };
 
     PipelineStats stats;
+    stats.workers = workers;
     std::atomic<int> sunk{0};
-    std::atomic<bool> sink_failed{false};
-    std::optional<core::Error> sink_error;          // written by the sink thread before sink_failed
+    std::optional<core::Error> sink_error;          // written by the sink thread, read after join
     double sink_seconds = 0, sink_cpu_seconds = 0;  // read after join
     const bool linear = sink->wants_linear();
 
-    // The sink thread's body; an exception (std::bad_alloc from an encoder or a library) must
-    // not escape a thread function (std::terminate): it becomes the sink's error.
+    // Frame i comes from lane i % workers: the frames reach the sink in output order.
     auto sink_loop = [&] {
-        while (auto index = full_slots.Pop()) {
-            const FrameSlot& slot = slots[static_cast<std::size_t>(*index)];
+        for (int i = 0; i < count; ++i) {
+            Lane& lane = *lanes[static_cast<std::size_t>(i % workers)];
+            const auto index = lane.full.Pop();
+            if (!index) return;  // a worker stopped
+            const FrameSlot& slot = lane.slots[static_cast<std::size_t>(*index)];
             io::Frame frame;
             frame.number = slot.number;
             if (linear) {
@@ -62,80 +97,106 @@ core::Expected<PipelineStats> RunFramePipeline(int count, const std::function<in
             sink_cpu_seconds += core::ThreadCpuSeconds() - cpu0;
             if (!written) {
                 sink_error = written.error();
-                sink_failed.store(true, std::memory_order_release);
-                free_slots.Close();  // wakes the renderer
                 return;
             }
             sunk.fetch_add(1, std::memory_order_relaxed);
-            free_slots.Push(*index);
+            lane.free.Push(*index);
         }
     };
-    std::thread sink_thread([&] {
-        try {
-            sink_loop();
-        } catch (const std::bad_alloc&) {
-            sink_error = core::Error(core::ErrorKind::kOutput,
-                                     "out of memory while encoding (no output was kept)");
-        } catch (const std::exception& e) {
-            sink_error =
-                core::Error(core::ErrorKind::kInternal,
-                            fmt::format("unexpected failure while encoding: {}", e.what()));
-        }
-        if (sink_error) {
-            sink_failed.store(true, std::memory_order_release);
-            free_slots.Close();
-        }
-    });
-    // Whatever leaves this function (a return, or an exception from `render` such as
-    // std::bad_alloc, which unwinds to the command), the sink thread is stopped and joined
-    // first: destroying a joinable std::thread calls std::terminate.
-    struct Joiner {
-        std::thread* thread;
-        core::BoundedQueue<int>* full;
-        ~Joiner() {
-            full->Close();
-            if (thread->joinable()) thread->join();
-        }
-    } joiner{&sink_thread, &full_slots};
-
-    std::optional<core::Error> render_error;
-    const int total = count;
-    for (int i = 0; i < count; ++i) {
-        const int k = frame_at(i);
-        if (options.interrupted) {
-            if (const int signal = options.interrupted()) {
-                render_error = InterruptedError(signal, k);
+    // Worker w's frames, in order, until the end or the first failure (anyone's).
+    auto render_loop = [&](int w, const RenderFrameFn& render_frame, bool calling_thread) {
+        Lane& lane = *lanes[static_cast<std::size_t>(w)];
+        for (int i = w; i < count; i += workers) {
+            const int k = frame_at(i);
+            if (options.interrupted) {
+                if (const int signal = options.interrupted()) {
+                    lane.failure.emplace(i, InterruptedError(signal, k));
+                    break;
+                }
+            }
+            const auto index = lane.free.Pop();
+            if (!index) break;  // another worker or the sink failed
+            FrameSlot& slot = lane.slots[static_cast<std::size_t>(*index)];
+            slot.number = k;
+            slot.changed.reset();
+            slot.previous = i > 0 ? std::optional<int>(frame_at(i - 1)) : std::nullopt;
+            const auto t0 = Clock::now();
+            auto rendered = render_frame(k, &slot);
+            lane.render_s += SecondsSince(t0);
+            if (!rendered) {
+                lane.failure.emplace(i, rendered.error());
                 break;
             }
+            if (!lane.full.Push(*index)) break;
+            if (calling_thread && options.progress) {
+                options.progress(sunk.load(std::memory_order_relaxed), count);
+            }
         }
-        auto index = free_slots.Pop();
-        if (!index) break;  // the sink failed
-        FrameSlot& slot = slots[static_cast<std::size_t>(*index)];
-        slot.number = k;
-        slot.changed.reset();
-        const auto t0 = Clock::now();
-        auto rendered = render(k, &slot);
-        stats.render_s += SecondsSince(t0);
-        if (!rendered) {
-            render_error = rendered.error();
-            break;
+        if (lane.failure) stop_all();
+        lane.full.Close();  // the sink drains what is queued, then ends
+    };
+
+    std::vector<std::thread> threads;
+    // Whatever leaves this function (a return, or an exception from `render` such as
+    // std::bad_alloc, which unwinds to the command), every thread is stopped and joined first:
+    // destroying a joinable std::thread calls std::terminate.
+    struct Joiner {
+        std::vector<std::thread>* threads;
+        std::function<void()> stop;
+        ~Joiner() {
+            stop();
+            for (std::thread& t : *threads) {
+                if (t.joinable()) t.join();
+            }
         }
-        if (!full_slots.Push(*index)) break;
-        if (options.progress) options.progress(sunk.load(std::memory_order_relaxed), total);
+    } joiner{&threads, stop_all};
+    threads.emplace_back([&] {
+        try {
+            sink_loop();
+        } catch (const std::exception& e) {
+            sink_error = ErrorOf(e, "encoding");
+        }
+        if (sink_error) stop_all();
+    });
+    for (int w = 1; w < workers; ++w) {
+        threads.emplace_back([&, w] {
+            const RenderWorker& worker = options.extra_workers[static_cast<std::size_t>(w - 1)];
+            Lane& lane = *lanes[static_cast<std::size_t>(w)];
+            try {
+                if (auto entered = worker.enter(); !entered) {
+                    lane.failure.emplace(w, entered.error());
+                } else {
+                    render_loop(w, worker.render, false);
+                }
+            } catch (const std::exception& e) {
+                lane.failure.emplace(w, ErrorOf(e, "rendering"));
+            }
+            if (lane.failure) stop_all();
+            lane.full.Close();
+            if (worker.leave) worker.leave();
+        });
     }
-    full_slots.Close();
-    sink_thread.join();  // (Joiner then has nothing to do)
+    render_loop(0, render, true);
+    for (std::thread& t : threads) t.join();  // (Joiner then has nothing to do)
+
     stats.sink_s = sink_seconds;
     stats.sink_cpu_s = sink_cpu_seconds;
     stats.frames = sunk.load();
-    if (sink_failed.load(std::memory_order_acquire)) return *sink_error;
-    if (render_error) return *render_error;
+    for (const auto& lane : lanes) stats.render_s += lane->render_s / workers;
+    if (sink_error) return *sink_error;
+    const Lane* failed = nullptr;
+    for (const auto& lane : lanes) {
+        if (lane->failure && (!failed || lane->failure->first < failed->failure->first)) {
+            failed = lane.get();
+        }
+    }
+    if (failed) return failed->failure->second;
     const auto t0 = Clock::now();
     const double cpu0 = core::ThreadCpuSeconds();
     if (auto finished = sink->Finish(); !finished) return finished.error();
     stats.sink_s += SecondsSince(t0);
     stats.sink_cpu_s += core::ThreadCpuSeconds() - cpu0;
-    if (options.progress) options.progress(stats.frames, total);
+    if (options.progress) options.progress(stats.frames, count);
     stats.seconds = SecondsSince(start);
     stats.cpu_s = core::ProcessCpuSeconds() - cpu_start;
     return stats;

@@ -3,12 +3,15 @@
 // The render -> encode pipeline. The calling thread (the one with the GL context current)
 // renders each frame into a free slot and queues it; a second thread hands queued frames to the
 // sink (colour conversion and encoding for video, image encoding for sequences) and returns the
-// slot. A fixed number of slots bounds memory whatever the clip length, and frames reach the sink
-// strictly in order, so the output does not depend on thread timing.
+// slot. Extra render workers, each on a thread of its own with its own GL context, can share
+// the rendering: with n workers in all, worker w renders the frames i with i % n == w. A fixed
+// number of slots per worker bounds memory whatever the clip length, and frames reach the sink
+// strictly in order, so the output does not depend on thread timing or on the worker count.
 #pragma once
 
 #include <functional>
 #include <optional>
+#include <vector>
 
 #include "core/expected.h"
 #include "core/image.h"
@@ -24,10 +27,27 @@ struct FrameSlot {
     core::Image rgba;
     core::FloatImage linear;
     std::optional<core::PixelRect> changed;
+    // The output frame the sink gets just before this one (none for the first): a worker that
+    // did not render it works out what changed since from its number.
+    std::optional<int> previous;
+};
+
+using RenderFrameFn = std::function<core::Expected<void>(int frame, FrameSlot* slot)>;
+
+// A render worker besides the calling thread. On its own thread, `enter` runs first (it makes
+// the worker's GL context current there; a failure stops the run), then `render` for each of its
+// frames, then `leave` (it releases the context), whatever happened. `leave` may be empty.
+struct RenderWorker {
+    std::function<core::Expected<void>()> enter;
+    RenderFrameFn render;
+    std::function<void()> leave;
 };
 
 struct PipelineOptions {
-    int slots = 3;  // frames in flight (rendering, queued, being encoded)
+    // Frames in flight per render worker (being rendered, queued, being encoded): with one
+    // worker 3, so that rendering and encoding overlap; with more, 2 each.
+    int slots = 0;                            // 0: as above
+    std::vector<RenderWorker> extra_workers;  // none: the calling thread renders every frame
     // Called on the calling thread after each frame is rendered, with the frames the sink has
     // finished so far; for progress display. May be empty.
     std::function<void(int sunk, int total)> progress;
@@ -39,17 +59,17 @@ struct PipelineOptions {
 struct PipelineStats {
     int frames = 0;         // frames the sink received
     double seconds = 0;     // wall time of the whole run
-    double render_s = 0;    // time the calling thread spent rendering (incl. readback)
+    int workers = 1;        // render workers (the calling thread and the extra ones)
+    double render_s = 0;    // time a worker spent rendering (incl. readback), the mean of all
     double sink_s = 0;      // time the sink thread spent writing (conversion + encoding)
     double cpu_s = 0;       // CPU time of the whole process (every thread) during the run
     double sink_cpu_s = 0;  // of which the sink thread's, writing and finishing
 };
 
-using RenderFrameFn = std::function<core::Expected<void>(int frame, FrameSlot* slot)>;
-
-// Renders `count` frames, the i-th being output frame frame_at(i), with `render` and writes them
-// to `sink` in that order, then calls sink->Finish(). Stops at the first error from either side
-// (the sink is then not finished, so it leaves no output) and returns it.
+// Renders `count` frames, the i-th being output frame frame_at(i), with `render` on the calling
+// thread and options.extra_workers on theirs, and writes them to `sink` in that order, then calls
+// sink->Finish(). Stops at the first error from any side (the sink is then not finished, so it
+// leaves no output) and returns it: the sink's, else the earliest frame's.
 core::Expected<PipelineStats> RunFramePipeline(int count, const std::function<int(int)>& frame_at,
                                                const RenderFrameFn& render, io::FrameSink* sink,
                                                const PipelineOptions& options);

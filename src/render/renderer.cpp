@@ -87,16 +87,20 @@ SkyLook LookOf(scene::SkyPreset sky) {
     }
 }
 
-// Everything the background (sky + unshadowed floor) depends on besides the renderer's settings
-// (the floor's colours, tile and texture are settings).
-struct BackgroundKey {
-    math::Vec3 eye, target, up;
-    double fov_y_deg, near_m, far_m;
-    scene::SkyPreset sky;
-    math::Vec3 floor_center;
-    float floor_half_size;
-    bool operator==(const BackgroundKey&) const = default;
-};
+// The camera's view and projection for a `w` x `h` image, flipped in y (rows read back
+// top-down).
+Matrix4f ViewProjection(const scene::Camera& camera, int w, int h) {
+    const double aspect = static_cast<double>(w) / h;
+    const Matrix4f view = camera.View().cast<float>();
+    const Matrix4f proj = camera.Projection(aspect, /*flip_y=*/true).cast<float>();
+    return proj * view;
+}
+
+BackgroundKey BackgroundKeyOf(const scene::FrameScene& scene) {
+    return {scene.camera.eye,       scene.camera.target, scene.camera.up, scene.camera.fov_y_deg,
+            scene.camera.near_m,    scene.camera.far_m,  scene.sky,       scene.floor_center,
+            scene.floor.half_size_m};
+}
 
 // Pixel rectangles in GL window coordinates, which are the image's: the projection is flipped
 // in y, so GL row y is the image's row y.
@@ -975,14 +979,32 @@ core::Expected<void> Renderer::Render(const scene::FrameScene& scene, core::Imag
     return ReadBack({0, 0, w, h}, GL_UNSIGNED_BYTE, image->data());
 }
 
-core::Expected<core::PixelRect> Renderer::RenderChanged(const scene::FrameScene& scene,
-                                                        core::Image* image) {
+// Draw leaves the whole frame in the resolved target (everything outside the drawn rectangle
+// is the background), so any rectangle of it reads back right.
+core::Expected<core::PixelRect> Renderer::RenderChanged(
+    const scene::FrameScene& scene, core::Image* image,
+    const std::optional<FrameFootprint>& previous) {
     CHECK(!settings_.linear_float);
-    MOCAP_ASSIGN_OR_RETURN(const PixelRect changed, Draw(scene));
+    MOCAP_TRY(Draw(scene));
     const int w = settings_.width, h = settings_.height;
+    const FrameFootprint& now = *last_footprint_;
+    const PixelRect changed = previous && previous->background == now.background
+                                  ? core::Union(now.drawn, previous->drawn)
+                                  : PixelRect{0, 0, w, h};
     if (image->width() != w || image->height() != h) *image = core::Image(w, h);
     MOCAP_TRY(ReadBack(changed, GL_UNSIGNED_BYTE, image->data()));
     return changed;
+}
+
+FrameFootprint Renderer::Footprint(const scene::FrameScene& scene) const {
+    FrameFootprint footprint{BackgroundKeyOf(scene), {}};
+    if (scene.capsules.empty()) return footprint;
+    const int w = settings_.width, h = settings_.height;
+    const Vector3f sun = LookOf(scene.sky).sun_dir;
+    std::vector<Eigen::AlignedBox2f> reaches;  // empty for the translucent capsules
+    for (const scene::Capsule& c : scene.capsules) reaches.push_back(FloorReach(c, sun));
+    footprint.drawn = DrawnRect(scene, reaches, ViewProjection(scene.camera, w, h), w, h);
+    return footprint;
 }
 
 core::Expected<void> Renderer::RenderLinear(const scene::FrameScene& scene,
@@ -1022,7 +1044,7 @@ core::Expected<void> Renderer::ReadBack(const PixelRect& rect, GLenum type, void
 // shadow map's footprint (with shadows) and the actors, in the pixels that can differ from the
 // background. Every frame takes this same path, so a frame is identical whether or not its
 // background was cached.
-core::Expected<PixelRect> Renderer::Draw(const scene::FrameScene& scene) {
+core::Expected<void> Renderer::Draw(const scene::FrameScene& scene) {
     MOCAP_TRY(StageCapsules(scene));
     Frame frame = PlanFrame(scene);
     DrawShadowPass(frame);
@@ -1034,7 +1056,8 @@ core::Expected<PixelRect> Renderer::Draw(const scene::FrameScene& scene) {
     DrawActors(frame, scene);
     Resolve(frame);
     MOCAP_TRY(gl::CheckError("while rendering a frame"));
-    return frame.dirty;
+    last_footprint_ = FrameFootprint{BackgroundKeyOf(scene), frame.drawn};
+    return {};
 }
 
 // Fills the instance buffer: solid capsules first, then the translucent ones (ghosts), each
@@ -1091,10 +1114,7 @@ Renderer::Frame Renderer::PlanFrame(const scene::FrameScene& scene) const {
     frame.light = FitLight(scene, frame.look, frame.solid_count);
     frame.msaa = SampleCount(settings_.antialiasing) > 1;
     frame.target = frame.msaa ? s.msaa_fbo.id() : s.resolved_fbo.id();
-    const double aspect = static_cast<double>(w) / h;
-    const Matrix4f view = scene.camera.View().cast<float>();
-    const Matrix4f proj = scene.camera.Projection(aspect, /*flip_y=*/true).cast<float>();
-    frame.view_proj = proj * view;
+    frame.view_proj = ViewProjection(scene.camera, w, h);
     frame.eye = scene.camera.eye.cast<float>();
     const Eigen::Vector2f floor_center(static_cast<float>(scene.floor_center.x()),
                                        static_cast<float>(scene.floor_center.z()));
@@ -1208,10 +1228,7 @@ bool Renderer::UpdateBackground(const Frame& frame, const scene::FrameScene& sce
     const gl::Functions& f = gl::fn();
     // The floor is double-sided and the sky a screen triangle: no culling for them.
     f.Disable(GL_CULL_FACE);
-    const BackgroundKey key{
-        scene.camera.eye,       scene.camera.target, scene.camera.up, scene.camera.fov_y_deg,
-        scene.camera.near_m,    scene.camera.far_m,  scene.sky,       scene.floor_center,
-        scene.floor.half_size_m};
+    const BackgroundKey key = BackgroundKeyOf(scene);
     if (s.background_key && *s.background_key == key) return false;
     f.BindFramebuffer(GL_FRAMEBUFFER, s.background_fbo.id());
     f.Viewport(0, 0, settings_.width, settings_.height);

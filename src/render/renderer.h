@@ -81,6 +81,25 @@ struct RenderSettings {
     core::Expected<void> Validate() const;
 };
 
+// Everything the background (sky and unshadowed floor) depends on besides the renderer's
+// settings (the floor's colours, tile and texture are settings).
+struct BackgroundKey {
+    math::Vec3 eye, target, up;
+    double fov_y_deg, near_m, far_m;
+    scene::SkyPreset sky;
+    math::Vec3 floor_center;
+    float floor_half_size;
+    bool operator==(const BackgroundKey&) const = default;
+};
+
+// What a frame leaves on its image besides the background: the background it is drawn over, and
+// the pixels it draws over it (its capsules, their shadows and their occlusion of the floor).
+// Two frames over the same background differ only inside the union of their drawn rectangles.
+struct FrameFootprint {
+    BackgroundKey background;
+    core::PixelRect drawn;  // empty: the frame is the background
+};
+
 class Renderer {
   public:
     // Builds programs, meshes, framebuffers and textures. Fails (kUsage) where
@@ -92,12 +111,17 @@ class Renderer {
     // needs linear_float off; RenderLinear needs it on.
     core::Expected<void> Render(const scene::FrameScene& scene, core::Image* image);
     core::Expected<void> RenderLinear(const scene::FrameScene& scene, core::FloatImage* image);
-    // Render, but reads back only the pixels that can differ from the frame this renderer drew
-    // before (all of them for its first frame, and when the camera, sky or floor moved), and
-    // returns that rectangle: `image` is written inside it only. For a consumer that keeps the
-    // previous frame (the video sink); the rest of the frame equals the previous one.
+    // Render, but reads back only the pixels that can differ from the frame whose footprint is
+    // `previous` (all of them without one, or when its background is another), and returns that
+    // rectangle: `image` is written inside it only. For a consumer that keeps the previous frame
+    // (the video sink), whichever renderer drew it; the rest of the frame equals it.
     core::Expected<core::PixelRect> RenderChanged(const scene::FrameScene& scene,
-                                                  core::Image* image);
+                                                  core::Image* image,
+                                                  const std::optional<FrameFootprint>& previous);
+    // `scene`'s footprint as drawn with these settings (nothing is drawn).
+    FrameFootprint Footprint(const scene::FrameScene& scene) const;
+    // The footprint of the frame this renderer drew last (none before the first).
+    const std::optional<FrameFootprint>& last_footprint() const { return last_footprint_; }
 
     const RenderSettings& settings() const { return settings_; }
     // CPU seconds this thread spent reading frames back so far (the drawing is finished
@@ -123,9 +147,9 @@ class Renderer {
     core::Expected<void> UploadSkyCube();
     void UploadFloorTexture();
 
-    // The passes above and the resolve; leaves the frame in the resolved framebuffer and
-    // returns the rectangle that can differ from the previous frame drawn.
-    core::Expected<core::PixelRect> Draw(const scene::FrameScene& scene);
+    // The passes above and the resolve; leaves the frame in the resolved framebuffer and its
+    // footprint in last_footprint_.
+    core::Expected<void> Draw(const scene::FrameScene& scene);
     // Draw's steps, in order.
     core::Expected<void> StageCapsules(const scene::FrameScene& scene);
     Frame PlanFrame(const scene::FrameScene& scene) const;
@@ -146,6 +170,7 @@ class Renderer {
 
     RenderSettings settings_;
     std::unique_ptr<State> state_;
+    std::optional<FrameFootprint> last_footprint_;
     double readback_cpu_s_ = 0;
 };
 
