@@ -1,6 +1,6 @@
 mocap_module(app
     SOURCES actor_loader.cpp compare_command.cpp concat_command.cpp exit_code.cpp info_command.cpp
-            joints_command.cpp render_command.cpp render_sinks.cpp render_views.cpp
+            joints_command.cpp render_command.cpp render_sinks.cpp render_threads.cpp render_views.cpp
             settings_command.cpp stage_loader.cpp warp_command.cpp batch_command.cpp
             batch_runner.cpp golden_command.cpp
     DEPS mocap_compare mocap_batch mocap_spec mocap_pipeline mocap_render mocap_sim mocap_video mocap_io mocap_gl mocap_scene

@@ -79,11 +79,19 @@ core::Expected<void> RunRender(const spec::RenderSpec& spec, std::span<const spe
                                std::FILE* log, std::FILE* out);
 
 // What a render keeps from one spec to the next in one process (batch): the GL context, made
-// by the first render that needs one (and again when a render asks for another backend).
+// by the first render that needs one (and again when a render asks for another backend), and
+// the second render thread's context on the companion backend (gl::CompanionBackend), made by
+// the first render that shares its frames between two threads.
 struct RenderResources {
     std::unique_ptr<gl::Context> context;
     gl::Backend asked_backend = gl::Backend::kOsMesa;
+    std::unique_ptr<gl::Context> companion;  // not current on any thread between renders
+    // `context` for `backend`, current on the calling thread.
     core::Expected<gl::Context*> ContextFor(gl::Backend backend);
+    // `companion` for `context` (which must exist), current on the calling thread: the caller
+    // releases it and makes `context` current again.
+    core::Expected<gl::Context*> CompanionContext();
+    ~RenderResources();  // the companion before the context
 };
 
 // What a render did.

@@ -10,9 +10,11 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <thread>
 
 #include "app/commands.h"
 #include "app/render_sinks.h"
+#include "app/render_threads.h"
 #include "app/render_views.h"
 #include "bvh/bvh_parser.h"
 #include "core/file_io.h"
@@ -221,15 +223,24 @@ core::Expected<void> MakeViews(RenderJob* job, std::FILE* log) {
     return {};
 }
 
+// Whether each frame is one view's 8-bit pixels alone: no second view, no caption drawn over
+// it (then RenderOneView renders it, on any render thread).
+bool SingleView(const RenderJob& job) {
+    return job.views.size() == 1 && !job.labels && !job.sink->wants_linear();
+}
+
+// Output frame k of a single view into `slot`; for a sink that keeps the previous frame, only
+// what changed since slot->previous.
+core::Expected<void> RenderOneView(View& view, io::FrameSink& sink, int k,
+                                   pipeline::FrameSlot* slot) {
+    if (!sink.accepts_changes()) return view.Render(k, &slot->rgba, nullptr);
+    MOCAP_ASSIGN_OR_RETURN(slot->changed, view.RenderChanged(k, &slot->rgba, slot->previous));
+    return {};
+}
+
 core::Expected<void> RenderFrame(RenderJob& job, int k, pipeline::FrameSlot* slot) {
     if (job.sink->wants_linear()) return job.views[0].Render(k, nullptr, &slot->linear);
-    // A sink that keeps the previous frame gets only what changed, where the frame is the
-    // renderer's alone (no second view, no caption drawn over it).
-    if (job.views.size() == 1 && !job.labels && job.sink->accepts_changes()) {
-        MOCAP_ASSIGN_OR_RETURN(slot->changed,
-                               job.views[0].RenderChanged(k, &slot->rgba, slot->previous));
-        return {};
-    }
+    if (SingleView(job)) return RenderOneView(job.views[0], *job.sink, k, slot);
     if (job.views.size() == 1) {
         MOCAP_TRY(job.views[0].Render(k, &slot->rgba, nullptr));
     } else {
@@ -294,12 +305,30 @@ core::Expected<spec::RenderSpec> BuildSpec(const RenderArgs& args,
 
 core::Expected<gl::Context*> RenderResources::ContextFor(gl::Backend backend) {
     if (!context || backend != asked_backend) {
+        companion.reset();
         context.reset();
+        // On up to three cores the pipeline's own threads (two rendering, one encoding) keep
+        // them busy: llvmpipe then rasterizes in the thread that draws, not in threads of its
+        // own that each pass wakes and waits for (measured: docs/performance.md). Read when
+        // the first context of a backend is made; a value in the environment wins.
+        if (std::thread::hardware_concurrency() <= 3) setenv("LP_NUM_THREADS", "0", 0);
         MOCAP_ASSIGN_OR_RETURN(context, gl::Context::Create({backend, 4, 5}));
         asked_backend = backend;
     }
     return context.get();
 }
+
+core::Expected<gl::Context*> RenderResources::CompanionContext() {
+    if (companion) {
+        MOCAP_TRY(companion->MakeCurrent());
+    } else {
+        MOCAP_ASSIGN_OR_RETURN(
+            companion, gl::Context::Create({gl::CompanionBackend(context->backend()), 4, 5}));
+    }
+    return companion.get();
+}
+
+RenderResources::~RenderResources() { companion.reset(); }
 
 core::Expected<RenderOutcome> RenderWith(RenderResources* resources, const spec::RenderSpec& spec,
                                          std::span<const spec::Origin> given, std::FILE* log,
@@ -332,9 +361,30 @@ core::Expected<RenderOutcome> RenderWith(RenderResources* resources, const spec:
     MOCAP_TRY(MakeViews(&job, log));
     const bool quiet = spec.actors.front().load.quiet;
     PrintBallReleases(*job.stage, quiet, log);
+    pipeline::PipelineOptions options;
+    std::unique_ptr<SecondRenderThread> second;
+    if (RenderThreadsFor(spec, SingleView(job), job.count(), *context) > 1) {
+        auto made = SecondRenderThread::Make(resources, context, spec,
+                                             job.views[0].renderer->settings(), *job.stage);
+        if (made) {
+            second = std::move(*made);
+            options.extra_workers.push_back(
+                second->Worker([&](View& view, int k, pipeline::FrameSlot* slot) {
+                    return RenderOneView(view, *job.sink, k, slot);
+                }));
+        } else if (spec.output.verbose && log) {
+            fmt::print(log, "one render thread: {}\n", made.error().message());
+        }
+    }
+    if (spec.output.verbose && log) {
+        fmt::print(
+            log, "render threads: {}{}\n", 1 + options.extra_workers.size(),
+            second ? fmt::format(" (the second on {}, {})", spec::Name(second->context().backend()),
+                                 second->context().renderer())
+                   : "");
+    }
     pipeline::InterruptGuard interrupt_guard;
     pipeline::ProgressLine progress(log, !quiet);
-    pipeline::PipelineOptions options;
     options.progress = [&](int done, int total) { progress.Update(done, total); };
     options.interrupted = [] { return pipeline::InterruptGuard::received(); };
     auto stats = pipeline::RunFramePipeline(
@@ -347,6 +397,7 @@ core::Expected<RenderOutcome> RenderWith(RenderResources* resources, const spec:
     if (spec.output.json && out) {
         double readback_s = 0;
         for (const View& v : job.views) readback_s += v.renderer->readback_cpu_seconds();
+        if (second) readback_s += second->readback_cpu_seconds();
         PrintJsonSummary(out, spec, job.stage->fps(), *stats, job.sink->bytes_written(),
                          CpuPerFrame(*stats, readback_s, job.sink->StageCpuSeconds()));
     }

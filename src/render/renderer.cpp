@@ -400,7 +400,9 @@ struct Renderer::State {
     gl::Program floor_lit;       // the background's floor: no shadow lookups
     gl::Program floor_shadowed;  // the floor where shadows can fall, drawn every frame
     gl::VertexArray actor_vao;
-    gl::Buffer mesh_vertices, mesh_indices, instances;
+    gl::Buffer mesh_vertices, mesh_indices;
+    gl::Buffer instances;  // instance_capacity Instances (ReserveInstances)
+    std::size_t instance_capacity = 0;
     CapsuleMesh shadow_mesh;  // finer, and close to the surface: its depth is the caster's
     CapsuleMesh actor_mesh;   // coarse and inflated (fine, not inflated with multisampling)
     // The ghosts' (translucent capsules: ghost actors, trails, contact marks): coarser still,
@@ -737,12 +739,9 @@ void Renderer::CreateCapsuleMeshes() {
     SetInt(s.actor[kEdges], "u_winner_depth", 6);
     s.mesh_vertices = gl::CreateBuffer(vertices.size() * sizeof(MeshVertex), vertices.data(), 0);
     s.mesh_indices = gl::CreateBuffer(indices.size() * 2, indices.data(), 0);
-    s.instances =
-        gl::CreateBuffer(kMaxCapsules * sizeof(Instance), nullptr, GL_DYNAMIC_STORAGE_BIT);
     s.actor_vao = gl::VertexArray::Create();
     const GLuint vao = s.actor_vao.id();
     f.VertexArrayVertexBuffer(vao, 0, s.mesh_vertices.id(), 0, sizeof(MeshVertex));
-    f.VertexArrayVertexBuffer(vao, 1, s.instances.id(), 0, sizeof(Instance));
     f.VertexArrayBindingDivisor(vao, 1, 1);
     f.VertexArrayElementBuffer(vao, s.mesh_indices.id());
     auto attrib = [&](GLuint index, GLint size, GLuint offset, GLuint binding) {
@@ -858,12 +857,8 @@ void Renderer::CreateFloorLightMap() {
     s.floor_light_fbo = gl::Framebuffer::Create();
     f.NamedFramebufferTexture(s.floor_light_fbo.id(), GL_COLOR_ATTACHMENT0, s.floor_light_map.id(),
                               0);
-    s.reach_buffer =
-        gl::CreateBuffer(kMaxCapsules * 4 * sizeof(float), nullptr, GL_DYNAMIC_STORAGE_BIT);
     s.floor_light_vao = gl::VertexArray::Create();
     const GLuint vao = s.floor_light_vao.id();
-    f.VertexArrayVertexBuffer(vao, 0, s.instances.id(), 0, sizeof(Instance));
-    f.VertexArrayVertexBuffer(vao, 1, s.reach_buffer.id(), 0, 4 * sizeof(float));
     f.VertexArrayBindingDivisor(vao, 0, 1);
     f.VertexArrayBindingDivisor(vao, 1, 1);
     auto attrib = [&](GLuint index, GLuint offset, GLuint binding) {
@@ -1069,6 +1064,7 @@ core::Expected<void> Renderer::StageCapsules(const scene::FrameScene& scene) {
                            fmt::format("the scene has {} capsules (the limit is {})",
                                        scene.capsules.size(), kMaxCapsules));
     }
+    ReserveInstances(scene.capsules.size());
     s.staging.clear();
     for (const bool solid : {true, false}) {
         for (const scene::Capsule& c : scene.capsules) {
@@ -1102,6 +1098,24 @@ core::Expected<void> Renderer::StageCapsules(const scene::FrameScene& scene) {
                                     reach_quads.data());
     }
     return {};
+}
+
+// The instance and reach buffers hold `count` capsules or more: made (and bound to the VAOs)
+// for the first frame, and again twice as large when a frame brings more. Sized to the scene
+// rather than to kMaxCapsules, since llvmpipe allocates a buffer's memory whole.
+void Renderer::ReserveInstances(std::size_t count) {
+    State& s = *state_;
+    if (s.instance_capacity >= count && s.instance_capacity > 0) return;
+    const gl::Functions& f = gl::fn();
+    std::size_t capacity = std::max<std::size_t>(s.instance_capacity, 256);
+    while (capacity < count) capacity *= 2;
+    s.instance_capacity = capacity;
+    s.instances = gl::CreateBuffer(capacity * sizeof(Instance), nullptr, GL_DYNAMIC_STORAGE_BIT);
+    s.reach_buffer =
+        gl::CreateBuffer(capacity * 4 * sizeof(float), nullptr, GL_DYNAMIC_STORAGE_BIT);
+    f.VertexArrayVertexBuffer(s.actor_vao.id(), 1, s.instances.id(), 0, sizeof(Instance));
+    f.VertexArrayVertexBuffer(s.floor_light_vao.id(), 0, s.instances.id(), 0, sizeof(Instance));
+    f.VertexArrayVertexBuffer(s.floor_light_vao.id(), 1, s.reach_buffer.id(), 0, 4 * sizeof(float));
 }
 
 Renderer::Frame Renderer::PlanFrame(const scene::FrameScene& scene) const {

@@ -152,6 +152,7 @@ class Renderer {
     core::Expected<void> Draw(const scene::FrameScene& scene);
     // Draw's steps, in order.
     core::Expected<void> StageCapsules(const scene::FrameScene& scene);
+    void ReserveInstances(std::size_t count);
     Frame PlanFrame(const scene::FrameScene& scene) const;
     void DrawShadowPass(const Frame& frame);
     void DrawFloorLight(const Frame& frame);

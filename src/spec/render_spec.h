@@ -117,7 +117,13 @@ struct QualitySpec {
     int shadow_map_size = 512;  // texels per side, fitted to the casters
     gl::Backend backend = gl::Backend::kOsMesa;
     std::string shader_dir;  // load GLSL from here instead of the embedded copies
+    // Threads that render frames, each with a GL context of its own (the second on the
+    // companion backend, gl::CompanionBackend): 0 (auto) two with llvmpipe on two or more
+    // cores, else one; at most kMaxRenderThreads. More than one only where a frame is one view
+    // of 8-bit pixels (not side by side, with labels, or OpenEXR).
+    int render_threads = 0;
 };
+inline constexpr int kMaxRenderThreads = 2;
 
 // The sky: a preset, or an image (an equirectangular panorama file or a folder of six cubemap
 // faces) lit by the `lighting` preset's sun and ambient.

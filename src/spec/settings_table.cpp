@@ -721,6 +721,11 @@ std::vector<Setting> LookSettings() {
     t.push_back(Enum(
         in("gl", "backend", "--gl", "OpenGL backend: osmesa, egl or auto"), kBackendNames,
         [](Target x) -> auto& { return x.render->quality.backend; }));
+    t.push_back(Number(
+        in("gl", "render_threads", "--render-threads",
+           "Threads rendering frames, each with its own GL context (0: two with llvmpipe on 2+ "
+           "cores, else one; one for side by side, labels or EXR)"),
+        0, kMaxRenderThreads, [](Target x) -> auto& { return x.render->quality.render_threads; }));
     t.push_back(Text(
         in("gl", "", "--shader-dir", "Load GLSL from this folder instead of the embedded copies"),
         ValueType::kPath, [](Target x) -> auto& { return x.render->quality.shader_dir; }));

@@ -1,0 +1,59 @@
+// Copyright (c) 2026 mocap-render authors. MIT licence.
+//
+// The second render thread of a render whose frames are one view each: it renders every other
+// frame (pipeline::RenderWorker) with its own GL context on the companion backend (its own
+// llvmpipe screen, so the two render at once), its own copy of the stage (Stage::Build keeps
+// scratch poses) and its own view (renderer, background cache and framing).
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <optional>
+
+#include "app/commands.h"
+#include "app/render_views.h"
+#include "core/expected.h"
+#include "pipeline/frame_pipeline.h"
+
+namespace mocap::app {
+
+// How many threads render `spec`'s frames (spec::QualitySpec::render_threads): 1 unless each
+// frame is one view of 8-bit pixels (`single_view`) and there are two frames or more; then
+// the asked count, or for 0 (auto) two where `context` is llvmpipe and there are two cores.
+int RenderThreadsFor(const spec::RenderSpec& spec, bool single_view, int frames,
+                     const gl::Context& context);
+
+class SecondRenderThread {
+  public:
+    // Renders output frame k of `view` into `slot`.
+    using RenderFn = std::function<core::Expected<void>(View& view, int k, pipeline::FrameSlot*)>;
+
+    // Makes the companion context (resources->CompanionContext()), a copy of `stage` and a view
+    // of it with `settings`, then releases the companion and makes `primary` current again.
+    // Fails (kGl) when the companion backend makes no context; the render then keeps to one
+    // thread.
+    static core::Expected<std::unique_ptr<SecondRenderThread>> Make(
+        RenderResources* resources, gl::Context* primary, const spec::RenderSpec& spec,
+        const render::RenderSettings& settings, const scene::Stage& stage);
+    // Releases the view's GL objects on the companion context (made current for that on the
+    // calling thread when the worker has not already), leaving `primary` current.
+    ~SecondRenderThread();
+
+    // The pipeline's worker: on its thread it makes the companion current, renders with
+    // `render`, then frees the view and releases the context.
+    pipeline::RenderWorker Worker(RenderFn render);
+    const gl::Context& context() const { return *context_; }
+    // CPU seconds its renderer spent reading frames back (see Renderer::readback_cpu_seconds).
+    double readback_cpu_seconds() const { return readback_cpu_s_; }
+
+  private:
+    SecondRenderThread(gl::Context* primary, gl::Context* companion, const scene::Stage& stage)
+        : primary_(primary), context_(companion), stage_(stage) {}
+    gl::Context* primary_;
+    gl::Context* context_;
+    scene::Stage stage_;
+    std::optional<View> view_;  // made and destroyed with context_ current
+    double readback_cpu_s_ = 0;
+};
+
+}  // namespace mocap::app
