@@ -18,44 +18,30 @@ int RenderThreadsFor(const spec::RenderSpec& spec, bool single_view, int frames,
 }
 
 core::Expected<std::unique_ptr<SecondRenderThread>> SecondRenderThread::Make(
-    RenderResources* resources, gl::Context* primary, const spec::RenderSpec& spec,
-    const render::RenderSettings& settings, const scene::Stage& stage) {
+    RenderResources* resources, gl::Context* primary, const scene::Stage& stage) {
     auto companion = resources->CompanionContext();
-    if (!companion) {
-        MOCAP_TRY(primary->MakeCurrent());
-        return companion.error();
-    }
-    std::unique_ptr<SecondRenderThread> second(
-        new SecondRenderThread(primary, *companion, stage));
-    auto view = MakeView(spec, settings, second->stage_);
-    if (!view) {
-        second->context_->Release();
-        MOCAP_TRY(primary->MakeCurrent());
-        return view.error();
-    }
-    second->view_.emplace(std::move(*view));
-    second->context_->Release();
+    if (companion) (*companion)->Release();
     MOCAP_TRY(primary->MakeCurrent());
-    return second;
+    if (!companion) return companion.error();
+    return std::unique_ptr<SecondRenderThread>(new SecondRenderThread(*companion, stage));
 }
 
-SecondRenderThread::~SecondRenderThread() {
-    if (!view_) return;
-    if (gl::CurrentFunctions() != &context_->functions()) (void)context_->MakeCurrent();
-    view_.reset();
-    context_->Release();
-    (void)primary_->MakeCurrent();
-}
-
-pipeline::RenderWorker SecondRenderThread::Worker(RenderFn render) {
+pipeline::RenderWorker SecondRenderThread::Worker(const spec::RenderSpec& spec,
+                                                  const render::RenderSettings& settings,
+                                                  RenderFn render) {
     pipeline::RenderWorker worker;
-    worker.enter = [this] { return context_->MakeCurrent(); };
+    worker.enter = [this, &spec, &settings]() -> core::Expected<void> {
+        MOCAP_TRY(context_->MakeCurrent());
+        auto view = MakeView(spec, settings, stage_);
+        if (!view) return view.error();
+        view_.emplace(std::move(*view));
+        return {};
+    };
     worker.render = [this, render = std::move(render)](int k, pipeline::FrameSlot* slot) {
         return render(*view_, k, slot);
     };
     worker.leave = [this] {
-        if (gl::CurrentFunctions() != &context_->functions()) return;  // `enter` failed
-        readback_cpu_s_ = view_->renderer->readback_cpu_seconds();
+        if (view_) readback_cpu_s_ = view_->renderer->readback_cpu_seconds();
         view_.reset();
         context_->Release();
     };

@@ -28,31 +28,29 @@ class SecondRenderThread {
     // Renders output frame k of `view` into `slot`.
     using RenderFn = std::function<core::Expected<void>(View& view, int k, pipeline::FrameSlot*)>;
 
-    // Makes the companion context (resources->CompanionContext()), a copy of `stage` and a view
-    // of it with `settings`, then releases the companion and makes `primary` current again.
-    // Fails (kGl) when the companion backend makes no context; the render then keeps to one
-    // thread.
-    static core::Expected<std::unique_ptr<SecondRenderThread>> Make(
-        RenderResources* resources, gl::Context* primary, const spec::RenderSpec& spec,
-        const render::RenderSettings& settings, const scene::Stage& stage);
-    // Releases the view's GL objects on the companion context (made current for that on the
-    // calling thread when the worker has not already), leaving `primary` current.
-    ~SecondRenderThread();
+    // Makes the companion context (resources->CompanionContext()) and a copy of `stage`, then
+    // releases the companion and makes `primary` current again. Fails (kGl) when the companion
+    // backend makes no context; the render then keeps to one thread.
+    static core::Expected<std::unique_ptr<SecondRenderThread>> Make(RenderResources* resources,
+                                                                    gl::Context* primary,
+                                                                    const scene::Stage& stage);
 
-    // The pipeline's worker: on its thread it makes the companion current, renders with
-    // `render`, then frees the view and releases the context.
-    pipeline::RenderWorker Worker(RenderFn render);
+    // The pipeline's worker: on its thread it makes the companion current and a view of the
+    // stage copy with `spec` and `settings` (its renderer's programs and targets, made while the
+    // first thread makes its first frame), renders with `render`, then frees the view and
+    // releases the context. `spec` and `settings` must outlive the pipeline run.
+    pipeline::RenderWorker Worker(const spec::RenderSpec& spec,
+                                  const render::RenderSettings& settings, RenderFn render);
     const gl::Context& context() const { return *context_; }
     // CPU seconds its renderer spent reading frames back (see Renderer::readback_cpu_seconds).
     double readback_cpu_seconds() const { return readback_cpu_s_; }
 
   private:
-    SecondRenderThread(gl::Context* primary, gl::Context* companion, const scene::Stage& stage)
-        : primary_(primary), context_(companion), stage_(stage) {}
-    gl::Context* primary_;
+    SecondRenderThread(gl::Context* companion, const scene::Stage& stage)
+        : context_(companion), stage_(stage) {}
     gl::Context* context_;
     scene::Stage stage_;
-    std::optional<View> view_;  // made and destroyed with context_ current
+    std::optional<View> view_;  // made and destroyed on the worker's thread, context_ current
     double readback_cpu_s_ = 0;
 };
 
