@@ -367,11 +367,11 @@ core::Expected<RenderOutcome> RenderWith(RenderResources* resources, const spec:
         auto made = SecondRenderThread::Make(resources, context, *job.stage);
         if (made) {
             second = std::move(*made);
-            options.extra_workers.push_back(second->Worker(
-                spec, job.views[0].renderer->settings(),
-                [&](View& view, int k, pipeline::FrameSlot* slot) {
-                    return RenderOneView(view, *job.sink, k, slot);
-                }));
+            options.extra_workers.push_back(
+                second->Worker(spec, job.views[0].renderer->settings(),
+                               [&](View& view, int k, pipeline::FrameSlot* slot) {
+                                   return RenderOneView(view, *job.sink, k, slot);
+                               }));
         } else if (spec.output.verbose && log) {
             fmt::print(log, "one render thread: {}\n", made.error().message());
         }

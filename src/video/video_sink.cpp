@@ -84,7 +84,12 @@ AVDictionary* EncoderOptions(const std::string& codec_name, const VideoSettings&
         av_dict_set(&options, "preset", settings.preset.c_str(), 0);
         av_dict_set_int(&options, "crf", settings.crf, 0);
         // Closed GOPs (x264's default, stated) so --frames parts join without re-encoding.
-        av_dict_set(&options, "x264-params", "open-gop=0", 0);
+        // With the default preset, our frames (a still background, flat shaded figures) get
+        // one-step subpixel refinement and weaker adaptive quantisation: on shoot.amc at 720p
+        // x264 spent 17% less CPU, for 13% more bytes and 0.14 dB more PSNR (see
+        // docs/performance.md); another preset is x264's own.
+        av_dict_set(&options, "x264-params",
+                    settings.preset == kDefaultPreset ? kDefaultPresetParams : "open-gop=0", 0);
     } else if (codec_name == "libvpx-vp9") {
         const auto index =
             std::find(kPresets.begin(), kPresets.end(), settings.preset) - kPresets.begin();
@@ -426,8 +431,10 @@ std::string VideoSink::Describe() const {
     if (v.lossless) {
         codec = "ffv1 lossless bgr0 (sRGB), every frame a key frame";
     } else {
-        codec = fmt::format("{} crf {} preset {} gop {} closed, yuv420p bt709 limited range",
-                            s.codec_name, v.crf, v.preset, s.codec->gop_size);
+        const bool tuned = s.codec_name == "libx264" && v.preset == kDefaultPreset;
+        codec = fmt::format("{} crf {} preset {}{} gop {} closed, yuv420p bt709 limited range",
+                            s.codec_name, v.crf, v.preset, tuned ? " subme 1 aq-strength 0.6" : "",
+                            s.codec->gop_size);
     }
     const Container c = s.muxer->container();
     return fmt::format("video: {} {}x{} @ {} fps, {}{}, {} encoder thread{}", ContainerName(c),

@@ -29,15 +29,21 @@ inline constexpr int kMaxEncoderThreads = 64;
 
 // The encoder settings of one video file. A plain value; VideoSink::Open validates it against
 // the output path (whose extension picks the container and codec).
+// The default x264 preset, and the x264 parameters mocap-render sets with it (besides closed
+// GOPs, which every preset gets): subme=1 and aq-strength=0.6, measured faster at a higher PSNR
+// on rendered frames (docs/performance.md).
+inline constexpr std::string_view kDefaultPreset = "veryfast";
+inline constexpr const char* kDefaultPresetParams = "open-gop=0:subme=1:aq-strength=0.6";
+
 struct VideoSettings {
     int width = 1280;  // pixels
     int height = 720;
-    double fps = 30.0;                // output frames per second
-    int crf = 20;                     // constant rate factor: 0..51 for x264, 0..63 for VP9
-    std::string preset = "veryfast";  // x264 preset (ultrafast ... veryslow); mapped for VP9
-    int gop_frames = 0;               // frames per GOP (key frame interval); 0 = 2 s of video
-    bool lossless = false;            // FFV1 (needs .mkv)
-    int threads = 0;                  // encoder threads; 0 = half the cores (at least 1), at most
+    double fps = 30.0;                   // output frames per second
+    int crf = 20;                        // constant rate factor: 0..51 for x264, 0..63 for VP9
+    std::string preset{kDefaultPreset};  // x264 preset (ultrafast ... veryslow); mapped for VP9
+    int gop_frames = 0;                  // frames per GOP (key frame interval); 0 = 2 s of video
+    bool lossless = false;               // FFV1 (needs .mkv)
+    int threads = 0;  // encoder threads; 0 = half the cores (at least 1), at most
                       // kMaxEncoderThreads. The encoded bytes depend on it: pin it for files
                       // identical across machines.
 
