@@ -84,7 +84,8 @@ if(MOCAP_BUILD_GL_TESTS)
         MOCAP_TEST_OUTPUT="${PROJECT_BINARY_DIR}/test_output")
     add_dependencies(render_test mocap-render)
     mocap_test(video_render_test SOURCES render/video_render_test.cpp
-               DEPS mocap_io mocap_test_decode nlohmann_json::nlohmann_json LABEL gl)
+               DEPS mocap_io mocap_pipeline mocap_test_decode nlohmann_json::nlohmann_json
+               LABEL gl)
     add_dependencies(video_render_test mocap-render)
     mocap_test(batch_test SOURCES app/batch_test.cpp
                DEPS mocap_core mocap_test_decode nlohmann_json::nlohmann_json LABEL gl)

@@ -52,13 +52,17 @@ core::Error ErrorOf(const std::exception& e, const char* doing) {
 
 }  // namespace
 
+int SlotsPerWorker(const PipelineOptions& options, int workers) {
+    return std::max(2, options.slots > 0 ? options.slots : workers == 1 ? 3 : 2);
+}
+
 core::Expected<PipelineStats> RunFramePipeline(int count, const std::function<int(int)>& frame_at,
                                                const RenderFrameFn& render, io::FrameSink* sink,
                                                const PipelineOptions& options) {
     const auto start = Clock::now();
     const double cpu_start = core::ProcessCpuSeconds();
     const int workers = 1 + static_cast<int>(options.extra_workers.size());
-    const int per_worker = std::max(2, options.slots > 0 ? options.slots : workers == 1 ? 3 : 2);
+    const int per_worker = SlotsPerWorker(options, workers);
     std::vector<std::unique_ptr<Lane>> lanes;
     for (int w = 0; w < workers; ++w) lanes.push_back(std::make_unique<Lane>(per_worker));
     auto stop_all = [&] {

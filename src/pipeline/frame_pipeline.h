@@ -66,6 +66,9 @@ struct PipelineStats {
     double sink_cpu_s = 0;  // of which the sink thread's, writing and finishing
 };
 
+// The slots each render worker gets with `options` and `workers` render workers in all.
+int SlotsPerWorker(const PipelineOptions& options, int workers);
+
 // Renders `count` frames, the i-th being output frame frame_at(i), with `render` on the calling
 // thread and options.extra_workers on theirs, and writes them to `sink` in that order, then calls
 // sink->Finish(). Stops at the first error from any side (the sink is then not finished, so it

@@ -22,6 +22,7 @@
 #include "decode_video.h"
 #include "io/image_file.h"
 #include "pipeline/frame_pipeline.h"
+#include "spec/render_spec.h"
 #include "test_support.h"
 
 namespace mocap {
@@ -161,6 +162,33 @@ TEST(VideoRender, DefaultMp4IsWithinItsPsnrOfTheLosslessRender) {
     EXPECT_GT(sum / 135, 41.5);
 }
 
+// Two render threads (the second on the companion backend, its own llvmpipe screen) share the
+// frames, each frame read back where it differs from the one before, whichever thread drew
+// that: the files are the same bytes as from one thread, lossless and H.264 alike.
+TEST(VideoRender, TwoRenderThreadsWriteTheSameFilesAsOne) {
+    const std::string dir = ScratchDir("video_render_threads");
+    for (const char* threads : {"1", "2"}) {
+        const std::string flags =
+            std::string(" -q --encoder-threads 1 --render-threads ") + threads;
+        ASSERT_EQ(RunCli(Throw() + flags + " -o clip" + threads + ".mp4", dir).exit_code, 0);
+        ASSERT_EQ(RunCli(Throw() + flags + " --lossless -o clip" + threads + ".mkv", dir).exit_code,
+                  0);
+    }
+    const std::string mp4 = testing::Slurp(dir + "/clip1.mp4");
+    ASSERT_GT(mp4.size(), 1000u);
+    EXPECT_TRUE(mp4 == testing::Slurp(dir + "/clip2.mp4"));
+    const auto one = DecodeVideo(dir + "/clip1.mkv"), two = DecodeVideo(dir + "/clip2.mkv");
+    ASSERT_EQ(one.frames.size(), 135u);
+    ASSERT_EQ(two.frames.size(), 135u);
+    for (std::size_t i = 0; i < one.frames.size(); ++i) {
+        EXPECT_TRUE(testing::SameRgb(one.frames[i], two.frames[i])) << "frame " << i;
+    }
+    const auto verbose = RunCli(Throw() + " --frames 0:4 --render-threads 2 -v -o v.mp4", dir);
+    ASSERT_EQ(verbose.exit_code, 0) << verbose.err;
+    EXPECT_NE(verbose.err.find("render threads: 2 (the second on egl"), std::string::npos)
+        << verbose.err;
+}
+
 TEST(VideoRender, PartsJoinedWithConcatEqualTheFullRender) {
     const std::string dir = ScratchDir("video_render_concat");
     for (const char* part : {"0:17", "17:40", "40:"}) {
@@ -288,7 +316,8 @@ int StoppedAtFrame(const std::string& err) {
 // most `slots` + 1 more frames: those in its slots (rendering, queued, being written) and one the
 // renderer may already be waiting a slot for. The stopping frame K comes from the error message,
 // so the bound holds whatever the binary leaves; it leaves nothing (a sequence is all or nothing),
-// so the frames counted are the staged temporary files.
+// so the frames counted are the staged temporary files. With two render threads each holds its
+// own slots and may be waiting for one.
 TEST(VideoRender, InterruptedSequenceStopsWithinTheFramesInFlight) {
     const std::string dir = ScratchDir("video_render_sigint_sequence");
     const std::string err = dir + "/stderr.txt";
@@ -318,8 +347,9 @@ TEST(VideoRender, InterruptedSequenceStopsWithinTheFramesInFlight) {
     EXPECT_EQ(render.Wait(), 130);
     const int stopped_at = StoppedAtFrame(Slurp(err));
     ASSERT_GE(stopped_at, written) << Slurp(err);
-    const int slots = pipeline::PipelineOptions().slots;
-    EXPECT_LE(stopped_at - written, slots + 1) << written << " frames written at the signal";
+    const int workers = spec::kMaxRenderThreads;
+    const int slots = workers * pipeline::SlotsPerWorker({}, workers);
+    EXPECT_LE(stopped_at - written, slots + workers) << written << " frames written at the signal";
     // Nothing is left: no frame under its name, no temporary file.
     EXPECT_TRUE(FramesIn(dir).empty());
     EXPECT_TRUE(testing::TempFilesIn(dir).empty());
