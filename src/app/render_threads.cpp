@@ -19,6 +19,10 @@ int RenderThreadsFor(const spec::RenderSpec& spec, bool single_view, int frames,
 
 core::Expected<std::unique_ptr<SecondRenderThread>> SecondRenderThread::Make(
     RenderResources* resources, gl::Context* primary, const scene::Stage& stage) {
+    // Each backend keeps its own note of what is current on the thread; the thread's GL
+    // dispatch is one. So the primary lets go before the companion takes the thread, and takes
+    // it back after.
+    primary->Release();
     auto companion = resources->CompanionContext();
     if (companion) (*companion)->Release();
     MOCAP_TRY(primary->MakeCurrent());

@@ -129,6 +129,9 @@ class EglContext final : public Context {
     }
 
     bool BindCurrent() override {
+        // EGL skips making current a context it holds current on this thread, but another
+        // backend (OSMesa) may have taken the thread's GL dispatch since: release it first.
+        if (eglGetCurrentContext() == context_) UnbindCurrent();
         return eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_);
     }
     void UnbindCurrent() override {

@@ -167,21 +167,26 @@ TEST(VideoRender, DefaultMp4IsWithinItsPsnrOfTheLosslessRender) {
 // that: the files are the same bytes as from one thread, lossless and H.264 alike.
 TEST(VideoRender, TwoRenderThreadsWriteTheSameFilesAsOne) {
     const std::string dir = ScratchDir("video_render_threads");
-    for (const char* threads : {"1", "2"}) {
-        const std::string flags =
-            std::string(" -q --encoder-threads 1 --render-threads ") + threads;
+    for (const std::string threads : {"1", "2"}) {
+        const std::string flags = " -q --encoder-threads 1 --render-threads " + threads;
         ASSERT_EQ(RunCli(Throw() + flags + " -o clip" + threads + ".mp4", dir).exit_code, 0);
-        ASSERT_EQ(RunCli(Throw() + flags + " --lossless -o clip" + threads + ".mkv", dir).exit_code,
-                  0);
+        // Either backend first: the second thread's is the other one.
+        for (const std::string gl : {"osmesa", "egl"}) {
+            const std::string out = " --gl " + gl + " --lossless -o clip" + threads + gl + ".mkv";
+            ASSERT_EQ(RunCli(Throw() + flags + out, dir).exit_code, 0);
+        }
     }
     const std::string mp4 = testing::Slurp(dir + "/clip1.mp4");
     ASSERT_GT(mp4.size(), 1000u);
     EXPECT_TRUE(mp4 == testing::Slurp(dir + "/clip2.mp4"));
-    const auto one = DecodeVideo(dir + "/clip1.mkv"), two = DecodeVideo(dir + "/clip2.mkv");
+    const auto one = DecodeVideo(dir + "/clip1osmesa.mkv");
     ASSERT_EQ(one.frames.size(), 135u);
-    ASSERT_EQ(two.frames.size(), 135u);
-    for (std::size_t i = 0; i < one.frames.size(); ++i) {
-        EXPECT_TRUE(testing::SameRgb(one.frames[i], two.frames[i])) << "frame " << i;
+    for (const char* other : {"clip2osmesa.mkv", "clip1egl.mkv", "clip2egl.mkv"}) {
+        const auto two = DecodeVideo(dir + "/" + other);
+        ASSERT_EQ(two.frames.size(), 135u) << other;
+        for (std::size_t i = 0; i < one.frames.size(); ++i) {
+            EXPECT_TRUE(testing::SameRgb(one.frames[i], two.frames[i])) << other << " frame " << i;
+        }
     }
     const auto verbose = RunCli(Throw() + " --frames 0:4 --render-threads 2 -v -o v.mp4", dir);
     ASSERT_EQ(verbose.exit_code, 0) << verbose.err;
