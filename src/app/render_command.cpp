@@ -364,14 +364,14 @@ core::Expected<RenderOutcome> RenderWith(RenderResources* resources, const spec:
     pipeline::PipelineOptions options;
     std::unique_ptr<SecondRenderThread> second;
     if (RenderThreadsFor(spec, SingleView(job), job.count(), *context) > 1) {
-        auto made = SecondRenderThread::Make(resources, context, *job.stage);
+        auto made = SecondRenderThread::Make(resources, context, spec,
+                                             job.views[0].renderer->settings(), *job.stage);
         if (made) {
             second = std::move(*made);
             options.extra_workers.push_back(
-                second->Worker(spec, job.views[0].renderer->settings(),
-                               [&](View& view, int k, pipeline::FrameSlot* slot) {
-                                   return RenderOneView(view, *job.sink, k, slot);
-                               }));
+                second->Worker([&](View& view, int k, pipeline::FrameSlot* slot) {
+                    return RenderOneView(view, *job.sink, k, slot);
+                }));
         } else if (spec.output.verbose && log) {
             fmt::print(log, "one render thread: {}\n", made.error().message());
         }

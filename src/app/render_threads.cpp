@@ -18,34 +18,50 @@ int RenderThreadsFor(const spec::RenderSpec& spec, bool single_view, int frames,
 }
 
 core::Expected<std::unique_ptr<SecondRenderThread>> SecondRenderThread::Make(
-    RenderResources* resources, gl::Context* primary, const scene::Stage& stage) {
+    RenderResources* resources, gl::Context* primary, const spec::RenderSpec& spec,
+    const render::RenderSettings& settings, const scene::Stage& stage) {
     // Each backend keeps its own note of what is current on the thread; the thread's GL
     // dispatch is one. So the primary lets go before the companion takes the thread, and takes
     // it back after.
     primary->Release();
     auto companion = resources->CompanionContext();
-    if (companion) (*companion)->Release();
+    std::unique_ptr<SecondRenderThread> second;
+    core::Expected<void> made;
+    if (!companion) {
+        made = companion.error();
+    } else {
+        second.reset(new SecondRenderThread(primary, *companion, stage));
+        auto view = MakeView(spec, settings, second->stage_);
+        if (view) {
+            second->view_.emplace(std::move(*view));
+        } else {
+            made = view.error();
+            second.reset();  // (its destructor has no view to free)
+        }
+        (*companion)->Release();
+    }
     MOCAP_TRY(primary->MakeCurrent());
-    if (!companion) return companion.error();
-    return std::unique_ptr<SecondRenderThread>(new SecondRenderThread(*companion, stage));
+    if (!made) return made.error();
+    return second;
 }
 
-pipeline::RenderWorker SecondRenderThread::Worker(const spec::RenderSpec& spec,
-                                                  const render::RenderSettings& settings,
-                                                  RenderFn render) {
+SecondRenderThread::~SecondRenderThread() {
+    if (!view_) return;  // freed by the worker, on its thread
+    primary_->Release();
+    if (context_->MakeCurrent()) view_.reset();
+    context_->Release();
+    (void)primary_->MakeCurrent();
+}
+
+pipeline::RenderWorker SecondRenderThread::Worker(RenderFn render) {
     pipeline::RenderWorker worker;
-    worker.enter = [this, &spec, &settings]() -> core::Expected<void> {
-        MOCAP_TRY(context_->MakeCurrent());
-        auto view = MakeView(spec, settings, stage_);
-        if (!view) return view.error();
-        view_.emplace(std::move(*view));
-        return {};
-    };
+    worker.enter = [this] { return context_->MakeCurrent(); };
     worker.render = [this, render = std::move(render)](int k, pipeline::FrameSlot* slot) {
         return render(*view_, k, slot);
     };
     worker.leave = [this] {
-        if (view_) readback_cpu_s_ = view_->renderer->readback_cpu_seconds();
+        if (gl::CurrentFunctions() != &context_->functions()) return;  // `enter` failed
+        readback_cpu_s_ = view_->renderer->readback_cpu_seconds();
         view_.reset();
         context_->Release();
     };

@@ -28,29 +28,31 @@ class SecondRenderThread {
     // Renders output frame k of `view` into `slot`.
     using RenderFn = std::function<core::Expected<void>(View& view, int k, pipeline::FrameSlot*)>;
 
-    // Makes the companion context (resources->CompanionContext()) and a copy of `stage`, then
-    // releases the companion and makes `primary` current again. Fails (kGl) when the companion
-    // backend makes no context; the render then keeps to one thread.
-    static core::Expected<std::unique_ptr<SecondRenderThread>> Make(RenderResources* resources,
-                                                                    gl::Context* primary,
-                                                                    const scene::Stage& stage);
+    // Makes the companion context (resources->CompanionContext()), a copy of `stage` and a view
+    // of it with `spec` and `settings`, then releases the companion and makes `primary` current
+    // again. Fails (kGl, kOutput when out of memory) when the companion backend makes no context
+    // or the view cannot be made; the render then keeps to one thread.
+    static core::Expected<std::unique_ptr<SecondRenderThread>> Make(
+        RenderResources* resources, gl::Context* primary, const spec::RenderSpec& spec,
+        const render::RenderSettings& settings, const scene::Stage& stage);
+    // Frees the view on the companion context if the worker has not (it never ran), leaving
+    // `primary` current.
+    ~SecondRenderThread();
 
-    // The pipeline's worker: on its thread it makes the companion current and a view of the
-    // stage copy with `spec` and `settings` (its renderer's programs and targets, made while the
-    // first thread makes its first frame), renders with `render`, then frees the view and
-    // releases the context. `spec` and `settings` must outlive the pipeline run.
-    pipeline::RenderWorker Worker(const spec::RenderSpec& spec,
-                                  const render::RenderSettings& settings, RenderFn render);
+    // The pipeline's worker: on its thread it makes the companion current, renders with
+    // `render`, then frees the view and releases the context.
+    pipeline::RenderWorker Worker(RenderFn render);
     const gl::Context& context() const { return *context_; }
     // CPU seconds its renderer spent reading frames back (see Renderer::readback_cpu_seconds).
     double readback_cpu_seconds() const { return readback_cpu_s_; }
 
   private:
-    SecondRenderThread(gl::Context* companion, const scene::Stage& stage)
-        : context_(companion), stage_(stage) {}
+    SecondRenderThread(gl::Context* primary, gl::Context* companion, const scene::Stage& stage)
+        : primary_(primary), context_(companion), stage_(stage) {}
+    gl::Context* primary_;
     gl::Context* context_;
     scene::Stage stage_;
-    std::optional<View> view_;  // made and destroyed on the worker's thread, context_ current
+    std::optional<View> view_;  // made and freed with context_ current
     double readback_cpu_s_ = 0;
 };
 

@@ -192,6 +192,18 @@ TEST(VideoRender, TwoRenderThreadsWriteTheSameFilesAsOne) {
     ASSERT_EQ(verbose.exit_code, 0) << verbose.err;
     EXPECT_NE(verbose.err.find("render threads: 2 (the second on egl"), std::string::npos)
         << verbose.err;
+    // With no EGL vendor to load, the second thread cannot have its context: one thread renders
+    // the same frames.
+    const auto alone = RunCli(Throw() + " --render-threads 2 -v --lossless -o alone.mkv", dir,
+                              "__EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent.json");
+    ASSERT_EQ(alone.exit_code, 0) << alone.err;
+    EXPECT_NE(alone.err.find("one render thread: "), std::string::npos) << alone.err;
+    EXPECT_NE(alone.err.find("render threads: 1\n"), std::string::npos) << alone.err;
+    const auto frames = DecodeVideo(dir + "/alone.mkv");
+    ASSERT_EQ(frames.frames.size(), 135u);
+    for (std::size_t i = 0; i < one.frames.size(); ++i) {
+        EXPECT_TRUE(testing::SameRgb(one.frames[i], frames.frames[i])) << "frame " << i;
+    }
 }
 
 TEST(VideoRender, PartsJoinedWithConcatEqualTheFullRender) {
