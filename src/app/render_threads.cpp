@@ -1,6 +1,8 @@
 // Copyright (c) 2026 mocap-render authors. MIT licence.
 #include "app/render_threads.h"
 
+#include <sys/resource.h>
+
 #include <thread>
 #include <utility>
 
@@ -14,7 +16,12 @@ int RenderThreadsFor(const spec::RenderSpec& spec, bool single_view, int frames,
     const int asked = spec.quality.render_threads;
     if (asked == 1 || !single_view || frames < 2) return 1;
     if (asked > 1) return asked;
-    return context.software() && std::thread::hardware_concurrency() >= 2 ? 2 : 1;
+    // A second context costs address space (its driver, targets and compiled shaders), and
+    // Mesa's shader compiler may crash rather than fail when it runs out: under a cap on the
+    // address space (ulimit -v), auto keeps to one thread.
+    rlimit limit{};
+    const bool capped = getrlimit(RLIMIT_AS, &limit) == 0 && limit.rlim_cur != RLIM_INFINITY;
+    return context.software() && !capped && std::thread::hardware_concurrency() >= 2 ? 2 : 1;
 }
 
 core::Expected<std::unique_ptr<SecondRenderThread>> SecondRenderThread::Make(

@@ -19,7 +19,8 @@ namespace mocap::app {
 
 // How many threads render `spec`'s frames (spec::QualitySpec::render_threads): 1 unless each
 // frame is one view of 8-bit pixels (`single_view`) and there are two frames or more; then
-// the asked count, or for 0 (auto) two where `context` is llvmpipe and there are two cores.
+// the asked count, or for 0 (auto) two where `context` is llvmpipe, there are two cores and
+// the address space is not capped (ulimit -v).
 int RenderThreadsFor(const spec::RenderSpec& spec, bool single_view, int frames,
                      const gl::Context& context);
 

@@ -119,8 +119,9 @@ struct QualitySpec {
     std::string shader_dir;  // load GLSL from here instead of the embedded copies
     // Threads that render frames, each with a GL context of its own (the second on the
     // companion backend, gl::CompanionBackend): 0 (auto) two with llvmpipe on two or more
-    // cores, else one; at most kMaxRenderThreads. More than one only where a frame is one view
-    // of 8-bit pixels (not side by side, with labels or a burn-in, or OpenEXR).
+    // cores and no cap on the address space, else one; at most kMaxRenderThreads. More than one
+    // only where a frame is one view of 8-bit pixels (not side by side, with labels or a burn-in,
+    // or OpenEXR).
     int render_threads = 0;
 };
 inline constexpr int kMaxRenderThreads = 2;

@@ -724,7 +724,7 @@ std::vector<Setting> LookSettings() {
     t.push_back(Number(
         in("gl", "render_threads", "--render-threads",
            "Threads rendering frames, each with its own GL context (0: two with llvmpipe on 2+ "
-           "cores, else one; one for side by side, labels, burn-in or EXR)"),
+           "cores and no ulimit -v, else one; one for side by side, labels, burn-in or EXR)"),
         0, kMaxRenderThreads, [](Target x) -> auto& { return x.render->quality.render_threads; }));
     t.push_back(Text(
         in("gl", "", "--shader-dir", "Load GLSL from this folder instead of the embedded copies"),
