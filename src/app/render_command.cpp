@@ -18,6 +18,7 @@
 #include "app/render_views.h"
 #include "bvh/bvh_parser.h"
 #include "core/file_io.h"
+#include "core/usable_cores.h"
 #include "gl/context.h"
 #include "io/image_backend.h"
 #include "pipeline/frame_pipeline.h"
@@ -311,7 +312,7 @@ core::Expected<gl::Context*> RenderResources::ContextFor(gl::Backend backend) {
         // them busy: llvmpipe then rasterizes in the thread that draws, not in threads of its
         // own that each pass wakes and waits for (measured: docs/performance.md). Read when
         // the first context of a backend is made; a value in the environment wins.
-        if (std::thread::hardware_concurrency() <= 3) setenv("LP_NUM_THREADS", "0", 0);
+        if (core::UsableCores() <= 3) setenv("LP_NUM_THREADS", "0", 0);
         MOCAP_ASSIGN_OR_RETURN(context, gl::Context::Create({backend, 4, 5}));
         asked_backend = backend;
     }

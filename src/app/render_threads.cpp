@@ -6,6 +6,7 @@
 #include <thread>
 #include <utility>
 
+#include "core/usable_cores.h"
 #include "gl/context.h"
 #include "gl/gl_functions.h"
 
@@ -21,7 +22,7 @@ int RenderThreadsFor(const spec::RenderSpec& spec, bool single_view, int frames,
     // address space (ulimit -v), auto keeps to one thread.
     rlimit limit{};
     const bool capped = getrlimit(RLIMIT_AS, &limit) == 0 && limit.rlim_cur != RLIM_INFINITY;
-    return context.software() && !capped && std::thread::hardware_concurrency() >= 2 ? 2 : 1;
+    return context.software() && !capped && core::UsableCores() >= 2 ? 2 : 1;
 }
 
 core::Expected<std::unique_ptr<SecondRenderThread>> SecondRenderThread::Make(

@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "core/cpu_time.h"
+#include "core/usable_cores.h"
 #include "video/ffmpeg_log.h"
 #include "video/frame_converter.h"
 #include "video/muxer.h"
@@ -54,9 +55,7 @@ int EncoderThreads(const VideoSettings& settings) {
     // Auto: half the cores, since the renderer (llvmpipe) works on the others at the same time.
     // Measured on 2 cores at 720p: 1 thread gives the same end-to-end fps as x264's own choice
     // (3 frame threads) with 30 MB less memory. x264's bytes depend on the thread count.
-    return settings.threads > 0
-               ? settings.threads
-               : std::max(1, static_cast<int>(std::thread::hardware_concurrency() / 2));
+    return settings.threads > 0 ? settings.threads : std::max(1, core::UsableCores() / 2);
 }
 
 // Tags the stream's colours: BT.709 primaries with sRGB transfer, RGB, full range when lossless;
