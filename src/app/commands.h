@@ -85,13 +85,13 @@ core::Expected<void> RunRender(const spec::RenderSpec& spec, std::span<const spe
 struct RenderResources {
     std::unique_ptr<gl::Context> context;
     gl::Backend asked_backend = gl::Backend::kOsMesa;
-    std::unique_ptr<gl::Context> companion;  // not current on any thread between renders
+    // Not current on any thread between renders; declared after `context`, so destroyed first.
+    std::unique_ptr<gl::Context> companion;
     // `context` for `backend`, current on the calling thread.
     core::Expected<gl::Context*> ContextFor(gl::Backend backend);
     // `companion` for `context` (which must exist), current on the calling thread: the caller
     // releases it and makes `context` current again.
     core::Expected<gl::Context*> CompanionContext();
-    ~RenderResources();  // the companion before the context
 };
 
 // What a render did.

@@ -10,7 +10,6 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
-#include <thread>
 
 #include "app/commands.h"
 #include "app/render_sinks.h"
@@ -328,8 +327,6 @@ core::Expected<gl::Context*> RenderResources::CompanionContext() {
     }
     return companion.get();
 }
-
-RenderResources::~RenderResources() { companion.reset(); }
 
 core::Expected<RenderOutcome> RenderWith(RenderResources* resources, const spec::RenderSpec& spec,
                                          std::span<const spec::Origin> given, std::FILE* log,

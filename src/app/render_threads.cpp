@@ -3,7 +3,6 @@
 
 #include <sys/resource.h>
 
-#include <thread>
 #include <utility>
 
 #include "core/usable_cores.h"

@@ -73,7 +73,6 @@ core::Expected<PipelineStats> RunFramePipeline(int count, const std::function<in
     };
 
     PipelineStats stats;
-    stats.workers = workers;
     std::atomic<int> sunk{0};
     std::optional<core::Error> sink_error;          // written by the sink thread, read after join
     double sink_seconds = 0, sink_cpu_seconds = 0;  // read after join
@@ -136,8 +135,12 @@ core::Expected<PipelineStats> RunFramePipeline(int count, const std::function<in
                 options.progress(sunk.load(std::memory_order_relaxed), count);
             }
         }
+    };
+    // A worker's lane once it is done: a failure stops everyone; else the sink drains what is
+    // queued there, then ends.
+    auto end_lane = [&](Lane& lane) {
         if (lane.failure) stop_all();
-        lane.full.Close();  // the sink drains what is queued, then ends
+        lane.full.Close();
     };
 
     std::vector<std::thread> threads;
@@ -175,12 +178,12 @@ core::Expected<PipelineStats> RunFramePipeline(int count, const std::function<in
             } catch (const std::exception& e) {
                 lane.failure.emplace(w, ErrorOf(e, "rendering"));
             }
-            if (lane.failure) stop_all();
-            lane.full.Close();
+            end_lane(lane);
             if (worker.leave) worker.leave();
         });
     }
     render_loop(0, render, true);
+    end_lane(*lanes[0]);
     for (std::thread& t : threads) t.join();  // (Joiner then has nothing to do)
 
     stats.sink_s = sink_seconds;

@@ -59,7 +59,6 @@ struct PipelineOptions {
 struct PipelineStats {
     int frames = 0;         // frames the sink received
     double seconds = 0;     // wall time of the whole run
-    int workers = 1;        // render workers (the calling thread and the extra ones)
     double render_s = 0;    // time a worker spent rendering (incl. readback), the mean of all
     double sink_s = 0;      // time the sink thread spent writing (conversion + encoding)
     double cpu_s = 0;       // CPU time of the whole process (every thread) during the run

@@ -418,8 +418,6 @@ struct Renderer::State {
     gl::Texture background_color, background_depth;
     gl::Framebuffer background_fbo;
     std::optional<BackgroundKey> background_key;
-    // What the previous frame drew over the background (valid while the key is unchanged).
-    std::optional<PixelRect> previous_drawn;
     gl::Framebuffer msaa_fbo, resolved_fbo, shadow_fbo;  // msaa_fbo only with multisampling
     // Without multisampling: the winner pass's target, each covered pixel's nearest capsule
     // (R32UI instance index) by its true surface's depth (winner_depth).
@@ -1289,9 +1287,9 @@ void Renderer::BeginMainPass(bool background_changed, Frame* frame) {
     const gl::Functions& f = gl::fn();
     const int w = settings_.width, h = settings_.height;
     const PixelRect full{0, 0, w, h};
+    // last_footprint_ is still the previous frame's here (Draw sets it when this one is done).
     frame->dirty =
-        background_changed || !s.previous_drawn ? full : Union(frame->drawn, *s.previous_drawn);
-    s.previous_drawn = frame->drawn;
+        background_changed || !last_footprint_ ? full : Union(frame->drawn, last_footprint_->drawn);
     const PixelRect& dirty = frame->dirty;
     // Colour and depth both: the floor's depth then stands for the decal's (a same-format copy
     // is a plain memory copy; a scissored clear would be a drawn quad).
