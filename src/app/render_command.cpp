@@ -7,6 +7,7 @@
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <future>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -196,10 +197,10 @@ core::Expected<void> PrepareJob(const spec::RenderSpec& spec, RenderJob* job, sp
     return {};
 }
 
-// The GL context's views: one per viewport, each with its own renderer.
-core::Expected<void> MakeViews(RenderJob* job, std::FILE* log) {
-    const spec::RenderSpec& spec = *job->spec;
-    const bool linear = job->sink->wants_linear();
+// The settings of each view's renderer (a viewport's size, the sky and floor images loaded).
+core::Expected<render::RenderSettings> ViewSettings(const RenderJob& job) {
+    const spec::RenderSpec& spec = *job.spec;
+    const bool linear = job.sink->wants_linear();
     if (linear && (spec.output.side_by_side || spec.output.burn_in || spec.output.labels)) {
         const char* what = spec.output.side_by_side ? "--side-by-side"
                            : spec.output.burn_in    ? "--burn-in"
@@ -210,7 +211,14 @@ core::Expected<void> MakeViews(RenderJob* job, std::FILE* log) {
                                        what));
     }
     MOCAP_ASSIGN_OR_RETURN(render::RenderSettings settings, MakeRenderSettings(spec, linear));
-    if (job->original) settings.width /= 2;
+    if (job.original) settings.width /= 2;
+    return settings;
+}
+
+// The GL context's views: one per viewport, each with its own renderer.
+core::Expected<void> MakeViews(RenderJob* job, const render::RenderSettings& settings,
+                               std::FILE* log) {
+    const spec::RenderSpec& spec = *job->spec;
     if (spec.output.verbose && log) fmt::print(log, "{}\n", job->sink->Describe());
     for (scene::Stage* s : {job->original ? &*job->original : nullptr, &*job->stage}) {
         if (!s) continue;
@@ -225,8 +233,11 @@ core::Expected<void> MakeViews(RenderJob* job, std::FILE* log) {
 
 // Whether each frame is one view's 8-bit pixels alone: no second view, no caption drawn over
 // it (then RenderOneView renders it, on any render thread).
+// Known before the views are made (MakeViews makes one per stage, and loads the labels'
+// fonts for exactly these settings).
 bool SingleView(const RenderJob& job) {
-    return job.views.size() == 1 && !job.labels && !job.sink->wants_linear();
+    const spec::OutputSpec& output = job.spec->output;
+    return !job.original && !output.burn_in && !output.labels && !job.sink->wants_linear();
 }
 
 // Output frame k of a single view into `slot`; for a sink that keeps the previous frame, only
@@ -356,14 +367,21 @@ core::Expected<RenderOutcome> RenderWith(RenderResources* resources, const spec:
         fmt::print(log, "gl: {} backend, {} ({})\n", spec::Name(context->backend()),
                    context->renderer(), context->version());
     }
-    MOCAP_TRY(MakeViews(&job, log));
+    // The second render thread's context and view are made on a thread of their own, at the
+    // same time as the first view here (a failure there leaves one render thread).
+    MOCAP_ASSIGN_OR_RETURN(const render::RenderSettings settings, ViewSettings(job));
+    std::future<core::Expected<std::unique_ptr<SecondRenderThread>>> second_made;
+    if (RenderThreadsFor(spec, SingleView(job), job.count(), *context) > 1) {
+        second_made = std::async(std::launch::async, SecondRenderThread::Make, resources, context,
+                                 std::cref(spec), std::cref(settings), *job.stage);
+    }
+    MOCAP_TRY(MakeViews(&job, settings, log));
     const bool quiet = spec.actors.front().load.quiet;
     PrintBallReleases(*job.stage, quiet, log);
     pipeline::PipelineOptions options;
     std::unique_ptr<SecondRenderThread> second;
-    if (RenderThreadsFor(spec, SingleView(job), job.count(), *context) > 1) {
-        auto made = SecondRenderThread::Make(resources, context, spec,
-                                             job.views[0].renderer->settings(), *job.stage);
+    if (second_made.valid()) {
+        auto made = second_made.get();
         if (made) {
             second = std::move(*made);
             options.extra_workers.push_back(

@@ -26,29 +26,14 @@ int RenderThreadsFor(const spec::RenderSpec& spec, bool single_view, int frames,
 
 core::Expected<std::unique_ptr<SecondRenderThread>> SecondRenderThread::Make(
     RenderResources* resources, gl::Context* primary, const spec::RenderSpec& spec,
-    const render::RenderSettings& settings, const scene::Stage& stage) {
-    // Each backend keeps its own note of what is current on the thread; the thread's GL
-    // dispatch is one. So the primary lets go before the companion takes the thread, and takes
-    // it back after.
-    primary->Release();
-    auto companion = resources->CompanionContext();
-    std::unique_ptr<SecondRenderThread> second;
-    core::Expected<void> made;
-    if (!companion) {
-        made = companion.error();
-    } else {
-        second.reset(new SecondRenderThread(primary, *companion, stage));
-        auto view = MakeView(spec, settings, second->stage_);
-        if (view) {
-            second->view_.emplace(std::move(*view));
-        } else {
-            made = view.error();
-            second.reset();  // (its destructor has no view to free)
-        }
-        (*companion)->Release();
-    }
-    MOCAP_TRY(primary->MakeCurrent());
-    if (!made) return made.error();
+    const render::RenderSettings& settings, scene::Stage stage) {
+    MOCAP_ASSIGN_OR_RETURN(gl::Context * companion, resources->CompanionContext());
+    std::unique_ptr<SecondRenderThread> second(
+        new SecondRenderThread(primary, companion, std::move(stage)));
+    auto view = MakeView(spec, settings, second->stage_);
+    if (view) second->view_.emplace(std::move(*view));
+    companion->Release();
+    if (!view) return view.error();  // (the destructor has no view to free)
     return second;
 }
 

@@ -9,6 +9,7 @@
 #include <functional>
 #include <memory>
 #include <optional>
+#include <utility>
 
 #include "app/commands.h"
 #include "app/render_views.h"
@@ -29,13 +30,16 @@ class SecondRenderThread {
     // Renders output frame k of `view` into `slot`.
     using RenderFn = std::function<core::Expected<void>(View& view, int k, pipeline::FrameSlot*)>;
 
-    // Makes the companion context (resources->CompanionContext()), a copy of `stage` and a view
-    // of it with `spec` and `settings`, then releases the companion and makes `primary` current
-    // again. Fails (kGl, kOutput when out of memory) when the companion backend makes no context
-    // or the view cannot be made; the render then keeps to one thread.
+    // Makes the companion context (resources->CompanionContext()) and a view of `stage` (its
+    // own copy) with `spec` and `settings`, then releases the companion. Runs on a thread of
+    // its own while the primary context, current on another, makes the first view (both
+    // backends' drivers build their programs and targets at once, on two cores); it touches
+    // `resources` only for its companion. Fails (kGl, kOutput when out of memory) when the
+    // companion backend makes no context or the view cannot be made; the render then keeps to
+    // one thread.
     static core::Expected<std::unique_ptr<SecondRenderThread>> Make(
         RenderResources* resources, gl::Context* primary, const spec::RenderSpec& spec,
-        const render::RenderSettings& settings, const scene::Stage& stage);
+        const render::RenderSettings& settings, scene::Stage stage);
     // Frees the view on the companion context if the worker has not (it never ran), leaving
     // `primary` current.
     ~SecondRenderThread();
@@ -48,8 +52,8 @@ class SecondRenderThread {
     double readback_cpu_seconds() const { return readback_cpu_s_; }
 
   private:
-    SecondRenderThread(gl::Context* primary, gl::Context* companion, const scene::Stage& stage)
-        : primary_(primary), context_(companion), stage_(stage) {}
+    SecondRenderThread(gl::Context* primary, gl::Context* companion, scene::Stage stage)
+        : primary_(primary), context_(companion), stage_(std::move(stage)) {}
     gl::Context* primary_;
     gl::Context* context_;
     scene::Stage stage_;
