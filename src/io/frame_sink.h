@@ -41,13 +41,7 @@ class FrameSink {
     // True when the sink keeps the previous frame, so that a Frame may bring only what
     // changed (Frame::changed).
     virtual bool accepts_changes() const { return false; }
-    // Takes one frame. A sink may keep part of the work for Commit: what no longer needs the
-    // frame's pixels, so that the caller can reuse them meanwhile.
     virtual core::Expected<void> Write(const Frame& frame) = 0;
-    // Does what the last Write left for later (a video sink's encoding). Optional: the next
-    // Write or Finish does it if Commit was not called. A pipeline calls it after handing the
-    // frame's buffer back to the renderer.
-    virtual core::Expected<void> Commit() { return {}; }
     virtual core::Expected<void> Finish() = 0;
     // Bytes written so far (for the summary).
     virtual std::uint64_t bytes_written() const = 0;

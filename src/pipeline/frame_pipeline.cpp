@@ -95,13 +95,7 @@ core::Expected<PipelineStats> RunFramePipeline(int count, const std::function<in
             }
             const auto t0 = Clock::now();
             const double cpu0 = core::ThreadCpuSeconds();
-            // The slot goes back to its worker once the sink has taken the pixels (a video
-            // sink's conversion), before the rest of the frame's work (its encoding).
             auto written = sink->Write(frame);
-            if (written) {
-                lane.free.Push(*index);
-                written = sink->Commit();
-            }
             sink_seconds += SecondsSince(t0);
             sink_cpu_seconds += core::ThreadCpuSeconds() - cpu0;
             if (!written) {
@@ -109,6 +103,7 @@ core::Expected<PipelineStats> RunFramePipeline(int count, const std::function<in
                 return;
             }
             sunk.fetch_add(1, std::memory_order_relaxed);
+            lane.free.Push(*index);
         }
     };
     // Worker w's frames, in order, until the end or the first failure (anyone's).

@@ -202,7 +202,6 @@ struct VideoSink::State {
     // CPU seconds of the feeding thread in each stage (the encoder's own threads not counted).
     double convert_s = 0, encode_s = 0, mux_s = 0;
     AVRational codec_time_base{1, 30};
-    bool converted = false;  // `frame` holds a conversion not yet sent to the encoder
     bool finished = false;
 
     ~State() {
@@ -381,7 +380,6 @@ core::Expected<void> VideoSink::Write(const io::Frame& frame) {
                            fmt::format("video frame is {}x{}, the stream {}x{}", image.width,
                                        image.height, s.settings.width, s.settings.height));
     }
-    MOCAP_TRY(Commit());
     {
         core::ThreadCpuTimer timer(&s.convert_s);
         // Keeps the last frame's conversion (copied if the encoder still holds the buffer).
@@ -390,14 +388,6 @@ core::Expected<void> VideoSink::Write(const io::Frame& frame) {
         MOCAP_TRY(s.Convert(image, frame.changed));
     }
     s.frame->pts = s.next_pts++;
-    s.converted = true;
-    return {};
-}
-
-core::Expected<void> VideoSink::Commit() {
-    State& s = *state_;
-    if (!s.converted) return {};
-    s.converted = false;
     int rc = 0;
     {
         core::ThreadCpuTimer timer(&s.encode_s);
@@ -410,7 +400,6 @@ core::Expected<void> VideoSink::Commit() {
 core::Expected<void> VideoSink::Finish() {
     State& s = *state_;
     if (s.finished) return {};
-    MOCAP_TRY(Commit());
     int rc = 0;
     {
         core::ThreadCpuTimer timer(&s.encode_s);

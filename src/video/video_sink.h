@@ -83,12 +83,9 @@ class VideoSink final : public io::FrameSink {
         std::span<const std::string> inputs = {});
     ~VideoSink() override;
 
-    // Converts one frame (its size must be the settings' size) into the encoder's planes; its
-    // encoding waits for Commit (or the next Write, or Finish). Frames are numbered in the
-    // order written; `frame.number` is not used for timing.
+    // Converts and encodes one frame (its size must be the settings' size). Frames are numbered
+    // in the order written; `frame.number` is not used for timing.
     core::Expected<void> Write(const io::Frame& frame) override;
-    // Encodes the frame the last Write converted, and writes what the encoder gives back.
-    core::Expected<void> Commit() override;
     // Frames may bring only what changed (io::Frame::changed); the sink keeps the last one.
     bool accepts_changes() const override { return true; }
     // Flushes the encoder, writes the trailer and renames the file into place.
