@@ -29,7 +29,7 @@ function(mocap_test name)
     endif()
 endfunction()
 
-mocap_test(core_test SOURCES core/error_test.cpp core/file_io_test.cpp DEPS mocap_core)
+mocap_test(core_test SOURCES core/error_test.cpp core/file_io_test.cpp core/image_test.cpp DEPS mocap_core)
 mocap_test(math_test SOURCES math/rotation_test.cpp DEPS mocap_math)
 mocap_test(acclaim_test
     SOURCES acclaim/tokenizer_test.cpp acclaim/asf_parser_test.cpp acclaim/amc_parser_test.cpp

@@ -35,9 +35,9 @@ struct View {
 
     // Output frame k into `rgba` (8-bit sinks) or `linear` (when not null).
     core::Expected<void> Render(int k, core::Image* rgba, core::FloatImage* linear);
-    // Output frame k into `rgba`, only where it can differ from output frame `previous` (none:
-    // everywhere), which this view or another (on another thread) rendered just before: returns
-    // that rectangle (render::Renderer::RenderChanged).
+    // Of output frame k, only the rectangle where it can differ from output frame `previous`
+    // (none: everywhere), which this view or another (on another thread) rendered just before:
+    // returns it, and `rgba` becomes its pixels (render::Renderer::RenderChanged).
     core::Expected<core::PixelRect> RenderChanged(int k, core::Image* rgba,
                                                   std::optional<int> previous);
     // Builds frame k's scene and camera into `frame` (Render and RenderChanged start so).

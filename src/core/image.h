@@ -48,6 +48,19 @@ class Image {
     const std::uint8_t* data() const { return pixels_.data(); }
     std::size_t size_bytes() const { return pixels_.size(); }
     ImageView view() const { return {pixels_.data(), width_, height_, width_ * 4}; }
+    // Makes it width x height, its pixels undefined. Reuses its memory, unless the new size is
+    // under a quarter of it (then gives that back): an image refilled every frame at varying
+    // sizes allocates only when it grows.
+    void Resize(int width, int height) {
+        const std::size_t bytes = static_cast<std::size_t>(width) * height * 4;
+        if (bytes < pixels_.capacity() / 4) {
+            std::vector<std::uint8_t>(bytes).swap(pixels_);
+        } else {
+            pixels_.resize(bytes);
+        }
+        width_ = width;
+        height_ = height;
+    }
 
   private:
     int width_ = 0;

@@ -19,7 +19,7 @@ namespace mocap::io {
 // One rendered frame. Exactly one of the views is set: `rgba` (sRGB bytes) for 8-bit outputs,
 // `linear` (linear floats) for float formats. `number` is the absolute output frame number.
 // `changed`, only for a sink that accepts_changes(): the frame differs from the one written
-// before it only inside this rectangle, and only these pixels of `rgba` are valid.
+// before it only inside this rectangle, and `rgba` holds that rectangle alone (its size).
 struct Frame {
     int number = 0;
     core::ImageView rgba;

@@ -53,7 +53,11 @@ core::Error ErrorOf(const std::exception& e, const char* doing) {
 }  // namespace
 
 int SlotsPerWorker(const PipelineOptions& options, int workers) {
-    return std::max(2, options.slots > 0 ? options.slots : workers == 1 ? 3 : 2);
+    // Two render threads are handed frames in turn, and the sink takes them in order: four
+    // slots each let one run ahead while the other or the encoder lags (shoot.amc at 720p:
+    // 2.96 -> 2.79 s against two each; a slot holds only the rectangle that changed, so +3 MB;
+    // a following camera's whole frames, +14 MB). See docs/performance.md.
+    return std::max(2, options.slots > 0 ? options.slots : workers == 1 ? 3 : 4);
 }
 
 core::Expected<PipelineStats> RunFramePipeline(int count, const std::function<int(int)>& frame_at,

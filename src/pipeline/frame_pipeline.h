@@ -45,7 +45,7 @@ struct RenderWorker {
 
 struct PipelineOptions {
     // Frames in flight per render worker (being rendered, queued, being encoded): with one
-    // worker 3, so that rendering and encoding overlap; with more, 2 each.
+    // worker 3, so that rendering and encoding overlap; with more, 4 each.
     int slots = 0;                            // 0: as above
     std::vector<RenderWorker> extra_workers;  // none: the calling thread renders every frame
     // Called on the calling thread after each frame is rendered, with the frames the sink has

@@ -969,7 +969,7 @@ core::Expected<void> Renderer::Render(const scene::FrameScene& scene, core::Imag
     MOCAP_TRY(Draw(scene));
     const int w = settings_.width, h = settings_.height;
     if (image->width() != w || image->height() != h) *image = core::Image(w, h);
-    return ReadBack({0, 0, w, h}, GL_UNSIGNED_BYTE, image->data());
+    return ReadBack({0, 0, w, h}, GL_UNSIGNED_BYTE, image->data(), w);
 }
 
 // Draw leaves the whole frame in the resolved target (everything outside the drawn rectangle
@@ -984,8 +984,8 @@ core::Expected<core::PixelRect> Renderer::RenderChanged(
     const PixelRect changed = previous && previous->background == now.background
                                   ? core::Union(now.drawn, previous->drawn)
                                   : PixelRect{0, 0, w, h};
-    if (image->width() != w || image->height() != h) *image = core::Image(w, h);
-    MOCAP_TRY(ReadBack(changed, GL_UNSIGNED_BYTE, image->data()));
+    image->Resize(changed.width(), changed.height());
+    MOCAP_TRY(ReadBack(changed, GL_UNSIGNED_BYTE, image->data(), changed.width()));
     return changed;
 }
 
@@ -1006,26 +1006,23 @@ core::Expected<void> Renderer::RenderLinear(const scene::FrameScene& scene,
     MOCAP_TRY(Draw(scene));
     const int w = settings_.width, h = settings_.height;
     if (image->width() != w || image->height() != h) *image = core::FloatImage(w, h);
-    return ReadBack({0, 0, w, h}, GL_FLOAT, image->data());
+    return ReadBack({0, 0, w, h}, GL_FLOAT, image->data(), w);
 }
 
 // Straight into the caller's memory: on llvmpipe a pixel buffer object would only add a copy
-// (mapping it waits for the same rendering), and the rows land in place with the pack row
-// length set to the frame's width.
-core::Expected<void> Renderer::ReadBack(const PixelRect& rect, GLenum type, void* out) {
+// (mapping it waits for the same rendering). The rectangle's top-left pixel goes to `out`, and
+// its rows `row_pixels` apart (the pack row length).
+core::Expected<void> Renderer::ReadBack(const PixelRect& rect, GLenum type, void* out,
+                                        int row_pixels) {
     State& s = *state_;
     const gl::Functions& f = gl::fn();
     f.Finish();  // the drawing done first, so that the time below is the copy's
     core::ThreadCpuTimer timer(&readback_cpu_s_);
     if (rect.empty()) return {};
-    const int w = settings_.width;
-    const std::size_t pixel_bytes = type == GL_FLOAT ? 16 : 4;
-    auto* first = static_cast<std::uint8_t*>(out) +
-                  (static_cast<std::size_t>(rect.y0) * w + rect.x0) * pixel_bytes;
     f.BindFramebuffer(GL_READ_FRAMEBUFFER, s.resolved_fbo.id());
     f.PixelStorei(GL_PACK_ALIGNMENT, 4);
-    f.PixelStorei(GL_PACK_ROW_LENGTH, w);
-    f.ReadPixels(rect.x0, rect.y0, rect.width(), rect.height(), GL_RGBA, type, first);
+    f.PixelStorei(GL_PACK_ROW_LENGTH, row_pixels);
+    f.ReadPixels(rect.x0, rect.y0, rect.width(), rect.height(), GL_RGBA, type, out);
     f.PixelStorei(GL_PACK_ROW_LENGTH, 0);
     f.BindFramebuffer(GL_FRAMEBUFFER, 0);
     return gl::CheckError("while reading a frame back");

@@ -113,8 +113,9 @@ class Renderer {
     core::Expected<void> RenderLinear(const scene::FrameScene& scene, core::FloatImage* image);
     // Render, but reads back only the pixels that can differ from the frame whose footprint is
     // `previous` (all of them without one, or when its background is another), and returns that
-    // rectangle: `image` is written inside it only. For a consumer that keeps the previous frame
-    // (the video sink), whichever renderer drew it; the rest of the frame equals it.
+    // rectangle: `image` becomes its size and holds those pixels alone. For a consumer that
+    // keeps the previous frame (the video sink), whichever renderer drew it; the rest of the
+    // frame equals it.
     core::Expected<core::PixelRect> RenderChanged(const scene::FrameScene& scene,
                                                   core::Image* image,
                                                   const std::optional<FrameFootprint>& previous);
@@ -165,9 +166,10 @@ class Renderer {
     void DrawSolidActors(const Frame& frame, bool analytic);
     void DrawGhosts(const Frame& frame);
     void Resolve(const Frame& frame);
-    // Reads `rect` of the resolved frame into the same pixels of `out`, a whole frame of RGBA
-    // bytes (type GL_UNSIGNED_BYTE) or floats (GL_FLOAT), rows top-down, no padding.
-    core::Expected<void> ReadBack(const core::PixelRect& rect, GLenum type, void* out);
+    // Reads `rect` of the resolved frame into `out` as RGBA bytes (type GL_UNSIGNED_BYTE) or
+    // floats (GL_FLOAT), rows top-down and `row_pixels` apart, its top-left pixel first.
+    core::Expected<void> ReadBack(const core::PixelRect& rect, GLenum type, void* out,
+                                  int row_pixels);
 
     RenderSettings settings_;
     std::unique_ptr<State> state_;

@@ -285,11 +285,10 @@ struct VideoSink::State {
         }
         if (previous.width() != settings.width)
             previous = core::Image(settings.width, settings.height);
-        const core::PixelRect r{std::max(changed->x0, 0), std::max(changed->y0, 0),
-                                std::min(changed->x1, whole.x1), std::min(changed->y1, whole.y1)};
+        const core::PixelRect& r = *changed;  // within `whole` (Write checks)
         for (int y = r.y0; y < r.y1; ++y) {
             std::copy_n(
-                image.row(y) + static_cast<std::size_t>(r.x0) * 4, r.width() * 4,
+                image.row(y - r.y0), r.width() * 4,
                 previous.data() + (static_cast<std::size_t>(y) * settings.width + r.x0) * 4);
         }
         previous_valid = true;
@@ -375,10 +374,15 @@ core::Expected<void> VideoSink::Drain(bool flushing) {
 core::Expected<void> VideoSink::Write(const io::Frame& frame) {
     State& s = *state_;
     const core::ImageView& image = frame.rgba;
-    if (image.width != s.settings.width || image.height != s.settings.height || !image.pixels) {
+    const core::PixelRect whole{0, 0, s.settings.width, s.settings.height};
+    const core::PixelRect area = frame.changed.value_or(whole);
+    if (area.empty() || Union(area, whole) != whole || image.width != area.width() ||
+        image.height != area.height() || !image.pixels) {
         return core::Error(core::ErrorKind::kInternal,
-                           fmt::format("video frame is {}x{}, the stream {}x{}", image.width,
-                                       image.height, s.settings.width, s.settings.height));
+                           fmt::format("video frame is {}x{} for a change of {}x{} at ({}, {}), "
+                                       "the stream {}x{}",
+                                       image.width, image.height, area.width(), area.height(),
+                                       area.x0, area.y0, s.settings.width, s.settings.height));
     }
     {
         core::ThreadCpuTimer timer(&s.convert_s);

@@ -5,6 +5,7 @@
 #include "video/video_sink.h"
 
 #include <gtest/gtest.h>
+#include <malloc.h>
 #include <sys/resource.h>
 
 #include <cmath>
@@ -220,7 +221,18 @@ TEST(VideoSink, Vp9WebmIsTagged) {
     EXPECT_GT(testing::Psnr(v.frames[5], TestFrame(5, 160, 96)), 30.0);
 }
 
+// glibc's malloc fills what it hands out and takes back with one byte while this lives.
+// libx264 reads memory of its own that it never wrote (at 160x96: its bytes changed with what
+// earlier encodes in the same process had left on the heap, while every byte of the pictures
+// it was given was the same; with the fill they never did), so two encodes compared byte for
+// byte in one process need the same heap contents under them.
+struct SameHeapContents {
+    SameHeapContents() { mallopt(M_PERTURB, 0x5a); }
+    ~SameHeapContents() { mallopt(M_PERTURB, 0); }
+};
+
 TEST(VideoSink, SameFramesGiveTheSameBytes) {
+    const SameHeapContents same_heap;
     const std::string dir = ScratchDir("video_deterministic");
     ASSERT_TRUE(WriteVideo(dir + "/a.mp4", Small(), 0, 20));
     ASSERT_TRUE(WriteVideo(dir + "/b.mp4", Small(), 0, 20));
@@ -261,7 +273,13 @@ core::Expected<void> WriteMovingSquare(const std::string& path, const VideoSetti
         io::Frame frame;
         frame.number = k;
         frame.rgba = image.view();
-        if (changes) frame.changed = changed;
+        if (changes) {  // the changed rectangle alone, as a renderer reads it back
+            frame.changed = changed;
+            frame.rgba.pixels +=
+                (static_cast<std::size_t>(changed.y0) * settings.width + changed.x0) * 4;
+            frame.rgba.width = changed.width();
+            frame.rgba.height = changed.height();
+        }
         MOCAP_TRY(sink->Write(frame));
     }
     return sink->Finish();
@@ -269,6 +287,7 @@ core::Expected<void> WriteMovingSquare(const std::string& path, const VideoSetti
 
 // Frames that bring only what changed give the file that whole frames give, byte for byte.
 TEST(VideoSink, ChangedRegionsGiveTheSameFileAsWholeFrames) {
+    const SameHeapContents same_heap;
     const std::string dir = ScratchDir("video_changes");
     for (const bool lossless : {false, true}) {
         const std::string ext = lossless ? ".mkv" : ".mp4";
@@ -284,13 +303,35 @@ TEST(VideoSink, AChangeWithNoWholeFrameBeforeItIsRefused) {
     const std::string dir = ScratchDir("video_change_first");
     auto sink = VideoSink::Open(dir + "/clip.mp4", Small());
     ASSERT_TRUE(sink);
-    const core::Image image(160, 96);
+    const core::Image image(8, 8);
     io::Frame frame;
     frame.rgba = image.view();
     frame.changed = core::PixelRect{0, 0, 8, 8};
     const auto written = (*sink)->Write(frame);
     ASSERT_FALSE(written);
     EXPECT_EQ(written.error().kind(), core::ErrorKind::kInternal);
+    EXPECT_NE(written.error().message().find("no whole frame before it"), std::string::npos);
+}
+
+// A change must bring its own rectangle's pixels, inside the frame.
+TEST(VideoSink, AChangeOfTheWrongSizeOrOutsideTheFrameIsRefused) {
+    const std::string dir = ScratchDir("video_change_size");
+    auto sink = VideoSink::Open(dir + "/clip.mp4", Small());
+    ASSERT_TRUE(sink);
+    const core::Image whole(160, 96);
+    io::Frame frame;
+    frame.rgba = whole.view();
+    ASSERT_TRUE((*sink)->Write(frame));
+    const core::Image part(8, 8);
+    for (const core::PixelRect& r : {core::PixelRect{0, 0, 8, 9}, core::PixelRect{156, 0, 164, 8},
+                                     core::PixelRect{4, -2, 12, 6}}) {
+        frame.rgba = part.view();
+        frame.changed = r;
+        const auto written = (*sink)->Write(frame);
+        ASSERT_FALSE(written) << r.x0 << "," << r.y0;
+        EXPECT_EQ(written.error().kind(), core::ErrorKind::kInternal);
+        EXPECT_NE(written.error().message().find("for a change of"), std::string::npos);
+    }
 }
 
 TEST(VideoSink, BadSettingsAreUsageErrors) {
