@@ -1289,11 +1289,15 @@ void Renderer::BeginMainPass(bool background_changed, Frame* frame) {
         background_changed || !last_footprint_ ? full : Union(frame->drawn, last_footprint_->drawn);
     const PixelRect& dirty = frame->dirty;
     // Colour and depth both: the floor's depth then stands for the decal's (a same-format copy
-    // is a plain memory copy; a scissored clear would be a drawn quad).
+    // is a plain memory copy; a scissored clear would be a drawn quad). Without multisampling
+    // the stencil too, which the background never writes: the covered pixels' stencil starts
+    // at 0 inside the drawn rectangle (within the dirty one) without a clear.
     if (!dirty.empty()) {
+        const GLbitfield depth_stencil =
+            frame->msaa ? GL_DEPTH_BUFFER_BIT : GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT;
         f.BlitNamedFramebuffer(s.background_fbo.id(), frame->target, dirty.x0, dirty.y0, dirty.x1,
                                dirty.y1, dirty.x0, dirty.y0, dirty.x1, dirty.y1,
-                               GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+                               GL_COLOR_BUFFER_BIT | depth_stencil, GL_NEAREST);
     }
     f.BindFramebuffer(GL_FRAMEBUFFER, frame->target);
     f.Viewport(0, 0, w, h);
@@ -1351,10 +1355,9 @@ void Renderer::DrawSolidActors(const Frame& frame, bool analytic) {
     const gl::Functions& f = gl::fn();
     const GLsizei n = frame.solid_count;
     if (frame.msaa) return DrawCapsulesWith(s.actor[kAllSamples], s.actor_mesh, 0, n);
-    // The covered pixels: the meshes' depth (for the edges) and stencil 1.
+    // The covered pixels: the meshes' depth (for the edges) and stencil 1 (over the 0 that
+    // BeginMainPass copied from the background).
     f.Enable(GL_STENCIL_TEST);
-    f.ClearStencil(0);
-    f.Clear(GL_STENCIL_BUFFER_BIT);
     f.StencilFunc(GL_ALWAYS, 1, 0xFF);
     f.StencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
     f.ColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
