@@ -420,9 +420,12 @@ struct Renderer::State {
     std::optional<BackgroundKey> background_key;
     gl::Framebuffer msaa_fbo, resolved_fbo, shadow_fbo;  // msaa_fbo only with multisampling
     // Without multisampling: the winner pass's target, each covered pixel's nearest capsule
-    // (R32UI instance index) by its true surface's depth (winner_depth).
+    // (R16UI instance index) by its true surface's depth (winner_depth).
     gl::Texture winner_id, winner_depth;
     gl::Framebuffer winner_fbo;
+    // Depth 1 everywhere, never drawn to: the winner pass's depth starts as a copy of it.
+    gl::Texture winner_far;
+    gl::Framebuffer winner_far_fbo;
     std::vector<Instance> staging;  // this frame's instances; capacity kMaxCapsules
     GLsizei solid_count = 0;        // staging[0, solid_count) are solid, the rest translucent
     // The floor light map (RGBA8: r sun, a sky visibility), its program and quads: per solid
@@ -783,7 +786,9 @@ void Renderer::CreateMainTargets() {
         f.NamedFramebufferTexture(s.resolved_fbo.id(), GL_DEPTH_STENCIL_ATTACHMENT,
                                   s.msaa_depth.id(), 0);
         s.winner_id = gl::CreateTexture(GL_TEXTURE_2D);
-        f.TextureStorage2D(s.winner_id.id(), 1, GL_R32UI, w, h);
+        // 16 bits hold every instance index (below kMaxCapsules).
+        static_assert(kMaxCapsules <= 65536);
+        f.TextureStorage2D(s.winner_id.id(), 1, GL_R16UI, w, h);
         // An integer texture with a linear filter is incomplete (and reads 0).
         f.TextureParameteri(s.winner_id.id(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);
         f.TextureParameteri(s.winner_id.id(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
@@ -792,6 +797,16 @@ void Renderer::CreateMainTargets() {
         s.winner_fbo = gl::Framebuffer::Create();
         f.NamedFramebufferTexture(s.winner_fbo.id(), GL_COLOR_ATTACHMENT0, s.winner_id.id(), 0);
         f.NamedFramebufferTexture(s.winner_fbo.id(), GL_DEPTH_ATTACHMENT, s.winner_depth.id(), 0);
+        // A same-size copy is a memory copy on llvmpipe, where a scissored clear is a drawn
+        // quad: 4% of the render at 720p, for 3.7 MB.
+        s.winner_far = gl::CreateTexture(GL_TEXTURE_2D);
+        f.TextureStorage2D(s.winner_far.id(), 1, GL_DEPTH_COMPONENT24, w, h);
+        s.winner_far_fbo = gl::Framebuffer::Create();
+        f.NamedFramebufferTexture(s.winner_far_fbo.id(), GL_DEPTH_ATTACHMENT, s.winner_far.id(), 0);
+        f.BindFramebuffer(GL_FRAMEBUFFER, s.winner_far_fbo.id());
+        f.ClearDepth(1.0);
+        f.Clear(GL_DEPTH_BUFFER_BIT);  // (no scissor yet: a whole clear)
+        f.BindFramebuffer(GL_FRAMEBUFFER, 0);
     }
 }
 
@@ -872,8 +887,9 @@ void Renderer::CreateFloorLightMap() {
 core::Expected<void> Renderer::CheckFramebuffers() const {
     const State& s = *state_;
     const gl::Functions& f = gl::fn();
-    for (const gl::Framebuffer* fb : {&s.resolved_fbo, &s.msaa_fbo, &s.shadow_fbo,
-                                      &s.background_fbo, &s.floor_light_fbo, &s.winner_fbo}) {
+    for (const gl::Framebuffer* fb :
+         {&s.resolved_fbo, &s.msaa_fbo, &s.shadow_fbo, &s.background_fbo, &s.floor_light_fbo,
+          &s.winner_fbo, &s.winner_far_fbo}) {
         if (!*fb) continue;
         const GLenum status = f.CheckNamedFramebufferStatus(fb->id(), GL_FRAMEBUFFER);
         if (status != GL_FRAMEBUFFER_COMPLETE) {
@@ -1363,11 +1379,14 @@ void Renderer::DrawSolidActors(const Frame& frame, bool analytic) {
     f.ColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
     DrawCapsulesWith(s.actor[kCoveredDepth], s.actor_mesh, 0, n);
     f.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-    // Each covered pixel's winner, by the true surfaces' depth (the scissor still bounds it).
+    // Each covered pixel's winner, by the true surfaces' depth, from depth 1 in the drawn
+    // rectangle (the scissor still bounds it).
+    const PixelRect& drawn = frame.drawn;
+    f.BlitNamedFramebuffer(s.winner_far_fbo.id(), s.winner_fbo.id(), drawn.x0, drawn.y0, drawn.x1,
+                           drawn.y1, drawn.x0, drawn.y0, drawn.x1, drawn.y1, GL_DEPTH_BUFFER_BIT,
+                           GL_NEAREST);
     f.BindFramebuffer(GL_FRAMEBUFFER, s.winner_fbo.id());
     f.Disable(GL_STENCIL_TEST);
-    f.ClearDepth(1.0);
-    f.Clear(GL_DEPTH_BUFFER_BIT);
     DrawCapsulesWith(s.actor[kWinner], s.actor_mesh, 0, n);
     // Their shading, once per covered pixel, where the stencil says (tested before it runs).
     f.BindFramebuffer(GL_FRAMEBUFFER, frame.target);
