@@ -343,6 +343,10 @@ core::Expected<RenderOutcome> RenderWith(RenderResources* resources, const spec:
                                          std::span<const spec::Origin> given, std::FILE* log,
                                          std::FILE* out) {
     MOCAP_TRY(CheckNotScene(spec));
+    // From before the output's temporary file is made (PrepareJob opens the sink): a signal
+    // while the contexts and views are made stops the run at its first frame, and the sink
+    // removes the file.
+    pipeline::InterruptGuard interrupt_guard;
     RenderJob job;
     spec::Blame blame;
     auto prepared = PrepareJob(spec, &job, &blame);
@@ -399,7 +403,6 @@ core::Expected<RenderOutcome> RenderWith(RenderResources* resources, const spec:
                                  second->context().renderer())
                    : "");
     }
-    pipeline::InterruptGuard interrupt_guard;
     pipeline::ProgressLine progress(log, !quiet);
     options.progress = [&](int done, int total) { progress.Update(done, total); };
     options.interrupted = [] { return pipeline::InterruptGuard::received(); };

@@ -285,8 +285,8 @@ struct VideoSink::State {
         }
         if (previous.width() != settings.width)
             previous = core::Image(settings.width, settings.height);
-        const core::PixelRect& r = *changed;  // within `whole` (Write checks)
-        for (int y = r.y0; y < r.y1; ++y) {
+        const core::PixelRect& r = *changed;  // within `whole`, or empty (Write checks)
+        for (int y = r.y0; !r.empty() && y < r.y1; ++y) {
             std::copy_n(
                 image.row(y - r.y0), r.width() * 4,
                 previous.data() + (static_cast<std::size_t>(y) * settings.width + r.x0) * 4);
@@ -376,8 +376,10 @@ core::Expected<void> VideoSink::Write(const io::Frame& frame) {
     const core::ImageView& image = frame.rgba;
     const core::PixelRect whole{0, 0, s.settings.width, s.settings.height};
     const core::PixelRect area = frame.changed.value_or(whole);
-    if (area.empty() || Union(area, whole) != whole || image.width != area.width() ||
-        image.height != area.height() || !image.pixels) {
+    // (A change may be empty: the figure and its shadow off the frame. It brings no pixels.)
+    const bool unchanged = frame.changed && area.empty();
+    if (!unchanged && (Union(area, whole) != whole || image.width != area.width() ||
+                       image.height != area.height() || !image.pixels)) {
         return core::Error(core::ErrorKind::kInternal,
                            fmt::format("video frame is {}x{} for a change of {}x{} at ({}, {}), "
                                        "the stream {}x{}",

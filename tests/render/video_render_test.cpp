@@ -96,6 +96,29 @@ TEST(VideoRender, LosslessFramesAreTheRenderedStills) {
     }
 }
 
+// Orbiting close, the run leaves the frame through its bottom edge at frames 80-100: a frame
+// then changes in nothing (its rectangle clipped to nothing at the edge), and the video is every
+// frame still, the same as the stills (it failed as an internal error once).
+TEST(VideoRender, AFigureLeavingTheFrameKeepsEveryFrame) {
+    const std::string dir = ScratchDir("video_render_leaving");
+    const std::string run = "render '" + testing::DataDir() + "/skeleton.asf' '" +
+                            testing::DataDir() + "/run.amc' --camera orbit --distance 3 " +
+                            "--width 320 --height 180 -q --frames 80:100";
+    const auto r = RunCli(run + " --lossless -o clip.mkv", dir);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    ASSERT_EQ(RunCli(run + " -o 'seq_%04d.png'", dir).exit_code, 0);
+    const auto v = DecodeVideo(dir + "/clip.mkv");
+    ASSERT_EQ(v.error, "");
+    ASSERT_EQ(v.frames.size(), 20u);
+    for (int k = 80; k < 100; ++k) {
+        char name[32];
+        std::snprintf(name, sizeof name, "/seq_%04d.png", k);
+        auto still = io::ReadImage(dir + name);
+        ASSERT_TRUE(still) << name;
+        EXPECT_TRUE(testing::SameRgb(v.frames[k - 80], *still)) << "frame " << k;
+    }
+}
+
 TEST(VideoRender, H264MatchesTheRequestAndTheStills) {
     const std::string dir = ScratchDir("video_render_h264");
     // 0.5x speed at 30 fps: the 135-frame demo becomes 269 frames. Render 24 of them from the

@@ -313,6 +313,32 @@ TEST(VideoSink, AChangeWithNoWholeFrameBeforeItIsRefused) {
     EXPECT_NE(written.error().message().find("no whole frame before it"), std::string::npos);
 }
 
+// An empty change (the figure and its shadow off the frame, the rectangle clipped to nothing at
+// an edge) brings no pixels, and the frame is the one before it.
+TEST(VideoSink, AnEmptyChangeRepeatsThePreviousFrame) {
+    const SameHeapContents same_heap;
+    const std::string dir = ScratchDir("video_change_empty");
+    for (const bool changes : {false, true}) {
+        auto sink = VideoSink::Open(dir + (changes ? "/changes.mp4" : "/whole.mp4"), Small());
+        ASSERT_TRUE(sink);
+        const core::Image first = TestFrame(0, 160, 96);
+        io::Frame frame;
+        frame.rgba = first.view();
+        if (changes) frame.changed = core::PixelRect{0, 0, 160, 96};  // the sink keeps it
+        ASSERT_TRUE((*sink)->Write(frame));
+        for (const core::PixelRect& r :
+             {core::PixelRect{30, 96, 69, 96}, core::PixelRect{160, 40, 160, 50}}) {
+            if (changes) {
+                frame.rgba = core::ImageView{};
+                frame.changed = r;
+            }
+            ASSERT_TRUE((*sink)->Write(frame));
+        }
+        ASSERT_TRUE((*sink)->Finish());
+    }
+    EXPECT_EQ(testing::Slurp(dir + "/whole.mp4"), testing::Slurp(dir + "/changes.mp4"));
+}
+
 // A change must bring its own rectangle's pixels, inside the frame.
 TEST(VideoSink, AChangeOfTheWrongSizeOrOutsideTheFrameIsRefused) {
     const std::string dir = ScratchDir("video_change_size");
