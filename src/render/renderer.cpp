@@ -593,6 +593,13 @@ void SetBlending(bool on, GLenum depth_func) {
     f.BlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
 }
 
+// Copies `rect` of framebuffer `from` into the same pixels of `to` (the buffers in `mask`): a
+// memory copy on llvmpipe for same-format buffers. The scissor, when on, bounds it too.
+void CopyRect(GLuint from, GLuint to, const PixelRect& rect, GLbitfield mask) {
+    gl::fn().BlitNamedFramebuffer(from, to, rect.x0, rect.y0, rect.x1, rect.y1, rect.x0, rect.y0,
+                                  rect.x1, rect.y1, mask, GL_NEAREST);
+}
+
 struct ProgramSpec {
     gl::Program* out;
     const char* name;
@@ -1311,9 +1318,7 @@ void Renderer::BeginMainPass(bool background_changed, Frame* frame) {
     if (!dirty.empty()) {
         const GLbitfield depth_stencil =
             frame->msaa ? GL_DEPTH_BUFFER_BIT : GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT;
-        f.BlitNamedFramebuffer(s.background_fbo.id(), frame->target, dirty.x0, dirty.y0, dirty.x1,
-                               dirty.y1, dirty.x0, dirty.y0, dirty.x1, dirty.y1,
-                               GL_COLOR_BUFFER_BIT | depth_stencil, GL_NEAREST);
+        CopyRect(s.background_fbo.id(), frame->target, dirty, GL_COLOR_BUFFER_BIT | depth_stencil);
     }
     f.BindFramebuffer(GL_FRAMEBUFFER, frame->target);
     f.Viewport(0, 0, w, h);
@@ -1381,10 +1386,7 @@ void Renderer::DrawSolidActors(const Frame& frame, bool analytic) {
     f.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     // Each covered pixel's winner, by the true surfaces' depth, from depth 1 in the drawn
     // rectangle (the scissor still bounds it).
-    const PixelRect& drawn = frame.drawn;
-    f.BlitNamedFramebuffer(s.winner_far_fbo.id(), s.winner_fbo.id(), drawn.x0, drawn.y0, drawn.x1,
-                           drawn.y1, drawn.x0, drawn.y0, drawn.x1, drawn.y1, GL_DEPTH_BUFFER_BIT,
-                           GL_NEAREST);
+    CopyRect(s.winner_far_fbo.id(), s.winner_fbo.id(), frame.drawn, GL_DEPTH_BUFFER_BIT);
     f.BindFramebuffer(GL_FRAMEBUFFER, s.winner_fbo.id());
     f.Disable(GL_STENCIL_TEST);
     DrawCapsulesWith(s.actor[kWinner], s.actor_mesh, 0, n);
@@ -1438,9 +1440,7 @@ void Renderer::Resolve(const Frame& frame) {
     f.FrontFace(GL_CCW);
     const PixelRect& dirty = frame.dirty;
     if (!frame.msaa || dirty.empty()) return;
-    f.BlitNamedFramebuffer(s.msaa_fbo.id(), s.resolved_fbo.id(), dirty.x0, dirty.y0, dirty.x1,
-                           dirty.y1, dirty.x0, dirty.y0, dirty.x1, dirty.y1, GL_COLOR_BUFFER_BIT,
-                           GL_NEAREST);
+    CopyRect(s.msaa_fbo.id(), s.resolved_fbo.id(), dirty, GL_COLOR_BUFFER_BIT);
 }
 
 }  // namespace mocap::render

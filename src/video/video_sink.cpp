@@ -286,7 +286,8 @@ struct VideoSink::State {
         if (previous.width() != settings.width)
             previous = core::Image(settings.width, settings.height);
         const core::PixelRect& r = *changed;  // within `whole`, or empty (Write checks)
-        for (int y = r.y0; !r.empty() && y < r.y1; ++y) {
+        if (r.empty()) return {};             // the planes hold the previous frame's conversion
+        for (int y = r.y0; y < r.y1; ++y) {
             std::copy_n(
                 image.row(y - r.y0), r.width() * 4,
                 previous.data() + (static_cast<std::size_t>(y) * settings.width + r.x0) * 4);
