@@ -9,8 +9,12 @@
 // printing wall-clock fps (see bench/video_bench). With `follow` the camera is the follow rig
 // (it moves every frame, so the sky and floor are redrawn in full) instead of the fixed fit.
 // With `report` the figure has the report look (--look report: trails and contact marks).
+// With `passes` it also prints each pass's CPU milliseconds and fragment shader invocations per
+// frame (RenderSettings::profile_passes: the GL work is finished after every pass, so the
+// total is a little above the plain run's; the passes' shares are what it is for). The CPU is
+// this thread's: run it with LP_NUM_THREADS=0, so that llvmpipe rasterises in it too.
 //
-//   render_benchmark WIDTH HEIGHT AA [FRAMES] [REPETITIONS] [encode] [follow] [report]
+//   render_benchmark WIDTH HEIGHT AA [FRAMES] [REPETITIONS] [encode] [follow] [report] [passes]
 // $MOCAP_BENCH_ASF and $MOCAP_BENCH_AMC replace the demo throw with another clip;
 // $MOCAP_BENCH_SHADER_DIR loads the GLSL from a folder (as render --shader-dir), to time a change.
 // AA: analytic, msaa2, msaa4, msaa8 or none (as render --aa).
@@ -74,7 +78,12 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "%s\n", context.error().ToString().c_str());
         return 5;
     }
+    const std::vector<std::string> words(argv + std::min(argc, 6), argv + argc);
+    auto has_word = [&](const char* word) {
+        return std::find(words.begin(), words.end(), word) != words.end();
+    };
     render::RenderSettings settings;
+    settings.profile_passes = has_word("passes");
     settings.width = width;
     settings.height = height;
     settings.antialiasing = *aa;
@@ -85,10 +94,6 @@ int main(int argc, char** argv) {
         return 5;
     }
     const double aspect = static_cast<double>(width) / height;
-    const std::vector<std::string> words(argv + std::min(argc, 6), argv + argc);
-    auto has_word = [&](const char* word) {
-        return std::find(words.begin(), words.end(), word) != words.end();
-    };
     scene::CameraRig rig;
     if (has_word("follow")) rig.kind = scene::CameraRig::Kind::kFollow;
     // The cameras as `render` plans them (scene/framing.h), on a stage of the clip unwarped.
@@ -120,6 +125,7 @@ int main(int argc, char** argv) {
         if (!(*renderer)->Render(scene, &image)) std::exit(5);
     };
     render_frame(0);  // warm-up: shader compilation
+    (*renderer)->ClearPassCosts();
     if (has_word("encode")) {
         std::vector<core::Image> rendered;
         for (int k = 0; k < frames; ++k) {
@@ -174,5 +180,10 @@ int main(int argc, char** argv) {
         "frames) [%s]\n",
         width, height, argv[3], threads ? threads : "default", Median(cpu_ms), Median(fps),
         repetitions, frames, (*context)->renderer().c_str());
+    const int profiled = (*renderer)->profiled_frames();
+    for (const render::PassCost& pass : (*renderer)->pass_costs()) {
+        std::printf("  %-15s %6.3f CPU-ms/frame, %8.0f fragment shader invocations/frame\n",
+                    pass.name.c_str(), pass.cpu_s * 1000.0 / profiled, pass.fragments / profiled);
+    }
     return 0;
 }

@@ -27,6 +27,11 @@ namespace mocap::gl {
     X(PFNGLFRONTFACEPROC, FrontFace)                                                 \
     X(PFNGLPOLYGONOFFSETPROC, PolygonOffset)                                         \
     X(PFNGLFINISHPROC, Finish)                                                       \
+    X(PFNGLGENQUERIESPROC, GenQueries)                                               \
+    X(PFNGLDELETEQUERIESPROC, DeleteQueries)                                         \
+    X(PFNGLBEGINQUERYPROC, BeginQuery)                                               \
+    X(PFNGLENDQUERYPROC, EndQuery)                                                   \
+    X(PFNGLGETQUERYOBJECTUI64VPROC, GetQueryObjectui64v)                             \
     X(PFNGLPIXELSTOREIPROC, PixelStorei)                                             \
     X(PFNGLREADPIXELSPROC, ReadPixels)                                               \
     X(PFNGLCREATEBUFFERSPROC, CreateBuffers)                                         \

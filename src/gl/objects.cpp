@@ -14,6 +14,7 @@ void Object<kType>::Reset() {
     if constexpr (kType == ObjectType::kTexture) f.DeleteTextures(1, &name_);
     if constexpr (kType == ObjectType::kFramebuffer) f.DeleteFramebuffers(1, &name_);
     if constexpr (kType == ObjectType::kProgram) f.DeleteProgram(name_);
+    if constexpr (kType == ObjectType::kQuery) f.DeleteQueries(1, &name_);
     name_ = 0;
 }
 
@@ -25,6 +26,7 @@ Object<kType> Object<kType>::Create() {
     if constexpr (kType == ObjectType::kVertexArray) f.CreateVertexArrays(1, &name);
     if constexpr (kType == ObjectType::kFramebuffer) f.CreateFramebuffers(1, &name);
     if constexpr (kType == ObjectType::kProgram) name = f.CreateProgram();
+    if constexpr (kType == ObjectType::kQuery) f.GenQueries(1, &name);
     static_assert(kType != ObjectType::kTexture, "use CreateTexture(target)");
     return Object(name);
 }
@@ -33,6 +35,7 @@ template class Object<ObjectType::kBuffer>;
 template class Object<ObjectType::kVertexArray>;
 template class Object<ObjectType::kFramebuffer>;
 template class Object<ObjectType::kProgram>;
+template class Object<ObjectType::kQuery>;
 template void Object<ObjectType::kTexture>::Reset();
 
 Texture CreateTexture(GLenum target) {

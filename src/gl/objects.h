@@ -1,8 +1,8 @@
 // Copyright (c) 2026 mocap-render authors. MIT licence.
 //
 // RAII, move-only owners of GL object names (buffers, vertex arrays, textures, framebuffers,
-// shaders, programs), created with the 4.5 direct-state-access calls. Each owner deletes its
-// name on destruction; release() gives the name up. They must be destroyed while their context
+// shaders, programs, queries), created with the 4.5 direct-state-access calls. Each owner deletes
+// its name on destruction; release() gives the name up. They must be destroyed while their context
 // is current. Programs are built from GLSL sources with compile and link errors returned as
 // ErrorKind::kGl values carrying the driver's log.
 #pragma once
@@ -16,7 +16,7 @@
 
 namespace mocap::gl {
 
-enum class ObjectType { kBuffer, kVertexArray, kTexture, kFramebuffer, kProgram };
+enum class ObjectType { kBuffer, kVertexArray, kTexture, kFramebuffer, kProgram, kQuery };
 
 template <ObjectType kType>
 class Object {
@@ -39,7 +39,9 @@ class Object {
     GLuint release() { return std::exchange(name_, 0); }
     explicit operator bool() const { return name_ != 0; }
 
-    // A new object of this type (texture objects need a target: use CreateTexture).
+    // A new object of this type (texture objects need a target: use CreateTexture). A query
+    // name gets its target at its first BeginQuery (glGenQueries: Mesa's glCreateQueries
+    // refuses the pipeline statistics targets).
     static Object Create();
 
   private:
@@ -52,6 +54,7 @@ using VertexArray = Object<ObjectType::kVertexArray>;
 using Texture = Object<ObjectType::kTexture>;
 using Framebuffer = Object<ObjectType::kFramebuffer>;
 using Program = Object<ObjectType::kProgram>;
+using Query = Object<ObjectType::kQuery>;
 
 Texture CreateTexture(GLenum target);
 

@@ -426,6 +426,10 @@ struct Renderer::State {
     // Depth 1 everywhere, never drawn to: the winner pass's depth starts as a copy of it.
     gl::Texture winner_far;
     gl::Framebuffer winner_far_fbo;
+    // With profile_passes, where the query is supported: the fragment shader invocations of the
+    // pass under way (active between EndPass calls).
+    gl::Query fragment_query;
+    bool fragment_query_active = false;
     std::vector<Instance> staging;  // this frame's instances; capacity kMaxCapsules
     GLsizei solid_count = 0;        // staging[0, solid_count) are solid, the rest translucent
     // The floor light map (RGBA8: r sun, a sky visibility), its program and quads: per solid
@@ -652,6 +656,14 @@ core::Expected<std::unique_ptr<Renderer>> Renderer::Create(const RenderSettings&
     s.reaches.reserve(kMaxCapsules);
     s.reach_quads.reserve(4 * kMaxCapsules);
     MOCAP_TRY(gl::CheckError("while creating the renderer"));
+    if (settings.profile_passes) {
+        // Pipeline statistics are an extension in a 4.5 context: without them, no count.
+        const gl::Functions& f = gl::fn();
+        gl::Query query = gl::Query::Create();
+        f.BeginQuery(GL_FRAGMENT_SHADER_INVOCATIONS, query.id());
+        f.EndQuery(GL_FRAGMENT_SHADER_INVOCATIONS);
+        if (f.GetError() == GL_NO_ERROR) r->state_->fragment_query = std::move(query);
+    }
     return r;
 }
 
@@ -1058,16 +1070,23 @@ core::Expected<void> Renderer::ReadBack(const PixelRect& rect, GLenum type, void
 // background. Every frame takes this same path, so a frame is identical whether or not its
 // background was cached.
 core::Expected<void> Renderer::Draw(const scene::FrameScene& scene) {
+    EndPass(nullptr);
     MOCAP_TRY(StageCapsules(scene));
     Frame frame = PlanFrame(scene);
+    EndPass("plan");
     DrawShadowPass(frame);
+    EndPass("shadow");
     DrawFloorLight(frame);
+    EndPass("floor light");
     SetFrameUniforms(frame, scene);
     const bool background_changed = UpdateBackground(frame, scene);
     BeginMainPass(background_changed, &frame);
+    EndPass("background");
     DrawShadowedFloor(frame);
+    EndPass("shadowed floor");
     DrawActors(frame, scene);
     Resolve(frame);
+    EndPass("resolve");
     MOCAP_TRY(gl::CheckError("while rendering a frame"));
     last_footprint_ = FrameFootprint{BackgroundKeyOf(scene), frame.drawn};
     return {};
@@ -1375,7 +1394,10 @@ void Renderer::DrawSolidActors(const Frame& frame, bool analytic) {
     const State& s = *state_;
     const gl::Functions& f = gl::fn();
     const GLsizei n = frame.solid_count;
-    if (frame.msaa) return DrawCapsulesWith(s.actor[kAllSamples], s.actor_mesh, 0, n);
+    if (frame.msaa) {
+        DrawCapsulesWith(s.actor[kAllSamples], s.actor_mesh, 0, n);
+        return EndPass("multisampled");
+    }
     // The covered pixels: the meshes' depth (for the edges) and stencil 1 (over the 0 that
     // BeginMainPass copied from the background).
     f.Enable(GL_STENCIL_TEST);
@@ -1384,12 +1406,14 @@ void Renderer::DrawSolidActors(const Frame& frame, bool analytic) {
     f.ColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
     DrawCapsulesWith(s.actor[kCoveredDepth], s.actor_mesh, 0, n);
     f.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    EndPass("covered");
     // Each covered pixel's winner, by the true surfaces' depth, from depth 1 in the drawn
     // rectangle (the scissor still bounds it).
     CopyRect(s.winner_far_fbo.id(), s.winner_fbo.id(), frame.drawn, GL_DEPTH_BUFFER_BIT);
     f.BindFramebuffer(GL_FRAMEBUFFER, s.winner_fbo.id());
     f.Disable(GL_STENCIL_TEST);
     DrawCapsulesWith(s.actor[kWinner], s.actor_mesh, 0, n);
+    EndPass("winner");
     // Their shading, once per covered pixel, where the stencil says (tested before it runs).
     f.BindFramebuffer(GL_FRAMEBUFFER, frame.target);
     f.Enable(GL_STENCIL_TEST);
@@ -1403,6 +1427,7 @@ void Renderer::DrawSolidActors(const Frame& frame, bool analytic) {
     f.BindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, s.instances.id());
     f.BindVertexArray(s.empty_vao.id());
     f.DrawArrays(GL_TRIANGLES, 0, 3);
+    EndPass("deferred");
     f.Disable(GL_STENCIL_TEST);
     f.Enable(GL_DEPTH_TEST);
     f.Enable(GL_CULL_FACE);
@@ -1411,6 +1436,7 @@ void Renderer::DrawSolidActors(const Frame& frame, bool analytic) {
     SetBlending(true, GL_LESS);
     DrawCapsulesWith(s.actor[kEdges], s.actor_mesh, 0, n);
     SetBlending(false, GL_LESS);
+    EndPass("edges");
 }
 
 // Ghosts (the translucent capsules): their depth first, then their colour blended where they
@@ -1428,6 +1454,32 @@ void Renderer::DrawGhosts(const Frame& frame) {
     SetBlending(true, GL_LEQUAL);
     DrawCapsulesWith(colour, s.ghost_mesh, frame.solid_count, ghosts);
     SetBlending(false, GL_LESS);
+    EndPass("ghosts");
+}
+
+void Renderer::EndPass(const char* name) {
+    if (!settings_.profile_passes) return;
+    State& s = *state_;
+    const gl::Functions& f = gl::fn();
+    f.Finish();
+    const double cpu_s = core::ThreadCpuSeconds() - pass_start_cpu_s_;
+    GLuint64 fragments = 0;
+    if (s.fragment_query_active) {
+        f.EndQuery(GL_FRAGMENT_SHADER_INVOCATIONS);
+        f.GetQueryObjectui64v(s.fragment_query.id(), GL_QUERY_RESULT, &fragments);
+    }
+    if (name) {
+        auto it = std::find_if(pass_costs_.begin(), pass_costs_.end(),
+                               [&](const PassCost& p) { return p.name == name; });
+        if (it == pass_costs_.end()) it = pass_costs_.insert(it, PassCost{name});
+        it->cpu_s += cpu_s;
+        it->fragments += static_cast<double>(fragments);
+    } else {
+        ++profiled_frames_;
+    }
+    s.fragment_query_active = static_cast<bool>(s.fragment_query);
+    if (s.fragment_query) f.BeginQuery(GL_FRAGMENT_SHADER_INVOCATIONS, s.fragment_query.id());
+    pass_start_cpu_s_ = core::ThreadCpuSeconds();
 }
 
 // Pass 3: ends the main pass (scissor off, counter-clockwise front faces again) and, with

@@ -67,6 +67,9 @@ struct RenderSettings {
     // Floor texture (sRGB, rows top-down), repeated every floor_tile_m metres; else the checker.
     std::optional<core::Image> floor_texture;
     float floor_tile_m = 2.0f;  // metres per texture repeat, finite and > 0
+    // Finish each pass and count its cost (Renderer::pass_costs): for measurement alone
+    // (bench/render_benchmark's `passes`), since it stalls the pipeline at every pass.
+    bool profile_passes = false;
     // The procedural floor's two checker colours (1 m squares): linear RGB, each channel in
     // [0, 1]. Unused with a floor texture.
     Eigen::Vector3f floor_color_a{0.50f, 0.50f, 0.49f};
@@ -79,6 +82,16 @@ struct RenderSettings {
     //  - a channel of floor_color_a or floor_color_b not finite, or outside [0, 1].
     // The images (sky_panorama, sky_faces, floor_texture) are checked by Renderer::Create.
     core::Expected<void> Validate() const;
+};
+
+// What one pass of the frames drawn so far cost (RenderSettings::profile_passes).
+struct PassCost {
+    std::string name;  // the pass, as Renderer::Draw's steps name it ("shadow", "edges")
+    double cpu_s = 0;  // this thread's CPU seconds in it, each frame finished after it
+    // Fragment shader invocations (GL_FRAGMENT_SHADER_INVOCATIONS; llvmpipe counts every pixel
+    // of each 4x4 block a triangle touches, tested before the shader or not); 0 without the
+    // query.
+    double fragments = 0;
 };
 
 // Everything the background (sky and unshadowed floor) depends on besides the renderer's
@@ -128,6 +141,15 @@ class Renderer {
     // CPU seconds this thread spent reading frames back so far (the drawing is finished
     // before, so this is the copy alone).
     double readback_cpu_seconds() const { return readback_cpu_s_; }
+    // With settings().profile_passes, each pass's cost over the frames drawn (in pass order;
+    // empty otherwise), and the number of those frames.
+    const std::vector<PassCost>& pass_costs() const { return pass_costs_; }
+    int profiled_frames() const { return profiled_frames_; }
+    // Forgets the costs so far (a benchmark's warm-up frame, with its shader compilation).
+    void ClearPassCosts() {
+        pass_costs_.clear();
+        profiled_frames_ = 0;
+    }
 
     ~Renderer();
 
@@ -166,6 +188,9 @@ class Renderer {
     void DrawSolidActors(const Frame& frame, bool analytic);
     void DrawGhosts(const Frame& frame);
     void Resolve(const Frame& frame);
+    // With profile_passes: finishes the GL work so far and books it to the pass `name` (the
+    // first call of a frame, with null, starts the count).
+    void EndPass(const char* name);
     // Reads `rect` of the resolved frame into `out` as RGBA bytes (type GL_UNSIGNED_BYTE) or
     // floats (GL_FLOAT), rows top-down and `row_pixels` apart, its top-left pixel first.
     core::Expected<void> ReadBack(const core::PixelRect& rect, GLenum type, void* out,
@@ -175,6 +200,9 @@ class Renderer {
     std::unique_ptr<State> state_;
     std::optional<FrameFootprint> last_footprint_;
     double readback_cpu_s_ = 0;
+    std::vector<PassCost> pass_costs_;
+    int profiled_frames_ = 0;
+    double pass_start_cpu_s_ = 0;
 };
 
 }  // namespace mocap::render

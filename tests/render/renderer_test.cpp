@@ -111,13 +111,17 @@ class RendererTest : public ::testing::Test {
         context_ = std::move(*context);
     }
 
-    core::Image Render(const scene::FrameScene& scene, Antialiasing aa, int width = kWidth,
-                       int height = kHeight) {
+    static RenderSettings Settings(Antialiasing aa, int width = kWidth, int height = kHeight) {
         RenderSettings settings;
         settings.width = width;
         settings.height = height;
         settings.antialiasing = aa;
-        auto renderer = Renderer::Create(settings);
+        return settings;
+    }
+
+    core::Image Render(const scene::FrameScene& scene, Antialiasing aa, int width = kWidth,
+                       int height = kHeight) {
+        auto renderer = Renderer::Create(Settings(aa, width, height));
         EXPECT_TRUE(renderer) << renderer.error().ToString();
         core::Image image;
         if (!renderer) return image;
@@ -516,4 +520,32 @@ TEST(Antialiasing, SampleCounts) {
 }
 
 }  // namespace
+
+// Profiling the passes books every pass of every frame, in order, and changes no pixel.
+TEST_F(RendererTest, ProfilingThePassesCountsEachPassAndLeavesTheFrameAlone) {
+    const scene::FrameScene scene = Limbs();
+    const core::Image plain = Render(scene, Antialiasing::kAnalytic);
+    RenderSettings settings = Settings(Antialiasing::kAnalytic);
+    settings.profile_passes = true;
+    auto renderer = Renderer::Create(settings);
+    ASSERT_TRUE(renderer) << renderer.error().ToString();
+    core::Image image;
+    for (int frame = 0; frame < 2; ++frame) ASSERT_TRUE((*renderer)->Render(scene, &image));
+    ASSERT_EQ(image.size_bytes(), plain.size_bytes());
+    EXPECT_TRUE(std::equal(image.data(), image.data() + image.size_bytes(), plain.data()));
+    EXPECT_EQ((*renderer)->profiled_frames(), 2);
+    std::vector<std::string> names;
+    double fragments = 0;
+    for (const PassCost& pass : (*renderer)->pass_costs()) {
+        names.push_back(pass.name);
+        EXPECT_GE(pass.cpu_s, 0.0) << pass.name;
+        fragments += pass.fragments;
+    }
+    const std::vector<std::string> expected = {
+        "plan",    "shadow", "floor light", "background", "shadowed floor",
+        "covered", "winner", "deferred",    "edges",      "resolve"};
+    EXPECT_EQ(names, expected);
+    EXPECT_GT(fragments, 0.0);  // llvmpipe has the pipeline statistics query
+}
+
 }  // namespace mocap::render
