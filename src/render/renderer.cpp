@@ -427,9 +427,8 @@ struct Renderer::State {
     gl::Texture winner_far;
     gl::Framebuffer winner_far_fbo;
     // With profile_passes, where the query is supported: the fragment shader invocations of the
-    // pass under way (active between EndPass calls).
+    // pass under way (always active, from Create on; EndPass ends it and begins it again).
     gl::Query fragment_query;
-    bool fragment_query_active = false;
     std::vector<Instance> staging;  // this frame's instances; capacity kMaxCapsules
     GLsizei solid_count = 0;        // staging[0, solid_count) are solid, the rest translucent
     // The floor light map (RGBA8: r sun, a sky visibility), its program and quads: per solid
@@ -657,11 +656,11 @@ core::Expected<std::unique_ptr<Renderer>> Renderer::Create(const RenderSettings&
     s.reach_quads.reserve(4 * kMaxCapsules);
     MOCAP_TRY(gl::CheckError("while creating the renderer"));
     if (settings.profile_passes) {
-        // Pipeline statistics are an extension in a 4.5 context: without them, no count.
+        // Pipeline statistics are an extension in a 4.5 context: without them, no count. Left
+        // active: the first frame's first EndPass ends it and drops what it counted.
         const gl::Functions& f = gl::fn();
         gl::Query query = gl::Query::Create();
         f.BeginQuery(GL_FRAGMENT_SHADER_INVOCATIONS, query.id());
-        f.EndQuery(GL_FRAGMENT_SHADER_INVOCATIONS);
         if (f.GetError() == GL_NO_ERROR) r->state_->fragment_query = std::move(query);
     }
     return r;
@@ -1464,7 +1463,7 @@ void Renderer::EndPass(const char* name) {
     f.Finish();
     const double cpu_s = core::ThreadCpuSeconds() - pass_start_cpu_s_;
     GLuint64 fragments = 0;
-    if (s.fragment_query_active) {
+    if (s.fragment_query) {
         f.EndQuery(GL_FRAGMENT_SHADER_INVOCATIONS);
         f.GetQueryObjectui64v(s.fragment_query.id(), GL_QUERY_RESULT, &fragments);
     }
@@ -1477,7 +1476,6 @@ void Renderer::EndPass(const char* name) {
     } else {
         ++profiled_frames_;
     }
-    s.fragment_query_active = static_cast<bool>(s.fragment_query);
     if (s.fragment_query) f.BeginQuery(GL_FRAGMENT_SHADER_INVOCATIONS, s.fragment_query.id());
     pass_start_cpu_s_ = core::ThreadCpuSeconds();
 }
