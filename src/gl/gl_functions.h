@@ -66,6 +66,7 @@ namespace mocap::gl {
     X(PFNGLCHECKNAMEDFRAMEBUFFERSTATUSPROC, CheckNamedFramebufferStatus)             \
     X(PFNGLBINDFRAMEBUFFERPROC, BindFramebuffer)                                     \
     X(PFNGLBLITNAMEDFRAMEBUFFERPROC, BlitNamedFramebuffer)                           \
+    X(PFNGLTEXTUREBARRIERPROC, TextureBarrier)                                       \
     X(PFNGLCREATESHADERPROC, CreateShader)                                           \
     X(PFNGLSHADERSOURCEPROC, ShaderSource)                                           \
     X(PFNGLCOMPILESHADERPROC, CompileShader)                                         \

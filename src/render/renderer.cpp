@@ -378,12 +378,12 @@ PixelRect DrawnRect(const scene::FrameScene& scene, std::span<const Eigen::Align
 // The programs actor.frag is compiled into, by ACTOR_PASS (see actor.frag): which of a
 // capsule's fragments each keeps, and what it writes.
 enum ActorPass {
-    kAllSamples,    // multisampling: every fragment, shaded
-    kCoveredDepth,  // the fully covered pixels' depth
-    kWinner,        // which covered capsule's true surface is nearest (then deferred shading)
-    kEdges,         // analytic antialiasing: the partly covered pixels, blended
-    kGhostColour,   // a ghost's colour over its own depth
-    kGhostDepth,    // a ghost's depth wherever it covers half a pixel or more
+    kAllSamples,   // multisampling: every fragment, shaded
+    kWinner,       // the fully covered pixels: which capsule's true surface is nearest, its
+                   // depth and stencil 1 (then deferred shading)
+    kEdges,        // analytic antialiasing: the partly covered pixels, blended
+    kGhostColour,  // a ghost's colour over its own depth
+    kGhostDepth,   // a ghost's depth wherever it covers half a pixel or more
     kActorPassCount
 };
 
@@ -420,12 +420,9 @@ struct Renderer::State {
     std::optional<BackgroundKey> background_key;
     gl::Framebuffer msaa_fbo, resolved_fbo, shadow_fbo;  // msaa_fbo only with multisampling
     // Without multisampling: the winner pass's target, each covered pixel's nearest capsule
-    // (R16UI instance index) by its true surface's depth (winner_depth).
-    gl::Texture winner_id, winner_depth;
+    // (R16UI instance index) by its true surface's depth, with the main depth and stencil.
+    gl::Texture winner_id;
     gl::Framebuffer winner_fbo;
-    // Depth 1 everywhere, never drawn to: the winner pass's depth starts as a copy of it.
-    gl::Texture winner_far;
-    gl::Framebuffer winner_far_fbo;
     // With profile_passes, where the query is supported: the fragment shader invocations of the
     // pass under way (always active, from Create on; EndPass ends it and begins it again).
     gl::Query fragment_query;
@@ -810,21 +807,10 @@ void Renderer::CreateMainTargets() {
         // An integer texture with a linear filter is incomplete (and reads 0).
         f.TextureParameteri(s.winner_id.id(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);
         f.TextureParameteri(s.winner_id.id(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-        s.winner_depth = gl::CreateTexture(GL_TEXTURE_2D);
-        f.TextureStorage2D(s.winner_depth.id(), 1, GL_DEPTH_COMPONENT24, w, h);
         s.winner_fbo = gl::Framebuffer::Create();
         f.NamedFramebufferTexture(s.winner_fbo.id(), GL_COLOR_ATTACHMENT0, s.winner_id.id(), 0);
-        f.NamedFramebufferTexture(s.winner_fbo.id(), GL_DEPTH_ATTACHMENT, s.winner_depth.id(), 0);
-        // A same-size copy is a memory copy on llvmpipe, where a scissored clear is a drawn
-        // quad: 4% of the render at 720p, for 3.7 MB.
-        s.winner_far = gl::CreateTexture(GL_TEXTURE_2D);
-        f.TextureStorage2D(s.winner_far.id(), 1, GL_DEPTH_COMPONENT24, w, h);
-        s.winner_far_fbo = gl::Framebuffer::Create();
-        f.NamedFramebufferTexture(s.winner_far_fbo.id(), GL_DEPTH_ATTACHMENT, s.winner_far.id(), 0);
-        f.BindFramebuffer(GL_FRAMEBUFFER, s.winner_far_fbo.id());
-        f.ClearDepth(1.0);
-        f.Clear(GL_DEPTH_BUFFER_BIT);  // (no scissor yet: a whole clear)
-        f.BindFramebuffer(GL_FRAMEBUFFER, 0);
+        f.NamedFramebufferTexture(s.winner_fbo.id(), GL_DEPTH_STENCIL_ATTACHMENT, s.msaa_depth.id(),
+                                  0);
     }
 }
 
@@ -905,9 +891,8 @@ void Renderer::CreateFloorLightMap() {
 core::Expected<void> Renderer::CheckFramebuffers() const {
     const State& s = *state_;
     const gl::Functions& f = gl::fn();
-    for (const gl::Framebuffer* fb :
-         {&s.resolved_fbo, &s.msaa_fbo, &s.shadow_fbo, &s.background_fbo, &s.floor_light_fbo,
-          &s.winner_fbo, &s.winner_far_fbo}) {
+    for (const gl::Framebuffer* fb : {&s.resolved_fbo, &s.msaa_fbo, &s.shadow_fbo,
+                                      &s.background_fbo, &s.floor_light_fbo, &s.winner_fbo}) {
         if (!*fb) continue;
         const GLenum status = f.CheckNamedFramebufferStatus(fb->id(), GL_FRAMEBUFFER);
         if (status != GL_FRAMEBUFFER_COMPLETE) {
@@ -1397,20 +1382,12 @@ void Renderer::DrawSolidActors(const Frame& frame, bool analytic) {
         DrawCapsulesWith(s.actor[kAllSamples], s.actor_mesh, 0, n);
         return EndPass("multisampled");
     }
-    // The covered pixels: the meshes' depth (for the edges) and stencil 1 (over the 0 that
-    // BeginMainPass copied from the background).
+    // The covered pixels: each one's winner, by the true surfaces' depth, into the main depth
+    // (over the background's), and stencil 1 (over the 0 that BeginMainPass copied from it).
+    f.BindFramebuffer(GL_FRAMEBUFFER, s.winner_fbo.id());
     f.Enable(GL_STENCIL_TEST);
     f.StencilFunc(GL_ALWAYS, 1, 0xFF);
     f.StencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
-    f.ColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
-    DrawCapsulesWith(s.actor[kCoveredDepth], s.actor_mesh, 0, n);
-    f.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-    EndPass("covered");
-    // Each covered pixel's winner, by the true surfaces' depth, from depth 1 in the drawn
-    // rectangle (the scissor still bounds it).
-    CopyRect(s.winner_far_fbo.id(), s.winner_fbo.id(), frame.drawn, GL_DEPTH_BUFFER_BIT);
-    f.BindFramebuffer(GL_FRAMEBUFFER, s.winner_fbo.id());
-    f.Disable(GL_STENCIL_TEST);
     DrawCapsulesWith(s.actor[kWinner], s.actor_mesh, 0, n);
     EndPass("winner");
     // Their shading, once per covered pixel, where the stencil says (tested before it runs).
@@ -1422,7 +1399,6 @@ void Renderer::DrawSolidActors(const Frame& frame, bool analytic) {
     f.Disable(GL_CULL_FACE);
     f.UseProgram(s.actor_deferred.id());
     f.BindTextureUnit(5, s.winner_id.id());
-    f.BindTextureUnit(6, s.winner_depth.id());
     f.BindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, s.instances.id());
     f.BindVertexArray(s.empty_vao.id());
     f.DrawArrays(GL_TRIANGLES, 0, 3);
@@ -1432,6 +1408,10 @@ void Renderer::DrawSolidActors(const Frame& frame, bool analytic) {
     f.Enable(GL_CULL_FACE);
     f.BindVertexArray(s.actor_vao.id());
     if (!analytic) return;
+    // The edges read the depth they are tested against (writing none): the winner pass's
+    // writes must be visible to their texture fetches.
+    f.TextureBarrier();
+    f.BindTextureUnit(6, s.msaa_depth.id());
     SetBlending(true, GL_LESS);
     DrawCapsulesWith(s.actor[kEdges], s.actor_mesh, 0, n);
     SetBlending(false, GL_LESS);
