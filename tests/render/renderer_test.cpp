@@ -541,9 +541,9 @@ TEST_F(RendererTest, ProfilingThePassesCountsEachPassAndLeavesTheFrameAlone) {
         EXPECT_GE(pass.cpu_s, 0.0) << pass.name;
         fragments += pass.fragments;
     }
-    const std::vector<std::string> expected = {
-        "plan",    "shadow", "floor light", "background", "shadowed floor",
-        "covered", "winner", "deferred",    "edges",      "resolve"};
+    const std::vector<std::string> expected = {"plan",       "shadow",         "floor light",
+                                               "background", "shadowed floor", "winner",
+                                               "deferred",   "edges",          "resolve"};
     EXPECT_EQ(names, expected);
     EXPECT_GT(fragments, 0.0);  // llvmpipe has the pipeline statistics query
 }
