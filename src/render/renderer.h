@@ -10,10 +10,11 @@
 //  2. main, into an sRGB framebuffer (multisampled only with the kMsaa modes): the cached
 //     background (UpdateBackground: the analytic sky and the filtered procedural floor), the
 //     floor again where casters reach it, lit by the floor light map (DrawShadowedFloor), then
-//     the solid capsules (DrawSolidActors): with analytic antialiasing, the fully covered pixels
-//     marked in the stencil, each one's winner by the true surfaces' depth (a winner pass), each
-//     shaded once as its winner (actor_deferred.frag), then the partly covered pixels blended by
-//     their coverage; ghosts, trails and contact marks last (DrawGhosts), one translucent layer;
+//     the solid capsules (DrawSolidActors): with analytic antialiasing, each fully covered
+//     pixel's winner by the true surfaces' depth (a winner pass into the main depth, marking
+//     the stencil), each shaded once as its winner (actor_deferred.frag), then the partly
+//     covered pixels blended by their coverage, tested against those depths; ghosts, trails and
+//     contact marks last (DrawGhosts), one translucent layer;
 //  3. resolve (Resolve, multisampling only), then readback (of the whole frame, or with
 //     RenderChanged only of what changed). The projection is flipped in y, so GL's bottom-up
 //     rows arrive top-down with no CPU flip.

@@ -10,6 +10,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <limits>
 #include <map>
 #include <random>
@@ -18,6 +20,7 @@
 
 #include "core/srgb.h"
 #include "gl/context.h"
+#include "render/shader_library.h"
 
 namespace mocap::render {
 namespace {
@@ -509,6 +512,68 @@ TEST_F(RendererTest, TheFloorTakesItsColoursFromTheSettings) {
     const std::uint8_t* g = Pixel(grey, kWidth / 2, kHeight - 4);
     EXPECT_GT(r[0], 2 * r[1]);
     EXPECT_LT(std::abs(int{g[0]} - int{g[1]}), 8);  // the default checker is grey
+}
+
+// A folder holding actor.vert with `from` replaced by `to` (the other shaders stay embedded), for
+// RenderSettings::shader_dir; fails the test if `from` is not in it.
+std::string ActorVertexShaderWith(const std::string& name, const std::string& from,
+                                  const std::string& to) {
+    auto source = ShaderLibrary("").Get("actor.vert");
+    EXPECT_TRUE(source) << source.error().ToString();
+    std::string text = source ? *source : "";
+    const std::size_t at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    if (at != std::string::npos) text.replace(at, from.size(), to);
+    const std::filesystem::path dir = std::filesystem::path(::testing::TempDir()) / name;
+    std::filesystem::create_directories(dir);
+    std::ofstream(dir / "actor.vert") << text;
+    return dir.string();
+}
+
+// The edge pass's depth test before its shader (actor.vert's EdgeDepth) rejects no fragment that
+// the capsule mesh's own depth keeps: the frames of the Limbs scene (crossings, a limb in front
+// of another, a sphere on a limb) with an arm of tapered round cones bent across a torso, seen
+// from all round and from above and below, are the same bytes either way. With no chord in
+// EdgeDepth they are not, so the comparison sees a depth that is too far back. (A chord of one
+// pixel footprint instead of two passes here but not on the shared clips: docs/performance.md.)
+TEST_F(RendererTest, TheEdgesDepthRejectsNothingTheMeshDepthKeeps) {
+    const std::string edge_depth = "gl_Position.z = EdgeDepth(v_world) * gl_Position.w;";
+    const std::string mesh_dir = ActorVertexShaderWith("mesh_depth", edge_depth, ";");
+    const std::string no_chord_dir =
+        ActorVertexShaderWith("no_chord", "2.0 * sqrt(radius * footprint)", "0.0");
+    auto render_all_round = [&](const std::string& shader_dir) {
+        RenderSettings settings = Settings(Antialiasing::kAnalytic, 2 * kWidth, 2 * kHeight);
+        settings.shader_dir = shader_dir;
+        auto renderer = Renderer::Create(settings);
+        EXPECT_TRUE(renderer) << renderer.error().ToString();
+        std::vector<core::Image> frames(24);
+        scene::FrameScene scene = Limbs();
+        // And an arm of tapered round cones through a shared elbow, bent across a torso.
+        const Eigen::Vector3f skin(0.85f, 0.36f, 0.20f), grey(0.7f, 0.7f, 0.7f);
+        const Eigen::Vector3f shoulder(0.25f, 1.3f, 0.1f), elbow(0.3f, 1.0f, 0.35f),
+            wrist(-0.1f, 0.95f, 0.4f);
+        scene.capsules.push_back({{0.0f, 0.8f, 0.05f}, {0.0f, 1.35f, 0.05f}, 0.16f, grey, 0.35f});
+        scene.capsules.push_back({shoulder, elbow, 0.065f, skin, 0.35f, 1.0f, 0.045f});
+        scene.capsules.push_back({elbow, wrist, 0.045f, skin, 0.35f, 1.0f, 0.03f});
+        for (std::size_t i = 0; renderer && i < frames.size(); ++i) {
+            const double azimuth = 2 * math::kPi * static_cast<double>(i) / 12;
+            const double height = i < 12 ? 0.2 : -0.3;
+            scene.camera.eye = scene.camera.target +
+                               3.2 * Eigen::Vector3d(std::sin(azimuth), height, std::cos(azimuth));
+            EXPECT_TRUE((*renderer)->Render(scene, &frames[i]));
+        }
+        return frames;
+    };
+    auto differing = [](const std::vector<core::Image>& a, const std::vector<core::Image>& b) {
+        int count = 0;
+        for (std::size_t i = 0; i < a.size(); ++i) {
+            count += !std::equal(a[i].data(), a[i].data() + a[i].size_bytes(), b[i].data());
+        }
+        return count;
+    };
+    const std::vector<core::Image> shipped = render_all_round("");
+    EXPECT_EQ(differing(shipped, render_all_round(mesh_dir)), 0);
+    EXPECT_GT(differing(render_all_round(no_chord_dir), render_all_round(mesh_dir)), 0);
 }
 
 TEST(Antialiasing, SampleCounts) {
