@@ -51,6 +51,7 @@ namespace mocap::gl {
     X(PFNGLCREATETEXTURESPROC, CreateTextures)                                       \
     X(PFNGLDELETETEXTURESPROC, DeleteTextures)                                       \
     X(PFNGLTEXTURESTORAGE2DPROC, TextureStorage2D)                                   \
+    X(PFNGLTEXTUREBUFFERPROC, TextureBuffer)                                         \
     X(PFNGLTEXTURESTORAGE2DMULTISAMPLEPROC, TextureStorage2DMultisample)             \
     X(PFNGLTEXTUREPARAMETERIPROC, TextureParameteri)                                 \
     X(PFNGLTEXTURESUBIMAGE2DPROC, TextureSubImage2D)                                 \

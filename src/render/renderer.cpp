@@ -33,7 +33,7 @@ struct Instance {
     float start_color[4];  // rgb, blend length (metres; see scene::Capsule)
     float extra[4];        // opacity, this instance's index, unused, unused
 };
-// actor_deferred.frag reads the instances as std430 structs of five vec4s.
+// actor_deferred.frag reads the instances as five RGBA32F texels each (instance_texels).
 static_assert(sizeof(Instance) == 5 * 4 * sizeof(float));
 
 struct SkyLook {
@@ -401,7 +401,8 @@ struct Renderer::State {
     gl::Program floor_shadowed;  // the floor where shadows can fall, drawn every frame
     gl::VertexArray actor_vao;
     gl::Buffer mesh_vertices, mesh_indices;
-    gl::Buffer instances;  // instance_capacity Instances (ReserveInstances)
+    gl::Buffer instances;         // instance_capacity Instances (ReserveInstances)
+    gl::Texture instance_texels;  // a buffer texture of `instances`: five RGBA32F texels each
     std::size_t instance_capacity = 0;
     CapsuleMesh shadow_mesh;  // finer, and close to the surface: its depth is the caster's
     CapsuleMesh actor_mesh;   // coarse and inflated (fine, not inflated with multisampling)
@@ -752,6 +753,7 @@ void Renderer::CreateCapsuleMeshes() {
         }
     }
     SetInt(s.actor_deferred, "u_winner", 5);
+    SetInt(s.actor_deferred, "u_instance_texels", 7);
     SetInt(s.actor[kEdges], "u_winner_depth", 6);
     s.mesh_vertices = gl::CreateBuffer(vertices.size() * sizeof(MeshVertex), vertices.data(), 0);
     s.mesh_indices = gl::CreateBuffer(indices.size() * 2, indices.data(), 0);
@@ -1132,6 +1134,8 @@ void Renderer::ReserveInstances(std::size_t count) {
     while (capacity < count) capacity *= 2;
     s.instance_capacity = capacity;
     s.instances = gl::CreateBuffer(capacity * sizeof(Instance), nullptr, GL_DYNAMIC_STORAGE_BIT);
+    s.instance_texels = gl::CreateTexture(GL_TEXTURE_BUFFER);
+    f.TextureBuffer(s.instance_texels.id(), GL_RGBA32F, s.instances.id());
     s.reach_buffer =
         gl::CreateBuffer(capacity * 4 * sizeof(float), nullptr, GL_DYNAMIC_STORAGE_BIT);
     f.VertexArrayVertexBuffer(s.actor_vao.id(), 1, s.instances.id(), 0, sizeof(Instance));
@@ -1399,7 +1403,7 @@ void Renderer::DrawSolidActors(const Frame& frame, bool analytic) {
     f.Disable(GL_CULL_FACE);
     f.UseProgram(s.actor_deferred.id());
     f.BindTextureUnit(5, s.winner_id.id());
-    f.BindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, s.instances.id());
+    f.BindTextureUnit(7, s.instance_texels.id());
     f.BindVertexArray(s.empty_vao.id());
     f.DrawArrays(GL_TRIANGLES, 0, 3);
     EndPass("deferred");
