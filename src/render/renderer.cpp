@@ -627,6 +627,17 @@ core::Expected<std::unique_ptr<Renderer>> Renderer::Create(const RenderSettings&
                         reinterpret_cast<const char*>(gl::fn().GetString(GL_RENDERER)), max_samples,
                         max_samples));
     }
+    // The deferred shading fetches each instance as texels of a buffer texture (five each).
+    GLint max_texels = 0;
+    gl::fn().GetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &max_texels);
+    if (max_texels < 5 * kMaxCapsules) {
+        return core::Error(
+            core::ErrorKind::kGl,
+            fmt::format("this OpenGL ({}) holds {} texels in a buffer texture, "
+                        "expected at least {}",
+                        reinterpret_cast<const char*>(gl::fn().GetString(GL_RENDERER)), max_texels,
+                        5 * kMaxCapsules));
+    }
     std::unique_ptr<Renderer> r(new Renderer(settings));
     r->state_ = std::make_unique<State>();
     State& s = *r->state_;
