@@ -21,7 +21,9 @@ flat out float v_opacity;
 flat out float v_index;
 flat out vec4 v_start_color;
 
-// The winner and edge passes draw the same triangles and must cover the same pixels.
+// The winner and edge passes must agree on each pixel's coverage (a pixel the winner pass takes
+// as covered is not the edge pass's to blend, and one it leaves is): the same triangles, with
+// the same positions to interpolate (without this the frames move).
 invariant gl_Position;
 
 #if ACTOR_PASS == 2
