@@ -708,7 +708,10 @@ core::Expected<void> Renderer::BuildPrograms() {
     for (int pass = 0; pass < kActorPassCount; ++pass) {
         programs.push_back({&s.actor[pass],
                             "actor",
-                            fmt::format("#define ACTOR_PASS {}\n", pass),
+                            // The edges' partly covered pixels take one shadow lookup
+                            // (common.glsl, SHADOW_LOOKUPS).
+                            fmt::format("#define ACTOR_PASS {}\n{}", pass,
+                                        pass == kEdges ? "#define SHADOW_LOOKUPS 1\n" : ""),
                             {"capsule.glsl", "actor.vert"},
                             {"capsule.glsl", "common.glsl", "actor_shading.glsl", "actor.frag"}});
     }
