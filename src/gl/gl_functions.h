@@ -95,7 +95,6 @@ namespace mocap::gl {
     X(PFNGLSTENCILFUNCPROC, StencilFunc)                                             \
     X(PFNGLSTENCILOPPROC, StencilOp)                                                 \
     X(PFNGLCLEARSTENCILPROC, ClearStencil)                                           \
-    X(PFNGLBINDBUFFERBASEPROC, BindBufferBase)                                       \
     X(PFNGLDRAWARRAYSINSTANCEDPROC, DrawArraysInstanced)                             \
     X(PFNGLCOLORMASKPROC, ColorMask)                                                 \
     X(PFNGLFENCESYNCPROC, FenceSync)                                                 \

@@ -33,8 +33,9 @@ struct Instance {
     float start_color[4];  // rgb, blend length (metres; see scene::Capsule)
     float extra[4];        // opacity, this instance's index, unused, unused
 };
-// actor_deferred.frag reads the instances as five RGBA32F texels each (instance_texels).
-static_assert(sizeof(Instance) == 5 * 4 * sizeof(float));
+// actor_deferred.frag reads each instance as this many RGBA32F texels (instance_texels).
+constexpr int kTexelsPerInstance = 5;
+static_assert(sizeof(Instance) == kTexelsPerInstance * 4 * sizeof(float));
 
 struct SkyLook {
     Vector3f sun_dir;
@@ -402,7 +403,7 @@ struct Renderer::State {
     gl::VertexArray actor_vao;
     gl::Buffer mesh_vertices, mesh_indices;
     gl::Buffer instances;         // instance_capacity Instances (ReserveInstances)
-    gl::Texture instance_texels;  // a buffer texture of `instances`: five RGBA32F texels each
+    gl::Texture instance_texels;  // a buffer texture of `instances` (kTexelsPerInstance each)
     std::size_t instance_capacity = 0;
     CapsuleMesh shadow_mesh;  // finer, and close to the surface: its depth is the caster's
     CapsuleMesh actor_mesh;   // coarse and inflated (fine, not inflated with multisampling)
@@ -627,16 +628,16 @@ core::Expected<std::unique_ptr<Renderer>> Renderer::Create(const RenderSettings&
                         reinterpret_cast<const char*>(gl::fn().GetString(GL_RENDERER)), max_samples,
                         max_samples));
     }
-    // The deferred shading fetches each instance as texels of a buffer texture (five each).
+    // The deferred shading fetches each instance as texels of a buffer texture.
     GLint max_texels = 0;
     gl::fn().GetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &max_texels);
-    if (max_texels < 5 * kMaxCapsules) {
+    if (max_texels < kTexelsPerInstance * kMaxCapsules) {
         return core::Error(
             core::ErrorKind::kGl,
             fmt::format("this OpenGL ({}) holds {} texels in a buffer texture, "
                         "expected at least {}",
                         reinterpret_cast<const char*>(gl::fn().GetString(GL_RENDERER)), max_texels,
-                        5 * kMaxCapsules));
+                        kTexelsPerInstance * kMaxCapsules));
     }
     std::unique_ptr<Renderer> r(new Renderer(settings));
     r->state_ = std::make_unique<State>();

@@ -571,9 +571,9 @@ TEST_F(RendererTest, TheEdgesDepthRejectsNothingTheMeshDepthKeeps) {
         }
         return count;
     };
-    const std::vector<core::Image> shipped = render_all_round("");
-    EXPECT_EQ(differing(shipped, render_all_round(mesh_dir)), 0);
-    EXPECT_GT(differing(render_all_round(no_chord_dir), render_all_round(mesh_dir)), 0);
+    const std::vector<core::Image> mesh_depth = render_all_round(mesh_dir);
+    EXPECT_EQ(differing(render_all_round(""), mesh_depth), 0);
+    EXPECT_GT(differing(render_all_round(no_chord_dir), mesh_depth), 0);
 }
 
 TEST(Antialiasing, SampleCounts) {
