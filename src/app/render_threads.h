@@ -1,8 +1,8 @@
 // Copyright (c) 2026 mocap-render authors. MIT licence.
 //
-// The second render thread of a render whose frames are one view each: it renders every other
-// frame (pipeline::RenderWorker) with its own GL context on the companion backend (its own
-// llvmpipe screen, so the two render at once), its own copy of the stage (Stage::Build keeps
+// The second render thread of a render whose frames are one view each: it shares the frames
+// with the first (pipeline::RenderWorker), with its own GL context on the companion backend (its
+// own llvmpipe screen, so the two render at once), its own copy of the stage (Stage::Build keeps
 // scratch poses) and its own view (renderer, background cache and framing).
 #pragma once
 

@@ -6,10 +6,12 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
-#include <memory>
+#include <condition_variable>
+#include <mutex>
 #include <new>
 #include <optional>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include "core/bounded_queue.h"
@@ -25,17 +27,64 @@ double SecondsSince(Clock::time_point start) {
     return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
-// One render worker's slots, its queues of free and rendered slots (indices into `slots`), and
-// how it did. The sink takes its frames from `full` in order and gives the slots back to `free`.
-struct Lane {
-    explicit Lane(int slot_count)
-        : slots(static_cast<std::size_t>(slot_count)), free(slots.size()), full(slots.size()) {
-        for (int i = 0; i < slot_count; ++i) free.Push(i);
+// The frames in flight: slots shared by every render worker. A worker takes a free slot, then
+// the next output frame, renders it there and files it under that frame; the sink takes the
+// frames in output order and gives their slots back. A frame is taken only with a slot in hand
+// and a slot comes back only once its frame is written, so the frames in flight are at most
+// the slots, and consecutive: frame i is filed at i % slots, which no other frame in flight
+// shares.
+class SlotPool {
+  public:
+    explicit SlotPool(int count)
+        : slots_(static_cast<std::size_t>(count)), free_(slots_.size()), filed_(slots_.size()) {
+        for (int i = 0; i < count; ++i) free_.Push(i);
     }
-    std::vector<FrameSlot> slots;
-    core::BoundedQueue<int> free, full;
+    FrameSlot& slot(int index) { return slots_[static_cast<std::size_t>(index)]; }
+
+    // A free slot (waiting for one), or nullopt once closed.
+    std::optional<int> TakeFree() { return free_.Pop(); }
+    void GiveBack(int index) { free_.Push(index); }
+    // The next output frame to render, counting from 0 (past the last once all are taken).
+    int TakeFrame() { return next_frame_.fetch_add(1); }
+
+    // Files `index` as frame `frame`'s slot, rendered.
+    void File(int frame, int index) {
+        std::lock_guard lock(mutex_);
+        filed_[Key(frame)] = index;
+        filed_changed_.notify_all();
+    }
+    // Frame `frame`'s slot once it is filed (waiting for it), or nullopt once closed.
+    std::optional<int> TakeFiled(int frame) {
+        std::unique_lock lock(mutex_);
+        filed_changed_.wait(lock, [&] { return closed_ || filed_[Key(frame)].has_value(); });
+        if (closed_) return std::nullopt;
+        return std::exchange(filed_[Key(frame)], std::nullopt);
+    }
+
+    // Stops the run: every wait ends, and no more slots are handed out.
+    void Close() {
+        free_.Close();
+        std::lock_guard lock(mutex_);
+        closed_ = true;
+        filed_changed_.notify_all();
+    }
+
+  private:
+    std::size_t Key(int frame) const { return static_cast<std::size_t>(frame) % slots_.size(); }
+    std::vector<FrameSlot> slots_;
+    core::BoundedQueue<int> free_;
+    std::atomic<int> next_frame_{0};
+    std::mutex mutex_;
+    std::condition_variable filed_changed_;
+    std::vector<std::optional<int>> filed_;  // by Key(frame): that frame's slot, rendered
+    bool closed_ = false;
+};
+
+// How one render worker did.
+struct WorkerRecord {
     double render_s = 0;
-    // The first failure: the output index of the frame it happened at, and the error.
+    // The first failure: the output index of the frame it happened at (-1: before any), and
+    // the error.
     std::optional<std::pair<int, core::Error>> failure;
 };
 
@@ -53,10 +102,11 @@ core::Error ErrorOf(const std::exception& e, const char* doing) {
 }  // namespace
 
 int SlotsPerWorker(const PipelineOptions& options, int workers) {
-    // Two render threads are handed frames in turn, and the sink takes them in order: four
-    // slots each let one run ahead while the other or the encoder lags (shoot.amc at 720p:
-    // 2.96 -> 2.79 s against two each; a slot holds only the rectangle that changed, so +3 MB;
-    // a following camera's whole frames, +14 MB). See docs/performance.md.
+    // The sink takes the frames in order: with two render threads, four slots each (eight in
+    // the pool) let one run ahead while the other or the encoder lags (shoot.amc at 720p, when
+    // each thread had slots of its own: 2.96 -> 2.79 s against two each; a slot holds only the
+    // rectangle that changed, so +3 MB; a following camera's whole frames, +14 MB). See
+    // docs/performance.md.
     return std::max(2, options.slots > 0 ? options.slots : workers == 1 ? 3 : 4);
 }
 
@@ -66,15 +116,8 @@ core::Expected<PipelineStats> RunFramePipeline(int count, const std::function<in
     const auto start = Clock::now();
     const double cpu_start = core::ProcessCpuSeconds();
     const int workers = 1 + static_cast<int>(options.extra_workers.size());
-    const int per_worker = SlotsPerWorker(options, workers);
-    std::vector<std::unique_ptr<Lane>> lanes;
-    for (int w = 0; w < workers; ++w) lanes.push_back(std::make_unique<Lane>(per_worker));
-    auto stop_all = [&] {
-        for (auto& lane : lanes) {
-            lane->free.Close();
-            lane->full.Close();
-        }
-    };
+    SlotPool pool(workers * SlotsPerWorker(options, workers));
+    std::vector<WorkerRecord> records(static_cast<std::size_t>(workers));
 
     PipelineStats stats;
     std::atomic<int> sunk{0};
@@ -82,13 +125,11 @@ core::Expected<PipelineStats> RunFramePipeline(int count, const std::function<in
     double sink_seconds = 0, sink_cpu_seconds = 0;  // read after join
     const bool linear = sink->wants_linear();
 
-    // Frame i comes from lane i % workers: the frames reach the sink in output order.
     auto sink_loop = [&] {
         for (int i = 0; i < count; ++i) {
-            Lane& lane = *lanes[static_cast<std::size_t>(i % workers)];
-            const auto index = lane.full.Pop();
+            const auto index = pool.TakeFiled(i);
             if (!index) return;  // a worker stopped
-            const FrameSlot& slot = lane.slots[static_cast<std::size_t>(*index)];
+            const FrameSlot& slot = pool.slot(*index);
             io::Frame frame;
             frame.number = slot.number;
             if (linear) {
@@ -107,44 +148,42 @@ core::Expected<PipelineStats> RunFramePipeline(int count, const std::function<in
                 return;
             }
             sunk.fetch_add(1, std::memory_order_relaxed);
-            lane.free.Push(*index);
+            pool.GiveBack(*index);
         }
     };
-    // Worker w's frames, in order, until the end or the first failure (anyone's).
+    // Worker w renders the next frame not yet taken, until none is left or anyone fails; a
+    // failure stops everyone.
     auto render_loop = [&](int w, const RenderFrameFn& render_frame, bool calling_thread) {
-        Lane& lane = *lanes[static_cast<std::size_t>(w)];
-        for (int i = w; i < count; i += workers) {
+        WorkerRecord& record = records[static_cast<std::size_t>(w)];
+        while (const auto index = pool.TakeFree()) {
+            const int i = pool.TakeFrame();
+            if (i >= count) {
+                pool.GiveBack(*index);  // for another worker waiting, to see the end too
+                return;
+            }
             const int k = frame_at(i);
             if (options.interrupted) {
                 if (const int signal = options.interrupted()) {
-                    lane.failure.emplace(i, InterruptedError(signal, k));
-                    break;
+                    record.failure.emplace(i, InterruptedError(signal, k));
+                    return pool.Close();
                 }
             }
-            const auto index = lane.free.Pop();
-            if (!index) break;  // another worker or the sink failed
-            FrameSlot& slot = lane.slots[static_cast<std::size_t>(*index)];
+            FrameSlot& slot = pool.slot(*index);
             slot.number = k;
             slot.changed.reset();
             slot.previous = i > 0 ? std::optional<int>(frame_at(i - 1)) : std::nullopt;
             const auto t0 = Clock::now();
             auto rendered = render_frame(k, &slot);
-            lane.render_s += SecondsSince(t0);
+            record.render_s += SecondsSince(t0);
             if (!rendered) {
-                lane.failure.emplace(i, rendered.error());
-                break;
+                record.failure.emplace(i, rendered.error());
+                return pool.Close();
             }
-            if (!lane.full.Push(*index)) break;
+            pool.File(i, *index);
             if (calling_thread && options.progress) {
                 options.progress(sunk.load(std::memory_order_relaxed), count);
             }
         }
-    };
-    // A worker's lane once it is done: a failure stops everyone; else the sink drains what is
-    // queued there, then ends.
-    auto end_lane = [&](Lane& lane) {
-        if (lane.failure) stop_all();
-        lane.full.Close();
     };
 
     std::vector<std::thread> threads;
@@ -153,52 +192,52 @@ core::Expected<PipelineStats> RunFramePipeline(int count, const std::function<in
     // destroying a joinable std::thread calls std::terminate.
     struct Joiner {
         std::vector<std::thread>* threads;
-        std::function<void()> stop;
+        SlotPool* pool;
         ~Joiner() {
-            stop();
+            pool->Close();
             for (std::thread& t : *threads) {
                 if (t.joinable()) t.join();
             }
         }
-    } joiner{&threads, stop_all};
+    } joiner{&threads, &pool};
     threads.emplace_back([&] {
         try {
             sink_loop();
         } catch (const std::exception& e) {
             sink_error = ErrorOf(e, "encoding");
         }
-        if (sink_error) stop_all();
+        if (sink_error) pool.Close();
     });
     for (int w = 1; w < workers; ++w) {
         threads.emplace_back([&, w] {
             const RenderWorker& worker = options.extra_workers[static_cast<std::size_t>(w - 1)];
-            Lane& lane = *lanes[static_cast<std::size_t>(w)];
+            WorkerRecord& record = records[static_cast<std::size_t>(w)];
             try {
                 if (auto entered = worker.enter(); !entered) {
-                    lane.failure.emplace(w, entered.error());
+                    record.failure.emplace(-1, entered.error());
+                    pool.Close();
                 } else {
                     render_loop(w, worker.render, false);
                 }
             } catch (const std::exception& e) {
-                lane.failure.emplace(w, ErrorOf(e, "rendering"));
+                record.failure.emplace(-1, ErrorOf(e, "rendering"));
+                pool.Close();
             }
-            end_lane(lane);
             if (worker.leave) worker.leave();
         });
     }
     render_loop(0, render, true);
-    end_lane(*lanes[0]);
     for (std::thread& t : threads) t.join();  // (Joiner then has nothing to do)
 
     stats.sink_s = sink_seconds;
     stats.sink_cpu_s = sink_cpu_seconds;
     stats.frames = sunk.load();
-    for (const auto& lane : lanes) stats.render_s += lane->render_s / workers;
+    for (const WorkerRecord& record : records) stats.render_s += record.render_s / workers;
     if (sink_error) return *sink_error;
-    const Lane* failed = nullptr;
-    for (const auto& lane : lanes) {
-        if (lane->failure && (!failed || lane->failure->first < failed->failure->first)) {
-            failed = lane.get();
+    const WorkerRecord* failed = nullptr;
+    for (const WorkerRecord& record : records) {
+        if (record.failure && (!failed || record.failure->first < failed->failure->first)) {
+            failed = &record;
         }
     }
     if (failed) return failed->failure->second;

@@ -4,8 +4,9 @@
 // renders each frame into a free slot and queues it; a second thread hands queued frames to the
 // sink (colour conversion and encoding for video, image encoding for sequences) and returns the
 // slot. Extra render workers, each on a thread of its own with its own GL context, can share
-// the rendering: with n workers in all, worker w renders the frames i with i % n == w. A fixed
-// number of slots per worker bounds memory whatever the clip length, and frames reach the sink
+// the rendering: each worker, once it has a free slot, renders the next frame no worker has
+// taken (so a worker slowed down holds up one frame, not every n-th). A fixed number of slots
+// per worker, shared by all, bounds memory whatever the clip length, and frames reach the sink
 // strictly in order, so the output does not depend on thread timing or on the worker count.
 #pragma once
 
@@ -44,8 +45,8 @@ struct RenderWorker {
 };
 
 struct PipelineOptions {
-    // Frames in flight per render worker (being rendered, queued, being encoded): with one
-    // worker 3, so that rendering and encoding overlap; with more, 4 each.
+    // Frames in flight per render worker (being rendered, queued, being encoded), in one pool:
+    // with one worker 3, so that rendering and encoding overlap; with more, 4 each.
     int slots = 0;                            // 0: as above
     std::vector<RenderWorker> extra_workers;  // none: the calling thread renders every frame
     // Called on the calling thread after each frame is rendered, with the frames the sink has
