@@ -122,6 +122,8 @@ int main(int argc, char** argv) {
     auto render_frame = [&](int k) {
         stage.Build(k, &scene);
         scene.camera = framing.At(k);
+        // As render does (app/render_views.cpp): a followed walk's floor square moves with it.
+        if (framing.following()) scene.floor_center = scene.camera.target;
         if (!(*renderer)->Render(scene, &image)) std::exit(5);
     };
     render_frame(0);  // warm-up: shader compilation
