@@ -41,8 +41,12 @@ class SlotPool {
     }
     FrameSlot& slot(int index) { return slots_[static_cast<std::size_t>(index)]; }
 
-    // A free slot (waiting for one), or nullopt once closed.
-    std::optional<int> TakeFree() { return free_.Pop(); }
+    // A free slot (waiting for one), or nullopt once closed (the queue would still hand out
+    // what it holds, for work no one will write).
+    std::optional<int> TakeFree() {
+        const auto index = free_.Pop();
+        return closed_ ? std::nullopt : index;
+    }
     void GiveBack(int index) { free_.Push(index); }
     // The next output frame to render, counting from 0 (past the last once all are taken).
     int TakeFrame() { return next_frame_.fetch_add(1); }
@@ -77,7 +81,7 @@ class SlotPool {
     std::mutex mutex_;
     std::condition_variable filed_changed_;
     std::vector<std::optional<int>> filed_;  // by Key(frame): that frame's slot, rendered
-    bool closed_ = false;
+    std::atomic<bool> closed_{false};        // set under mutex_, so that no wait misses it
 };
 
 // How one render worker did.
