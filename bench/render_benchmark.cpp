@@ -121,9 +121,7 @@ int main(int argc, char** argv) {
     core::Image image;
     auto render_frame = [&](int k) {
         stage.Build(k, &scene);
-        scene.camera = framing.At(k);
-        // As render does (app/render_views.cpp): a followed walk's floor square moves with it.
-        if (framing.following()) scene.floor_center = scene.camera.target;
+        framing.Place(k, &scene);  // as render does
         if (!(*renderer)->Render(scene, &image)) std::exit(5);
     };
     render_frame(0);  // warm-up: shader compilation

@@ -92,10 +92,7 @@ core::Expected<void> LoadSkyImages(const std::string& sky, render::RenderSetting
 
 void View::Prepare(int k) {
     stage->Build(k, &frame);
-    frame.camera = framing->At(k);
-    // A followed walk may go beyond any one floor square (120 m across): the square moves with
-    // the camera (its checker is laid in world coordinates, so it does not slide).
-    if (framing->following()) frame.floor_center = frame.camera.target;
+    framing->Place(k, &frame);
 }
 
 core::Expected<void> View::Render(int k, core::Image* rgba, core::FloatImage* linear) {

@@ -187,4 +187,9 @@ Camera Framing::At(int k) const {
     return Aim(rig_, view_, at + eye_offset_, depth_);
 }
 
+void Framing::Place(int k, FrameScene* scene) const {
+    scene->camera = At(k);
+    if (following_) scene->floor_center = scene->camera.target;
+}
+
 }  // namespace mocap::scene

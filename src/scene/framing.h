@@ -46,6 +46,10 @@ class Framing {
 
     // The camera of output frame k (clamped to the stage's frames).
     Camera At(int k) const;
+    // Frame k's camera into `scene`; when following, its floor square too, centred under the
+    // camera's target: a followed walk may go beyond any one square (120 m across), and the
+    // checker is laid in world coordinates, so it does not slide.
+    void Place(int k, FrameScene* scene) const;
 
     bool following() const { return following_; }
     // The box of every sampled frame's padded joints: what a still fit camera frames.

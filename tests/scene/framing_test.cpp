@@ -116,6 +116,27 @@ TEST(Framing, LongRunIsFollowedSmoothlyAndCutWithItsLoop) {
     EXPECT_LE(cuts, 2 * 2) << "each of the two cuts touches two second differences";
 }
 
+// Place gives a frame its camera, and a followed clip's floor square travels with the target
+// (a still camera leaves the square where it was).
+TEST(Framing, PlaceMovesTheFloorSquareOnlyWhenFollowing) {
+    Stage run = Load(testing::DataDir() + "/skeleton.asf", testing::DataDir() + "/run.amc");
+    const Framing followed = Framing::Plan(run, CameraRig{}, kAspect);
+    ASSERT_TRUE(followed.following());
+    FrameScene scene;
+    const int k = run.frames() - 1;
+    followed.Place(k, &scene);
+    EXPECT_EQ(scene.camera.eye, followed.At(k).eye);
+    EXPECT_EQ(scene.floor_center, followed.At(k).target);
+    Stage throw_stage =
+        Load(testing::DataDir() + "/skeleton.asf", testing::DataDir() + "/throw.amc");
+    const Framing still = Framing::Plan(throw_stage, CameraRig{}, kAspect);
+    ASSERT_FALSE(still.following());
+    scene.floor_center = math::Vec3(1, 2, 3);
+    still.Place(0, &scene);
+    EXPECT_EQ(scene.camera.eye, still.At(0).eye);
+    EXPECT_EQ(scene.floor_center, math::Vec3(1, 2, 3));
+}
+
 TEST(Framing, ReferenceClipsAreWholeAndLarge) {
     MOCAP_REQUIRE_REFERENCE_DIR(dir);
     for (const char* amc : {"walk.amc", "running.amc", "shoot.amc", "punch_kick.amc"}) {
