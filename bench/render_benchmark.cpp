@@ -16,6 +16,7 @@
 //
 //   render_benchmark WIDTH HEIGHT AA [FRAMES] [REPETITIONS] [encode] [follow] [report] [passes]
 // $MOCAP_BENCH_ASF and $MOCAP_BENCH_AMC replace the demo throw with another clip;
+// $MOCAP_BENCH_SOURCE_FPS reads it at that frame rate (as render --source-fps; default 120);
 // $MOCAP_BENCH_SHADER_DIR loads the GLSL from a folder (as render --shader-dir), to time a change.
 // AA: analytic, msaa2, msaa4, msaa8 or none (as render --aa).
 #include <time.h>
@@ -72,7 +73,10 @@ int main(int argc, char** argv) {
     auto raw = acclaim::ReadAsfFile(asf ? asf : MOCAP_DATA_DIR "/skeleton.asf");
     auto skeleton = anim::BuildSkeleton(*raw, raw->DefaultScale());
     auto motion = acclaim::ReadAmcFile(amc ? amc : MOCAP_DATA_DIR "/throw.amc", *raw);
-    auto clip = anim::BuildClip(*skeleton, *motion);
+    // $MOCAP_BENCH_SOURCE_FPS reads the clip at that rate (as render --source-fps).
+    const char* source_fps = std::getenv("MOCAP_BENCH_SOURCE_FPS");
+    auto clip = anim::BuildClip(*skeleton, *motion,
+                                source_fps ? std::atof(source_fps) : anim::kDefaultSourceFps);
     auto context = gl::Context::Create({gl::Backend::kOsMesa, 4, 5});
     if (!context) {
         std::fprintf(stderr, "%s\n", context.error().ToString().c_str());

@@ -3,10 +3,12 @@
 // per pixel). 1: an equirectangular panorama (longitude along x from -z through +x, latitude
 // along y, top row straight up). 2: a cubemap of six faces. Image skies hold linear light. The
 // mode is compiled in (the renderer defines it), not a uniform: see Build in renderer.cpp.
-noperspective in vec4 v_far_point;  // this pixel's point on the far plane (world, homogeneous)
+// This pixel's point on the far plane relative to the eye (homogeneous): the renderer gives the
+// sky the view's rotation alone (SkyInverseViewProjection), so a camera that moves without
+// turning sees the same sky, pixel for pixel.
+noperspective in vec4 v_far_point;
 out vec4 o_color;
 
-uniform vec3 u_eye;
 uniform vec3 u_sun_dir;
 uniform vec3 u_zenith_color;
 uniform vec3 u_horizon_color;
@@ -21,7 +23,7 @@ uniform samplerCube u_sky_cube;
 const float kPi = 3.14159265358979;
 
 void main() {
-    vec3 dir = normalize(v_far_point.xyz / v_far_point.w - u_eye);
+    vec3 dir = normalize(v_far_point.xyz / v_far_point.w);
 #if SKY_MODE == 1
     vec2 uv = vec2(atan(dir.x, -dir.z) / (2.0 * kPi) + 0.5, acos(clamp(dir.y, -1.0, 1.0)) / kPi);
     o_color = vec4(textureLod(u_sky_panorama, uv, 0.0).rgb, 1.0);

@@ -1,6 +1,8 @@
 // A full-screen triangle at the far plane; the depth test (LEQUAL) leaves only uncovered pixels.
-// Each corner's world-space point on the far plane, homogeneous: it is linear in screen space,
-// so interpolated without perspective it gives every pixel's far point for one division.
+// Each corner's point on the far plane, homogeneous: it is linear in screen space, so
+// interpolated without perspective it gives every pixel's far point for one division. In world
+// space for the deferred shading; relative to the eye for the sky (u_inv_view_proj then lacks
+// the view's translation).
 uniform mat4 u_inv_view_proj;
 noperspective out vec4 v_far_point;
 void main() {

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstring>
 #include <optional>
 #include <span>
 #include <utility>
@@ -96,6 +97,38 @@ Matrix4f ViewProjection(const scene::Camera& camera, int w, int h) {
     const Matrix4f proj = camera.Projection(aspect, /*flip_y=*/true).cast<float>();
     return proj * view;
 }
+
+// Clip space to view directions in world axes, for a `w` x `h` image: the inverse of the
+// projection times the view's rotation alone (the eye at the origin). The sky is drawn with it,
+// so its pixels depend on where the camera looks and not where it stands. Each entry keeps 16
+// significant bits (a direction within 1e-5, a hundredth of a pixel): a camera that only moves
+// computes its rotation from a difference of positions, whose last bits change as it goes, and
+// at 24 bits that changed a float of the matrix every few steps.
+Matrix4f SkyInverseViewProjection(const scene::Camera& camera, int w, int h) {
+    Eigen::Matrix4d view = camera.View();
+    view.block<3, 1>(0, 3).setZero();
+    const Eigen::Matrix4d proj = camera.Projection(static_cast<double>(w) / h, /*flip_y=*/true);
+    return (proj * view)
+        .inverse()
+        .unaryExpr([](double x) {
+            int exponent = 0;
+            const double mantissa = std::frexp(x, &exponent);  // in [0.5, 1), or 0
+            return std::ldexp(std::round(mantissa * 65536.0) / 65536.0, exponent);
+        })
+        .cast<float>();
+}
+
+// Everything the sky's pixels depend on besides the renderer's settings, compared bit for bit:
+// two frames with equal keys have the same sky, pixel for pixel.
+struct SkyKey {
+    Matrix4f inverse_view_projection;  // SkyInverseViewProjection
+    scene::SkyPreset sky;
+    bool operator==(const SkyKey& o) const {
+        return sky == o.sky &&
+               std::memcmp(inverse_view_projection.data(), o.inverse_view_projection.data(),
+                           sizeof(float) * 16) == 0;
+    }
+};
 
 BackgroundKey BackgroundKeyOf(const scene::FrameScene& scene) {
     return {scene.camera.eye,       scene.camera.target, scene.camera.up, scene.camera.fov_y_deg,
@@ -416,10 +449,14 @@ struct Renderer::State {
     gl::Texture msaa_color, msaa_depth, resolved_color, shadow_depth;
     gl::Texture sky_panorama, sky_cube, floor_texture;  // each only when its setting is given
     std::optional<Vector3f> image_horizon;  // an image sky's mean colour at the horizon (linear)
-    // The cached background (sky and unshadowed floor) and the view it was rendered for.
+    // The cached background (sky and unshadowed floor) and the view it was rendered for; without
+    // background_has_floor the sky alone (at depth 1), for a camera that moves without turning,
+    // whose frames draw the floor in the main pass (UpdateBackground).
     gl::Texture background_color, background_depth;
     gl::Framebuffer background_fbo;
     std::optional<BackgroundKey> background_key;
+    std::optional<SkyKey> background_sky;
+    bool background_has_floor = false;
     gl::Framebuffer msaa_fbo, resolved_fbo, shadow_fbo;  // msaa_fbo only with multisampling
     // Without multisampling: the winner pass's target, each covered pixel's nearest capsule
     // (R16UI instance index) by its true surface's depth, with the main depth and stencil.
@@ -449,6 +486,7 @@ struct Renderer::Frame {
     GLsizei count = 0;                      // capsules staged this frame
     GLsizei solid_count = 0;                // of which solid (drawn first, cast shadows)
     Matrix4f view_proj;                     // the camera, flipped in y so rows read back top-down
+    SkyKey sky;                             // the sky's view (SkyInverseViewProjection)
     Vector3f eye;                           // the camera's position, metres
     bool msaa = false;                      // multisampled main target (the kMsaa modes)
     GLuint target = 0;                      // the main pass's framebuffer: msaa_fbo or resolved_fbo
@@ -1080,8 +1118,8 @@ core::Expected<void> Renderer::Draw(const scene::FrameScene& scene) {
     DrawFloorLight(frame);
     EndPass("floor light");
     SetFrameUniforms(frame, scene);
-    const bool background_changed = UpdateBackground(frame, scene);
-    BeginMainPass(background_changed, &frame);
+    const BackgroundUpdate background = UpdateBackground(frame, scene);
+    BeginMainPass(background, &frame);
     EndPass("background");
     DrawShadowedFloor(frame);
     EndPass("shadowed floor");
@@ -1169,6 +1207,7 @@ Renderer::Frame Renderer::PlanFrame(const scene::FrameScene& scene) const {
     frame.msaa = SampleCount(settings_.antialiasing) > 1;
     frame.target = frame.msaa ? s.msaa_fbo.id() : s.resolved_fbo.id();
     frame.view_proj = ViewProjection(scene.camera, w, h);
+    frame.sky = {SkyInverseViewProjection(scene.camera, w, h), scene.sky};
     frame.eye = scene.camera.eye.cast<float>();
     const Eigen::Vector2f floor_center(static_cast<float>(scene.floor_center.x()),
                                        static_cast<float>(scene.floor_center.z()));
@@ -1275,22 +1314,42 @@ void Renderer::SetFrameUniforms(const Frame& frame, const scene::FrameScene& sce
     }
 }
 
-// Pass 2a: re-renders the cached background (the whole floor unshadowed, then the sky) when
-// the camera, sky or floor placement changed since it was drawn. Returns whether it did.
-bool Renderer::UpdateBackground(const Frame& frame, const scene::FrameScene& scene) {
+// Pass 2a: brings the cached background up to this frame's camera, sky and floor placement.
+// When only the camera's position changed (a following camera), the sky is the same pixels and
+// the floor is not: the background keeps the sky alone and the main pass draws the floor, every
+// frame, instead of the floor and the sky being drawn again. Either way the frame's pixels are
+// the same, whatever this renderer drew before (the floor's are the floor quad's, drawn over a
+// depth of 1; the sky's depend on its key alone).
+Renderer::BackgroundUpdate Renderer::UpdateBackground(const Frame& frame,
+                                                      const scene::FrameScene& scene) {
     State& s = *state_;
     const gl::Functions& f = gl::fn();
     // The floor is double-sided and the sky a screen triangle: no culling for them.
     f.Disable(GL_CULL_FACE);
     const BackgroundKey key = BackgroundKeyOf(scene);
-    if (s.background_key && *s.background_key == key) return false;
+    const bool same_view = s.background_key && *s.background_key == key;
+    if (same_view && s.background_has_floor) return BackgroundUpdate::kKept;
+    const bool same_sky = s.background_sky && *s.background_sky == frame.sky;
+    if (same_sky && !same_view && !s.background_has_floor) {
+        s.background_key = key;  // the sky it holds is this frame's too
+        return BackgroundUpdate::kSkyOnly;
+    }
     f.BindFramebuffer(GL_FRAMEBUFFER, s.background_fbo.id());
     f.Viewport(0, 0, settings_.width, settings_.height);
-    f.Clear(GL_DEPTH_BUFFER_BIT);
-    DrawFloorQuad(s.floor_lit, s.empty_vao, CornersOf(frame.floor_box));
-    DrawSky(frame);
+    if (same_view) {
+        // The camera stopped: the floor goes into the background, over its sky.
+        DrawFloorQuad(s.floor_lit, s.empty_vao, CornersOf(frame.floor_box));
+    } else {
+        f.Clear(GL_DEPTH_BUFFER_BIT);
+        // The sky alone when the camera only moved, everywhere; with the floor otherwise,
+        // where the floor is not.
+        if (!same_sky) DrawFloorQuad(s.floor_lit, s.empty_vao, CornersOf(frame.floor_box));
+        DrawSky(frame);
+    }
     s.background_key = key;
-    return true;
+    s.background_sky = frame.sky;
+    s.background_has_floor = same_view || !same_sky;
+    return s.background_has_floor ? BackgroundUpdate::kRedrawn : BackgroundUpdate::kSkyOnly;
 }
 
 // The sky last, at the far plane: only where nothing was drawn. Leaves depth state as found.
@@ -1301,8 +1360,7 @@ void Renderer::DrawSky(const Frame& frame) {
     f.DepthFunc(GL_LEQUAL);
     f.DepthMask(GL_FALSE);
     f.UseProgram(s.sky.id());
-    Set(s.sky, "u_inv_view_proj", Matrix4f(frame.view_proj.inverse()));
-    Set(s.sky, "u_eye", frame.eye);
+    Set(s.sky, "u_inv_view_proj", frame.sky.inverse_view_projection);
     Set(s.sky, "u_sun_dir", look.sun_dir);
     Set(s.sky, "u_zenith_color", look.zenith);
     Set(s.sky, "u_horizon_color", look.horizon);
@@ -1321,17 +1379,19 @@ void Renderer::DrawSky(const Frame& frame) {
 // Pass 2b: only the pixels this frame draws over, plus those the previous frame drew over,
 // differ from the background: sets frame->dirty to that rectangle (the whole frame after a
 // background change) and copies the background there; outside it the targets already hold
-// the background (the previous frame left it there). Then scissors the main target to this
-// frame's drawn rectangle, so that whatever frames came before, every pixel outside it is the
-// background's and the frame is the same as one drawn alone.
-void Renderer::BeginMainPass(bool background_changed, Frame* frame) {
+// the background (the previous frame left it there). Over a background of the sky alone, draws
+// the whole floor. Then scissors the main target to this frame's drawn rectangle, so that
+// whatever frames came before, every pixel outside it is the background's and the frame is
+// the same as one drawn alone.
+void Renderer::BeginMainPass(BackgroundUpdate background, Frame* frame) {
     State& s = *state_;
     const gl::Functions& f = gl::fn();
     const int w = settings_.width, h = settings_.height;
     const PixelRect full{0, 0, w, h};
     // last_footprint_ is still the previous frame's here (Draw sets it when this one is done).
-    frame->dirty =
-        background_changed || !last_footprint_ ? full : Union(frame->drawn, last_footprint_->drawn);
+    frame->dirty = background != BackgroundUpdate::kKept || !last_footprint_
+                       ? full
+                       : Union(frame->drawn, last_footprint_->drawn);
     const PixelRect& dirty = frame->dirty;
     // Colour and depth both: the floor's depth then stands for the decal's (a same-format copy
     // is a plain memory copy; a scissored clear would be a drawn quad). Without multisampling
@@ -1344,6 +1404,9 @@ void Renderer::BeginMainPass(bool background_changed, Frame* frame) {
     }
     f.BindFramebuffer(GL_FRAMEBUFFER, frame->target);
     f.Viewport(0, 0, w, h);
+    if (background == BackgroundUpdate::kSkyOnly) {
+        DrawFloorQuad(s.floor_lit, s.empty_vao, CornersOf(frame->floor_box));
+    }
     f.Enable(GL_SCISSOR_TEST);
     const PixelRect& drawn = frame->drawn;
     f.Scissor(drawn.x0, drawn.y0, drawn.width(), drawn.height());

@@ -181,9 +181,16 @@ class Renderer {
     void DrawShadowPass(const Frame& frame);
     void DrawFloorLight(const Frame& frame);
     void SetFrameUniforms(const Frame& frame, const scene::FrameScene& scene);
-    bool UpdateBackground(const Frame& frame, const scene::FrameScene& scene);
+    // What UpdateBackground did to the cached background, for BeginMainPass.
+    enum class BackgroundUpdate {
+        kKept,     // it is this frame's already: only the dirty rectangle is copied
+        kRedrawn,  // sky and floor drawn again: all of it is copied
+        kSkyOnly,  // it holds the sky alone (the camera moved, without turning): all of it is
+                   // copied, and the floor drawn over it
+    };
+    BackgroundUpdate UpdateBackground(const Frame& frame, const scene::FrameScene& scene);
     void DrawSky(const Frame& frame);
-    void BeginMainPass(bool background_changed, Frame* frame);
+    void BeginMainPass(BackgroundUpdate background, Frame* frame);
     void DrawShadowedFloor(const Frame& frame);
     void DrawActors(const Frame& frame, const scene::FrameScene& scene);
     void DrawSolidActors(const Frame& frame, bool analytic);

@@ -514,6 +514,63 @@ TEST_F(RendererTest, TheFloorTakesItsColoursFromTheSettings) {
     EXPECT_LT(std::abs(int{g[0]} - int{g[1]}), 8);  // the default checker is grey
 }
 
+// The fragments the "background" pass ran for one frame drawn by `renderer` after what it drew
+// before (profile_passes), and the frame.
+double BackgroundFragments(Renderer* renderer, const scene::FrameScene& scene, core::Image* image) {
+    renderer->ClearPassCosts();
+    EXPECT_TRUE(renderer->Render(scene, image));
+    for (const PassCost& pass : renderer->pass_costs()) {
+        if (pass.name == "background") return pass.fragments;
+    }
+    ADD_FAILURE() << "no background pass";
+    return 0;
+}
+
+// A camera that moves without turning (a following camera, the floor square under its target)
+// keeps the cached sky: the frame draws the floor alone, and is the same bytes as the frame drawn
+// by a fresh renderer, through every change of the cache (moved, moved again, stopped, moved,
+// turned), in each antialiasing mode.
+TEST_F(RendererTest, ACameraThatMovesWithoutTurningKeepsTheSkyAndTheSameFrames) {
+    for (Antialiasing aa : {Antialiasing::kAnalytic, Antialiasing::kMsaa4, Antialiasing::kNone}) {
+        RenderSettings settings = Settings(aa);
+        settings.profile_passes = true;
+        auto renderer = Renderer::Create(settings);
+        ASSERT_TRUE(renderer) << renderer.error().ToString();
+        scene::FrameScene scene = Limbs();
+        // Steps that change the last bits of the camera's direction, as a following camera's do.
+        const math::Vec3 step(0.25, 0.0, -0.125);
+        std::vector<double> fragments;
+        for (int frame = 0; frame < 6; ++frame) {
+            if (frame == 1 || frame == 2 || frame == 4) {  // moved; 3 stopped; 5 turned
+                scene.camera.eye += step;
+                scene.camera.target += step;
+                for (scene::Capsule& c : scene.capsules) {
+                    c.start += step.cast<float>();
+                    c.end += step.cast<float>();
+                }
+            } else if (frame == 5) {
+                scene.camera.target.x() += 0.3;
+            }
+            scene.floor_center = scene.camera.target;
+            core::Image image;
+            fragments.push_back(BackgroundFragments(renderer->get(), scene, &image));
+            const core::Image alone = Render(scene, aa);
+            ASSERT_EQ(image.size_bytes(), alone.size_bytes());
+            EXPECT_TRUE(std::equal(image.data(), image.data() + image.size_bytes(), alone.data()))
+                << "mode " << static_cast<int>(aa) << ", frame " << frame;
+        }
+        // Frame 0 drew the floor, then the sky where the floor is not; frame 1 the sky everywhere
+        // (the background keeps it alone) and the floor in the main pass; frame 2 the floor
+        // alone; frame 3, stopped, the floor into the background; frame 4 as frame 1; frame 5,
+        // turned, as frame 0. (llvmpipe counts whole blocks, so frames 0 and 1 count alike.)
+        const std::string mode = "mode " + std::to_string(static_cast<int>(aa));
+        EXPECT_LT(fragments[2], 0.6 * fragments[0]) << mode;
+        EXPECT_LT(fragments[3], 0.6 * fragments[0]) << mode;
+        EXPECT_GT(fragments[4], fragments[2]) << mode;
+        EXPECT_GT(fragments[5], fragments[2]) << mode;
+    }
+}
+
 // A folder holding actor.vert with `from` replaced by `to` (the other shaders stay embedded), for
 // RenderSettings::shader_dir; fails the test if `from` is not in it.
 std::string ActorVertexShaderWith(const std::string& name, const std::string& from,
