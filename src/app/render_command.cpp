@@ -372,7 +372,8 @@ core::Expected<RenderOutcome> RenderWith(RenderResources* resources, const spec:
                    context->renderer(), context->version());
     }
     // The second render thread's context and view are made on a thread of their own, at the
-    // same time as the first view here (a failure there leaves one render thread).
+    // same time as the first view here and its first frames (a failure there leaves one render
+    // thread).
     MOCAP_ASSIGN_OR_RETURN(const render::RenderSettings settings, ViewSettings(job));
     std::future<core::Expected<std::unique_ptr<SecondRenderThread>>> second_made;
     if (RenderThreadsFor(spec, SingleView(job), job.count(), *context) > 1) {
@@ -383,25 +384,17 @@ core::Expected<RenderOutcome> RenderWith(RenderResources* resources, const spec:
     const bool quiet = spec.actors.front().load.quiet;
     PrintBallReleases(*job.stage, quiet, log);
     pipeline::PipelineOptions options;
+    // The second render thread joins the frames once its view is made (the first renders
+    // meanwhile); `second` is set then, and read once the pipeline has returned.
     std::unique_ptr<SecondRenderThread> second;
+    std::optional<core::Error> second_failed;
     if (second_made.valid()) {
-        auto made = second_made.get();
-        if (made) {
-            second = std::move(*made);
-            options.extra_workers.push_back(
-                second->Worker([&](View& view, int k, pipeline::FrameSlot* slot) {
-                    return RenderOneView(view, *job.sink, k, slot);
-                }));
-        } else if (spec.output.verbose && log) {
-            fmt::print(log, "one render thread: {}\n", made.error().message());
-        }
-    }
-    if (spec.output.verbose && log) {
-        fmt::print(
-            log, "render threads: {}{}\n", 1 + options.extra_workers.size(),
-            second ? fmt::format(" (the second on {}, {})", spec::Name(second->context().backend()),
-                                 second->context().renderer())
-                   : "");
+        options.extra_workers.push_back(JoinWhenMade(
+            std::move(second_made),
+            [&](View& view, int k, pipeline::FrameSlot* slot) {
+                return RenderOneView(view, *job.sink, k, slot);
+            },
+            &second, &second_failed));
     }
     pipeline::ProgressLine progress(log, !quiet);
     options.progress = [&](int done, int total) { progress.Update(done, total); };
@@ -411,6 +404,14 @@ core::Expected<RenderOutcome> RenderWith(RenderResources* resources, const spec:
         [&](int k, pipeline::FrameSlot* slot) { return RenderFrame(job, k, slot); }, job.sink.get(),
         options);
     progress.Finish();
+    if (spec.output.verbose && log) {
+        if (second_failed) fmt::print(log, "one render thread: {}\n", second_failed->message());
+        fmt::print(
+            log, "render threads: {}{}\n", second ? 2 : 1,
+            second ? fmt::format(" (the second on {}, {})", spec::Name(second->context().backend()),
+                                 second->context().renderer())
+                   : "");
+    }
     if (!stats) return stats.error();
     if (!quiet && log) PrintSummary(log, spec, *stats);
     if (spec.output.json && out) {

@@ -47,7 +47,10 @@ SecondRenderThread::~SecondRenderThread() {
 
 pipeline::RenderWorker SecondRenderThread::Worker(RenderFn render) {
     pipeline::RenderWorker worker;
-    worker.enter = [this] { return context_->MakeCurrent(); };
+    worker.enter = [this]() -> core::Expected<bool> {
+        MOCAP_TRY(context_->MakeCurrent());
+        return true;
+    };
     worker.render = [this, render = std::move(render)](int k, pipeline::FrameSlot* slot) {
         return render(*view_, k, slot);
     };
@@ -56,6 +59,38 @@ pipeline::RenderWorker SecondRenderThread::Worker(RenderFn render) {
         readback_cpu_s_ = view_->renderer->readback_cpu_seconds();
         view_.reset();
         context_->Release();
+    };
+    return worker;
+}
+
+pipeline::RenderWorker JoinWhenMade(
+    std::future<core::Expected<std::unique_ptr<SecondRenderThread>>> made,
+    SecondRenderThread::RenderFn render, std::unique_ptr<SecondRenderThread>* second,
+    std::optional<core::Error>* failure) {
+    // What the three functions share (a std::function must be copyable): the thread to wait
+    // for, then its own worker.
+    struct Joining {
+        std::future<core::Expected<std::unique_ptr<SecondRenderThread>>> made;
+        SecondRenderThread::RenderFn render;
+        pipeline::RenderWorker worker;
+    };
+    auto joining = std::make_shared<Joining>(Joining{std::move(made), std::move(render), {}});
+    pipeline::RenderWorker worker;
+    worker.enter = [joining, second, failure]() -> core::Expected<bool> {
+        auto thread = joining->made.get();
+        if (!thread) {
+            *failure = thread.error();
+            return false;
+        }
+        *second = std::move(*thread);
+        joining->worker = (*second)->Worker(std::move(joining->render));
+        return joining->worker.enter();
+    };
+    worker.render = [joining](int k, pipeline::FrameSlot* slot) {
+        return joining->worker.render(k, slot);
+    };
+    worker.leave = [joining] {
+        if (joining->worker.leave) joining->worker.leave();
     };
     return worker;
 }

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <functional>
+#include <future>
 #include <memory>
 #include <optional>
 #include <utility>
@@ -60,5 +61,14 @@ class SecondRenderThread {
     std::optional<View> view_;  // made and freed with context_ current
     double readback_cpu_s_ = 0;
 };
+
+// The second render thread as a worker that joins the pipeline once `made` is ready
+// (SecondRenderThread::Make, under std::async), so that the first renders meanwhile: its
+// `enter` waits for it and keeps it in *second, for the caller to read once the pipeline has
+// returned. When Make failed, the worker leaves the frames to the first and *failure says why.
+pipeline::RenderWorker JoinWhenMade(
+    std::future<core::Expected<std::unique_ptr<SecondRenderThread>>> made,
+    SecondRenderThread::RenderFn render, std::unique_ptr<SecondRenderThread>* second,
+    std::optional<core::Error>* failure);
 
 }  // namespace mocap::app

@@ -86,6 +86,7 @@ class SlotPool {
 
 // How one render worker did.
 struct WorkerRecord {
+    bool took_part = true;  // false: its `enter` left the frames to the others
     double render_s = 0;
     // The first failure: the output index of the frame it happened at (-1: before any), and
     // the error.
@@ -220,6 +221,8 @@ core::Expected<PipelineStats> RunFramePipeline(int count, const std::function<in
                 if (auto entered = worker.enter(); !entered) {
                     record.failure.emplace(-1, entered.error());
                     pool.Close();
+                } else if (!*entered) {
+                    record.took_part = false;
                 } else {
                     render_loop(w, worker.render, false);
                 }
@@ -236,7 +239,9 @@ core::Expected<PipelineStats> RunFramePipeline(int count, const std::function<in
     stats.sink_s = sink_seconds;
     stats.sink_cpu_s = sink_cpu_seconds;
     stats.frames = sunk.load();
-    for (const WorkerRecord& record : records) stats.render_s += record.render_s / workers;
+    const auto took_part = std::count_if(records.begin(), records.end(),
+                                         [](const WorkerRecord& r) { return r.took_part; });
+    for (const WorkerRecord& record : records) stats.render_s += record.render_s / took_part;
     if (sink_error) return *sink_error;
     const WorkerRecord* failed = nullptr;
     for (const WorkerRecord& record : records) {

@@ -35,11 +35,13 @@ struct FrameSlot {
 
 using RenderFrameFn = std::function<core::Expected<void>(int frame, FrameSlot* slot)>;
 
-// A render worker besides the calling thread. On its own thread, `enter` runs first (it makes
-// the worker's GL context current there; a failure stops the run), then `render` for each of its
-// frames, then `leave` (it releases the context), whatever happened. `leave` may be empty.
+// A render worker besides the calling thread. On its own thread, `enter` runs first: it may wait
+// for what the worker needs (its view, made meanwhile on another thread, while the calling
+// thread already renders), and makes the worker's GL context current there. A failure stops the
+// run; false leaves the frames to the other workers. Then `render` for each frame it takes, then
+// `leave` (it releases the context), whatever happened. `leave` may be empty.
 struct RenderWorker {
-    std::function<core::Expected<void>()> enter;
+    std::function<core::Expected<bool>()> enter;
     RenderFrameFn render;
     std::function<void()> leave;
 };
