@@ -33,8 +33,9 @@ class SecondRenderThread {
 
     // Makes the companion context (resources->CompanionContext()) and a view of `stage` (its
     // own copy) with `spec` and `settings`, then releases the companion. Runs on a thread of
-    // its own while the primary context, current on another, makes the first view (both
-    // backends' drivers build their programs and targets at once, on two cores); it touches
+    // its own while the primary context, current on another, makes the first view and renders
+    // the first frames (both backends' drivers build their programs and targets at once, on
+    // two cores; see JoinWhenMade); it touches
     // `resources` only for its companion. Fails (kGl, kOutput when out of memory) when the
     // companion backend makes no context or the view cannot be made; the render then keeps to
     // one thread.
@@ -65,7 +66,8 @@ class SecondRenderThread {
 // The second render thread as a worker that joins the pipeline once `made` is ready
 // (SecondRenderThread::Make, under std::async), so that the first renders meanwhile: its
 // `enter` waits for it and keeps it in *second, for the caller to read once the pipeline has
-// returned. When Make failed, the worker leaves the frames to the first and *failure says why.
+// returned. When Make failed (or threw), the worker leaves the frames to the first and *failure
+// says why.
 pipeline::RenderWorker JoinWhenMade(
     std::future<core::Expected<std::unique_ptr<SecondRenderThread>>> made,
     SecondRenderThread::RenderFn render, std::unique_ptr<SecondRenderThread>* second,
