@@ -1352,7 +1352,8 @@ Renderer::BackgroundUpdate Renderer::UpdateBackground(const Frame& frame,
     return s.background_has_floor ? BackgroundUpdate::kRedrawn : BackgroundUpdate::kSkyOnly;
 }
 
-// The sky last, at the far plane: only where nothing was drawn. Leaves depth state as found.
+// The sky at the far plane: where nothing was drawn (after the floor), or everywhere over a
+// cleared depth (the background of the sky alone). Leaves depth state as found.
 void Renderer::DrawSky(const Frame& frame) {
     State& s = *state_;
     const gl::Functions& f = gl::fn();
