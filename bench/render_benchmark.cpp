@@ -7,7 +7,8 @@
 // With `encode` it instead renders FRAMES frames once into memory and times only their video
 // encoding (VideoSink: swscale + libx264 veryfast CRF 20 + MP4 muxing, as `render -o x.mp4`),
 // printing wall-clock fps (see bench/video_bench). With `follow` the camera is the follow rig
-// (it moves every frame, so the sky and floor are redrawn in full) instead of the fixed fit.
+// (it moves every frame without turning, so the floor is drawn again in full over the kept sky)
+// instead of the fixed fit.
 // With `report` the figure has the report look (--look report: trails and contact marks).
 // With `passes` it also prints each pass's CPU milliseconds and fragment shader invocations per
 // frame (RenderSettings::profile_passes: the GL work is finished after every pass, so the
@@ -75,8 +76,13 @@ int main(int argc, char** argv) {
     auto motion = acclaim::ReadAmcFile(amc ? amc : MOCAP_DATA_DIR "/throw.amc", *raw);
     // $MOCAP_BENCH_SOURCE_FPS reads the clip at that rate (as render --source-fps).
     const char* source_fps = std::getenv("MOCAP_BENCH_SOURCE_FPS");
-    auto clip = anim::BuildClip(*skeleton, *motion,
-                                source_fps ? std::atof(source_fps) : anim::kDefaultSourceFps);
+    const double clip_fps = source_fps ? std::atof(source_fps) : anim::kDefaultSourceFps;
+    if (!(clip_fps > 0)) {
+        std::fprintf(stderr, "MOCAP_BENCH_SOURCE_FPS=%s: expected frames a second above 0\n",
+                     source_fps);
+        return 2;
+    }
+    auto clip = anim::BuildClip(*skeleton, *motion, clip_fps);
     auto context = gl::Context::Create({gl::Backend::kOsMesa, 4, 5});
     if (!context) {
         std::fprintf(stderr, "%s\n", context.error().ToString().c_str());

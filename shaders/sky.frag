@@ -3,9 +3,9 @@
 // per pixel). 1: an equirectangular panorama (longitude along x from -z through +x, latitude
 // along y, top row straight up). 2: a cubemap of six faces. Image skies hold linear light. The
 // mode is compiled in (the renderer defines it), not a uniform: see Build in renderer.cpp.
-// This pixel's point on the far plane relative to the eye (homogeneous): the renderer gives the
-// sky the view's rotation alone (SkyInverseViewProjection), so a camera that moves without
-// turning sees the same sky, pixel for pixel.
+// This pixel's point on the far plane relative to the eye (homogeneous; xyz along its view
+// direction): the renderer gives the sky the view's rotation alone (SkyInverseViewProjection),
+// so a camera that moves without turning sees the same sky, pixel for pixel.
 noperspective in vec4 v_far_point;
 out vec4 o_color;
 
@@ -23,7 +23,10 @@ uniform samplerCube u_sky_cube;
 const float kPi = 3.14159265358979;
 
 void main() {
-    vec3 dir = normalize(v_far_point.xyz / v_far_point.w);
+    // No division by w: with the view's rotation alone its w is 1 / far everywhere (the inverse
+    // projection's last row), positive, and made of two entries that nearly cancel, which the
+    // renderer's 16-bit rounding of the matrix would take to 0 beyond a far plane of 4 km.
+    vec3 dir = normalize(v_far_point.xyz);
 #if SKY_MODE == 1
     vec2 uv = vec2(atan(dir.x, -dir.z) / (2.0 * kPi) + 0.5, acos(clamp(dir.y, -1.0, 1.0)) / kPi);
     o_color = vec4(textureLod(u_sky_panorama, uv, 0.0).rgb, 1.0);

@@ -103,7 +103,8 @@ Matrix4f ViewProjection(const scene::Camera& camera, int w, int h) {
 // so its pixels depend on where the camera looks and not where it stands. Each entry keeps 16
 // significant bits (a direction within 1e-5, a hundredth of a pixel): a camera that only moves
 // computes its rotation from a difference of positions, whose last bits change as it goes, and
-// at 24 bits that changed a float of the matrix every few steps.
+// at 24 bits that changed a float of the matrix every few steps. (The last row, w = 1 / far,
+// does not survive the rounding beyond a far plane of 4 km; sky.frag does not use it.)
 Matrix4f SkyInverseViewProjection(const scene::Camera& camera, int w, int h) {
     Eigen::Matrix4d view = camera.View();
     view.block<3, 1>(0, 3).setZero();
@@ -1106,7 +1107,8 @@ core::Expected<void> Renderer::ReadBack(const PixelRect& rect, GLenum type, void
 // once into the background framebuffer and copied for every frame with the same camera (the
 // fit, orbit and look-at rigs never move). Each frame then redraws only the floor under the
 // shadow map's footprint (with shadows) and the actors, in the pixels that can differ from the
-// background. Every frame takes this same path, so a frame is identical whether or not its
+// background; a camera that moves without turning (the follow rig) keeps the sky and draws the
+// whole floor again (UpdateBackground). Whichever way, a frame is identical whether or not its
 // background was cached.
 core::Expected<void> Renderer::Draw(const scene::FrameScene& scene) {
     EndPass(nullptr);

@@ -184,7 +184,8 @@ class Renderer {
     // What UpdateBackground did to the cached background, for BeginMainPass.
     enum class BackgroundUpdate {
         kKept,     // it is this frame's already: only the dirty rectangle is copied
-        kRedrawn,  // sky and floor drawn again: all of it is copied
+        kRedrawn,  // drawn again (sky and floor, or the floor over the sky it kept when the
+                   // camera stopped): all of it is copied
         kSkyOnly,  // it holds the sky alone (the camera moved, without turning): all of it is
                    // copied, and the floor drawn over it
     };

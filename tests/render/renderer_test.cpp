@@ -571,6 +571,22 @@ TEST_F(RendererTest, ACameraThatMovesWithoutTurningKeepsTheSkyAndTheSameFrames) 
     }
 }
 
+// The sky is drawn from the view's rotation alone, whatever the far plane: a camera standing far
+// off (a giant's stage) sees the same background as one with the default 400 m, the zenith's
+// gradient included. (The sky's matrix keeps 16 significant bits an entry; its last row, 1 / far,
+// does not survive that beyond 4 km, and dividing by it flattened the whole sky.)
+TEST_F(RendererTest, TheSkyDoesNotDependOnTheFarPlane) {
+    scene::FrameScene scene = Limbs();
+    scene.capsules.clear();
+    const core::Image near = Render(scene, Antialiasing::kAnalytic);
+    scene.camera.far_m = 10000.0;
+    const core::Image far = Render(scene, Antialiasing::kAnalytic);
+    ASSERT_EQ(near.size_bytes(), far.size_bytes());
+    EXPECT_TRUE(std::equal(near.data(), near.data() + near.size_bytes(), far.data()));
+    // The top row is the sky's gradient, not its horizon colour.
+    EXPECT_NE(Pixel(far, kWidth / 2, 0)[2], Pixel(far, kWidth / 2, kHeight / 3)[2]);
+}
+
 // A folder holding actor.vert with `from` replaced by `to` (the other shaders stay embedded), for
 // RenderSettings::shader_dir; fails the test if `from` is not in it.
 std::string ActorVertexShaderWith(const std::string& name, const std::string& from,
