@@ -79,14 +79,14 @@ pipeline::RenderWorker JoinWhenMade(
     auto joining = std::make_shared<Joining>(Joining{std::move(made), std::move(render), {}});
     pipeline::RenderWorker worker;
     worker.enter = [joining, second, failure]() -> core::Expected<bool> {
-        core::Expected<std::unique_ptr<SecondRenderThread>> thread =
-            core::Error(core::ErrorKind::kGl, "the second render thread was not made");
-        try {
-            thread = joining->made.get();
-        } catch (const std::exception& e) {  // std::bad_alloc: as any failure to make it
-            thread = core::Error(core::ErrorKind::kOutput,
-                                 fmt::format("making the second render thread: {}", e.what()));
-        }
+        auto thread = [&]() -> core::Expected<std::unique_ptr<SecondRenderThread>> {
+            try {
+                return joining->made.get();
+            } catch (const std::exception& e) {  // std::bad_alloc: as any failure to make it
+                return core::Error(core::ErrorKind::kOutput,
+                                   fmt::format("making the second render thread: {}", e.what()));
+            }
+        }();
         if (!thread) {
             *failure = thread.error();
             return false;

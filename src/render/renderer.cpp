@@ -1340,18 +1340,26 @@ Renderer::BackgroundUpdate Renderer::UpdateBackground(const Frame& frame,
     f.Viewport(0, 0, settings_.width, settings_.height);
     if (same_view) {
         // The camera stopped: the floor goes into the background, over its sky.
-        DrawFloorQuad(s.floor_lit, s.empty_vao, CornersOf(frame.floor_box));
+        DrawFloor(frame);
     } else {
         f.Clear(GL_DEPTH_BUFFER_BIT);
         // The sky alone when the camera only moved, everywhere; with the floor otherwise,
         // where the floor is not.
-        if (!same_sky) DrawFloorQuad(s.floor_lit, s.empty_vao, CornersOf(frame.floor_box));
+        if (!same_sky) DrawFloor(frame);
         DrawSky(frame);
     }
     s.background_key = key;
     s.background_sky = frame.sky;
     s.background_has_floor = same_view || !same_sky;
     return s.background_has_floor ? BackgroundUpdate::kRedrawn : BackgroundUpdate::kSkyOnly;
+}
+
+// The whole floor, unshadowed, depth tested and written, into the bound framebuffer: into the
+// background, or over a background of the sky alone in the main target. One call for both, so
+// the floor's pixels and depths are the same either way.
+void Renderer::DrawFloor(const Frame& frame) {
+    const State& s = *state_;
+    DrawFloorQuad(s.floor_lit, s.empty_vao, CornersOf(frame.floor_box));
 }
 
 // The sky at the far plane: where nothing was drawn (after the floor), or everywhere over a
@@ -1407,9 +1415,7 @@ void Renderer::BeginMainPass(BackgroundUpdate background, Frame* frame) {
     }
     f.BindFramebuffer(GL_FRAMEBUFFER, frame->target);
     f.Viewport(0, 0, w, h);
-    if (background == BackgroundUpdate::kSkyOnly) {
-        DrawFloorQuad(s.floor_lit, s.empty_vao, CornersOf(frame->floor_box));
-    }
+    if (background == BackgroundUpdate::kSkyOnly) DrawFloor(*frame);
     f.Enable(GL_SCISSOR_TEST);
     const PixelRect& drawn = frame->drawn;
     f.Scissor(drawn.x0, drawn.y0, drawn.width(), drawn.height());

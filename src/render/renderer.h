@@ -190,6 +190,7 @@ class Renderer {
                    // copied, and the floor drawn over it
     };
     BackgroundUpdate UpdateBackground(const Frame& frame, const scene::FrameScene& scene);
+    void DrawFloor(const Frame& frame);
     void DrawSky(const Frame& frame);
     void BeginMainPass(BackgroundUpdate background, Frame* frame);
     void DrawShadowedFloor(const Frame& frame);
