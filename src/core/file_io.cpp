@@ -311,6 +311,22 @@ std::string StagingPath(const OutputTarget& target, std::string_view suffix) {
         suffix);
 }
 
+Expected<void> WriteNewFile(const std::string& path, std::span<const std::uint8_t> bytes) {
+    const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+    if (fd < 0) return OutputError(path, fmt::format("cannot create: {}", std::strerror(errno)));
+    bool ok = WriteAll(fd, reinterpret_cast<const char*>(bytes.data()), bytes.size());
+    int err = errno;
+    if (::close(fd) != 0 && ok) {
+        ok = false;
+        err = errno;
+    }
+    if (!ok) {
+        unlink(path.c_str());
+        return OutputError(path, fmt::format("could not write: {}", std::strerror(err)));
+    }
+    return {};
+}
+
 Expected<void> CommitStaged(const std::string& temp, const OutputTarget& target) {
     if (target.kind == OutputTarget::Kind::kFile) {
         const int fd = ::open(temp.c_str(), O_RDONLY | O_CLOEXEC);

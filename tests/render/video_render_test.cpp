@@ -13,6 +13,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <functional>
 #include <nlohmann/json.hpp>
 #include <regex>
@@ -311,6 +312,30 @@ TEST(VideoRender, FullDiskFailsCleanlyAndKeepsThePriorFile) {
     EXPECT_NE(r.err.find("File too large"), std::string::npos) << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
     EXPECT_EQ(Slurp(dir + "/clip.mkv"), "previous");
+    EXPECT_TRUE(testing::TempFilesIn(dir).empty());
+}
+
+// OpenImageIO's PNG writer reported no error for a write that failed: under a file-size limit
+// a still or a sequence's frames were left truncated, with exit 0. Each format now fails
+// cleanly (the bytes are written and checked by the program, or, for TIFF, read back).
+TEST(ImageRender, AFileSizeLimitFailsEveryFormatCleanlyAndKeepsThePriorFile) {
+    const std::string dir = ScratchDir("image_render_file_size_limit");
+    for (const std::string ext : {"png", "jpg", "tif", "exr"}) {
+        SCOPED_TRACE(ext);
+        const std::string name = "still." + ext;
+        { std::ofstream(dir + "/" + name) << "previous"; }
+        // ulimit -f counts 1024-byte blocks: 8 KiB, under any of these 320x180 frames.
+        const auto r = RunCli(Throw() + " -q --frame 40 -o " + name, dir, "ulimit -f 8;");
+        EXPECT_EQ(r.exit_code, 4) << r.err;
+        EXPECT_EQ(r.err.rfind("error: " + name + ": could not write", 0), 0u) << r.err;
+        EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+        EXPECT_EQ(Slurp(dir + "/" + name), "previous");
+        EXPECT_TRUE(testing::TempFilesIn(dir).empty());
+    }
+    const auto r = RunCli(Throw() + " -q --frames 40:43 -o 'seq_%04d.png'", dir, "ulimit -f 8;");
+    EXPECT_EQ(r.exit_code, 4) << r.err;
+    EXPECT_NE(r.err.find("File too large"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(dir + "/seq_0040.png"));
     EXPECT_TRUE(testing::TempFilesIn(dir).empty());
 }
 

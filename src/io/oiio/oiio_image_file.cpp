@@ -1,6 +1,7 @@
 // Copyright (c) 2026 mocap-render authors. MIT licence.
 //
 // Image files through OpenImageIO (see io/image_file.h for the contract); part of the OIIO module.
+#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imageio.h>
 #include <fcntl.h>
@@ -195,8 +196,48 @@ bool CanWrite(const std::string& path) {
 
 namespace {
 
-// Opens `path`'s format, writes to a temporary file beside it with `write`, and renames it into
-// place; on any failure the temporary file is removed and `path` is untouched.
+// Whether OpenImageIO 2.4's writer `out` encodes into memory (an I/O proxy) correctly: its TIFF
+// writer leaves out the image directory there (the file then reads as "missing ImageLength").
+bool EncodesIntoMemory(OIIO::ImageOutput& out) {
+    return out.supports("ioproxy") && std::string_view(out.format_name()) != "tiff";
+}
+
+// Writes the image to the new file `temp` with `write`. OpenImageIO's writers do not all report
+// a write that failed (under a file-size limit, ulimit -f, its PNG writer left a truncated file
+// and said nothing), so the image is encoded into memory and its bytes written by
+// core::WriteNewFile, which checks every write; a writer that cannot encode into memory (TIFF)
+// writes the file itself, which is then read back whole.
+core::Expected<void> WriteChecked(const std::string& path, const std::string& temp,
+                                  OIIO::ImageOutput& out, const OIIO::ImageSpec& spec,
+                                  const std::function<bool(OIIO::ImageOutput&)>& write) {
+    const bool in_memory = EncodesIntoMemory(out);
+    std::vector<unsigned char> encoded;
+    OIIO::Filesystem::IOVecOutput memory(encoded);
+    bool ok = (!in_memory || out.set_ioproxy(&memory)) && out.open(in_memory ? path : temp, spec) &&
+              write(out);
+    const std::string message = out.geterror();
+    ok = out.close() && ok;
+    std::error_code ec;
+    if (!ok) {
+        std::filesystem::remove(temp, ec);
+        return OutputError(path, fmt::format("could not write the image: {}", message));
+    }
+    if (in_memory) return core::WriteNewFile(temp, encoded);
+    auto in = OIIO::ImageInput::open(temp);
+    std::vector<unsigned char> pixels(in ? in->spec().image_bytes() : 0);
+    if (!in || !in->read_image(0, 0, 0, in->spec().nchannels, in->spec().format, pixels.data())) {
+        const std::string why = in ? in->geterror() : OIIO::geterror();
+        std::filesystem::remove(temp, ec);
+        return OutputError(path, fmt::format("could not write the image: what was written does "
+                                             "not read back ({}; a full disk or a file-size "
+                                             "limit?)",
+                                             why));
+    }
+    return {};
+}
+
+// Opens `path`'s format, writes the image to a temporary file beside it (WriteChecked) and
+// renames that into place; on any failure the temporary file is removed and `path` is untouched.
 core::Expected<void> WriteAtomically(const std::string& path, const OIIO::ImageSpec& spec,
                                      const std::function<bool(OIIO::ImageOutput&)>& write) {
     namespace fs = std::filesystem;
@@ -213,13 +254,7 @@ core::Expected<void> WriteAtomically(const std::string& path, const OIIO::ImageS
         return OutputError(path, fmt::format("directory '{}' does not exist", dir.string()));
     }
     const std::string temp = core::TempPathBeside(path, target.extension().string());
-    bool ok = out->open(temp, spec) && write(*out);
-    const std::string message = out->geterror();
-    ok = out->close() && ok;
-    if (!ok) {
-        fs::remove(temp, ec);
-        return OutputError(path, fmt::format("could not write the image: {}", message));
-    }
+    MOCAP_TRY(WriteChecked(path, temp, *out, spec, write));
     fs::rename(temp, path, ec);
     if (ec) {
         fs::remove(temp, ec);
