@@ -53,6 +53,7 @@ target_link_libraries(mocap_test_decode PUBLIC mocap_core PkgConfig::FFmpeg PRIV
 target_include_directories(mocap_test_decode PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/video)
 mocap_test(video_test SOURCES video/video_sink_test.cpp DEPS mocap_video mocap_test_decode)
 mocap_test(frame_converter_test SOURCES video/frame_converter_test.cpp DEPS mocap_video)
+mocap_test(frame_pipeline_test SOURCES pipeline/frame_pipeline_test.cpp DEPS mocap_pipeline)
 mocap_test(spec_test SOURCES spec/frame_range_test.cpp spec/manifest_reader_test.cpp
                              spec/settings_table_test.cpp DEPS mocap_spec)
 mocap_test(app_test SOURCES app/cli_test.cpp app/bvh_cli_test.cpp app/joints_json_test.cpp

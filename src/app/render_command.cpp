@@ -395,6 +395,8 @@ core::Expected<RenderOutcome> RenderWith(RenderResources* resources, const spec:
                 return RenderOneView(view, *job.sink, k, slot);
             },
             &second, &second_failed));
+        // Two render threads on two cores write the frames themselves (see PipelineOptions).
+        options.write_on_render_threads = core::UsableCores() <= 2;
     }
     pipeline::ProgressLine progress(log, !quiet);
     options.progress = [&](int done, int total) { progress.Update(done, total); };

@@ -7,6 +7,7 @@
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
+#include <cstdint>
 #include <mutex>
 #include <new>
 #include <optional>
@@ -14,7 +15,6 @@
 #include <utility>
 #include <vector>
 
-#include "core/bounded_queue.h"
 #include "core/cpu_time.h"
 #include "pipeline/interrupt.h"
 
@@ -28,26 +28,37 @@ double SecondsSince(Clock::time_point start) {
 }
 
 // The frames in flight: slots shared by every render worker. A worker takes a free slot, then
-// the next output frame, renders it there and files it under that frame; the sink takes the
-// frames in output order and gives their slots back. A frame is taken only with a slot in hand
-// and a slot comes back only once its frame is written, so the frames in flight are at most
+// the next output frame, renders it there and files it under that frame; the frames are written
+// to the sink in output order and their slots given back. A frame is taken only with a slot in
+// hand and a slot comes back only once its frame is written, so the frames in flight are at most
 // the slots, and consecutive: frame i is filed at i % slots, which no other frame in flight
-// shares.
+// shares. One mutex guards it all; `generation_` counts its changes, so that a thread that found
+// nothing to do can wait for the next one without missing it.
 class SlotPool {
   public:
-    explicit SlotPool(int count)
-        : slots_(static_cast<std::size_t>(count)), free_(slots_.size()), filed_(slots_.size()) {
-        for (int i = 0; i < count; ++i) free_.Push(i);
+    explicit SlotPool(int count) : slots_(static_cast<std::size_t>(count)), filed_(slots_.size()) {
+        for (int i = count - 1; i >= 0; --i) free_.push_back(i);
     }
     FrameSlot& slot(int index) { return slots_[static_cast<std::size_t>(index)]; }
 
-    // A free slot (waiting for one), or nullopt once closed (the queue would still hand out
-    // what it holds, for work no one will write).
+    // A free slot (waiting for one), or nullopt once closed.
     std::optional<int> TakeFree() {
-        const auto index = free_.Pop();
-        return closed_ ? std::nullopt : index;
+        std::unique_lock lock(mutex_);
+        changed_.wait(lock, [&] { return closed_ || !free_.empty(); });
+        return closed_ ? std::nullopt : std::optional<int>(PopFree());
     }
-    void GiveBack(int index) { free_.Push(index); }
+    // A free slot without waiting; else nullopt and, in `seen`, the state to wait past.
+    std::optional<int> TryTakeFree(std::uint64_t* seen) {
+        std::lock_guard lock(mutex_);
+        *seen = generation_;
+        if (closed_ || free_.empty()) return std::nullopt;
+        return PopFree();
+    }
+    void GiveBack(int index) {
+        std::lock_guard lock(mutex_);
+        free_.push_back(index);
+        Changed();
+    }
     // The next output frame to render, counting from 0 (past the last once all are taken).
     int TakeFrame() { return next_frame_.fetch_add(1); }
 
@@ -55,33 +66,80 @@ class SlotPool {
     void File(int frame, int index) {
         std::lock_guard lock(mutex_);
         filed_[Key(frame)] = index;
-        filed_changed_.notify_all();
+        Changed();
     }
     // Frame `frame`'s slot once it is filed (waiting for it), or nullopt once closed.
     std::optional<int> TakeFiled(int frame) {
         std::unique_lock lock(mutex_);
-        filed_changed_.wait(lock, [&] { return closed_ || filed_[Key(frame)].has_value(); });
+        changed_.wait(lock, [&] { return closed_ || filed_[Key(frame)].has_value(); });
         if (closed_) return std::nullopt;
         return std::exchange(filed_[Key(frame)], std::nullopt);
     }
 
-    // Stops the run: every wait ends, and no more slots are handed out.
+    // For sinks written by the render workers (PipelineOptions::write_on_render_threads): the
+    // next frame in output order and its slot, when it is filed and no other thread is writing
+    // one; the caller writes it, then calls Written (or Close). Nullopt otherwise, and in `seen`
+    // the state to wait past.
+    std::optional<std::pair<int, int>> ClaimNextToWrite(std::uint64_t* seen) {
+        std::lock_guard lock(mutex_);
+        *seen = generation_;
+        std::optional<int>& filed = filed_[Key(next_to_write_)];
+        if (closed_ || writing_ || !filed) return std::nullopt;
+        writing_ = true;
+        return std::pair{next_to_write_, *std::exchange(filed, std::nullopt)};
+    }
+    void Written(int index) {
+        std::lock_guard lock(mutex_);
+        writing_ = false;
+        ++next_to_write_;
+        free_.push_back(index);
+        Changed();
+    }
+    // Frames written so far (Written).
+    int written() {
+        std::lock_guard lock(mutex_);
+        return next_to_write_;
+    }
+
+    // Waits until the pool has changed since `seen` (a slot freed, a frame filed or written), or
+    // is closed.
+    void WaitPast(std::uint64_t seen) {
+        std::unique_lock lock(mutex_);
+        changed_.wait(lock, [&] { return closed_ || generation_ != seen; });
+    }
+
+    // Stops the run: every wait ends, and no more slots or frames are handed out.
     void Close() {
-        free_.Close();
         std::lock_guard lock(mutex_);
         closed_ = true;
-        filed_changed_.notify_all();
+        Changed();
+    }
+    bool closed() {
+        std::lock_guard lock(mutex_);
+        return closed_;
     }
 
   private:
     std::size_t Key(int frame) const { return static_cast<std::size_t>(frame) % slots_.size(); }
+    int PopFree() {
+        const int index = free_.back();
+        free_.pop_back();
+        return index;
+    }
+    void Changed() {
+        ++generation_;
+        changed_.notify_all();
+    }
     std::vector<FrameSlot> slots_;
-    core::BoundedQueue<int> free_;
     std::atomic<int> next_frame_{0};
-    std::mutex mutex_;
-    std::condition_variable filed_changed_;
+    std::mutex mutex_;  // guards what follows
+    std::condition_variable changed_;
+    std::vector<int> free_;                  // free slots, taken from the back
     std::vector<std::optional<int>> filed_;  // by Key(frame): that frame's slot, rendered
-    std::atomic<bool> closed_{false};        // set under mutex_, so that no wait misses it
+    int next_to_write_ = 0;                  // ClaimNextToWrite's next frame
+    bool writing_ = false;                   // a frame is claimed and being written
+    std::uint64_t generation_ = 0;
+    bool closed_ = false;
 };
 
 // How one render worker did.
@@ -130,37 +188,74 @@ core::Expected<PipelineStats> RunFramePipeline(int count, const std::function<in
     double sink_seconds = 0, sink_cpu_seconds = 0;  // read after join
     const bool linear = sink->wants_linear();
 
+    // Writes slot `index` to the sink; false (sink_error set, the pool closed) on a failure.
+    // One thread at a time: the sink thread, or the render worker that claimed the frame.
+    auto write_slot = [&](int index) {
+        const FrameSlot& slot = pool.slot(index);
+        io::Frame frame;
+        frame.number = slot.number;
+        if (linear) {
+            frame.linear = slot.linear.view();
+        } else {
+            frame.rgba = slot.rgba.view();
+            frame.changed = slot.changed;
+        }
+        const auto t0 = Clock::now();
+        const double cpu0 = core::ThreadCpuSeconds();
+        auto written = sink->Write(frame);
+        sink_seconds += SecondsSince(t0);
+        sink_cpu_seconds += core::ThreadCpuSeconds() - cpu0;
+        if (!written) {
+            sink_error = written.error();
+            pool.Close();
+            return false;
+        }
+        sunk.fetch_add(1, std::memory_order_relaxed);
+        return true;
+    };
     auto sink_loop = [&] {
         for (int i = 0; i < count; ++i) {
             const auto index = pool.TakeFiled(i);
-            if (!index) return;  // a worker stopped
-            const FrameSlot& slot = pool.slot(*index);
-            io::Frame frame;
-            frame.number = slot.number;
-            if (linear) {
-                frame.linear = slot.linear.view();
-            } else {
-                frame.rgba = slot.rgba.view();
-                frame.changed = slot.changed;
-            }
-            const auto t0 = Clock::now();
-            const double cpu0 = core::ThreadCpuSeconds();
-            auto written = sink->Write(frame);
-            sink_seconds += SecondsSince(t0);
-            sink_cpu_seconds += core::ThreadCpuSeconds() - cpu0;
-            if (!written) {
-                sink_error = written.error();
-                return;
-            }
-            sunk.fetch_add(1, std::memory_order_relaxed);
+            if (!index || !write_slot(*index)) return;  // a worker stopped, or the sink failed
             pool.GiveBack(*index);
+        }
+    };
+    // With write_on_render_threads: writes each frame that is next in order and filed, unless
+    // another thread is writing (it then writes them); `seen` receives the state to wait past.
+    auto write_ready = [&](std::uint64_t* seen) {
+        while (const auto claim = pool.ClaimNextToWrite(seen)) {
+            if (!write_slot(claim->second)) return;
+            pool.Written(claim->second);
+        }
+    };
+    // A free slot for the next frame (nullopt once the pool is closed); with
+    // write_on_render_threads the worker writes what is ready meanwhile.
+    auto take_free = [&]() -> std::optional<int> {
+        if (!options.write_on_render_threads) return pool.TakeFree();
+        for (;;) {
+            std::uint64_t seen = 0;
+            write_ready(&seen);
+            std::uint64_t seen_free = 0;
+            if (auto index = pool.TryTakeFree(&seen_free)) return index;
+            if (pool.closed()) return std::nullopt;
+            pool.WaitPast(std::min(seen, seen_free));
+        }
+    };
+    // A worker left without frames to render (its `enter` returned false) writes what the
+    // others render, until every frame is written or the run stops.
+    auto write_only = [&] {
+        for (;;) {
+            std::uint64_t seen = 0;
+            write_ready(&seen);
+            if (pool.closed() || pool.written() >= count) return;
+            pool.WaitPast(seen);
         }
     };
     // Worker w renders the next frame not yet taken, until none is left or anyone fails; a
     // failure stops everyone.
     auto render_loop = [&](int w, const RenderFrameFn& render_frame, bool calling_thread) {
         WorkerRecord& record = records[static_cast<std::size_t>(w)];
-        while (const auto index = pool.TakeFree()) {
+        while (const auto index = take_free()) {
             const int i = pool.TakeFrame();
             if (i >= count) {
                 pool.GiveBack(*index);  // for another worker waiting, to see the end too
@@ -205,14 +300,16 @@ core::Expected<PipelineStats> RunFramePipeline(int count, const std::function<in
             }
         }
     } joiner{&threads, &pool};
-    threads.emplace_back([&] {
-        try {
-            sink_loop();
-        } catch (const std::exception& e) {
-            sink_error = ErrorOf(e, "encoding");
-        }
-        if (sink_error) pool.Close();
-    });
+    if (!options.write_on_render_threads) {
+        threads.emplace_back([&] {
+            try {
+                sink_loop();
+            } catch (const std::exception& e) {
+                sink_error = ErrorOf(e, "encoding");
+            }
+            if (sink_error) pool.Close();
+        });
+    }
     for (int w = 1; w < workers; ++w) {
         threads.emplace_back([&, w] {
             const RenderWorker& worker = options.extra_workers[static_cast<std::size_t>(w - 1)];
@@ -223,6 +320,7 @@ core::Expected<PipelineStats> RunFramePipeline(int count, const std::function<in
                     pool.Close();
                 } else if (!*entered) {
                     record.took_part = false;
+                    if (options.write_on_render_threads) write_only();
                 } else {
                     render_loop(w, worker.render, false);
                 }

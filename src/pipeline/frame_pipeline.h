@@ -3,7 +3,8 @@
 // The render -> encode pipeline. The calling thread (the one with the GL context current)
 // renders each frame into a free slot and queues it; a second thread hands queued frames to the
 // sink (colour conversion and encoding for video, image encoding for sequences) and returns the
-// slot. Extra render workers, each on a thread of its own with its own GL context, can share
+// slot, or, with as many render workers as cores, the workers do (write_on_render_threads).
+// Extra render workers, each on a thread of its own with its own GL context, can share
 // the rendering: each worker, once it has a free slot, renders the next frame no worker has
 // taken (so a worker slowed down holds up one frame, not every n-th). A fixed number of slots
 // per worker, shared by all, bounds memory whatever the clip length, and frames reach the sink
@@ -51,6 +52,13 @@ struct PipelineOptions {
     // with one worker 3, so that rendering and encoding overlap; with more, 4 each.
     int slots = 0;                            // 0: as above
     std::vector<RenderWorker> extra_workers;  // none: the calling thread renders every frame
+    // With extra workers: the render workers also write the frames to the sink (whoever finds
+    // the next frame ready while no one else writes), and there is no sink thread. For as many
+    // cores as render workers: a sink thread beside them would have the three threads share two
+    // cores by turns, and the frame the sink waits for rendered at two thirds of the speed (on
+    // shoot.amc at 720p the cores stood idle 4% of the time). A worker whose `enter` returns
+    // false then writes only.
+    bool write_on_render_threads = false;
     // Called on the calling thread after each frame is rendered, with the frames the sink has
     // finished so far; for progress display. May be empty.
     std::function<void(int sunk, int total)> progress;
@@ -63,9 +71,9 @@ struct PipelineStats {
     int frames = 0;         // frames the sink received
     double seconds = 0;     // wall time of the whole run
     double render_s = 0;    // time a worker spent rendering (incl. readback), the mean of all
-    double sink_s = 0;      // time the sink thread spent writing (conversion + encoding)
+    double sink_s = 0;      // time spent writing to the sink (conversion + encoding)
     double cpu_s = 0;       // CPU time of the whole process (every thread) during the run
-    double sink_cpu_s = 0;  // of which the sink thread's, writing and finishing
+    double sink_cpu_s = 0;  // of which writing and finishing
 };
 
 // The slots each render worker gets with `options` and `workers` render workers in all.
