@@ -23,8 +23,8 @@ namespace {
 // Sleeps a random 0 to `max_us` microseconds (a per-thread generator, seeded by `seed`).
 void Jitter(int max_us, unsigned seed) {
     if (max_us <= 0) return;
-    thread_local std::mt19937 rng(seed ^ static_cast<unsigned>(
-                                             std::hash<std::thread::id>()(std::this_thread::get_id())));
+    thread_local std::mt19937 rng(
+        seed ^ static_cast<unsigned>(std::hash<std::thread::id>()(std::this_thread::get_id())));
     std::this_thread::sleep_for(std::chrono::microseconds(rng() % (max_us + 1)));
 }
 
@@ -113,8 +113,8 @@ TEST(FramePipeline, EveryFrameReachesTheSinkOnceAndInOrderInEveryShape) {
             CheckingSink sink(jitter_us, -1);
             auto stats = RunFramePipeline(
                 count, frame_at,
-                [&](int k, FrameSlot* slot) { return RenderNumber(k, slot, jitter_us, 1); },
-                &sink, OptionsFor(shape, jitter_us));
+                [&](int k, FrameSlot* slot) { return RenderNumber(k, slot, jitter_us, 1); }, &sink,
+                OptionsFor(shape, jitter_us));
             ASSERT_TRUE(stats) << stats.error().ToString();
             EXPECT_EQ(stats->frames, count);
             EXPECT_TRUE(sink.finished);
@@ -166,7 +166,8 @@ TEST(FramePipeline, ARenderFailureStopsTheRunWithTheEarliestFramesError) {
         };
         PipelineOptions options = OptionsFor(shape, 50);
         for (RenderWorker& worker : options.extra_workers) worker.render = render;
-        auto stats = RunFramePipeline(200, [](int i) { return i; }, render, &sink, options);
+        auto stats = RunFramePipeline(
+            200, [](int i) { return i; }, render, &sink, options);
         ASSERT_FALSE(stats);
         EXPECT_EQ(stats.error().message(), "frame 80");
         EXPECT_FALSE(sink.finished);
