@@ -313,7 +313,9 @@ std::string StagingPath(const OutputTarget& target, std::string_view suffix) {
 
 Expected<void> WriteNewFile(const std::string& path, std::span<const std::uint8_t> bytes) {
     const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
-    if (fd < 0) return OutputError(path, fmt::format("cannot create: {}", std::strerror(errno)));
+    if (fd < 0) {
+        return OutputError(path, fmt::format("cannot create the file: {}", std::strerror(errno)));
+    }
     bool ok = WriteAll(fd, reinterpret_cast<const char*>(bytes.data()), bytes.size());
     int err = errno;
     if (::close(fd) != 0 && ok) {
@@ -322,7 +324,7 @@ Expected<void> WriteNewFile(const std::string& path, std::span<const std::uint8_
     }
     if (!ok) {
         unlink(path.c_str());
-        return OutputError(path, fmt::format("could not write: {}", std::strerror(err)));
+        return OutputError(path, fmt::format("writing failed: {}", std::strerror(err)));
     }
     return {};
 }

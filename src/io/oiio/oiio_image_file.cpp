@@ -222,7 +222,14 @@ core::Expected<void> WriteChecked(const std::string& path, const std::string& te
         std::filesystem::remove(temp, ec);
         return OutputError(path, fmt::format("could not write the image: {}", message));
     }
-    if (in_memory) return core::WriteNewFile(temp, encoded);
+    if (in_memory) {
+        auto written = core::WriteNewFile(temp, encoded);
+        if (!written) {
+            return OutputError(
+                path, fmt::format("could not write the image: {}", written.error().message()));
+        }
+        return {};
+    }
     auto in = OIIO::ImageInput::open(temp);
     std::vector<unsigned char> pixels(in ? in->spec().image_bytes() : 0);
     if (!in || !in->read_image(0, 0, 0, in->spec().nchannels, in->spec().format, pixels.data())) {
