@@ -186,6 +186,18 @@ struct HtmlReport::Impl {
         if (!finished) fs::remove_all(stage, ec);
     }
 
+    // Writes a picture into the staging folder; a failure is the report folder's (the staging
+    // folder's name means nothing to the user, and it is removed).
+    core::Expected<void> WritePicture(const std::string& path, const core::Image& image) const {
+        auto written = io::WriteImage(path, image.view());
+        if (!written) {
+            return core::Error(
+                core::ErrorKind::kOutput, core::FileLoc{dir.string(), 0, 0},
+                fmt::format("cannot write the report's pictures: {}", written.error().message()));
+        }
+        return {};
+    }
+
     core::Expected<void> Keep(int entry, const FrameResult& f, const core::Image& a,
                               const core::Image& b) {
         std::map<int, Badness>& frames = kept[entry];
@@ -203,9 +215,10 @@ struct HtmlReport::Impl {
         std::error_code ec;
         fs::create_directories(stage / fmt::format("e{}", entry), ec);
         const std::string stem = (stage / FrameStem(entry, f.index)).string();
-        MOCAP_TRY(io::WriteImage(stem + ".a.png", a.view()));
-        MOCAP_TRY(io::WriteImage(stem + ".b.png", b.view()));
-        MOCAP_TRY(io::WriteImage(stem + ".diff.png", Difference(a, b).view()));
+        for (const auto& [suffix, image] : {std::pair{".a.png", &a}, std::pair{".b.png", &b}}) {
+            MOCAP_TRY(WritePicture(stem + suffix, *image));
+        }
+        MOCAP_TRY(WritePicture(stem + ".diff.png", Difference(a, b)));
         frames[f.index] = bad;
         return {};
     }

@@ -312,7 +312,7 @@ std::string StagingPath(const OutputTarget& target, std::string_view suffix) {
 }
 
 Expected<void> WriteNewFile(const std::string& path, std::span<const std::uint8_t> bytes) {
-    const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+    const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
     if (fd < 0) {
         return OutputError(path, fmt::format("cannot create the file: {}", std::strerror(errno)));
     }

@@ -95,10 +95,10 @@ Expected<OutputTarget> ResolveOutput(const std::string& path,
 // the rename stays on one file system), in $TMPDIR (or /tmp) for a device, FIFO or stdout.
 std::string StagingPath(const OutputTarget& target, std::string_view suffix = {});
 
-// Writes `bytes` to a new file `path` (mode 0644 less the umask; an existing file is refused),
-// checking every write and the close. A short write (a full disk, a file-size limit) fails with
-// ErrorKind::kOutput naming `path`, and the file is removed. Not atomic: for a temporary name,
-// put in place afterwards (CommitStaged, rename).
+// Writes `bytes` to a new file `path` (mode 0666 less the umask, as fopen makes files; an
+// existing file is refused), checking every write and the close. A short write (a full disk, a
+// file-size limit) fails with ErrorKind::kOutput naming `path`, and the file is removed. Not
+// atomic: for a temporary name, put in place afterwards (CommitStaged, rename).
 Expected<void> WriteNewFile(const std::string& path, std::span<const std::uint8_t> bytes);
 
 // Puts the finished temporary file `temp` in place: a regular file is synced, given

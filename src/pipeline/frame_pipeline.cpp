@@ -202,7 +202,14 @@ core::Expected<PipelineStats> RunFramePipeline(int count, const std::function<in
         }
         const auto t0 = Clock::now();
         const double cpu0 = core::ThreadCpuSeconds();
-        auto written = sink->Write(frame);
+        // An exception out of the sink (std::bad_alloc from an encoder) is its error, on
+        // whichever thread writes.
+        core::Expected<void> written;
+        try {
+            written = sink->Write(frame);
+        } catch (const std::exception& e) {
+            written = ErrorOf(e, "encoding");
+        }
         sink_seconds += SecondsSince(t0);
         sink_cpu_seconds += core::ThreadCpuSeconds() - cpu0;
         if (!written) {

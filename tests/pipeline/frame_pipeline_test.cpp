@@ -12,6 +12,7 @@
 #include <atomic>
 #include <chrono>
 #include <mutex>
+#include <new>
 #include <random>
 #include <string>
 #include <thread>
@@ -57,6 +58,7 @@ class CheckingSink : public io::FrameSink {
         if (frame.number == fail_at_) {
             return core::Error(core::ErrorKind::kOutput, "the disk is full");
         }
+        if (frame.number == throw_at) throw std::bad_alloc();
         return {};
     }
     core::Expected<void> Finish() override {
@@ -68,6 +70,7 @@ class CheckingSink : public io::FrameSink {
 
     std::vector<int> numbers;  // the frames written, in order
     bool finished = false;
+    int throw_at = -1;  // Write throws std::bad_alloc at this frame (after recording it)
 
   private:
     int jitter_us_;
@@ -151,6 +154,28 @@ TEST(FramePipeline, ASinkFailureStopsTheRunWithItsErrorAndNoFinish) {
             EXPECT_EQ(stats.error().message(), "the disk is full");
             EXPECT_FALSE(sink.finished);
             EXPECT_EQ(sink.numbers.back(), fail_at);
+        }
+    }
+}
+
+// With the workers writing, the sink runs on whichever of them finds a frame ready, the calling
+// thread among them: an exception out of it is still the sink's error, never one that unwinds
+// out of the pipeline or one blamed on rendering.
+TEST(FramePipeline, AnExceptionOutOfTheSinkIsItsErrorInEveryShape) {
+    for (const Shape& shape : kShapes) {
+        for (int run = 0; run < 10; ++run) {
+            SCOPED_TRACE(Describe(shape) + ", run " + std::to_string(run));
+            CheckingSink sink(50, -1);
+            sink.throw_at = 10 + run;
+            core::Expected<PipelineStats> stats = PipelineStats{};
+            EXPECT_NO_THROW(stats = RunFramePipeline(
+                                100, [](int i) { return i; },
+                                [](int k, FrameSlot* slot) { return RenderNumber(k, slot, 50, 1); },
+                                &sink, OptionsFor(shape, 50)));
+            ASSERT_FALSE(stats);
+            EXPECT_EQ(stats.error().kind(), core::ErrorKind::kOutput);
+            EXPECT_EQ(stats.error().message(), "out of memory while encoding (no output was kept)");
+            EXPECT_FALSE(sink.finished);
         }
     }
 }

@@ -202,14 +202,43 @@ bool EncodesIntoMemory(OIIO::ImageOutput& out) {
     return out.supports("ioproxy") && std::string_view(out.format_name()) != "tiff";
 }
 
+// Whether the TIFF file `path` reads back: its directory, which libtiff writes last, and its last
+// row (one strip's worth of memory, not the image's). False with the reason in `why`.
+bool TiffReadsBack(const std::string& path, std::string* why) {
+    auto in = OIIO::ImageInput::open(path);
+    if (!in) {
+        *why = OIIO::geterror();
+        return false;
+    }
+    const OIIO::ImageSpec& spec = in->spec();
+    std::vector<unsigned char> row(spec.scanline_bytes());
+    if (!in->read_scanline(spec.y + spec.height - 1, 0, spec.format, row.data())) {
+        *why = in->geterror();
+        return false;
+    }
+    return true;
+}
+
+// Removes a file when it goes out of scope, unless kept: a temporary file, whatever leaves the
+// scope (an error, or an exception such as std::bad_alloc out of the image library).
+struct RemovedUnlessKept {
+    const std::string& path;
+    bool keep = false;
+    ~RemovedUnlessKept() {
+        std::error_code ec;
+        if (!keep) std::filesystem::remove(path, ec);
+    }
+};
+
 // Writes the image to the new file `temp` with `write`. OpenImageIO's writers do not all report
 // a write that failed (under a file-size limit, ulimit -f, its PNG writer left a truncated file
 // and said nothing), so the image is encoded into memory and its bytes written by
 // core::WriteNewFile, which checks every write; a writer that cannot encode into memory (TIFF)
-// writes the file itself, which is then read back whole.
+// writes the file itself, which is then read back (TiffReadsBack). On a failure `temp` is gone.
 core::Expected<void> WriteChecked(const std::string& path, const std::string& temp,
                                   OIIO::ImageOutput& out, const OIIO::ImageSpec& spec,
                                   const std::function<bool(OIIO::ImageOutput&)>& write) {
+    RemovedUnlessKept written{temp};
     const bool in_memory = EncodesIntoMemory(out);
     std::vector<unsigned char> encoded;
     OIIO::Filesystem::IOVecOutput memory(encoded);
@@ -217,29 +246,19 @@ core::Expected<void> WriteChecked(const std::string& path, const std::string& te
               write(out);
     const std::string message = out.geterror();
     ok = out.close() && ok;
-    std::error_code ec;
-    if (!ok) {
-        std::filesystem::remove(temp, ec);
-        return OutputError(path, fmt::format("could not write the image: {}", message));
-    }
+    if (!ok) return OutputError(path, fmt::format("could not write the image: {}", message));
     if (in_memory) {
-        auto written = core::WriteNewFile(temp, encoded);
-        if (!written) {
+        if (auto saved = core::WriteNewFile(temp, encoded); !saved) {
             return OutputError(
-                path, fmt::format("could not write the image: {}", written.error().message()));
+                path, fmt::format("could not write the image: {}", saved.error().message()));
         }
-        return {};
-    }
-    auto in = OIIO::ImageInput::open(temp);
-    std::vector<unsigned char> pixels(in ? in->spec().image_bytes() : 0);
-    if (!in || !in->read_image(0, 0, 0, in->spec().nchannels, in->spec().format, pixels.data())) {
-        const std::string why = in ? in->geterror() : OIIO::geterror();
-        std::filesystem::remove(temp, ec);
+    } else if (std::string why; !TiffReadsBack(temp, &why)) {
         return OutputError(path, fmt::format("could not write the image: what was written does "
                                              "not read back ({}; a full disk or a file-size "
                                              "limit?)",
                                              why));
     }
+    written.keep = true;
     return {};
 }
 
