@@ -5,9 +5,11 @@
 #pragma once
 
 #include <gtest/gtest.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 
 #include <Eigen/Geometry>
+#include <csignal>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -127,6 +129,22 @@ inline ::testing::AssertionResult QuatNear(const Eigen::Quaterniond& a, const Ei
     if (d <= tol) return ::testing::AssertionSuccess();
     return ::testing::AssertionFailure() << "(" << a.coeffs().transpose() << ") vs ("
                                          << b.coeffs().transpose() << "), tolerance " << tol;
+}
+
+// Runs `body` while writes past `bytes` in any file fail with EFBIG, as on a full disk
+// (RLIMIT_FSIZE, with SIGXFSZ ignored as mocap-render's main ignores it), then lifts the limit;
+// returns what `body` returns.
+template <typename Body>
+auto WithFileSizeLimit(rlim_t bytes, Body body) {
+    std::signal(SIGXFSZ, SIG_IGN);
+    rlimit saved{};
+    EXPECT_EQ(getrlimit(RLIMIT_FSIZE, &saved), 0);
+    rlimit limited = saved;
+    limited.rlim_cur = bytes;
+    EXPECT_EQ(setrlimit(RLIMIT_FSIZE, &limited), 0);
+    auto result = body();
+    EXPECT_EQ(setrlimit(RLIMIT_FSIZE, &saved), 0);
+    return result;
 }
 
 }  // namespace mocap::testing

@@ -184,7 +184,7 @@ core::Expected<PipelineStats> RunFramePipeline(int count, const std::function<in
 
     PipelineStats stats;
     std::atomic<int> sunk{0};
-    std::optional<core::Error> sink_error;          // written by the sink thread, read after join
+    std::optional<core::Error> sink_error;  // written by the thread writing, read after join
     double sink_seconds = 0, sink_cpu_seconds = 0;  // read after join
     const bool linear = sink->wants_linear();
 
@@ -307,16 +307,7 @@ core::Expected<PipelineStats> RunFramePipeline(int count, const std::function<in
             }
         }
     } joiner{&threads, &pool};
-    if (!options.write_on_render_threads) {
-        threads.emplace_back([&] {
-            try {
-                sink_loop();
-            } catch (const std::exception& e) {
-                sink_error = ErrorOf(e, "encoding");
-            }
-            if (sink_error) pool.Close();
-        });
-    }
+    if (!options.write_on_render_threads) threads.emplace_back(sink_loop);
     for (int w = 1; w < workers; ++w) {
         threads.emplace_back([&, w] {
             const RenderWorker& worker = options.extra_workers[static_cast<std::size_t>(w - 1)];

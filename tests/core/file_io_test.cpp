@@ -5,13 +5,11 @@
 #include <grp.h>
 #include <gtest/gtest.h>
 #include <signal.h>
-#include <sys/resource.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <cerrno>
-#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -88,8 +86,6 @@ TEST(OutputFile, CommitWritesTheTargetAndLeavesNoTemporary) {
     EXPECT_EQ(CountEntries(dir), 1);
 }
 
-// A crash (here SIGSEGV and SIGABRT, raised in a child) removes the temporary files of outputs
-// still being written, and the process still dies by the signal.
 TEST(WriteNewFile, WritesTheBytesRefusesAnExistingFileAndReportsAShortWrite) {
     const std::string dir = testing::ScratchDir("write_new_file");
     const std::string path = dir + "/bytes.bin";
@@ -102,14 +98,7 @@ TEST(WriteNewFile, WritesTheBytesRefusesAnExistingFileAndReportsAShortWrite) {
     EXPECT_EQ(testing::Slurp(path), std::string(bytes.size(), '\7'));  // kept
     // A file-size limit stands in for a full disk: writes past 64 KiB fail with EFBIG.
     const std::string big = dir + "/big.bin";
-    std::signal(SIGXFSZ, SIG_IGN);
-    rlimit saved{};
-    ASSERT_EQ(getrlimit(RLIMIT_FSIZE, &saved), 0);
-    rlimit limited = saved;
-    limited.rlim_cur = 64 * 1024;
-    ASSERT_EQ(setrlimit(RLIMIT_FSIZE, &limited), 0);
-    auto written = WriteNewFile(big, bytes);
-    ASSERT_EQ(setrlimit(RLIMIT_FSIZE, &saved), 0);
+    auto written = testing::WithFileSizeLimit(64 * 1024, [&] { return WriteNewFile(big, bytes); });
     ASSERT_FALSE(written);
     EXPECT_EQ(written.error().kind(), ErrorKind::kOutput);
     EXPECT_NE(written.error().ToString().find("File too large"), std::string::npos)
@@ -117,6 +106,8 @@ TEST(WriteNewFile, WritesTheBytesRefusesAnExistingFileAndReportsAShortWrite) {
     EXPECT_FALSE(std::filesystem::exists(big));
 }
 
+// A crash (here SIGSEGV and SIGABRT, raised in a child) removes the temporary files of outputs
+// still being written, and the process still dies by the signal.
 TEST(CrashCleanup, ACrashLeavesNoTemporaryFile) {
 #if defined(__SANITIZE_ADDRESS__)
     GTEST_SKIP() << "not installed under AddressSanitizer, which reports the crash itself";

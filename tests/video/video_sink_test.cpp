@@ -412,18 +412,12 @@ TEST(VideoSink, DiskFullIsAnErrorWithNoPartialFile) {
     const std::string dir = ScratchDir("video_disk_full");
     const std::string path = dir + "/clip.mkv";
     { std::ofstream(path) << "previous"; }
-    // A file-size limit stands in for a full disk: writes past 64 KiB fail with EFBIG.
-    std::signal(SIGXFSZ, SIG_IGN);
-    rlimit saved{};
-    ASSERT_EQ(getrlimit(RLIMIT_FSIZE, &saved), 0);
-    rlimit limited = saved;
-    limited.rlim_cur = 64 * 1024;
-    ASSERT_EQ(setrlimit(RLIMIT_FSIZE, &limited), 0);
     VideoSettings settings = Small(true);
     settings.width = 320;
     settings.height = 240;
-    auto written = WriteVideo(path, settings, 0, 40);
-    ASSERT_EQ(setrlimit(RLIMIT_FSIZE, &saved), 0);
+    // A file-size limit stands in for a full disk: writes past 64 KiB fail with EFBIG.
+    auto written =
+        testing::WithFileSizeLimit(64 * 1024, [&] { return WriteVideo(path, settings, 0, 40); });
     ASSERT_FALSE(written);
     EXPECT_EQ(written.error().kind(), core::ErrorKind::kOutput);
     EXPECT_NE(written.error().message().find("too large"), std::string::npos)
