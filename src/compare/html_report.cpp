@@ -215,9 +215,8 @@ struct HtmlReport::Impl {
         std::error_code ec;
         fs::create_directories(stage / fmt::format("e{}", entry), ec);
         const std::string stem = (stage / FrameStem(entry, f.index)).string();
-        for (const auto& [suffix, image] : {std::pair{".a.png", &a}, std::pair{".b.png", &b}}) {
-            MOCAP_TRY(WritePicture(stem + suffix, *image));
-        }
+        MOCAP_TRY(WritePicture(stem + ".a.png", a));
+        MOCAP_TRY(WritePicture(stem + ".b.png", b));
         MOCAP_TRY(WritePicture(stem + ".diff.png", Difference(a, b)));
         frames[f.index] = bad;
         return {};

@@ -47,10 +47,9 @@ class SlotPool {
         changed_.wait(lock, [&] { return closed_ || !free_.empty(); });
         return closed_ ? std::nullopt : std::optional<int>(PopFree());
     }
-    // A free slot without waiting; else nullopt and, in `seen`, the state to wait past.
-    std::optional<int> TryTakeFree(std::uint64_t* seen) {
+    // A free slot without waiting; else nullopt.
+    std::optional<int> TryTakeFree() {
         std::lock_guard lock(mutex_);
-        *seen = generation_;
         if (closed_ || free_.empty()) return std::nullopt;
         return PopFree();
     }
@@ -240,12 +239,13 @@ core::Expected<PipelineStats> RunFramePipeline(int count, const std::function<in
     auto take_free = [&]() -> std::optional<int> {
         if (!options.write_on_render_threads) return pool.TakeFree();
         for (;;) {
+            // `seen` is read before the look for a free slot: a slot or a frame that comes in
+            // between ends the wait at once.
             std::uint64_t seen = 0;
             write_ready(&seen);
-            std::uint64_t seen_free = 0;
-            if (auto index = pool.TryTakeFree(&seen_free)) return index;
+            if (auto index = pool.TryTakeFree()) return index;
             if (pool.closed()) return std::nullopt;
-            pool.WaitPast(std::min(seen, seen_free));
+            pool.WaitPast(seen);
         }
     };
     // A worker left without frames to render (its `enter` returned false) writes what the

@@ -230,29 +230,28 @@ struct RemovedUnlessKept {
     }
 };
 
-// Writes the image to the new file `temp` with `write`. OpenImageIO's writers do not all report
+// Writes the image to the new file `path` with `write`. OpenImageIO's writers do not all report
 // a write that failed (under a file-size limit, ulimit -f, its PNG writer left a truncated file
 // and said nothing), so the image is encoded into memory and its bytes written by
 // core::WriteNewFile, which checks every write; a writer that cannot encode into memory (TIFF)
-// writes the file itself, which is then read back (TiffReadsBack). On a failure `temp` is gone.
-core::Expected<void> WriteChecked(const std::string& path, const std::string& temp,
-                                  OIIO::ImageOutput& out, const OIIO::ImageSpec& spec,
+// writes the file itself, which is then read back (TiffReadsBack). On a failure `path` is gone.
+core::Expected<void> WriteChecked(const std::string& path, OIIO::ImageOutput& out,
+                                  const OIIO::ImageSpec& spec,
                                   const std::function<bool(OIIO::ImageOutput&)>& write) {
-    RemovedUnlessKept written{temp};
+    RemovedUnlessKept written{path};
     const bool in_memory = EncodesIntoMemory(out);
     std::vector<unsigned char> encoded;
     OIIO::Filesystem::IOVecOutput memory(encoded);
-    bool ok = (!in_memory || out.set_ioproxy(&memory)) && out.open(in_memory ? path : temp, spec) &&
-              write(out);
+    bool ok = (!in_memory || out.set_ioproxy(&memory)) && out.open(path, spec) && write(out);
     const std::string message = out.geterror();
     ok = out.close() && ok;
     if (!ok) return OutputError(path, fmt::format("could not write the image: {}", message));
     if (in_memory) {
-        if (auto saved = core::WriteNewFile(temp, encoded); !saved) {
+        if (auto saved = core::WriteNewFile(path, encoded); !saved) {
             return OutputError(
                 path, fmt::format("could not write the image: {}", saved.error().message()));
         }
-    } else if (std::string why; !TiffReadsBack(temp, &why)) {
+    } else if (std::string why; !TiffReadsBack(path, &why)) {
         return OutputError(path, fmt::format("could not write the image: what was written does "
                                              "not read back ({}; a full disk or a file-size "
                                              "limit?)",
@@ -262,31 +261,18 @@ core::Expected<void> WriteChecked(const std::string& path, const std::string& te
     return {};
 }
 
-// Opens `path`'s format, writes the image to a temporary file beside it (WriteChecked) and
-// renames that into place; on any failure the temporary file is removed and `path` is untouched.
-core::Expected<void> WriteAtomically(const std::string& path, const OIIO::ImageSpec& spec,
-                                     const std::function<bool(OIIO::ImageOutput&)>& write) {
-    namespace fs = std::filesystem;
+// Writes the image in `path`'s format to `path`: a fresh name the io layer stages the output
+// under (io::StageImage, io::WriteDiffImage), which puts it in place itself once complete and
+// has checked its folder, so nothing is renamed here. On a failure `path` is gone.
+core::Expected<void> WriteNew(const std::string& path, const OIIO::ImageSpec& spec,
+                              const std::function<bool(OIIO::ImageOutput&)>& write) {
     auto out = OIIO::ImageOutput::create(path);
     if (!out) {
         return OutputError(path, fmt::format("no image format for this extension (expected .png, "
                                              ".jpg, .tif or .exr; {})",
                                              OIIO::geterror()));
     }
-    const fs::path target(path);
-    const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
-    std::error_code ec;
-    if (!fs::is_directory(dir, ec)) {
-        return OutputError(path, fmt::format("directory '{}' does not exist", dir.string()));
-    }
-    const std::string temp = core::TempPathBeside(path, target.extension().string());
-    MOCAP_TRY(WriteChecked(path, temp, *out, spec, write));
-    fs::rename(temp, path, ec);
-    if (ec) {
-        fs::remove(temp, ec);
-        return OutputError(path, fmt::format("could not rename into place: {}", ec.message()));
-    }
-    return {};
+    return WriteChecked(path, *out, spec, write);
 }
 
 bool DropsAlpha(const std::string& path) {
@@ -304,7 +290,7 @@ core::Expected<void> WriteImage(const std::string& path, const core::ImageView& 
     if (drop_alpha) spec.alpha_channel = -1;
     spec.attribute("oiio:ColorSpace", is_float ? "Linear" : "sRGB");
     spec.attribute("Software", "mocap-render");
-    return WriteAtomically(path, spec, [&](OIIO::ImageOutput& out) {
+    return WriteNew(path, spec, [&](OIIO::ImageOutput& out) {
         if (!is_float && !drop_alpha) {
             return out.write_image(OIIO::TypeDesc::UINT8, image.pixels, 4, image.stride);
         }
@@ -339,7 +325,7 @@ core::Expected<void> WriteImage(const std::string& path, const core::FloatImageV
     OIIO::ImageSpec spec(image.width, image.height, 4, OIIO::TypeDesc::HALF);
     spec.attribute("oiio:ColorSpace", "Linear");
     spec.attribute("Software", "mocap-render");
-    return WriteAtomically(path, spec, [&](OIIO::ImageOutput& out) {
+    return WriteNew(path, spec, [&](OIIO::ImageOutput& out) {
         return out.write_image(OIIO::TypeDesc::FLOAT, image.pixels);
     });
 }
