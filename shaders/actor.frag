@@ -39,6 +39,10 @@ out uint o_winner;
 // The main depth as the winner pass left it: the true surfaces' at the covered pixels, the
 // background's elsewhere.
 uniform sampler2D u_winner_depth;
+#if EDGE_RING
+// The winner pass's capsule index at each pixel (0xFFFF: none).
+uniform usampler2D u_winner;
+#endif
 // Window depths closer than this (four steps of the 24-bit depth buffer) tie.
 const float kTieDepth = 4.0 / 16777216.0;
 #endif
@@ -56,7 +60,12 @@ float WindowDepth(vec3 p) {
 }
 
 void main() {
+#if EDGE_RING
+    // From the pixel itself, so that the result does not depend on the ring's triangles.
+    vec3 dir = PixelRay(gl_FragCoord.xy);
+#else
     vec3 dir = normalize(v_world - u_eye);
+#endif
     float t, s;
     float gap = RaySegmentGap(u_eye, dir, v_start.xyz, v_end.xyz, t, s);
     float coverage = 1.0;
@@ -69,7 +78,7 @@ void main() {
                                : float(gap < radius);
 #if ACTOR_PASS == 1
     if (coverage < 1.0) discard;
-#elif ACTOR_PASS == 2
+#elif ACTOR_PASS == 2 && !EDGE_RING
     // A capsule that covers the pixel and is nearest is its winner, shaded already.
     if (coverage >= 1.0) discard;
 #elif ACTOR_PASS == 4
@@ -97,6 +106,13 @@ void main() {
     if (WindowDepth(p) >= texelFetch(u_winner_depth, ivec2(gl_FragCoord.xy), 0).r - kTieDepth) {
         discard;
     }
+#if EDGE_RING
+    // Nor over its own covered pixel (shaded already): the ring's triangles bring a ray that
+    // differs from the winner pass's in its last bits, and where the surface is steep its depth
+    // by more than a tie. Its coverage may then be 1 where the winner pass's fell short; such a
+    // pixel has another winner or none, and is drawn here (not discarded, as the mesh's edges do).
+    if (texelFetch(u_winner, ivec2(gl_FragCoord.xy), 0).r == uint(v_index)) discard;
+#endif
 #endif
     o_color = vec4(ShadeRoundCone(p, n, v_start, v_end, v_color, v_start_color),
                    v_opacity * coverage);

@@ -5,7 +5,8 @@ layout(location = 1) in float a_end;
 layout(location = 2) in vec4 i_start;     // xyz start (m), w its radius (m)
 layout(location = 3) in vec4 i_end;       // xyz end (m), w its radius (m)
 layout(location = 4) in vec4 i_color;     // linear albedo, a: specular strength
-layout(location = 5) in vec2 i_extra;     // x opacity (1 solid; < 1 ghosts), y instance index
+layout(location = 5) in vec3 i_extra;  // x opacity (1 solid; < 1 ghosts), y instance index, z 1: its
+                                     // edges are the ring's (EDGE_RING), 0: the mesh's
 layout(location = 6) in vec4 i_start_color;  // rgb near the start, a: blend length (m; 0 none)
 
 uniform mat4 u_view_proj;
@@ -50,6 +51,78 @@ float EdgeDepth(vec3 vertex) {
 }
 #endif
 
+#if EDGE_RING
+// The edge ring (analytic antialiasing): instead of the mesh, a band along the capsule's outline
+// on screen, from half a pixel inside to half a pixel outside it and a margin, so that only the
+// partly covered pixels and a few more get fragments. a_unit is (cos, sin) of the sample's angle
+// around its end's cap on screen and (z) 0 on the band's inner edge, 1 on its outer; a_end the
+// end. Each sample's point is found on the screen line from the end's centre, where the
+// coverage ramp (actor.frag) reaches that edge.
+uniform float u_ring_step;  // radians between a cap's samples
+uniform vec2 u_viewport;    // the image, pixels
+
+// The signed distance (metres, at the ray's closest approach to the axis) of the eye ray through
+// pixel position `px` outside the round cone widened by `widen` pixel footprints.
+float RingGap(vec2 px, float widen) {
+    vec3 dir = PixelRay(px);
+    float t, s;
+    float gap = RaySegmentGap(u_eye, dir, i_start.xyz, i_end.xyz, t, s);
+    float footprint = u_pixel_per_m * t * dot(dir, u_view_forward);
+    return gap - mix(i_start.w, i_end.w, s) - widen * footprint;
+}
+
+// How far along `dir` (pixels) from `origin` (on the capsule's axis on screen) the widened round
+// cone's outline is: the outer edge (widen > 0) errs outward and the inner inward (0 where the
+// capsule is thinner than the inner edge's widening takes away). The gap grows along the line
+// (the renderer keeps capsules seen end-on, where it need not, to the mesh's edges).
+float RingReach(vec2 origin, vec2 dir, float widen, float most) {
+    if (RingGap(origin, widen) >= 0.0) return 0.0;
+    float inside = 0.0, outside = most;
+    for (int i = 0; i < 16; ++i) {
+        float mid = 0.5 * (inside + outside);
+        if (RingGap(origin + mid * dir, widen) < 0.0) inside = mid; else outside = mid;
+    }
+    return widen > 0.0 ? outside : inside;
+}
+
+vec2 WindowOf(vec4 clip) { return (clip.xy / clip.w * 0.5 + 0.5) * u_viewport; }
+
+void main() {
+    v_start = i_start;
+    v_end = i_end;
+    v_color = i_color;
+    v_opacity = i_extra.x;
+    v_index = i_extra.y;
+    v_start_color = i_start_color;
+    v_world = u_eye;
+    // Capsules the renderer draws with the mesh (near the eye) have no ring: clipped away.
+    gl_Position = vec4(0.0, 0.0, 2.0, 1.0);
+    if (i_extra.z < 0.5) return;
+    vec4 clip_a = u_view_proj * vec4(i_start.xyz, 1.0);
+    vec4 clip_b = u_view_proj * vec4(i_end.xyz, 1.0);
+    vec2 a = WindowOf(clip_a), b = WindowOf(clip_b);
+    float len = length(b - a);
+    vec2 along = len > 1e-3 ? (b - a) / len : vec2(1.0, 0.0);
+    vec2 across = vec2(-along.y, along.x);
+    bool at_end = a_end > 0.5;
+    vec2 origin = at_end ? b : a;
+    vec2 dir = at_end ? a_unit.x * along - a_unit.y * across : -a_unit.x * along + a_unit.y * across;
+    float radius_px = max(i_start.w / (u_pixel_per_m * clip_a.w), i_end.w / (u_pixel_per_m * clip_b.w));
+    // The band's edges are chords between samples: the outer one lies inside the true outline by
+    // up to the sag of a circle of the capsule's radius (an off-centre sphere's ellipse a quarter
+    // wider) over a step, and of the cone's lean on the sides.
+    float lean = ConeLean(i_start, i_end);
+    float sag = 1.25 * radius_px * (1.0 - cos(0.5 * u_ring_step) + 1.0 - sqrt(1.0 - lean * lean));
+    float widen = a_unit.z > 0.5 ? 0.75 + sag : -0.75;
+    float reach = RingReach(origin, dir, widen, len + 2.5 * radius_px + 8.0);
+    vec3 ray = PixelRay(origin + reach * dir);
+    float t, s;
+    RaySegmentGap(u_eye, ray, i_start.xyz, i_end.xyz, t, s);
+    v_world = u_eye + t * ray;
+    gl_Position = u_view_proj * vec4(v_world, 1.0);
+    gl_Position.z = EdgeDepth(v_world) * gl_Position.w;
+}
+#else
 void main() {
     // Widened by one pixel, so that every pixel the coverage ramp reaches gets a fragment.
     vec3 center = mix(i_start.xyz, i_end.xyz, a_end);
@@ -66,5 +139,8 @@ void main() {
 #if ACTOR_PASS == 2
     // Only inside the depth range, so the same triangles are clipped.
     if (abs(gl_Position.z) <= gl_Position.w) gl_Position.z = EdgeDepth(v_world) * gl_Position.w;
+    // A capsule the edge ring draws (renderer.cpp) has no mesh edges.
+    if (i_extra.z > 0.5) gl_Position = vec4(0.0, 0.0, 2.0, 1.0);
 #endif
 }
+#endif

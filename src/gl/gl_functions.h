@@ -87,6 +87,7 @@ namespace mocap::gl {
     X(PFNGLPROGRAMUNIFORM2FVPROC, ProgramUniform2fv)                                 \
     X(PFNGLPROGRAMUNIFORM3FVPROC, ProgramUniform3fv)                                 \
     X(PFNGLPROGRAMUNIFORM4FVPROC, ProgramUniform4fv)                                 \
+    X(PFNGLPROGRAMUNIFORMMATRIX3FVPROC, ProgramUniformMatrix3fv)                     \
     X(PFNGLPROGRAMUNIFORMMATRIX4FVPROC, ProgramUniformMatrix4fv)                     \
     X(PFNGLDRAWARRAYSPROC, DrawArrays)                                               \
     X(PFNGLDRAWELEMENTSINSTANCEDPROC, DrawElementsInstanced)                         \
@@ -95,6 +96,8 @@ namespace mocap::gl {
     X(PFNGLSTENCILFUNCPROC, StencilFunc)                                             \
     X(PFNGLSTENCILOPPROC, StencilOp)                                                 \
     X(PFNGLCLEARSTENCILPROC, ClearStencil)                                           \
+    X(PFNGLCLEARTEXIMAGEPROC, ClearTexImage)                                         \
+    X(PFNGLCOPYIMAGESUBDATAPROC, CopyImageSubData)                                   \
     X(PFNGLDRAWARRAYSINSTANCEDPROC, DrawArraysInstanced)                             \
     X(PFNGLCOLORMASKPROC, ColorMask)                                                 \
     X(PFNGLFENCESYNCPROC, FenceSync)                                                 \

@@ -20,8 +20,11 @@ namespace {
 using Eigen::Matrix4f;
 using Eigen::Vector3f;
 
-// Largest number of capsules per frame (bones, joints, balls of all actors).
-constexpr int kMaxCapsules = 65536;
+// Largest number of capsules per frame (bones, joints, balls of all actors): their indices and
+// kNoWinner fit the winner target's 16 bits.
+constexpr int kMaxCapsules = 65535;
+// The winner target's value where no capsule covers the pixel.
+constexpr std::uint16_t kNoWinner = 0xFFFF;
 
 // How far behind the nearest caster (along the sun's rays, metres) a point must be to count as
 // shadowed; with the normal offset in common.glsl it keeps lit surfaces free of acne.
@@ -32,7 +35,8 @@ struct Instance {
     float end[4];          // xyz, radius there (metres)
     float color[4];        // rgb, specular
     float start_color[4];  // rgb, blend length (metres; see scene::Capsule)
-    float extra[4];        // opacity, this instance's index, unused, unused
+    float extra[4];        // opacity, this instance's index, 1: edges by the ring (else the
+                           // mesh), unused
 };
 // actor_deferred.frag reads each instance as this many RGBA32F texels (instance_texels).
 constexpr int kTexelsPerInstance = 5;
@@ -105,6 +109,23 @@ Matrix4f ViewProjection(const scene::Camera& camera, int w, int h) {
 // computes its rotation from a difference of positions, whose last bits change as it goes, and
 // at 24 bits that changed a float of the matrix every few steps. (The last row, w = 1 / far,
 // does not survive the rounding beyond a far plane of 4 km; sky.frag does not use it.)
+// Window positions (x, y, 1; pixels) to the directions of their eye rays (world axes, not unit):
+// the inverse of the projection times the view's rotation alone, at the far plane.
+Eigen::Matrix3f PixelRayMatrix(const scene::Camera& camera, int w, int h) {
+    Eigen::Matrix4d view = camera.View();
+    view.block<3, 1>(0, 3).setZero();
+    const Eigen::Matrix4d proj = camera.Projection(static_cast<double>(w) / h, /*flip_y=*/true);
+    Eigen::Matrix<double, 4, 3> window_to_clip = Eigen::Matrix<double, 4, 3>::Zero();
+    window_to_clip(0, 0) = 2.0 / w;
+    window_to_clip(0, 2) = -1.0;
+    window_to_clip(1, 1) = 2.0 / h;
+    window_to_clip(1, 2) = -1.0;
+    window_to_clip(2, 2) = 1.0;  // the far plane
+    window_to_clip(3, 2) = 1.0;
+    const Eigen::Matrix<double, 4, 3> rays = (proj * view).inverse() * window_to_clip;
+    return rays.topRows<3>().cast<float>();
+}
+
 Matrix4f SkyInverseViewProjection(const scene::Camera& camera, int w, int h) {
     Eigen::Matrix4d view = camera.View();
     view.block<3, 1>(0, 3).setZero();
@@ -238,6 +259,39 @@ CapsuleMesh AppendCapsuleMesh(int slices, int half_stacks, std::vector<MeshVerte
     CHECK(vertices->size() <= 65536);
     mesh.index_count = static_cast<GLsizei>(indices->size() - mesh.first_index_bytes / 2);
     mesh.inflate = static_cast<float>(1.0 / nearest_face);
+    return mesh;
+}
+
+// Samples on each end's half of the edge ring (actor.vert, EDGE_RING): the cap's half turn in
+// kRingCapSteps steps.
+constexpr int kRingCapSteps = 10;
+
+// Appends the edge ring: around the outline, each end's cap from -90 to +90 degrees (unit =
+// cos, sin, 0 inner or 1 outer; end), joined into a closed band of triangles.
+CapsuleMesh AppendEdgeRing(std::vector<MeshVertex>* vertices, std::vector<std::uint16_t>* indices) {
+    CapsuleMesh mesh;
+    mesh.first_index_bytes = indices->size() * sizeof(std::uint16_t);
+    const std::size_t first = vertices->size();
+    for (const float end : {0.f, 1.f}) {
+        for (int i = 0; i <= kRingCapSteps; ++i) {
+            const double phi = math::kPi * (static_cast<double>(i) / kRingCapSteps - 0.5);
+            for (const float side : {0.f, 1.f}) {
+                vertices->push_back(
+                    {{static_cast<float>(std::cos(phi)), static_cast<float>(std::sin(phi)), side},
+                     end});
+            }
+        }
+    }
+    const std::size_t samples = (vertices->size() - first) / 2;
+    for (std::size_t k = 0; k < samples; ++k) {
+        const std::size_t in = first + 2 * k, out = in + 1;
+        const std::size_t next_in = first + 2 * ((k + 1) % samples), next_out = next_in + 1;
+        for (const std::size_t i : {in, out, next_in, next_in, out, next_out}) {
+            indices->push_back(static_cast<std::uint16_t>(i));
+        }
+    }
+    CHECK(vertices->size() <= 65536);
+    mesh.index_count = static_cast<GLsizei>(indices->size() - mesh.first_index_bytes / 2);
     return mesh;
 }
 
@@ -430,13 +484,17 @@ struct Renderer::State {
     // actor[pass]: actor.frag compiled for each ACTOR_PASS (see ActorPass); actor_deferred
     // shades the covered pixels as the winner pass picked.
     std::array<gl::Program, kActorPassCount> actor;
+    gl::Program edge_ring_program;  // the edges (kEdges) of the capsules away from the eye
     gl::Program actor_deferred;
     gl::Program sky, shadow;
     gl::Program floor_lit;       // the background's floor: no shadow lookups
     gl::Program floor_shadowed;  // the floor where shadows can fall, drawn every frame
     gl::VertexArray actor_vao;
     gl::Buffer mesh_vertices, mesh_indices;
+    CapsuleMesh edge_ring;
+    GLsizei mesh_edge_count = 0;  // solid capsules whose edges the mesh draws (near the eye)
     gl::Buffer instances;         // instance_capacity Instances (ReserveInstances)
+    gl::Texture no_winner;        // the winner target's size, kNoWinner everywhere
     gl::Texture instance_texels;  // a buffer texture of `instances` (kTexelsPerInstance each)
     std::size_t instance_capacity = 0;
     CapsuleMesh shadow_mesh;  // finer, and close to the surface: its depth is the caster's
@@ -585,6 +643,9 @@ GLint Loc(const gl::Program& p, const char* name) {
 }
 void Set(const gl::Program& p, const char* name, const Matrix4f& m) {
     gl::fn().ProgramUniformMatrix4fv(p.id(), Loc(p, name), 1, GL_FALSE, m.data());
+}
+void Set(const gl::Program& p, const char* name, const Eigen::Matrix3f& m) {
+    gl::fn().ProgramUniformMatrix3fv(p.id(), Loc(p, name), 1, GL_FALSE, m.data());
 }
 void Set(const gl::Program& p, const char* name, const Vector3f& v) {
     gl::fn().ProgramUniform3fv(p.id(), Loc(p, name), 1, v.data());
@@ -756,6 +817,13 @@ core::Expected<void> Renderer::BuildPrograms() {
                             {"capsule.glsl", "common.glsl", "actor_shading.glsl", "actor.frag"}});
     }
     programs.push_back(
+        {&s.edge_ring_program,
+         "actor",
+         fmt::format("#define ACTOR_PASS {}\n#define SHADOW_LOOKUPS 1\n#define EDGE_RING 1\n",
+                     static_cast<int>(kEdges)),
+         {"capsule.glsl", "actor.vert"},
+         {"capsule.glsl", "common.glsl", "actor_shading.glsl", "actor.frag"}});
+    programs.push_back(
         {&s.actor_deferred,
          "actor_deferred",
          "",
@@ -791,6 +859,7 @@ void Renderer::CreateCapsuleMeshes() {
     s.shadow_mesh = AppendCapsuleMesh(12, 3, &vertices, &indices);
     s.shadow_mesh.inflate = 0.5f * (1.0f + s.shadow_mesh.inflate);
     s.ghost_mesh = AppendCapsuleMesh(6, 1, &vertices, &indices);
+    s.edge_ring = AppendEdgeRing(&vertices, &indices);
     if (SampleCount(settings_.antialiasing) > 1) {
         // Multisampling antialiases the mesh's own edges: they are the silhouette, so a fine
         // mesh, drawn as it is.
@@ -809,6 +878,9 @@ void Renderer::CreateCapsuleMeshes() {
     SetInt(s.actor_deferred, "u_winner", 5);
     SetInt(s.actor_deferred, "u_instance_texels", 7);
     SetInt(s.actor[kEdges], "u_winner_depth", 6);
+    SetInt(s.edge_ring_program, "u_winner_depth", 6);
+    SetInt(s.edge_ring_program, "u_winner", 5);
+    Set(s.edge_ring_program, "u_ring_step", static_cast<float>(math::kPi / kRingCapSteps));
     s.mesh_vertices = gl::CreateBuffer(vertices.size() * sizeof(MeshVertex), vertices.data(), 0);
     s.mesh_indices = gl::CreateBuffer(indices.size() * 2, indices.data(), 0);
     s.actor_vao = gl::VertexArray::Create();
@@ -826,7 +898,7 @@ void Renderer::CreateCapsuleMeshes() {
     attrib(2, 4, offsetof(Instance, start), 1);
     attrib(3, 4, offsetof(Instance, end), 1);
     attrib(4, 4, offsetof(Instance, color), 1);
-    attrib(5, 2, offsetof(Instance, extra), 1);
+    attrib(5, 3, offsetof(Instance, extra), 1);
     attrib(6, 4, offsetof(Instance, start_color), 1);
     s.empty_vao = gl::VertexArray::Create();
 }
@@ -858,8 +930,11 @@ void Renderer::CreateMainTargets() {
                                   s.msaa_depth.id(), 0);
         s.winner_id = gl::CreateTexture(GL_TEXTURE_2D);
         // 16 bits hold every instance index (below kMaxCapsules).
-        static_assert(kMaxCapsules <= 65536);
+        static_assert(kMaxCapsules <= kNoWinner);
         f.TextureStorage2D(s.winner_id.id(), 1, GL_R16UI, w, h);
+        s.no_winner = gl::CreateTexture(GL_TEXTURE_2D);
+        f.TextureStorage2D(s.no_winner.id(), 1, GL_R16UI, w, h);
+        f.ClearTexImage(s.no_winner.id(), 0, GL_RED_INTEGER, GL_UNSIGNED_SHORT, &kNoWinner);
         // An integer texture with a linear filter is incomplete (and reads 0).
         f.TextureParameteri(s.winner_id.id(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);
         f.TextureParameteri(s.winner_id.id(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
@@ -1144,6 +1219,25 @@ core::Expected<void> Renderer::StageCapsules(const scene::FrameScene& scene) {
     }
     ReserveInstances(scene.capsules.size());
     s.staging.clear();
+    s.mesh_edge_count = 0;
+    const Vector3f eye = scene.camera.eye.cast<float>();
+    const Vector3f forward = (scene.camera.target - scene.camera.eye).normalized().cast<float>();
+    // The ring finds a capsule's outline on screen from its ends' centres, so both must lie well
+    // in front of the eye; a capsule nearer than that keeps the mesh's edges.
+    auto ring_edges = [&](const scene::Capsule& c) {
+        const float margin =
+            std::max(4.0f * c.MaxRadius(), 2.0f * static_cast<float>(scene.camera.near_m));
+        if ((c.start - eye).dot(forward) - c.radius <= margin ||
+            (c.end - eye).dot(forward) - c.EndRadius() <= margin) {
+            return false;
+        }
+        // Nor a tapered one seen within 30 degrees of end-on: the closest approach slides along
+        // its axis there, and the gap to it need not grow along the ring's search lines
+        // (actor.vert).
+        const Vector3f axis = c.end - c.start;
+        const Vector3f ray = (0.5f * (c.start + c.end) - eye).normalized();
+        return c.radius == c.EndRadius() || axis.cross(ray).norm() >= 0.5f * axis.norm();
+    };
     for (const bool solid : {true, false}) {
         for (const scene::Capsule& c : scene.capsules) {
             if ((c.opacity >= 1.0f) != solid) continue;
@@ -1152,7 +1246,9 @@ core::Expected<void> Renderer::StageCapsules(const scene::FrameScene& scene) {
                  {c.end.x(), c.end.y(), c.end.z(), ShaderEndRadius(c)},
                  {c.color.x(), c.color.y(), c.color.z(), c.specular},
                  {c.start_color.x(), c.start_color.y(), c.start_color.z(), c.blend_m},
-                 {std::min(c.opacity, 1.0f), static_cast<float>(s.staging.size()), 0.0f, 0.0f}});
+                 {std::min(c.opacity, 1.0f), static_cast<float>(s.staging.size()),
+                  solid && ring_edges(c) ? 1.0f : 0.0f, 0.0f}});
+            if (solid && !ring_edges(c)) ++s.mesh_edge_count;
         }
         if (solid) s.solid_count = static_cast<GLsizei>(s.staging.size());
     }
@@ -1282,9 +1378,9 @@ void Renderer::SetFrameUniforms(const Frame& frame, const scene::FrameScene& sce
     const int sm = settings_.shadow_map_size;
     f.Enable(GL_FRAMEBUFFER_SRGB);
     f.BindTextureUnit(0, s.shadow_depth.id());
-    std::array<const gl::Program*, 3 + kActorPassCount> lit = {&s.floor_lit, &s.floor_shadowed,
-                                                               &s.actor_deferred};
-    for (int pass = 0; pass < kActorPassCount; ++pass) lit[3 + pass] = &s.actor[pass];
+    std::array<const gl::Program*, 4 + kActorPassCount> lit = {
+        &s.floor_lit, &s.floor_shadowed, &s.actor_deferred, &s.edge_ring_program};
+    for (int pass = 0; pass < kActorPassCount; ++pass) lit[4 + pass] = &s.actor[pass];
     for (const gl::Program* p : lit) {
         Set(*p, "u_view_proj", frame.view_proj);
         Set(*p, "u_light_vp", frame.light.view_proj);
@@ -1451,9 +1547,17 @@ void Renderer::DrawActors(const Frame& frame, const scene::FrameScene& scene) {
         analytic ? 2.0 * std::tan(scene.camera.fov_y_deg * math::kPi / 360.0) / settings_.height
                  : 0.0;
     const Vector3f forward = (scene.camera.target - scene.camera.eye).normalized().cast<float>();
-    for (const gl::Program& p : s.actor) {
-        Set(p, "u_pixel_per_m", static_cast<float>(pixel_per_m));
-        Set(p, "u_view_forward", forward);
+    const Eigen::Matrix3f pixel_ray =
+        PixelRayMatrix(scene.camera, settings_.width, settings_.height);
+    const Eigen::Vector2f viewport(static_cast<float>(settings_.width),
+                                   static_cast<float>(settings_.height));
+    std::array<const gl::Program*, 1 + kActorPassCount> actor_programs = {&s.edge_ring_program};
+    for (int pass = 0; pass < kActorPassCount; ++pass) actor_programs[1 + pass] = &s.actor[pass];
+    for (const gl::Program* p : actor_programs) {
+        Set(*p, "u_pixel_per_m", static_cast<float>(pixel_per_m));
+        Set(*p, "u_view_forward", forward);
+        Set(*p, "u_pixel_ray", pixel_ray);
+        Set(*p, "u_viewport", viewport);
     }
     Set(s.actor_deferred, "u_inv_view_proj", Matrix4f(frame.view_proj.inverse()));
     if (frame.solid_count > 0) DrawSolidActors(frame, analytic);
@@ -1476,6 +1580,11 @@ void Renderer::DrawSolidActors(const Frame& frame, bool analytic) {
     // The covered pixels: each one's winner, by the true surfaces' depth, into the main depth
     // (over the background's), and stencil 1 (over the 0 that BeginMainPass copied from it).
     f.BindFramebuffer(GL_FRAMEBUFFER, s.winner_fbo.id());
+    // Where no capsule wins the target says so (the edge ring reads it; the deferred shading only
+    // reads the pixels the stencil marks): over the drawn rectangle, a memory copy.
+    const PixelRect& drawn = frame.drawn;
+    f.CopyImageSubData(s.no_winner.id(), GL_TEXTURE_2D, 0, drawn.x0, drawn.y0, 0, s.winner_id.id(),
+                       GL_TEXTURE_2D, 0, drawn.x0, drawn.y0, 0, drawn.width(), drawn.height(), 1);
     f.Enable(GL_STENCIL_TEST);
     f.StencilFunc(GL_ALWAYS, 1, 0xFF);
     f.StencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
@@ -1504,7 +1613,11 @@ void Renderer::DrawSolidActors(const Frame& frame, bool analytic) {
     f.TextureBarrier();
     f.BindTextureUnit(6, s.msaa_depth.id());
     SetBlending(true, GL_LESS);
-    DrawCapsulesWith(s.actor[kEdges], s.actor_mesh, 0, n);
+    // The ring has no winding of its own to keep.
+    f.Disable(GL_CULL_FACE);
+    DrawCapsulesWith(s.edge_ring_program, s.edge_ring, 0, n);
+    f.Enable(GL_CULL_FACE);
+    if (s.mesh_edge_count > 0) DrawCapsulesWith(s.actor[kEdges], s.actor_mesh, 0, n);
     SetBlending(false, GL_LESS);
     EndPass("edges");
 }

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -603,50 +604,86 @@ std::string ActorVertexShaderWith(const std::string& name, const std::string& fr
     return dir.string();
 }
 
-// The edge pass's depth test before its shader (actor.vert's EdgeDepth) rejects no fragment that
-// the capsule mesh's own depth keeps: the frames of the Limbs scene (crossings, a limb in front
-// of another, a sphere on a limb) with an arm of tapered round cones bent across a torso, seen
-// from all round and from above and below, are the same bytes either way. With no chord in
-// EdgeDepth they are not, so the comparison sees a depth that is too far back. (A chord of one
-// pixel footprint instead of two passes here but not on the shared clips: docs/performance.md.)
-TEST_F(RendererTest, TheEdgesDepthRejectsNothingTheMeshDepthKeeps) {
-    const std::string edge_depth = "gl_Position.z = EdgeDepth(v_world) * gl_Position.w;";
-    const std::string mesh_dir = ActorVertexShaderWith("mesh_depth", edge_depth, ";");
+// Frames of `scene` at twice the test size from 24 cameras all round it (12 above, 12 below),
+// rendered with analytic edges and the shaders of `shader_dir` ("": the embedded ones).
+std::vector<core::Image> RenderAllRound(scene::FrameScene scene, const std::string& shader_dir,
+                                        double distance = 3.2) {
+    RenderSettings settings;
+    settings.width = 2 * kWidth;
+    settings.height = 2 * kHeight;
+    settings.antialiasing = Antialiasing::kAnalytic;
+    settings.shader_dir = shader_dir;
+    auto renderer = Renderer::Create(settings);
+    EXPECT_TRUE(renderer) << renderer.error().ToString();
+    std::vector<core::Image> frames(24);
+    for (std::size_t i = 0; renderer && i < frames.size(); ++i) {
+        const double azimuth = 2 * math::kPi * static_cast<double>(i) / 12;
+        const double height = i < 12 ? 0.2 : -0.3;
+        scene.camera.eye = scene.camera.target +
+                           distance * Eigen::Vector3d(std::sin(azimuth), height, std::cos(azimuth));
+        EXPECT_TRUE((*renderer)->Render(scene, &frames[i]));
+    }
+    return frames;
+}
+
+// How many of two frame lists' frames differ in any byte.
+int DifferingFrames(const std::vector<core::Image>& a, const std::vector<core::Image>& b) {
+    int count = 0;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+        count += !std::equal(a[i].data(), a[i].data() + a[i].size_bytes(), b[i].data());
+    }
+    return count;
+}
+
+// The edge ring's lines in actor.vert that the tests below change.
+constexpr const char* kRingDepth = "gl_Position.z = EdgeDepth(v_world) * gl_Position.w;\n}";
+constexpr const char* kRingWidth = "float widen = a_unit.z > 0.5 ? 0.75 + sag : -0.75;";
+
+// The edge ring's depth test before its shader (actor.vert's EdgeDepth) rejects no fragment that
+// its shader would keep: the frames of the Limbs scene (crossings, a limb in front of another, a
+// sphere on a limb) with an arm of tapered round cones bent across a torso, seen from all round
+// and from above and below, are the same bytes as with the ring in front of everything (the
+// near plane). With no chord in EdgeDepth they are not, so the comparison sees a depth that is
+// too far back.
+TEST_F(RendererTest, TheEdgeRingsDepthRejectsNothingItsShaderKeeps) {
+    scene::FrameScene scene = Limbs();
+    const Eigen::Vector3f skin(0.85f, 0.36f, 0.20f), grey(0.7f, 0.7f, 0.7f);
+    const Eigen::Vector3f shoulder(0.25f, 1.3f, 0.1f), elbow(0.3f, 1.0f, 0.35f),
+        wrist(-0.1f, 0.95f, 0.4f);
+    scene.capsules.push_back({{0.0f, 0.8f, 0.05f}, {0.0f, 1.35f, 0.05f}, 0.16f, grey, 0.35f});
+    scene.capsules.push_back({shoulder, elbow, 0.065f, skin, 0.35f, 1.0f, 0.045f});
+    scene.capsules.push_back({elbow, wrist, 0.045f, skin, 0.35f, 1.0f, 0.03f});
+    const std::string near_dir =
+        ActorVertexShaderWith("ring_near", kRingDepth, "gl_Position.z = -gl_Position.w;\n}");
     const std::string no_chord_dir =
-        ActorVertexShaderWith("no_chord", "2.0 * sqrt(radius * footprint)", "0.0");
-    auto render_all_round = [&](const std::string& shader_dir) {
-        RenderSettings settings = Settings(Antialiasing::kAnalytic, 2 * kWidth, 2 * kHeight);
-        settings.shader_dir = shader_dir;
-        auto renderer = Renderer::Create(settings);
-        EXPECT_TRUE(renderer) << renderer.error().ToString();
-        std::vector<core::Image> frames(24);
-        scene::FrameScene scene = Limbs();
-        // And an arm of tapered round cones through a shared elbow, bent across a torso.
-        const Eigen::Vector3f skin(0.85f, 0.36f, 0.20f), grey(0.7f, 0.7f, 0.7f);
-        const Eigen::Vector3f shoulder(0.25f, 1.3f, 0.1f), elbow(0.3f, 1.0f, 0.35f),
-            wrist(-0.1f, 0.95f, 0.4f);
-        scene.capsules.push_back({{0.0f, 0.8f, 0.05f}, {0.0f, 1.35f, 0.05f}, 0.16f, grey, 0.35f});
-        scene.capsules.push_back({shoulder, elbow, 0.065f, skin, 0.35f, 1.0f, 0.045f});
-        scene.capsules.push_back({elbow, wrist, 0.045f, skin, 0.35f, 1.0f, 0.03f});
-        for (std::size_t i = 0; renderer && i < frames.size(); ++i) {
-            const double azimuth = 2 * math::kPi * static_cast<double>(i) / 12;
-            const double height = i < 12 ? 0.2 : -0.3;
-            scene.camera.eye = scene.camera.target +
-                               3.2 * Eigen::Vector3d(std::sin(azimuth), height, std::cos(azimuth));
-            EXPECT_TRUE((*renderer)->Render(scene, &frames[i]));
-        }
-        return frames;
+        ActorVertexShaderWith("ring_no_chord", "2.0 * sqrt(radius * footprint)", "0.0");
+    const std::vector<core::Image> in_front = RenderAllRound(scene, near_dir);
+    EXPECT_EQ(DifferingFrames(RenderAllRound(scene, ""), in_front), 0);
+    EXPECT_GT(DifferingFrames(RenderAllRound(scene, no_chord_dir), in_front), 0);
+}
+
+// The edge ring holds every pixel a capsule covers partly: frames of capsules apart from each
+// other (a limb, a thin tube, a sphere, a tapered limb seen end-on from some cameras) are the same
+// bytes with a ring four times as wide. (Where capsules meet, a crease, the last bits of each
+// ray decide which surface is nearer, and a few pixels may flip.) A ring half a pixel narrower
+// misses some.
+TEST_F(RendererTest, TheEdgeRingHoldsEveryPartlyCoveredPixel) {
+    scene::FrameScene scene;
+    const Eigen::Vector3f skin(0.85f, 0.36f, 0.20f), blue(0.20f, 0.30f, 0.80f);
+    scene.capsules.push_back({{-0.5f, 0.3f, 0.0f}, {-0.4f, 1.5f, 0.0f}, 0.09f, skin, 0.35f});
+    scene.capsules.push_back({{0.1f, 0.2f, -0.5f}, {0.2f, 1.6f, -0.5f}, 0.012f, skin, 0.35f});
+    scene.capsules.push_back({{0.45f, 0.6f, 0.3f}, {0.45f, 0.6f, 0.3f}, 0.14f, blue, 0.35f});
+    scene.capsules.push_back(
+        {{0.1f, 1.2f, 0.5f}, {0.1f, 1.25f, 0.9f}, 0.08f, blue, 0.35f, 1.0f, 0.05f});
+    scene.camera.target = {0.0, 0.85, 0.0};
+    auto ring_of_width = [&](const std::string& name, const std::string& widen) {
+        return ActorVertexShaderWith(
+            name, kRingWidth, "float widen = a_unit.z > 0.5 ? " + widen + " : -" + widen + ";");
     };
-    auto differing = [](const std::vector<core::Image>& a, const std::vector<core::Image>& b) {
-        int count = 0;
-        for (std::size_t i = 0; i < a.size(); ++i) {
-            count += !std::equal(a[i].data(), a[i].data() + a[i].size_bytes(), b[i].data());
-        }
-        return count;
-    };
-    const std::vector<core::Image> mesh_depth = render_all_round(mesh_dir);
-    EXPECT_EQ(differing(render_all_round(""), mesh_depth), 0);
-    EXPECT_GT(differing(render_all_round(no_chord_dir), mesh_depth), 0);
+    const std::vector<core::Image> wide = RenderAllRound(scene, ring_of_width("ring_wide", "3.0"));
+    EXPECT_EQ(DifferingFrames(RenderAllRound(scene, ""), wide), 0);
+    EXPECT_GT(DifferingFrames(RenderAllRound(scene, ring_of_width("ring_narrow", "0.25")), wide),
+              0);
 }
 
 TEST(Antialiasing, SampleCounts) {
