@@ -9,7 +9,8 @@
 //    not whose coarse mesh is (where two capsules cross, their meshes' depths would pick the
 //    winner by facet, a stair-stepped crease); actor_deferred.frag then shades each covered
 //    pixel once, as its winner;
-//  2 the partly covered pixels, alpha = coverage, blended over them: tested LESS before the
+//  2 the partly covered pixels, alpha = coverage, blended over them (with EDGE_RING the fragments
+//    come from a band along each outline on screen, actor.vert, not from the mesh): tested LESS before the
 //    shader runs at a depth (actor.vert) behind the capsule's surface where it covers a pixel
 //    fully, and in front of it where it covers one partly, so that pass 1's depths reject its
 //    interior; then against that true depth itself (u_winner_depth, the same buffer: this pass
@@ -107,10 +108,11 @@ void main() {
         discard;
     }
 #if EDGE_RING
-    // Nor over its own covered pixel (shaded already): the ring's triangles bring a ray that
-    // differs from the winner pass's in its last bits, and where the surface is steep its depth
-    // by more than a tie. Its coverage may then be 1 where the winner pass's fell short; such a
-    // pixel has another winner or none, and is drawn here (not discarded, as the mesh's edges do).
+    // Nor over its own covered pixel (shaded already), told by the winner's index: the ring's ray
+    // (from the pixel) differs from the winner pass's (from the mesh) in its last bits, and where
+    // the surface is steep their depths by more than a tie. So its coverage may be 1 where the
+    // winner pass's fell just short; such a pixel has another winner or none, and is drawn here
+    // (the mesh's edges, on the winner pass's triangles, discard coverage 1 instead).
     if (texelFetch(u_winner, ivec2(gl_FragCoord.xy), 0).r == uint(v_index)) discard;
 #endif
 #endif

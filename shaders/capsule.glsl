@@ -122,8 +122,7 @@ bool RoundConeHit(vec3 origin, vec3 dir, vec4 start_radius, vec4 end_radius, out
 
 // The eye ray through a window position: its direction is u_pixel_ray * (x, y, 1), x and y in
 // pixels (a pixel's centre at + 0.5), the view's rotation and projection inverted (the renderer's
-// PixelRayMatrix). The same bits in every pass that asks for the same pixel, so that the winner
-// and edge passes agree on each pixel's coverage whatever triangles brought its fragments.
+// PixelRayMatrix): the same bits whatever triangles brought the fragment.
 uniform mat3 u_pixel_ray;
 
 vec3 PixelRay(vec2 px) { return normalize(u_pixel_ray * vec3(px, 1.0)); }

@@ -103,18 +103,17 @@ Matrix4f ViewProjection(const scene::Camera& camera, int w, int h) {
 }
 
 // Clip space to view directions in world axes, for a `w` x `h` image: the inverse of the
-// projection times the view's rotation alone (the eye at the origin). The sky is drawn with it,
-// so its pixels depend on where the camera looks and not where it stands. Each entry keeps 16
-// significant bits (a direction within 1e-5, a hundredth of a pixel): a camera that only moves
-// computes its rotation from a difference of positions, whose last bits change as it goes, and
-// at 24 bits that changed a float of the matrix every few steps. (The last row, w = 1 / far,
-// does not survive the rounding beyond a far plane of 4 km; sky.frag does not use it.)
-// Window positions (x, y, 1; pixels) to the directions of their eye rays (world axes, not unit):
-// the inverse of the projection times the view's rotation alone, at the far plane.
-Eigen::Matrix3f PixelRayMatrix(const scene::Camera& camera, int w, int h) {
+// projection times the view's rotation alone (the eye at the origin).
+Eigen::Matrix4d RotationInverseViewProjection(const scene::Camera& camera, int w, int h) {
     Eigen::Matrix4d view = camera.View();
     view.block<3, 1>(0, 3).setZero();
     const Eigen::Matrix4d proj = camera.Projection(static_cast<double>(w) / h, /*flip_y=*/true);
+    return (proj * view).inverse();
+}
+
+// Window positions (x, y, 1; pixels) to the directions of their eye rays (world axes, not unit),
+// through the far plane (capsule.glsl's PixelRay).
+Eigen::Matrix3f PixelRayMatrix(const scene::Camera& camera, int w, int h) {
     Eigen::Matrix<double, 4, 3> window_to_clip = Eigen::Matrix<double, 4, 3>::Zero();
     window_to_clip(0, 0) = 2.0 / w;
     window_to_clip(0, 2) = -1.0;
@@ -122,16 +121,19 @@ Eigen::Matrix3f PixelRayMatrix(const scene::Camera& camera, int w, int h) {
     window_to_clip(1, 2) = -1.0;
     window_to_clip(2, 2) = 1.0;  // the far plane
     window_to_clip(3, 2) = 1.0;
-    const Eigen::Matrix<double, 4, 3> rays = (proj * view).inverse() * window_to_clip;
+    const Eigen::Matrix<double, 4, 3> rays =
+        RotationInverseViewProjection(camera, w, h) * window_to_clip;
     return rays.topRows<3>().cast<float>();
 }
 
+// The same for the sky, rounded: RotationInverseViewProjection. The sky is drawn with it,
+// so its pixels depend on where the camera looks and not where it stands. Each entry keeps 16
+// significant bits (a direction within 1e-5, a hundredth of a pixel): a camera that only moves
+// computes its rotation from a difference of positions, whose last bits change as it goes, and
+// at 24 bits that changed a float of the matrix every few steps. (The last row, w = 1 / far,
+// does not survive the rounding beyond a far plane of 4 km; sky.frag does not use it.)
 Matrix4f SkyInverseViewProjection(const scene::Camera& camera, int w, int h) {
-    Eigen::Matrix4d view = camera.View();
-    view.block<3, 1>(0, 3).setZero();
-    const Eigen::Matrix4d proj = camera.Projection(static_cast<double>(w) / h, /*flip_y=*/true);
-    return (proj * view)
-        .inverse()
+    return RotationInverseViewProjection(camera, w, h)
         .unaryExpr([](double x) {
             int exponent = 0;
             const double mantissa = std::frexp(x, &exponent);  // in [0.5, 1), or 0
@@ -491,8 +493,6 @@ struct Renderer::State {
     gl::Program floor_shadowed;  // the floor where shadows can fall, drawn every frame
     gl::VertexArray actor_vao;
     gl::Buffer mesh_vertices, mesh_indices;
-    CapsuleMesh edge_ring;
-    GLsizei mesh_edge_count = 0;  // solid capsules whose edges the mesh draws (near the eye)
     gl::Buffer instances;         // instance_capacity Instances (ReserveInstances)
     gl::Texture no_winner;        // the winner target's size, kNoWinner everywhere
     gl::Texture instance_texels;  // a buffer texture of `instances` (kTexelsPerInstance each)
@@ -502,6 +502,7 @@ struct Renderer::State {
     // The ghosts' (translucent capsules: ghost actors, trails, contact marks): coarser still,
     // since trails bring hundreds of thin ones a frame and llvmpipe pays per triangle.
     CapsuleMesh ghost_mesh;
+    CapsuleMesh edge_ring;  // the analytic edges' band along each outline (actor.vert, EDGE_RING)
     gl::VertexArray empty_vao;  // for attribute-less draws (floor, sky)
     // Main target: msaa_color only with multisampling; msaa_depth is single-sampled (and
     // attached to resolved_fbo) without it.
@@ -526,6 +527,7 @@ struct Renderer::State {
     gl::Query fragment_query;
     std::vector<Instance> staging;  // this frame's instances; capacity kMaxCapsules
     GLsizei solid_count = 0;        // staging[0, solid_count) are solid, the rest translucent
+    GLsizei mesh_edge_count = 0;    // solid ones whose edges the mesh draws, not the ring
     // The floor light map (RGBA8: r sun, a sky visibility), its program and quads: per solid
     // staged capsule its floor reach (x0, z0, x1, z1), in staging order.
     gl::Program floor_light;
@@ -1241,14 +1243,15 @@ core::Expected<void> Renderer::StageCapsules(const scene::FrameScene& scene) {
     for (const bool solid : {true, false}) {
         for (const scene::Capsule& c : scene.capsules) {
             if ((c.opacity >= 1.0f) != solid) continue;
+            const bool ring = solid && ring_edges(c);
             s.staging.push_back(
                 {{c.start.x(), c.start.y(), c.start.z(), c.radius},
                  {c.end.x(), c.end.y(), c.end.z(), ShaderEndRadius(c)},
                  {c.color.x(), c.color.y(), c.color.z(), c.specular},
                  {c.start_color.x(), c.start_color.y(), c.start_color.z(), c.blend_m},
                  {std::min(c.opacity, 1.0f), static_cast<float>(s.staging.size()),
-                  solid && ring_edges(c) ? 1.0f : 0.0f, 0.0f}});
-            if (solid && !ring_edges(c)) ++s.mesh_edge_count;
+                  ring ? 1.0f : 0.0f, 0.0f}});
+            if (solid && !ring) ++s.mesh_edge_count;
         }
         if (solid) s.solid_count = static_cast<GLsizei>(s.staging.size());
     }
