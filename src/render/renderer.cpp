@@ -1585,9 +1585,12 @@ void Renderer::DrawSolidActors(const Frame& frame, bool analytic) {
     f.BindFramebuffer(GL_FRAMEBUFFER, s.winner_fbo.id());
     // Where no capsule wins the target says so (the edge ring reads it; the deferred shading only
     // reads the pixels the stencil marks): over the drawn rectangle, a memory copy.
-    const PixelRect& drawn = frame.drawn;
-    f.CopyImageSubData(s.no_winner.id(), GL_TEXTURE_2D, 0, drawn.x0, drawn.y0, 0, s.winner_id.id(),
-                       GL_TEXTURE_2D, 0, drawn.x0, drawn.y0, 0, drawn.width(), drawn.height(), 1);
+    if (analytic) {
+        const PixelRect& drawn = frame.drawn;
+        f.CopyImageSubData(s.no_winner.id(), GL_TEXTURE_2D, 0, drawn.x0, drawn.y0, 0,
+                           s.winner_id.id(), GL_TEXTURE_2D, 0, drawn.x0, drawn.y0, 0, drawn.width(),
+                           drawn.height(), 1);
+    }
     f.Enable(GL_STENCIL_TEST);
     f.StencilFunc(GL_ALWAYS, 1, 0xFF);
     f.StencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
