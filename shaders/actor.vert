@@ -57,8 +57,8 @@ float EdgeDepth(vec3 vertex) {
 // on screen, from half a pixel inside to half a pixel outside it and a margin, so that only the
 // partly covered pixels and a few more get fragments. a_unit is (cos, sin) of the sample's angle
 // around its end's cap on screen and (z) 0 on the band's inner edge, 1 on its outer; a_end the
-// end. Each sample's point is found on the screen line from the end's centre, where the
-// coverage ramp (actor.frag) reaches that edge.
+// end (0 or 1), or for a sample on a side where along the axis it is. Each sample's point is
+// found on the screen line from there, where the coverage ramp (actor.frag) reaches that edge.
 uniform float u_ring_step;  // radians between a cap's samples
 uniform vec2 u_viewport;    // the image, pixels
 
@@ -106,9 +106,11 @@ void main() {
     float len = length(b - a);
     vec2 along = len > 1e-3 ? (b - a) / len : vec2(1.0, 0.0);
     vec2 across = vec2(-along.y, along.x);
-    bool at_end = a_end > 0.5;
-    vec2 origin = at_end ? b : a;
-    vec2 dir = at_end ? a_unit.x * along - a_unit.y * across : -a_unit.x * along + a_unit.y * across;
+    // The end's cap turns the other way round; a side sample (a_end between 0 and 1, a_unit.x 0)
+    // searches straight across from its point on the axis.
+    bool end_cap = a_end > 0.999;
+    vec2 origin = mix(a, b, a_end);
+    vec2 dir = end_cap ? a_unit.x * along - a_unit.y * across : -a_unit.x * along + a_unit.y * across;
     float radius_px = max(i_start.w / (u_pixel_per_m * clip_a.w), i_end.w / (u_pixel_per_m * clip_b.w));
     // The band's edges are chords between samples: the outer one lies inside the true outline by
     // up to the sag of a circle of the capsule's radius (an off-centre sphere's ellipse a quarter

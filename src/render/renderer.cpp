@@ -267,23 +267,40 @@ CapsuleMesh AppendCapsuleMesh(int slices, int half_stacks, std::vector<MeshVerte
 // Samples on each end's half of the edge ring (actor.vert, EDGE_RING): the cap's half turn in
 // kRingCapSteps steps.
 constexpr int kRingCapSteps = 10;
+// Steps along each side of the edge ring (kRingSideSteps - 1 samples between the caps).
+constexpr int kRingSideSteps = 4;
+// Capsules the ring draws: both ends within 25 degrees of the view's axis (cos), and a tapered one
+// at least 60 degrees from end-on (sin); the others keep the mesh's edges (StageCapsules).
+constexpr float kRingMaxOffAxisCos = 0.906f;
+constexpr float kRingMinSinFromEndOn = 0.5f;
 
-// Appends the edge ring: around the outline, each end's cap from -90 to +90 degrees (unit =
-// cos, sin, 0 inner or 1 outer; end), joined into a closed band of triangles.
+// Appends the edge ring: around the outline, the start's cap from -90 to +90 degrees, the side
+// from there to the end, the end's cap, and the other side back (unit = cos, sin, 0 inner or 1
+// outer; end = where along the axis the sample's search starts: 0 the start, 1 the end, between
+// them a side sample, searched straight across), joined into a closed band of triangles.
 CapsuleMesh AppendEdgeRing(std::vector<MeshVertex>* vertices, std::vector<std::uint16_t>* indices) {
     CapsuleMesh mesh;
     mesh.first_index_bytes = indices->size() * sizeof(std::uint16_t);
     const std::size_t first = vertices->size();
-    for (const float end : {0.f, 1.f}) {
+    auto sample = [&](float cos_phi, float sin_phi, float end) {
+        for (const float side : {0.f, 1.f}) vertices->push_back({{cos_phi, sin_phi, side}, end});
+    };
+    auto cap = [&](float end) {
         for (int i = 0; i <= kRingCapSteps; ++i) {
             const double phi = math::kPi * (static_cast<double>(i) / kRingCapSteps - 0.5);
-            for (const float side : {0.f, 1.f}) {
-                vertices->push_back(
-                    {{static_cast<float>(std::cos(phi)), static_cast<float>(std::sin(phi)), side},
-                     end});
-            }
+            sample(static_cast<float>(std::cos(phi)), static_cast<float>(std::sin(phi)), end);
         }
-    }
+    };
+    auto side = [&](float across, bool from_start) {
+        for (int i = 1; i < kRingSideSteps; ++i) {
+            const int k = from_start ? i : kRingSideSteps - i;
+            sample(0.f, across, static_cast<float>(k) / kRingSideSteps);
+        }
+    };
+    cap(0.f);
+    side(1.f, true);
+    cap(1.f);
+    side(-1.f, false);
     const std::size_t samples = (vertices->size() - first) / 2;
     for (std::size_t k = 0; k < samples; ++k) {
         const std::size_t in = first + 2 * k, out = in + 1;
@@ -1233,12 +1250,18 @@ core::Expected<void> Renderer::StageCapsules(const scene::FrameScene& scene) {
             (c.end - eye).dot(forward) - c.EndRadius() <= margin) {
             return false;
         }
-        // Nor a tapered one seen within 30 degrees of end-on: the closest approach slides along
+        // Nor one far off the view's axis, where an end sphere's outline on screen is an ellipse
+        // longer than the ring's margins allow (beyond 25 degrees: 1 / cos 25 = 1.10).
+        for (const Vector3f& end : {c.start, c.end}) {
+            if ((end - eye).normalized().dot(forward) < kRingMaxOffAxisCos) return false;
+        }
+        // Nor a tapered one seen within 60 degrees of end-on: the closest approach slides along
         // its axis there, and the gap to it need not grow along the ring's search lines
-        // (actor.vert).
+        // (actor.vert), which then miss pixels it covers partly.
         const Vector3f axis = c.end - c.start;
         const Vector3f ray = (0.5f * (c.start + c.end) - eye).normalized();
-        return c.radius == c.EndRadius() || axis.cross(ray).norm() >= 0.5f * axis.norm();
+        return c.radius == c.EndRadius() ||
+               axis.cross(ray).norm() >= kRingMinSinFromEndOn * axis.norm();
     };
     for (const bool solid : {true, false}) {
         for (const scene::Capsule& c : scene.capsules) {
