@@ -10,7 +10,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -606,8 +605,7 @@ std::string ActorVertexShaderWith(const std::string& name, const std::string& fr
 
 // Frames of `scene` at twice the test size from 24 cameras all round it (12 above, 12 below),
 // rendered with analytic edges and the shaders of `shader_dir` ("": the embedded ones).
-std::vector<core::Image> RenderAllRound(scene::FrameScene scene, const std::string& shader_dir,
-                                        double distance = 3.2) {
+std::vector<core::Image> RenderAllRound(scene::FrameScene scene, const std::string& shader_dir) {
     RenderSettings settings;
     settings.width = 2 * kWidth;
     settings.height = 2 * kHeight;
@@ -620,7 +618,7 @@ std::vector<core::Image> RenderAllRound(scene::FrameScene scene, const std::stri
         const double azimuth = 2 * math::kPi * static_cast<double>(i) / 12;
         const double height = i < 12 ? 0.2 : -0.3;
         scene.camera.eye = scene.camera.target +
-                           distance * Eigen::Vector3d(std::sin(azimuth), height, std::cos(azimuth));
+                           3.2 * Eigen::Vector3d(std::sin(azimuth), height, std::cos(azimuth));
         EXPECT_TRUE((*renderer)->Render(scene, &frames[i]));
     }
     return frames;
