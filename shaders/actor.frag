@@ -10,10 +10,10 @@
 //    winner by facet, a stair-stepped crease); actor_deferred.frag then shades each covered
 //    pixel once, as its winner;
 //  2 the partly covered pixels, alpha = coverage, blended over them (with EDGE_RING the fragments
-//    come from a band along each outline on screen, actor.vert, not from the mesh): tested LESS before the
-//    shader runs at a depth (actor.vert) behind the capsule's surface where it covers a pixel
-//    fully, and in front of it where it covers one partly, so that pass 1's depths reject its
-//    interior; then against that true depth itself (u_winner_depth, the same buffer: this pass
+//    come from a band along each outline on screen, actor.vert, not from the mesh): tested LESS
+//    before the shader runs at a depth (actor.vert) behind the capsule's surface where it covers
+//    a pixel fully, and in front of it where it covers one partly, so that pass 1's depths reject
+//    its interior; then against that true depth itself (u_winner_depth, the same buffer: this pass
 //    writes no depth), with ties to the winner (capsules sharing a joint's sphere);
 //  3 a ghost's colour over its pass-4 depth, alpha = coverage x opacity, tested LEQUAL first;
 //  4 a ghost's depth wherever it covers at least half a pixel (or half what it can): its

@@ -110,8 +110,10 @@ void main() {
     // searches straight across from its point on the axis.
     bool end_cap = a_end > 0.999;
     vec2 origin = mix(a, b, a_end);
-    vec2 dir = end_cap ? a_unit.x * along - a_unit.y * across : -a_unit.x * along + a_unit.y * across;
-    float radius_px = max(i_start.w / (u_pixel_per_m * clip_a.w), i_end.w / (u_pixel_per_m * clip_b.w));
+    vec2 dir = end_cap ? a_unit.x * along - a_unit.y * across
+                       : -a_unit.x * along + a_unit.y * across;
+    float radius_px = max(i_start.w / (u_pixel_per_m * clip_a.w),
+                          i_end.w / (u_pixel_per_m * clip_b.w));
     // The band's edges are chords between samples: the outer one lies inside the true outline by
     // up to the sag of a circle of the capsule's radius (an off-centre sphere's ellipse a quarter
     // wider) over a step, and of the cone's lean on the sides.

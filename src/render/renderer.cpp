@@ -270,7 +270,7 @@ constexpr int kRingCapSteps = 10;
 // Steps along each side of the edge ring (kRingSideSteps - 1 samples between the caps).
 constexpr int kRingSideSteps = 4;
 // Capsules the ring draws: both ends within 25 degrees of the view's axis (cos), and a tapered one
-// at least 60 degrees from end-on (sin); the others keep the mesh's edges (StageCapsules).
+// at least 30 degrees from end-on (sin); the others keep the mesh's edges (StageCapsules).
 constexpr float kRingMaxOffAxisCos = 0.906f;
 constexpr float kRingMinSinFromEndOn = 0.5f;
 
@@ -900,6 +900,8 @@ void Renderer::CreateCapsuleMeshes() {
     SetInt(s.edge_ring_program, "u_winner_depth", 6);
     SetInt(s.edge_ring_program, "u_winner", 5);
     Set(s.edge_ring_program, "u_ring_step", static_cast<float>(math::kPi / kRingCapSteps));
+    Set(s.edge_ring_program, "u_viewport",
+        Eigen::Vector2f(static_cast<float>(settings_.width), static_cast<float>(settings_.height)));
     s.mesh_vertices = gl::CreateBuffer(vertices.size() * sizeof(MeshVertex), vertices.data(), 0);
     s.mesh_indices = gl::CreateBuffer(indices.size() * 2, indices.data(), 0);
     s.actor_vao = gl::VertexArray::Create();
@@ -1255,7 +1257,7 @@ core::Expected<void> Renderer::StageCapsules(const scene::FrameScene& scene) {
         for (const Vector3f& end : {c.start, c.end}) {
             if ((end - eye).normalized().dot(forward) < kRingMaxOffAxisCos) return false;
         }
-        // Nor a tapered one seen within 60 degrees of end-on: the closest approach slides along
+        // Nor a tapered one seen within 30 degrees of end-on: the closest approach slides along
         // its axis there, and the gap to it need not grow along the ring's search lines
         // (actor.vert), which then miss pixels it covers partly.
         const Vector3f axis = c.end - c.start;
@@ -1573,17 +1575,16 @@ void Renderer::DrawActors(const Frame& frame, const scene::FrameScene& scene) {
         analytic ? 2.0 * std::tan(scene.camera.fov_y_deg * math::kPi / 360.0) / settings_.height
                  : 0.0;
     const Vector3f forward = (scene.camera.target - scene.camera.eye).normalized().cast<float>();
-    const Eigen::Matrix3f pixel_ray =
-        PixelRayMatrix(scene.camera, settings_.width, settings_.height);
-    const Eigen::Vector2f viewport(static_cast<float>(settings_.width),
-                                   static_cast<float>(settings_.height));
     std::array<const gl::Program*, 1 + kActorPassCount> actor_programs = {&s.edge_ring_program};
     for (int pass = 0; pass < kActorPassCount; ++pass) actor_programs[1 + pass] = &s.actor[pass];
     for (const gl::Program* p : actor_programs) {
         Set(*p, "u_pixel_per_m", static_cast<float>(pixel_per_m));
         Set(*p, "u_view_forward", forward);
-        Set(*p, "u_pixel_ray", pixel_ray);
-        Set(*p, "u_viewport", viewport);
+    }
+    // Only the edge ring takes rays from pixels.
+    if (analytic) {
+        Set(s.edge_ring_program, "u_pixel_ray",
+            PixelRayMatrix(scene.camera, settings_.width, settings_.height));
     }
     Set(s.actor_deferred, "u_inv_view_proj", Matrix4f(frame.view_proj.inverse()));
     if (frame.solid_count > 0) DrawSolidActors(frame, analytic);
