@@ -203,6 +203,12 @@ struct MeshVertex {
 };
 
 // One tessellation of the capsule mesh inside the shared vertex and index buffers.
+// Instances [first, first + count) of the instance buffer.
+struct InstanceRun {
+    GLsizei first = 0;
+    GLsizei count = 0;
+};
+
 struct CapsuleMesh {
     GLsizei index_count = 0;
     std::uintptr_t first_index_bytes = 0;  // offset into the index buffer
@@ -544,7 +550,11 @@ struct Renderer::State {
     gl::Query fragment_query;
     std::vector<Instance> staging;  // this frame's instances; capacity kMaxCapsules
     GLsizei solid_count = 0;        // staging[0, solid_count) are solid, the rest translucent
-    GLsizei mesh_edge_count = 0;    // solid ones whose edges the mesh draws, not the ring
+    // The solid instances whose edges the ring draws, and those whose edges the mesh draws: runs
+    // of consecutive staging indices (first, count), in staging order, so that each pass draws
+    // only its own capsules, in the order of the instances.
+    std::vector<InstanceRun> ring_runs;
+    std::vector<InstanceRun> mesh_edge_runs;
     // The floor light map (RGBA8: r sun, a sky visibility), its program and quads: per solid
     // staged capsule its floor reach (x0, z0, x1, z1), in staging order.
     gl::Program floor_light;
@@ -684,6 +694,24 @@ void DrawCapsules(const CapsuleMesh& mesh, GLsizei first, GLsizei n) {
     gl::fn().DrawElementsInstancedBaseInstance(
         GL_TRIANGLES, mesh.index_count, GL_UNSIGNED_SHORT,
         reinterpret_cast<const void*>(mesh.first_index_bytes), n, static_cast<GLuint>(first));
+}
+
+// Adds instance `index` (above every index in `runs`) to the runs: the last one grows if it
+// ends just before it.
+void AppendToRuns(std::vector<InstanceRun>* runs, GLsizei index) {
+    if (!runs->empty() && runs->back().first + runs->back().count == index) {
+        ++runs->back().count;
+    } else {
+        runs->push_back({index, 1});
+    }
+}
+
+// Draws `mesh` for each run's instances with `program`, the runs in order.
+void DrawRunsWith(const gl::Program& program, const CapsuleMesh& mesh,
+                  std::span<const InstanceRun> runs) {
+    if (runs.empty()) return;
+    gl::fn().UseProgram(program.id());
+    for (const InstanceRun& run : runs) DrawCapsules(mesh, run.first, run.count);
 }
 
 // Draws the floor quad `corners` with a floor program (attribute-less: `empty_vao`).
@@ -1240,7 +1268,8 @@ core::Expected<void> Renderer::StageCapsules(const scene::FrameScene& scene) {
     }
     ReserveInstances(scene.capsules.size());
     s.staging.clear();
-    s.mesh_edge_count = 0;
+    s.ring_runs.clear();
+    s.mesh_edge_runs.clear();
     const Vector3f eye = scene.camera.eye.cast<float>();
     const Vector3f forward = (scene.camera.target - scene.camera.eye).normalized().cast<float>();
     // The ring finds a capsule's outline on screen from its ends' centres, so both must lie well
@@ -1269,14 +1298,14 @@ core::Expected<void> Renderer::StageCapsules(const scene::FrameScene& scene) {
         for (const scene::Capsule& c : scene.capsules) {
             if ((c.opacity >= 1.0f) != solid) continue;
             const bool ring = solid && ring_edges(c);
+            const auto index = static_cast<GLsizei>(s.staging.size());
             s.staging.push_back(
                 {{c.start.x(), c.start.y(), c.start.z(), c.radius},
                  {c.end.x(), c.end.y(), c.end.z(), ShaderEndRadius(c)},
                  {c.color.x(), c.color.y(), c.color.z(), c.specular},
                  {c.start_color.x(), c.start_color.y(), c.start_color.z(), c.blend_m},
-                 {std::min(c.opacity, 1.0f), static_cast<float>(s.staging.size()),
-                  ring ? 1.0f : 0.0f, 0.0f}});
-            if (solid && !ring) ++s.mesh_edge_count;
+                 {std::min(c.opacity, 1.0f), static_cast<float>(index), ring ? 1.0f : 0.0f, 0.0f}});
+            if (solid) AppendToRuns(ring ? &s.ring_runs : &s.mesh_edge_runs, index);
         }
         if (solid) s.solid_count = static_cast<GLsizei>(s.staging.size());
     }
@@ -1645,9 +1674,9 @@ void Renderer::DrawSolidActors(const Frame& frame, bool analytic) {
     SetBlending(true, GL_LESS);
     // The ring has no winding of its own to keep.
     f.Disable(GL_CULL_FACE);
-    DrawCapsulesWith(s.edge_ring_program, s.edge_ring, 0, n);
+    DrawRunsWith(s.edge_ring_program, s.edge_ring, s.ring_runs);
     f.Enable(GL_CULL_FACE);
-    if (s.mesh_edge_count > 0) DrawCapsulesWith(s.actor[kEdges], s.actor_mesh, 0, n);
+    DrawRunsWith(s.actor[kEdges], s.actor_mesh, s.mesh_edge_runs);
     SetBlending(false, GL_LESS);
     EndPass("edges");
 }
