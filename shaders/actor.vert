@@ -5,9 +5,7 @@ layout(location = 1) in float a_end;
 layout(location = 2) in vec4 i_start;     // xyz start (m), w its radius (m)
 layout(location = 3) in vec4 i_end;       // xyz end (m), w its radius (m)
 layout(location = 4) in vec4 i_color;     // linear albedo, a: specular strength
-// x opacity (1 solid; < 1 ghosts), y instance index, z 1: its edges are the ring's (EDGE_RING),
-// 0: the mesh's
-layout(location = 5) in vec3 i_extra;
+layout(location = 5) in vec3 i_extra;  // x opacity (1 solid; < 1 ghosts), y instance index
 layout(location = 6) in vec4 i_start_color;  // rgb near the start, a: blend length (m; 0 none)
 
 uniform mat4 u_view_proj;
@@ -95,11 +93,7 @@ void main() {
     v_opacity = i_extra.x;
     v_index = i_extra.y;
     v_start_color = i_start_color;
-    v_world = u_eye;
-    // A capsule whose edges the mesh draws (near the eye, or tapered and seen end-on: the
-    // renderer's StageCapsules) has no ring: clipped away.
-    gl_Position = vec4(0.0, 0.0, 2.0, 1.0);
-    if (i_extra.z < 0.5) return;
+    // The renderer draws rings only for the capsules whose edges are the ring's (StageCapsules).
     vec4 clip_a = u_view_proj * vec4(i_start.xyz, 1.0);
     vec4 clip_b = u_view_proj * vec4(i_end.xyz, 1.0);
     vec2 a = WindowOf(clip_a), b = WindowOf(clip_b);
@@ -145,8 +139,6 @@ void main() {
 #if ACTOR_PASS == 2
     // Only inside the depth range, so the same triangles are clipped.
     if (abs(gl_Position.z) <= gl_Position.w) gl_Position.z = EdgeDepth(v_world) * gl_Position.w;
-    // A capsule the edge ring draws (renderer.cpp) has no mesh edges.
-    if (i_extra.z > 0.5) gl_Position = vec4(0.0, 0.0, 2.0, 1.0);
 #endif
 }
 #endif

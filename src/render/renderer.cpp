@@ -35,8 +35,7 @@ struct Instance {
     float end[4];          // xyz, radius there (metres)
     float color[4];        // rgb, specular
     float start_color[4];  // rgb, blend length (metres; see scene::Capsule)
-    float extra[4];        // opacity, this instance's index, 1: edges by the ring (else the
-                           // mesh), unused
+    float extra[4];        // opacity, this instance's index, unused, unused
 };
 // actor_deferred.frag reads each instance as this many RGBA32F texels (instance_texels).
 constexpr int kTexelsPerInstance = 5;
@@ -1297,15 +1296,14 @@ core::Expected<void> Renderer::StageCapsules(const scene::FrameScene& scene) {
     for (const bool solid : {true, false}) {
         for (const scene::Capsule& c : scene.capsules) {
             if ((c.opacity >= 1.0f) != solid) continue;
-            const bool ring = solid && ring_edges(c);
             const auto index = static_cast<GLsizei>(s.staging.size());
             s.staging.push_back(
                 {{c.start.x(), c.start.y(), c.start.z(), c.radius},
                  {c.end.x(), c.end.y(), c.end.z(), ShaderEndRadius(c)},
                  {c.color.x(), c.color.y(), c.color.z(), c.specular},
                  {c.start_color.x(), c.start_color.y(), c.start_color.z(), c.blend_m},
-                 {std::min(c.opacity, 1.0f), static_cast<float>(index), ring ? 1.0f : 0.0f, 0.0f}});
-            if (solid) AppendToRuns(ring ? &s.ring_runs : &s.mesh_edge_runs, index);
+                 {std::min(c.opacity, 1.0f), static_cast<float>(index), 0.0f, 0.0f}});
+            if (solid) AppendToRuns(ring_edges(c) ? &s.ring_runs : &s.mesh_edge_runs, index);
         }
         if (solid) s.solid_count = static_cast<GLsizei>(s.staging.size());
     }
