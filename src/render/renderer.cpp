@@ -201,13 +201,13 @@ struct MeshVertex {
     float end;
 };
 
-// One tessellation of the capsule mesh inside the shared vertex and index buffers.
 // Instances [first, first + count) of the instance buffer.
 struct InstanceRun {
     GLsizei first = 0;
     GLsizei count = 0;
 };
 
+// One tessellation of the capsule mesh inside the shared vertex and index buffers.
 struct CapsuleMesh {
     GLsizei index_count = 0;
     std::uintptr_t first_index_bytes = 0;  // offset into the index buffer
