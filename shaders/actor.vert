@@ -5,7 +5,7 @@ layout(location = 1) in float a_end;
 layout(location = 2) in vec4 i_start;     // xyz start (m), w its radius (m)
 layout(location = 3) in vec4 i_end;       // xyz end (m), w its radius (m)
 layout(location = 4) in vec4 i_color;     // linear albedo, a: specular strength
-layout(location = 5) in vec3 i_extra;  // x opacity (1 solid; < 1 ghosts), y instance index
+layout(location = 5) in vec2 i_extra;     // x opacity (1 solid; < 1 ghosts), y instance index
 layout(location = 6) in vec4 i_start_color;  // rgb near the start, a: blend length (m; 0 none)
 
 uniform mat4 u_view_proj;

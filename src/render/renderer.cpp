@@ -101,6 +101,11 @@ Matrix4f ViewProjection(const scene::Camera& camera, int w, int h) {
     return proj * view;
 }
 
+// The unit direction the camera looks in (world axes).
+Vector3f ViewForward(const scene::Camera& camera) {
+    return (camera.target - camera.eye).normalized().cast<float>();
+}
+
 // Clip space to view directions in world axes, for a `w` x `h` image: the inverse of the
 // projection times the view's rotation alone (the eye at the origin).
 Eigen::Matrix4d RotationInverseViewProjection(const scene::Camera& camera, int w, int h) {
@@ -516,7 +521,7 @@ struct Renderer::State {
     gl::VertexArray actor_vao;
     gl::Buffer mesh_vertices, mesh_indices;
     gl::Buffer instances;         // instance_capacity Instances (ReserveInstances)
-    gl::Texture no_winner;        // the winner target's size, kNoWinner everywhere
+    gl::Texture no_winner;        // the winner target's size, kNoWinner everywhere (analytic)
     gl::Texture instance_texels;  // a buffer texture of `instances` (kTexelsPerInstance each)
     std::size_t instance_capacity = 0;
     CapsuleMesh shadow_mesh;  // finer, and close to the surface: its depth is the caster's
@@ -946,7 +951,7 @@ void Renderer::CreateCapsuleMeshes() {
     attrib(2, 4, offsetof(Instance, start), 1);
     attrib(3, 4, offsetof(Instance, end), 1);
     attrib(4, 4, offsetof(Instance, color), 1);
-    attrib(5, 3, offsetof(Instance, extra), 1);
+    attrib(5, 2, offsetof(Instance, extra), 1);
     attrib(6, 4, offsetof(Instance, start_color), 1);
     s.empty_vao = gl::VertexArray::Create();
 }
@@ -980,9 +985,11 @@ void Renderer::CreateMainTargets() {
         // 16 bits hold every instance index (below kMaxCapsules).
         static_assert(kMaxCapsules <= kNoWinner);
         f.TextureStorage2D(s.winner_id.id(), 1, GL_R16UI, w, h);
-        s.no_winner = gl::CreateTexture(GL_TEXTURE_2D);
-        f.TextureStorage2D(s.no_winner.id(), 1, GL_R16UI, w, h);
-        f.ClearTexImage(s.no_winner.id(), 0, GL_RED_INTEGER, GL_UNSIGNED_SHORT, &kNoWinner);
+        if (settings_.antialiasing == Antialiasing::kAnalytic) {  // only the edge ring reads it
+            s.no_winner = gl::CreateTexture(GL_TEXTURE_2D);
+            f.TextureStorage2D(s.no_winner.id(), 1, GL_R16UI, w, h);
+            f.ClearTexImage(s.no_winner.id(), 0, GL_RED_INTEGER, GL_UNSIGNED_SHORT, &kNoWinner);
+        }
         // An integer texture with a linear filter is incomplete (and reads 0).
         f.TextureParameteri(s.winner_id.id(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);
         f.TextureParameteri(s.winner_id.id(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
@@ -1270,7 +1277,7 @@ core::Expected<void> Renderer::StageCapsules(const scene::FrameScene& scene) {
     s.ring_runs.clear();
     s.mesh_edge_runs.clear();
     const Vector3f eye = scene.camera.eye.cast<float>();
-    const Vector3f forward = (scene.camera.target - scene.camera.eye).normalized().cast<float>();
+    const Vector3f forward = ViewForward(scene.camera);
     // The ring finds a capsule's outline on screen from its ends' centres, so both must lie well
     // in front of the eye; a capsule nearer than that keeps the mesh's edges.
     auto ring_edges = [&](const scene::Capsule& c) {
@@ -1601,7 +1608,7 @@ void Renderer::DrawActors(const Frame& frame, const scene::FrameScene& scene) {
     const double pixel_per_m =
         analytic ? 2.0 * std::tan(scene.camera.fov_y_deg * math::kPi / 360.0) / settings_.height
                  : 0.0;
-    const Vector3f forward = (scene.camera.target - scene.camera.eye).normalized().cast<float>();
+    const Vector3f forward = ViewForward(scene.camera);
     std::array<const gl::Program*, 1 + kActorPassCount> actor_programs = {&s.edge_ring_program};
     for (int pass = 0; pass < kActorPassCount; ++pass) actor_programs[1 + pass] = &s.actor[pass];
     for (const gl::Program* p : actor_programs) {
